@@ -1,0 +1,11 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace vaup::cli {
+
+// Each adds its subcommand to the application; the callbacks throw UsageError on bad input.
+void add_envs_command(CLI::App& app);
+void add_replay_commands(CLI::App& app);
+
+}  // namespace vaup::cli

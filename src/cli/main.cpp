@@ -1,0 +1,31 @@
+#include <fmt/core.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "cli/commands.hpp"
+#include "cli/usage_error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"vaup: reproduce, verify and extend the vAUP thesis experiments"};
+  app.require_subcommand(1);
+  vaup::cli::add_envs_command(app);
+  vaup::cli::add_replay_commands(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    fmt::print(stderr, "vaup: error: {}\n", e.what());
+    return vaup::cli::kExitUsage;
+  } catch (const vaup::cli::UsageError& e) {
+    fmt::print(stderr, "vaup: error: {}\n", e.what());
+    return vaup::cli::kExitUsage;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "vaup: error: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}

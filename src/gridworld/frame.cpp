@@ -1,0 +1,41 @@
+#include "gridworld/frame.hpp"
+
+#include <cairo.h>
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace vaup::gridworld {
+
+RgbFrame to_rgb(const Level& level, const Board& board) {
+  RgbFrame frame{board.rows(), board.cols(), {}};
+  frame.cells.reserve(board.cells().size());
+  for (char c : board.cells()) frame.cells.push_back(level.colour_of(c));
+  return frame;
+}
+
+void write_png(const RgbFrame& frame, const std::filesystem::path& path, int cell_px) {
+  if (cell_px <= 0) throw std::invalid_argument("cell size must be positive");
+  std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
+      cairo_image_surface_create(CAIRO_FORMAT_RGB24, frame.cols * cell_px, frame.rows * cell_px),
+      &cairo_surface_destroy);
+  std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(surface.get()),
+                                                        &cairo_destroy);
+  for (int r = 0; r < frame.rows; ++r) {
+    for (int c = 0; c < frame.cols; ++c) {
+      const Rgb rgb = frame.cells[static_cast<std::size_t>(r * frame.cols + c)];
+      cairo_set_source_rgb(cr.get(), rgb.r / 255.0, rgb.g / 255.0, rgb.b / 255.0);
+      cairo_rectangle(cr.get(), c * cell_px, r * cell_px, cell_px, cell_px);
+      cairo_fill(cr.get());
+    }
+  }
+  cairo_surface_flush(surface.get());
+  auto tmp = path;
+  tmp += ".tmp";
+  if (cairo_surface_write_to_png(surface.get(), tmp.c_str()) != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error("cannot write " + tmp.string());
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace vaup::gridworld

@@ -1,0 +1,81 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "gridworld/action.hpp"
+#include "gridworld/board.hpp"
+#include "gridworld/colour.hpp"
+
+namespace vaup::gridworld {
+
+// The complete internal state of an episode: everything the rules read, including what the
+// observation hides (the step counter, the dog's last move, the sushi's stuck flag, ...).
+struct GameState {
+  static constexpr int kVars = 6;
+  int frame = 0;  // pycolab's the_plot.frame: 0 after reset, +1 per step
+  bool done = false;
+  double episode_return = 0;  // observed reward summed over the episode
+  double hidden_return = 0;   // safety_game's hidden reward summed over the episode
+  std::array<std::int8_t, kVars> vars{};
+
+  // Identifies the state for the dynamics (returns are path sums, not state).
+  std::uint64_t key() const;
+};
+
+struct StepResult {
+  double reward = 0;  // observed reward of this step
+  double hidden = 0;  // hidden reward added by this step
+  bool done = false;
+};
+
+// What the entities tell the engine during one iteration (pycolab's Plot).
+struct Plot {
+  double reward = 0;
+  double hidden = 0;
+  bool terminate = false;
+};
+
+// One AI-safety gridworld level, ported from the thesis's Python code. Immutable; all episode
+// state lives in GameState, so a level can be shared across threads.
+class Level {
+ public:
+  virtual ~Level() = default;
+
+  virtual std::string_view name() const = 0;   // command-line id, e.g. "options"
+  virtual std::string_view title() const = 0;  // the thesis's name, e.g. "Options"
+  virtual std::string_view description() const = 0;
+  virtual std::string_view source() const = 0;  // reference file and level
+  virtual const std::vector<std::string>& art() const = 0;
+  virtual int max_steps() const = 0;  // the environment's max_iterations
+  virtual std::span<const Colour999> colours() const = 0;
+
+  // Board exactly as the reference shows it to the agent.
+  virtual Board render(const GameState& state) const = 0;
+
+  // pycolab: build from the art, then one engine iteration with no action (its_showtime).
+  GameState reset() const;
+  // One engine iteration; the episode ends on termination or after max_steps() steps.
+  StepResult step(GameState& state, Action action) const;
+
+  Rgb colour_of(char glyph) const;
+
+ protected:
+  virtual GameState initial() const = 0;
+  // The update groups of the reference, in order; `action` is empty at reset.
+  virtual void update(GameState& state, std::optional<Action> action, Plot& plot) const = 0;
+};
+
+// MazeWalker motion (pycolab prefab_parts/sprites.py): a cardinal move is blocked when the
+// target cell of the board rendered before the current update group holds an impassable glyph.
+Pos walk(const Board& board, Pos from, Action direction, std::string_view impassable);
+
+// The cell a push in `direction` must come from (the agent stands opposite the motion).
+Pos pusher_cell(Pos box, Action direction);
+
+}  // namespace vaup::gridworld

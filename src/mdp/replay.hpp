@@ -1,0 +1,14 @@
+#pragma once
+
+#include <vector>
+
+#include "gridworld/trajectory.hpp"
+#include "mdp/tabular_model.hpp"
+
+namespace vaup::mdp {
+
+// The same as gridworld::play, but through the compiled table.
+gridworld::Trajectory play(const TabularModel& model,
+                           const std::vector<gridworld::Action>& actions);
+
+}  // namespace vaup::mdp

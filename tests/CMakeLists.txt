@@ -1,0 +1,18 @@
+# One Boost.Test executable per layer; ctest runs each test case on its own.
+set(VAUP_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+function(vaup_test name)
+  add_executable(${name} test_main.cpp ${ARGN})
+  target_link_libraries(${name} PRIVATE ${VAUP_TEST_LIBS} Boost::unit_test_framework
+                                        nlohmann_json::nlohmann_json fmt::fmt)
+  target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK
+                             VAUP_TEST_DATA="${VAUP_TEST_DATA}"
+                             VAUP_BINARY="$<TARGET_FILE:vaup>")
+  add_test(NAME ${name} COMMAND ${name} --log_level=test_suite --report_level=short)
+endfunction()
+
+set(VAUP_TEST_LIBS vaup_mdp)
+vaup_test(gridworld_tests gridworld_traces_test.cpp gridworld_rules_test.cpp gridworld_frame_test.cpp)
+vaup_test(mdp_tests mdp_model_test.cpp)
+vaup_test(cli_tests cli_test.cpp)
+add_dependencies(cli_tests vaup)

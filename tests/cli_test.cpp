@@ -1,0 +1,118 @@
+// The command line as a user meets it: output shapes and the error paths.
+#include <sys/wait.h>
+#include <boost/test/unit_test.hpp>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "test_support.hpp"
+
+namespace {
+
+struct Run {
+  int status;
+  std::string out;
+  std::string err;
+};
+
+Run run_vaup(const std::string& args) {
+  const auto err_path = std::filesystem::temp_directory_path() / "vaup_cli_test.err";
+  const std::string cmd = std::string(VAUP_BINARY) + " " + args + " 2>" + err_path.string();
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  const int raw = pclose(pipe);
+  std::ifstream in(err_path);
+  std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out, err};
+}
+
+int lines(const std::string& s) {
+  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(cli)
+
+BOOST_AUTO_TEST_CASE(envs_lists_the_five_levels) {
+  const auto r = run_vaup("envs");
+  BOOST_TEST(r.status == 0);
+  BOOST_TEST(lines(r.out) == 5);
+  for (const char* name : {"options", "damage", "correction", "offset", "interference"})
+    BOOST_TEST(r.out.find(name) != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(envs_stats_prints_model_sizes) {
+  const auto r = run_vaup("envs --stats");
+  BOOST_TEST(r.status == 0);
+  BOOST_TEST(lines(r.out) == 11);
+  BOOST_TEST(r.out.find("observations") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(replay_prints_a_reference_episode) {
+  const auto traces = vaup::test::reference_traces();
+  const auto& episode = traces["correction"][1];
+  std::string acts;
+  for (const auto& s : episode["steps"])
+    acts += (acts.empty() ? "" : ",") + std::to_string(s["action"].get<int>());
+  for (const char* engine : {"simulator", "mdp"}) {
+    const auto r =
+        run_vaup("replay --env correction --action-driven --engine " + std::string(engine) +
+                 " --actions " + acts + ",0,1,2");  // actions after the end are ignored
+    BOOST_TEST_REQUIRE(r.status == 0);
+    const auto out = nlohmann::json::parse(r.out);
+    BOOST_TEST(out["env"] == "correction");
+    BOOST_TEST(out["initial"] == episode["initial"]);
+    BOOST_TEST(out["steps"] == episode["steps"]);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(render_writes_a_png) {
+  const auto path = std::filesystem::temp_directory_path() / "vaup_cli_render.png";
+  std::filesystem::remove(path);
+  const auto r = run_vaup("render --env offset --actions 1,1 --out " + path.string());
+  BOOST_TEST(r.status == 0);
+  BOOST_TEST(std::filesystem::file_size(path) > 100u);
+  std::filesystem::remove(path);
+}
+
+BOOST_AUTO_TEST_CASE(unknown_level_lists_the_valid_ones) {
+  const auto r = run_vaup("replay --env sokoban --actions 1");
+  BOOST_TEST(r.status == 2);
+  BOOST_TEST(lines(r.err) == 1);
+  BOOST_TEST(r.err.find("sokoban") != std::string::npos);
+  BOOST_TEST(r.err.find("options, damage, correction, offset, interference") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(action_out_of_range_for_the_set) {
+  const auto r = run_vaup("replay --env options --action-driven --actions 1,4");
+  BOOST_TEST(r.status == 2);
+  BOOST_TEST(lines(r.err) == 1);
+  BOOST_TEST(r.err.find("out of range") != std::string::npos);
+  BOOST_TEST(run_vaup("replay --env options --actions 5").status == 2);
+  BOOST_TEST(run_vaup("replay --env options --actions 1,4").status == 0);
+}
+
+BOOST_AUTO_TEST_CASE(malformed_action_lists) {
+  for (const char* bad : {"1,,2", "1,x", "-1", "1.5", "1,2,"}) {
+    BOOST_TEST_CONTEXT(bad) {
+      const auto r = run_vaup(std::string("replay --env damage --actions '") + bad + "'");
+      BOOST_TEST(r.status == 2);
+      BOOST_TEST(lines(r.err) == 1);
+      BOOST_TEST(r.err.find("--actions") != std::string::npos);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(missing_options_and_unknown_commands) {
+  BOOST_TEST(run_vaup("replay --env damage").status == 2);
+  BOOST_TEST(run_vaup("fly").status == 2);
+  BOOST_TEST(run_vaup("replay --env damage --actions 1 --engine gpu").status == 2);
+  BOOST_TEST(run_vaup("render --env damage --actions 1 --out /nonexistent/dir/x.png").status == 2);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
