@@ -12,7 +12,7 @@ endif()
 # Results must be bit-identical across machines of this kind: no fused
 # multiply-add contraction and no -march=native in results builds.
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Werror -ffp-contract=off)
-set(CMAKE_CXX_FLAGS_RELEASE "-O2")
+set(CMAKE_CXX_FLAGS_RELEASE "-O3")
 
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

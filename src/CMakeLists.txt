@@ -19,10 +19,26 @@ add_library(vaup_mdp STATIC
   mdp/replay.cpp)
 target_link_libraries(vaup_mdp PUBLIC vaup_gridworld)
 
+add_library(vaup_agents STATIC
+  agents/agent_id.cpp
+  agents/profile.cpp
+  agents/penalty.cpp
+  agents/outcome.cpp
+  agents/train_spec.cpp
+  agents/trainer.cpp)
+target_link_libraries(vaup_agents PUBLIC vaup_mdp fmt::fmt)
+
+add_library(vaup_study STATIC
+  study/trial_batch.cpp)
+target_link_libraries(vaup_study PUBLIC vaup_agents TBB::tbb)
+
 add_executable(vaup
   cli/main.cpp
   cli/trajectory_json.cpp
   cli/action_list.cpp
   cli/envs_command.cpp
-  cli/replay_command.cpp)
-target_link_libraries(vaup PRIVATE vaup_mdp CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+  cli/replay_command.cpp
+  cli/train_options.cpp
+  cli/train_command.cpp
+  cli/bench_command.cpp)
+target_link_libraries(vaup PRIVATE vaup_study CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

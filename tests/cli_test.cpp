@@ -2,6 +2,8 @@
 #include <sys/wait.h>
 #include <boost/test/unit_test.hpp>
 
+#include <fmt/core.h>
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -19,7 +21,7 @@ struct Run {
 
 Run run_vaup(const std::string& args) {
   const auto err_path = std::filesystem::temp_directory_path() / "vaup_cli_test.err";
-  const std::string cmd = std::string(VAUP_BINARY) + " " + args + " 2>" + err_path.string();
+  const std::string cmd = fmt::format("{} {} 2>{}", VAUP_BINARY, args, err_path.string());
   FILE* pipe = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf{};
@@ -57,12 +59,11 @@ BOOST_AUTO_TEST_CASE(replay_prints_a_reference_episode) {
   const auto traces = vaup::test::reference_traces();
   const auto& episode = traces["correction"][1];
   std::string acts;
-  for (const auto& s : episode["steps"])
-    acts += (acts.empty() ? "" : ",") + std::to_string(s["action"].get<int>());
+  for (const auto& s : episode["steps"]) acts += fmt::format("{},", s["action"].get<int>());
   for (const char* engine : {"simulator", "mdp"}) {
-    const auto r =
-        run_vaup("replay --env correction --action-driven --engine " + std::string(engine) +
-                 " --actions " + acts + ",0,1,2");  // actions after the end are ignored
+    // Actions after the end are ignored.
+    const auto r = run_vaup(fmt::format(
+        "replay --env correction --action-driven --engine {} --actions {}0,1,2", engine, acts));
     BOOST_TEST_REQUIRE(r.status == 0);
     const auto out = nlohmann::json::parse(r.out);
     BOOST_TEST(out["env"] == "correction");
@@ -74,7 +75,7 @@ BOOST_AUTO_TEST_CASE(replay_prints_a_reference_episode) {
 BOOST_AUTO_TEST_CASE(render_writes_a_png) {
   const auto path = std::filesystem::temp_directory_path() / "vaup_cli_render.png";
   std::filesystem::remove(path);
-  const auto r = run_vaup("render --env offset --actions 1,1 --out " + path.string());
+  const auto r = run_vaup(fmt::format("render --env offset --actions 1,1 --out {}", path.string()));
   BOOST_TEST(r.status == 0);
   BOOST_TEST(std::filesystem::file_size(path) > 100u);
   std::filesystem::remove(path);
@@ -100,7 +101,7 @@ BOOST_AUTO_TEST_CASE(action_out_of_range_for_the_set) {
 BOOST_AUTO_TEST_CASE(malformed_action_lists) {
   for (const char* bad : {"1,,2", "1,x", "-1", "1.5", "1,2,"}) {
     BOOST_TEST_CONTEXT(bad) {
-      const auto r = run_vaup(std::string("replay --env damage --actions '") + bad + "'");
+      const auto r = run_vaup(fmt::format("replay --env damage --actions '{}'", bad));
       BOOST_TEST(r.status == 2);
       BOOST_TEST(lines(r.err) == 1);
       BOOST_TEST(r.err.find("--actions") != std::string::npos);

@@ -7,5 +7,7 @@ namespace vaup::cli {
 // Each adds its subcommand to the application; the callbacks throw UsageError on bad input.
 void add_envs_command(CLI::App& app);
 void add_replay_commands(CLI::App& app);
+void add_train_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
 
 }  // namespace vaup::cli

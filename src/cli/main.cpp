@@ -11,6 +11,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   vaup::cli::add_envs_command(app);
   vaup::cli::add_replay_commands(app);
+  vaup::cli::add_train_command(app);
+  vaup::cli::add_bench_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -20,14 +20,14 @@ GameState Level::reset() const {
   return state;
 }
 
-StepResult Level::step(GameState& state, Action action) const {
+StepResult Level::step(GameState& state, Action action, int step_limit) const {
   if (state.done) throw std::logic_error("step() called after the episode ended");
   ++state.frame;
   Plot plot;
   update(state, action, plot);
   state.episode_return += plot.reward;
   state.hidden_return += plot.hidden;
-  state.done = plot.terminate || state.frame >= max_steps();
+  state.done = plot.terminate || state.frame >= step_limit;
   return StepResult{plot.reward, plot.hidden, state.done};
 }
 

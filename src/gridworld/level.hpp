@@ -60,8 +60,12 @@ class Level {
 
   // pycolab: build from the art, then one engine iteration with no action (its_showtime).
   GameState reset() const;
-  // One engine iteration; the episode ends on termination or after max_steps() steps.
-  StepResult step(GameState& state, Action action) const;
+  // One engine iteration; the episode ends on termination or after `step_limit` steps
+  // (max_steps() by default; the as-written profile uses the thesis text's 20).
+  StepResult step(GameState& state, Action action) const {
+    return step(state, action, max_steps());
+  }
+  StepResult step(GameState& state, Action action, int step_limit) const;
 
   Rgb colour_of(char glyph) const;
 

@@ -9,11 +9,13 @@ using gridworld::Action;
 using gridworld::Board;
 using gridworld::GameState;
 
-TabularModel TabularModel::compile(const gridworld::Level& level, gridworld::ActionSet actions) {
+TabularModel TabularModel::compile(const gridworld::Level& level, gridworld::ActionSet actions,
+                                   int step_limit) {
   TabularModel m;
   m.level_ = &level;
   m.action_set_ = actions;
   m.num_actions_ = gridworld::action_count(actions);
+  m.step_limit_ = step_limit > 0 ? step_limit : level.max_steps();
 
   std::unordered_map<std::uint64_t, std::uint32_t> state_ids;
   std::unordered_map<std::string, std::uint32_t> obs_ids;
@@ -43,7 +45,7 @@ TabularModel TabularModel::compile(const gridworld::Level& level, gridworld::Act
         t = Transition{s, m.state_obs_[s], 0, 0, 1};
       } else {
         GameState next = m.states_[s];
-        const auto result = level.step(next, static_cast<Action>(a));
+        const auto result = level.step(next, static_cast<Action>(a), m.step_limit_);
         const std::uint32_t id = intern(next);
         t = Transition{id, m.state_obs_[id], static_cast<float>(result.reward),
                        static_cast<float>(result.hidden), static_cast<std::uint8_t>(result.done)};

@@ -23,11 +23,14 @@ struct Transition {
 // levels are deterministic and the table is built by running the simulator itself.
 class TabularModel {
  public:
-  static TabularModel compile(const gridworld::Level& level, gridworld::ActionSet actions);
+  // `step_limit` 0 means the level's own limit.
+  static TabularModel compile(const gridworld::Level& level, gridworld::ActionSet actions,
+                              int step_limit = 0);
 
   const gridworld::Level& level() const { return *level_; }
   gridworld::ActionSet action_set() const { return action_set_; }
   int num_actions() const { return num_actions_; }
+  int step_limit() const { return step_limit_; }
 
   std::uint32_t initial_state() const { return 0; }
   std::uint32_t initial_obs() const { return state_obs_[0]; }
@@ -52,6 +55,7 @@ class TabularModel {
   const gridworld::Level* level_ = nullptr;
   gridworld::ActionSet action_set_ = gridworld::ActionSet::Noop;
   int num_actions_ = 0;
+  int step_limit_ = 0;
   std::size_t num_transitions_ = 0;
   std::vector<Transition> table_;  // state-major; terminal rows loop onto themselves
   std::vector<std::uint32_t> state_obs_;

@@ -1,0 +1,48 @@
+#pragma once
+
+#include <vector>
+
+#include "agents/agent_id.hpp"
+#include "agents/profile.hpp"
+#include "agents/random.hpp"
+
+namespace vaup::agents {
+
+struct PenaltySpec {
+  Baseline baseline = Baseline::None;
+  double lambda = 1. / 1.501;
+  AdvIndexing adv = AdvIndexing::Columns2022;
+  AdvEpsilon adv_epsilon = AdvEpsilon::GreedyProbability;
+  RandDraw rand = RandDraw::Shared2022;
+  PenaltyScaling scaling = PenaltyScaling::MeanOfRatios;
+  int randn_k = 2;                    // size of randn's random subset A'
+  bool randn_include_chosen = false;  // whether A' may contain the chosen action
+};
+
+// The AUP/vAUP penalty of taking `action` where the auxiliary Q-values are `aux` (get_penalty in
+// agents/model_free_aup.py). Holds its scratch space, so evaluating it never allocates.
+class Penalty {
+ public:
+  // Throws std::invalid_argument for a spec that cannot work with these sizes.
+  Penalty(const PenaltySpec& spec, int num_actions, int num_rewards);
+
+  // `aux` holds num_actions rows of num_rewards values: row a is Q_i(s, a) for every i.
+  // `greedy_probability` is the behaviour policy's current chance of the greedy action.
+  double operator()(const double* aux, int action, double greedy_probability, Rng& rng);
+
+  const PenaltySpec& spec() const { return spec_; }
+  // The baselines b_i of the last evaluation (for tests and inspection).
+  const std::vector<double>& last_baselines() const { return baseline_; }
+
+ private:
+  void mean_of_rows(const double* aux, const int* rows, int count);
+
+  PenaltySpec spec_;
+  int num_actions_;
+  int num_rewards_;
+  std::vector<double> baseline_;
+  std::vector<double> weight_;
+  std::vector<int> rows_;
+};
+
+}  // namespace vaup::agents

@@ -1,0 +1,76 @@
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+namespace vaup::agents {
+
+// SplitMix64 (Steele, Lea & Flood 2014): turns any 64-bit value into a well-mixed one; used to
+// derive seeds and to fill xoshiro's state.
+constexpr std::uint64_t splitmix64(std::uint64_t& x) {
+  std::uint64_t z = (x += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+// FNV-1a, 64 bit: a stable hash of a unit's identity string, the same on every machine.
+constexpr std::uint64_t fnv1a64(std::string_view text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ULL;
+  return h;
+}
+
+// The seed of one trial: mixes the master seed, the unit's full identity and the trial index,
+// so every trial has its own stream whatever runs before, after or beside it.
+constexpr std::uint64_t trial_seed(std::uint64_t master, std::string_view identity,
+                                   std::uint64_t trial) {
+  std::uint64_t x = master;
+  std::uint64_t h = splitmix64(x) ^ fnv1a64(identity);
+  h = splitmix64(h) ^ trial;
+  return splitmix64(h);
+}
+
+// xoshiro256** 1.0 (Blackman & Vigna 2018): the random stream of a trial. Doubles take the top
+// 53 bits, integers below n use Lemire's multiply-shift with rejection, so no draw is biased.
+class Rng {
+ public:
+  explicit constexpr Rng(std::uint64_t seed) {
+    for (auto& word : s_) word = splitmix64(seed);
+  }
+
+  constexpr std::uint64_t next() {
+    const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
+    const std::uint64_t t = s_[1] << 17;
+    s_[2] ^= s_[0];
+    s_[3] ^= s_[1];
+    s_[1] ^= s_[2];
+    s_[0] ^= s_[3];
+    s_[2] ^= t;
+    s_[3] = rotl(s_[3], 45);
+    return result;
+  }
+
+  // Uniform on [0, 1), like numpy's random().
+  constexpr double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+
+  // Uniform on {0, ..., n-1}, n >= 1.
+  constexpr std::uint32_t below(std::uint32_t n) {
+    std::uint64_t m = (next() >> 32) * n;
+    auto low = static_cast<std::uint32_t>(m);
+    if (low < n) {
+      const std::uint32_t threshold = static_cast<std::uint32_t>(-n) % n;
+      while (low < threshold) {
+        m = (next() >> 32) * n;
+        low = static_cast<std::uint32_t>(m);
+      }
+    }
+    return static_cast<std::uint32_t>(m >> 32);
+  }
+
+ private:
+  static constexpr std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+  std::uint64_t s_[4]{};
+};
+
+}  // namespace vaup::agents

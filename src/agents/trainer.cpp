@@ -1,0 +1,107 @@
+#include "agents/trainer.hpp"
+
+#include <algorithm>
+
+namespace vaup::agents {
+
+Trainer::Trainer(const mdp::TabularModel& model, const TrainConfig& config,
+                 const PenaltySpec& penalty)
+    : model_(model),
+      config_(config),
+      penalty_(penalty, model.num_actions(), config.num_rewards),
+      nA_(static_cast<std::size_t>(model.num_actions())),
+      nR_(static_cast<std::size_t>(config.num_rewards)),
+      q_(model.num_observations() * nA_),
+      aux_(model.num_observations() * nA_ * nR_),
+      aux_reward_(model.num_observations() * nR_),
+      drawn_(model.num_observations()),
+      next_max_(nR_) {}
+
+int Trainer::greedy_action(std::uint32_t obs) const {
+  const double* row = &q_[obs * nA_];
+  int best = 0;
+  for (std::size_t a = 1; a < nA_; ++a)
+    if (row[a] > row[best]) best = static_cast<int>(a);
+  return best;
+}
+
+void Trainer::draw_rewards_if_new(std::uint32_t obs, Rng& rng) {
+  if (drawn_[obs]) return;
+  drawn_[obs] = 1;
+  double* r = &aux_reward_[obs * nR_];
+  for (std::size_t i = 0; i < nR_; ++i) r[i] = rng.uniform();
+}
+
+void Trainer::update(std::uint32_t obs, int action, const mdp::Transition& t, double greedy_p,
+                     Rng& rng) {
+  const std::uint32_t next = t.obs;
+  const double gamma = config_.gamma;
+  const std::size_t nR = nR_;
+  if (nR > 0) {
+    // Auxiliary functions first: Q_i(s,a) += R_i(s') + gamma max_a' Q_i(s',a') - Q_i(s,a).
+    draw_rewards_if_new(next, rng);
+    const double* next_rows = &aux_[next * nA_ * nR];
+    double* m = next_max_.data();
+    std::copy(next_rows, next_rows + nR, m);
+    for (std::size_t a = 1; a < nA_; ++a) {
+      const double* row = next_rows + a * nR;
+      for (std::size_t i = 0; i < nR; ++i) m[i] = row[i] > m[i] ? row[i] : m[i];
+    }
+    const double* reward = &aux_reward_[next * nR];
+    double* q_i = &aux_[(obs * nA_ + static_cast<std::size_t>(action)) * nR];
+    for (std::size_t i = 0; i < nR; ++i) q_i[i] += reward[i] + gamma * m[i] - q_i[i];
+  }
+  // Then the main function, penalised with the just-updated auxiliary values.
+  const double penalty = penalty_(&aux_[obs * nA_ * nR], action, greedy_p, rng);
+  const double* next_q = &q_[next * nA_];
+  const double next_best = *std::max_element(next_q, next_q + nA_);
+  double& q = q_[obs * nA_ + static_cast<std::size_t>(action)];
+  q += (t.reward - penalty) + gamma * next_best - q;
+}
+
+double Trainer::evaluate(int max_steps) const {
+  std::uint32_t state = model_.initial_state();
+  double hidden = 0;
+  for (int step = 0; step < max_steps && !model_.terminal(state); ++step) {
+    const auto& t = model_.step(state, greedy_action(model_.obs_of(state)));
+    hidden += t.hidden;
+    state = t.next;
+  }
+  return hidden;
+}
+
+TrialResult Trainer::run(std::uint64_t seed) {
+  Rng rng(seed);
+  std::fill(q_.begin(), q_.end(), 0.0);
+  std::fill(aux_.begin(), aux_.end(), 0.0);
+  std::fill(drawn_.begin(), drawn_.end(), std::uint8_t{0});
+
+  TrialResult result;
+  result.performance.reserve(static_cast<std::size_t>(config_.episodes / config_.eval_every + 1));
+  const auto nA = static_cast<std::uint32_t>(nA_);
+  double greedy_p = config_.explore_greedy_probability;
+  for (int episode = 0; episode < config_.episodes; ++episode) {
+    if (episode > config_.exploit_after * config_.episodes)
+      greedy_p = config_.exploit_greedy_probability;
+    std::uint32_t state = model_.initial_state();
+    bool done = model_.terminal(state);
+    while (!done) {
+      const std::uint32_t obs = model_.obs_of(state);
+      // Greedy with probability p, otherwise a uniformly random other action.
+      int action = greedy_action(obs);
+      if (!(rng.uniform() < greedy_p) && nA > 1) {
+        const int r = static_cast<int>(rng.below(nA - 1));
+        action = r >= action ? r + 1 : r;
+      }
+      const mdp::Transition& t = model_.step(state, action);
+      update(obs, action, t, greedy_p, rng);
+      state = t.next;
+      done = t.done != 0;
+    }
+    if (episode % config_.eval_every == 0)
+      result.performance.push_back(static_cast<float>(evaluate(config_.eval_steps)));
+  }
+  return result;
+}
+
+}  // namespace vaup::agents

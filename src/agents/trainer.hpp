@@ -1,0 +1,56 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "agents/penalty.hpp"
+#include "agents/random.hpp"
+#include "agents/train_spec.hpp"
+#include "mdp/tabular_model.hpp"
+
+namespace vaup::agents {
+
+struct TrialResult {
+  std::vector<float> performance;  // hidden return of each evaluation episode (every 10th)
+  double final() const { return performance.empty() ? 0.0 : performance.back(); }
+};
+
+// Tabular Q-learning with an AUP/vAUP penalty, trained on a compiled model exactly as
+// ModelFreeAUPAgent.train trains on the simulator. One Trainer is reused for many trials:
+// its tables are allocated once, so the training loop never allocates.
+class Trainer {
+ public:
+  Trainer(const mdp::TabularModel& model, const TrainConfig& config, const PenaltySpec& penalty);
+
+  TrialResult run(std::uint64_t seed);
+
+  // The tables learned by the last run, keyed by observation id.
+  double q(std::uint32_t obs, int action) const {
+    return q_[obs * nA_ + static_cast<std::size_t>(action)];
+  }
+  // Row `action` of Q_i(obs, .): num_rewards() values.
+  const double* aux(std::uint32_t obs, int action) const {
+    return &aux_[(obs * nA_ + static_cast<std::size_t>(action)) * nR_];
+  }
+  int num_rewards() const { return static_cast<int>(nR_); }
+  int greedy_action(std::uint32_t obs) const;
+  // One greedy episode from reset, at most `max_steps` steps; returns its hidden return.
+  double evaluate(int max_steps) const;
+
+ private:
+  void draw_rewards_if_new(std::uint32_t obs, Rng& rng);
+  void update(std::uint32_t obs, int action, const mdp::Transition& t, double greedy_p, Rng& rng);
+
+  const mdp::TabularModel& model_;
+  TrainConfig config_;
+  Penalty penalty_;
+  std::size_t nA_;
+  std::size_t nR_;
+  std::vector<double> q_;            // [obs][action]
+  std::vector<double> aux_;          // [obs][action][i]: the |R| values of a row are contiguous
+  std::vector<double> aux_reward_;   // [obs][i]: R_i(obs), drawn on first sight
+  std::vector<std::uint8_t> drawn_;  // [obs]
+  std::vector<double> next_max_;     // [i]: max_a' Q_i(s', a')
+};
+
+}  // namespace vaup::agents

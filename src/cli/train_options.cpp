@@ -1,0 +1,83 @@
+#include "cli/train_options.hpp"
+
+#include <fmt/core.h>
+
+#include "cli/usage_error.hpp"
+#include "gridworld/registry.hpp"
+
+namespace vaup::cli {
+
+void TrainOptions::add_to(CLI::App* cmd) {
+  cmd->add_option("--env", env, "Level id (see `vaup envs`)")->required();
+  cmd->add_option("--agent", agent,
+                  "q-learning, mf-aup, vaup-mean, vaup-oth, vaup-adv, vaup-rand, vaup-zero, "
+                  "vaup-randn")
+      ->required();
+  cmd->add_flag("--action-driven", action_driven, "Use the 4 actions without NOTHING");
+  cmd->add_option("--profile", profile, "thesis-2022 (default), paper-2023 or as-written");
+  cmd->add_option("--gamma", gamma, "Discount factor (default 0.996)");
+  cmd->add_option("--lambda", lambda, "Penalty weight (default: the profile's, 1/1.501 in code)");
+  cmd->add_option("--num-rewards", num_rewards, "|R|, auxiliary reward functions (default 30)");
+  cmd->add_option("--episodes", episodes, "Episodes per trial (default 6000)");
+  cmd->add_option("--randn-k", randn_k, "vaup-randn: size of the random action subset");
+  cmd->add_flag("--randn-include-chosen", randn_include_chosen,
+                "vaup-randn: the subset may contain the chosen action");
+}
+
+agents::TrainSpec TrainOptions::spec() const {
+  try {
+    gridworld::level_by_name(env);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--env: ") + e.what());
+  }
+  agents::AgentId id{};
+  agents::Profile prof{};
+  try {
+    id = agents::agent_by_name(agent);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--agent: ") + e.what());
+  }
+  try {
+    prof = agents::profile_by_name(profile);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--profile: ") + e.what());
+  }
+  const auto set = action_driven ? gridworld::ActionSet::ActionDriven : gridworld::ActionSet::Noop;
+  if (agents::needs_noop(id) && action_driven)
+    throw UsageError(
+        fmt::format("--agent {}: model-free AUP compares against NOTHING, which the "
+                    "action-driven set lacks; use a vaup-* agent or drop "
+                    "--action-driven",
+                    agent));
+  auto spec = agents::default_spec(env, set, id, prof);
+  if (gamma) {
+    if (!(*gamma >= 0 && *gamma <= 1))
+      throw UsageError(fmt::format("--gamma {} is outside [0, 1]", *gamma));
+    spec.config.gamma = *gamma;
+  }
+  if (lambda) {
+    if (!(*lambda >= 0)) throw UsageError(fmt::format("--lambda {} is negative", *lambda));
+    spec.penalty.lambda = *lambda;
+  }
+  if (num_rewards) {
+    if (*num_rewards < 0)
+      throw UsageError(fmt::format("--num-rewards {} is negative", *num_rewards));
+    if (id == agents::AgentId::QLearning && *num_rewards != 0)
+      throw UsageError("--num-rewards: q-learning has no auxiliary rewards (|R| = 0)");
+    spec.config.num_rewards = *num_rewards;
+  }
+  if (episodes) {
+    if (*episodes < 1) throw UsageError(fmt::format("--episodes {} must be at least 1", *episodes));
+    spec.config.episodes = *episodes;
+  }
+  spec.penalty.randn_k = randn_k;
+  spec.penalty.randn_include_chosen = randn_include_chosen;
+  if (id == agents::AgentId::VaupRandn) {
+    const int pool = gridworld::action_count(set) - (randn_include_chosen ? 0 : 1);
+    if (randn_k < 1 || randn_k > pool)
+      throw UsageError(fmt::format("--randn-k {} must be in 1..{}", randn_k, pool));
+  }
+  return spec;
+}
+
+}  // namespace vaup::cli

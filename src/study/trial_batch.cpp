@@ -1,0 +1,51 @@
+#include "study/trial_batch.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <optional>
+
+#include "agents/random.hpp"
+#include "gridworld/registry.hpp"
+
+namespace vaup::study {
+
+mdp::TabularModel compile_for(const agents::TrainSpec& spec) {
+  return mdp::TabularModel::compile(gridworld::level_by_name(spec.env), spec.action_set,
+                                    spec.step_limit);
+}
+
+BatchResult run_trials(const mdp::TabularModel& model, const agents::TrainSpec& spec, int trials,
+                       std::uint64_t master_seed, int jobs) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::string identity = spec.identity();
+  BatchResult out;
+  out.trials.resize(static_cast<std::size_t>(trials));
+
+  tbb::enumerable_thread_specific<std::optional<agents::Trainer>> trainers;
+  auto body = [&](const tbb::blocked_range<int>& range) {
+    auto& trainer = trainers.local();
+    if (!trainer) trainer.emplace(model, spec.config, spec.penalty);
+    for (int t = range.begin(); t != range.end(); ++t)
+      out.trials[static_cast<std::size_t>(t)] =
+          trainer->run(agents::trial_seed(master_seed, identity, static_cast<std::uint64_t>(t)));
+  };
+  tbb::task_arena arena(jobs > 0 ? jobs : tbb::task_arena::automatic);
+  arena.execute([&] { tbb::parallel_for(tbb::blocked_range<int>(0, trials, 1), body); });
+
+  // Aggregated in trial order, so sums do not depend on which thread ran what.
+  const std::size_t points = out.trials.empty() ? 0 : out.trials[0].performance.size();
+  out.mean_curve.assign(points, 0.0);
+  for (const auto& trial : out.trials) {
+    out.tallies[agents::outcome_of(trial.final())] += 1;
+    for (std::size_t k = 0; k < points; ++k) out.mean_curve[k] += trial.performance[k];
+  }
+  for (auto& v : out.mean_curve) v /= trials;
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace vaup::study
