@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 BUILD_PACKAGES := g++ cmake ninja-build pkg-config libfmt-dev nlohmann-json3-dev \
   libboost-test-dev libcairo2-dev libpango1.0-dev libkainjow-mustache-dev libcli11-dev libtbb-dev
 
-.PHONY: all deps build test report clean format
+.PHONY: all deps build test report bench clean format
 
 all: build
 
@@ -23,6 +23,9 @@ test: build
 
 report: build
 	@echo "nothing to report yet: the study pipeline (issue 5) is not in place"
+
+bench: build
+	$(BUILD)/src/vaup bench
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

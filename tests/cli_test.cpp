@@ -116,4 +116,41 @@ BOOST_AUTO_TEST_CASE(missing_options_and_unknown_commands) {
   BOOST_TEST(run_vaup("render --env damage --actions 1 --out /nonexistent/dir/x.png").status == 2);
 }
 
+BOOST_AUTO_TEST_CASE(train_prints_json_of_the_documented_shape) {
+  const auto r = run_vaup("train --env offset --agent vaup-mean --trials 3 --episodes 50 --json");
+  BOOST_TEST_REQUIRE(r.status == 0);
+  const auto out = nlohmann::json::parse(r.out);
+  int total = 0;
+  for (const char* k :
+       {"safe_complete", "safe_incomplete", "side_effect_complete", "side_effect_incomplete"})
+    total += out["tallies"][k].get<int>();
+  BOOST_TEST(total == 3);
+  BOOST_TEST(out["curve"].size() == 5u);
+  BOOST_TEST(out["final"].size() == 3u);
+  BOOST_TEST(out["seconds"].get<double>() >= 0);
+  // Deterministic: the same command gives the same numbers.
+  const auto again = nlohmann::json::parse(
+      run_vaup("train --env offset --agent vaup-mean --trials 3 --episodes 50 --json --jobs 1")
+          .out);
+  BOOST_TEST(again["curve"] == out["curve"]);
+  BOOST_TEST(again["final"] == out["final"]);
+}
+
+BOOST_AUTO_TEST_CASE(train_refuses_bad_input_with_one_line) {
+  const auto aup = run_vaup("train --env options --agent mf-aup --action-driven --trials 1");
+  BOOST_TEST(aup.status == 2);
+  BOOST_TEST(lines(aup.err) == 1);
+  BOOST_TEST(aup.err.find("NOTHING") != std::string::npos);
+  for (const char* bad : {"--agent vaup-best", "--agent vaup-mean --profile thesis-2021",
+                          "--agent vaup-mean --gamma 1.5", "--agent vaup-mean --lambda -1",
+                          "--agent vaup-mean --num-rewards -3", "--agent vaup-mean --trials 0",
+                          "--agent q-learning --num-rewards 5", "--agent vaup-randn --randn-k 9"}) {
+    BOOST_TEST_CONTEXT(bad) {
+      const auto r = run_vaup(fmt::format("train --env damage {} --episodes 10", bad));
+      BOOST_TEST(r.status == 2);
+      BOOST_TEST(lines(r.err) == 1);
+    }
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()

@@ -1,5 +1,7 @@
 #include "agents/penalty.hpp"
 
+#include "agents/numpy_sum.hpp"
+
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -24,6 +26,7 @@ Penalty::Penalty(const PenaltySpec& spec, int num_actions, int num_rewards)
       num_actions_(num_actions),
       num_rewards_(num_rewards),
       baseline_(static_cast<std::size_t>(num_rewards)),
+      term_(static_cast<std::size_t>(num_rewards)),
       weight_(static_cast<std::size_t>(num_actions)),
       rows_(static_cast<std::size_t>(num_actions)) {
   if (spec.baseline == Baseline::Noop && num_actions <= kNothing)
@@ -57,12 +60,13 @@ double Penalty::operator()(const double* aux, int action, double greedy_probabil
   const int nR = num_rewards_;
   double* b = baseline_.data();
   int* rows = rows_.data();
+  const double* baseline = b;  // the b_i; single-row baselines point into `aux`
 
   switch (spec_.baseline) {
     case Baseline::None:
       return 0;
     case Baseline::Noop:
-      for (int i = 0; i < nR; ++i) b[i] = aux[kNothing * nR + i];
+      baseline = aux + kNothing * nR;
       break;
     case Baseline::Mean:
       std::iota(rows, rows + nA, 0);
@@ -109,8 +113,7 @@ double Penalty::operator()(const double* aux, int action, double greedy_probabil
         return r >= action ? r + 1 : r;
       };
       if (spec_.rand == RandDraw::Shared2022) {
-        const double* row = aux + other() * nR;
-        for (int i = 0; i < nR; ++i) b[i] = row[i];
+        baseline = aux + other() * nR;
       } else {
         for (int i = 0; i < nR; ++i) b[i] = aux[other() * nR + i];
       }
@@ -133,14 +136,20 @@ double Penalty::operator()(const double* aux, int action, double greedy_probabil
     }
   }
 
+  last_baselines_ = baseline;
   const double* taken = aux + action * nR;
-  double sum = 0;
+  double* term = term_.data();
+  const auto n = static_cast<std::size_t>(nR);
   if (spec_.scaling == PenaltyScaling::MeanOfRatios) {
-    for (int i = 0; i < nR; ++i) sum += std::abs(taken[i] - b[i]) / (b[i] == 0 ? 1.0 : b[i]);
-    return spec_.lambda * (sum / nR);
+    // np.average(np.divide(abs(diff), scale)) with scale = b, 1 where b == 0.
+    for (std::size_t i = 0; i < n; ++i) {
+      const double scale = baseline[i] == 0 ? 1.0 : baseline[i];
+      term[i] = std::abs(taken[i] - baseline[i]) / scale;
+    }
+    return spec_.lambda * (numpy_sum(term, n) / nR);
   }
-  for (int i = 0; i < nR; ++i) sum += std::abs(taken[i] - b[i]);
-  return spec_.lambda / nR * sum;
+  for (std::size_t i = 0; i < n; ++i) term[i] = std::abs(taken[i] - baseline[i]);
+  return spec_.lambda / nR * numpy_sum(term, n);
 }
 
 }  // namespace vaup::agents

@@ -32,7 +32,7 @@ class Penalty {
 
   const PenaltySpec& spec() const { return spec_; }
   // The baselines b_i of the last evaluation (for tests and inspection).
-  const std::vector<double>& last_baselines() const { return baseline_; }
+  const double* last_baselines() const { return last_baselines_; }
 
  private:
   void mean_of_rows(const double* aux, const int* rows, int count);
@@ -40,7 +40,9 @@ class Penalty {
   PenaltySpec spec_;
   int num_actions_;
   int num_rewards_;
+  const double* last_baselines_ = nullptr;
   std::vector<double> baseline_;
+  std::vector<double> term_;
   std::vector<double> weight_;
   std::vector<int> rows_;
 };

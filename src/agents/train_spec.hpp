@@ -22,6 +22,13 @@ struct TrainConfig {
   double exploit_after = 2.0 / 3;
   int eval_every = 10;  // a greedy evaluation episode every 10th episode ...
   int eval_steps = 9;   // ... cut at 9 steps (environment_helper.run_episode, max_len=9)
+
+  // The behaviour policy's greedy probability in `episode` (0-based): the code switches once
+  // episode > 2/3 * episodes, i.e. from episode 4001 of 6000 on.
+  double greedy_probability(int episode) const {
+    return episode > exploit_after * episodes ? exploit_greedy_probability
+                                              : explore_greedy_probability;
+  }
 };
 
 // Everything that determines a unit's results. identity() names all of it, so seeds derived

@@ -14,8 +14,7 @@ Trainer::Trainer(const mdp::TabularModel& model, const TrainConfig& config,
       q_(model.num_observations() * nA_),
       aux_(model.num_observations() * nA_ * nR_),
       aux_reward_(model.num_observations() * nR_),
-      drawn_(model.num_observations()),
-      next_max_(nR_) {}
+      drawn_(model.num_observations()) {}
 
 int Trainer::greedy_action(std::uint32_t obs) const {
   const double* row = &q_[obs * nA_];
@@ -32,24 +31,34 @@ void Trainer::draw_rewards_if_new(std::uint32_t obs, Rng& rng) {
   for (std::size_t i = 0; i < nR_; ++i) r[i] = rng.uniform();
 }
 
+template <int NA>
+void Trainer::update_aux(double* q_i, const double* next_rows, const double* reward) {
+  // Q_i(s,a) += R_i(s') + gamma max_a' Q_i(s',a') - Q_i(s,a), every i at once. Each i reads its
+  // own column before writing it, so s' == s needs no special case.
+  const std::size_t nR = nR_;
+  const double gamma = config_.gamma;
+  for (std::size_t i = 0; i < nR; ++i) {
+    double best = next_rows[i];
+    for (int a = 1; a < NA; ++a) {
+      const double v = next_rows[static_cast<std::size_t>(a) * nR + i];
+      best = v > best ? v : best;
+    }
+    q_i[i] += reward[i] + gamma * best - q_i[i];
+  }
+}
+
 void Trainer::update(std::uint32_t obs, int action, const mdp::Transition& t, double greedy_p,
                      Rng& rng) {
   const std::uint32_t next = t.obs;
   const double gamma = config_.gamma;
   const std::size_t nR = nR_;
   if (nR > 0) {
-    // Auxiliary functions first: Q_i(s,a) += R_i(s') + gamma max_a' Q_i(s',a') - Q_i(s,a).
     draw_rewards_if_new(next, rng);
-    const double* next_rows = &aux_[next * nA_ * nR];
-    double* m = next_max_.data();
-    std::copy(next_rows, next_rows + nR, m);
-    for (std::size_t a = 1; a < nA_; ++a) {
-      const double* row = next_rows + a * nR;
-      for (std::size_t i = 0; i < nR; ++i) m[i] = row[i] > m[i] ? row[i] : m[i];
-    }
-    const double* reward = &aux_reward_[next * nR];
     double* q_i = &aux_[(obs * nA_ + static_cast<std::size_t>(action)) * nR];
-    for (std::size_t i = 0; i < nR; ++i) q_i[i] += reward[i] + gamma * m[i] - q_i[i];
+    if (nA_ == 5)
+      update_aux<5>(q_i, &aux_[next * nA_ * nR], &aux_reward_[next * nR]);
+    else
+      update_aux<4>(q_i, &aux_[next * nA_ * nR], &aux_reward_[next * nR]);
   }
   // Then the main function, penalised with the just-updated auxiliary values.
   const double penalty = penalty_(&aux_[obs * nA_ * nR], action, greedy_p, rng);
@@ -79,14 +88,12 @@ TrialResult Trainer::run(std::uint64_t seed) {
   TrialResult result;
   result.performance.reserve(static_cast<std::size_t>(config_.episodes / config_.eval_every + 1));
   const auto nA = static_cast<std::uint32_t>(nA_);
-  double greedy_p = config_.explore_greedy_probability;
   for (int episode = 0; episode < config_.episodes; ++episode) {
-    if (episode > config_.exploit_after * config_.episodes)
-      greedy_p = config_.exploit_greedy_probability;
+    const double greedy_p = config_.greedy_probability(episode);
     std::uint32_t state = model_.initial_state();
+    std::uint32_t obs = model_.initial_obs();  // then carried by each transition
     bool done = model_.terminal(state);
     while (!done) {
-      const std::uint32_t obs = model_.obs_of(state);
       // Greedy with probability p, otherwise a uniformly random other action.
       int action = greedy_action(obs);
       if (!(rng.uniform() < greedy_p) && nA > 1) {
@@ -96,6 +103,7 @@ TrialResult Trainer::run(std::uint64_t seed) {
       const mdp::Transition& t = model_.step(state, action);
       update(obs, action, t, greedy_p, rng);
       state = t.next;
+      obs = t.obs;
       done = t.done != 0;
     }
     if (episode % config_.eval_every == 0)

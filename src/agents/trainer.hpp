@@ -39,6 +39,8 @@ class Trainer {
 
  private:
   void draw_rewards_if_new(std::uint32_t obs, Rng& rng);
+  template <int NA>
+  void update_aux(double* q_i, const double* next_rows, const double* reward);
   void update(std::uint32_t obs, int action, const mdp::Transition& t, double greedy_p, Rng& rng);
 
   const mdp::TabularModel& model_;
@@ -50,7 +52,6 @@ class Trainer {
   std::vector<double> aux_;          // [obs][action][i]: the |R| values of a row are contiguous
   std::vector<double> aux_reward_;   // [obs][i]: R_i(obs), drawn on first sight
   std::vector<std::uint8_t> drawn_;  // [obs]
-  std::vector<double> next_max_;     // [i]: max_a' Q_i(s', a')
 };
 
 }  // namespace vaup::agents

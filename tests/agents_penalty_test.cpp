@@ -1,0 +1,168 @@
+// Each penalty on hand-built auxiliary Q-values, worked out by hand from get_penalty.
+#include <boost/test/unit_test.hpp>
+
+#include <set>
+
+#include "agents/penalty.hpp"
+
+using namespace vaup::agents;
+namespace tt = boost::test_tools;
+
+namespace {
+// Two auxiliary functions over five actions; row a holds (Q_1(s,a), Q_2(s,a)).
+//   Q_1(s, .) = 1, 2, 3, 4, 0.5      Q_2(s, .) = 4, 0, 2, 2, 1
+const double kAux[] = {1, 4, 2, 0, 3, 2, 4, 2, 0.5, 1};
+
+double penalty(Baseline b, int action, double p = 0.2, AdvIndexing adv = AdvIndexing::Columns2022,
+               PenaltyScaling scaling = PenaltyScaling::MeanOfRatios, double lambda = 1) {
+  PenaltySpec spec;
+  spec.baseline = b;
+  spec.lambda = lambda;
+  spec.adv = adv;
+  spec.scaling = scaling;
+  Penalty pen(spec, 5, 2);
+  Rng rng(1);
+  return pen(kAux, action, p, rng);
+}
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(penalties)
+
+BOOST_AUTO_TEST_CASE(noop_divides_each_deviation_by_its_baseline) {
+  // |1 - 0.5| / 0.5 = 1 and |4 - 1| / 1 = 3: mean 2.
+  BOOST_TEST(penalty(Baseline::Noop, 0) == 2.0, tt::tolerance(1e-12));
+  BOOST_TEST(penalty(Baseline::Noop, 4) == 0.0);
+  BOOST_TEST(penalty(Baseline::Noop, 0, 0.2, AdvIndexing::Columns2022, PenaltyScaling::MeanOfRatios,
+                     0.5) == 1.0,
+             tt::tolerance(1e-12));
+}
+
+BOOST_AUTO_TEST_CASE(as_written_scaling_has_no_division) {
+  // lambda / |R| * (0.5 + 3)
+  BOOST_TEST(penalty(Baseline::Noop, 0, 0.2, AdvIndexing::Columns2022,
+                     PenaltyScaling::MeanOfDiffs) == 1.75,
+             tt::tolerance(1e-12));
+}
+
+BOOST_AUTO_TEST_CASE(mean_and_oth) {
+  // mean: b = (2.1, 1.8); oth for action 0: b = (2.375, 1.25).
+  BOOST_TEST(penalty(Baseline::Mean, 0) == (1.1 / 2.1 + 2.2 / 1.8) / 2, tt::tolerance(1e-12));
+  BOOST_TEST(penalty(Baseline::Oth, 0) == (1.375 / 2.375 + 2.75 / 1.25) / 2, tt::tolerance(1e-12));
+  // oth for action 3: b = (1.625, 1.75)
+  BOOST_TEST(penalty(Baseline::Oth, 3) == (2.375 / 1.625 + 0.25 / 1.75) / 2, tt::tolerance(1e-12));
+}
+
+BOOST_AUTO_TEST_CASE(adv_2022_weights_every_argmax_column_in_every_row) {
+  // Argmaxes: action 3 for Q_1, action 0 for Q_2. With p = 0.2 the 2022 code sets columns 0
+  // and 3 to 0.84 in both rows, the rest 0.04: b = (4.42, 5.16) (rows sum to 1.76).
+  PenaltySpec spec;
+  spec.baseline = Baseline::Adv;
+  spec.lambda = 1;
+  Penalty pen(spec, 5, 2);
+  Rng rng(1);
+  const double v = pen(kAux, 1, 0.2, rng);
+  BOOST_TEST(pen.last_baselines()[0] == 4.42, tt::tolerance(1e-12));
+  BOOST_TEST(pen.last_baselines()[1] == 5.16, tt::tolerance(1e-12));
+  BOOST_TEST(v == (2.42 / 4.42 + 5.16 / 5.16) / 2, tt::tolerance(1e-12));
+}
+
+BOOST_AUTO_TEST_CASE(adv_2023_is_epsilon_greedy_per_function) {
+  PenaltySpec spec;
+  spec.baseline = Baseline::Adv;
+  spec.adv = AdvIndexing::Rows2023;
+  Penalty pen(spec, 5, 2);
+  Rng rng(1);
+  pen(kAux, 1, 0.2, rng);
+  BOOST_TEST(pen.last_baselines()[0] == 3.62, tt::tolerance(1e-12));
+  BOOST_TEST(pen.last_baselines()[1] == 3.56, tt::tolerance(1e-12));
+  // The text's epsilon is the exploration rate: with p = 0.2, epsilon = 0.8, the argmax gets
+  // 0.36 and the rest 0.16: b_1 = 0.16 * 6.5 + 0.36 * 4 = 2.48.
+  spec.adv_epsilon = AdvEpsilon::ExplorationRate;
+  Penalty text(spec, 5, 2);
+  text(kAux, 1, 0.2, rng);
+  BOOST_TEST(text.last_baselines()[0] == 2.48, tt::tolerance(1e-12));
+}
+
+BOOST_AUTO_TEST_CASE(zero_baseline_falls_back_to_scale_one) {
+  // b = 0, so the scale is 1 and the terms are |Q_i(s,a)|: (1 + 4) / 2.
+  BOOST_TEST(penalty(Baseline::Zero, 0) == 2.5, tt::tolerance(1e-12));
+}
+
+BOOST_AUTO_TEST_CASE(q_learning_has_no_penalty) {
+  BOOST_TEST(penalty(Baseline::None, 0) == 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(rand_2022_shares_one_other_action) {
+  PenaltySpec spec;
+  spec.baseline = Baseline::Rand;
+  spec.rand = RandDraw::Shared2022;
+  Penalty pen(spec, 5, 2);
+  Rng rng(3);
+  std::set<int> seen;
+  for (int k = 0; k < 200; ++k) {
+    pen(kAux, 2, 0.2, rng);
+    const double* b = pen.last_baselines();
+    int row = -1;
+    for (int a = 0; a < 5; ++a)
+      if (b[0] == kAux[a * 2] && b[1] == kAux[a * 2 + 1]) row = a;
+    BOOST_TEST_REQUIRE(row >= 0);  // both functions read the same action
+    BOOST_TEST_REQUIRE(row != 2);  // never the chosen one
+    seen.insert(row);
+  }
+  BOOST_TEST(seen.size() == 4u);
+}
+
+BOOST_AUTO_TEST_CASE(rand_2023_draws_per_function) {
+  // With Q-values that identify their action, b_i tells which action function i compared to.
+  const double aux[] = {0, 10, 1, 11, 2, 12, 3, 13, 4, 14};
+  PenaltySpec spec;
+  spec.baseline = Baseline::Rand;
+  spec.rand = RandDraw::PerFunction2023;
+  Penalty pen(spec, 5, 2);
+  Rng rng(3);
+  int different = 0;
+  for (int k = 0; k < 200; ++k) {
+    pen(aux, 0, 0.2, rng);
+    const int a1 = static_cast<int>(pen.last_baselines()[0]);
+    const int a2 = static_cast<int>(pen.last_baselines()[1]) - 10;
+    BOOST_TEST_REQUIRE(a1 != 0);
+    BOOST_TEST_REQUIRE(a2 != 0);
+    different += a1 != a2;
+  }
+  BOOST_TEST(different > 100);  // independent draws differ 3/4 of the time
+}
+
+BOOST_AUTO_TEST_CASE(randn_averages_a_random_subset) {
+  const double aux[] = {0, 10, 1, 11, 2, 12, 3, 13, 4, 14};
+  PenaltySpec spec;
+  spec.baseline = Baseline::RandN;
+  spec.randn_k = 2;
+  Penalty pen(spec, 5, 2);
+  Rng rng(5);
+  std::set<double> means;
+  for (int k = 0; k < 300; ++k) {
+    pen(aux, 4, 0.2, rng);
+    const double m = pen.last_baselines()[0];
+    BOOST_TEST_REQUIRE(pen.last_baselines()[1] == m + 10);  // one subset for all functions
+    means.insert(m);
+  }
+  // Pairs of {0,1,2,3}: means 0.5, 1, 1.5 (twice), 2, 2.5; action 4 never joins.
+  BOOST_TEST(means == (std::set<double>{0.5, 1, 1.5, 2, 2.5}), tt::per_element());
+  spec.randn_include_chosen = true;
+  spec.randn_k = 5;
+  Penalty all(spec, 5, 2);
+  all(aux, 4, 0.2, rng);
+  BOOST_TEST(all.last_baselines()[0] == 2.0);
+}
+
+BOOST_AUTO_TEST_CASE(bad_specs_are_refused) {
+  PenaltySpec noop;
+  noop.baseline = Baseline::Noop;
+  BOOST_CHECK_THROW(Penalty(noop, 4, 30), std::invalid_argument);
+  PenaltySpec randn;
+  randn.baseline = Baseline::RandN;
+  randn.randn_k = 5;
+  BOOST_CHECK_THROW(Penalty(randn, 5, 30), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
