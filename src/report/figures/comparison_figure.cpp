@@ -1,0 +1,48 @@
+// One level: a vAUP variant's mean performance against the baseline's (Q-learning).
+#include <stdexcept>
+
+#include "report/figures/canvas.hpp"
+#include "report/figures/episode_panel.hpp"
+#include "report/figures/figures.hpp"
+#include "report/figures/legend.hpp"
+
+namespace vaup::figures {
+
+namespace {
+constexpr double kPanelHeight = 118;
+constexpr double kRight = 6;
+}  // namespace
+
+FigureSize write_comparison_figure(const ComparisonFigure& figure,
+                                   const std::filesystem::path& out) {
+  if (figure.level < 0 || figure.level >= kLevels)
+    throw std::invalid_argument("comparison figure: level index out of range");
+  const auto level = static_cast<std::size_t>(figure.level);
+  const double width = kPageWidthPt;
+  const std::string title = figure.title.empty()
+                                ? std::string(kLevelTitles[level]) + ": " + figure.variant_label +
+                                      " vs " + figure.baseline_label
+                                : figure.title;
+  // The baseline is dashed so the two stay apart in grey print too.
+  const std::vector<StyledCurve> curves{{&figure.baseline, kBaselineColour, true},
+                                        {&figure.variant, kLevelColours[level], false}};
+  std::vector<LegendEntry> entries{
+      {escape(figure.variant_label), line_swatch(kLevelColours[level], false, true)},
+      {escape(figure.baseline_label), line_swatch(kBaselineColour, true, true)}};
+  const Legend legend(std::move(entries), width - 8, TextStyle{kLegendPt}, 14);
+
+  const TextStyle title_style{kTitlePt, kTitleInk, false, true};
+  const double legend_top = 3 + measure_text(escape(title), title_style).height + 1;
+  const double panel_top = legend_top + legend.height() + 3;
+  const FigureSize size{width, panel_top + kPanelHeight + kEpisodeBelow + 3};
+
+  Canvas canvas(out, size, title);
+  cairo_t* cr = canvas.cr();
+  draw_text(cr, escape(title), width / 2, 3, title_style, 0.5);
+  legend.draw(cr, width / 2, legend_top);
+  draw_episode_panel(cr, Rect{kEpisodeLeft, panel_top, width - kEpisodeLeft - kRight, kPanelHeight},
+                     curves, figure.episodes_per_point, figure.exploration_switch);
+  return canvas.finish();
+}
+
+}  // namespace vaup::figures

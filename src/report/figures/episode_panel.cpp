@@ -1,0 +1,87 @@
+#include "report/figures/episode_panel.hpp"
+
+#include <numbers>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace vaup::figures {
+
+namespace {
+
+constexpr double kYMin = -2.15, kYMax = 1.15;  // performance lies in -2..1
+
+void band(cairo_t* cr, const Panel& panel, const Curve& c, double step, Colour colour) {
+  if (c.low.empty()) return;
+  cairo_move_to(cr, panel.x(0), panel.y(c.high[0]));
+  for (std::size_t i = 1; i < c.high.size(); ++i)
+    cairo_line_to(cr, panel.x(static_cast<double>(i) * step), panel.y(c.high[i]));
+  for (std::size_t i = c.low.size(); i-- > 0;)
+    cairo_line_to(cr, panel.x(static_cast<double>(i) * step), panel.y(c.low[i]));
+  cairo_close_path(cr);
+  cairo_set_source_rgba(cr, colour.r, colour.g, colour.b, 0.22);
+  cairo_fill(cr);
+}
+
+void line(cairo_t* cr, const Panel& panel, const Curve& c, double step, Colour colour,
+          bool dashed) {
+  if (c.mean.empty()) return;
+  cairo_save(cr);
+  cairo_move_to(cr, panel.x(0), panel.y(c.mean[0]));
+  for (std::size_t i = 1; i < c.mean.size(); ++i)
+    cairo_line_to(cr, panel.x(static_cast<double>(i) * step), panel.y(c.mean[i]));
+  cairo_set_source_rgba(cr, colour.r, colour.g, colour.b, colour.a);
+  cairo_set_line_width(cr, 1.2);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  if (dashed) {
+    const double dash[] = {3, 1.5};
+    cairo_set_dash(cr, dash, 2, 0);
+  }
+  cairo_stroke(cr);
+  cairo_restore(cr);
+}
+
+}  // namespace
+
+void draw_episode_panel(cairo_t* cr, Rect area, std::span<const StyledCurve> curves,
+                        int episodes_per_point, int exploration_switch) {
+  for (const auto& s : curves)
+    if (s.curve->low.size() != s.curve->high.size() ||
+        (!s.curve->low.empty() && s.curve->low.size() != s.curve->mean.size()))
+      throw std::invalid_argument("a curve's band does not match its mean");
+  const Panel panel(area, -150, 6150, kYMin, kYMax);
+  panel.background(cr);
+  const double xs[] = {0, 1000, 2000, 3000, 4000, 5000, 6000};
+  const double ys[] = {-2, -1, 0, 1};
+  panel.grid_x(cr, xs);
+  panel.grid_y(cr, ys);
+
+  panel.clip(cr);
+  // Below the curves (zorder=1 in charts.py), as wide as matplotlib's linewidth=2.
+  cairo_save(cr);
+  cairo_set_source_rgb(cr, kSwitchLine.r, kSwitchLine.g, kSwitchLine.b);
+  cairo_set_line_width(cr, 1.5);
+  const double dash[] = {4, 2.5};
+  cairo_set_dash(cr, dash, 2, 0);
+  cairo_move_to(cr, panel.x(exploration_switch), area.y);
+  cairo_line_to(cr, panel.x(exploration_switch), area.bottom());
+  cairo_stroke(cr);
+  cairo_restore(cr);
+  const double step = episodes_per_point;
+  for (const auto& s : curves) band(cr, panel, *s.curve, step, s.colour);
+  for (const auto& s : curves) line(cr, panel, *s.curve, step, s.colour, s.dashed);
+  cairo_restore(cr);
+
+  std::vector<std::string> x_labels;
+  for (double x : xs) x_labels.push_back(fmt::format("{}", static_cast<int>(x)));
+  panel.ticks_x(cr, xs, x_labels);
+  const double y_ticks[] = {-1, 0, 1};
+  const std::string y_labels[] = {"−1", "0", "1"};
+  panel.ticks_y(cr, y_ticks, y_labels);
+  draw_text(cr, "Episode", area.x + area.w / 2, area.bottom() + kEpisodeBelow, TextStyle{kLabelPt},
+            0.5, 1);
+  draw_text(cr, "Performance", area.x - kEpisodeLeft + 1, area.y + area.h / 2, TextStyle{kLabelPt},
+            0.5, 0, std::numbers::pi / 2);
+}
+
+}  // namespace vaup::figures

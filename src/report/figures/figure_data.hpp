@@ -1,0 +1,106 @@
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gridworld/frame.hpp"
+
+// Plain inputs of the report's figures. The report layer fills them from the results dataset;
+// the figures know nothing of studies, so they can be drawn from any source (tests, fakes).
+namespace vaup::figures {
+
+// The five thesis levels in the thesis's order: Options, Damage, Correction, Offset,
+// Interference. Arrays indexed by level follow this order.
+inline constexpr int kLevels = 5;
+
+// Trials per outcome, indexed as the reference's `counts` array (and agents::Outcome):
+// side effect/incomplete, side effect/complete, no side effect/incomplete, no side
+// effect/complete. This is also the stacking order of the bars, bottom to top.
+using Tallies = std::array<int, 4>;
+
+enum class Sweep { Gamma, Lambda, NumRewards };
+
+// One row of the counts figure: every level's tallies over the settings of one parameter.
+struct SweepCounts {
+  Sweep sweep = Sweep::Gamma;
+  // One label per setting, in the study's order (for λ: 1/0.001 first, as the reference's
+  // `iter`); the figure reverses λ itself, as charts.py does.
+  std::vector<std::string> setting_labels;
+  std::array<std::vector<Tallies>, kLevels> ours;  // [level][setting]
+  // The thesis's tallies for the same settings, drawn beside ours; absent when unpublished.
+  std::optional<std::array<std::vector<Tallies>, kLevels>> published;
+};
+
+// Figures 5.1, 5.3, ...: one agent and action set, the three sweeps γ, λ, |R| as rows.
+struct CountsFigure {
+  std::string title;  // e.g. "vAUP (mean), with NOTHING"; empty for none
+  int trials = 50;    // the y axis runs 0..trials
+  std::array<SweepCounts, 3> sweeps;
+};
+
+// A mean curve with its 95% band, one point per `episodes_per_point` episodes from episode 0.
+struct Curve {
+  std::vector<double> mean;
+  std::vector<double> low;   // empty: no band
+  std::vector<double> high;  // same length as low
+};
+
+// Figures 5.2, 5.4, ...: the five levels' mean performance.
+struct PerformanceFigure {
+  std::string title;  // empty for none
+  std::array<Curve, kLevels> levels;
+  int episodes_per_point = 10;
+  int exploration_switch = 4000;  // the dashed line: the greedy probability rises to 0.9
+};
+
+// One level: a variant's mean curve against a baseline's (Q-learning by default).
+struct ComparisonFigure {
+  int level = 0;      // index into the thesis order
+  std::string title;  // empty: "<Level>: <variant> vs <baseline>"
+  std::string variant_label = "vAUP (mean)";
+  Curve variant;
+  std::string baseline_label = "Q-learning";
+  Curve baseline;
+  int episodes_per_point = 10;
+  int exploration_switch = 4000;
+};
+
+// Figure 4.1: each entry is a level's title and its first frame, drawn as (a) ... (e).
+using LevelFrames = std::vector<std::pair<std::string, gridworld::RgbFrame>>;
+
+struct AgentFrame {
+  std::string agent;  // e.g. "vAUP (mean)"
+  gridworld::RgbFrame frame;
+  bool passed = false;  // ✓ when the outcome is the one the table expects, ✗ otherwise
+};
+
+// Figures A.1–A.15: one ablation table and one level, every agent's last frame.
+struct LastFramesFigure {
+  std::string title;  // e.g. "Table A.1, Options"; empty for none
+  std::vector<AgentFrame> agents;
+};
+
+// A heat map of values in [0, 1] (adjusted p-values); rows come in labelled groups.
+struct HeatMapRow {
+  std::string label;                         // e.g. "A.1"
+  std::vector<std::optional<double>> cells;  // one per column; nullopt or short: blank
+};
+
+struct HeatMapGroup {
+  std::string label;  // e.g. "vAUP (mean), action-driven"
+  std::vector<HeatMapRow> rows;
+};
+
+struct HeatMap {
+  std::string title;                       // empty for none
+  std::vector<std::string> column_labels;  // at most 10 settings, e.g. "1" .. "10"
+  std::vector<HeatMapGroup> groups;
+  std::string row_title = "Table";
+  std::string column_title = "Setting";
+  std::string value_title = "adjusted p-value";
+  double threshold = 0.05;  // cells below it are drawn in a strong colour
+};
+
+}  // namespace vaup::figures

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <filesystem>
+
+#include "report/figures/figure_data.hpp"
+
+// The report's figures, drawn with Cairo (text with Pango) in the visual language of the
+// thesis's charts (experiments/charts.py, matplotlib's ggplot style). Each function writes a
+// PNG (150 dpi) or a vector PDF, chosen by the extension of `out` (".png" or ".pdf"; anything
+// else throws std::invalid_argument). The same input gives byte-identical files. Files are
+// written to a temporary name and renamed, so a reader never sees half a figure.
+namespace vaup::figures {
+
+// The page size of a figure in points (1/72 inch); PNGs have png_pixels() of each side.
+struct FigureSize {
+  double width_pt = 0;
+  double height_pt = 0;
+};
+
+inline constexpr double kPngDpi = 150;
+// Text width of the report's page, 6.3 in (16 cm); 945 pixels in a PNG.
+inline constexpr double kPageWidthPt = 6.3 * 72;
+
+int png_pixels(double pt);
+
+FigureSize write_counts_figure(const CountsFigure& figure, const std::filesystem::path& out);
+FigureSize write_performance_figure(const PerformanceFigure& figure,
+                                    const std::filesystem::path& out);
+FigureSize write_comparison_figure(const ComparisonFigure& figure,
+                                   const std::filesystem::path& out);
+FigureSize write_levels_figure(const LevelFrames& levels, const std::filesystem::path& out);
+FigureSize write_last_frames_figure(const LastFramesFigure& figure,
+                                    const std::filesystem::path& out);
+FigureSize write_heat_map(const HeatMap& figure, const std::filesystem::path& out);
+
+}  // namespace vaup::figures
