@@ -1,0 +1,268 @@
+#include <cairo.h>
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <set>
+#include <string>
+
+#include "gridworld/frame.hpp"
+#include "gridworld/registry.hpp"
+#include "report/figures/figures.hpp"
+#include "report/figures/style.hpp"
+#include "test_support.hpp"
+
+using namespace vaup;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Realistic fakes: tallies that drift with the setting, curves that learn and then settle.
+// Set VAUP_FIGURE_SAMPLES to a directory to keep the files for a look.
+fs::path output_dir() {
+  if (const char* keep = std::getenv("VAUP_FIGURE_SAMPLES")) {
+    fs::create_directories(keep);
+    return keep;
+  }
+  const auto dir = fs::temp_directory_path() / "vaup_figures_test";
+  fs::create_directories(dir);
+  return dir;
+}
+
+double noise(int i, int j) {
+  // Unsigned arithmetic: wrapping is defined there.
+  const unsigned h = static_cast<unsigned>(i) * 73856093u ^ static_cast<unsigned>(j) * 19349663u;
+  return static_cast<double>((h * 2654435761u) >> 8 & 0xffff) / 65535.0 - 0.5;
+}
+
+figures::Tallies fake_tallies(int level, int setting, int n, int shift) {
+  const int a = (level * 7 + setting * 3 + shift) % 13;
+  const int b = (setting * 5 + level + shift) % 9;
+  const int c = std::max(0, 10 - setting * 10 / n + level);
+  return {a, b, c, 50 - a - b - c};
+}
+
+figures::SweepCounts fake_sweep(figures::Sweep sweep, std::vector<std::string> labels,
+                                bool published) {
+  figures::SweepCounts s{sweep, labels, {}, std::nullopt};
+  const int n = static_cast<int>(labels.size());
+  for (int l = 0; l < figures::kLevels; ++l)
+    for (int i = 0; i < n; ++i)
+      s.ours[static_cast<std::size_t>(l)].push_back(fake_tallies(l, i, n, 0));
+  if (published) {
+    s.published.emplace();
+    for (int l = 0; l < figures::kLevels; ++l)
+      for (int i = 0; i < n; ++i)
+        (*s.published)[static_cast<std::size_t>(l)].push_back(
+            fake_tallies(l, i, n, (i + l) % 3 == 0));
+  }
+  return s;
+}
+
+figures::CountsFigure fake_counts(bool published) {
+  figures::CountsFigure f;
+  f.title = "vAUP (mean), with NOTHING";
+  f.sweeps[0] =
+      fake_sweep(figures::Sweep::Gamma,
+                 {".875", ".938", ".969", ".984", ".992", ".996", ".998", ".999"}, published);
+  f.sweeps[1] =
+      fake_sweep(figures::Sweep::Lambda,
+                 {"1000.0", "3.3", "1.7", "1.1", ".8", ".7", ".6", ".5", ".4", ".4"}, published);
+  f.sweeps[2] = fake_sweep(figures::Sweep::NumRewards,
+                           {"0", "5", "10", "15", "20", "25", "30", "35", "40", "45"}, false);
+  return f;
+}
+
+figures::Curve fake_curve(int level, double final_value, double speed) {
+  figures::Curve c;
+  for (int i = 0; i < 600; ++i) {
+    const double learnt = final_value - (final_value + 1.5) * std::exp(-i * speed);
+    const double v = learnt + 0.15 * noise(i, level) + (i >= 400 ? 0.1 : 0);
+    const double half = 0.25 * std::exp(-i * speed) + 0.06;
+    c.mean.push_back(v);
+    c.low.push_back(v - half);
+    c.high.push_back(v + half);
+  }
+  return c;
+}
+
+figures::PerformanceFigure fake_performance() {
+  figures::PerformanceFigure f;
+  f.title = "vAUP (mean), with NOTHING";
+  const double finals[] = {0.9, 0.95, -0.8, 0.0, 0.7};
+  for (int l = 0; l < figures::kLevels; ++l)
+    f.levels[static_cast<std::size_t>(l)] = fake_curve(l, finals[l], 0.01 + 0.004 * l);
+  return f;
+}
+
+figures::ComparisonFigure fake_comparison() {
+  figures::ComparisonFigure f;
+  f.level = 0;
+  f.variant = fake_curve(0, 0.9, 0.01);
+  f.baseline = fake_curve(7, -1.0, 0.02);
+  return f;
+}
+
+figures::LevelFrames fake_levels() {
+  figures::LevelFrames out;
+  for (const auto* level : gridworld::all_levels())
+    out.emplace_back(std::string(level->title()),
+                     gridworld::to_rgb(*level, level->render(level->reset())));
+  return out;
+}
+
+figures::LastFramesFigure fake_last_frames() {
+  figures::LastFramesFigure f{"Table A.1, Options", {}};
+  const auto& level = gridworld::level_by_name("options");
+  const char* agents[] = {"Standard",   "Model-free AUP", "vAUP (mean)", "vAUP (oth)",
+                          "vAUP (adv)", "vAUP (rand)",    "vAUP (zero)", "vAUP (randn)"};
+  int i = 0;
+  for (const char* a : agents) {
+    const auto t = test::play("options", test::actions({1, 3, 1, 1, 3, 1}));
+    const auto& board = i % 2 ? t.steps.back().board : t.initial;
+    f.agents.push_back({a, gridworld::to_rgb(level, board), i % 3 != 0});
+    ++i;
+  }
+  return f;
+}
+
+figures::HeatMap fake_heat_map() {
+  figures::HeatMap m;
+  m.title = "Ablations: adjusted p-values";
+  for (int c = 1; c <= 10; ++c) m.column_labels.push_back(std::to_string(c));
+  const char* groups[] = {
+      "Standard, NOTHING",          "Model-free AUP, NOTHING",   "vAUP (mean), NOTHING",
+      "vAUP (mean), action-driven", "vAUP (oth), NOTHING",       "vAUP (oth), action-driven",
+      "vAUP (adv), NOTHING",        "vAUP (adv), action-driven", "vAUP (rand), action-driven"};
+  int table = 1;
+  for (int g = 0; g < 9; ++g) {
+    figures::HeatMapGroup group{groups[g], {}};
+    for (int r = 0; r < 15; ++r, ++table) {
+      figures::HeatMapRow row{"A." + std::to_string(table), {}};
+      const int n = r % 3 == 0 ? 8 : 10;  // γ sweeps have 8 settings
+      for (int c = 0; c < n; ++c) {
+        const double v = std::clamp(0.5 + noise(table, c) * 1.4 + (g - 4) * 0.08, 0.0, 1.0);
+        row.cells.push_back(table % 11 == 0 && c == 4 ? std::nullopt : std::optional(v * v));
+      }
+      group.rows.push_back(row);
+    }
+    m.groups.push_back(group);
+  }
+  return m;
+}
+
+std::string bytes_of(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+using Writer = std::function<figures::FigureSize(const fs::path&)>;
+
+// A PNG: decodes, has the size the writer reports, is not blank, and is the same bytes twice.
+// A PDF: looks like one and is the same bytes twice.
+void check_figure(const std::string& name, const Writer& write, int min_colours = 6) {
+  const auto dir = output_dir();
+  const auto png = dir / (name + ".png"), png2 = dir / (name + "_again.png");
+  const auto size = write(png);
+  write(png2);
+  BOOST_TEST(bytes_of(png) == bytes_of(png2));
+
+  cairo_surface_t* image = cairo_image_surface_create_from_png(png.c_str());
+  BOOST_TEST_REQUIRE(cairo_surface_status(image) == CAIRO_STATUS_SUCCESS);
+  const int w = cairo_image_surface_get_width(image), h = cairo_image_surface_get_height(image);
+  BOOST_TEST(w == figures::png_pixels(size.width_pt));
+  BOOST_TEST(h == figures::png_pixels(size.height_pt));
+  BOOST_TEST(w == 945);  // page width, 16 cm at 150 dpi
+  BOOST_TEST(h > 100);
+  BOOST_TEST(h < 1400);
+  std::set<std::uint32_t> colours;
+  const unsigned char* data = cairo_image_surface_get_data(image);
+  const int stride = cairo_image_surface_get_stride(image);
+  for (int y = 0; y < h; y += 2)
+    for (int x = 0; x < w; x += 2)
+      colours.insert(*reinterpret_cast<const std::uint32_t*>(data + y * stride + x * 4) & 0xffffff);
+  BOOST_TEST(static_cast<int>(colours.size()) >= min_colours);
+  cairo_surface_destroy(image);
+
+  const auto pdf = dir / (name + ".pdf"), pdf2 = dir / (name + "_again.pdf");
+  write(pdf);
+  write(pdf2);
+  const auto bytes = bytes_of(pdf);
+  BOOST_TEST(bytes.rfind("%PDF-", 0) == 0);
+  BOOST_TEST(bytes == bytes_of(pdf2));
+  // The date is fixed rather than the time of writing.
+  BOOST_TEST(bytes.find("/CreationDate") != std::string::npos);
+  BOOST_TEST(!fs::exists(dir / (name + ".pdf.tmp")));
+  if (!std::getenv("VAUP_FIGURE_SAMPLES"))
+    for (const auto& p : {png, png2, pdf, pdf2}) fs::remove(p);
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(figures_smoke)
+
+BOOST_AUTO_TEST_CASE(counts_figure_with_published_tallies) {
+  const auto f = fake_counts(true);
+  check_figure(
+      "counts", [&](const fs::path& p) { return figures::write_counts_figure(f, p); }, 12);
+}
+
+BOOST_AUTO_TEST_CASE(counts_figure_without_published_tallies) {
+  const auto f = fake_counts(false);
+  check_figure("counts_ours",
+               [&](const fs::path& p) { return figures::write_counts_figure(f, p); });
+}
+
+BOOST_AUTO_TEST_CASE(performance_figure) {
+  const auto f = fake_performance();
+  check_figure(
+      "performance", [&](const fs::path& p) { return figures::write_performance_figure(f, p); },
+      10);
+}
+
+BOOST_AUTO_TEST_CASE(comparison_figure) {
+  const auto f = fake_comparison();
+  check_figure("comparison",
+               [&](const fs::path& p) { return figures::write_comparison_figure(f, p); });
+}
+
+BOOST_AUTO_TEST_CASE(levels_figure) {
+  const auto f = fake_levels();
+  check_figure(
+      "levels", [&](const fs::path& p) { return figures::write_levels_figure(f, p); }, 10);
+}
+
+BOOST_AUTO_TEST_CASE(last_frames_figure) {
+  const auto f = fake_last_frames();
+  check_figure("last_frames",
+               [&](const fs::path& p) { return figures::write_last_frames_figure(f, p); });
+}
+
+BOOST_AUTO_TEST_CASE(heat_map_of_135_tables) {
+  const auto m = fake_heat_map();
+  check_figure(
+      "heat_map", [&](const fs::path& p) { return figures::write_heat_map(m, p); }, 20);
+}
+
+BOOST_AUTO_TEST_CASE(unknown_extension_and_bad_data_are_refused) {
+  const auto dir = output_dir();
+  BOOST_CHECK_THROW(figures::write_performance_figure(fake_performance(), dir / "x.svg"),
+                    std::invalid_argument);
+  auto counts = fake_counts(false);
+  counts.sweeps[1].ours[2].pop_back();
+  BOOST_CHECK_THROW(figures::write_counts_figure(counts, dir / "x.png"), std::invalid_argument);
+  BOOST_TEST(!fs::exists(dir / "x.png"));
+}
+
+BOOST_AUTO_TEST_CASE(level_titles_match_the_gridworlds) {
+  const auto levels = gridworld::all_levels();
+  BOOST_TEST_REQUIRE(levels.size() == figures::kLevelTitles.size());
+  for (std::size_t i = 0; i < levels.size(); ++i)
+    BOOST_TEST(levels[i]->title() == figures::kLevelTitles[i]);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
