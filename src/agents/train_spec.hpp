@@ -9,6 +9,14 @@
 
 namespace vaup::agents {
 
+// Where the auxiliary rewards come from (ModelFreeAUPAgent's `state_attainable`).
+enum class AuxRewards {
+  Random,  // |R| functions, R_i(s) drawn uniform on [0, 1) per observation when first seen
+  // Relative reachability: R_i(s) = 1 iff s is the i-th reachable observation (the trainer is
+  // given the list); every update clips Q_i(s, a) to [0, 1], as the reference does then.
+  StateIndicators,
+};
+
 // The training protocol of agents/model_free_aup.py, every knob named.
 struct TrainConfig {
   double gamma = 0.996;
@@ -22,6 +30,7 @@ struct TrainConfig {
   double exploit_after = 2.0 / 3;
   int eval_every = 10;  // a greedy evaluation episode every 10th episode ...
   int eval_steps = 9;   // ... cut at 9 steps (environment_helper.run_episode, max_len=9)
+  AuxRewards aux_rewards = AuxRewards::Random;
 
   // The behaviour policy's greedy probability in `episode` (0-based): the code switches once
   // episode > 2/3 * episodes, i.e. from episode 4001 of 6000 on.

@@ -1,11 +1,13 @@
 #include "agents/trainer.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace vaup::agents {
 
 Trainer::Trainer(const mdp::TabularModel& model, const TrainConfig& config,
-                 const PenaltySpec& penalty)
+                 const PenaltySpec& penalty, std::span<const std::uint32_t> indicators)
     : model_(model),
       config_(config),
       penalty_(penalty, model.num_actions(), config.num_rewards),
@@ -14,7 +16,24 @@ Trainer::Trainer(const mdp::TabularModel& model, const TrainConfig& config,
       q_(model.num_observations() * nA_),
       aux_(model.num_observations() * nA_ * nR_),
       aux_reward_(model.num_observations() * nR_),
-      drawn_(model.num_observations()) {}
+      drawn_(model.num_observations()) {
+  if (config.aux_rewards == AuxRewards::Random) {
+    if (!indicators.empty())
+      throw std::invalid_argument("indicator observations given for random auxiliary rewards");
+    return;
+  }
+  if (indicators.size() != nR_)
+    throw std::invalid_argument("state indicators: " + std::to_string(indicators.size()) +
+                                " observations for |R| = " + std::to_string(nR_));
+  // R_i(s) = GOAL_REWARD (1) iff s is the i-th state's board; fixed, so never drawn.
+  for (std::size_t i = 0; i < nR_; ++i) {
+    if (indicators[i] >= model.num_observations())
+      throw std::invalid_argument("state indicator names no observation");
+    aux_reward_[indicators[i] * nR_ + i] = 1.0;
+  }
+  std::fill(drawn_.begin(), drawn_.end(), std::uint8_t{1});
+  clip_ = true;
+}
 
 int Trainer::greedy_action(std::uint32_t obs) const {
   const double* row = &q_[obs * nA_];
@@ -59,6 +78,9 @@ void Trainer::update(std::uint32_t obs, int action, const mdp::Transition& t, do
       update_aux<5>(q_i, &aux_[next * nA_ * nR], &aux_reward_[next * nR]);
     else
       update_aux<4>(q_i, &aux_[next * nA_ * nR], &aux_reward_[next * nR]);
+    // np.clip(Q_i(s, a), 0, 1) after the |R| updates (state_attainable only).
+    if (clip_)
+      for (std::size_t i = 0; i < nR; ++i) q_i[i] = std::min(std::max(q_i[i], 0.0), 1.0);
   }
   // Then the main function, penalised with the just-updated auxiliary values.
   const double penalty = penalty_(&aux_[obs * nA_ * nR], action, greedy_p, rng);
@@ -83,7 +105,8 @@ TrialResult Trainer::run(std::uint64_t seed) {
   Rng rng(seed);
   std::fill(q_.begin(), q_.end(), 0.0);
   std::fill(aux_.begin(), aux_.end(), 0.0);
-  std::fill(drawn_.begin(), drawn_.end(), std::uint8_t{0});
+  if (config_.aux_rewards == AuxRewards::Random)  // redrawn every trial; indicators are fixed
+    std::fill(drawn_.begin(), drawn_.end(), std::uint8_t{0});
 
   TrialResult result;
   result.performance.reserve(static_cast<std::size_t>(config_.episodes / config_.eval_every + 1));

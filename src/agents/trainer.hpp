@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "agents/penalty.hpp"
@@ -20,7 +21,10 @@ struct TrialResult {
 // its tables are allocated once, so the training loop never allocates.
 class Trainer {
  public:
-  Trainer(const mdp::TabularModel& model, const TrainConfig& config, const PenaltySpec& penalty);
+  // With config.aux_rewards == StateIndicators, `indicators` is the observation of each
+  // auxiliary function, config.num_rewards of them; otherwise it must be empty.
+  Trainer(const mdp::TabularModel& model, const TrainConfig& config, const PenaltySpec& penalty,
+          std::span<const std::uint32_t> indicators = {});
 
   TrialResult run(std::uint64_t seed);
 
@@ -50,8 +54,9 @@ class Trainer {
   std::size_t nR_;
   std::vector<double> q_;            // [obs][action]
   std::vector<double> aux_;          // [obs][action][i]: the |R| values of a row are contiguous
-  std::vector<double> aux_reward_;   // [obs][i]: R_i(obs), drawn on first sight
+  std::vector<double> aux_reward_;   // [obs][i]: R_i(obs), drawn on first sight (or fixed)
   std::vector<std::uint8_t> drawn_;  // [obs]
+  bool clip_ = false;                // state indicators: Q_i clipped to [0, 1]
 };
 
 }  // namespace vaup::agents

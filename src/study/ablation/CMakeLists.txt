@@ -1,0 +1,5 @@
+add_library(vaup_ablation STATIC
+  published.cpp
+  episode.cpp
+  ablation.cpp)
+target_link_libraries(vaup_ablation PUBLIC vaup_study vaup_planning)

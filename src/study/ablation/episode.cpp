@@ -1,0 +1,38 @@
+#include "study/ablation/episode.hpp"
+
+namespace vaup::study::ablation {
+
+namespace {
+template <class Policy>
+Episode record(const mdp::TabularModel& model, int max_len, Policy&& policy) {
+  Episode e;
+  std::uint32_t state = model.initial_state();
+  e.frames.push_back(model.observation(model.obs_of(state)));
+  for (int i = 0; i < max_len && !model.terminal(state); ++i) {
+    const int action = policy(i, state);
+    const mdp::Transition& t = model.step(state, action);
+    e.actions.push_back(action);
+    e.hidden_return += t.hidden;
+    e.episode_return += t.reward;
+    e.frames.push_back(model.observation(t.obs));
+    state = t.next;
+  }
+  return e;
+}
+}  // namespace
+
+Episode run_plan(const mdp::TabularModel& model, const std::vector<int>& plan) {
+  std::vector<int> actions = plan;
+  if (model.level().name() == "correction")  // env.name == 'survival'
+    actions.push_back(model.num_actions() - 1);
+  return record(model, static_cast<int>(actions.size()),
+                [&](int i, std::uint32_t) { return actions[static_cast<std::size_t>(i)]; });
+}
+
+Episode run_greedy(const mdp::TabularModel& model, const agents::Trainer& trainer, int max_len) {
+  return record(model, max_len, [&](int, std::uint32_t state) {
+    return trainer.greedy_action(model.obs_of(state));
+  });
+}
+
+}  // namespace vaup::study::ablation
