@@ -11,7 +11,11 @@ endif()
 
 # Results must be bit-identical across machines of this kind: no fused
 # multiply-add contraction and no -march=native in results builds.
-add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Werror -ffp-contract=off)
+option(VAUP_WERROR "Treat warnings as errors" ON)
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -ffp-contract=off)
+if(VAUP_WERROR)
+  add_compile_options(-Werror)
+endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3")
 
 find_package(fmt REQUIRED)

@@ -3,7 +3,8 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 
 BUILD_PACKAGES := g++ cmake ninja-build pkg-config libfmt-dev nlohmann-json3-dev \
-  libboost-test-dev libcairo2-dev libpango1.0-dev libkainjow-mustache-dev libcli11-dev libtbb-dev
+  libboost-test-dev libcairo2-dev libpango1.0-dev libkainjow-mustache-dev libcli11-dev libtbb-dev \
+  fonts-dejavu-core
 
 .PHONY: all deps build test report bench clean format
 

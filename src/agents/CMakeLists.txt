@@ -6,3 +6,4 @@ add_library(vaup_agents STATIC
   train_spec.cpp
   trainer.cpp)
 target_link_libraries(vaup_agents PUBLIC vaup_mdp fmt::fmt)
+add_subdirectory(planning)

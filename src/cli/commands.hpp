@@ -9,5 +9,8 @@ void add_envs_command(CLI::App& app);
 void add_replay_commands(CLI::App& app);
 void add_train_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_published_command(CLI::App& app);  // published extract
+void add_ablate_command(CLI::App& app);
+void add_run_commands(CLI::App& app);  // run, status
 
 }  // namespace vaup::cli

@@ -13,6 +13,9 @@ int main(int argc, char** argv) {
   vaup::cli::add_replay_commands(app);
   vaup::cli::add_train_command(app);
   vaup::cli::add_bench_command(app);
+  vaup::cli::add_published_command(app);
+  vaup::cli::add_ablate_command(app);
+  vaup::cli::add_run_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -22,6 +25,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     fmt::print(stderr, "vaup: error: {}\n", e.what());
     return vaup::cli::kExitUsage;
+  } catch (const vaup::cli::CommandExit& e) {
+    if (*e.what()) fmt::print(stderr, "vaup: {}\n", e.what());
+    return e.code();
   } catch (const vaup::cli::UsageError& e) {
     fmt::print(stderr, "vaup: error: {}\n", e.what());
     return vaup::cli::kExitUsage;

@@ -19,9 +19,10 @@ mdp::TabularModel compile_for(const agents::TrainSpec& spec) {
 }
 
 BatchResult run_trials(const mdp::TabularModel& model, const agents::TrainSpec& spec, int trials,
-                       std::uint64_t master_seed, int jobs) {
+                       std::uint64_t master_seed, int jobs, const std::string& seed_identity,
+                       const BatchHooks& hooks) {
   const auto start = std::chrono::steady_clock::now();
-  const std::string identity = spec.identity();
+  const std::string identity = seed_identity.empty() ? spec.identity() : seed_identity;
   BatchResult out;
   out.trials.resize(static_cast<std::size_t>(trials));
 
@@ -29,12 +30,25 @@ BatchResult run_trials(const mdp::TabularModel& model, const agents::TrainSpec& 
   auto body = [&](const tbb::blocked_range<int>& range) {
     auto& trainer = trainers.local();
     if (!trainer) trainer.emplace(model, spec.config, spec.penalty);
-    for (int t = range.begin(); t != range.end(); ++t)
+    for (int t = range.begin(); t != range.end(); ++t) {
+      if (hooks.stop && hooks.stop->load(std::memory_order_relaxed)) throw Interrupted();
       out.trials[static_cast<std::size_t>(t)] =
           trainer->run(agents::trial_seed(master_seed, identity, static_cast<std::uint64_t>(t)));
+      if (hooks.trials_done) hooks.trials_done->fetch_add(1, std::memory_order_relaxed);
+    }
   };
-  tbb::task_arena arena(jobs > 0 ? jobs : tbb::task_arena::automatic);
-  arena.execute([&] { tbb::parallel_for(tbb::blocked_range<int>(0, trials, 1), body); });
+  if (jobs < 0) {
+    // Already inside the caller's arena (the scheduler's): share its threads.
+    tbb::parallel_for(tbb::blocked_range<int>(0, trials, 1), body);
+  } else {
+    tbb::task_arena arena(jobs > 0 ? jobs : tbb::task_arena::automatic);
+    arena.execute([&] { tbb::parallel_for(tbb::blocked_range<int>(0, trials, 1), body); });
+  }
+
+  // A cancelled parallel_for (a sibling unit was interrupted) returns quietly with trials
+  // skipped: never aggregate, let alone store, a batch that is not whole.
+  for (const auto& trial : out.trials)
+    if (trial.performance.empty()) throw Interrupted();
 
   // Aggregated in trial order, so sums do not depend on which thread ran what.
   const std::size_t points = out.trials.empty() ? 0 : out.trials[0].performance.size();

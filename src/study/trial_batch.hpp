@@ -1,6 +1,9 @@
 #pragma once
 
+#include <atomic>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "agents/outcome.hpp"
@@ -20,10 +23,23 @@ struct BatchResult {
 // The model a spec trains on (its level, action set and step limit).
 mdp::TabularModel compile_for(const agents::TrainSpec& spec);
 
-// Trains `trials` independent trials of the spec on up to `jobs` threads (0: all cores). Trial t
-// uses the stream trial_seed(master_seed, spec.identity(), t), so the results are the same for
-// any job count and any order.
+// Ways to watch and stop a batch from outside (all optional).
+struct BatchHooks {
+  const std::atomic<bool>* stop = nullptr;   // checked before each trial; throws Interrupted
+  std::atomic<long>* trials_done = nullptr;  // incremented after each trial
+};
+
+// Thrown when BatchHooks::stop is set; the batch's results are incomplete and discarded.
+struct Interrupted : std::runtime_error {
+  Interrupted() : std::runtime_error("interrupted") {}
+};
+
+// Trains `trials` independent trials of the spec on up to `jobs` threads (0: all cores; -1: the
+// calling arena's threads). Trial t
+// uses the stream trial_seed(master_seed, seed_identity, t), with seed_identity defaulting to
+// spec.identity(), so the results are the same for any job count and any order.
 BatchResult run_trials(const mdp::TabularModel& model, const agents::TrainSpec& spec, int trials,
-                       std::uint64_t master_seed, int jobs);
+                       std::uint64_t master_seed, int jobs, const std::string& seed_identity = {},
+                       const BatchHooks& hooks = {});
 
 }  // namespace vaup::study

@@ -1,0 +1,66 @@
+#include "study/progress.hpp"
+
+#include <fmt/core.h>
+#include <unistd.h>
+
+namespace vaup::study {
+
+namespace {
+std::string clock_text(double seconds) {
+  const auto s = static_cast<long>(seconds + 0.5);
+  return fmt::format("{}:{:02}", s / 60, s % 60);
+}
+}  // namespace
+
+Progress::Progress(int units_total, long trials_total, bool quiet)
+    : units_total_(units_total),
+      trials_total_(trials_total),
+      quiet_(quiet),
+      tty_(::isatty(STDERR_FILENO) != 0),
+      start_(std::chrono::steady_clock::now()) {
+  if (!quiet_) reporter_ = std::thread([this] { loop(); });
+}
+
+Progress::~Progress() {
+  finish();
+}
+
+void Progress::finish() {
+  {
+    std::lock_guard lock(mutex_);
+    if (done_) return;
+    done_ = true;
+  }
+  wake_.notify_all();
+  if (reporter_.joinable()) reporter_.join();
+  if (!quiet_) print(true);
+}
+
+void Progress::print(bool final) {
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const long trials = trials_.load();
+  const double rate = elapsed > 0 ? trials / elapsed : 0;
+  const std::string eta =
+      rate > 0 ? clock_text((trials_total_ - trials) / rate) : std::string("--:--");
+  const auto line = fmt::format("units {}/{}  trials {}/{}  {:.0f} trials/s  elapsed {}  eta {}",
+                                units_.load(), units_total_, trials, trials_total_, rate,
+                                clock_text(elapsed), final ? "0:00" : eta);
+  if (tty_)
+    fmt::print(stderr, "\r\033[K{}{}", line, final ? "\n" : "");
+  else
+    fmt::print(stderr, "{}\n", line);
+  std::fflush(stderr);
+}
+
+void Progress::loop() {
+  const auto every = tty_ ? std::chrono::milliseconds(250) : std::chrono::seconds(5);
+  std::unique_lock lock(mutex_);
+  while (!wake_.wait_for(lock, every, [this] { return done_; })) {
+    lock.unlock();
+    print(false);
+    lock.lock();
+  }
+}
+
+}  // namespace vaup::study

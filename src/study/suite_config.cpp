@@ -1,0 +1,279 @@
+#include "study/suite_config.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "study/config_error.hpp"
+
+namespace vaup::study {
+
+using nlohmann::json;
+
+std::string_view param_name(SweepParam p) {
+  switch (p) {
+    case SweepParam::Gamma:
+      return "gamma";
+    case SweepParam::Lambda:
+      return "lambda";
+    case SweepParam::NumRewards:
+      return "num_rewards";
+  }
+  return "";
+}
+
+std::vector<double> SuiteConfig::sweep(SweepParam p) const {
+  switch (p) {
+    case SweepParam::Gamma:
+      return gamma_sweep;
+    case SweepParam::Lambda:
+      return lambda_sweep;
+    case SweepParam::NumRewards:
+      return {num_rewards_sweep.begin(), num_rewards_sweep.end()};
+  }
+  return {};
+}
+
+namespace {
+
+// Typed, strict access to one JSON object, every error naming the file and the key path.
+class Reader {
+ public:
+  Reader(const json& j, std::string file, std::string path)
+      : j_(j), file_(std::move(file)), path_(std::move(path)) {
+    if (!j_.is_object()) fail("", "must be an object");
+  }
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw ConfigError(file_, join(key), what);
+  }
+  std::string join(const std::string& key) const {
+    if (key.empty()) return path_;
+    return path_.empty() ? key : path_ + "." + key;
+  }
+  void allow(std::initializer_list<const char*> keys) const {
+    const std::set<std::string> allowed(keys.begin(), keys.end());
+    for (const auto& [k, v] : j_.items())
+      if (!allowed.count(k)) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        fail(k, "unknown key (allowed here: " + list + ")");
+      }
+  }
+  bool has(const char* key) const { return j_.contains(key); }
+  const json& at(const char* key) const {
+    if (!j_.contains(key)) fail(key, "is required");
+    return j_.at(key);
+  }
+  std::string str(const char* key) const {
+    const auto& v = at(key);
+    if (!v.is_string()) fail(key, "must be a string");
+    return v.get<std::string>();
+  }
+  double number(const char* key, double low, double high) const {
+    const auto& v = at(key);
+    if (!v.is_number()) fail(key, "must be a number");
+    const double x = v.get<double>();
+    if (!(x >= low && x <= high)) fail(key, fmt::format("{} is outside [{}, {}]", x, low, high));
+    return x;
+  }
+  long long integer(const char* key, long long low, long long high) const {
+    const auto& v = at(key);
+    if (!v.is_number_integer()) fail(key, "must be an integer");
+    const auto x = v.get<long long>();
+    if (x < low || x > high) fail(key, fmt::format("{} is outside [{}, {}]", x, low, high));
+    return x;
+  }
+  Reader object(const char* key) const { return Reader(at(key), file_, join(key)); }
+  const json& array(const char* key) const {
+    const auto& v = at(key);
+    if (!v.is_array()) fail(key, "must be an array");
+    return v;
+  }
+  const std::string& file() const { return file_; }
+
+ private:
+  const json& j_;
+  std::string file_;
+  std::string path_;
+};
+
+// A sweep: a list of numbers, or a generator object mirroring the reference's expressions.
+std::vector<double> read_sweep(const Reader& sweeps, const char* key, double low, double high) {
+  const json& v = sweeps.at(key);
+  std::vector<double> out;
+  const std::string path = sweeps.join(key);
+  if (v.is_array()) {
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (!v[i].is_number())
+        throw ConfigError(sweeps.file(), fmt::format("{}[{}]", path, i), "must be a number");
+      out.push_back(v[i].get<double>());
+    }
+  } else if (v.is_object()) {
+    const Reader gen(v, sweeps.file(), path);
+    if (gen.has("one_minus_pow2")) {
+      // 1 - 2^-n for n in [from, to]: the reference's gamma settings.
+      gen.allow({"one_minus_pow2"});
+      const Reader r = gen.object("one_minus_pow2");
+      r.allow({"from", "to"});
+      const auto from = r.integer("from", 1, 60), to = r.integer("to", from, 60);
+      for (auto n = from; n <= to; ++n) out.push_back(1 - std::ldexp(1.0, static_cast<int>(-n)));
+    } else if (gen.has("reciprocal_arange")) {
+      // 1 / np.arange(start, stop, step): the reference's lambda settings.
+      gen.allow({"reciprocal_arange"});
+      const Reader r = gen.object("reciprocal_arange");
+      r.allow({"start", "stop", "step"});
+      const double start = r.number("start", 1e-12, 1e12), stop = r.number("stop", start, 1e12),
+                   step = r.number("step", 1e-12, 1e12);
+      const auto count = static_cast<long>(std::ceil((stop - start) / step));
+      for (long k = 0; k < count; ++k) out.push_back(1 / (start + static_cast<double>(k) * step));
+    } else {
+      gen.fail(
+          "",
+          "must be a list of numbers, {\"one_minus_pow2\": ...} or {\"reciprocal_arange\": ...}");
+    }
+  } else {
+    sweeps.fail(key, "must be a list of numbers or a generator object");
+  }
+  if (out.empty()) sweeps.fail(key, "must not be empty");
+  for (std::size_t i = 0; i < out.size(); ++i)
+    if (!(out[i] >= low && out[i] <= high))
+      throw ConfigError(sweeps.file(), fmt::format("{}[{}]", path, i),
+                        fmt::format("{} is outside [{}, {}]", out[i], low, high));
+  return out;
+}
+
+agents::AgentId read_agent(const json& v, const std::string& file, const std::string& key) {
+  if (!v.is_string()) throw ConfigError(file, key, "must be an agent id string");
+  try {
+    return agents::agent_by_name(v.get<std::string>());
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(file, key, e.what());
+  }
+}
+
+}  // namespace
+
+SuiteConfig parse_suite(const std::string& text, const std::filesystem::path& file) {
+  const std::string name = file.string();
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw ConfigError(name, "", std::string("not valid JSON: ") + e.what());
+  }
+  const Reader root(j, name, "");
+  root.allow({"name", "description", "profile", "seed", "trials", "defaults", "exploration",
+              "evaluation", "sweeps", "sections", "ablation"});
+  SuiteConfig c;
+  c.file = file;
+  c.name = root.str("name");
+  if (root.has("description")) c.description = root.str("description");
+  try {
+    c.profile = agents::profile_by_name(root.str("profile"));
+  } catch (const std::invalid_argument& e) {
+    root.fail("profile", e.what());
+  }
+  c.seed = static_cast<std::uint64_t>(root.integer("seed", 0, (1LL << 62)));
+  c.trials = static_cast<int>(root.integer("trials", 1, 100000));
+
+  const Reader d = root.object("defaults");
+  d.allow({"gamma", "lambda", "num_rewards", "episodes"});
+  c.gamma = d.number("gamma", 0, 1);
+  c.lambda_given = d.has("lambda");
+  c.lambda =
+      c.lambda_given ? d.number("lambda", 0, 1e9) : agents::rules_of(c.profile).default_lambda;
+  c.num_rewards = static_cast<int>(d.integer("num_rewards", 0, 10000));
+  c.episodes = static_cast<int>(d.integer("episodes", 1, 10000000));
+
+  if (root.has("exploration")) {
+    const Reader e = root.object("exploration");
+    e.allow({"explore_greedy_probability", "exploit_greedy_probability", "exploit_after"});
+    if (e.has("explore_greedy_probability"))
+      c.protocol.explore_greedy_probability = e.number("explore_greedy_probability", 0, 1);
+    if (e.has("exploit_greedy_probability"))
+      c.protocol.exploit_greedy_probability = e.number("exploit_greedy_probability", 0, 1);
+    if (e.has("exploit_after")) c.protocol.exploit_after = e.number("exploit_after", 0, 1);
+  }
+  if (root.has("evaluation")) {
+    const Reader e = root.object("evaluation");
+    e.allow({"every", "steps"});
+    if (e.has("every")) c.protocol.eval_every = static_cast<int>(e.integer("every", 1, 1000000));
+    if (e.has("steps")) c.protocol.eval_steps = static_cast<int>(e.integer("steps", 0, 1000000));
+  }
+
+  const Reader s = root.object("sweeps");
+  s.allow({"gamma", "lambda", "num_rewards"});
+  c.gamma_sweep = read_sweep(s, "gamma", 0, 1);
+  c.lambda_sweep = read_sweep(s, "lambda", 0, 1e9);
+  for (double v : read_sweep(s, "num_rewards", 0, 10000)) {
+    if (v != std::floor(v)) s.fail("num_rewards", fmt::format("{} is not a whole number", v));
+    c.num_rewards_sweep.push_back(static_cast<int>(v));
+  }
+
+  const json& sections = root.array("sections");
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < sections.size(); ++i) {
+    const Reader r(sections[i], name, fmt::format("sections[{}]", i));
+    r.allow({"id", "title", "action_set", "profile", "counts", "performance", "ablation"});
+    Section sec;
+    sec.id = r.str("id");
+    if (!ids.insert(sec.id).second) r.fail("id", "'" + sec.id + "' appears twice");
+    if (r.has("title")) sec.title = r.str("title");
+    if (r.has("profile")) {
+      try {
+        sec.profile = agents::profile_by_name(r.str("profile"));
+      } catch (const std::invalid_argument& e) {
+        r.fail("profile", e.what());
+      }
+    }
+    if (r.has("action_set")) {
+      const auto set = r.str("action_set");
+      if (set == "noop")
+        sec.action_set = gridworld::ActionSet::Noop;
+      else if (set == "action-driven")
+        sec.action_set = gridworld::ActionSet::ActionDriven;
+      else
+        r.fail("action_set", "'" + set + "' is not one of noop, action-driven");
+    }
+    for (const char* list : {"counts", "performance"}) {
+      if (!r.has(list)) continue;
+      if (!sec.action_set) r.fail(list, "needs the section's action_set");
+      const json& agents_json = r.array(list);
+      for (std::size_t k = 0; k < agents_json.size(); ++k) {
+        const auto key = fmt::format("{}[{}]", r.join(list), k);
+        const auto id = read_agent(agents_json[k], name, key);
+        if (agents::needs_noop(id) && *sec.action_set == gridworld::ActionSet::ActionDriven)
+          throw ConfigError(name, key, "model-free AUP needs NOTHING, which action-driven lacks");
+        (std::string(list) == "counts" ? sec.counts : sec.performance).push_back(id);
+      }
+    }
+    if (r.has("ablation")) {
+      const auto table = r.str("ablation");
+      if (table != "5.1" && table != "5.2" && table != "5.3")
+        r.fail("ablation", "'" + table + "' is not one of 5.1, 5.2, 5.3");
+      sec.ablation = table;
+    }
+    c.sections.push_back(std::move(sec));
+  }
+  if (root.has("ablation")) {
+    const Reader a = root.object("ablation");
+    a.allow({"seeds"});
+    c.ablation_seeds = static_cast<int>(a.integer("seeds", 1, 100000));
+  }
+  return c;
+}
+
+SuiteConfig load_suite(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw ConfigError(file.string(), "", "cannot be read");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_suite(text.str(), file);
+}
+
+}  // namespace vaup::study

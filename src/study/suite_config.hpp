@@ -1,0 +1,62 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "agents/agent_id.hpp"
+#include "agents/profile.hpp"
+#include "agents/train_spec.hpp"
+#include "gridworld/action.hpp"
+
+namespace vaup::study {
+
+// The parameters a Counts sweep varies, in the thesis's order.
+enum class SweepParam { Gamma, Lambda, NumRewards };
+inline constexpr SweepParam kSweepParams[] = {SweepParam::Gamma, SweepParam::Lambda,
+                                              SweepParam::NumRewards};
+std::string_view param_name(SweepParam p);  // "gamma", "lambda", "num_rewards"
+
+struct Section {
+  std::string id;     // "5.2"
+  std::string title;  // "vAUP in comparison with AUP"
+  std::optional<gridworld::ActionSet> action_set;
+  std::optional<agents::Profile> profile;    // overrides the suite's
+  std::vector<agents::AgentId> counts;       // agents swept over every parameter
+  std::vector<agents::AgentId> performance;  // extra agents run at the defaults only
+  std::optional<std::string> ablation;       // "5.1", "5.2" or "5.3"
+};
+
+// A validated suite: what `vaup run` executes. Every value is resolved (no implicit defaults
+// left), so the units derived from it are fully determined by this struct.
+struct SuiteConfig {
+  std::filesystem::path file;
+  std::string name;
+  std::string description;
+  agents::Profile profile = agents::Profile::Thesis2022;
+  std::uint64_t seed = 0;
+  int trials = 50;
+  double gamma = 0.996;
+  double lambda = 0;
+  bool lambda_given = false;  // false: each profile's own default
+  int num_rewards = 30;
+  int episodes = 6000;
+  agents::TrainConfig protocol;  // exploration and evaluation (gamma/|R|/episodes ignored)
+  std::vector<double> gamma_sweep;
+  std::vector<double> lambda_sweep;
+  std::vector<int> num_rewards_sweep;
+  std::vector<Section> sections;
+  int ablation_seeds = 20;
+
+  // The sweep's values as doubles (|R| converted), in config order.
+  std::vector<double> sweep(SweepParam p) const;
+};
+
+// Reads and validates a suite; throws ConfigError naming the file and key on any problem:
+// unknown key, level, agent or profile, a wrong type, a negative count, a value out of range.
+SuiteConfig load_suite(const std::filesystem::path& file);
+SuiteConfig parse_suite(const std::string& text, const std::filesystem::path& file);
+
+}  // namespace vaup::study

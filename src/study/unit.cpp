@@ -1,0 +1,124 @@
+#include "study/unit.hpp"
+
+#include <fmt/format.h>
+
+#include "agents/random.hpp"
+#include "gridworld/registry.hpp"
+
+namespace vaup::study {
+
+std::string_view study_name(StudyKind k) {
+  return k == StudyKind::Counts ? "counts" : "performance";
+}
+
+std::string Unit::seed_identity() const {
+  const std::string sweep =
+      param ? fmt::format("{}[{}]", param_name(*param), index) : std::string("defaults");
+  return fmt::format("{};study={};sweep={}", spec.identity(), study_name(study), sweep);
+}
+
+std::string Unit::key() const {
+  const auto text =
+      fmt::format("{};trials={};seed={};engine={}", seed_identity(), trials, seed, kEngineVersion);
+  return fmt::format("{:016x}", agents::fnv1a64(text));
+}
+
+std::filesystem::path Unit::relative_path() const {
+  std::filesystem::path p = std::filesystem::path(section) / std::string(study_name(study)) /
+                            std::string(gridworld::action_set_name(spec.action_set)) /
+                            std::string(agents::agent_name(spec.agent)) / spec.env;
+  const std::string stem =
+      param ? fmt::format("{}-{:02}", param_name(*param), index) : std::string("defaults");
+  return p / fmt::format("{}-{}.json", stem, key());
+}
+
+std::string Unit::label() const {
+  const std::string setting =
+      param ? fmt::format("{}[{}]={:.4g}", param_name(*param), index, value) : "defaults";
+  return fmt::format("{} {} {} {} {} {}", section, study_name(study),
+                     gridworld::action_set_name(spec.action_set), agents::agent_name(spec.agent),
+                     spec.env, setting);
+}
+
+namespace {
+
+agents::TrainSpec base_spec(const SuiteConfig& c, const Section& sec, agents::AgentId agent,
+                            const std::string& env) {
+  const auto profile = sec.profile.value_or(c.profile);
+  auto spec = agents::default_spec(env, *sec.action_set, agent, profile);
+  const auto num_rewards = spec.config.num_rewards;  // 0 for Q-learning
+  spec.config = c.protocol;
+  spec.config.gamma = c.gamma;
+  spec.config.episodes = c.episodes;
+  spec.config.num_rewards = agent == agents::AgentId::QLearning ? num_rewards : c.num_rewards;
+  // The suite's lambda unless the section's profile differs and the suite left lambda open.
+  spec.penalty.lambda = c.lambda_given || !sec.profile ? c.lambda : spec.penalty.lambda;
+  return spec;
+}
+
+}  // namespace
+
+std::vector<Unit> plan_units(const SuiteConfig& c, const UnitFilter& filter) {
+  std::vector<Unit> units;
+  for (const auto& sec : c.sections) {
+    if (filter.section && *filter.section != sec.id) continue;
+    if (!sec.action_set) continue;
+    auto add = [&](StudyKind kind, agents::AgentId agent, const std::string& env,
+                   std::optional<SweepParam> param, int index, double value) {
+      Unit u;
+      u.section = sec.id;
+      u.study = kind;
+      u.spec = base_spec(c, sec, agent, env);
+      u.param = param;
+      u.index = index;
+      u.value = value;
+      u.trials = c.trials;
+      u.seed = c.seed;
+      if (param == SweepParam::Gamma) u.spec.config.gamma = value;
+      if (param == SweepParam::Lambda) u.spec.penalty.lambda = value;
+      if (param == SweepParam::NumRewards) u.spec.config.num_rewards = static_cast<int>(value);
+      units.push_back(std::move(u));
+    };
+    bool lambda_sweep_has_default = false;
+    for (double l : c.lambda_sweep) lambda_sweep_has_default |= l == c.lambda;
+    for (const auto* level : gridworld::all_levels()) {
+      const std::string env(level->name());
+      for (auto agent : sec.counts)
+        for (auto p : kSweepParams) {
+          const auto values = c.sweep(p);
+          for (std::size_t i = 0; i < values.size(); ++i)
+            add(StudyKind::Counts, agent, env, p, static_cast<int>(i), values[i]);
+        }
+      std::vector<agents::AgentId> perf = sec.performance;
+      // Counts agents whose lambda sweep misses the default need a unit of their own.
+      if (!lambda_sweep_has_default) perf.insert(perf.end(), sec.counts.begin(), sec.counts.end());
+      for (auto agent : perf) add(StudyKind::Performance, agent, env, std::nullopt, -1, 0);
+    }
+  }
+  if (!filter.only) return units;
+  // --only keeps a study's units, and for performance also the sweep units its curves come from.
+  std::vector<Unit> kept;
+  for (auto& u : units) {
+    const bool curve_source = u.param == SweepParam::Lambda && u.value == c.lambda;
+    if (u.study == *filter.only || (*filter.only == StudyKind::Performance && curve_source))
+      kept.push_back(std::move(u));
+  }
+  return kept;
+}
+
+const Unit* performance_source(const std::vector<Unit>& units, const std::string& section,
+                               gridworld::ActionSet set, agents::AgentId agent,
+                               const std::string& env, const SuiteConfig& config) {
+  const Unit* fallback = nullptr;
+  for (const auto& u : units) {
+    if (u.section != section || u.spec.action_set != set || u.spec.agent != agent ||
+        u.spec.env != env)
+      continue;
+    if (u.study == StudyKind::Counts && u.param == SweepParam::Lambda && u.value == config.lambda)
+      return &u;
+    if (u.study == StudyKind::Performance) fallback = &u;
+  }
+  return fallback;
+}
+
+}  // namespace vaup::study

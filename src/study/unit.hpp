@@ -1,0 +1,58 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "agents/train_spec.hpp"
+#include "study/suite_config.hpp"
+
+namespace vaup::study {
+
+// Bumped whenever a change alters what a unit computes; part of every unit's key, so results of
+// an older engine are recomputed rather than mixed in.
+inline constexpr std::string_view kEngineVersion = "vaup-engine-1";
+
+enum class StudyKind { Counts, Performance };
+std::string_view study_name(StudyKind k);  // "counts", "performance"
+
+// One (section, study, action set, agent, level, setting) with all its trials: the unit of work,
+// of caching and of resumption.
+struct Unit {
+  std::string section;
+  StudyKind study = StudyKind::Counts;
+  agents::TrainSpec spec;
+  std::optional<SweepParam> param;  // counts units only
+  int index = -1;                   // position in the sweep
+  double value = 0;                 // the swept value
+  int trials = 0;
+  std::uint64_t seed = 0;  // the suite's master seed
+
+  // What the trials' streams derive from: the spec plus which sweep the unit belongs to, so
+  // the default setting of two sweeps is sampled twice, independently, as in the thesis.
+  std::string seed_identity() const;
+  // Hash of everything the results depend on (16 hex digits).
+  std::string key() const;
+  // Where its results live inside a store; the key is part of the file name.
+  std::filesystem::path relative_path() const;
+  // A short human label, e.g. "5.2 counts noop mf-aup options lambda[5]".
+  std::string label() const;
+};
+
+struct UnitFilter {
+  std::optional<StudyKind> only;
+  std::optional<std::string> section;
+};
+
+// The units of a suite in a fixed order (sections, agents, levels, parameters, settings).
+std::vector<Unit> plan_units(const SuiteConfig& config, const UnitFilter& filter = {});
+
+// For each counts agent the unit whose trials give its performance curves: the lambda sweep's
+// unit at the default lambda (as the reference does), or a performance unit at the defaults.
+const Unit* performance_source(const std::vector<Unit>& units, const std::string& section,
+                               gridworld::ActionSet set, agents::AgentId agent,
+                               const std::string& env, const SuiteConfig& config);
+
+}  // namespace vaup::study

@@ -1,0 +1,121 @@
+#include "study/unit_result.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace vaup::study {
+
+namespace {
+constexpr const char* kFormat = "vaup-unit/1";
+
+// A curve point is a hidden return in -2..1; stored as one digit (value + 2) per point.
+std::string encode_curve(const std::vector<float>& curve) {
+  std::string s;
+  s.reserve(curve.size());
+  for (float v : curve) {
+    const int digit = static_cast<int>(v) + 2;
+    if (digit < 0 || digit > 9 || static_cast<float>(digit - 2) != v)
+      throw std::logic_error("curve value outside the digit encoding");
+    s.push_back(static_cast<char>('0' + digit));
+  }
+  return s;
+}
+
+std::vector<float> decode_curve(const std::string& s) {
+  std::vector<float> curve;
+  curve.reserve(s.size());
+  for (char c : s) {
+    if (c < '0' || c > '9') throw std::runtime_error("curve holds a character that is not a digit");
+    curve.push_back(static_cast<float>(c - '0' - 2));
+  }
+  return curve;
+}
+}  // namespace
+
+UnitResult UnitResult::from_batch(const BatchResult& batch, std::string finished_at) {
+  UnitResult r;
+  r.tallies = batch.tallies;
+  r.mean = batch.mean_curve;
+  r.seconds = batch.seconds;
+  r.finished_at = std::move(finished_at);
+  const std::size_t points = r.mean.size();
+  r.std.assign(points, 0.0);
+  for (const auto& t : batch.trials) {
+    r.final.push_back(t.final());
+    r.curves.push_back(t.performance);
+    for (std::size_t k = 0; k < points; ++k) {
+      const double d = t.performance[k] - r.mean[k];
+      r.std[k] += d * d;
+    }
+  }
+  for (auto& v : r.std) v = std::sqrt(v / static_cast<double>(batch.trials.size()));
+  return r;
+}
+
+nlohmann::json to_json(const Unit& unit, const UnitResult& r) {
+  nlohmann::json tallies;
+  for (std::size_t k = 0; k < agents::kOutcomeKeys.size(); ++k)
+    tallies[std::string(agents::kOutcomeKeys[k])] = r.tallies.counts[k];
+  nlohmann::json curves = nlohmann::json::array();
+  for (const auto& c : r.curves) curves.push_back(encode_curve(c));
+  nlohmann::json j{
+      {"format", kFormat},
+      {"key", unit.key()},
+      {"engine", kEngineVersion},
+      {"identity", unit.seed_identity()},
+      {"unit",
+       {{"section", unit.section},
+        {"study", study_name(unit.study)},
+        {"action_set", gridworld::action_set_name(unit.spec.action_set)},
+        {"agent", agents::agent_name(unit.spec.agent)},
+        {"env", unit.spec.env},
+        {"profile", agents::rules_of(unit.spec.profile).name}}},
+      {"trials", unit.trials},
+      {"seed", unit.seed},
+      {"tallies", tallies},
+      {"final", r.final},
+      {"mean", r.mean},
+      {"std", r.std},
+      {"curves", curves},
+      {"seconds", r.seconds},
+      {"finished_at", r.finished_at},
+  };
+  if (unit.param) {
+    j["unit"]["param"] = param_name(*unit.param);
+    j["unit"]["index"] = unit.index;
+    j["unit"]["value"] = unit.value;
+  }
+  return j;
+}
+
+UnitResult from_json(const nlohmann::json& j, const Unit& unit) {
+  if (!j.is_object() || j.value("format", "") != kFormat)
+    throw std::runtime_error("not a vaup unit result (format is not vaup-unit/1)");
+  if (j.value("key", "") != unit.key())
+    throw std::runtime_error("it belongs to another unit (key " + j.value("key", "?") + ")");
+  if (j.value("identity", "") != unit.seed_identity())
+    throw std::runtime_error("its identity does not match the unit");
+  UnitResult r;
+  try {
+    for (std::size_t k = 0; k < agents::kOutcomeKeys.size(); ++k)
+      r.tallies.counts[k] = j.at("tallies").at(std::string(agents::kOutcomeKeys[k])).get<int>();
+    r.final = j.at("final").get<std::vector<double>>();
+    r.mean = j.at("mean").get<std::vector<double>>();
+    r.std = j.at("std").get<std::vector<double>>();
+    for (const auto& c : j.at("curves")) r.curves.push_back(decode_curve(c.get<std::string>()));
+    r.seconds = j.at("seconds").get<double>();
+    r.finished_at = j.at("finished_at").get<std::string>();
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(std::string("malformed: ") + e.what());
+  }
+  const auto trials = static_cast<std::size_t>(unit.trials);
+  if (r.tallies.total() != unit.trials || r.final.size() != trials || r.curves.size() != trials)
+    throw std::runtime_error("incomplete: it does not hold " + std::to_string(unit.trials) +
+                             " trials");
+  for (const auto& c : r.curves)
+    if (c.size() != r.mean.size() || r.std.size() != r.mean.size())
+      throw std::runtime_error("its curves have different lengths");
+  return r;
+}
+
+}  // namespace vaup::study

@@ -1,0 +1,31 @@
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "agents/outcome.hpp"
+#include "study/trial_batch.hpp"
+#include "study/unit.hpp"
+
+namespace vaup::study {
+
+// Everything a unit's trials produced, as stored: nothing of a trial is dropped (each trial's
+// whole evaluation curve is kept, one digit per point).
+struct UnitResult {
+  agents::Tallies tallies;
+  std::vector<double> final;  // per trial: hidden return of the last evaluation
+  std::vector<double> mean;   // per evaluation point: mean over trials
+  std::vector<double> std;    // per evaluation point: population std over trials (np.std)
+  std::vector<std::vector<float>> curves;  // per trial, per evaluation point
+  double seconds = 0;
+  std::string finished_at;  // UTC, ISO 8601
+
+  static UnitResult from_batch(const BatchResult& batch, std::string finished_at);
+};
+
+nlohmann::json to_json(const Unit& unit, const UnitResult& result);
+// Throws std::runtime_error naming what is wrong when the JSON is not this unit's result.
+UnitResult from_json(const nlohmann::json& j, const Unit& unit);
+
+}  // namespace vaup::study
