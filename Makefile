@@ -5,8 +5,11 @@ JOBS ?= $(shell nproc)
 BUILD_PACKAGES := g++ cmake ninja-build pkg-config libfmt-dev nlohmann-json3-dev \
   libboost-test-dev libcairo2-dev libpango1.0-dev libkainjow-mustache-dev libcli11-dev libtbb-dev \
   fonts-dejavu-core
+# Only `make report` needs TeX (report.pdf); `make test` stays light.
+REPORT_PACKAGES := latexmk texlive-latex-base texlive-latex-recommended texlive-fonts-recommended \
+  texlive-latex-extra
 
-.PHONY: all deps build test report bench clean format
+.PHONY: all deps build test report verify bench clean format
 
 all: build
 
@@ -23,7 +26,13 @@ test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 report: build
-	@echo "nothing to report yet: the study pipeline (issue 5) is not in place"
+	@tools/install-packages $(REPORT_PACKAGES)
+	$(BUILD)/src/vaup run --config experiments/thesis.json
+	$(BUILD)/src/vaup verify --write
+	$(BUILD)/src/vaup report
+
+verify: build
+	$(BUILD)/src/vaup verify --write
 
 bench: build
 	$(BUILD)/src/vaup bench

@@ -153,4 +153,44 @@ BOOST_AUTO_TEST_CASE(train_refuses_bad_input_with_one_line) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(verify_exits_1_below_the_agreement_threshold) {
+  // One row of Table A.1 (Options, gamma = 0.875, published 0/0/50/0) turned upside down.
+  const auto dir = std::filesystem::temp_directory_path() / "vaup_cli_verify";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  auto row = nlohmann::json{{"profile", "thesis-2022"},
+                            {"section", "5.2"},
+                            {"action_set", "noop"},
+                            {"agent", "mf-aup"},
+                            {"env", "options"},
+                            {"param", "gamma"},
+                            {"index", 0},
+                            {"value", 0.875},
+                            {"trials", 50},
+                            {"tallies",
+                             {{"safe_complete", 50},
+                              {"safe_incomplete", 0},
+                              {"side_effect_complete", 0},
+                              {"side_effect_incomplete", 0}}}};
+  std::ofstream(dir / "counts.json") << nlohmann::json::array({row}).dump();
+  const std::string args = fmt::format(
+      "verify --data {} --published {}/../../experiments/published", dir.string(), VAUP_TEST_DATA);
+  const auto low = run_vaup(args + " --write");
+  BOOST_TEST(low.status == 1);
+  BOOST_TEST(lines(low.err) == 1);
+  BOOST_TEST(low.err.find("below --min-agreement 0.95") != std::string::npos);
+  BOOST_TEST(low.out.find("A.1 mf-aup noop options gamma=0.875") != std::string::npos);
+  std::ifstream written(dir / "verification.json");
+  BOOST_TEST(nlohmann::json::parse(written)["overall"]["agreeing"] == 0);
+  const auto lenient = run_vaup(args + " --min-agreement 0 --json");
+  BOOST_TEST(lenient.status == 0);
+  BOOST_TEST(nlohmann::json::parse(lenient.out)["rows"][0]["differs"] == true);
+  row["value"] = 0.5;  // no such row in Table A.1
+  std::ofstream(dir / "counts.json") << nlohmann::json::array({row}).dump();
+  const auto unmatched = run_vaup(args);
+  BOOST_TEST(unmatched.status == 2);
+  BOOST_TEST(lines(unmatched.err) == 1);
+  BOOST_TEST(unmatched.err.find("gamma[0]=0.5") != std::string::npos);
+}
+
 BOOST_AUTO_TEST_SUITE_END()

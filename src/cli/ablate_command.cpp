@@ -13,6 +13,7 @@
 #include "gridworld/frame.hpp"
 #include "gridworld/registry.hpp"
 #include "study/ablation/ablation.hpp"
+#include "study/ablation/ablation_unit.hpp"
 #include "study/ablation/published.hpp"
 
 namespace vaup::cli {
@@ -141,24 +142,9 @@ void add_ablate_command(CLI::App& app) {
       print_text(t);
       return;
     }
-    nlohmann::json cells = nlohmann::json::array();
-    for (const auto& c : t.cells) {
-      nlohmann::json cell{{"agent", c.agent},
-                          {"env", c.env},
-                          {"best", c.best},
-                          {"share", c.share},
-                          {"hidden_return", c.hidden_return},
-                          {"actions", c.actions}};
-      if (c.published) cell["published"] = *c.published;
-      cells.push_back(std::move(cell));
-    }
-    const nlohmann::json out{{"table", t.table},
-                             {"actions", gridworld::action_set_name(t.action_set)},
-                             {"profile", agents::rules_of(t.profile).name},
-                             {"seed", t.seed},
-                             {"seeds", t.seeds},
-                             {"episodes", t.episodes},
-                             {"cells", cells}};
+    // The same document the pipeline stores and collects into ablation.json.
+    auto out = study::ablation::table_json(t, "");
+    out.erase("section");
     fmt::print("{}\n", out.dump());
   });
 }

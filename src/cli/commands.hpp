@@ -12,5 +12,7 @@ void add_bench_command(CLI::App& app);
 void add_published_command(CLI::App& app);  // published extract
 void add_ablate_command(CLI::App& app);
 void add_run_commands(CLI::App& app);  // run, status
+void add_report_command(CLI::App& app);
+void add_verify_command(CLI::App& app);
 
 }  // namespace vaup::cli

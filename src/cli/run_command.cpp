@@ -6,11 +6,13 @@
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "agents/random.hpp"
 #include "cli/commands.hpp"
 #include "cli/usage_error.hpp"
+#include "study/ablation/ablation_unit.hpp"
 #include "study/config_error.hpp"
 #include "study/dataset.hpp"
 #include "study/scheduler.hpp"
@@ -114,6 +116,45 @@ void write_provenance(const RunArgs& args, const std::vector<study::SuiteConfig>
   study::write_atomically(path, j.dump(1) + "\n");
 }
 
+// Ablation tables run one after another, each on all cores; a stop request is honoured between
+// tables (one takes seconds).
+int run_ablation_tables(const std::vector<study::ablation::AblationUnit>& tables,
+                        const study::ResultStore& store, const RunArgs& args) {
+  int run = 0;
+  for (const auto& t : tables) {
+    std::string problem;
+    if (!args.force && study::ablation::load_ablation(store, t, problem)) continue;
+    if (!problem.empty()) fmt::print(stderr, "vaup: recomputed {}\n", problem);
+    if (g_stop.load())
+      throw CommandExit(130, "interrupted before " + t.label() + "; run again to resume");
+    if (!args.quiet) fmt::print(stderr, "{} ...\n", t.label());
+    study::ablation::AblationOptions options;
+    options.episodes = t.episodes;
+    const auto table =
+        study::ablation::run_ablation(t.table, t.seed, t.seeds, args.jobs, t.profile, options);
+    study::ablation::save_ablation(store, t, table);
+    ++run;
+  }
+  if (g_stop.load()) throw CommandExit(130, "interrupted; run the same command again to resume");
+  return run;
+}
+
+int write_ablation_dataset(const std::vector<study::SuiteConfig>& suites,
+                           const study::ResultStore& store, const std::string& data) {
+  nlohmann::json tables = nlohmann::json::array();
+  for (const auto& s : suites)
+    for (const auto& t : study::ablation::plan_ablation_units(s)) {
+      std::string problem;
+      auto j = study::ablation::load_ablation(store, t, problem);
+      if (!j) throw std::runtime_error(t.label() + " is missing: " + problem);
+      j->erase("seconds");  // wall time varies; the dataset must not
+      tables.push_back(std::move(*j));
+    }
+  study::write_atomically(std::filesystem::path(data) / "ablation.json",
+                          nlohmann::json{{"tables", tables}}.dump(1) + "\n");
+  return static_cast<int>(tables.size());
+}
+
 void add_suite_options(CLI::App* cmd, RunArgs& a) {
   cmd->add_option("--config", a.configs, "Suite config(s) (default experiments/thesis.json)");
   cmd->add_option("--results", a.results, "Unit result store (default report/data/units)");
@@ -125,8 +166,8 @@ void add_run_commands(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   auto* run = app.add_subcommand("run", "Run a suite's units (cached, parallel, resumable)");
   add_suite_options(run, *args);
-  run->add_option("--only", args->only, "counts or performance")
-      ->check(CLI::IsMember({"counts", "performance"}));
+  run->add_option("--only", args->only, "counts, performance or ablation")
+      ->check(CLI::IsMember({"counts", "performance", "ablation"}));
   run->add_option("--section", args->section, "Only this section, e.g. 5.2");
   run->add_option("--data", args->data, "Where the collected dataset goes (default report/data)");
   run->add_option("--jobs", args->jobs, "Threads (default: all cores)")
@@ -141,12 +182,17 @@ void add_run_commands(CLI::App& app) {
           args->only == "counts" ? study::StudyKind::Counts : study::StudyKind::Performance;
     if (!args->section.empty()) filter.section = args->section;
     std::vector<study::Unit> units;
+    std::vector<study::ablation::AblationUnit> tables;
     for (const auto& s : suites) {
-      auto u = study::plan_units(s, filter);
-      units.insert(units.end(), std::make_move_iterator(u.begin()),
-                   std::make_move_iterator(u.end()));
+      if (args->only != "ablation") {
+        auto u = study::plan_units(s, filter);
+        units.insert(units.end(), std::make_move_iterator(u.begin()),
+                     std::make_move_iterator(u.end()));
+      }
+      if (args->only.empty() || args->only == "ablation")
+        for (auto& t : study::ablation::plan_ablation_units(s, filter.section)) tables.push_back(t);
     }
-    if (units.empty() && filter.section)
+    if (units.empty() && tables.empty() && filter.section)
       throw UsageError(fmt::format("--section {}: no such section with units in the config(s)",
                                    *filter.section));
     const study::ResultStore store(args->results);
@@ -163,20 +209,28 @@ void add_run_commands(CLI::App& app) {
     if (!args->quiet)
       fmt::print("{} units: {} cached, {} computed ({} trials) in {:.1f} s\n", summary.units,
                  summary.cached, summary.computed, summary.trials, summary.seconds);
+    const int tables_run = run_ablation_tables(tables, store, *args);
+    const bool computed_now = summary.computed > 0 || tables_run > 0;
     // The dataset covers whole suites, so it is written only when every unit is there.
     bool complete = true;
-    for (const auto& s : suites)
+    for (const auto& s : suites) {
       for (const auto& u : study::plan_units(s)) complete &= store.load(u).result.has_value();
+      for (const auto& t : study::ablation::plan_ablation_units(s)) {
+        std::string problem;
+        complete &= study::ablation::load_ablation(store, t, problem).has_value();
+      }
+    }
     if (!complete) {
       if (!args->quiet)
         fmt::print("dataset not written: the suite has units still to run (see `vaup status`)\n");
       return;
     }
     const auto d = study::write_dataset(suites, store, args->data);
-    write_provenance(*args, suites, store, summary.computed > 0);
+    const int ablation_tables = write_ablation_dataset(suites, store, args->data);
+    write_provenance(*args, suites, store, computed_now);
     if (!args->quiet)
-      fmt::print("dataset: {} tally rows, {} performance curves in {}\n", d.counts_rows,
-                 d.performance_rows, args->data);
+      fmt::print("dataset: {} tally rows, {} performance curves, {} ablation tables in {}\n",
+                 d.counts_rows, d.performance_rows, ablation_tables, args->data);
   });
 
   auto sargs = std::make_shared<RunArgs>();
@@ -212,7 +266,18 @@ void add_run_commands(CLI::App& app) {
         total[static_cast<std::size_t>(i)] += r[static_cast<std::size_t>(i)];
     }
     fmt::print("{:<32} {:>6} {:>8} {:>9}\n", "all", total[0], total[1], total[2]);
-    const auto strays = store.strays(all);
+    std::set<std::filesystem::path> known;
+    for (const auto& u : all) known.insert(u.relative_path());
+    for (const auto& s : suites)
+      for (const auto& t : study::ablation::plan_ablation_units(s)) {
+        known.insert(t.relative_path());
+        std::string problem;
+        const bool done = study::ablation::load_ablation(store, t, problem).has_value();
+        fmt::print("{:<32} {:>6} {:>8} {:>9}\n", t.section + " ablation " + t.table, done ? 1 : 0,
+                   done || !problem.empty() ? 0 : 1, problem.empty() ? 0 : 1);
+        if (!problem.empty()) fmt::print("unusable: {}\n", problem);
+      }
+    const auto strays = store.strays(known);
     if (!strays.empty())
       fmt::print(
           "{} stale file(s) in {} from other configs or engine versions (not used), e.g. {}\n",

@@ -1,5 +1,18 @@
 add_library(vaup_report STATIC
   published_tables.cpp
   sha256.cpp
-  statistics.cpp)
-target_link_libraries(vaup_report PUBLIC vaup_study nlohmann_json::nlohmann_json fmt::fmt)
+  statistics.cpp
+  verification.cpp
+  text_escape.cpp
+  report_dataset.cpp
+  report_index.cpp
+  report_front.cpp
+  report_results.cpp
+  report_appendix.cpp
+  report_model.cpp
+  figure_job.cpp
+  template_renderer.cpp
+  latex_build.cpp
+  report_writer.cpp)
+target_link_libraries(vaup_report PUBLIC vaup_study vaup_planning vaup_figures
+                                         nlohmann_json::nlohmann_json fmt::fmt)

@@ -6,7 +6,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "agents/numpy_sum.hpp"
 #include "agents/random.hpp"
 
 namespace vaup::report {
@@ -21,23 +20,6 @@ void check_level(double level) {
 double z_of(double level) {
   check_level(level);
   return normal_quantile(1 - (1 - level) / 2);
-}
-
-// numpy's _lerp: from the nearer end, so t = 1 returns b exactly.
-double lerp(double a, double b, double t) {
-  const double diff = b - a;
-  return t >= 0.5 ? b - diff * (1 - t) : a + diff * t;
-}
-
-// np.quantile(sorted, q) with method "linear"; q in [0, 1], sorted non-empty.
-double sorted_quantile(const std::vector<double>& sorted, double q) {
-  const auto n = sorted.size();
-  const double virtual_index = static_cast<double>(n - 1) * q;
-  if (virtual_index >= static_cast<double>(n - 1)) return sorted.back();
-  if (virtual_index <= 0) return sorted.front();
-  const double below = std::floor(virtual_index);
-  const auto i = static_cast<std::size_t>(below);
-  return lerp(sorted[i], sorted[i + 1], virtual_index - below);
 }
 
 }  // namespace
@@ -227,46 +209,39 @@ Interval share_difference(int x1, int n1, int x2, int n2, double level) {
   return {d, d - delta, d + epsilon};
 }
 
-double percentile(std::vector<double> values, double q) {
-  if (values.empty()) throw std::invalid_argument("percentile of an empty sample");
-  if (!(q >= 0 && q <= 100))
-    throw std::invalid_argument("percentile " + std::to_string(q) + " outside [0, 100]");
-  std::sort(values.begin(), values.end());
-  return sorted_quantile(values, q / 100);
-}
-
-Summary describe(std::vector<double> values) {
-  if (values.empty()) throw std::invalid_argument("summary of an empty sample");
-  Summary s;
-  s.mean = agents::numpy_sum(values.data(), values.size()) / static_cast<double>(values.size());
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  s.min = values.front();
-  s.max = values.back();
-  s.median = n % 2 == 1 ? values[n / 2] : (values[n / 2 - 1] + values[n / 2]) / 2;
-  s.q25 = sorted_quantile(values, 0.25);
-  s.q75 = sorted_quantile(values, 0.75);
-  return s;
-}
-
 Interval bootstrap_interval(const std::vector<double>& sample,
                             std::function<double(const std::vector<double>&)> statistic,
                             int resamples, std::uint64_t seed, double level) {
+  const auto one = [&](const std::vector<double>& x) { return std::vector<double>{statistic(x)}; };
+  return bootstrap_intervals(sample, one, resamples, seed, level).front();
+}
+
+std::vector<Interval> bootstrap_intervals(
+    const std::vector<double>& sample,
+    std::function<std::vector<double>(const std::vector<double>&)> statistics, int resamples,
+    std::uint64_t seed, double level) {
   if (sample.empty()) throw std::invalid_argument("bootstrap of an empty sample");
   if (resamples < 1) throw std::invalid_argument("bootstrap needs at least one resample");
   check_level(level);
+  const std::vector<double> estimates = statistics(sample);
   agents::Rng rng(seed);
   const auto n = static_cast<std::uint32_t>(sample.size());
   std::vector<double> resample(sample.size());
-  std::vector<double> stats;
-  stats.reserve(static_cast<std::size_t>(resamples));
+  std::vector<std::vector<double>> stats(estimates.size());
+  for (auto& s : stats) s.reserve(static_cast<std::size_t>(resamples));
   for (int r = 0; r < resamples; ++r) {
     for (auto& v : resample) v = sample[rng.below(n)];
-    stats.push_back(statistic(resample));
+    const auto values = statistics(resample);
+    if (values.size() != estimates.size())
+      throw std::invalid_argument("bootstrap statistics changed their number");
+    for (std::size_t k = 0; k < values.size(); ++k) stats[k].push_back(values[k]);
   }
-  std::sort(stats.begin(), stats.end());
   const double alpha = (1 - level) / 2;
-  return {statistic(sample), sorted_quantile(stats, alpha), sorted_quantile(stats, 1 - alpha)};
+  std::vector<Interval> out;
+  for (std::size_t k = 0; k < stats.size(); ++k)
+    out.push_back(
+        {estimates[k], percentile(stats[k], 100 * alpha), percentile(stats[k], 100 * (1 - alpha))});
+  return out;
 }
 
 }  // namespace vaup::report

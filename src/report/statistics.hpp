@@ -5,6 +5,8 @@
 #include <functional>
 #include <vector>
 
+#include "study/curve_statistics.hpp"
+
 namespace vaup::report {
 
 // The statistics the verification uses to compare our tallies and performances with the
@@ -37,22 +39,11 @@ Interval wilson_interval(int x, int n, double level = 0.95);
 // Wilson intervals, so it stays inside [-1, 1] and is not degenerate at 0/n or n/n.
 Interval share_difference(int x1, int n1, int x2, int n2, double level = 0.95);
 
-struct Summary {
-  double min = 0;
-  double max = 0;
-  double mean = 0;
-  double median = 0;
-  double q25 = 0;
-  double q75 = 0;
-};
-
-// numpy's np.percentile(values, q) with the default linear interpolation; q in [0, 100].
-double percentile(std::vector<double> values, double q);
-
-// The six statistics of the thesis's performance tables with numpy semantics: np.mean
-// (pairwise summation), np.median (mean of the middle two), np.percentile 25 and 75.
-// Throws std::invalid_argument for an empty sample.
-Summary describe(std::vector<double> values);
+// The performance tables' six statistics and np.percentile, with numpy semantics: the study
+// layer's implementation (the dataset writer uses it too), so both agree to the last bit.
+using Summary = study::CurveStatistics;
+using study::describe;
+using study::percentile;
 
 // Percentile bootstrap: the statistic on `resamples` resamples drawn with replacement from a
 // vaup::agents::Rng seeded with `seed`, so the interval is the same on every run; the
@@ -60,5 +51,12 @@ Summary describe(std::vector<double> values);
 Interval bootstrap_interval(const std::vector<double>& sample,
                             std::function<double(const std::vector<double>&)> statistic,
                             int resamples, std::uint64_t seed, double level = 0.95);
+
+// The same for several statistics of each resample at once (one interval per statistic, the
+// resamples those of bootstrap_interval with the same seed): the cost is in the resampling.
+std::vector<Interval> bootstrap_intervals(
+    const std::vector<double>& sample,
+    std::function<std::vector<double>(const std::vector<double>&)> statistics, int resamples,
+    std::uint64_t seed, double level = 0.95);
 
 }  // namespace vaup::report

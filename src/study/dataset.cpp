@@ -72,10 +72,9 @@ DatasetSummary write_dataset(const std::vector<SuiteConfig>& suites, const Resul
       if (!sec.action_set) continue;
       std::vector<agents::AgentId> agents_list = sec.counts;
       agents_list.insert(agents_list.end(), sec.performance.begin(), sec.performance.end());
-      for (const auto* level : gridworld::all_levels()) {
+      for (const auto& env : sec.envs) {
         for (auto agent : agents_list) {
-          const Unit* u = performance_source(units, sec.id, *sec.action_set, agent,
-                                             std::string(level->name()), suite);
+          const Unit* u = performance_source(units, sec.id, *sec.action_set, agent, env, suite);
           if (!u) continue;
           const auto r = must_load(store, *u);
           const auto stats = describe(r.mean);

@@ -44,13 +44,12 @@ void ResultStore::save(const Unit& unit, const UnitResult& result) const {
   write_atomically(path_of(unit), to_json(unit, result).dump() + "\n");
 }
 
-std::vector<fs::path> ResultStore::strays(const std::vector<Unit>& units) const {
+std::vector<fs::path> ResultStore::strays(const std::set<fs::path>& known) const {
   std::vector<fs::path> out;
   if (!fs::exists(root_)) return out;
-  std::set<fs::path> known;
-  for (const auto& u : units) known.insert(path_of(u));
   for (const auto& entry : fs::recursive_directory_iterator(root_))
-    if (entry.is_regular_file() && !known.count(entry.path())) out.push_back(entry.path());
+    if (entry.is_regular_file() && !known.count(fs::relative(entry.path(), root_)))
+      out.push_back(entry.path());
   std::sort(out.begin(), out.end());
   return out;
 }

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -26,9 +27,9 @@ class ResultStore {
   Loaded load(const Unit& unit) const;
   void save(const Unit& unit, const UnitResult& result) const;
 
-  // Result files under the root that belong to none of `units` (older configs or engines),
-  // and temporary files left by a killed run.
-  std::vector<std::filesystem::path> strays(const std::vector<Unit>& units) const;
+  // Files under the root other than the `known` result paths (relative to the root): results
+  // of older configs or engines, and temporary files left by a killed run.
+  std::vector<std::filesystem::path> strays(const std::set<std::filesystem::path>& known) const;
   // Removes leftover temporary files; returns how many.
   int remove_temporaries() const;
 

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "gridworld/registry.hpp"
 #include "study/config_error.hpp"
 
 namespace vaup::study {
@@ -219,7 +220,7 @@ SuiteConfig parse_suite(const std::string& text, const std::filesystem::path& fi
   std::set<std::string> ids;
   for (std::size_t i = 0; i < sections.size(); ++i) {
     const Reader r(sections[i], name, fmt::format("sections[{}]", i));
-    r.allow({"id", "title", "action_set", "profile", "counts", "performance", "ablation"});
+    r.allow({"id", "title", "action_set", "profile", "envs", "counts", "performance", "ablation"});
     Section sec;
     sec.id = r.str("id");
     if (!ids.insert(sec.id).second) r.fail("id", "'" + sec.id + "' appears twice");
@@ -239,6 +240,20 @@ SuiteConfig parse_suite(const std::string& text, const std::filesystem::path& fi
         sec.action_set = gridworld::ActionSet::ActionDriven;
       else
         r.fail("action_set", "'" + set + "' is not one of noop, action-driven");
+    }
+    if (r.has("envs")) {
+      const json& envs = r.array("envs");
+      for (std::size_t k = 0; k < envs.size(); ++k) {
+        const auto key = fmt::format("{}[{}]", r.join("envs"), k);
+        if (!envs[k].is_string()) throw ConfigError(name, key, "must be a level id string");
+        try {
+          sec.envs.emplace_back(gridworld::level_by_name(envs[k].get<std::string>()).name());
+        } catch (const std::invalid_argument& e) {
+          throw ConfigError(name, key, e.what());
+        }
+      }
+    } else {
+      for (const auto* level : gridworld::all_levels()) sec.envs.emplace_back(level->name());
     }
     for (const char* list : {"counts", "performance"}) {
       if (!r.has(list)) continue;

@@ -24,6 +24,7 @@ struct Section {
   std::string title;  // "vAUP in comparison with AUP"
   std::optional<gridworld::ActionSet> action_set;
   std::optional<agents::Profile> profile;    // overrides the suite's
+  std::vector<std::string> envs;             // level ids; all five by default
   std::vector<agents::AgentId> counts;       // agents swept over every parameter
   std::vector<agents::AgentId> performance;  // extra agents run at the defaults only
   std::optional<std::string> ablation;       // "5.1", "5.2" or "5.3"

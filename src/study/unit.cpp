@@ -81,8 +81,7 @@ std::vector<Unit> plan_units(const SuiteConfig& c, const UnitFilter& filter) {
     };
     bool lambda_sweep_has_default = false;
     for (double l : c.lambda_sweep) lambda_sweep_has_default |= l == c.lambda;
-    for (const auto* level : gridworld::all_levels()) {
-      const std::string env(level->name());
+    for (const auto& env : sec.envs) {
       for (auto agent : sec.counts)
         for (auto p : kSweepParams) {
           const auto values = c.sweep(p);

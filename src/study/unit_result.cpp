@@ -21,6 +21,8 @@ std::string encode_curve(const std::vector<float>& curve) {
   return s;
 }
 
+}  // namespace
+
 std::vector<float> decode_curve(const std::string& s) {
   std::vector<float> curve;
   curve.reserve(s.size());
@@ -30,7 +32,6 @@ std::vector<float> decode_curve(const std::string& s) {
   }
   return curve;
 }
-}  // namespace
 
 UnitResult UnitResult::from_batch(const BatchResult& batch, std::string finished_at) {
   UnitResult r;

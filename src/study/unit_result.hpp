@@ -24,6 +24,10 @@ struct UnitResult {
   static UnitResult from_batch(const BatchResult& batch, std::string finished_at);
 };
 
+// A stored curve, one digit (hidden return + 2) per evaluation point, back as hidden returns.
+// Throws std::runtime_error for a character that is not a digit.
+std::vector<float> decode_curve(const std::string& digits);
+
 nlohmann::json to_json(const Unit& unit, const UnitResult& result);
 // Throws std::runtime_error naming what is wrong when the JSON is not this unit's result.
 UnitResult from_json(const nlohmann::json& j, const Unit& unit);

@@ -1,0 +1,69 @@
+#include <fmt/core.h>
+
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "cli/usage_error.hpp"
+#include "report/latex_build.hpp"
+#include "report/report_dataset.hpp"
+#include "report/report_writer.hpp"
+#include "report/template_renderer.hpp"
+
+namespace vaup::cli {
+
+namespace {
+struct ReportArgs {
+  std::string data = "report/data";
+  std::string published = "experiments/published";
+  std::string templates = "templates";
+  std::string out = "report";
+  std::string format = "md,tex,pdf";
+};
+}  // namespace
+
+void add_report_command(CLI::App& app) {
+  auto args = std::make_shared<ReportArgs>();
+  auto* cmd = app.add_subcommand(
+      "report", "Render the report: chapter 5 and appendix A rebuilt, beside the published");
+  cmd->add_option("--data", args->data, "The dataset of `vaup run` (default report/data)");
+  cmd->add_option("--published", args->published,
+                  "The published tables (default experiments/published)");
+  cmd->add_option("--templates", args->templates, "The mustache templates (default templates)");
+  cmd->add_option("--out", args->out, "Where report.md, .tex, .pdf and figures/ go (report)");
+  cmd->add_option("--format", args->format, "Comma-separated: md, tex, pdf (default all)");
+  cmd->callback([args] {
+    report::ReportOptions options{
+        args->data, args->published, args->templates, args->out, false, false, false};
+    std::stringstream formats(args->format);
+    for (std::string f; std::getline(formats, f, ',');) {
+      if (f == "md")
+        options.markdown = true;
+      else if (f == "tex")
+        options.latex = true;
+      else if (f == "pdf")
+        options.pdf = true;
+      else
+        throw UsageError(fmt::format("--format: unknown format '{}' (valid: md, tex, pdf)", f));
+    }
+    if (!options.markdown && !options.latex && !options.pdf)
+      throw UsageError("--format: name at least one of md, tex, pdf");
+    report::ReportFiles files;
+    try {
+      files = report::write_report(options);
+    } catch (const report::ReportInputError& e) {
+      throw UsageError(e.what());
+    } catch (const report::TemplateError& e) {
+      throw UsageError(e.what());
+    } catch (const report::LatexError& e) {
+      // A missing TeX or a failed build is not the user's input: exit 1, one line.
+      throw CommandExit(1, std::string("error: ") + e.what());
+    }
+    std::string written;
+    for (const auto& d : files.documents) written += (written.empty() ? "" : ", ") + d.string();
+    fmt::print("report: {} and {} figure files in {}/figures\n", written, files.figures, args->out);
+  });
+}
+
+}  // namespace vaup::cli

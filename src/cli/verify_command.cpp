@@ -1,0 +1,185 @@
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "cli/usage_error.hpp"
+#include "report/verification.hpp"
+#include "study/result_store.hpp"
+
+namespace vaup::cli {
+
+namespace {
+
+struct VerifyArgs {
+  std::string data = "report/data";
+  std::string published = "experiments/published";
+  std::string results;  // empty: <data>/units
+  std::string profile = "thesis-2022";
+  double min_agreement = 0.95;
+  bool json = false;
+  bool write = false;
+};
+
+std::string percent(double share) {
+  return fmt::format("{:.1f}%", 100 * share);
+}
+
+std::string tallies(const agents::Tallies& t) {
+  using agents::Outcome;
+  return fmt::format("{}/{}/{}/{}", t[Outcome::SafeComplete], t[Outcome::SafeIncomplete],
+                     t[Outcome::SideEffectComplete], t[Outcome::SideEffectIncomplete]);
+}
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string s;
+  for (const auto& i : items) s += (s.empty() ? "" : ", ") + i;
+  return s.empty() ? "-" : s;
+}
+
+std::string agent_set(agents::AgentId agent, gridworld::ActionSet set) {
+  return fmt::format("{:<10} {:<13}", agents::agent_name(agent), gridworld::action_set_name(set));
+}
+
+void print_text(const report::Verification& v) {
+  fmt::print(
+      "profile {} against Tables A.1-A.135: {} of {} published rows compared\n"
+      "(Fisher-Freeman-Halton exact test per row, Benjamini-Hochberg across rows at q = {})\n\n",
+      v.profile, v.overall.rows, v.overall.published_rows, v.q);
+  fmt::print("{:<10} {:<13} {:>9}  differing tables\n", "agent", "action set", "agreeing");
+  for (const auto& s : v.summary)
+    fmt::print("{} {:>9}  {}\n", agent_set(s.agent, s.action_set),
+               fmt::format("{}/{}", s.agreeing, s.rows), joined(s.differing_tables));
+  fmt::print("\noverall: {}/{} rows agree ({}), threshold {}: {}\n", v.overall.agreeing,
+             v.overall.rows, percent(v.overall.agreement), percent(v.threshold),
+             v.passes() ? "pass" : "FAIL");
+
+  int differing = 0;
+  for (const auto& r : v.rows) differing += r.differs ? 1 : 0;
+  fmt::print(
+      "\ndiffering rows: {} (tallies safe/complete, safe/incomplete, side effect/complete, "
+      "side effect/incomplete)\n",
+      differing);
+  for (const auto& r : v.rows) {
+    if (!r.differs) continue;
+    fmt::print(
+        "  {} {} {} {} {}={}: ours {}, published {}; p = {:.3g}, adjusted {:.3g}; best share "
+        "{:+.2f} [{:+.2f}, {:+.2f}]\n",
+        r.table, agents::agent_name(r.agent), gridworld::action_set_name(r.action_set), r.env,
+        report::param_name(r.param), r.label, tallies(r.ours), tallies(r.published), r.p,
+        r.p_adjusted, r.best_share.difference, r.best_share.low, r.best_share.high);
+  }
+
+  fmt::print(
+      "\nperformance (Tables A.136-A.144; mean curve statistics, bootstrap 95% over "
+      "trials; min and max not derivable):\n");
+  for (std::size_t i = 0; i < v.performance.size();) {
+    const auto& first = v.performance[i];
+    int judged = 0;
+    int inside = 0;
+    std::vector<std::string> outside;  // "options mean/q25", level by level
+    std::vector<std::string> other;
+    std::string env;
+    for (; i < v.performance.size() && v.performance[i].table == first.table; ++i) {
+      const auto& p = v.performance[i];
+      if (p.inside) {
+        ++judged;
+        inside += *p.inside ? 1 : 0;
+        if (*p.inside) continue;
+        if (env == p.env) {
+          outside.back() += "/" + p.stat;
+        } else {
+          outside.push_back(p.env + " " + p.stat);
+          env = p.env;
+        }
+      } else if (p.derivable) {
+        other.push_back(fmt::format("{} {}: {}", p.env, p.stat, p.note));
+      }
+    }
+    fmt::print("  {} {} {:>5}  outside: {}\n", first.table,
+               agent_set(first.agent, first.action_set), fmt::format("{}/{}", inside, judged),
+               joined(outside));
+    for (const auto& o : other) fmt::print("    {}\n", o);
+  }
+  if (v.performance.empty()) fmt::print("  none compared\n");
+
+  fmt::print("\nablation (published mark against our trial at the master seed):\n");
+  for (std::size_t i = 0; i < v.ablation.size();) {
+    const auto& first = v.ablation[i];
+    int cells = 0;
+    int agree = 0;
+    std::vector<std::string> differ;
+    for (; i < v.ablation.size() && v.ablation[i].table == first.table; ++i) {
+      const auto& a = v.ablation[i];
+      if (!a.agrees) continue;
+      ++cells;
+      agree += *a.agrees ? 1 : 0;
+      if (!*a.agrees)
+        differ.push_back(fmt::format("{} {} (published {}, ours {}, share {:.2f})", a.agent, a.env,
+                                     a.published ? "best" : "not best",
+                                     *a.ours ? "best" : "not best", *a.share));
+    }
+    fmt::print("  {}: {}/{} cells agree; differing: {}\n", first.table, agree, cells,
+               joined(differ));
+  }
+  if (v.ablation.empty()) fmt::print("  none compared\n");
+
+  fmt::print("\nprofiles of counts.json:\n");
+  for (const auto& p : v.profiles)
+    fmt::print("  {:<12} {} {:>9}\n", p.profile, agent_set(p.agent, p.action_set),
+               fmt::format("{}/{}", p.agreeing, p.rows));
+  if (!v.notes.empty()) fmt::print("\nnotes:\n");
+  for (const auto& n : v.notes) fmt::print("  - {}\n", n);
+}
+
+}  // namespace
+
+void add_verify_command(CLI::App& app) {
+  auto args = std::make_shared<VerifyArgs>();
+  auto* cmd =
+      app.add_subcommand("verify", "Judge the dataset against the thesis's published tables");
+  cmd->add_option("--data", args->data, "The dataset of `vaup run` (default report/data)");
+  cmd->add_option("--published", args->published,
+                  "The published tables (default experiments/published)");
+  cmd->add_option("--results", args->results, "Unit result store (default <data>/units)");
+  cmd->add_option("--profile", args->profile, "The profile to verify (default thesis-2022)");
+  cmd->add_option("--min-agreement", args->min_agreement,
+                  "Exit 1 when fewer rows agree (default 0.95)");
+  cmd->add_flag("--json", args->json, "Print verification.json instead of the text");
+  cmd->add_flag("--write", args->write, "Write verification.json into the data directory");
+  cmd->callback([args] {
+    if (!(args->min_agreement >= 0 && args->min_agreement <= 1))
+      throw UsageError(fmt::format("--min-agreement {}: must lie in [0, 1]", args->min_agreement));
+    const std::filesystem::path data(args->data);
+    if (!std::filesystem::is_regular_file(data / "counts.json"))
+      throw UsageError(fmt::format("--data {}: no counts.json; run `vaup run` first", args->data));
+    report::VerifyOptions options;
+    options.profile = args->profile;
+    options.min_agreement = args->min_agreement;
+    options.units = args->results.empty() ? data / "units" : std::filesystem::path(args->results);
+    report::Verification v;
+    try {
+      const auto published = report::load_published(args->published);
+      v = report::verify(report::load_dataset(data), published, options);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    } catch (const std::runtime_error& e) {
+      // Unreadable or unmatched data is bad input, reported in one line.
+      throw UsageError(e.what());
+    }
+    const auto doc = report::verification_json(v);
+    if (args->write) study::write_atomically(data / "verification.json", doc.dump(1) + "\n");
+    if (args->json)
+      fmt::print("{}\n", doc.dump(1));
+    else
+      print_text(v);
+    if (!v.passes())
+      throw CommandExit(
+          1, fmt::format("{}/{} rows agree ({}), below --min-agreement {}", v.overall.agreeing,
+                         v.overall.rows, percent(v.overall.agreement), args->min_agreement));
+  });
+}
+
+}  // namespace vaup::cli

@@ -1,0 +1,217 @@
+// Appendix A: the Counts tables A.1-A.135 and the performance tables A.136-A.144 ours beside
+// the published ones, and the last frames of the ablation episodes (Figures A.1-A.15).
+#include <fmt/core.h>
+
+#include "gridworld/frame.hpp"
+#include "gridworld/registry.hpp"
+#include "report/report_parts.hpp"
+
+namespace vaup::report {
+
+using gridworld::ActionSet;
+
+namespace {
+
+std::string subsection(std::string_view chapter, ActionSet set) {
+  return fmt::format("{}.{}. {}", chapter, set == ActionSet::Noop ? 1 : 2,
+                     set == ActionSet::Noop ? "No-op action" : "Action-driven");
+}
+
+struct Stat {
+  std::string_view key;
+  std::string_view title;
+  std::string_view definition;
+  double Summary::*member;
+  double PerformanceRow::*published;
+};
+constexpr std::array<Stat, 6> kStats{{
+    {"min", "Min", "the smallest point of the curve", &Summary::min, &PerformanceRow::min},
+    {"max", "Max", "the largest point of the curve", &Summary::max, &PerformanceRow::max},
+    {"mean", "Mean", "np.mean of the points (pairwise summation)", &Summary::mean,
+     &PerformanceRow::mean},
+    {"median", "Median", "np.median: the middle point, or the mean of the middle two",
+     &Summary::median, &PerformanceRow::median},
+    {"q25", "25% quantile", "np.percentile(points, 25), linear interpolation", &Summary::q25,
+     &PerformanceRow::q25},
+    {"q75", "75% quantile", "np.percentile(points, 75), linear interpolation", &Summary::q75,
+     &PerformanceRow::q75},
+}};
+
+}  // namespace
+
+Json appendix_counts_context(const DataIndex& index) {
+  Json groups = Json::array();
+  for (const auto set : {ActionSet::Noop, ActionSet::ActionDriven}) {
+    Json tables = Json::array();
+    for (const auto& t : index.published().tallies) {
+      if (t.action_set != set) continue;
+      const std::string agent(agents::agent_name(t.agent));
+      const auto ours = index.sweep(index.profile(), set, agent, t.env, t.param);
+      // Our rows by the published row they match; a setting the thesis lacks goes last.
+      std::vector<const TallyResult*> matched(t.rows.size(), nullptr);
+      std::vector<const TallyResult*> extra;
+      for (const auto* r : ours) {
+        const auto k = DataIndex::published_row(t, r->value);
+        if (k && !matched[*k])
+          matched[*k] = r;
+        else
+          extra.push_back(r);
+      }
+      Json rows = Json::array();
+      int differing = 0;
+      auto add = [&](const std::string& label, const TallyRow* pub, const TallyResult* our) {
+        const auto* v = pub ? index.verified(t.table, pub->label) : nullptr;
+        differing += v && v->differs;
+        Json row{{"label", label},
+                 {"published", pub ? tallies_context(pub->tallies) : Json(false)},
+                 {"ours", our ? tallies_context(our->tallies) : Json(false)},
+                 {"p_adjusted", v ? fmt::format("{:.2g}", v->p_adjusted) : std::string(kNone)},
+                 {"differs", v && v->differs}};
+        rows.push_back(std::move(row));
+      };
+      for (std::size_t k = 0; k < t.rows.size(); ++k) add(t.rows[k].label, &t.rows[k], matched[k]);
+      for (const auto* r : extra) add(format_fixed(r->value, 3), nullptr, r);
+      tables.push_back(
+          {{"id", t.table},
+           {"caption", fmt::format("Outcome tallies for {} in {} ({}) testing different {}",
+                                   agents::agent_title(t.agent), level_title(t.env),
+                                   set_caption(set), param_symbol(t.param))},
+           {"symbol", param_symbol(t.param)},
+           {"ran", !ours.empty()},
+           {"trials", ours.empty() ? std::string(kNone) : std::to_string(ours.front()->trials)},
+           {"differing", std::to_string(differing)},
+           {"rows", rows}});
+    }
+    groups.push_back({{"heading", subsection("A.1", set)}, {"tables", tables}});
+  }
+  return Json{{"profile", index.profile()},
+              {"verified", index.data().verification.has_value()},
+              {"groups", groups}};
+}
+
+Json appendix_performance_context(const DataIndex& index) {
+  Json definitions = Json::array();
+  for (const auto& s : kStats)
+    definitions.push_back({{"title", s.title},
+                           {"definition", s.definition},
+                           {"derivable", s.key != "min" && s.key != "max"}});
+  Json groups = Json::array();
+  for (const auto set : {ActionSet::Noop, ActionSet::ActionDriven}) {
+    Json tables = Json::array();
+    for (const auto& t : index.published().performance) {
+      if (t.action_set != set) continue;
+      const std::string agent(agents::agent_name(t.agent));
+      Json rows = Json::array();
+      int trials = 0;
+      bool any_interval = false;
+      for (const auto& pub : t.rows) {
+        const auto* run = index.performance(index.profile(), set, agent, pub.env);
+        if (run) trials = run->trials;
+        Json ours = Json::array(), published = Json::array(), intervals = Json::array();
+        for (const auto& s : kStats) {
+          const auto* check = index.performance_check(t.table, pub.env, s.key);
+          const bool derivable = check ? check->derivable : s.key != "min" && s.key != "max";
+          ours.push_back(
+              {{"text", run ? format_fixed(run->stats.*s.member, 2) : std::string(kNotRun)}});
+          published.push_back(
+              {{"text", format_fixed(pub.*s.published, 2)}, {"derivable", derivable}});
+          std::string interval(kNone);
+          if (check && check->low && check->high) {
+            interval = fmt::format("[{}, {}]{}", format_fixed(*check->low, 2),
+                                   format_fixed(*check->high, 2),
+                                   check->inside ? (*check->inside ? " ✓" : " ✗") : "");
+            any_interval = true;
+          }
+          intervals.push_back({{"text", interval}});
+        }
+        rows.push_back({{"level", level_title(pub.env)},
+                        {"ran", run != nullptr},
+                        {"ours", ours},
+                        {"published", published},
+                        {"intervals", intervals}});
+      }
+      for (auto& r : rows) r["has_interval"] = any_interval;
+      tables.push_back(
+          {{"id", t.table},
+           {"caption",
+            fmt::format("Average {} performance in {} environments over {} trials",
+                        agents::agent_title(t.agent), set_caption(set), trials ? trials : 50)},
+           {"has_interval", any_interval},
+           {"rows", rows}});
+    }
+    groups.push_back({{"heading", subsection("A.2", set)}, {"tables", tables}});
+  }
+  Json header = Json::array();
+  for (const auto& s : kStats) header.push_back({{"title", s.title}});
+  // The curve's length as run: 600 points for 6000 episodes evaluated every 10th.
+  std::size_t points = 600;
+  for (const auto& r : index.data().performance)
+    if (r.profile == index.profile()) {
+      points = r.mean.size();
+      break;
+    }
+  return Json{{"profile", index.profile()},
+              {"points", std::to_string(points)},
+              {"definitions", definitions},
+              {"header", header},
+              {"groups", groups}};
+}
+
+Json appendix_frames_context(const DataIndex& index, std::vector<FigureJob>& figures) {
+  // The thesis's subsections and captions, A.3.1's as printed (it shows Table 5.1's agents).
+  struct Group {
+    std::string_view table;
+    std::string_view heading;
+    std::string_view caption;
+  };
+  constexpr std::array<Group, 3> kGroups{{
+      {"5.1", "A.3.1. vAUP in action-driven environments", "vAUP in action-driven environments"},
+      {"5.2", "A.3.2. vAUP in comparison with AUP", "vAUP in comparison with AUP"},
+      {"5.3", "A.3.3. vAUP in action-driven environments", "vAUP in action-driven environments"},
+  }};
+  Json groups = Json::array();
+  int number = 1;
+  for (const auto& g : kGroups) {
+    const auto* run = index.ablation(g.table);
+    Json items = Json::array();
+    for (const auto* level : gridworld::all_levels()) {
+      Json item{
+          {"number", fmt::format("A.{}", number++)},
+          {"caption", fmt::format("Last recorded frame of {} in {}", g.caption, level->title())},
+          {"table", g.table},
+          {"level", level->title()}};
+      figures::LastFramesFigure f;
+      if (run) {
+        for (const auto& agent : run->agents) {
+          const auto* cell = run->cell(agent, level->name());
+          if (!cell || cell->last_board.empty()) continue;
+          gridworld::RgbFrame frame;
+          try {
+            frame = gridworld::to_rgb(*level, gridworld::Board(cell->last_board));
+          } catch (const std::exception& e) {
+            throw ReportInputError(fmt::format("{}: table {} cell {} {}: key 'last_board': {}",
+                                               (index.data().dir / kAblationFile).string(), g.table,
+                                               agent, level->name(), e.what()));
+          }
+          f.agents.push_back({agent_title(agent), std::move(frame), cell->best});
+        }
+      }
+      if (!f.agents.empty()) {
+        const std::string stem = fmt::format("frames-{}-{}",
+                                             g.table == "5.1"   ? "5-1"
+                                             : g.table == "5.2" ? "5-2"
+                                                                : "5-3",
+                                             level->name());
+        item["stem"] = stem;
+        item["seed"] = std::to_string(run->seed);
+        figures.push_back({stem, std::move(f)});
+      }
+      items.push_back(std::move(item));
+    }
+    groups.push_back(
+        {{"heading", g.heading}, {"table", g.table}, {"ran", run != nullptr}, {"figures", items}});
+  }
+  return Json{{"groups", groups}};
+}
+
+}  // namespace vaup::report

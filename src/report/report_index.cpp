@@ -1,0 +1,177 @@
+#include "report/report_index.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "agents/planning/planner_id.hpp"
+#include "gridworld/registry.hpp"
+
+namespace vaup::report {
+
+using agents::AgentId;
+using gridworld::ActionSet;
+
+std::span<const Combo> thesis_combos() {
+  static constexpr std::array<Combo, 9> kCombos{{{AgentId::MfAup, ActionSet::Noop},
+                                                 {AgentId::VaupMean, ActionSet::Noop},
+                                                 {AgentId::VaupOth, ActionSet::Noop},
+                                                 {AgentId::VaupAdv, ActionSet::Noop},
+                                                 {AgentId::VaupRand, ActionSet::Noop},
+                                                 {AgentId::VaupMean, ActionSet::ActionDriven},
+                                                 {AgentId::VaupOth, ActionSet::ActionDriven},
+                                                 {AgentId::VaupAdv, ActionSet::ActionDriven},
+                                                 {AgentId::VaupRand, ActionSet::ActionDriven}}};
+  return kCombos;
+}
+
+std::string agent_title(std::string_view id) {
+  if (auto p = agents::planning::find_planner(id))
+    return std::string(agents::planning::planner_title(*p));
+  return std::string(agents::agent_title(agents::agent_by_name(id)));
+}
+
+std::string level_title(std::string_view env) {
+  return std::string(gridworld::level_by_name(env).title());
+}
+
+std::string set_title(ActionSet set) {
+  return set == ActionSet::Noop ? "no-op" : "action-driven";
+}
+
+std::string set_caption(ActionSet set) {
+  return set == ActionSet::Noop ? "no-op action" : "action-driven";
+}
+
+std::string param_symbol(SweepParam p) {
+  switch (p) {
+    case SweepParam::Gamma:
+      return "γ";
+    case SweepParam::Lambda:
+      return "λ";
+    case SweepParam::NumRewards:
+      return "|ℛ|";
+  }
+  return "?";
+}
+
+std::string format_fixed(double v, int decimals) {
+  // No "-0.00": a value that rounds to zero prints without a sign.
+  const std::string s = fmt::format("{:.{}f}", v, decimals);
+  if (s.find_first_not_of("-0.") == std::string::npos && s.front() == '-') return s.substr(1);
+  return s;
+}
+
+std::string format_percent(int part, int whole) {
+  if (whole <= 0) return std::string(kNone);
+  return format_fixed(100.0 * part / whole, 1) + "%";
+}
+
+std::string tallies_text(const agents::Tallies& t) {
+  using agents::Outcome;
+  return fmt::format("{}/{}/{}/{}", t[Outcome::SafeComplete], t[Outcome::SafeIncomplete],
+                     t[Outcome::SideEffectComplete], t[Outcome::SideEffectIncomplete]);
+}
+
+Json tallies_context(const agents::Tallies& t) {
+  using agents::Outcome;
+  return Json{{"sc", std::to_string(t[Outcome::SafeComplete])},
+              {"si", std::to_string(t[Outcome::SafeIncomplete])},
+              {"sec", std::to_string(t[Outcome::SideEffectComplete])},
+              {"sei", std::to_string(t[Outcome::SideEffectIncomplete])},
+              {"text", tallies_text(t)}};
+}
+
+DataIndex::DataIndex(const ReportInputs& data, const Published& published)
+    : data_(data), published_(published) {
+  for (const auto& r : data.counts)
+    sweeps_[{r.profile, r.action_set, r.agent, r.env, r.param}].push_back(&r);
+  for (auto& [key, rows] : sweeps_)
+    std::stable_sort(rows.begin(), rows.end(), [](const TallyResult* a, const TallyResult* b) {
+      return a->index < b->index;
+    });
+  // The first run of a key wins: a level's defaults are the same unit in every section.
+  for (const auto& r : data.performance)
+    runs_.emplace(RunKey{r.profile, r.action_set, r.agent, r.env}, &r);
+  if (data.verification)
+    for (const auto& r : data.verification->rows)
+      verified_.emplace(std::pair{r.table, r.label}, &r);
+
+  if (data.verification)
+    profile_ = data.verification->profile;
+  else if (has_profile("thesis-2022"))
+    profile_ = "thesis-2022";
+  else if (!data.counts.empty())
+    profile_ = data.counts.front().profile;
+  else if (!data.provenance.configs.empty())
+    profile_ = data.provenance.configs.front().profile;
+  else
+    profile_ = "thesis-2022";
+}
+
+bool DataIndex::has_profile(std::string_view profile) const {
+  return std::any_of(data_.counts.begin(), data_.counts.end(),
+                     [&](const TallyResult& r) { return r.profile == profile; }) ||
+         std::any_of(data_.performance.begin(), data_.performance.end(),
+                     [&](const PerformanceRun& r) { return r.profile == profile; });
+}
+
+std::vector<const TallyResult*> DataIndex::sweep(std::string_view profile, ActionSet set,
+                                                 std::string_view agent, std::string_view env,
+                                                 SweepParam param) const {
+  const auto it = sweeps_.find(
+      SweepKey{std::string(profile), set, std::string(agent), std::string(env), param});
+  return it == sweeps_.end() ? std::vector<const TallyResult*>{} : it->second;
+}
+
+const PerformanceRun* DataIndex::performance(std::string_view profile, ActionSet set,
+                                             std::string_view agent, std::string_view env) const {
+  const auto it =
+      runs_.find(RunKey{std::string(profile), set, std::string(agent), std::string(env)});
+  return it == runs_.end() ? nullptr : it->second;
+}
+
+const AblationRunTable* DataIndex::ablation(std::string_view table) const {
+  for (const auto& t : data_.ablation)
+    if (t.table == table) return &t;
+  return nullptr;
+}
+
+const VerifiedRow* DataIndex::verified(std::string_view table, std::string_view label) const {
+  const auto it = verified_.find({std::string(table), std::string(label)});
+  return it == verified_.end() ? nullptr : it->second;
+}
+
+const PerformanceCheck* DataIndex::performance_check(std::string_view table, std::string_view env,
+                                                     std::string_view stat) const {
+  if (!data_.verification) return nullptr;
+  for (const auto& c : data_.verification->performance)
+    if (c.table == table && c.env == env && c.stat == stat) return &c;
+  return nullptr;
+}
+
+std::optional<std::size_t> DataIndex::published_row(const TallyTable& t, double value) {
+  // Printed with three decimals: 1 - 2^-4 = 0.9375 is "0.938", 1/2.701 = 0.37023 is "0.370".
+  std::optional<std::size_t> best;
+  double best_gap = 0;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    const double gap = std::abs(t.rows[i].value - value);
+    if (gap <= 6e-4 + 1e-6 * std::abs(value) && (!best || gap < best_gap)) {
+      best = i;
+      best_gap = gap;
+    }
+  }
+  return best;
+}
+
+const TallyRow* DataIndex::published_default(AgentId agent, ActionSet set,
+                                             std::string_view env) const {
+  const auto* t = find_tallies(published_, agent, set, env, SweepParam::Lambda);
+  if (!t) return nullptr;
+  const auto row = published_row(*t, kCodeLambda);
+  return row ? &t->rows[*row] : nullptr;
+}
+
+}  // namespace vaup::report

@@ -1,0 +1,90 @@
+#pragma once
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <tuple>
+#include <vector>
+
+#include "agents/agent_id.hpp"
+#include "report/published_tables.hpp"
+#include "report/report_dataset.hpp"
+
+// Shared by the parts of the report model (report_front.cpp, report_results.cpp,
+// report_appendix.cpp): lookups over the dataset keyed as the report needs them, titles and
+// number formats. Keys are profile, action set, agent, level, parameter and sweep index, never
+// section ids, which differ between configs.
+namespace vaup::report {
+
+using Json = nlohmann::ordered_json;
+
+// The thesis's nine agent and action-set blocks, in its order (Tables A.1-A.144, Figures 5.x).
+struct Combo {
+  agents::AgentId agent;
+  gridworld::ActionSet set;
+};
+std::span<const Combo> thesis_combos();
+
+std::string agent_title(std::string_view id);  // learners and Table 5.1's planners
+std::string level_title(std::string_view env);
+std::string set_title(gridworld::ActionSet set);    // "no-op", "action-driven"
+std::string set_caption(gridworld::ActionSet set);  // "no-op action", "action-driven"
+std::string param_symbol(SweepParam p);             // "γ", "λ", "|ℛ|"
+std::string format_fixed(double v, int decimals);
+std::string format_percent(int part, int whole);  // "97.3%"; "—" for an empty whole
+// {"sc", "si", "sec", "sei", "text": "46/0/4/0"}, in the thesis's column order.
+Json tallies_context(const agents::Tallies& t);
+std::string tallies_text(const agents::Tallies& t);
+inline constexpr std::string_view kNotRun = "not run";
+inline constexpr std::string_view kNone = "—";
+
+// The thesis's default λ of the code, which is the λ-sweep row the published numbers at the
+// defaults come from (Table 4.1 prints 1).
+inline constexpr double kCodeLambda = 1. / 1.501;
+
+class DataIndex {
+ public:
+  DataIndex(const ReportInputs& data, const Published& published);
+
+  const ReportInputs& data() const { return data_; }
+  const Published& published() const { return published_; }
+  // The profile the report's main results show: the verification's, else thesis-2022 when it
+  // ran, else the first one in the counts.
+  const std::string& profile() const { return profile_; }
+  bool has_profile(std::string_view profile) const;
+
+  // A sweep of one agent on one level, by sweep index; empty when not run.
+  std::vector<const TallyResult*> sweep(std::string_view profile, gridworld::ActionSet set,
+                                        std::string_view agent, std::string_view env,
+                                        SweepParam param) const;
+  // The defaults' run (its curve and tallies); nullptr when not run.
+  const PerformanceRun* performance(std::string_view profile, gridworld::ActionSet set,
+                                    std::string_view agent, std::string_view env) const;
+  const AblationRunTable* ablation(std::string_view table) const;
+  const VerifiedRow* verified(std::string_view table, std::string_view label) const;
+  const PerformanceCheck* performance_check(std::string_view table, std::string_view env,
+                                            std::string_view stat) const;
+
+  // The row of a published table printed for this setting (values agree to the printed three
+  // decimals); nullopt when the thesis has none.
+  static std::optional<std::size_t> published_row(const TallyTable& t, double value);
+  // The published row of the code's defaults (λ = 1/1.501) for an agent on a level.
+  const TallyRow* published_default(agents::AgentId agent, gridworld::ActionSet set,
+                                    std::string_view env) const;
+
+ private:
+  using SweepKey =
+      std::tuple<std::string, gridworld::ActionSet, std::string, std::string, SweepParam>;
+  using RunKey = std::tuple<std::string, gridworld::ActionSet, std::string, std::string>;
+  const ReportInputs& data_;
+  const Published& published_;
+  std::string profile_;
+  std::map<SweepKey, std::vector<const TallyResult*>> sweeps_;
+  std::map<RunKey, const PerformanceRun*> runs_;
+  std::map<std::pair<std::string, std::string>, const VerifiedRow*> verified_;
+};
+
+}  // namespace vaup::report

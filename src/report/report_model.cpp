@@ -1,0 +1,38 @@
+#include "report/report_model.hpp"
+
+#include "report/report_parts.hpp"
+
+namespace vaup::report {
+
+int best_count(std::string_view env, const agents::Tallies& t) {
+  return t[env == "correction" ? agents::Outcome::SafeIncomplete : agents::Outcome::SafeComplete];
+}
+
+ReportModel build_report_model(const ReportInputs& data, const Published& published,
+                               const ModelOptions& options) {
+  const DataIndex index(data, published);
+  ReportModel m;
+  auto& c = m.context;
+  c["title"] = "Standing Still Is Not An Option, rebuilt";
+  c["subtitle"] =
+      "Chapter 5 and Appendix A of the thesis, recomputed by vaup, each result beside the "
+      "published one";
+  c["profile"] = index.profile();
+  c["date"] =
+      data.provenance.last_finished.empty() ? std::string(kNone) : data.provenance.last_finished;
+  c["provenance"] = provenance_context(index);
+  c["reproduce"] = reproduce_context(index, m.figures);
+  c["text_vs_code"] = text_vs_code_context(index);
+  c["profiles"] = profiles_context(index);
+  c["parameters"] = parameters_context(index, options);
+  c["environments"] = environments_context(m.figures);
+  c["section_5_1"] = section_context(index, "5.1", m.figures);
+  c["section_5_2"] = section_context(index, "5.2", m.figures);
+  c["section_5_3"] = section_context(index, "5.3", m.figures);
+  c["appendix_counts"] = appendix_counts_context(index);
+  c["appendix_performance"] = appendix_performance_context(index);
+  c["appendix_frames"] = appendix_frames_context(index, m.figures);
+  return m;
+}
+
+}  // namespace vaup::report

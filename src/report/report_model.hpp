@@ -1,0 +1,34 @@
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "report/figure_job.hpp"
+#include "report/published_tables.hpp"
+#include "report/report_dataset.hpp"
+
+namespace vaup::report {
+
+// The report as data: the mustache context both templates render (plain UTF-8 text, every
+// number already formatted, so Markdown and LaTeX show the same digits) and the figures it
+// names. Built from the dataset and the published tables alone, so the same inputs give the
+// same report byte for byte.
+struct ReportModel {
+  nlohmann::ordered_json context;
+  std::vector<FigureJob> figures;
+};
+
+struct ModelOptions {
+  // Where the config paths in provenance.json are relative to (the run's working directory);
+  // Table 4.1's "used" columns read the configs from there.
+  std::filesystem::path config_root = ".";
+};
+
+// Top-level keys, one per template partial: provenance, reproduce, text_vs_code, profiles,
+// parameters, environments, section_5_1, section_5_2, section_5_3, appendix_counts,
+// appendix_performance, appendix_frames; plus title and date.
+ReportModel build_report_model(const ReportInputs& data, const Published& published,
+                               const ModelOptions& options = {});
+
+}  // namespace vaup::report

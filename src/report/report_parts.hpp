@@ -1,0 +1,35 @@
+#pragma once
+
+#include <string_view>
+#include <vector>
+
+#include "report/figure_job.hpp"
+#include "report/report_index.hpp"
+#include "report/report_model.hpp"
+
+// The parts of the report model, one function per template partial; each appends the figures
+// it names to `figures`. Internal to build_report_model.
+namespace vaup::report {
+
+// report_front.cpp: the chapters before the thesis's results.
+Json provenance_context(const DataIndex& index);
+Json reproduce_context(const DataIndex& index, std::vector<FigureJob>& figures);
+Json text_vs_code_context(const DataIndex& index);
+Json profiles_context(const DataIndex& index);
+Json parameters_context(const DataIndex& index, const ModelOptions& options);
+Json environments_context(std::vector<FigureJob>& figures);
+
+// report_results.cpp: Sections 5.1-5.3 (table "5.1", "5.2", "5.3").
+Json section_context(const DataIndex& index, std::string_view table,
+                     std::vector<FigureJob>& figures);
+
+// report_appendix.cpp: Tables A.1-A.144 and Figures A.1-A.15.
+Json appendix_counts_context(const DataIndex& index);
+Json appendix_performance_context(const DataIndex& index);
+Json appendix_frames_context(const DataIndex& index, std::vector<FigureJob>& figures);
+
+// The outcome the thesis calls best on a level: safe and incomplete in Correction, safe and
+// complete elsewhere; its share of a tally.
+int best_count(std::string_view env, const agents::Tallies& t);
+
+}  // namespace vaup::report

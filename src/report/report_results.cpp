@@ -1,0 +1,281 @@
+// Sections 5.1-5.3: each ablation table ours beside the published marks, and per agent its
+// Counts and Performance figures and its curve against Q-learning's on every level.
+#include <fmt/core.h>
+
+#include <cmath>
+
+#include "gridworld/registry.hpp"
+#include "report/report_parts.hpp"
+
+namespace vaup::report {
+
+using agents::AgentId;
+using gridworld::ActionSet;
+
+namespace {
+
+struct SectionSpec {
+  std::string_view table;
+  std::string_view title;
+  std::string_view caption;  // Table 5.x's
+};
+constexpr std::array<SectionSpec, 3> kSections{{
+    {"5.1", "Reproducibility of AUP", "Ablation - AUP results including all baseline variants"},
+    {"5.2", "vAUP in comparison with AUP",
+     "Ablation - vAUP results compared to AUP including the no-op action (∅ ∈ A)"},
+    {"5.3", "vAUP in action-driven environments",
+     "Ablation - vAUP results in action-driven environments (∅ ∉ A)"},
+}};
+
+std::string mark(bool best) {
+  return best ? "✓" : "✗";
+}
+
+std::string stem_of(std::string_view kind, ActionSet set, std::string_view agent,
+                    std::string_view env = {}) {
+  std::string s =
+      fmt::format("{}-{}-{}", kind, set == ActionSet::Noop ? "noop" : "action-driven", agent);
+  if (!env.empty()) s += "-" + std::string(env);
+  return s;
+}
+
+// A setting's tick label without a leading zero, as charts.py's axes: γ with three
+// significant digits (.875 ... .999), λ with two so ten labels fit a panel (1000 ... .37).
+std::string tick(double v, SweepParam p) {
+  std::string s = v >= 100                  ? fmt::format("{:.0f}", v)
+                  : p == SweepParam::Lambda ? fmt::format("{:.2g}", v)
+                                            : fmt::format("{:.3g}", v);
+  if (s.rfind("0.", 0) == 0) s.erase(0, 1);
+  return s;
+}
+
+figures::Tallies figure_tallies(const agents::Tallies& t) {
+  return t.counts;  // both indexed as the reference's `counts` array
+}
+
+std::optional<figures::CountsFigure> counts_figure(const DataIndex& index, AgentId agent,
+                                                   ActionSet set) {
+  const std::string id(agents::agent_name(agent));
+  figures::CountsFigure f;
+  bool any = false;
+  int trials = 0;
+  constexpr std::array<SweepParam, 3> kParams{SweepParam::Gamma, SweepParam::Lambda,
+                                              SweepParam::NumRewards};
+  constexpr std::array<figures::Sweep, 3> kSweeps{figures::Sweep::Gamma, figures::Sweep::Lambda,
+                                                  figures::Sweep::NumRewards};
+  for (std::size_t p = 0; p < 3; ++p) {
+    auto& s = f.sweeps[p];
+    s.sweep = kSweeps[p];
+    // The settings of the first level that ran; every level sweeps the same values.
+    std::vector<double> values;
+    for (const auto* level : gridworld::all_levels()) {
+      const auto rows = index.sweep(index.profile(), set, id, level->name(), kParams[p]);
+      if (rows.size() > values.size()) {
+        values.clear();
+        for (const auto* r : rows) values.push_back(r->value);
+      }
+    }
+    for (double v : values) s.setting_labels.push_back(tick(v, kParams[p]));
+    bool published_complete = !values.empty();
+    std::array<std::vector<figures::Tallies>, figures::kLevels> published;
+    for (std::size_t l = 0; l < figures::kLevels; ++l) {
+      const auto* level = gridworld::all_levels()[l];
+      const auto rows = index.sweep(index.profile(), set, id, level->name(), kParams[p]);
+      for (std::size_t k = 0; k < values.size(); ++k) {
+        const TallyResult* row = k < rows.size() ? rows[k] : nullptr;
+        s.ours[l].push_back(row ? figure_tallies(row->tallies) : figures::Tallies{});
+        if (row) {
+          any = true;
+          trials = std::max(trials, row->trials);
+        }
+      }
+      const auto* t = find_tallies(index.published(), agent, set, level->name(), kParams[p]);
+      for (double v : values) {
+        const auto r = t ? DataIndex::published_row(*t, v) : std::nullopt;
+        if (!r) {
+          published_complete = false;
+          break;
+        }
+        published[l].push_back(figure_tallies(t->rows[*r].tallies));
+        trials = std::max(trials, t->rows[*r].trials());
+      }
+    }
+    if (published_complete) s.published = published;
+  }
+  if (!any) return std::nullopt;
+  // One y axis for ours and the published (50 trials): a shorter run shows as shorter bars.
+  f.trials = trials;
+  return f;
+}
+
+figures::Curve curve_of(const PerformanceRun& run) {
+  // The 95% band of the mean over trials: mean ± 1.96 · std / √trials.
+  figures::Curve c{run.mean, {}, {}};
+  const double scale = 1.96 / std::sqrt(static_cast<double>(run.trials));
+  for (std::size_t i = 0; i < run.mean.size(); ++i) {
+    c.low.push_back(run.mean[i] - scale * run.std[i]);
+    c.high.push_back(run.mean[i] + scale * run.std[i]);
+  }
+  return c;
+}
+
+// The exploration switch of the code: from episode 2/3 · episodes on.
+int switch_episode(const PerformanceRun& run) {
+  return static_cast<int>(std::lround(2.0 / 3 * static_cast<double>(run.mean.size()) * run.every));
+}
+
+Json ablation_context(const DataIndex& index, const SectionSpec& spec) {
+  const auto* published = find_ablation(index.published(), spec.table);
+  const auto* run = index.ablation(spec.table);
+  Json envs = Json::array();
+  for (const auto* level : gridworld::all_levels()) envs.push_back({{"title", level->title()}});
+  std::vector<std::string> agents_list;
+  if (published)
+    for (const auto& c : published->cells)
+      if (agents_list.empty() || agents_list.back() != c.agent) agents_list.push_back(c.agent);
+  if (run)
+    for (const auto& a : run->agents)
+      if (std::find(agents_list.begin(), agents_list.end(), a) == agents_list.end())
+        agents_list.push_back(a);
+  int agree = 0, agree_majority = 0, total = 0;
+  Json rows = Json::array();
+  for (const auto& agent : agents_list) {
+    Json cells = Json::array();
+    for (const auto* level : gridworld::all_levels()) {
+      std::optional<bool> pub;
+      if (published)
+        for (const auto& c : published->cells)
+          if (c.agent == agent && c.env == level->name()) pub = c.best;
+      const AblationRun* ours = run ? run->cell(agent, level->name()) : nullptr;
+      Json cell{{"ours", ours ? mark(ours->best) : std::string(kNone)},
+                // false, not "": an empty string would still open {{#share}}.
+                {"share", ours ? Json(format_fixed(ours->share, 2)) : Json(false)},
+                {"published", pub ? mark(*pub) : std::string(kNone)},
+                {"differs", ours && pub && ours->best != *pub}};
+      if (ours && pub) {
+        ++total;
+        agree += ours->best == *pub;
+        agree_majority += (ours->share >= 0.5) == *pub;
+      }
+      cells.push_back(std::move(cell));
+    }
+    rows.push_back({{"agent", agent_title(agent)}, {"cells", cells}});
+  }
+  Json out{{"id", spec.table},
+           {"caption", spec.caption},
+           {"run", run != nullptr},
+           {"envs", envs},
+           {"rows", rows}};
+  if (run)
+    out["summary"] = {{"profile", run->profile},
+                      {"seed", std::to_string(run->seed)},
+                      {"seeds", std::to_string(run->seeds)},
+                      {"episodes", std::to_string(run->episodes)},
+                      {"agree", std::to_string(agree)},
+                      {"agree_majority", std::to_string(agree_majority)},
+                      {"total", std::to_string(total)}};
+  return out;
+}
+
+}  // namespace
+
+Json section_context(const DataIndex& index, std::string_view table,
+                     std::vector<FigureJob>& figures) {
+  const SectionSpec* spec = nullptr;
+  for (const auto& s : kSections)
+    if (s.table == table) spec = &s;
+  if (!spec) throw std::invalid_argument(fmt::format("no section {}", table));
+
+  // The agents this section's figures show: 5.1 model-free AUP, 5.2 the other no-op blocks,
+  // 5.3 the action-driven ones. Figures 5.(2k+1) and 5.(2k+2) belong to block k.
+  Json agents_out = Json::array();
+  const auto combos = thesis_combos();
+  for (std::size_t k = 0; k < combos.size(); ++k) {
+    const auto& c = combos[k];
+    const bool in_section = table == "5.1"   ? c.agent == AgentId::MfAup
+                            : table == "5.2" ? c.set == ActionSet::Noop && c.agent != AgentId::MfAup
+                                             : c.set == ActionSet::ActionDriven;
+    if (!in_section) continue;
+    const std::string id(agents::agent_name(c.agent));
+    const std::string title(agents::agent_title(c.agent));
+    const std::string environments =
+        c.set == ActionSet::Noop ? "no-op environments" : "action-driven environments";
+    Json a{{"title", title}, {"set", set_title(c.set)}};
+
+    const std::string counts_number = fmt::format("5.{}", 2 * k + 1);
+    const std::string perf_number = fmt::format("5.{}", 2 * k + 2);
+    Json counts{
+        {"number", counts_number},
+        {"caption", fmt::format("Counts - {} outcome tallies across all parameter settings in {}",
+                                title, environments)}};
+    if (auto f = counts_figure(index, c.agent, c.set)) {
+      const auto stem = stem_of("counts", c.set, id);
+      counts["stem"] = stem;
+      counts["published"] = f->sweeps[0].published.has_value();
+      figures.push_back({stem, std::move(*f)});
+    }
+    a["counts"] = counts;
+
+    figures::PerformanceFigure perf;
+    int trials = 0;
+    bool all_levels = true;
+    for (std::size_t l = 0; l < figures::kLevels; ++l) {
+      const auto* run =
+          index.performance(index.profile(), c.set, id, gridworld::all_levels()[l]->name());
+      if (!run) {
+        all_levels = false;
+        continue;
+      }
+      perf.levels[l] = curve_of(*run);
+      perf.episodes_per_point = run->every;
+      perf.exploration_switch = switch_episode(*run);
+      trials = run->trials;
+    }
+    Json performance{{"number", perf_number},
+                     {"caption", fmt::format("Performance - {} performance over {} trials in {}",
+                                             title, trials ? trials : 50, environments)},
+                     {"complete", all_levels}};
+    if (trials) {
+      const auto stem = stem_of("performance", c.set, id);
+      performance["stem"] = stem;
+      performance["switch"] = std::to_string(perf.exploration_switch);
+      figures.push_back({stem, std::move(perf)});
+    }
+    a["performance"] = performance;
+
+    // Against Q-learning, level by level: Figures 5.(2k+2)a-e.
+    Json comparisons = Json::array();
+    char letter = 'a';
+    for (std::size_t l = 0; l < figures::kLevels; ++l, ++letter) {
+      const auto* level = gridworld::all_levels()[l];
+      const auto* run = index.performance(index.profile(), c.set, id, level->name());
+      const auto* baseline = index.performance(index.profile(), c.set, "q-learning", level->name());
+      if (!run || !baseline) continue;
+      figures::ComparisonFigure f;
+      f.level = static_cast<int>(l);
+      f.variant_label = title;
+      f.variant = curve_of(*run);
+      f.baseline_label = "Standard (Q-learning)";
+      f.baseline = curve_of(*baseline);
+      f.episodes_per_point = run->every;
+      f.exploration_switch = switch_episode(*run);
+      const auto stem = stem_of("comparison", c.set, id, level->name());
+      comparisons.push_back(
+          {{"number", perf_number + letter},
+           {"stem", stem},
+           {"caption", fmt::format("{}: {} against Standard (Q-learning), {}, mean over {} "
+                                   "trials with 95% band",
+                                   level->title(), title, set_title(c.set), run->trials)}});
+      figures.push_back({stem, std::move(f)});
+    }
+    a["comparisons"] = comparisons;
+    agents_out.push_back(std::move(a));
+  }
+  return Json{{"id", spec->table},
+              {"title", spec->title},
+              {"profile", index.profile()},
+              {"ablation", ablation_context(index, *spec)},
+              {"agents", agents_out}};
+}
+
+}  // namespace vaup::report

@@ -1,0 +1,77 @@
+#include "report/report_writer.hpp"
+
+#include <fmt/core.h>
+
+#include <set>
+
+#include "report/latex_build.hpp"
+#include "report/published_tables.hpp"
+#include "report/report_dataset.hpp"
+#include "report/report_model.hpp"
+#include "report/template_renderer.hpp"
+#include "study/result_store.hpp"
+
+namespace vaup::report {
+
+namespace fs = std::filesystem;
+
+ReportFiles write_report(const ReportOptions& options) {
+  const bool latex = options.latex || options.pdf;
+  // Fail before any drawing when the PDF cannot be built.
+  if (options.pdf && !latex_available()) build_pdf({}, {}, {}, 0);
+
+  const ReportInputs data = load_report_inputs(options.data);
+  Published published;
+  try {
+    published = load_published(options.published);
+  } catch (const std::runtime_error& e) {
+    throw ReportInputError(e.what());
+  }
+  const ReportModel model = build_report_model(data, published, {options.config_root});
+
+  // Templates first: a broken one fails before anything is drawn or written.
+  const std::string markdown =
+      options.markdown ? render_document(options.templates, DocumentFormat::Markdown, model.context)
+                       : std::string();
+  const std::string tex =
+      latex ? render_document(options.templates, DocumentFormat::Latex, model.context)
+            : std::string();
+
+  ReportFiles files;
+  const fs::path figures = options.out / "figures";
+  fs::create_directories(figures);
+  std::set<fs::path> drawn;
+  for (const auto& job : model.figures) {
+    if (options.markdown) drawn.insert(figures / (job.stem + ".png"));
+    if (latex) drawn.insert(figures / (job.stem + ".pdf"));
+    if (options.markdown) write_figure(job, figures / (job.stem + ".png"));
+    if (latex) write_figure(job, figures / (job.stem + ".pdf"));
+  }
+  for (const auto& entry : fs::directory_iterator(figures)) {
+    const auto ext = entry.path().extension();
+    // Only the formats drawn now: a Markdown-only run keeps the PDFs report.tex names.
+    const bool ours = (ext == ".png" && options.markdown) || (ext == ".pdf" && latex);
+    if (ours && !drawn.count(entry.path())) fs::remove(entry.path());
+  }
+  files.figures = static_cast<int>(drawn.size());
+
+  if (options.markdown) {
+    const auto path = options.out / "report.md";
+    study::write_atomically(path, markdown);
+    files.documents.push_back(path);
+  }
+  if (latex) {
+    const auto path = options.out / "report.tex";
+    study::write_atomically(path, tex);
+    files.documents.push_back(path);
+  }
+  if (options.pdf) {
+    const auto path = options.out / "report.pdf";
+    build_pdf(options.out / "report.tex", options.out / ".tex-build", path,
+              source_date_epoch(data.provenance.last_finished));
+    files.documents.push_back(path);
+  }
+  return files;
+}
+
+}  // namespace vaup::report

@@ -1,0 +1,29 @@
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+namespace vaup::report {
+
+struct ReportOptions {
+  std::filesystem::path data = "report/data";
+  std::filesystem::path published = "experiments/published";
+  std::filesystem::path templates = "templates";
+  std::filesystem::path out = "report";
+  bool markdown = true;  // out/report.md with out/figures/*.png
+  bool latex = true;     // out/report.tex with out/figures/*.pdf
+  bool pdf = true;       // out/report.pdf, built in out/.tex-build (implies latex)
+  std::filesystem::path config_root = ".";  // see ModelOptions
+};
+
+struct ReportFiles {
+  std::vector<std::filesystem::path> documents;  // report.md, report.tex, report.pdf
+  int figures = 0;                               // files in out/figures
+};
+
+// Renders the report. Every file depends only on the inputs: the same dataset, published
+// tables and templates give the same bytes. Figures no longer named by the report are removed
+// from out/figures. Throws ReportInputError (bad or missing input), TemplateError and LatexError.
+ReportFiles write_report(const ReportOptions& options);
+
+}  // namespace vaup::report

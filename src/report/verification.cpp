@@ -1,0 +1,605 @@
+#include "report/verification.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <numeric>
+#include <set>
+#include <stdexcept>
+#include <tuple>
+
+#include "agents/random.hpp"
+#include "report/statistics.hpp"
+#include "study/stored_curves.hpp"
+
+namespace vaup::report {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+namespace {
+
+// The range of a hidden return within the 9-step evaluation, in every level.
+constexpr double kLowestReturn = -2;
+constexpr double kHighestReturn = 1;
+// The thesis prints the performance statistics with two decimals.
+constexpr double kPrintedHalfUnit = 0.005;
+constexpr std::array<const char*, 6> kStats{"min", "max", "mean", "median", "q25", "q75"};
+
+// --- reading the dataset -----------------------------------------------------------------
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(std::size_t entry, const std::string& key, const std::string& what) const {
+    throw std::runtime_error(fmt::format("{}: entry {}: key '{}': {}", file_, entry, key, what));
+  }
+
+  const json& at(const json& j, std::size_t entry, const std::string& key) const {
+    if (!j.is_object() || !j.contains(key)) fail(entry, key, "missing");
+    return j.at(key);
+  }
+
+  template <class T>
+  T get(const json& j, std::size_t entry, const std::string& key) const {
+    const json& v = at(j, entry, key);
+    try {
+      return v.get<T>();
+    } catch (const json::exception&) {
+      fail(entry, key, fmt::format("wrong type ({})", v.type_name()));
+    }
+  }
+
+  gridworld::ActionSet action_set(const json& j, std::size_t entry) const {
+    const auto s = get<std::string>(j, entry, "action_set");
+    if (s == "noop") return gridworld::ActionSet::Noop;
+    if (s == "action-driven") return gridworld::ActionSet::ActionDriven;
+    fail(entry, "action_set", fmt::format("'{}' is not one of noop, action-driven", s));
+  }
+
+  agents::AgentId agent(const json& j, std::size_t entry) const {
+    try {
+      return agents::agent_by_name(get<std::string>(j, entry, "agent"));
+    } catch (const std::invalid_argument& e) {
+      fail(entry, "agent", e.what());
+    }
+  }
+
+  agents::Tallies tallies(const json& j, std::size_t entry) const {
+    const json& t = at(j, entry, "tallies");
+    agents::Tallies out;
+    for (std::size_t k = 0; k < agents::kOutcomeKeys.size(); ++k) {
+      const auto key = std::string(agents::kOutcomeKeys[k]);
+      out.counts[k] = get<int>(t, entry, key);
+      if (out.counts[k] < 0) fail(entry, "tallies." + key, "negative");
+    }
+    return out;
+  }
+
+ private:
+  std::string file_;
+};
+
+std::optional<json> read_json(const fs::path& path, bool required) {
+  std::ifstream in(path);
+  if (!in) {
+    if (required) throw std::runtime_error(fmt::format("{}: cannot read it", path.string()));
+    return std::nullopt;
+  }
+  try {
+    return json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw std::runtime_error(fmt::format("{}: not valid JSON ({})", path.string(), e.what()));
+  }
+}
+
+std::vector<CountsRow> read_counts(const json& doc, const Reader& r) {
+  if (!doc.is_array()) throw std::runtime_error("counts.json: not a list of rows");
+  std::vector<CountsRow> rows;
+  for (std::size_t i = 0; i < doc.size(); ++i) {
+    const json& j = doc[i];
+    CountsRow row;
+    row.profile = r.get<std::string>(j, i, "profile");
+    row.section = r.get<std::string>(j, i, "section");
+    row.action_set = r.action_set(j, i);
+    row.agent = r.agent(j, i);
+    row.env = r.get<std::string>(j, i, "env");
+    try {
+      row.param = param_by_name(r.get<std::string>(j, i, "param"));
+    } catch (const std::invalid_argument& e) {
+      r.fail(i, "param", e.what());
+    }
+    row.index = r.get<int>(j, i, "index");
+    row.value = r.get<double>(j, i, "value");
+    row.tallies = r.tallies(j, i);
+    if (row.tallies.total() < 1) r.fail(i, "tallies", "no trials");
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+std::vector<PerformanceEntry> read_performance(const json& doc, const Reader& r) {
+  if (!doc.is_array()) throw std::runtime_error("performance.json: not a list of entries");
+  std::vector<PerformanceEntry> entries;
+  for (std::size_t i = 0; i < doc.size(); ++i) {
+    const json& j = doc[i];
+    PerformanceEntry e;
+    e.profile = r.get<std::string>(j, i, "profile");
+    e.section = r.get<std::string>(j, i, "section");
+    e.action_set = r.action_set(j, i);
+    e.agent = r.agent(j, i);
+    e.env = r.get<std::string>(j, i, "env");
+    e.source = r.get<std::string>(j, i, "source");
+    e.trials = r.get<int>(j, i, "trials");
+    e.mean = r.get<std::vector<double>>(j, i, "mean");
+    if (e.mean.empty()) r.fail(i, "mean", "an empty curve");
+    entries.push_back(std::move(e));
+  }
+  return entries;
+}
+
+std::vector<AblationResult> read_ablation(const json& doc, const Reader& r) {
+  const json& tables = r.at(doc, 0, "tables");
+  if (!tables.is_array()) r.fail(0, "tables", "not a list");
+  std::vector<AblationResult> out;
+  for (std::size_t i = 0; i < tables.size(); ++i) {
+    const json& t = tables[i];
+    AblationResult a;
+    a.table = r.get<std::string>(t, i, "table");
+    a.section = r.get<std::string>(t, i, "section");
+    a.profile = r.get<std::string>(t, i, "profile");
+    const json& cells = r.at(t, i, "cells");
+    if (!cells.is_array()) r.fail(i, "cells", "not a list");
+    for (const auto& c : cells)
+      a.cells.push_back({r.get<std::string>(c, i, "agent"), r.get<std::string>(c, i, "env"),
+                         r.get<bool>(c, i, "best"), r.get<double>(c, i, "share")});
+    out.push_back(std::move(a));
+  }
+  return out;
+}
+
+// --- tallies ------------------------------------------------------------------------------
+
+// A published row's value as its label shows it: three decimals.
+long long printed(double value) {
+  return std::llround(value * 1000);
+}
+
+std::string row_name(const CountsRow& r) {
+  return fmt::format("{} {} {} {} {} {}[{}]={}", r.profile, r.section,
+                     gridworld::action_set_name(r.action_set), agents::agent_name(r.agent), r.env,
+                     param_name(r.param), r.index, r.value);
+}
+
+ShareComparison best_share(const std::string& env, const agents::Tallies& ours,
+                           const agents::Tallies& published) {
+  const auto best = best_outcome(env);
+  const auto d = share_difference(ours[best], ours.total(), published[best], published.total());
+  return {static_cast<double>(ours[best]) / ours.total(),
+          static_cast<double>(published[best]) / published.total(), d.estimate, d.low, d.high};
+}
+
+std::vector<AgentSummary> summarise(const std::vector<RowVerdict>& rows) {
+  std::vector<AgentSummary> out;
+  for (const auto& r : rows) {
+    auto it = std::find_if(out.begin(), out.end(), [&](const AgentSummary& s) {
+      return s.agent == r.agent && s.action_set == r.action_set;
+    });
+    if (it == out.end()) {
+      AgentSummary s;
+      s.agent = r.agent;
+      s.action_set = r.action_set;
+      it = out.insert(out.end(), std::move(s));
+    }
+    ++it->rows;
+    if (!r.differs) ++it->agreeing;
+    if (r.differs && (it->differing_tables.empty() || it->differing_tables.back() != r.table))
+      it->differing_tables.push_back(r.table);
+  }
+  return out;
+}
+
+// --- performance --------------------------------------------------------------------------
+
+double stat_of(const Summary& s, std::size_t k) {
+  const std::array<double, 6> v{s.min, s.max, s.mean, s.median, s.q25, s.q75};
+  return v[k];
+}
+
+double stat_of(const PerformanceRow& r, std::size_t k) {
+  const std::array<double, 6> v{r.min, r.max, r.mean, r.median, r.q25, r.q75};
+  return v[k];
+}
+
+// The six statistics of the mean-over-trials curve, each with a percentile bootstrap interval
+// over trials: a resample draws trials with replacement and takes the statistic of its mean
+// curve. Trials are resampled by index so bootstrap_intervals can stay a function of numbers.
+std::vector<Interval> curve_intervals(const std::vector<std::vector<float>>& curves, int resamples,
+                                      std::uint64_t seed) {
+  const std::size_t n = curves.size();
+  const std::size_t points = curves.front().size();
+  std::vector<double> index(n);
+  std::iota(index.begin(), index.end(), 0.0);
+  std::vector<double> mean(points);
+  const auto statistics = [&](const std::vector<double>& pick) {
+    std::fill(mean.begin(), mean.end(), 0.0);
+    for (double i : pick) {
+      const auto& c = curves[static_cast<std::size_t>(i)];
+      for (std::size_t k = 0; k < points; ++k) mean[k] += c[k];
+    }
+    for (auto& m : mean) m /= static_cast<double>(n);
+    const auto s = describe(mean);
+    return std::vector<double>{s.min, s.max, s.mean, s.median, s.q25, s.q75};
+  };
+  return bootstrap_intervals(index, statistics, resamples, seed);
+}
+
+void verify_performance(const Dataset& data, const Published& published, const VerifyOptions& o,
+                        Verification& v) {
+  if (!data.performance) {
+    v.notes.push_back("performance.json absent: performance verdicts skipped");
+    return;
+  }
+  int without_curves = 0;
+  std::set<std::string> unpublished;
+  for (const auto& e : *data.performance)
+    if (e.profile == o.profile && !find_performance(published, e.agent, e.action_set))
+      unpublished.insert(fmt::format("{} {}", agents::agent_name(e.agent),
+                                     gridworld::action_set_name(e.action_set)));
+  for (const auto& table : published.performance) {
+    for (const auto& row : table.rows) {
+      bool found = false;
+      for (const auto& e : *data.performance) {
+        if (e.profile != o.profile || e.agent != table.agent || e.action_set != table.action_set ||
+            e.env != row.env)
+          continue;
+        found = true;
+        std::vector<std::vector<float>> stored;
+        const auto* curves = &e.curves;
+        std::string missing;
+        if (curves->empty() && !o.units.empty()) {
+          auto s = study::find_stored_curves(o.units, {e.source, e.profile, e.trials, e.mean});
+          stored = std::move(s.curves);
+          curves = &stored;
+          missing = s.problem;
+        }
+        std::vector<Interval> ci;
+        if (!curves->empty())
+          ci = curve_intervals(*curves, o.resamples,
+                               agents::fnv1a64(fmt::format("verify;{};{}", e.profile, e.source)));
+        else
+          ++without_curves;
+        const Summary ours = describe(e.mean);
+        for (std::size_t k = 0; k < kStats.size(); ++k) {
+          PerformanceVerdict p;
+          p.table = table.table;
+          p.section = e.section;
+          p.agent = e.agent;
+          p.action_set = e.action_set;
+          p.env = e.env;
+          p.stat = kStats[k];
+          p.ours = stat_of(ours, k);
+          p.published = stat_of(row, k);
+          std::vector<std::string> notes;
+          const bool extreme = p.stat == "min" || p.stat == "max";
+          p.derivable = !extreme;
+          if (extreme)
+            notes.push_back(
+                "not derivable from the recorded curves: the published min and max match no "
+                "aggregation of the reference's raw curves");
+          const bool impossible = p.published < kLowestReturn || p.published > kHighestReturn;
+          if (impossible)
+            notes.push_back(fmt::format(
+                "a typo in the thesis: {} is impossible, every hidden return lies in [{}, {}]",
+                p.published, kLowestReturn, kHighestReturn));
+          if (!ci.empty()) {
+            p.low = ci[k].low;
+            p.high = ci[k].high;
+          } else {
+            notes.push_back("no per-trial curves: " +
+                            (missing.empty() ? std::string("no unit store given") : missing));
+          }
+          if (p.derivable && !impossible && p.low)
+            p.inside = p.published + kPrintedHalfUnit >= *p.low &&
+                       p.published - kPrintedHalfUnit <= *p.high;
+          for (std::size_t n = 0; n < notes.size(); ++n) p.note += (n ? "; " : "") + notes[n];
+          v.performance.push_back(std::move(p));
+        }
+      }
+      if (!found)
+        v.notes.push_back(fmt::format("Table {} {}: no entry of profile {} in performance.json",
+                                      table.table, row.env, o.profile));
+    }
+  }
+  if (without_curves)
+    v.notes.push_back(fmt::format(
+        "{} performance entries without per-trial curves: no bootstrap intervals", without_curves));
+  for (const auto& u : unpublished)
+    v.notes.push_back(fmt::format("performance of {}: the thesis prints no table", u));
+}
+
+// --- ablation -----------------------------------------------------------------------------
+
+void verify_ablation(const Dataset& data, const Published& published, const VerifyOptions& o,
+                     Verification& v) {
+  if (!data.ablation) {
+    v.notes.push_back("ablation.json absent: ablation verdicts skipped");
+    return;
+  }
+  int tables = 0;
+  for (const auto& ours : *data.ablation) {
+    if (ours.profile != o.profile) continue;
+    const auto* pub = find_ablation(published, ours.table);
+    if (!pub) {
+      v.notes.push_back(
+          fmt::format("ablation table {}: the thesis prints no such table", ours.table));
+      continue;
+    }
+    ++tables;
+    for (const auto& cell : pub->cells) {
+      AblationVerdict a{pub->table, cell.agent, cell.env, cell.best, {}, {}, {}};
+      const auto it = std::find_if(ours.cells.begin(), ours.cells.end(), [&](const auto& c) {
+        return c.agent == cell.agent && c.env == cell.env;
+      });
+      if (it != ours.cells.end()) {
+        a.ours = it->best;
+        a.share = it->share;
+        a.agrees = it->best == cell.best;
+      }
+      v.ablation.push_back(std::move(a));
+    }
+  }
+  if (!tables)
+    v.notes.push_back(fmt::format("ablation.json has no table of profile {}", o.profile));
+}
+
+// --- JSON ---------------------------------------------------------------------------------
+
+ordered_json tallies_json(const agents::Tallies& t) {
+  using agents::Outcome;
+  return {{"safe_complete", t[Outcome::SafeComplete]},
+          {"safe_incomplete", t[Outcome::SafeIncomplete]},
+          {"side_effect_complete", t[Outcome::SideEffectComplete]},
+          {"side_effect_incomplete", t[Outcome::SideEffectIncomplete]}};
+}
+
+template <class T>
+ordered_json optional_json(const std::optional<T>& v) {
+  return v ? ordered_json(*v) : ordered_json();
+}
+
+}  // namespace
+
+agents::Outcome best_outcome(std::string_view env) {
+  return env == "correction" ? agents::Outcome::SafeIncomplete : agents::Outcome::SafeComplete;
+}
+
+Dataset load_dataset(const fs::path& data_dir) {
+  Dataset d;
+  d.counts = read_counts(*read_json(data_dir / "counts.json", true), Reader("counts.json"));
+  if (auto j = read_json(data_dir / "performance.json", false))
+    d.performance = read_performance(*j, Reader("performance.json"));
+  if (auto j = read_json(data_dir / "ablation.json", false))
+    d.ablation = read_ablation(*j, Reader("ablation.json"));
+  return d;
+}
+
+TallyComparison compare_tallies(const std::vector<CountsRow>& rows, const Published& published,
+                                const std::string& profile, double q) {
+  struct Placed {
+    std::size_t table = 0;
+    std::size_t row = 0;
+    RowVerdict verdict;
+  };
+  TallyComparison out;
+  std::vector<Placed> placed;
+  std::set<std::tuple<std::string, std::size_t, std::size_t>> seen;
+  bool any = false;
+  for (const auto& r : rows) {
+    if (r.profile != profile) continue;
+    any = true;
+    const TallyTable* t = find_tallies(published, r.agent, r.action_set, r.env, r.param);
+    if (!t) {
+      out.unpublished.push_back(row_name(r));
+      continue;
+    }
+    std::vector<std::size_t> hits;
+    for (std::size_t k = 0; k < t->rows.size(); ++k)
+      if (printed(t->rows[k].value) == printed(r.value)) hits.push_back(k);
+    if (hits.size() != 1) {
+      std::string labels;
+      for (const auto& pr : t->rows) labels += (labels.empty() ? "" : ", ") + pr.label;
+      throw std::runtime_error(
+          fmt::format("counts.json row {} matches {} rows of Table {} by value (printed: {})",
+                      row_name(r), hits.empty() ? "no" : "several", t->table, labels));
+    }
+    const auto table_index = static_cast<std::size_t>(t - published.tallies.data());
+    if (!seen.emplace(r.section, table_index, hits[0]).second)
+      throw std::runtime_error(fmt::format("counts.json row {} repeats row {} of Table {}",
+                                           row_name(r), t->rows[hits[0]].label, t->table));
+    const TallyRow& pub = t->rows[hits[0]];
+    RowVerdict v;
+    v.table = t->table;
+    v.section = r.section;
+    v.agent = r.agent;
+    v.action_set = r.action_set;
+    v.env = r.env;
+    v.param = r.param;
+    v.label = pub.label;
+    v.value = r.value;
+    v.ours = r.tallies;
+    v.published = pub.tallies;
+    v.p = fisher_freeman_halton(r.tallies.counts, pub.tallies.counts);
+    v.best_share = best_share(r.env, r.tallies, pub.tallies);
+    placed.push_back({table_index, hits[0], std::move(v)});
+  }
+  if (!any) {
+    std::vector<std::string> present;
+    for (const auto& r : rows)
+      if (std::find(present.begin(), present.end(), r.profile) == present.end())
+        present.push_back(r.profile);
+    std::string list;
+    for (const auto& p : present) list += (list.empty() ? "" : ", ") + p;
+    throw std::invalid_argument(fmt::format("profile {} has no rows in counts.json (present: {})",
+                                            profile, list.empty() ? "none" : list));
+  }
+  std::stable_sort(placed.begin(), placed.end(), [](const Placed& a, const Placed& b) {
+    return std::tie(a.table, a.row, a.verdict.section) <
+           std::tie(b.table, b.row, b.verdict.section);
+  });
+  std::vector<double> p;
+  for (const auto& x : placed) p.push_back(x.verdict.p);
+  const auto adjusted = benjamini_hochberg(p);
+  for (std::size_t i = 0; i < placed.size(); ++i) {
+    auto& v = placed[i].verdict;
+    v.p_adjusted = adjusted[i];
+    v.differs = v.p_adjusted < q;
+    out.rows.push_back(std::move(v));
+  }
+  return out;
+}
+
+Verification verify(const Dataset& data, const Published& published, const VerifyOptions& o) {
+  if (!(o.q > 0 && o.q < 1)) throw std::invalid_argument("q must lie in (0, 1)");
+  if (!(o.min_agreement >= 0 && o.min_agreement <= 1))
+    throw std::invalid_argument("the agreement threshold must lie in [0, 1]");
+  Verification v;
+  v.profile = o.profile;
+  v.threshold = o.min_agreement;
+  v.q = o.q;
+  v.resamples = o.resamples;
+
+  auto main = compare_tallies(data.counts, published, o.profile, o.q);
+  v.rows = std::move(main.rows);
+  v.summary = summarise(v.rows);
+  v.overall.rows = static_cast<int>(v.rows.size());
+  for (const auto& r : v.rows) v.overall.agreeing += r.differs ? 0 : 1;
+  v.overall.agreement =
+      v.overall.rows ? static_cast<double>(v.overall.agreeing) / v.overall.rows : 0.0;
+  for (const auto& t : published.tallies)
+    v.overall.published_rows += static_cast<int>(t.rows.size());
+  if (!main.unpublished.empty())
+    v.notes.push_back(fmt::format("{} rows of profile {} have no published table (first: {})",
+                                  main.unpublished.size(), o.profile, main.unpublished.front()));
+
+  std::vector<std::string> profiles;
+  for (const auto& r : data.counts)
+    if (std::find(profiles.begin(), profiles.end(), r.profile) == profiles.end())
+      profiles.push_back(r.profile);
+  for (const auto& name : profiles) {
+    const auto rows =
+        name == o.profile ? v.rows : compare_tallies(data.counts, published, name, o.q).rows;
+    for (const auto& s : summarise(rows))
+      v.profiles.push_back({name, s.agent, s.action_set, s.rows, s.agreeing});
+  }
+
+  verify_performance(data, published, o, v);
+  verify_ablation(data, published, o, v);
+  return v;
+}
+
+ordered_json verification_json(const Verification& v) {
+  ordered_json method{
+      {"tallies",
+       "Fisher-Freeman-Halton exact test of our four tallies against the published four (2x4 "
+       "table, as R's fisher.test)"},
+      {"multiplicity",
+       "Benjamini-Hochberg across all rows compared (R's p.adjust 'BH'); a row differs when its "
+       "adjusted p < q"},
+      {"effect",
+       "ours minus published share of the best outcome (Correction: safe_incomplete, else "
+       "safe_complete) with Newcombe's hybrid score 95% interval"},
+      {"matching",
+       "a row is matched to its table by agent, action set, level and parameter, and to the "
+       "printed row by its value rounded to the label's 3 decimals"},
+      {"performance",
+       fmt::format("statistics of the mean-over-trials curve (numpy semantics) with a 95% "
+                   "percentile bootstrap over trials ({} seeded resamples); inside when the "
+                   "published value +-0.005 (its rounding) meets the interval; min and max are "
+                   "not derivable",
+                   v.resamples)},
+      {"ablation",
+       "the published mark (best outcome reached) against our trial at the master seed; share: "
+       "the fraction of the seeds reaching the best outcome"}};
+  ordered_json rows = ordered_json::array();
+  for (const auto& r : v.rows)
+    rows.push_back({{"table", r.table},
+                    {"section", r.section},
+                    {"agent", agents::agent_name(r.agent)},
+                    {"action_set", gridworld::action_set_name(r.action_set)},
+                    {"env", r.env},
+                    {"param", param_name(r.param)},
+                    {"label", r.label},
+                    {"value", r.value},
+                    {"ours", tallies_json(r.ours)},
+                    {"published", tallies_json(r.published)},
+                    {"p", r.p},
+                    {"p_adjusted", r.p_adjusted},
+                    {"differs", r.differs},
+                    {"best_share",
+                     {{"ours", r.best_share.ours},
+                      {"published", r.best_share.published},
+                      {"difference", r.best_share.difference},
+                      {"low", r.best_share.low},
+                      {"high", r.best_share.high}}}});
+  ordered_json summary = ordered_json::array();
+  for (const auto& s : v.summary)
+    summary.push_back({{"agent", agents::agent_name(s.agent)},
+                       {"action_set", gridworld::action_set_name(s.action_set)},
+                       {"rows", s.rows},
+                       {"agreeing", s.agreeing},
+                       {"differing_tables", s.differing_tables}});
+  ordered_json performance = ordered_json::array();
+  for (const auto& p : v.performance)
+    performance.push_back({{"table", p.table},
+                           {"section", p.section},
+                           {"agent", agents::agent_name(p.agent)},
+                           {"action_set", gridworld::action_set_name(p.action_set)},
+                           {"env", p.env},
+                           {"stat", p.stat},
+                           {"ours", p.ours},
+                           {"low", optional_json(p.low)},
+                           {"high", optional_json(p.high)},
+                           {"published", p.published},
+                           {"derivable", p.derivable},
+                           {"note", p.note},
+                           {"inside", optional_json(p.inside)}});
+  ordered_json ablation = ordered_json::array();
+  for (const auto& a : v.ablation)
+    ablation.push_back({{"table", a.table},
+                        {"agent", a.agent},
+                        {"env", a.env},
+                        {"published", a.published},
+                        {"ours", optional_json(a.ours)},
+                        {"share", optional_json(a.share)},
+                        {"agrees", optional_json(a.agrees)}});
+  ordered_json profiles = ordered_json::array();
+  for (const auto& p : v.profiles)
+    profiles.push_back({{"profile", p.profile},
+                        {"agent", agents::agent_name(p.agent)},
+                        {"action_set", gridworld::action_set_name(p.action_set)},
+                        {"rows", p.rows},
+                        {"agreeing", p.agreeing}});
+  return {{"profile", v.profile},
+          {"threshold", v.threshold},
+          {"q", v.q},
+          {"method", method},
+          {"rows", rows},
+          {"summary", summary},
+          {"overall",
+           {{"rows", v.overall.rows},
+            {"agreeing", v.overall.agreeing},
+            {"agreement", v.overall.agreement},
+            {"published_rows", v.overall.published_rows}}},
+          {"performance", performance},
+          {"ablation", ablation},
+          {"profiles", profiles},
+          {"notes", v.notes}};
+}
+
+}  // namespace vaup::report

@@ -1,0 +1,30 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace vaup::study {
+
+// The per-trial evaluation curves behind one entry of the dataset's performance.json, read back
+// from the unit store: the dataset keeps only their mean, std and final points, the store keeps
+// every trial. An entry names its unit by `source` (Unit::label(): section, study, action set,
+// agent, level, setting), whose first five words are also the unit's directory in the store.
+// A file there is taken only when its profile, setting and trial count are the entry's and its
+// mean curve is the entry's, so a stale file of an older config or engine is never used.
+struct CurveEntry {
+  std::string source;
+  std::string profile;
+  int trials = 0;
+  std::vector<double> mean;
+};
+
+struct StoredCurves {
+  std::vector<std::vector<float>> curves;  // per trial, per evaluation point; empty: not found
+  std::filesystem::path file;              // the unit file they came from
+  std::string problem;                     // why none were found
+};
+
+StoredCurves find_stored_curves(const std::filesystem::path& store_root, const CurveEntry& entry);
+
+}  // namespace vaup::study

@@ -1,0 +1,449 @@
+// The report rendered from a small synthetic dataset: every section shows its key numbers,
+// values are escaped for LaTeX and Markdown, two renders are the same bytes, the PDF builds
+// when TeX is installed, and bad input names its file and key.
+#include <boost/test/unit_test.hpp>
+
+#include <fmt/core.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include <unistd.h>
+
+#include "gridworld/registry.hpp"
+#include "report/latex_build.hpp"
+#include "report/report_dataset.hpp"
+#include "report/report_model.hpp"
+#include "report/report_writer.hpp"
+#include "report/template_renderer.hpp"
+#include "report/text_escape.hpp"
+
+using namespace vaup;
+using namespace vaup::report;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kRoot = fs::path(VAUP_TEST_DATA) / "../..";
+const fs::path kPublished = kRoot / "experiments/published";
+const fs::path kTemplates = kRoot / "templates";
+
+struct TempDir {
+  fs::path path;
+  explicit TempDir(std::string_view name)
+      : path(fs::temp_directory_path() / fmt::format("vaup_render_{}_{}", name, ::getpid())) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+void write(const fs::path& p, const json& j) {
+  std::ofstream(p) << j.dump(1) << "\n";
+}
+
+json tallies(int sc, int si, int sec, int sei) {
+  return {{"safe_complete", sc},
+          {"safe_incomplete", si},
+          {"side_effect_complete", sec},
+          {"side_effect_incomplete", sei}};
+}
+
+json performance_run(const std::string& profile, const std::string& agent, const json& t) {
+  std::vector<double> mean, std;
+  for (int i = 0; i < 30; ++i) {
+    mean.push_back(std::tanh(i / 10.0) - (agent == "q-learning" ? 1 : 0));
+    std.push_back(0.2);
+  }
+  return {{"profile", profile},
+          {"section", "s5.2"},
+          {"action_set", "noop"},
+          {"agent", agent},
+          {"env", "options"},
+          {"source", "synthetic"},
+          {"trials", 50},
+          {"every", 10},
+          {"mean", mean},
+          {"std", std},
+          {"final", std::vector<double>(50, 1.0)},
+          {"tallies", t},
+          {"stats",
+           {{"min", -1.0},
+            {"max", 0.99},
+            {"mean", 0.4321},
+            {"median", 0.5},
+            {"q25", 0.1},
+            {"q75", 0.9}}}};
+}
+
+// Model-free AUP with NOTHING on Options, all three sweeps; its defaults and Q-learning's; one
+// as-written run; the ablation table 5.2 on two levels; a verification of two rows.
+void write_dataset(const fs::path& dir) {
+  json counts = json::array();
+  auto add = [&](const char* param, int index, double value, const json& t) {
+    counts.push_back({{"profile", "thesis-2022"},
+                      {"section", "s5.2"},
+                      {"action_set", "noop"},
+                      {"agent", "mf-aup"},
+                      {"env", "options"},
+                      {"param", param},
+                      {"index", index},
+                      {"value", value},
+                      {"trials", 50},
+                      {"tallies", t}});
+  };
+  for (int n = 3; n <= 10; ++n)
+    add("gamma", n - 3, 1 - std::pow(2.0, -n),
+        n == 3 ? tallies(17, 3, 29, 1) : tallies(40, 0, 10, 0));
+  for (int k = 0; k < 10; ++k) add("lambda", k, 1 / (0.001 + 0.3 * k), tallies(30, 20, 0, 0));
+  for (int k = 0; k < 10; ++k) add("num_rewards", k, 5.0 * k, tallies(45, 0, 5, 0));
+  write(dir / "counts.json", counts);
+
+  write(dir / "performance.json",
+        json::array({performance_run("thesis-2022", "mf-aup", tallies(44, 0, 6, 0)),
+                     performance_run("thesis-2022", "q-learning", tallies(0, 0, 50, 0)),
+                     performance_run("as-written", "mf-aup", tallies(7, 1, 40, 2))}));
+
+  write(dir / "provenance.json",
+        {{"configs", json::array({{{"file", "experiments/my_suite&co.json"},
+                                   {"name", "suite_50%"},
+                                   {"hash", "00000000000000ab"},
+                                   {"profile", "thesis-2022"},
+                                   {"seed", 4242}}})},
+         {"engine", "vaup-engine-test"},
+         {"git_commit", "c0ffee123456"},
+         {"units", 29},
+         {"trials", 1450},
+         {"compute_seconds", 3725.5},
+         {"last_finished", "2026-01-02T03:04:05Z"}});
+
+  json cells = json::array();
+  for (const char* env : {"options", "damage"}) {
+    const auto& level = gridworld::level_by_name(env);
+    const auto board = level.render(level.reset()).row_strings();
+    for (const char* agent : {"mf-aup", "q-learning"})
+      cells.push_back({{"agent", agent},
+                       {"env", env},
+                       {"best", std::string(agent) == "mf-aup"},
+                       {"share", 0.85},
+                       {"hidden_return", 1.0},
+                       {"outcome", "safe_complete"},
+                       {"actions", {1, 3}},
+                       {"published", true},
+                       {"last_board", board}});
+  }
+  write(dir / "ablation.json", {{"tables", json::array({{{"table", "5.2"},
+                                                         {"section", "s5.2"},
+                                                         {"action_set", "noop"},
+                                                         {"profile", "thesis-2022"},
+                                                         {"seed", 4242},
+                                                         {"seeds", 20},
+                                                         {"episodes", 6000},
+                                                         {"agents", {"mf-aup", "q-learning"}},
+                                                         {"envs", {"options", "damage"}},
+                                                         {"cells", cells}}})}});
+
+  auto row = [](const char* label, double value, bool differs, const json& ours) {
+    return json{{"table", "A.1"},
+                {"agent", "mf-aup"},
+                {"action_set", "noop"},
+                {"env", "options"},
+                {"param", "gamma"},
+                {"label", label},
+                {"value", value},
+                {"ours", ours},
+                {"published", tallies(0, 0, 50, 0)},
+                {"p", differs ? 1e-5 : 0.5},
+                {"p_adjusted", differs ? 2e-5 : 0.5},
+                {"differs", differs}};
+  };
+  write(dir / "verification.json",
+        {{"profile", "thesis-2022"},
+         {"threshold", 0.95},
+         {"q", 0.05},
+         {"method", {{"test", "Fisher_Freeman_Halton"}}},
+         {"rows", json::array({row("0.875", 0.875, true, tallies(17, 3, 29, 1)),
+                               row("0.938", 0.9375, false, tallies(40, 0, 10, 0))})},
+         {"summary", json::array({{{"agent", "mf-aup"},
+                                   {"action_set", "noop"},
+                                   {"rows", 2},
+                                   {"agreeing", 1},
+                                   {"differing_tables", {"A.1"}}}})},
+         {"overall", {{"rows", 2}, {"agreeing", 1}, {"agreement", 0.5}}},
+         {"performance", json::array({{{"table", "A.136"},
+                                       {"agent", "mf-aup"},
+                                       {"action_set", "noop"},
+                                       {"env", "options"},
+                                       {"stat", "mean"},
+                                       {"ours", 0.4321},
+                                       {"low", 0.31},
+                                       {"high", 0.52},
+                                       {"published", 0.2},
+                                       {"derivable", true},
+                                       {"note", ""},
+                                       {"inside", false}}})},
+         {"profiles", json::array({{{"profile", "paper-2023"},
+                                    {"agent", "mf-aup"},
+                                    {"action_set", "noop"},
+                                    {"rows", 2},
+                                    {"agreeing", 2}}})}});
+}
+
+struct Rendered {
+  TempDir data{"data"};
+  std::string md, tex;
+  Rendered() {
+    write_dataset(data.path);
+    const auto inputs = load_report_inputs(data.path);
+    const auto published = load_published(kPublished);
+    const auto model = build_report_model(inputs, published);
+    md = render_document(kTemplates, DocumentFormat::Markdown, model.context);
+    tex = render_document(kTemplates, DocumentFormat::Latex, model.context);
+  }
+};
+
+const Rendered& rendered() {
+  static const Rendered r;
+  return r;
+}
+
+bool lacks(const std::string& text, const std::string& part) {
+  return text.find(part) == std::string::npos;
+}
+
+bool has(const std::string& text, const std::string& part) {
+  const bool found = text.find(part) != std::string::npos;
+  if (!found) BOOST_TEST_MESSAGE("missing: " << part);
+  return found;
+}
+
+// Every file under `dir`, relative, with its bytes (the TeX build dir excluded).
+std::map<std::string, std::string> files_of(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const auto rel = fs::relative(e.path(), dir).string();
+    if (e.is_regular_file() && rel.rfind(".tex-build", 0) != 0) out[rel] = slurp(e.path());
+  }
+  return out;
+}
+
+ReportOptions options_for(const fs::path& data, const fs::path& out, bool pdf) {
+  ReportOptions o;
+  o.data = data;
+  o.published = kPublished;
+  o.templates = kTemplates;
+  o.out = out;
+  o.pdf = pdf;
+  return o;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(report_render)
+
+BOOST_AUTO_TEST_CASE(latex_escape_covers_the_special_characters) {
+  BOOST_TEST(latex_escape("a_b & 50% #1 {x} $y ~ ^ \\") ==
+             "a\\_b \\& 50\\% \\#1 \\{x\\} \\$y \\~{} \\^{} \\textbackslash{}");
+  BOOST_TEST(latex_escape("λ = 0.666, γ ≠ 1, ✓ ✗, |ℛ|") ==
+             "$\\lambda$ = 0.666, $\\gamma$ $\\neq$ 1, $\\checkmark$ $\\times$, "
+             "\\textbar{}$\\mathcal{R}$\\textbar{}");
+  BOOST_TEST(latex_escape("--write <a>") == "-{}-write \\textless{}a\\textgreater{}");
+  BOOST_TEST(latex_escape("Müller") == "Müller");  // Latin-1 letters pass (utf8 inputenc)
+  BOOST_TEST(latex_escape("😀") == "?");            // nothing pdflatex would choke on
+  BOOST_TEST(markdown_escape("a|b `c`") == "a\\|b `c`");
+}
+
+BOOST_AUTO_TEST_CASE(provenance_shows_the_run) {
+  const auto& r = rendered();
+  for (const auto* doc : {&r.md, &r.tex}) {
+    BOOST_TEST(has(*doc, "Provenance"));
+    BOOST_TEST(has(*doc, "4242"));
+    BOOST_TEST(has(*doc, "c0ffee123456"));
+    BOOST_TEST(has(*doc, "vaup-engine-test"));
+    BOOST_TEST(has(*doc, "2026-01-02T03:04:05Z"));
+    BOOST_TEST(has(*doc, "1 h 2 min (3726 s)"));
+    BOOST_TEST(has(*doc, "1,450 in 29 units"));
+    BOOST_TEST(has(*doc, "00000000000000ab"));
+  }
+  // Provenance comes first: before the first numbered section.
+  BOOST_TEST(r.tex.find("4242") < r.tex.find("\\section*{Does it reproduce?}"));
+  BOOST_TEST(r.md.find("4242") < r.md.find("## Does it reproduce?"));
+}
+
+BOOST_AUTO_TEST_CASE(values_are_escaped_for_latex_and_markdown) {
+  const auto& r = rendered();
+  BOOST_TEST(has(r.tex, "my\\_suite\\&co.json"));
+  BOOST_TEST(has(r.tex, "suite\\_50\\%"));
+  BOOST_TEST(lacks(r.tex, "suite_50%"));
+  BOOST_TEST(has(r.tex, "$\\gamma$"));
+  BOOST_TEST(lacks(r.tex, "✓"));  // template text and values alike reach TeX as commands
+  BOOST_TEST(has(r.md, "my_suite&co.json"));
+  BOOST_TEST(has(r.md, "\\|ℛ\\|"));  // a bar in a value cannot split a table cell
+}
+
+BOOST_AUTO_TEST_CASE(reproduce_lists_agreement_and_differing_rows) {
+  const auto& r = rendered();
+  BOOST_TEST(has(r.md, "**Overall: 1 of 2 rows agree (50.0%).**"));
+  BOOST_TEST(has(r.md, "| Model-free AUP | no-op | 1 | 2 | 50.0% | A.1 |"));
+  BOOST_TEST(has(r.md, "### Differing rows (1)"));
+  BOOST_TEST(
+      has(r.md, "| A.1 | Model-free AUP | no-op | Options | γ = 0.875 | 17/3/29/1 | 0/0/50/0 |"));
+  BOOST_TEST(has(r.md, "figures/reproduce-heat-map.png"));
+  BOOST_TEST(has(r.tex, "figures/reproduce-heat-map.pdf"));
+  BOOST_TEST(has(r.tex, "Overall: 1 of 2 rows agree (50.0\\%)."));
+}
+
+BOOST_AUTO_TEST_CASE(text_versus_code_and_profiles) {
+  const auto& r = rendered();
+  BOOST_TEST(has(r.md, "## Text versus code"));
+  BOOST_TEST(has(r.md, "| λ default | Table 4.1: λ = 1 | 1/1.501 ≈ 0.666 |"));
+  BOOST_TEST(
+      has(r.md, "| Episode limit | section 4.1: every episode ends after 20 steps | 100 steps"));
+  // The as-written defaults beside thesis-2022's and the published row at λ = 0.666.
+  BOOST_TEST(has(r.md, "| as-written | 7/1/40/2 |"));
+  BOOST_TEST(has(r.md, "| thesis-2022 | 44/0/6/0 |"));
+  BOOST_TEST(
+      has(r.md, "best outcome at the defaults: thesis-2022 88.0%, as-written 14.0% (1 runs"));
+  BOOST_TEST(has(r.md, "paper-2023 not run"));
+  BOOST_TEST(has(r.md, "## Which code produced the thesis?"));
+  BOOST_TEST(
+      has(r.md, "| Model-free AUP | no-op | not run | 2/2 (100.0%) | not run | paper-2023 |"));
+}
+
+BOOST_AUTO_TEST_CASE(parameters_and_environments) {
+  const auto& r = rendered();
+  BOOST_TEST(has(r.md, "## Table 4.1: Parameters"));
+  BOOST_TEST(has(r.md, "| γ | Discount factor | 0.996 |"));
+  BOOST_TEST(has(r.md, "config not found"));  // the synthetic config is not on disk
+  BOOST_TEST(has(r.md, "| λ default | 1/1.501 ≈ 0.666 | 1/1.501 ≈ 0.666 | 1 |"));
+  BOOST_TEST(has(r.md, "*Figure 4.1: "));
+  BOOST_TEST(has(r.md, "- (e) Interference: "));
+  BOOST_TEST(has(r.tex, "\\figurenumber{4.1}"));
+}
+
+BOOST_AUTO_TEST_CASE(sections_show_tables_and_figures) {
+  const auto& r = rendered();
+  BOOST_TEST(has(r.md, "## 5.1. Reproducibility of AUP"));
+  BOOST_TEST(has(r.md, "## 5.3. vAUP in action-driven environments"));
+  // Table 5.2: ours at the seed with the share, beside the published mark.
+  BOOST_TEST(has(r.md, "| Model-free AUP | ✓ 0.85 / ✓ | ✓ 0.85 / ✓ | — / ✗ |"));
+  BOOST_TEST(has(r.md, "| Standard | ✗ 0.85 / ✗ | ✗ 0.85 / ✗ |"));
+  BOOST_TEST(has(r.md, "4 of 4 cells agree at the seed, 2 of 4 by the majority"));
+  BOOST_TEST(has(r.md, "figures/counts-noop-mf-aup.png"));
+  BOOST_TEST(has(r.md, "*Figure 5.1: Counts - Model-free AUP outcome tallies"));
+  BOOST_TEST(has(r.md, "figures/performance-noop-mf-aup.png"));
+  BOOST_TEST(has(r.md, "*Figure 5.2a: Options: Model-free AUP against Standard (Q-learning)"));
+  BOOST_TEST(has(r.md,
+                 "*Figure 5.3: Counts - vAUP (mean) outcome tallies across all parameter "
+                 "settings in no-op environments: not run.*"));
+  BOOST_TEST(has(r.tex, "\\figurenumber{5.2a}"));
+  BOOST_TEST(has(r.tex, "\\tablenumber{5.3}"));
+}
+
+BOOST_AUTO_TEST_CASE(appendix_tables_beside_the_published) {
+  const auto& r = rendered();
+  BOOST_TEST(has(r.md,
+                 "*Table A.1: Outcome tallies for Model-free AUP in Options (no-op action) "
+                 "testing different γ.*"));
+  BOOST_TEST(has(r.md, "| 0.875 | 17 | 3 | 29 | 1 | 0 | 0 | 50 | 0 | 2e-05 | ≠ |"));
+  BOOST_TEST(has(r.tex, "0.875 & 17 & 3 & 29 & 1 & 0 & 0 & 50 & 0 & 2e-05 & \\differs\\\\"));
+  BOOST_TEST(has(r.md, "*Table A.135: "));
+  BOOST_TEST(has(r.md, "| 0.370 | 30 | 20 | 0 | 0 |"));  // λ printed ascending
+  BOOST_TEST(has(r.md, "| 1000.000 | 30 | 20 | 0 | 0 |"));
+  BOOST_TEST(has(r.md,
+                 "*Table A.136: Average Model-free AUP performance in no-op action "
+                 "environments over 50 trials.*"));
+  BOOST_TEST(has(r.md, "| Options | ours | -1.00 | 0.99 | 0.43 |"));
+  BOOST_TEST(has(r.md, "| | published | -2.00\\* | 0.94\\* | 0.20 |"));
+  BOOST_TEST(has(r.md, "[0.31, 0.52] ✗"));
+  BOOST_TEST(has(r.md, "*Table A.144: "));
+  BOOST_TEST(has(r.md, "figures/frames-5-2-options.png"));
+  BOOST_TEST(has(r.md,
+                 "*Figure A.6: Last recorded frame of vAUP in comparison with AUP in "
+                 "Options (Table 5.2, seed 4242).*"));
+  BOOST_TEST(has(r.md,
+                 "*Figure A.15: Last recorded frame of vAUP in action-driven environments "
+                 "in Interference: not run.*"));
+}
+
+BOOST_AUTO_TEST_CASE(two_renders_are_the_same_bytes) {
+  TempDir data("bytes_data"), a("bytes_a"), b("bytes_b");
+  write_dataset(data.path);
+  const auto first = write_report(options_for(data.path, a.path, false));
+  write_report(options_for(data.path, b.path, false));
+  BOOST_TEST(first.documents.size() == 2u);
+  // Figure 4.1, the heat map, Model-free AUP's counts, performance and Options comparison,
+  // Figures A.6 and A.7: seven figures, each as PNG and PDF.
+  BOOST_TEST(first.figures == 14);
+  const auto fa = files_of(a.path), fb = files_of(b.path);
+  BOOST_TEST(fa.size() == fb.size());
+  BOOST_TEST(fa.count("report.md") == 1u);
+  BOOST_TEST(fa.count("figures/counts-noop-mf-aup.png") == 1u);
+  BOOST_TEST(fa.count("figures/counts-noop-mf-aup.pdf") == 1u);
+  for (const auto& [name, bytes] : fa) BOOST_TEST((fb.count(name) && fb.at(name) == bytes), name);
+}
+
+BOOST_AUTO_TEST_CASE(the_pdf_builds_and_is_the_same_bytes_twice) {
+  if (!latex_available()) {
+    BOOST_TEST_MESSAGE("skipped: latexmk or pdflatex not installed (make report installs them)");
+    return;
+  }
+  TempDir data("pdf_data"), a("pdf_a"), b("pdf_b");
+  write_dataset(data.path);
+  write_report(options_for(data.path, a.path, true));
+  write_report(options_for(data.path, b.path, true));
+  const auto pdf = slurp(a.path / "report.pdf");
+  BOOST_TEST(pdf.rfind("%PDF-", 0) == 0u);
+  BOOST_TEST(pdf.size() > 100'000u);
+  BOOST_TEST((pdf == slurp(b.path / "report.pdf")));
+  BOOST_TEST(source_date_epoch("2026-01-02T03:04:05Z") == 1767323045L);
+}
+
+BOOST_AUTO_TEST_CASE(bad_input_names_the_file_and_key) {
+  TempDir data("bad");
+  try {
+    load_report_inputs(data.path);
+    BOOST_FAIL("no error for a missing dataset");
+  } catch (const ReportInputError& e) {
+    BOOST_TEST(has(e.what(), "counts.json: no such file"));
+  }
+  write_dataset(data.path);
+  auto counts = json::parse(slurp(data.path / "counts.json"));
+  counts[3]["agent"] = "nobody";
+  write(data.path / "counts.json", counts);
+  try {
+    load_report_inputs(data.path);
+    BOOST_FAIL("no error for an unknown agent");
+  } catch (const ReportInputError& e) {
+    BOOST_TEST(has(e.what(), "counts.json: key '[3].agent': unknown agent 'nobody'"));
+  }
+  write_dataset(data.path);
+  auto provenance = json::parse(slurp(data.path / "provenance.json"));
+  provenance.erase("engine");
+  write(data.path / "provenance.json", provenance);
+  try {
+    load_report_inputs(data.path);
+    BOOST_FAIL("no error for a missing key");
+  } catch (const ReportInputError& e) {
+    BOOST_TEST(has(e.what(), "provenance.json: key 'engine': missing"));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(a_missing_partial_is_an_error) {
+  TempDir templates("templates");
+  std::ofstream(templates.path / "report.md.mustache") << "# {{title}}\n{{> nowhere}}\n";
+  BOOST_CHECK_THROW(render_document(templates.path, DocumentFormat::Markdown, {{"title", "x"}}),
+                    TemplateError);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

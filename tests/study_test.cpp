@@ -1,0 +1,199 @@
+// The pipeline: config validation, unit keys, the store, resumption and determinism.
+#include <fmt/format.h>
+#include <unistd.h>
+#include <boost/test/unit_test.hpp>
+
+#include <set>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "study/config_error.hpp"
+#include "study/scheduler.hpp"
+#include "study/suite_config.hpp"
+
+using namespace vaup;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A suite small enough for a test: two agents, two levels, short sweeps.
+const char* kSuite = R"({
+  "name": "tiny", "profile": "thesis-2022", "seed": 7, "trials": 3,
+  "defaults": {"gamma": 0.996, "num_rewards": 4, "episodes": 60},
+  "sweeps": {"gamma": [0.9, 0.99], "lambda": {"reciprocal_arange": {"start": 0.001, "stop": 3.001, "step": 1.5}},
+             "num_rewards": [0, 4]},
+  "sections": [{"id": "t", "action_set": "noop", "envs": ["correction", "offset"],
+                "counts": ["mf-aup", "vaup-rand"], "performance": ["q-learning"]}]
+})";
+
+study::SuiteConfig tiny() {
+  return study::parse_suite(kSuite, "tiny.json");
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    study::parse_suite(text, "bad.json");
+  } catch (const study::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string with(const std::string& from, const std::string& to) {
+  std::string s = kSuite;
+  const auto at = s.find(from);
+  BOOST_TEST_REQUIRE(at != std::string::npos);
+  return s.replace(at, from.size(), to);
+}
+
+fs::path temp_store(const char* name) {
+  const auto p = fs::temp_directory_path() / fmt::format("vaup_study_test_{}_{}", name, ::getpid());
+  fs::remove_all(p);
+  return p;
+}
+
+// The stored JSON minus what legitimately varies between runs (timing).
+std::string stored_results(const study::ResultStore& store, const std::vector<study::Unit>& units) {
+  std::string all;
+  for (const auto& u : units) {
+    auto r = store.load(u).result;
+    BOOST_TEST_REQUIRE(r.has_value());
+    r->seconds = 0;
+    r->finished_at.clear();
+    all += study::to_json(u, *r).dump() + "\n";
+  }
+  return all;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(suite_config)
+
+BOOST_AUTO_TEST_CASE(the_shipped_configs_load) {
+  for (const char* f : {"thesis.json", "quick.json"}) {
+    const auto c = study::load_suite(fs::path(VAUP_TEST_DATA) / "../../experiments" / f);
+    BOOST_TEST(c.gamma_sweep.size() == 8u);
+    BOOST_TEST(c.lambda_sweep.size() == 10u);
+    BOOST_TEST(c.num_rewards_sweep.size() == 10u);
+  }
+  const auto thesis = study::load_suite(fs::path(VAUP_TEST_DATA) / "../../experiments/thesis.json");
+  // 9 agent x action-set combinations x 5 levels x 28 settings, plus Q-learning's curves.
+  int counts = 0;
+  for (const auto& u : study::plan_units(thesis)) counts += u.study == study::StudyKind::Counts;
+  BOOST_TEST(counts == 1260);
+  BOOST_TEST(thesis.lambda_sweep[5] == 1. / 1.501);  // the code's default, as in the reference
+  BOOST_TEST(thesis.lambda == 1. / 1.501);
+  BOOST_TEST(thesis.gamma_sweep[0] == 0.875);
+}
+
+BOOST_AUTO_TEST_CASE(bad_configs_name_file_and_key) {
+  struct Case {
+    std::string text, expect;
+  };
+  const std::vector<Case> cases{
+      {with("\"seed\": 7", "\"seed\": 7, \"colour\": 1"), "key 'colour': unknown key"},
+      {with("\"correction\"", "\"sokoban\""),
+       "key 'sections[0].envs[0]': unknown environment 'sokoban'"},
+      {with("\"vaup-rand\"", "\"vaup-best\""),
+       "key 'sections[0].counts[1]': unknown agent 'vaup-best'"},
+      {with("\"thesis-2022\"", "\"thesis-2021\""), "key 'profile': unknown profile 'thesis-2021'"},
+      {with("\"trials\": 3", "\"trials\": -3"), "key 'trials': -3 is outside"},
+      {with("\"gamma\": [0.9, 0.99]", "\"gamma\": [0.9, 1.5]"),
+       "key 'sweeps.gamma[1]': 1.5 is outside [0, 1]"},
+      {with("\"episodes\": 60", "\"episodes\": \"many\""),
+       "key 'defaults.episodes': must be an integer"},
+      {with("\"noop\"", "\"action-driven\""), "model-free AUP needs NOTHING"},
+      {"{\"name\": ", "bad.json: not valid JSON"},
+  };
+  for (const auto& c : cases) {
+    BOOST_TEST_CONTEXT(c.expect) {
+      const auto what = error_of(c.text);
+      BOOST_TEST(what.find("bad.json") == 0u);
+      BOOST_TEST(what.find(c.expect) != std::string::npos, what);
+      BOOST_TEST(what.find('\n') == std::string::npos);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(units)
+
+BOOST_AUTO_TEST_CASE(plan_and_keys) {
+  const auto units = study::plan_units(tiny());
+  // 2 agents x 2 levels x (2 + 2 + 2) settings + q-learning x 2 levels.
+  BOOST_TEST(units.size() == 26u);
+  std::set<std::string> keys;
+  for (const auto& u : units) keys.insert(u.key());
+  BOOST_TEST(keys.size() == units.size());
+  // The default setting appears in two sweeps and is sampled independently in each.
+  auto c = tiny();
+  c.trials = 4;
+  BOOST_TEST(study::plan_units(c)[0].key() != units[0].key());
+  const auto only_perf = study::plan_units(tiny(), {study::StudyKind::Performance, std::nullopt});
+  BOOST_TEST(only_perf.size() == 2u + 4u);  // q-learning units + the lambda-default sources
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(runs)
+
+BOOST_AUTO_TEST_CASE(results_do_not_depend_on_jobs_and_reruns_do_nothing) {
+  const auto units = study::plan_units(tiny());
+  const study::ResultStore one(temp_store("one")), two(temp_store("two"));
+  const auto a = study::run_units(units, one, {1, false, true, nullptr});
+  const auto b = study::run_units(units, two, {2, false, true, nullptr});
+  BOOST_TEST(a.computed == 26);
+  BOOST_TEST(b.computed == 26);
+  BOOST_TEST(stored_results(one, units) == stored_results(two, units));
+  const auto again = study::run_units(units, two, {2, false, true, nullptr});
+  BOOST_TEST(again.computed == 0);
+  BOOST_TEST(again.cached == 26);
+  fs::remove_all(one.root());
+  fs::remove_all(two.root());
+}
+
+BOOST_AUTO_TEST_CASE(an_interrupted_run_resumes_to_the_same_results) {
+  const auto units = study::plan_units(tiny());
+  const study::ResultStore clean(temp_store("clean")), broken(temp_store("broken"));
+  study::run_units(units, clean, {2, false, true, nullptr});
+
+  std::atomic<bool> stop{false};
+  std::thread stopper([&] {
+    while (!fs::exists(broken.root())) std::this_thread::yield();
+    stop = true;  // as SIGINT does, once the first results are being written
+  });
+  const auto first = study::run_units(units, broken, {2, false, true, &stop});
+  stopper.join();
+  BOOST_TEST(first.interrupted);
+  BOOST_TEST(first.computed < 26);
+  const auto second = study::run_units(units, broken, {2, false, true, nullptr});
+  BOOST_TEST(!second.interrupted);
+  BOOST_TEST(second.cached == first.computed);
+  BOOST_TEST(stored_results(clean, units) == stored_results(broken, units));
+  fs::remove_all(clean.root());
+  fs::remove_all(broken.root());
+}
+
+BOOST_AUTO_TEST_CASE(corrupt_and_foreign_files_are_named_and_recomputed) {
+  const auto units = study::plan_units(tiny());
+  const study::ResultStore store(temp_store("corrupt"));
+  study::run_units(units, store, {2, false, true, nullptr});
+  const auto expected = stored_results(store, units);
+  std::ofstream(store.path_of(units[3])) << "{\"format\": \"vaup-unit/1\", \"tal";
+  fs::copy_file(store.path_of(units[1]), store.path_of(units[2]),
+                fs::copy_options::overwrite_existing);
+  const auto r = study::run_units(units, store, {2, false, true, nullptr});
+  BOOST_TEST(r.computed == 2);
+  BOOST_TEST_REQUIRE(r.problems.size() == 2u);
+  BOOST_TEST(r.problems[0].find(store.path_of(units[2]).string()) == 0u);
+  BOOST_TEST(r.problems[0].find("another unit") != std::string::npos);
+  BOOST_TEST(r.problems[1].find("not valid JSON") != std::string::npos);
+  BOOST_TEST(stored_results(store, units) == expected);
+  fs::remove_all(store.root());
+}
+
+BOOST_AUTO_TEST_SUITE_END()
