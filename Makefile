@@ -27,8 +27,9 @@ test: build
 
 report: build
 	@tools/install-packages $(REPORT_PACKAGES)
-	$(BUILD)/src/vaup run --config experiments/thesis.json
-	$(BUILD)/src/vaup verify --write
+	$(BUILD)/src/vaup run --config experiments/thesis.json --config experiments/verify.json
+	@# The report shows the verdict whatever it is; `make verify` is the gate.
+	$(BUILD)/src/vaup verify --write --min-agreement 0
 	$(BUILD)/src/vaup report
 
 verify: build

@@ -676,18 +676,6 @@ void render(std::string& out, const ordered_json& j, std::size_t depth) {
 
 }  // namespace
 
-std::string_view param_name(SweepParam p) {
-  switch (p) {
-    case SweepParam::Gamma:
-      return "gamma";
-    case SweepParam::Lambda:
-      return "lambda";
-    case SweepParam::NumRewards:
-      return "num_rewards";
-  }
-  return "?";
-}
-
 SweepParam param_by_name(std::string_view name) {
   for (SweepParam p : {SweepParam::Gamma, SweepParam::Lambda, SweepParam::NumRewards})
     if (param_name(p) == name) return p;

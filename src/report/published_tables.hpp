@@ -1,5 +1,7 @@
 #pragma once
 
+#include "study/suite_config.hpp"
+
 #include <array>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -25,8 +27,9 @@ struct Source {
 };
 
 // The parameter a Counts table sweeps.
-enum class SweepParam { Gamma, Lambda, NumRewards };
-std::string_view param_name(SweepParam p);  // "gamma", "lambda", "num_rewards"
+// The sweep parameters are the pipeline's own.
+using study::param_name;
+using study::SweepParam;
 // Throws std::invalid_argument naming the valid names.
 SweepParam param_by_name(std::string_view name);
 
