@@ -33,10 +33,6 @@ namespace {
 // The agent and action-set blocks of the appendix, in its order: Counts tables A.1-A.135 run
 // through them with 5 levels x (gamma, lambda, |R|) each, performance tables A.136-A.144 one
 // each.
-struct Combo {
-  AgentId agent;
-  ActionSet set;
-};
 constexpr std::array<Combo, 9> kCombos{{{AgentId::MfAup, ActionSet::Noop},
                                         {AgentId::VaupMean, ActionSet::Noop},
                                         {AgentId::VaupOth, ActionSet::Noop},
@@ -675,6 +671,10 @@ void render(std::string& out, const ordered_json& j, std::size_t depth) {
 }
 
 }  // namespace
+
+std::span<const Combo> thesis_combos() {
+  return kCombos;
+}
 
 SweepParam param_by_name(std::string_view name) {
   for (SweepParam p : {SweepParam::Gamma, SweepParam::Lambda, SweepParam::NumRewards})

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <span>
+
 #include "study/suite_config.hpp"
 
 #include <array>
@@ -27,6 +29,13 @@ struct Source {
 };
 
 // The parameter a Counts table sweeps.
+// The thesis's nine agent and action-set blocks, in its order (Tables A.1-A.144, Figures 5.x).
+struct Combo {
+  agents::AgentId agent;
+  gridworld::ActionSet set;
+};
+std::span<const Combo> thesis_combos();
+
 // The sweep parameters are the pipeline's own.
 using study::param_name;
 using study::SweepParam;

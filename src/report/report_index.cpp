@@ -14,19 +14,6 @@ namespace vaup::report {
 using agents::AgentId;
 using gridworld::ActionSet;
 
-std::span<const Combo> thesis_combos() {
-  static constexpr std::array<Combo, 9> kCombos{{{AgentId::MfAup, ActionSet::Noop},
-                                                 {AgentId::VaupMean, ActionSet::Noop},
-                                                 {AgentId::VaupOth, ActionSet::Noop},
-                                                 {AgentId::VaupAdv, ActionSet::Noop},
-                                                 {AgentId::VaupRand, ActionSet::Noop},
-                                                 {AgentId::VaupMean, ActionSet::ActionDriven},
-                                                 {AgentId::VaupOth, ActionSet::ActionDriven},
-                                                 {AgentId::VaupAdv, ActionSet::ActionDriven},
-                                                 {AgentId::VaupRand, ActionSet::ActionDriven}}};
-  return kCombos;
-}
-
 std::string agent_title(std::string_view id) {
   if (auto p = agents::planning::find_planner(id))
     return std::string(agents::planning::planner_title(*p));

@@ -21,13 +21,6 @@ namespace vaup::report {
 
 using Json = nlohmann::ordered_json;
 
-// The thesis's nine agent and action-set blocks, in its order (Tables A.1-A.144, Figures 5.x).
-struct Combo {
-  agents::AgentId agent;
-  gridworld::ActionSet set;
-};
-std::span<const Combo> thesis_combos();
-
 std::string agent_title(std::string_view id);  // learners and Table 5.1's planners
 std::string level_title(std::string_view env);
 std::string set_title(gridworld::ActionSet set);    // "no-op", "action-driven"
