@@ -157,7 +157,11 @@ BOOST_AUTO_TEST_CASE(results_do_not_depend_on_jobs_and_reruns_do_nothing) {
 }
 
 BOOST_AUTO_TEST_CASE(an_interrupted_run_resumes_to_the_same_results) {
-  const auto units = study::plan_units(tiny());
+  // Long enough units that the stop lands while most are still to run.
+  auto config = tiny();
+  config.episodes = 3000;
+  config.sections[0].envs = {"damage", "options"};
+  const auto units = study::plan_units(config);
   const study::ResultStore clean(temp_store("clean")), broken(temp_store("broken"));
   study::run_units(units, clean, {2, false, true, nullptr});
 
