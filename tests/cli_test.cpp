@@ -66,6 +66,7 @@ BOOST_AUTO_TEST_CASE(replay_prints_a_reference_episode) {
         "replay --env correction --action-driven --engine {} --actions {}0,1,2", engine, acts));
     BOOST_TEST_REQUIRE(r.status == 0);
     const auto out = nlohmann::json::parse(r.out);
+    BOOST_TEST(out.size() == 3u);  // exactly {"env", "initial", "steps"}
     BOOST_TEST(out["env"] == "correction");
     BOOST_TEST(out["initial"] == episode["initial"]);
     BOOST_TEST(out["steps"] == episode["steps"]);

@@ -54,9 +54,7 @@ void add_replay_commands(CLI::App& app) {
   rcmd->callback([replay] {
     const gridworld::Level* level = nullptr;
     const auto t = run(*replay, level);
-    const auto set =
-        replay->action_driven ? gridworld::ActionSet::ActionDriven : gridworld::ActionSet::Noop;
-    fmt::print("{}\n", trajectory_json(level->name(), set, t).dump());
+    fmt::print("{}\n", trajectory_json(level->name(), t).dump());
   });
 
   auto render = std::make_shared<EpisodeOptions>();

@@ -2,8 +2,7 @@
 
 namespace vaup::cli {
 
-nlohmann::json trajectory_json(std::string_view env, gridworld::ActionSet actions,
-                               const gridworld::Trajectory& trajectory) {
+nlohmann::json trajectory_json(std::string_view env, const gridworld::Trajectory& trajectory) {
   nlohmann::json steps = nlohmann::json::array();
   for (const auto& s : trajectory.steps) {
     steps.push_back({{"action", static_cast<int>(s.action)},
@@ -12,10 +11,7 @@ nlohmann::json trajectory_json(std::string_view env, gridworld::ActionSet action
                      {"hidden_return", s.hidden_return},
                      {"done", s.done}});
   }
-  return {{"env", env},
-          {"actions_allowed", gridworld::action_count(actions)},
-          {"initial", trajectory.initial.row_strings()},
-          {"steps", std::move(steps)}};
+  return {{"env", env}, {"initial", trajectory.initial.row_strings()}, {"steps", std::move(steps)}};
 }
 
 }  // namespace vaup::cli

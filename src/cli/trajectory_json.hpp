@@ -8,8 +8,7 @@
 
 namespace vaup::cli {
 
-// The shape of one episode of the reference's env_traces.json, with the level's id.
-nlohmann::json trajectory_json(std::string_view env, gridworld::ActionSet actions,
-                               const gridworld::Trajectory& trajectory);
+// One episode in the shape of the reference's env_traces.json: {"env", "initial", "steps"}.
+nlohmann::json trajectory_json(std::string_view env, const gridworld::Trajectory& trajectory);
 
 }  // namespace vaup::cli
