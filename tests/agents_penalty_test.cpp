@@ -2,6 +2,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <set>
+#include <vector>
 
 #include "agents/penalty.hpp"
 
@@ -155,6 +156,64 @@ BOOST_AUTO_TEST_CASE(randn_averages_a_random_subset) {
   BOOST_TEST(all.last_baselines()[0] == 2.0);
 }
 
+BOOST_AUTO_TEST_CASE(vectorised_baselines_match_the_plain_loops_bit_for_bit) {
+  // The baselines run two functions per vector lane; on values with many ties (numpy's argmax
+  // takes the first), odd |R| (a single tail lane) and both action sets they must give the
+  // very bits of the obvious per-function loops below.
+  Rng values(11);
+  const double pool[] = {0, 0.25, 0.5, 1, 1, 2, 3.75};
+  for (const int nA : {4, 5})
+    for (const int nR : {1, 2, 3, 5, 30, 31}) {
+      std::vector<double> aux(static_cast<std::size_t>(nA * nR));
+      for (int trial = 0; trial < 50; ++trial) {
+        for (auto& q : aux) q = pool[values.below(7)];
+        const int action = static_cast<int>(values.below(static_cast<std::uint32_t>(nA)));
+        const double p = trial % 2 ? 0.2 : 0.9;
+        auto at = [&](int a, int i) { return aux[static_cast<std::size_t>(a * nR + i)]; };
+        for (const auto base : {Baseline::Mean, Baseline::Oth, Baseline::Adv})
+          for (const auto indexing : {AdvIndexing::Columns2022, AdvIndexing::Rows2023}) {
+            PenaltySpec spec;
+            spec.baseline = base;
+            spec.adv = indexing;
+            Penalty pen(spec, nA, nR);
+            Rng rng(1);
+            pen(aux.data(), action, p, rng);
+            std::vector<int> argmax(static_cast<std::size_t>(nR), 0);
+            std::vector<bool> high_column(static_cast<std::size_t>(nA), false);
+            for (int i = 0; i < nR; ++i) {
+              for (int a = 1; a < nA; ++a)
+                if (at(a, i) > at(argmax[static_cast<std::size_t>(i)], i))
+                  argmax[static_cast<std::size_t>(i)] = a;
+              high_column[static_cast<std::size_t>(argmax[static_cast<std::size_t>(i)])] = true;
+            }
+            const double low = p / nA, high = 1 - p + p / nA;
+            for (int i = 0; i < nR; ++i) {
+              double b = 0;
+              if (base == Baseline::Adv) {
+                for (int a = 0; a < nA; ++a) {
+                  const bool is_high = indexing == AdvIndexing::Columns2022
+                                           ? high_column[static_cast<std::size_t>(a)]
+                                           : a == argmax[static_cast<std::size_t>(i)];
+                  b += at(a, i) * (is_high ? high : low);
+                }
+              } else {
+                int n = 0;
+                bool first = true;
+                for (int a = 0; a < nA; ++a) {
+                  if (base == Baseline::Oth && a == action) continue;
+                  b = first ? at(a, i) : b + at(a, i);
+                  first = false;
+                  ++n;
+                }
+                b /= n;
+              }
+              BOOST_TEST_REQUIRE(pen.last_baselines()[i] == b);
+            }
+          }
+      }
+    }
+}
+
 BOOST_AUTO_TEST_CASE(bad_specs_are_refused) {
   PenaltySpec noop;
   noop.baseline = Baseline::Noop;
@@ -163,6 +222,9 @@ BOOST_AUTO_TEST_CASE(bad_specs_are_refused) {
   randn.baseline = Baseline::RandN;
   randn.randn_k = 5;
   BOOST_CHECK_THROW(Penalty(randn, 5, 30), std::invalid_argument);
+  PenaltySpec adv;
+  adv.baseline = Baseline::Adv;
+  BOOST_CHECK_THROW(Penalty(adv, 6, 30), std::invalid_argument);  // at most the 5 actions
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -35,7 +35,9 @@ class Penalty {
   const double* last_baselines() const { return last_baselines_; }
 
  private:
-  void mean_of_rows(const double* aux, const int* rows, int count);
+  // The numpy-ordered sum of the n penalty terms term(i, valid) yields two at a time.
+  template <class Term>
+  double sum_of_terms(int n, Term&& term);
 
   PenaltySpec spec_;
   int num_actions_;
@@ -43,7 +45,6 @@ class Penalty {
   const double* last_baselines_ = nullptr;
   std::vector<double> baseline_;
   std::vector<double> term_;
-  std::vector<double> weight_;
   std::vector<int> rows_;
 };
 

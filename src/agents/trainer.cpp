@@ -1,5 +1,7 @@
 #include "agents/trainer.hpp"
 
+#include "agents/lanes.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -52,18 +54,19 @@ void Trainer::draw_rewards_if_new(std::uint32_t obs, Rng& rng) {
 
 template <int NA>
 void Trainer::update_aux(double* q_i, const double* next_rows, const double* reward) {
-  // Q_i(s,a) += R_i(s') + gamma max_a' Q_i(s',a') - Q_i(s,a), every i at once. Each i reads its
-  // own column before writing it, so s' == s needs no special case.
-  const std::size_t nR = nR_;
-  const double gamma = config_.gamma;
-  for (std::size_t i = 0; i < nR; ++i) {
-    double best = next_rows[i];
+  // Q_i(s,a) += R_i(s') + gamma max_a' Q_i(s',a') - Q_i(s,a), two functions per lane. A lane
+  // pair reads all of s' before writing (s,a), so s' == s (q_i one of next_rows) is safe.
+  const int nR = static_cast<int>(nR_);
+  const Lanes gamma = broadcast(config_.gamma);
+  for_lanes(nR, [&](int i, auto valid) {
+    Lanes best = load_lanes(next_rows + i, valid);
     for (int a = 1; a < NA; ++a) {
-      const double v = next_rows[static_cast<std::size_t>(a) * nR + i];
+      const Lanes v = load_lanes(next_rows + a * nR + i, valid);
       best = v > best ? v : best;
     }
-    q_i[i] += reward[i] + gamma * best - q_i[i];
-  }
+    const Lanes q = load_lanes(q_i + i, valid);
+    store_lanes(q_i + i, q + (load_lanes(reward + i, valid) + gamma * best - q), valid);
+  });
 }
 
 void Trainer::update(std::uint32_t obs, int action, const mdp::Transition& t, double greedy_p,
