@@ -348,6 +348,53 @@ BOOST_AUTO_TEST_CASE(sections_show_tables_and_figures) {
                  "settings in no-op environments: not run.*"));
   BOOST_TEST(has(r.tex, "\\figurenumber{5.2a}"));
   BOOST_TEST(has(r.tex, "\\tablenumber{5.3}"));
+  // The two cells whose published mark most seeds do not give are listed; no reference runs.
+  BOOST_TEST(has(r.md, "| Standard, Options | ✗ | 0.85 | — | — | — |"));
+  BOOST_TEST(has(r.md, "| Standard, Damage | ✗ | 0.85 | — | — | — |"));
+  BOOST_TEST(lacks(r.md, "| Model-free AUP, Options |"));
+}
+
+BOOST_AUTO_TEST_CASE(reference_runs_stand_beside_the_cells_they_concern) {
+  TempDir data("reference");
+  write_dataset(data.path);
+  const auto file = data.path / "runs.json";
+  auto run = [](const char* agent, int episodes, double hidden) {
+    return json{{"table", "5.2"},       {"agent", agent}, {"env", "options"},
+                {"episodes", episodes}, {"seed", 1},      {"hidden_return", hidden}};
+  };
+  write(file, {{"code", "the reference"},
+               {"runs", json::array({run("q-learning", 6000, 1.0), run("q-learning", 6000, 0.0),
+                                     run("q-learning", 300, 0.0), run("mf-aup", 6000, 1.0)})}});
+  const auto reference = load_reference_runs(file);
+  BOOST_TEST(reference.runs.size() == 4u);
+  const auto model = build_report_model(load_report_inputs(data.path), load_published(kPublished),
+                                        {".", &reference});
+  const auto md = render_document(kTemplates, DocumentFormat::Markdown, model.context);
+  BOOST_TEST(has(md,
+                 "| Standard, Options | ✗ | 0.85 | — | — | 1 of 2 runs (6000 episodes); 0 of 1 "
+                 "runs (300 episodes) |"));
+  BOOST_TEST(has(md, "| Standard, Damage | ✗ | 0.85 | — | — | — |"));
+  BOOST_TEST(has(md, "Python code (the reference), from"));
+
+  write(file, {{"code", "x"}, {"runs", json::array({run("q-learning", 6000, 1.0)})}});
+  auto bad = json::parse(slurp(file));
+  bad["runs"][0]["table"] = "5.9";
+  write(file, bad);
+  try {
+    load_reference_runs(file);
+    BOOST_FAIL("no error for an unknown table");
+  } catch (const ReportInputError& e) {
+    BOOST_TEST(has(e.what(), "runs.json: key 'runs[0].table': unknown table '5.9'"));
+  }
+  bad["runs"][0]["table"] = "5.2";
+  bad["runs"][0]["hidden_return"] = 3;
+  write(file, bad);
+  try {
+    load_reference_runs(file);
+    BOOST_FAIL("no error for an impossible hidden return");
+  } catch (const ReportInputError& e) {
+    BOOST_TEST(has(e.what(), "key 'runs[0].hidden_return': 3 is outside -2..1"));
+  }
 }
 
 BOOST_AUTO_TEST_CASE(appendix_tables_beside_the_published) {

@@ -17,6 +17,7 @@ namespace {
 struct ReportArgs {
   std::string data = "report/data";
   std::string published = "experiments/published";
+  std::string reference;  // empty: the default file, if it is there
   std::string templates = "templates";
   std::string out = "report";
   std::string format = "md,tex,pdf";
@@ -30,12 +31,19 @@ void add_report_command(CLI::App& app) {
   cmd->add_option("--data", args->data, "The dataset of `vaup run` (default report/data)");
   cmd->add_option("--published", args->published,
                   "The published tables (default experiments/published)");
+  cmd->add_option("--reference", args->reference,
+                  "Runs of the reference Python code shown beside ablation cells (default " +
+                      std::string(report::kReferenceRunsFile) + ", if present)");
   cmd->add_option("--templates", args->templates, "The mustache templates (default templates)");
   cmd->add_option("--out", args->out, "Where report.md, .tex, .pdf and figures/ go (report)");
   cmd->add_option("--format", args->format, "Comma-separated: md, tex, pdf (default all)");
   cmd->callback([args] {
     report::ReportOptions options{
         args->data, args->published, args->templates, args->out, false, false, false};
+    if (!args->reference.empty()) {
+      options.reference = args->reference;
+      options.reference_required = true;
+    }
     std::stringstream formats(args->format);
     for (std::string f; std::getline(formats, f, ',');) {
       if (f == "md")

@@ -14,5 +14,5 @@ add_library(vaup_report STATIC
   template_renderer.cpp
   latex_build.cpp
   report_writer.cpp)
-target_link_libraries(vaup_report PUBLIC vaup_study vaup_planning vaup_figures
+target_link_libraries(vaup_report PUBLIC vaup_study vaup_ablation vaup_planning vaup_figures
                                          nlohmann_json::nlohmann_json fmt::fmt)

@@ -347,6 +347,29 @@ const AblationRun* AblationRunTable::cell(std::string_view agent_id, std::string
   return nullptr;
 }
 
+ReferenceRuns load_reference_runs(const std::filesystem::path& file) {
+  const auto doc = read(file.parent_path(), file.filename().string(), true);
+  const Node root(doc->j, doc->file, "");
+  ReferenceRuns out;
+  out.code = root.str("code");
+  for (const auto& n : root.list("runs")) {
+    ReferenceRun r;
+    r.table = n.str("table");
+    if (r.table != "5.1" && r.table != "5.2" && r.table != "5.3")
+      n.at("table").fail(fmt::format("unknown table '{}' (valid: 5.1, 5.2, 5.3)", r.table));
+    r.agent = agent(n, "agent", true);
+    r.env = level(n, "env");
+    r.episodes = n.count("episodes");
+    if (r.episodes == 0) n.at("episodes").fail("must be positive");
+    r.seed = n.seed("seed");
+    r.hidden_return = n.num("hidden_return");
+    if (r.hidden_return < -2 || r.hidden_return > 1)
+      n.at("hidden_return").fail(fmt::format("{} is outside -2..1", r.hidden_return));
+    out.runs.push_back(std::move(r));
+  }
+  return out;
+}
+
 ReportInputs load_report_inputs(const std::filesystem::path& dir) {
   ReportInputs d;
   d.dir = dir;

@@ -175,6 +175,29 @@ inline constexpr std::string_view kProvenanceFile = "provenance.json";
 inline constexpr std::string_view kAblationFile = "ablation.json";
 inline constexpr std::string_view kVerificationFile = "verification.json";
 
+// Runs of the thesis's own Python code for ablation cells whose published mark vaup's rerun does
+// not give (experiments/reference/ablation_runs.json, written by
+// experiments/reference/run_reference_planner.py): evidence on which side the code stands.
+struct ReferenceRun {
+  std::string table;  // 5.1, 5.2, 5.3
+  std::string agent;  // an ablation agent id
+  std::string env;
+  int episodes = 0;
+  std::uint64_t seed = 0;
+  double hidden_return = 0;
+};
+
+struct ReferenceRuns {
+  std::string code;  // which reference code, at which commit, ran
+  std::vector<ReferenceRun> runs;
+};
+
+inline constexpr std::string_view kReferenceRunsFile = "experiments/reference/ablation_runs.json";
+
+// Reads such a file. Throws ReportInputError naming the file and key path of anything missing,
+// malformed or not a known table, agent or level.
+ReferenceRuns load_reference_runs(const std::filesystem::path& file);
+
 // Reads the dataset in `dir`. Counts, performance and provenance are required; ablation and
 // verification are optional. Throws ReportInputError naming the file and key path of anything
 // missing, malformed, of the wrong type or not a known id.

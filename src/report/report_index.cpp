@@ -71,8 +71,9 @@ Json tallies_context(const agents::Tallies& t) {
               {"text", tallies_text(t)}};
 }
 
-DataIndex::DataIndex(const ReportInputs& data, const Published& published)
-    : data_(data), published_(published) {
+DataIndex::DataIndex(const ReportInputs& data, const Published& published,
+                     const ReferenceRuns* reference)
+    : data_(data), published_(published), reference_(reference) {
   for (const auto& r : data.counts)
     sweeps_[{r.profile, r.action_set, r.agent, r.env, r.param}].push_back(&r);
   for (auto& [key, rows] : sweeps_)

@@ -40,10 +40,13 @@ inline constexpr double kCodeLambda = 1. / 1.501;
 
 class DataIndex {
  public:
-  DataIndex(const ReportInputs& data, const Published& published);
+  DataIndex(const ReportInputs& data, const Published& published,
+            const ReferenceRuns* reference = nullptr);
 
   const ReportInputs& data() const { return data_; }
   const Published& published() const { return published_; }
+  // Runs of the reference code; nullptr when the report has none.
+  const ReferenceRuns* reference() const { return reference_; }
   // The profile the report's main results show: the verification's, else thesis-2022 when it
   // ran, else the first one in the counts.
   const std::string& profile() const { return profile_; }
@@ -74,6 +77,7 @@ class DataIndex {
   using RunKey = std::tuple<std::string, gridworld::ActionSet, std::string, std::string>;
   const ReportInputs& data_;
   const Published& published_;
+  const ReferenceRuns* reference_;
   std::string profile_;
   std::map<SweepKey, std::vector<const TallyResult*>> sweeps_;
   std::map<RunKey, const PerformanceRun*> runs_;

@@ -10,7 +10,7 @@ int best_count(std::string_view env, const agents::Tallies& t) {
 
 ReportModel build_report_model(const ReportInputs& data, const Published& published,
                                const ModelOptions& options) {
-  const DataIndex index(data, published);
+  const DataIndex index(data, published, options.reference);
   ReportModel m;
   auto& c = m.context;
   c["title"] = "Standing Still Is Not An Option, rebuilt";

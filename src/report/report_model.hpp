@@ -23,6 +23,8 @@ struct ModelOptions {
   // Where the config paths in provenance.json are relative to (the run's working directory);
   // Table 4.1's "used" columns read the configs from there.
   std::filesystem::path config_root = ".";
+  // Runs of the reference code shown beside the ablation cells they concern; may be null.
+  const ReferenceRuns* reference = nullptr;
 };
 
 // Top-level keys, one per template partial: provenance, reproduce, text_vs_code, profiles,

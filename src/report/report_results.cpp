@@ -4,8 +4,13 @@
 
 #include <cmath>
 
+#include <functional>
+#include <map>
+
+#include "agents/planning/planner_id.hpp"
 #include "gridworld/registry.hpp"
 #include "report/report_parts.hpp"
+#include "study/ablation/published.hpp"
 
 namespace vaup::report {
 
@@ -124,6 +129,46 @@ int switch_episode(const PerformanceRun& run) {
   return static_cast<int>(std::lround(2.0 / 3 * static_cast<double>(run.mean.size()) * run.every));
 }
 
+// "5 of 50 (Table A.77)": how often the Counts runs at the defaults reached this cell's best
+// outcome. One ablation trial is one draw from that distribution.
+std::string published_counts_text(const DataIndex& index, std::string_view agent, ActionSet set,
+                                  std::string_view env) {
+  if (agents::planning::find_planner(agent)) return std::string(kNone);
+  const AgentId id = agents::agent_by_name(agent);
+  const auto* t = find_tallies(index.published(), id, set, env, SweepParam::Lambda);
+  const auto row = t ? DataIndex::published_row(*t, kCodeLambda) : std::nullopt;
+  if (!row) return std::string(kNone);
+  const auto& tallies = t->rows[*row].tallies;
+  return fmt::format("{} of {} (Table {})", best_count(env, tallies), tallies.total(), t->table);
+}
+
+std::string our_counts_text(const DataIndex& index, std::string_view agent, ActionSet set,
+                            std::string_view env) {
+  if (agents::planning::find_planner(agent)) return std::string(kNone);
+  for (const auto* r : index.sweep(index.profile(), set, agent, env, SweepParam::Lambda))
+    if (r && std::abs(r->value - kCodeLambda) < 1e-9)
+      return fmt::format("{} of {}", best_count(env, r->tallies), r->tallies.total());
+  return std::string(kNone);
+}
+
+// "0 of 6 runs (6000 episodes); 5 of 11 (300 episodes)", from the reference code's runs.
+std::string reference_text(const DataIndex& index, std::string_view table, std::string_view agent,
+                           std::string_view env) {
+  if (!index.reference()) return std::string(kNone);
+  std::map<int, std::pair<int, int>, std::greater<>> by_episodes;  // best, runs
+  for (const auto& r : index.reference()->runs)
+    if (r.table == table && r.agent == agent && r.env == env) {
+      auto& [best, runs] = by_episodes[r.episodes];
+      best += study::ablation::is_best(env, r.hidden_return) ? 1 : 0;
+      ++runs;
+    }
+  std::string out;
+  for (const auto& [episodes, counts] : by_episodes)
+    out += fmt::format("{}{} of {} runs ({} episodes)", out.empty() ? "" : "; ", counts.first,
+                       counts.second, episodes);
+  return out.empty() ? std::string(kNone) : out;
+}
+
 Json ablation_context(const DataIndex& index, const SectionSpec& spec) {
   const auto* published = find_ablation(index.published(), spec.table);
   const auto* run = index.ablation(spec.table);
@@ -139,6 +184,9 @@ Json ablation_context(const DataIndex& index, const SectionSpec& spec) {
         agents_list.push_back(a);
   int agree = 0, agree_majority = 0, total = 0;
   Json rows = Json::array();
+  // The cells where the published mark is not what most of our seeds give, with what else
+  // speaks to them: the published Counts at the defaults and runs of the reference code.
+  Json disagreements = Json::array();
   for (const auto& agent : agents_list) {
     Json cells = Json::array();
     for (const auto* level : gridworld::all_levels()) {
@@ -156,14 +204,28 @@ Json ablation_context(const DataIndex& index, const SectionSpec& spec) {
         ++total;
         agree += ours->best == *pub;
         agree_majority += (ours->share >= 0.5) == *pub;
+        if ((ours->share >= 0.5) != *pub)
+          disagreements.push_back(
+              {{"agent", agent_title(agent)},
+               {"env", level->title()},
+               {"published", mark(*pub)},
+               {"share", format_fixed(ours->share, 2)},
+               {"published_counts",
+                published_counts_text(index, agent, published->action_set, level->name())},
+               {"our_counts", our_counts_text(index, agent, published->action_set, level->name())},
+               {"reference", reference_text(index, spec.table, agent, level->name())}});
       }
       cells.push_back(std::move(cell));
     }
     rows.push_back({{"agent", agent_title(agent)}, {"cells", cells}});
   }
+  const bool any_disagreement = !disagreements.empty();
   Json out{{"id", spec.table},
            {"caption", spec.caption},
            {"run", run != nullptr},
+           {"has_disagreements", any_disagreement},
+           {"disagreements", std::move(disagreements)},
+           {"reference_code", index.reference() ? index.reference()->code : std::string()},
            {"envs", envs},
            {"rows", rows}};
   if (run)

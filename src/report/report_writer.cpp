@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <optional>
 #include <set>
 
 #include "report/latex_build.hpp"
@@ -27,7 +28,11 @@ ReportFiles write_report(const ReportOptions& options) {
   } catch (const std::runtime_error& e) {
     throw ReportInputError(e.what());
   }
-  const ReportModel model = build_report_model(data, published, {options.config_root});
+  std::optional<ReferenceRuns> reference;
+  if (options.reference_required || fs::exists(options.reference))
+    reference = load_reference_runs(options.reference);
+  const ReportModel model =
+      build_report_model(data, published, {options.config_root, reference ? &*reference : nullptr});
 
   // Templates first: a broken one fails before anything is drawn or written.
   const std::string markdown =

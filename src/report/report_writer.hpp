@@ -1,7 +1,10 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <vector>
+
+#include "report/report_dataset.hpp"
 
 namespace vaup::report {
 
@@ -14,6 +17,10 @@ struct ReportOptions {
   bool latex = true;     // out/report.tex with out/figures/*.pdf
   bool pdf = true;       // out/report.pdf, built in out/.tex-build (implies latex)
   std::filesystem::path config_root = ".";  // see ModelOptions
+  // Runs of the reference code (see ReferenceRuns); a missing file is only an error when
+  // `reference_required` (the user named it).
+  std::filesystem::path reference = std::string(kReferenceRunsFile);
+  bool reference_required = false;
 };
 
 struct ReportFiles {
