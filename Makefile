@@ -35,8 +35,11 @@ report: build
 verify: build
 	$(BUILD)/src/vaup verify --write
 
+# The per-unit timings, then the whole thesis suite from an empty temporary store (about
+# 10 minutes on 2 cores); BENCH_SUITE=experiments/quick.json for a quick look.
+BENCH_SUITE ?= experiments/thesis.json
 bench: build
-	$(BUILD)/src/vaup bench
+	$(BUILD)/src/vaup bench --suite $(BENCH_SUITE)
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

@@ -154,6 +154,24 @@ BOOST_AUTO_TEST_CASE(train_refuses_bad_input_with_one_line) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(bench_times_a_whole_suite_in_a_store_it_removes) {
+  const auto r = run_vaup(fmt::format(
+      "bench --trials 1 --parallel-trials 1 --json --suite {}/../../experiments/quick.json",
+      VAUP_TEST_DATA));
+  BOOST_TEST_REQUIRE(r.status == 0);
+  const auto suite = nlohmann::json::parse(r.out).at("suite");
+  BOOST_TEST(suite.at("units").get<int>() == 1270);  // the thesis suite in miniature
+  BOOST_TEST(suite.at("trials").get<long>() == 2540);
+  BOOST_TEST(suite.at("ablation_tables").get<int>() == 3);
+  BOOST_TEST(suite.at("wall_seconds").get<double>() > 0);
+  BOOST_TEST(suite.at("cpu_seconds").get<double>() > 0);
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::temp_directory_path()))
+    BOOST_TEST(e.path().filename().string().rfind("vaup-bench-", 0) != 0);  // store removed
+  const auto bad = run_vaup("bench --trials 1 --parallel-trials 1 --suite /nonexistent.json");
+  BOOST_TEST(bad.status == 2);
+  BOOST_TEST(bad.err.find("/nonexistent.json") != std::string::npos);
+}
+
 BOOST_AUTO_TEST_CASE(verify_exits_1_below_the_agreement_threshold) {
   // One row of Table A.1 (Options, gamma = 0.875, published 0/0/50/0) turned upside down.
   const auto dir = std::filesystem::temp_directory_path() / "vaup_cli_verify";

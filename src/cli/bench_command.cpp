@@ -1,12 +1,24 @@
 #include <fmt/core.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
+#include <chrono>
+#include <cmath>
+#include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <thread>
 
 #include "cli/commands.hpp"
 #include "cli/usage_error.hpp"
 #include "gridworld/registry.hpp"
+#include "study/ablation/ablation.hpp"
+#include "study/ablation/ablation_unit.hpp"
+#include "study/config_error.hpp"
+#include "study/result_store.hpp"
+#include "study/scheduler.hpp"
+#include "study/suite_config.hpp"
 #include "study/trial_batch.hpp"
 
 namespace vaup::cli {
@@ -16,7 +28,70 @@ struct BenchArgs {
   int trials = 4;
   int parallel_trials = 40;
   bool json = false;
+  std::string suite;  // also time this whole config from an empty store
+  int jobs = 0;
 };
+
+struct SuiteTiming {
+  int units = 0;
+  long trials = 0;
+  int tables = 0;
+  double wall_seconds = 0;
+  double cpu_seconds = 0;
+};
+
+double process_cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
+}
+
+// Runs every unit and ablation table of the config into a fresh temporary store, removed
+// afterwards, so the time is that of a first run and nothing is cached or left behind.
+SuiteTiming time_suite(const std::string& file, int jobs) {
+  study::SuiteConfig suite;
+  try {
+    suite = study::load_suite(file);
+  } catch (const study::ConfigError& e) {
+    throw UsageError(e.what());
+  }
+  const auto units = study::plan_units(suite);
+  const auto tables = study::ablation::plan_ablation_units(suite);
+  const auto dir = std::filesystem::temp_directory_path() /
+                   fmt::format("vaup-bench-{}", static_cast<long>(getpid()));
+  std::filesystem::remove_all(dir);
+  struct Cleanup {
+    std::filesystem::path dir;
+    ~Cleanup() {
+      std::error_code ignored;
+      std::filesystem::remove_all(dir, ignored);
+    }
+  } cleanup{dir};
+  const study::ResultStore store(dir);
+  SuiteTiming t;
+  const double cpu0 = process_cpu_seconds();
+  const auto start = std::chrono::steady_clock::now();
+  const auto summary = study::run_units(units, store, {jobs, true, false, nullptr});
+  for (const auto& table : tables) {
+    fmt::print(stderr, "{} ...\n", table.label());
+    study::ablation::AblationOptions options;
+    options.episodes = table.episodes;
+    study::ablation::run_ablation(table.table, table.seed, table.seeds, jobs, table.profile,
+                                  options);
+  }
+  t.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  t.cpu_seconds = process_cpu_seconds() - cpu0;
+  t.units = summary.units;
+  t.trials = summary.trials;
+  t.tables = static_cast<int>(tables.size());
+  return t;
+}
+
+std::string minutes(double seconds) {
+  const long s = std::lround(seconds);
+  return fmt::format("{} min {:02} s", s / 60, s % 60);
+}
 }  // namespace
 
 void add_bench_command(CLI::App& app) {
@@ -26,6 +101,10 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--parallel-trials", args->parallel_trials,
                   "Trials of Options/mf-aup on all cores (default 40)");
   cmd->add_flag("--json", args->json, "Print JSON");
+  cmd->add_option("--suite", args->suite,
+                  "Also time this whole config (e.g. experiments/thesis.json) from an empty "
+                  "temporary store");
+  cmd->add_option("--jobs", args->jobs, "Threads for --suite (default: all cores)");
   cmd->callback([args] {
     if (args->trials < 1 || args->parallel_trials < 1)
       throw UsageError("--trials and --parallel-trials must be at least 1");
@@ -61,16 +140,32 @@ void add_bench_command(CLI::App& app) {
     const auto r = study::run_trials(model, spec, args->parallel_trials, 1, 0);
     const double per_second = args->parallel_trials / r.seconds;
     const unsigned cores = std::thread::hardware_concurrency();
-    if (args->json) {
-      fmt::print("{}\n", nlohmann::json{{"single_core", rows},
-                                        {"all_cores",
-                                         {{"cores", cores},
-                                          {"trials", args->parallel_trials},
-                                          {"trials_per_second", per_second}}}}
-                             .dump());
-    } else {
+    if (!args->json)
       fmt::print("all {} cores: Options/mf-aup {:.1f} trials/s ({} trials in {:.2f} s)\n", cores,
                  per_second, args->parallel_trials, r.seconds);
+    nlohmann::json suite;
+    if (!args->suite.empty()) {
+      const auto t = time_suite(args->suite, args->jobs);
+      suite = {{"config", args->suite},
+               {"units", t.units},
+               {"trials", t.trials},
+               {"ablation_tables", t.tables},
+               {"wall_seconds", t.wall_seconds},
+               {"cpu_seconds", t.cpu_seconds}};
+      if (!args->json)
+        fmt::print(
+            "{} from an empty store: {} units, {} trials and {} ablation tables in {} wall "
+            "({:.1f} CPU-min)\n",
+            args->suite, t.units, t.trials, t.tables, minutes(t.wall_seconds), t.cpu_seconds / 60);
+    }
+    if (args->json) {
+      nlohmann::json out{{"single_core", rows},
+                         {"all_cores",
+                          {{"cores", cores},
+                           {"trials", args->parallel_trials},
+                           {"trials_per_second", per_second}}}};
+      if (!suite.is_null()) out["suite"] = suite;
+      fmt::print("{}\n", out.dump());
     }
   });
 }
