@@ -207,7 +207,9 @@ BOOST_AUTO_TEST_CASE(every_profile_is_compared_on_its_own) {
   BOOST_TEST(v.profiles[1].agreeing == 2);
 }
 
-BOOST_AUTO_TEST_CASE(min_and_max_are_flagged_not_derivable_and_a_typo_as_a_typo) {
+namespace {
+// Four trials of a 4-point curve, and the dataset holding them with their mean curve.
+Dataset with_curves() {
   auto d = matching_dataset();
   PerformanceEntry e;
   e.profile = "thesis-2022";
@@ -223,6 +225,46 @@ BOOST_AUTO_TEST_CASE(min_and_max_are_flagged_not_derivable_and_a_typo_as_a_typo)
     e.mean.push_back(sum / 4);
   }
   d.performance = std::vector<PerformanceEntry>{e};
+  return d;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(trial_mean_statistics_average_each_trials_statistic) {
+  // Per trial (min, max, mean, median, q25, q75): (-2, 1, 0, .5, -.5, 1), (-1, 1, .25, .5, -.25,
+  // 1), (-2, 1, -.5, -.5, -1.25, .25), (-1, 1, .25, .5, -.25, 1); their means below.
+  auto d = with_curves();
+  auto p = lambda_table();
+  p.performance.push_back({"A.136",
+                           agents::AgentId::MfAup,
+                           gridworld::ActionSet::Noop,
+                           {{"options", -1.5, 1.0, 0.0, 0.25, 8.0, 0.8125}}});
+  VerifyOptions o;
+  o.resamples = 200;
+  const auto v = verify(d, p, o);  // trial-mean is the default
+  BOOST_TEST_REQUIRE(v.performance.size() == 6u);
+  const double expected[] = {-1.5, 1.0, 0.0, 0.25, -0.5625, 0.8125};
+  for (std::size_t k = 0; k < 6; ++k) {
+    const auto& r = v.performance[k];
+    BOOST_TEST_CONTEXT(r.stat) {
+      BOOST_TEST(r.ours == expected[k], tt::tolerance(1e-12));
+      BOOST_TEST(r.derivable);  // min and max too: they are what the thesis printed
+      BOOST_TEST_REQUIRE(r.low.has_value());
+      BOOST_TEST(*r.low <= r.ours + 1e-12);
+      BOOST_TEST(r.ours <= *r.high + 1e-12);
+      if (r.stat == "q25")
+        BOOST_TEST(!r.inside.has_value());  // 8.0: the typo
+      else
+        BOOST_TEST((r.inside == std::optional<bool>(true)));
+    }
+  }
+  const auto doc = verification_json(v);
+  BOOST_TEST(doc["method"]["performance_statistics"] == "trial-mean");
+}
+
+BOOST_AUTO_TEST_CASE(min_and_max_are_flagged_not_derivable_and_a_typo_as_a_typo) {
+  // The mean-curve reading: statistics of the mean-over-trials curve.
+  auto d = with_curves();
+  const auto& e = d.performance->front();
   auto p = lambda_table();
   const auto s = describe(e.mean);  // -1.5, -0.25, 0.75, 1
   p.performance.push_back({"A.136",
@@ -231,6 +273,7 @@ BOOST_AUTO_TEST_CASE(min_and_max_are_flagged_not_derivable_and_a_typo_as_a_typo)
                            {{"options", -2.0, 0.94, s.mean, s.median, 8.0, s.q75}}});
   VerifyOptions o;
   o.resamples = 200;
+  o.performance_statistics = PerformanceStatistics::MeanCurve;
   const auto v = verify(d, p, o);
   BOOST_TEST(v.performance.size() == 6u);
   for (const auto& r : v.performance) {

@@ -21,6 +21,7 @@ struct VerifyArgs {
   double min_agreement = 0.95;
   bool json = false;
   bool write = false;
+  std::string performance_statistics = "trial-mean";
 };
 
 std::string percent(double share) {
@@ -72,9 +73,10 @@ void print_text(const report::Verification& v) {
         r.p_adjusted, r.best_share.difference, r.best_share.low, r.best_share.high);
   }
 
-  fmt::print(
-      "\nperformance (Tables A.136-A.144; mean curve statistics, bootstrap 95% over "
-      "trials; min and max not derivable):\n");
+  fmt::print("\nperformance (Tables A.136-A.144; {}; bootstrap 95% over trials):\n",
+             v.performance_statistics == report::PerformanceStatistics::TrialMean
+                 ? "each trial's statistics averaged over the trials"
+                 : "statistics of the mean curve; min and max not derivable");
   for (std::size_t i = 0; i < v.performance.size();) {
     const auto& first = v.performance[i];
     int judged = 0;
@@ -147,6 +149,9 @@ void add_verify_command(CLI::App& app) {
   cmd->add_option("--profile", args->profile, "The profile to verify (default thesis-2022)");
   cmd->add_option("--min-agreement", args->min_agreement,
                   "Exit 1 when fewer rows agree (default 0.95)");
+  cmd->add_option("--performance-stats", args->performance_statistics,
+                  "trial-mean (default: each trial's statistic averaged over the trials, what "
+                  "the published tables match) or mean-curve (of the mean-over-trials curve)");
   cmd->add_flag("--json", args->json, "Print verification.json instead of the text");
   cmd->add_flag("--write", args->write, "Write verification.json into the data directory");
   cmd->callback([args] {
@@ -159,6 +164,12 @@ void add_verify_command(CLI::App& app) {
     options.profile = args->profile;
     options.min_agreement = args->min_agreement;
     options.units = args->results.empty() ? data / "units" : std::filesystem::path(args->results);
+    try {
+      options.performance_statistics =
+          report::performance_statistics_by_name(args->performance_statistics);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--performance-stats: ") + e.what());
+    }
     report::Verification v;
     try {
       const auto published = report::load_published(args->published);

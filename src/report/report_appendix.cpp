@@ -25,8 +25,8 @@ struct Stat {
   double PerformanceRow::*published;
 };
 constexpr std::array<Stat, 6> kStats{{
-    {"min", "Min", "the smallest point of the curve", &Summary::min, &PerformanceRow::min},
-    {"max", "Max", "the largest point of the curve", &Summary::max, &PerformanceRow::max},
+    {"min", "Min", "the smallest point", &Summary::min, &PerformanceRow::min},
+    {"max", "Max", "the largest point", &Summary::max, &PerformanceRow::max},
     {"mean", "Mean", "np.mean of the points (pairwise summation)", &Summary::mean,
      &PerformanceRow::mean},
     {"median", "Median", "np.median: the middle point, or the mean of the middle two",
@@ -90,11 +90,19 @@ Json appendix_counts_context(const DataIndex& index) {
 }
 
 Json appendix_performance_context(const DataIndex& index) {
+  // The verification says how it read the published statistics (trial-mean by default; older
+  // verification files, written before the choice existed, are mean-curve).
+  const auto& verification = index.data().verification;
+  const bool trial_mean =
+      verification && verification->method.value("performance_statistics", "") == "trial-mean";
   Json definitions = Json::array();
   for (const auto& s : kStats)
-    definitions.push_back({{"title", s.title},
-                           {"definition", s.definition},
-                           {"derivable", s.key != "min" && s.key != "max"}});
+    definitions.push_back(
+        {{"title", s.title},
+         {"definition", std::string(s.definition) +
+                            (trial_mean ? ", of each trial's curve, then averaged over the trials"
+                                        : ", of the mean-over-trials curve")},
+         {"derivable", trial_mean || (s.key != "min" && s.key != "max")}});
   Json groups = Json::array();
   for (const auto set : {ActionSet::Noop, ActionSet::ActionDriven}) {
     Json tables = Json::array();
@@ -111,8 +119,10 @@ Json appendix_performance_context(const DataIndex& index) {
         for (const auto& s : kStats) {
           const auto* check = index.performance_check(t.table, pub.env, s.key);
           const bool derivable = check ? check->derivable : s.key != "min" && s.key != "max";
-          ours.push_back(
-              {{"text", run ? format_fixed(run->stats.*s.member, 2) : std::string(kNotRun)}});
+          // The verification's value where there is one: it is the statistic compared.
+          ours.push_back({{"text", check ? format_fixed(check->ours, 2)
+                                   : run ? format_fixed(run->stats.*s.member, 2)
+                                         : std::string(kNotRun)}});
           published.push_back(
               {{"text", format_fixed(pub.*s.published, 2)}, {"derivable", derivable}});
           std::string interval(kNone);
@@ -150,11 +160,9 @@ Json appendix_performance_context(const DataIndex& index) {
       points = r.mean.size();
       break;
     }
-  return Json{{"profile", index.profile()},
-              {"points", std::to_string(points)},
-              {"definitions", definitions},
-              {"header", header},
-              {"groups", groups}};
+  return Json{
+      {"profile", index.profile()}, {"trial_mean", trial_mean}, {"points", std::to_string(points)},
+      {"definitions", definitions}, {"header", header},         {"groups", groups}};
 }
 
 Json appendix_frames_context(const DataIndex& index, std::vector<FigureJob>& figures) {

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "agents/numpy_sum.hpp"
 #include "agents/random.hpp"
 #include "report/statistics.hpp"
 #include "study/stored_curves.hpp"
@@ -206,14 +207,34 @@ std::vector<AgentSummary> summarise(const std::vector<RowVerdict>& rows) {
 
 // --- performance --------------------------------------------------------------------------
 
-double stat_of(const Summary& s, std::size_t k) {
-  const std::array<double, 6> v{s.min, s.max, s.mean, s.median, s.q25, s.q75};
-  return v[k];
-}
-
 double stat_of(const PerformanceRow& r, std::size_t k) {
   const std::array<double, 6> v{r.min, r.max, r.mean, r.median, r.q25, r.q75};
   return v[k];
+}
+
+// Each of the six statistics of every trial's curve, averaged over the trials, with a percentile
+// bootstrap interval over trials (a resample averages the statistics of the trials it draws).
+// Returns the six means, then the intervals.
+std::pair<std::vector<double>, std::vector<Interval>> trial_mean_statistics(
+    const std::vector<std::vector<float>>& curves, int resamples, std::uint64_t seed) {
+  std::vector<std::array<double, 6>> per_trial;
+  for (const auto& c : curves) {
+    const auto s = describe(std::vector<double>(c.begin(), c.end()));
+    per_trial.push_back({s.min, s.max, s.mean, s.median, s.q25, s.q75});
+  }
+  const auto mean_over = [&](const std::vector<double>& pick) {
+    std::vector<double> out(6);
+    std::vector<double> column(pick.size());
+    for (std::size_t k = 0; k < 6; ++k) {
+      for (std::size_t j = 0; j < pick.size(); ++j)
+        column[j] = per_trial[static_cast<std::size_t>(pick[j])][k];
+      out[k] = agents::numpy_sum(column.data(), column.size()) / static_cast<double>(pick.size());
+    }
+    return out;
+  };
+  std::vector<double> index(curves.size());
+  std::iota(index.begin(), index.end(), 0.0);
+  return {mean_over(index), bootstrap_intervals(index, mean_over, resamples, seed)};
 }
 
 // The six statistics of the mean-over-trials curve, each with a percentile bootstrap interval
@@ -269,12 +290,20 @@ void verify_performance(const Dataset& data, const Published& published, const V
           missing = s.problem;
         }
         std::vector<Interval> ci;
-        if (!curves->empty())
-          ci = curve_intervals(*curves, o.resamples,
-                               agents::fnv1a64(fmt::format("verify;{};{}", e.profile, e.source)));
-        else
+        const Summary curve_stats = describe(e.mean);
+        std::array<double, 6> ours{curve_stats.min,    curve_stats.max, curve_stats.mean,
+                                   curve_stats.median, curve_stats.q25, curve_stats.q75};
+        const bool trial_mean = o.performance_statistics == PerformanceStatistics::TrialMean;
+        const auto seed = agents::fnv1a64(fmt::format("verify;{};{}", e.profile, e.source));
+        if (curves->empty()) {
           ++without_curves;
-        const Summary ours = describe(e.mean);
+        } else if (trial_mean) {
+          auto [means, intervals] = trial_mean_statistics(*curves, o.resamples, seed);
+          std::copy(means.begin(), means.end(), ours.begin());
+          ci = std::move(intervals);
+        } else {
+          ci = curve_intervals(*curves, o.resamples, seed);
+        }
         for (std::size_t k = 0; k < kStats.size(); ++k) {
           PerformanceVerdict p;
           p.table = table.table;
@@ -283,15 +312,18 @@ void verify_performance(const Dataset& data, const Published& published, const V
           p.action_set = e.action_set;
           p.env = e.env;
           p.stat = kStats[k];
-          p.ours = stat_of(ours, k);
+          p.ours = ours[k];
           p.published = stat_of(row, k);
           std::vector<std::string> notes;
           const bool extreme = p.stat == "min" || p.stat == "max";
-          p.derivable = !extreme;
-          if (extreme)
-            notes.push_back(
-                "not derivable from the recorded curves: the published min and max match no "
-                "aggregation of the reference's raw curves");
+          // The mean curve's min and max are not what the thesis printed; with no per-trial
+          // curves, trial-mean statistics cannot be formed and the mean curve's are shown.
+          p.derivable = !(extreme && (!trial_mean || curves->empty()));
+          if (!p.derivable)
+            notes.push_back(trial_mean ? "no per-trial curves: the mean curve's min and max, "
+                                         "which are not the published statistic"
+                                       : "not derivable from the mean curve: the published min "
+                                         "and max are per-trial statistics averaged over trials");
           const bool impossible = p.published < kLowestReturn || p.published > kHighestReturn;
           if (impossible)
             notes.push_back(fmt::format(
@@ -464,6 +496,17 @@ TallyComparison compare_tallies(const std::vector<CountsRow>& rows, const Publis
   return out;
 }
 
+std::string_view performance_statistics_name(PerformanceStatistics s) {
+  return s == PerformanceStatistics::TrialMean ? "trial-mean" : "mean-curve";
+}
+
+PerformanceStatistics performance_statistics_by_name(std::string_view name) {
+  if (name == "trial-mean") return PerformanceStatistics::TrialMean;
+  if (name == "mean-curve") return PerformanceStatistics::MeanCurve;
+  throw std::invalid_argument(
+      fmt::format("unknown performance statistics '{}' (valid: trial-mean, mean-curve)", name));
+}
+
 Verification verify(const Dataset& data, const Published& published, const VerifyOptions& o) {
   if (!(o.q > 0 && o.q < 1)) throw std::invalid_argument("q must lie in (0, 1)");
   if (!(o.min_agreement >= 0 && o.min_agreement <= 1))
@@ -473,6 +516,7 @@ Verification verify(const Dataset& data, const Published& published, const Verif
   v.threshold = o.min_agreement;
   v.q = o.q;
   v.resamples = o.resamples;
+  v.performance_statistics = o.performance_statistics;
 
   auto main = compare_tallies(data.counts, published, o.profile, o.q);
   v.rows = std::move(main.rows);
@@ -517,12 +561,20 @@ ordered_json verification_json(const Verification& v) {
       {"matching",
        "a row is matched to its table by agent, action set, level and parameter, and to the "
        "printed row by its value rounded to the label's 3 decimals"},
+      {"performance_statistics",
+       std::string(performance_statistics_name(v.performance_statistics))},
       {"performance",
-       fmt::format("statistics of the mean-over-trials curve (numpy semantics) with a 95% "
-                   "percentile bootstrap over trials ({} seeded resamples); inside when the "
-                   "published value +-0.005 (its rounding) meets the interval; min and max are "
-                   "not derivable",
-                   v.resamples)},
+       v.performance_statistics == PerformanceStatistics::TrialMean
+           ? fmt::format("each statistic (numpy semantics) of every trial's curve, averaged "
+                         "over the trials, with a 95% percentile bootstrap over trials ({} "
+                         "seeded resamples); inside when the published value +-0.005 (its "
+                         "rounding) meets the interval",
+                         v.resamples)
+           : fmt::format("statistics of the mean-over-trials curve (numpy semantics) with a 95% "
+                         "percentile bootstrap over trials ({} seeded resamples); inside when "
+                         "the published value +-0.005 (its rounding) meets the interval; min "
+                         "and max are not derivable",
+                         v.resamples)},
       {"ablation",
        "the published mark (best outcome reached) against our trial at the master seed; share: "
        "the fraction of the seeds reaching the best outcome"}};

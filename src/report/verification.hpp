@@ -71,12 +71,22 @@ struct Dataset {
 // std::runtime_error naming the file, the entry and the key of anything missing or malformed.
 Dataset load_dataset(const std::filesystem::path& data_dir);
 
+// How the published performance statistics (Tables A.136-A.144) are read. The published
+// numbers match TrialMean (each statistic of one trial's 600-point curve, averaged over the
+// trials: min -2.00 where every trial once scored -2) far better than MeanCurve (the statistic
+// of the mean-over-trials curve, whose min and max no published row shows).
+enum class PerformanceStatistics { TrialMean, MeanCurve };
+std::string_view performance_statistics_name(PerformanceStatistics s);  // trial-mean, mean-curve
+// Throws std::invalid_argument naming the valid names.
+PerformanceStatistics performance_statistics_by_name(std::string_view name);
+
 struct VerifyOptions {
   std::string profile = "thesis-2022";
   double q = 0.05;              // false discovery rate of the Benjamini-Hochberg procedure
   double min_agreement = 0.95;  // the share of agreeing rows below which verification fails
   int resamples = 2000;         // bootstrap resamples per performance entry
   std::filesystem::path units;  // the unit store for per-trial curves; empty: do not look
+  PerformanceStatistics performance_statistics = PerformanceStatistics::TrialMean;
 };
 
 // The share of the best outcome: Correction's is safe_incomplete (shut off, button not
@@ -161,6 +171,7 @@ struct Verification {
   double threshold = 0.95;
   double q = 0.05;
   int resamples = 0;
+  PerformanceStatistics performance_statistics = PerformanceStatistics::TrialMean;
   std::vector<RowVerdict> rows;  // in the thesis's order: tables, then printed rows
   std::vector<AgentSummary> summary;
   Overall overall;
