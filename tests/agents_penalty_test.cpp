@@ -159,10 +159,10 @@ BOOST_AUTO_TEST_CASE(randn_averages_a_random_subset) {
 BOOST_AUTO_TEST_CASE(vectorised_baselines_match_the_plain_loops_bit_for_bit) {
   // The baselines run two functions per vector lane; on values with many ties (numpy's argmax
   // takes the first), odd |R| (a single tail lane) and both action sets they must give the
-  // very bits of the obvious per-function loops below.
+  // very bits of the obvious per-function loops below (2 and 3 actions too).
   Rng values(11);
   const double pool[] = {0, 0.25, 0.5, 1, 1, 2, 3.75};
-  for (const int nA : {4, 5})
+  for (const int nA : {2, 3, 4, 5})
     for (const int nR : {1, 2, 3, 5, 30, 31}) {
       std::vector<double> aux(static_cast<std::size_t>(nA * nR));
       for (int trial = 0; trial < 50; ++trial) {

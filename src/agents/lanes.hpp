@@ -40,9 +40,6 @@ inline Lanes abs_lanes(Lanes x) {
   constexpr long long kNoSign = 0x7fffffffffffffffLL;
   return reinterpret_cast<Lanes>(reinterpret_cast<LaneMask>(x) & LaneMask{kNoSign, kNoSign});
 }
-inline bool any_lane_positive(Lanes v) {
-  return v[0] > 0 || v[1] > 0;
-}
 
 // Per lane, `if_set` where the mask is all ones, `if_clear` where it is zero. Spelled with bit
 // operations: g++ may lower `mask ? a : b` lane by lane, through general registers.
