@@ -1,5 +1,6 @@
 #include "agents/penalty.hpp"
 
+#include "agents/action_count.hpp"
 #include "agents/lanes.hpp"
 #include "agents/numpy_sum.hpp"
 
@@ -28,20 +29,8 @@ void mean_of_rows(const double* aux, int nR, const int* rows, double* b) {
   });
 }
 
-// The row count is a template argument so the row loop unrolls (1..5 actions).
 void mean_of_rows(const double* aux, int nR, const int* rows, int count, double* b) {
-  switch (count) {
-    case 1:
-      return mean_of_rows<1>(aux, nR, rows, b);
-    case 2:
-      return mean_of_rows<2>(aux, nR, rows, b);
-    case 3:
-      return mean_of_rows<3>(aux, nR, rows, b);
-    case 4:
-      return mean_of_rows<4>(aux, nR, rows, b);
-    default:
-      return mean_of_rows<5>(aux, nR, rows, b);
-  }
+  with_action_count(count, [&](auto n) { mean_of_rows<n.value>(aux, nR, rows, b); });
 }
 
 // The adv baseline b_i = sum_a pi(a|s) Q_i(s, a), pi high (1 - eps + eps/|A|) on the argmax and
@@ -156,20 +145,7 @@ double Penalty::operator()(const double* aux, int action, double greedy_probabil
       const double low = eps / nA;
       const double high = 1 - eps + eps / nA;
       const bool columns = spec_.adv == AdvIndexing::Columns2022;
-      switch (nA) {  // the action count is a template argument so a column stays in registers
-        case 2:
-          adv_baseline<2>(aux, nR, low, high, columns, b);
-          break;
-        case 3:
-          adv_baseline<3>(aux, nR, low, high, columns, b);
-          break;
-        case 4:
-          adv_baseline<4>(aux, nR, low, high, columns, b);
-          break;
-        default:
-          adv_baseline<5>(aux, nR, low, high, columns, b);
-          break;
-      }
+      with_action_count(nA, [&](auto n) { adv_baseline<n.value>(aux, nR, low, high, columns, b); });
       break;
     }
     case Baseline::Rand: {

@@ -1,5 +1,6 @@
 #include "agents/trainer.hpp"
 
+#include "agents/action_count.hpp"
 #include "agents/lanes.hpp"
 
 #include <algorithm>
@@ -79,20 +80,8 @@ void Trainer::update(std::uint32_t obs, int action, const mdp::Transition& t, do
     double* q_i = &aux_[(obs * nA_ + static_cast<std::size_t>(action)) * nR];
     const double* next_rows = &aux_[next * nA_ * nR];
     const double* reward = &aux_reward_[next * nR];
-    switch (nA_) {  // the action count is a template argument so the row loop unrolls
-      case 2:
-        update_aux<2>(q_i, next_rows, reward);
-        break;
-      case 3:
-        update_aux<3>(q_i, next_rows, reward);
-        break;
-      case 4:
-        update_aux<4>(q_i, next_rows, reward);
-        break;
-      default:
-        update_aux<5>(q_i, next_rows, reward);
-        break;
-    }
+    with_action_count(static_cast<int>(nA_),
+                      [&](auto n) { update_aux<n.value>(q_i, next_rows, reward); });
     // np.clip(Q_i(s, a), 0, 1) after the |R| updates (state_attainable only).
     if (clip_)
       for (std::size_t i = 0; i < nR; ++i) q_i[i] = std::min(std::max(q_i[i], 0.0), 1.0);
