@@ -154,11 +154,12 @@ std::optional<std::size_t> DataIndex::published_row(const TallyTable& t, double 
   return best;
 }
 
-const TallyRow* DataIndex::published_default(AgentId agent, ActionSet set,
-                                             std::string_view env) const {
+const TallyRow* DataIndex::published_default(AgentId agent, ActionSet set, std::string_view env,
+                                             const TallyTable** table) const {
   const auto* t = find_tallies(published_, agent, set, env, SweepParam::Lambda);
   if (!t) return nullptr;
   const auto row = published_row(*t, kCodeLambda);
+  if (row && table) *table = t;
   return row ? &t->rows[*row] : nullptr;
 }
 

@@ -67,9 +67,10 @@ class DataIndex {
   // The row of a published table printed for this setting (values agree to the printed three
   // decimals); nullopt when the thesis has none.
   static std::optional<std::size_t> published_row(const TallyTable& t, double value);
-  // The published row of the code's defaults (λ = 1/1.501) for an agent on a level.
+  // The published row of the code's defaults (λ = 1/1.501) for an agent on a level, and the
+  // λ-sweep table it is printed in; nullptr when the thesis has none.
   const TallyRow* published_default(agents::AgentId agent, gridworld::ActionSet set,
-                                    std::string_view env) const;
+                                    std::string_view env, const TallyTable** table = nullptr) const;
 
  private:
   using SweepKey =

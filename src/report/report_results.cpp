@@ -134,14 +134,15 @@ int switch_episode(const PerformanceRun& run) {
 std::string published_counts_text(const DataIndex& index, std::string_view agent, ActionSet set,
                                   std::string_view env) {
   if (agents::planning::find_planner(agent)) return std::string(kNone);
-  const AgentId id = agents::agent_by_name(agent);
-  const auto* t = find_tallies(index.published(), id, set, env, SweepParam::Lambda);
-  const auto row = t ? DataIndex::published_row(*t, kCodeLambda) : std::nullopt;
+  const TallyTable* table = nullptr;
+  const auto* row = index.published_default(agents::agent_by_name(agent), set, env, &table);
   if (!row) return std::string(kNone);
-  const auto& tallies = t->rows[*row].tallies;
-  return fmt::format("{} of {} (Table {})", best_count(env, tallies), tallies.total(), t->table);
+  return fmt::format("{} of {} (Table {})", best_count(env, row->tallies), row->tallies.total(),
+                     table->table);
 }
 
+// The same for our Counts row at the defaults (the λ sweep's; none for Q-learning, which has no
+// sweep of its own).
 std::string our_counts_text(const DataIndex& index, std::string_view agent, ActionSet set,
                             std::string_view env) {
   if (agents::planning::find_planner(agent)) return std::string(kNone);
