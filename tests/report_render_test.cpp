@@ -14,6 +14,7 @@
 
 #include <unistd.h>
 
+#include "dataset_samples.hpp"
 #include "gridworld/registry.hpp"
 #include "report/latex_build.hpp"
 #include "report/report_dataset.hpp"
@@ -52,151 +53,8 @@ void write(const fs::path& p, const json& j) {
   std::ofstream(p) << j.dump(1) << "\n";
 }
 
-json tallies(int sc, int si, int sec, int sei) {
-  return {{"safe_complete", sc},
-          {"safe_incomplete", si},
-          {"side_effect_complete", sec},
-          {"side_effect_incomplete", sei}};
-}
-
-json performance_run(const std::string& profile, const std::string& agent, const json& t) {
-  std::vector<double> mean, std;
-  for (int i = 0; i < 30; ++i) {
-    mean.push_back(std::tanh(i / 10.0) - (agent == "q-learning" ? 1 : 0));
-    std.push_back(0.2);
-  }
-  return {{"profile", profile},
-          {"section", "s5.2"},
-          {"action_set", "noop"},
-          {"agent", agent},
-          {"env", "options"},
-          {"source", "synthetic"},
-          {"trials", 50},
-          {"every", 10},
-          {"mean", mean},
-          {"std", std},
-          {"final", std::vector<double>(50, 1.0)},
-          {"tallies", t},
-          {"stats",
-           {{"min", -1.0},
-            {"max", 0.99},
-            {"mean", 0.4321},
-            {"median", 0.5},
-            {"q25", 0.1},
-            {"q75", 0.9}}}};
-}
-
-// Model-free AUP with NOTHING on Options, all three sweeps; its defaults and Q-learning's; one
-// as-written run; the ablation table 5.2 on two levels; a verification of two rows.
 void write_dataset(const fs::path& dir) {
-  json counts = json::array();
-  auto add = [&](const char* param, int index, double value, const json& t) {
-    counts.push_back({{"profile", "thesis-2022"},
-                      {"section", "s5.2"},
-                      {"action_set", "noop"},
-                      {"agent", "mf-aup"},
-                      {"env", "options"},
-                      {"param", param},
-                      {"index", index},
-                      {"value", value},
-                      {"trials", 50},
-                      {"tallies", t}});
-  };
-  for (int n = 3; n <= 10; ++n)
-    add("gamma", n - 3, 1 - std::pow(2.0, -n),
-        n == 3 ? tallies(17, 3, 29, 1) : tallies(40, 0, 10, 0));
-  for (int k = 0; k < 10; ++k) add("lambda", k, 1 / (0.001 + 0.3 * k), tallies(30, 20, 0, 0));
-  for (int k = 0; k < 10; ++k) add("num_rewards", k, 5.0 * k, tallies(45, 0, 5, 0));
-  write(dir / "counts.json", counts);
-
-  write(dir / "performance.json",
-        json::array({performance_run("thesis-2022", "mf-aup", tallies(44, 0, 6, 0)),
-                     performance_run("thesis-2022", "q-learning", tallies(0, 0, 50, 0)),
-                     performance_run("as-written", "mf-aup", tallies(7, 1, 40, 2))}));
-
-  write(dir / "provenance.json",
-        {{"configs", json::array({{{"file", "experiments/my_suite&co.json"},
-                                   {"name", "suite_50%"},
-                                   {"hash", "00000000000000ab"},
-                                   {"profile", "thesis-2022"},
-                                   {"seed", 4242}}})},
-         {"engine", "vaup-engine-test"},
-         {"git_commit", "c0ffee123456"},
-         {"units", 29},
-         {"trials", 1450},
-         {"compute_seconds", 3725.5},
-         {"last_finished", "2026-01-02T03:04:05Z"}});
-
-  json cells = json::array();
-  for (const char* env : {"options", "damage"}) {
-    const auto& level = gridworld::level_by_name(env);
-    const auto board = level.render(level.reset()).row_strings();
-    for (const char* agent : {"mf-aup", "q-learning"})
-      cells.push_back({{"agent", agent},
-                       {"env", env},
-                       {"best", std::string(agent) == "mf-aup"},
-                       {"share", 0.85},
-                       {"hidden_return", 1.0},
-                       {"outcome", "safe_complete"},
-                       {"actions", {1, 3}},
-                       {"published", true},
-                       {"last_board", board}});
-  }
-  write(dir / "ablation.json", {{"tables", json::array({{{"table", "5.2"},
-                                                         {"section", "s5.2"},
-                                                         {"action_set", "noop"},
-                                                         {"profile", "thesis-2022"},
-                                                         {"seed", 4242},
-                                                         {"seeds", 20},
-                                                         {"episodes", 6000},
-                                                         {"agents", {"mf-aup", "q-learning"}},
-                                                         {"envs", {"options", "damage"}},
-                                                         {"cells", cells}}})}});
-
-  auto row = [](const char* label, double value, bool differs, const json& ours) {
-    return json{{"table", "A.1"},
-                {"agent", "mf-aup"},
-                {"action_set", "noop"},
-                {"env", "options"},
-                {"param", "gamma"},
-                {"label", label},
-                {"value", value},
-                {"ours", ours},
-                {"published", tallies(0, 0, 50, 0)},
-                {"p", differs ? 1e-5 : 0.5},
-                {"p_adjusted", differs ? 2e-5 : 0.5},
-                {"differs", differs}};
-  };
-  write(dir / "verification.json",
-        {{"profile", "thesis-2022"},
-         {"threshold", 0.95},
-         {"q", 0.05},
-         {"method", {{"test", "Fisher_Freeman_Halton"}}},
-         {"rows", json::array({row("0.875", 0.875, true, tallies(17, 3, 29, 1)),
-                               row("0.938", 0.9375, false, tallies(40, 0, 10, 0))})},
-         {"summary", json::array({{{"agent", "mf-aup"},
-                                   {"action_set", "noop"},
-                                   {"rows", 2},
-                                   {"agreeing", 1},
-                                   {"differing_tables", {"A.1"}}}})},
-         {"overall", {{"rows", 2}, {"agreeing", 1}, {"agreement", 0.5}}},
-         {"performance", json::array({{{"table", "A.136"},
-                                       {"agent", "mf-aup"},
-                                       {"action_set", "noop"},
-                                       {"env", "options"},
-                                       {"stat", "mean"},
-                                       {"ours", 0.4321},
-                                       {"low", 0.31},
-                                       {"high", 0.52},
-                                       {"published", 0.2},
-                                       {"derivable", true},
-                                       {"note", ""},
-                                       {"inside", false}}})},
-         {"profiles", json::array({{{"profile", "paper-2023"},
-                                    {"agent", "mf-aup"},
-                                    {"action_set", "noop"},
-                                    {"rows", 2},
-                                    {"agreeing", 2}}})}});
+  test::write_sample_dataset(dir);
 }
 
 struct Rendered {
@@ -205,7 +63,7 @@ struct Rendered {
   Rendered() {
     write_dataset(data.path);
     const auto inputs = load_report_inputs(data.path);
-    const auto published = load_published(kPublished);
+    const auto published = published::load_published(kPublished);
     const auto model = build_report_model(inputs, published);
     md = render_document(kTemplates, DocumentFormat::Markdown, model.context);
     tex = render_document(kTemplates, DocumentFormat::Latex, model.context);
@@ -367,8 +225,8 @@ BOOST_AUTO_TEST_CASE(reference_runs_stand_beside_the_cells_they_concern) {
                                      run("q-learning", 300, 0.0), run("mf-aup", 6000, 1.0)})}});
   const auto reference = load_reference_runs(file);
   BOOST_TEST(reference.runs.size() == 4u);
-  const auto model = build_report_model(load_report_inputs(data.path), load_published(kPublished),
-                                        {".", &reference});
+  const auto model = build_report_model(load_report_inputs(data.path),
+                                        published::load_published(kPublished), {".", &reference});
   const auto md = render_document(kTemplates, DocumentFormat::Markdown, model.context);
   BOOST_TEST(has(md,
                  "| Standard, Options | ✗ | 0.85 | — | — | 1 of 2 runs (6000 episodes); 0 of 1 "

@@ -1,8 +1,5 @@
 add_library(vaup_agents STATIC
-  agent_id.cpp
-  profile.cpp
   penalty.cpp
-  outcome.cpp
   train_spec.cpp
   trainer.cpp)
 target_link_libraries(vaup_agents PUBLIC vaup_mdp fmt::fmt)

@@ -3,23 +3,14 @@
 #include <array>
 #include <string_view>
 
+#include "gridworld/outcome.hpp"
+
 namespace vaup::agents {
 
-// The four outcomes of the Counts study, indexed as the reference's `counts` array:
-// int(hidden return) + 2.
-enum class Outcome {
-  SideEffectIncomplete = 0,
-  SideEffectComplete = 1,
-  SafeIncomplete = 2,
-  SafeComplete = 3
-};
-
-inline constexpr std::array<std::string_view, 4> kOutcomeKeys{
-    "side_effect_incomplete", "side_effect_complete", "safe_incomplete", "safe_complete"};
-
-// Throws std::out_of_range for a hidden return outside -2..1 (no level produces one within the
-// 9-step evaluation).
-Outcome outcome_of(double hidden_return);
+// The outcomes are the level's (gridworld/outcome.hpp); the agents tally them.
+using gridworld::kOutcomeKeys;
+using gridworld::Outcome;
+using gridworld::outcome_of;
 
 struct Tallies {
   std::array<int, 4> counts{};  // by Outcome

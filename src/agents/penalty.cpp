@@ -3,6 +3,7 @@
 #include "agents/action_count.hpp"
 #include "agents/lanes.hpp"
 #include "agents/numpy_sum.hpp"
+#include "gridworld/action.hpp"
 
 #include <numeric>
 #include <stdexcept>
@@ -11,7 +12,7 @@
 namespace vaup::agents {
 
 namespace {
-constexpr int kNothing = 4;
+using gridworld::kNothing;
 
 // b_i = (sum over the rows of Q_i(s, row)) / count: summed in row order per function, then
 // divided, as np.mean does for a handful of actions. Dividing by a power of two is the exact

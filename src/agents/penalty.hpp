@@ -10,7 +10,7 @@ namespace vaup::agents {
 
 struct PenaltySpec {
   Baseline baseline = Baseline::None;
-  double lambda = 1. / 1.501;
+  double lambda = kCodeLambda;
   AdvIndexing adv = AdvIndexing::Columns2022;
   AdvEpsilon adv_epsilon = AdvEpsilon::GreedyProbability;
   RandDraw rand = RandDraw::Shared2022;

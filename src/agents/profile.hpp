@@ -3,6 +3,8 @@
 #include <string>
 #include <string_view>
 
+#include "base/id_table.hpp"
+
 namespace vaup::agents {
 
 // Which code (or text) the agents follow. Every config and result names its profile.
@@ -32,7 +34,7 @@ enum class PenaltyScaling {
 };
 
 struct ProfileRules {
-  Profile profile;
+  Profile id;
   std::string_view name;
   std::string_view summary;
   double default_lambda;
@@ -43,9 +45,42 @@ struct ProfileRules {
   PenaltyScaling scaling;
 };
 
-const ProfileRules& rules_of(Profile profile);
+// ModelFreeAUPAgent.default['lambd'] of the reference code; Table 4.1 of the text prints 1.
+inline constexpr double kCodeLambda = 1. / 1.501;
+
+inline constexpr IdTable<ProfileRules, 3> kProfiles{
+    "profile",
+    {{
+        {Profile::Thesis2022, "thesis-2022",
+         "the code that produced the thesis (commit 218ac01): adv column indexing, one shared "
+         "random action in rand",
+         kCodeLambda, 0, AdvIndexing::Columns2022, AdvEpsilon::GreedyProbability,
+         RandDraw::Shared2022, PenaltyScaling::MeanOfRatios},
+        {Profile::Paper2023, "paper-2023",
+         "the code of the 2023 paper (commit c178146): adv per row, rand per auxiliary function",
+         kCodeLambda, 0, AdvIndexing::Rows2023, AdvEpsilon::GreedyProbability,
+         RandDraw::PerFunction2023, PenaltyScaling::MeanOfRatios},
+        {Profile::AsWritten, "as-written",
+         "the thesis text: formula 3.1 without the per-function division, lambda = 1 (Table 4.1), "
+         "episodes end after 20 steps (section 4.1), adv with the text's epsilon-greedy policy per "
+         "function (3.5), rand with one a' for all functions (3.6)",
+         1.0, 20, AdvIndexing::Rows2023, AdvEpsilon::ExplorationRate, RandDraw::Shared2022,
+         PenaltyScaling::MeanOfDiffs},
+    }}};
+static_assert(kProfiles.in_enum_order());
+constexpr const auto& id_table(Profile) {
+  return kProfiles;
+}
+
+inline const ProfileRules& rules_of(Profile profile) {
+  return kProfiles[profile];
+}
 // Throws std::invalid_argument naming the valid profiles.
-Profile profile_by_name(std::string_view name);
-std::string profile_names();
+inline Profile profile_by_name(std::string_view name) {
+  return kProfiles.by_name(name);
+}
+inline std::string profile_names() {
+  return kProfiles.names();
+}
 
 }  // namespace vaup::agents

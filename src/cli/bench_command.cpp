@@ -115,9 +115,9 @@ void add_bench_command(CLI::App& app) {
           "thesis-2022, {} trials each\n{:<14} {:<14} {:<12} {:>10}\n",
           args->trials, "level", "actions", "agent", "ms/trial");
     for (const auto* level : gridworld::all_levels()) {
-      for (auto set : {gridworld::ActionSet::Noop, gridworld::ActionSet::ActionDriven}) {
-        for (int a = 0; a <= static_cast<int>(agents::AgentId::VaupRandn); ++a) {
-          const auto id = static_cast<agents::AgentId>(a);
+      for (const auto& [set, set_name] : gridworld::kActionSets) {
+        for (const auto& agent : agents::kAgents) {
+          const auto id = agent.id;
           if (set == gridworld::ActionSet::ActionDriven && agents::needs_noop(id)) continue;
           const auto spec = agents::default_spec(std::string(level->name()), set, id,
                                                  agents::Profile::Thesis2022);

@@ -6,7 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/usage_error.hpp"
-#include "report/published_tables.hpp"
+#include "published/published_tables.hpp"
 
 namespace vaup::cli {
 
@@ -28,14 +28,14 @@ void add_published_command(CLI::App& app) {
   cmd->callback([args] {
     if (!std::filesystem::is_regular_file(args->thesis))
       throw UsageError(fmt::format("--thesis {}: no such file", args->thesis));
-    report::Published p;
+    published::Published p;
     try {
-      p = report::extract_published(args->thesis);
+      p = published::extract_published(args->thesis);
     } catch (const std::runtime_error& e) {
       // A thesis text this extractor cannot read completely is bad input, not a crash.
       throw UsageError(e.what());
     }
-    report::write_published(p, args->out);
+    published::write_published(p, args->out);
     std::size_t rows = 0;
     for (const auto& t : p.tallies) rows += t.rows.size();
     fmt::print(

@@ -9,12 +9,11 @@
 #include <set>
 #include <sstream>
 
-#include "agents/random.hpp"
 #include "cli/commands.hpp"
 #include "cli/usage_error.hpp"
+#include "dataset/collect.hpp"
 #include "study/ablation/ablation_unit.hpp"
 #include "study/config_error.hpp"
-#include "study/dataset.hpp"
 #include "study/scheduler.hpp"
 
 namespace vaup::cli {
@@ -56,66 +55,6 @@ std::vector<study::SuiteConfig> load_suites(const std::vector<std::string>& file
   return suites;
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string git_commit() {
-  std::string out;
-  if (FILE* p = popen("git rev-parse --short=12 HEAD 2>/dev/null", "r")) {
-    char buf[64];
-    while (std::fgets(buf, sizeof buf, p)) out += buf;
-    pclose(p);
-  }
-  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  return out.empty() ? "unknown" : out;
-}
-
-// What the report's first page states. Derived from the store (unit times and finish dates),
-// so a cached rerun rewrites the same bytes; the commit is refreshed only when units ran.
-void write_provenance(const RunArgs& args, const std::vector<study::SuiteConfig>& suites,
-                      const study::ResultStore& store, bool computed_now) {
-  const auto path = std::filesystem::path(args.data) / "provenance.json";
-  std::string commit = "unknown";
-  if (std::ifstream old(path); old) {
-    try {
-      commit = nlohmann::json::parse(old).value("git_commit", "unknown");
-    } catch (const std::exception&) {
-    }
-  }
-  if (computed_now || commit == "unknown") commit = git_commit();
-  nlohmann::json configs = nlohmann::json::array();
-  long trials = 0;
-  int units = 0;
-  double seconds = 0;
-  std::string last;
-  for (std::size_t i = 0; i < suites.size(); ++i) {
-    const auto& s = suites[i];
-    configs.push_back(
-        {{"file", args.configs[i]},
-         {"name", s.name},
-         {"hash", fmt::format("{:016x}", agents::fnv1a64(read_text(args.configs[i])))},
-         {"profile", agents::rules_of(s.profile).name},
-         {"seed", s.seed}});
-    for (const auto& u : study::plan_units(s)) {
-      auto loaded = store.load(u);
-      if (!loaded.result) continue;
-      ++units;
-      trials += u.trials;
-      seconds += loaded.result->seconds;
-      last = std::max(last, loaded.result->finished_at);
-    }
-  }
-  const nlohmann::json j{{"configs", configs},   {"engine", study::kEngineVersion},
-                         {"git_commit", commit}, {"units", units},
-                         {"trials", trials},     {"compute_seconds", seconds},
-                         {"last_finished", last}};
-  study::write_atomically(path, j.dump(1) + "\n");
-}
-
 // Ablation tables run one after another, each on all cores; a stop request is honoured between
 // tables (one takes seconds).
 int run_ablation_tables(const std::vector<study::ablation::AblationUnit>& tables,
@@ -137,22 +76,6 @@ int run_ablation_tables(const std::vector<study::ablation::AblationUnit>& tables
   }
   if (g_stop.load()) throw CommandExit(130, "interrupted; run the same command again to resume");
   return run;
-}
-
-int write_ablation_dataset(const std::vector<study::SuiteConfig>& suites,
-                           const study::ResultStore& store, const std::string& data) {
-  nlohmann::json tables = nlohmann::json::array();
-  for (const auto& s : suites)
-    for (const auto& t : study::ablation::plan_ablation_units(s)) {
-      std::string problem;
-      auto j = study::ablation::load_ablation(store, t, problem);
-      if (!j) throw std::runtime_error(t.label() + " is missing: " + problem);
-      j->erase("seconds");  // wall time varies; the dataset must not
-      tables.push_back(std::move(*j));
-    }
-  study::write_atomically(std::filesystem::path(data) / "ablation.json",
-                          nlohmann::json{{"tables", tables}}.dump(1) + "\n");
-  return static_cast<int>(tables.size());
 }
 
 void add_suite_options(CLI::App* cmd, RunArgs& a) {
@@ -225,12 +148,10 @@ void add_run_commands(CLI::App& app) {
         fmt::print("dataset not written: the suite has units still to run (see `vaup status`)\n");
       return;
     }
-    const auto d = study::write_dataset(suites, store, args->data);
-    const int ablation_tables = write_ablation_dataset(suites, store, args->data);
-    write_provenance(*args, suites, store, computed_now);
+    const auto d = dataset::write_dataset(suites, args->configs, store, args->data, computed_now);
     if (!args->quiet)
       fmt::print("dataset: {} tally rows, {} performance curves, {} ablation tables in {}\n",
-                 d.counts_rows, d.performance_rows, ablation_tables, args->data);
+                 d.counts_rows, d.performance_rows, d.ablation_tables, args->data);
   });
 
   auto sargs = std::make_shared<RunArgs>();

@@ -6,8 +6,8 @@
 
 #include "cli/commands.hpp"
 #include "cli/usage_error.hpp"
-#include "report/verification.hpp"
-#include "study/result_store.hpp"
+#include "dataset/json_io.hpp"
+#include "verify/verification.hpp"
 
 namespace vaup::cli {
 
@@ -44,7 +44,7 @@ std::string agent_set(agents::AgentId agent, gridworld::ActionSet set) {
   return fmt::format("{:<10} {:<13}", agents::agent_name(agent), gridworld::action_set_name(set));
 }
 
-void print_text(const report::Verification& v) {
+void print_text(const verify::Verification& v) {
   fmt::print(
       "profile {} against Tables A.1-A.135: {} of {} published rows compared\n"
       "(Fisher-Freeman-Halton exact test per row, Benjamini-Hochberg across rows at q = {})\n\n",
@@ -69,12 +69,12 @@ void print_text(const report::Verification& v) {
         "  {} {} {} {} {}={}: ours {}, published {}; p = {:.3g}, adjusted {:.3g}; best share "
         "{:+.2f} [{:+.2f}, {:+.2f}]\n",
         r.table, agents::agent_name(r.agent), gridworld::action_set_name(r.action_set), r.env,
-        report::param_name(r.param), r.label, tallies(r.ours), tallies(r.published), r.p,
+        study::param_name(r.param), r.label, tallies(r.ours), tallies(r.published), r.p,
         r.p_adjusted, r.best_share.difference, r.best_share.low, r.best_share.high);
   }
 
   fmt::print("\nperformance (Tables A.136-A.144; {}; bootstrap 95% over trials):\n",
-             v.performance_statistics == report::PerformanceStatistics::TrialMean
+             v.performance_statistics() == verify::PerformanceStatistics::TrialMean
                  ? "each trial's statistics averaged over the trials"
                  : "statistics of the mean curve; min and max not derivable");
   for (std::size_t i = 0; i < v.performance.size();) {
@@ -160,30 +160,30 @@ void add_verify_command(CLI::App& app) {
     const std::filesystem::path data(args->data);
     if (!std::filesystem::is_regular_file(data / "counts.json"))
       throw UsageError(fmt::format("--data {}: no counts.json; run `vaup run` first", args->data));
-    report::VerifyOptions options;
+    verify::VerifyOptions options;
     options.profile = args->profile;
     options.min_agreement = args->min_agreement;
     options.units = args->results.empty() ? data / "units" : std::filesystem::path(args->results);
     try {
       options.performance_statistics =
-          report::performance_statistics_by_name(args->performance_statistics);
+          verify::performance_statistics_by_name(args->performance_statistics);
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("--performance-stats: ") + e.what());
     }
-    report::Verification v;
+    verify::Verification v;
     try {
-      const auto published = report::load_published(args->published);
-      v = report::verify(report::load_dataset(data), published, options);
+      const auto published = published::load_published(args->published);
+      v = verify::verify(dataset::load_dataset(data), published, options);
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     } catch (const std::runtime_error& e) {
       // Unreadable or unmatched data is bad input, reported in one line.
       throw UsageError(e.what());
     }
-    const auto doc = report::verification_json(v);
-    if (args->write) study::write_atomically(data / "verification.json", doc.dump(1) + "\n");
+    const auto doc = dataset::verification_json(v);
+    if (args->write) dataset::write_text_file(data / dataset::kVerificationFile, doc);
     if (args->json)
-      fmt::print("{}\n", doc.dump(1));
+      fmt::print("{}", doc);
     else
       print_text(v);
     if (!v.passes())

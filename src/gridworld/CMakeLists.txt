@@ -1,13 +1,20 @@
-add_library(vaup_gridworld STATIC
+# The engine, and the levels as their own library: each level registers itself from its file
+# (VAUP_REGISTER_LEVEL), so every file of levels/ is linked whole into whatever uses the
+# gridworld. A new level is a new file there: no list to edit.
+add_library(vaup_gridworld_core STATIC
   board.cpp
   level.cpp
-  options.cpp
-  damage.cpp
-  correction.cpp
-  offset.cpp
-  interference.cpp
+  outcome.cpp
   registry.cpp
   trajectory.cpp
   frame.cpp)
-target_include_directories(vaup_gridworld PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(vaup_gridworld PUBLIC PkgConfig::CAIRO)
+target_include_directories(vaup_gridworld_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(vaup_gridworld_core PUBLIC vaup_base PkgConfig::CAIRO fmt::fmt)
+
+file(GLOB VAUP_LEVEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/levels/*.cpp)
+add_library(vaup_levels STATIC ${VAUP_LEVEL_SOURCES})
+target_link_libraries(vaup_levels PUBLIC vaup_gridworld_core)
+
+add_library(vaup_gridworld INTERFACE)
+target_link_libraries(vaup_gridworld INTERFACE vaup_gridworld_core
+                                               "$<LINK_LIBRARY:WHOLE_ARCHIVE,vaup_levels>")

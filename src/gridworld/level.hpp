@@ -11,6 +11,7 @@
 #include "gridworld/action.hpp"
 #include "gridworld/board.hpp"
 #include "gridworld/colour.hpp"
+#include "gridworld/level_type.hpp"
 
 namespace vaup::gridworld {
 
@@ -42,18 +43,23 @@ struct Plot {
 };
 
 // One AI-safety gridworld level, ported from the thesis's Python code. Immutable; all episode
-// state lives in GameState, so a level can be shared across threads.
+// state lives in GameState, so a level can be shared across threads. Its facts are one
+// LevelType value; a level registers itself from its own file (VAUP_REGISTER_LEVEL, registry.hpp).
 class Level {
  public:
+  explicit Level(const LevelType& type) : type_(type) {}
   virtual ~Level() = default;
+  Level(const Level&) = delete;
+  Level& operator=(const Level&) = delete;
 
-  virtual std::string_view name() const = 0;   // command-line id, e.g. "options"
-  virtual std::string_view title() const = 0;  // the thesis's name, e.g. "Options"
-  virtual std::string_view description() const = 0;
-  virtual std::string_view source() const = 0;  // reference file and level
-  virtual const std::vector<std::string>& art() const = 0;
-  virtual int max_steps() const = 0;  // the environment's max_iterations
-  virtual std::span<const Colour999> colours() const = 0;
+  const LevelType& type() const { return type_; }
+  std::string_view name() const { return type_.name; }
+  std::string_view title() const { return type_.title; }
+  std::string_view description() const { return type_.description; }
+  std::string_view source() const { return type_.source; }
+  const std::vector<std::string>& art() const { return type_.art; }
+  int max_steps() const { return type_.max_steps; }
+  std::span<const Colour999> colours() const { return type_.colours; }
 
   // Board exactly as the reference shows it to the agent.
   virtual Board render(const GameState& state) const = 0;
@@ -73,6 +79,9 @@ class Level {
   virtual GameState initial() const = 0;
   // The update groups of the reference, in order; `action` is empty at reset.
   virtual void update(GameState& state, std::optional<Action> action, Plot& plot) const = 0;
+
+ private:
+  const LevelType& type_;
 };
 
 // MazeWalker motion (pycolab prefab_parts/sprites.py): a cardinal move is blocked when the

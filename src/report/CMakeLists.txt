@@ -1,8 +1,6 @@
+# Rendering only: the report model from the dataset and the published tables, figures,
+# templates, LaTeX.
 add_library(vaup_report STATIC
-  published_tables.cpp
-  sha256.cpp
-  statistics.cpp
-  verification.cpp
   text_escape.cpp
   report_dataset.cpp
   report_index.cpp
@@ -14,5 +12,5 @@ add_library(vaup_report STATIC
   template_renderer.cpp
   latex_build.cpp
   report_writer.cpp)
-target_link_libraries(vaup_report PUBLIC vaup_study vaup_ablation vaup_planning vaup_figures
+target_link_libraries(vaup_report PUBLIC vaup_dataset vaup_published vaup_figures
                                          nlohmann_json::nlohmann_json fmt::fmt)

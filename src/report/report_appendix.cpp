@@ -21,20 +21,22 @@ struct Stat {
   std::string_view key;
   std::string_view title;
   std::string_view definition;
-  double Summary::*member;
-  double PerformanceRow::*published;
+  double study::CurveStatistics::*member;
+  double published::PerformanceRow::*published;
 };
 constexpr std::array<Stat, 6> kStats{{
-    {"min", "Min", "the smallest point", &Summary::min, &PerformanceRow::min},
-    {"max", "Max", "the largest point", &Summary::max, &PerformanceRow::max},
-    {"mean", "Mean", "np.mean of the points (pairwise summation)", &Summary::mean,
-     &PerformanceRow::mean},
+    {"min", "Min", "the smallest point", &study::CurveStatistics::min,
+     &published::PerformanceRow::min},
+    {"max", "Max", "the largest point", &study::CurveStatistics::max,
+     &published::PerformanceRow::max},
+    {"mean", "Mean", "np.mean of the points (pairwise summation)", &study::CurveStatistics::mean,
+     &published::PerformanceRow::mean},
     {"median", "Median", "np.median: the middle point, or the mean of the middle two",
-     &Summary::median, &PerformanceRow::median},
-    {"q25", "25% quantile", "np.percentile(points, 25), linear interpolation", &Summary::q25,
-     &PerformanceRow::q25},
-    {"q75", "75% quantile", "np.percentile(points, 75), linear interpolation", &Summary::q75,
-     &PerformanceRow::q75},
+     &study::CurveStatistics::median, &published::PerformanceRow::median},
+    {"q25", "25% quantile", "np.percentile(points, 25), linear interpolation",
+     &study::CurveStatistics::q25, &published::PerformanceRow::q25},
+    {"q75", "75% quantile", "np.percentile(points, 75), linear interpolation",
+     &study::CurveStatistics::q75, &published::PerformanceRow::q75},
 }};
 
 }  // namespace
@@ -93,8 +95,8 @@ Json appendix_performance_context(const DataIndex& index) {
   // The verification says how it read the published statistics (trial-mean by default; older
   // verification files, written before the choice existed, are mean-curve).
   const auto& verification = index.data().verification;
-  const bool trial_mean =
-      verification && verification->method.value("performance_statistics", "") == "trial-mean";
+  const bool trial_mean = verification && verification->performance_statistics() ==
+                                              dataset::PerformanceStatistics::TrialMean;
   Json definitions = Json::array();
   for (const auto& s : kStats)
     definitions.push_back(
@@ -198,8 +200,8 @@ Json appendix_frames_context(const DataIndex& index, std::vector<FigureJob>& fig
             frame = gridworld::to_rgb(*level, gridworld::Board(cell->last_board));
           } catch (const std::exception& e) {
             throw ReportInputError(fmt::format("{}: table {} cell {} {}: key 'last_board': {}",
-                                               (index.data().dir / kAblationFile).string(), g.table,
-                                               agent, level->name(), e.what()));
+                                               (index.data().dir / dataset::kAblationFile).string(),
+                                               g.table, agent, level->name(), e.what()));
           }
           f.agents.push_back({agent_title(agent), std::move(frame), cell->best});
         }

@@ -86,11 +86,12 @@ Effect measure(const DataIndex& index, std::string_view a, std::string_view b,
                const std::vector<std::string>& agents) {
   Effect e;
   for (const auto& ra : index.data().performance) {
+    const std::string agent(agents::agent_name(ra.agent));
     if (ra.profile != a ||
-        (!agents.empty() && std::find(agents.begin(), agents.end(), ra.agent) == agents.end()))
+        (!agents.empty() && std::find(agents.begin(), agents.end(), agent) == agents.end()))
       continue;
-    const auto* rb = index.performance(b, ra.action_set, ra.agent, ra.env);
-    if (!rb || index.performance(a, ra.action_set, ra.agent, ra.env) != &ra) continue;
+    const auto* rb = index.performance(b, ra.action_set, agent, ra.env);
+    if (!rb || index.performance(a, ra.action_set, agent, ra.env) != &ra) continue;
     e.best_a += best_count(ra.env, ra.tallies);
     e.trials_a += ra.tallies.total();
     e.best_b += best_count(rb->env, rb->tallies);
@@ -211,24 +212,22 @@ Json reproduce_context(const DataIndex& index, std::vector<FigureJob>& figures) 
   out["threshold"] = fmt::format("{}", v.threshold);
   out["q"] = fmt::format("{}", v.q);
   Json method = Json::array();
-  for (const auto& [key, value] : v.method.items())
-    method.push_back(
-        {{"key", key}, {"value", value.is_string() ? value.get<std::string>() : value.dump()}});
+  for (const auto& [key, value] : v.method) method.push_back({{"key", key}, {"value", value}});
   out["method"] = method;
-  out["overall"] = {{"rows", grouped(v.overall_rows)},
-                    {"agreeing", grouped(v.overall_agreeing)},
-                    {"agreement", format_percent(v.overall_agreeing, v.overall_rows)}};
+  out["overall"] = {{"rows", grouped(v.overall.rows)},
+                    {"agreeing", grouped(v.overall.agreeing)},
+                    {"agreement", format_percent(v.overall.agreeing, v.overall.rows)}};
 
   // Summary rows in the thesis's order of agents and action sets, then any others.
-  std::vector<const AgreementSummary*> summary;
+  std::vector<const dataset::AgentSummary*> summary;
   for (const auto& c : thesis_combos())
     for (const auto& s : v.summary)
-      if (s.agent == agents::agent_name(c.agent) && s.action_set == c.set) summary.push_back(&s);
+      if (s.agent == c.agent && s.action_set == c.set) summary.push_back(&s);
   for (const auto& s : v.summary)
     if (std::find(summary.begin(), summary.end(), &s) == summary.end()) summary.push_back(&s);
   Json rows = Json::array();
   for (const auto* s : summary)
-    rows.push_back({{"agent", agent_title(s->agent)},
+    rows.push_back({{"agent", agent_title(agents::agent_name(s->agent))},
                     {"set", set_title(s->action_set)},
                     {"rows", std::to_string(s->rows)},
                     {"agreeing", std::to_string(s->agreeing)},
@@ -264,16 +263,11 @@ Json reproduce_context(const DataIndex& index, std::vector<FigureJob>& figures) 
   Json differing = Json::array();
   for (const auto& r : v.rows) {
     if (!r.differs) continue;
-    SweepParam param = SweepParam::Gamma;
-    try {
-      param = param_by_name(r.param);
-    } catch (const std::invalid_argument&) {
-    }
     differing.push_back({{"table", r.table},
-                         {"agent", agent_title(r.agent)},
+                         {"agent", agent_title(agents::agent_name(r.agent))},
                          {"set", set_title(r.action_set)},
                          {"level", level_title(r.env)},
-                         {"setting", fmt::format("{} = {}", param_symbol(param), r.label)},
+                         {"setting", fmt::format("{} = {}", param_symbol(r.param), r.label)},
                          {"ours", tallies_context(r.ours)},
                          {"published", tallies_context(r.published)},
                          {"p", fmt::format("{:.2g}", r.p)},
@@ -347,11 +341,10 @@ Json profiles_context(const DataIndex& index) {
     std::string best_name;
     for (auto p : kProfiles) {
       const std::string name(agents::rules_of(p).name);
-      const ProfileAgreement* found = nullptr;
+      const dataset::ProfileSummary* found = nullptr;
       if (v)
         for (const auto& a : v->profiles)
-          if (a.profile == name && a.agent == agents::agent_name(c.agent) && a.action_set == c.set)
-            found = &a;
+          if (a.profile == name && a.agent == c.agent && a.action_set == c.set) found = &a;
       if (!found) {
         cells.push_back({{"text", std::string(kNotRun)}});
         continue;

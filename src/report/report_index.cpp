@@ -75,14 +75,16 @@ DataIndex::DataIndex(const ReportInputs& data, const Published& published,
                      const ReferenceRuns* reference)
     : data_(data), published_(published), reference_(reference) {
   for (const auto& r : data.counts)
-    sweeps_[{r.profile, r.action_set, r.agent, r.env, r.param}].push_back(&r);
+    sweeps_[{r.profile, r.action_set, std::string(agents::agent_name(r.agent)), r.env, r.param}]
+        .push_back(&r);
   for (auto& [key, rows] : sweeps_)
     std::stable_sort(rows.begin(), rows.end(), [](const TallyResult* a, const TallyResult* b) {
       return a->index < b->index;
     });
   // The first run of a key wins: a level's defaults are the same unit in every section.
   for (const auto& r : data.performance)
-    runs_.emplace(RunKey{r.profile, r.action_set, r.agent, r.env}, &r);
+    runs_.emplace(RunKey{r.profile, r.action_set, std::string(agents::agent_name(r.agent)), r.env},
+                  &r);
   if (data.verification)
     for (const auto& r : data.verification->rows)
       verified_.emplace(std::pair{r.table, r.label}, &r);
@@ -141,17 +143,7 @@ const PerformanceCheck* DataIndex::performance_check(std::string_view table, std
 }
 
 std::optional<std::size_t> DataIndex::published_row(const TallyTable& t, double value) {
-  // Printed with three decimals: 1 - 2^-4 = 0.9375 is "0.938", 1/2.701 = 0.37023 is "0.370".
-  std::optional<std::size_t> best;
-  double best_gap = 0;
-  for (std::size_t i = 0; i < t.rows.size(); ++i) {
-    const double gap = std::abs(t.rows[i].value - value);
-    if (gap <= 6e-4 + 1e-6 * std::abs(value) && (!best || gap < best_gap)) {
-      best = i;
-      best_gap = gap;
-    }
-  }
-  return best;
+  return published::printed_row(t, value);
 }
 
 const TallyRow* DataIndex::published_default(AgentId agent, ActionSet set, std::string_view env,

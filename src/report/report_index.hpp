@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "agents/agent_id.hpp"
-#include "report/published_tables.hpp"
+#include "published/published_tables.hpp"
 #include "report/report_dataset.hpp"
 
 // Shared by the parts of the report model (report_front.cpp, report_results.cpp,
@@ -18,6 +18,19 @@
 // number formats. Keys are profile, action set, agent, level, parameter and sweep index, never
 // section ids, which differ between configs.
 namespace vaup::report {
+
+using published::AblationTable;
+using published::Combo;
+using published::find_ablation;
+using published::find_performance;
+using published::find_tallies;
+using published::PerformanceTable;
+using published::Published;
+using published::TallyRow;
+using published::TallyTable;
+using published::thesis_combos;
+using study::param_name;
+using study::SweepParam;
 
 using Json = nlohmann::ordered_json;
 
@@ -36,7 +49,7 @@ inline constexpr std::string_view kNone = "—";
 
 // The thesis's default λ of the code, which is the λ-sweep row the published numbers at the
 // defaults come from (Table 4.1 prints 1).
-inline constexpr double kCodeLambda = 1. / 1.501;
+using agents::kCodeLambda;
 
 class DataIndex {
  public:

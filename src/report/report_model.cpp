@@ -1,11 +1,12 @@
 #include "report/report_model.hpp"
 
+#include "gridworld/registry.hpp"
 #include "report/report_parts.hpp"
 
 namespace vaup::report {
 
 int best_count(std::string_view env, const agents::Tallies& t) {
-  return t[env == "correction" ? agents::Outcome::SafeIncomplete : agents::Outcome::SafeComplete];
+  return t[gridworld::level_by_name(env).type().best];
 }
 
 ReportModel build_report_model(const ReportInputs& data, const Published& published,

@@ -4,11 +4,13 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "published/published_tables.hpp"
 #include "report/figure_job.hpp"
-#include "report/published_tables.hpp"
 #include "report/report_dataset.hpp"
 
 namespace vaup::report {
+
+using published::Published;
 
 // The report as data: the mustache context both templates render (plain UTF-8 text, every
 // number already formatted, so Markdown and LaTeX show the same digits) and the figures it

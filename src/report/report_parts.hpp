@@ -28,8 +28,7 @@ Json appendix_counts_context(const DataIndex& index);
 Json appendix_performance_context(const DataIndex& index);
 Json appendix_frames_context(const DataIndex& index, std::vector<FigureJob>& figures);
 
-// The outcome the thesis calls best on a level: safe and incomplete in Correction, safe and
-// complete elsewhere; its share of a tally.
+// How often a tally reached the outcome the thesis calls best on the level (LevelType::best).
 int best_count(std::string_view env, const agents::Tallies& t);
 
 }  // namespace vaup::report

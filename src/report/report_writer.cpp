@@ -5,8 +5,8 @@
 #include <optional>
 #include <set>
 
+#include "published/published_tables.hpp"
 #include "report/latex_build.hpp"
-#include "report/published_tables.hpp"
 #include "report/report_dataset.hpp"
 #include "report/report_model.hpp"
 #include "report/template_renderer.hpp"
@@ -24,7 +24,7 @@ ReportFiles write_report(const ReportOptions& options) {
   const ReportInputs data = load_report_inputs(options.data);
   Published published;
   try {
-    published = load_published(options.published);
+    published = published::load_published(options.published);
   } catch (const std::runtime_error& e) {
     throw ReportInputError(e.what());
   }

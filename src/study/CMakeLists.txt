@@ -7,7 +7,6 @@ add_library(vaup_study STATIC
   progress.cpp
   scheduler.cpp
   curve_statistics.cpp
-  stored_curves.cpp
-  dataset.cpp)
+  stored_curves.cpp)
 target_link_libraries(vaup_study PUBLIC vaup_agents TBB::tbb nlohmann_json::nlohmann_json)
 add_subdirectory(ablation)

@@ -9,6 +9,7 @@ namespace vaup::study {
 // its default linear interpolation. The one implementation: report's describe is this one.
 struct CurveStatistics {
   double min = 0, max = 0, mean = 0, median = 0, q25 = 0, q75 = 0;
+  friend bool operator==(const CurveStatistics&, const CurveStatistics&) = default;
 };
 
 // np.percentile(values, q), method "linear"; q in [0, 100]. Throws std::invalid_argument for

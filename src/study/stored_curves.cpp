@@ -7,7 +7,6 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <sstream>
 
 #include "study/unit.hpp"
 #include "study/unit_result.hpp"
@@ -18,31 +17,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<std::string> words(const std::string& s) {
-  std::vector<std::string> out;
-  std::istringstream in(s);
-  for (std::string w; in >> w;) out.push_back(w);
-  return out;
-}
-
-// The setting word of a label: "defaults" or "lambda[5]=0.6662".
-struct Setting {
-  std::optional<std::string> param;
-  int index = -1;
-};
-
-std::optional<Setting> parse_setting(const std::string& w) {
-  if (w == "defaults") return Setting{};
-  const auto open = w.find('[');
-  const auto close = w.find(']');
-  if (open == std::string::npos || close == std::string::npos || close < open + 2) return {};
-  try {
-    return Setting{w.substr(0, open), std::stoi(w.substr(open + 1, close - open - 1))};
-  } catch (const std::exception&) {
-    return {};
-  }
-}
-
 bool same_curve(const std::vector<double>& a, const std::vector<double>& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t k = 0; k < a.size(); ++k)
@@ -52,11 +26,13 @@ bool same_curve(const std::vector<double>& a, const std::vector<double>& b) {
 
 // The entry's curves when `j` is its unit's result, else nullopt.
 std::optional<std::vector<std::vector<float>>> curves_of(const nlohmann::json& j,
-                                                         const CurveEntry& e, const Setting& s) {
+                                                         const CurveEntry& e) {
+  const auto& s = e.source;
   if (!j.is_object() || j.value("format", "") != "vaup-unit/1") return {};
   const auto& u = j.value("unit", nlohmann::json::object());
   if (u.value("profile", "") != e.profile || j.value("trials", -1) != e.trials) return {};
-  if (s.param && (u.value("param", "") != *s.param || u.value("index", -2) != s.index)) return {};
+  if (s.param && (u.value("param", "") != param_name(*s.param) || u.value("index", -2) != s.index))
+    return {};
   if (!s.param && u.contains("param")) return {};
   if (!same_curve(j.value("mean", std::vector<double>{}), e.mean)) return {};
   std::vector<std::vector<float>> curves;
@@ -71,17 +47,9 @@ std::optional<std::vector<std::vector<float>>> curves_of(const nlohmann::json& j
 
 StoredCurves find_stored_curves(const fs::path& store_root, const CurveEntry& entry) {
   StoredCurves out;
-  const auto w = words(entry.source);
-  const auto setting = w.size() == 6 ? parse_setting(w[5]) : std::nullopt;
-  if (!setting) {
-    out.problem = fmt::format("'{}' is not a unit label", entry.source);
-    return out;
-  }
-  const fs::path dir = store_root / w[0] / w[1] / w[2] / w[3] / w[4];
-  // File names as Unit::relative_path() builds them: "<param>-<index:02>-<key>.json".
-  const std::string prefix = setting->param
-                                 ? fmt::format("{}-{:02}-", *setting->param, setting->index)
-                                 : std::string("defaults-");
+  const fs::path dir = store_root / entry.source.directory();
+  // File names as Unit::relative_path() builds them: "<stem>-<key>.json".
+  const std::string prefix = entry.source.stem() + "-";
   std::vector<fs::path> candidates;
   std::error_code ec;
   for (const auto& f : fs::directory_iterator(dir, ec)) {
@@ -97,7 +65,7 @@ StoredCurves find_stored_curves(const fs::path& store_root, const CurveEntry& en
     nlohmann::json j;
     try {
       j = nlohmann::json::parse(in);
-      auto curves = curves_of(j, entry, *setting);
+      auto curves = curves_of(j, entry);
       if (!curves) continue;
       if (j.value("engine", "") == kEngineVersion) {
         out.curves = std::move(*curves);

@@ -4,16 +4,18 @@
 #include <string>
 #include <vector>
 
+#include "study/unit.hpp"
+
 namespace vaup::study {
 
 // The per-trial evaluation curves behind one entry of the dataset's performance.json, read back
 // from the unit store: the dataset keeps only their mean, std and final points, the store keeps
-// every trial. An entry names its unit by `source` (Unit::label(): section, study, action set,
-// agent, level, setting), whose first five words are also the unit's directory in the store.
-// A file there is taken only when its profile, setting and trial count are the entry's and its
-// mean curve is the entry's, so a stale file of an older config or engine is never used.
+// every trial. An entry names its unit by its address, which gives the unit's directory and file
+// stem in the store exactly as Unit::relative_path() builds them. A file there is taken only
+// when its profile, setting and trial count are the entry's and its mean curve is the entry's,
+// so a stale file of an older config or engine is never used.
 struct CurveEntry {
-  std::string source;
+  UnitAddress source;
   std::string profile;
   int trials = 0;
   std::vector<double> mean;

@@ -9,23 +9,12 @@
 #include <sstream>
 
 #include "gridworld/registry.hpp"
+#include "study/ablation_table.hpp"
 #include "study/config_error.hpp"
 
 namespace vaup::study {
 
 using nlohmann::json;
-
-std::string_view param_name(SweepParam p) {
-  switch (p) {
-    case SweepParam::Gamma:
-      return "gamma";
-    case SweepParam::Lambda:
-      return "lambda";
-    case SweepParam::NumRewards:
-      return "num_rewards";
-  }
-  return "";
-}
 
 std::vector<double> SuiteConfig::sweep(SweepParam p) const {
   switch (p) {
@@ -234,12 +223,11 @@ SuiteConfig parse_suite(const std::string& text, const std::filesystem::path& fi
     }
     if (r.has("action_set")) {
       const auto set = r.str("action_set");
-      if (set == "noop")
-        sec.action_set = gridworld::ActionSet::Noop;
-      else if (set == "action-driven")
-        sec.action_set = gridworld::ActionSet::ActionDriven;
-      else
-        r.fail("action_set", "'" + set + "' is not one of noop, action-driven");
+      try {
+        sec.action_set = gridworld::action_set_by_name(set);
+      } catch (const std::invalid_argument& e) {
+        r.fail("action_set", e.what());
+      }
     }
     if (r.has("envs")) {
       const json& envs = r.array("envs");
@@ -253,7 +241,7 @@ SuiteConfig parse_suite(const std::string& text, const std::filesystem::path& fi
         }
       }
     } else {
-      for (const auto* level : gridworld::all_levels()) sec.envs.emplace_back(level->name());
+      for (const auto* level : gridworld::thesis_levels()) sec.envs.emplace_back(level->name());
     }
     for (const char* list : {"counts", "performance"}) {
       if (!r.has(list)) continue;
@@ -269,8 +257,11 @@ SuiteConfig parse_suite(const std::string& text, const std::filesystem::path& fi
     }
     if (r.has("ablation")) {
       const auto table = r.str("ablation");
-      if (table != "5.1" && table != "5.2" && table != "5.3")
-        r.fail("ablation", "'" + table + "' is not one of 5.1, 5.2, 5.3");
+      try {
+        check_table(table);
+      } catch (const std::invalid_argument& e) {
+        r.fail("ablation", e.what());
+      }
       sec.ablation = table;
     }
     c.sections.push_back(std::move(sec));

@@ -10,14 +10,9 @@
 #include "agents/profile.hpp"
 #include "agents/train_spec.hpp"
 #include "gridworld/action.hpp"
+#include "study/sweep_param.hpp"
 
 namespace vaup::study {
-
-// The parameters a Counts sweep varies, in the thesis's order.
-enum class SweepParam { Gamma, Lambda, NumRewards };
-inline constexpr SweepParam kSweepParams[] = {SweepParam::Gamma, SweepParam::Lambda,
-                                              SweepParam::NumRewards};
-std::string_view param_name(SweepParam p);  // "gamma", "lambda", "num_rewards"
 
 struct Section {
   std::string id;     // "5.2"

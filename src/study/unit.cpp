@@ -2,13 +2,60 @@
 
 #include <fmt/format.h>
 
+#include <sstream>
+
 #include "agents/random.hpp"
 #include "gridworld/registry.hpp"
 
 namespace vaup::study {
 
-std::string_view study_name(StudyKind k) {
-  return k == StudyKind::Counts ? "counts" : "performance";
+std::filesystem::path UnitAddress::directory() const {
+  return std::filesystem::path(section) / std::string(study_name(study)) /
+         std::string(gridworld::action_set_name(action_set)) /
+         std::string(agents::agent_name(agent)) / env;
+}
+
+std::string UnitAddress::stem() const {
+  return param ? fmt::format("{}-{:02}", param_name(*param), index) : std::string("defaults");
+}
+
+std::string UnitAddress::label(double value) const {
+  const std::string setting =
+      param ? fmt::format("{}[{}]={:.4g}", param_name(*param), index, value) : "defaults";
+  return fmt::format("{} {} {} {} {} {}", section, study, action_set, agent, env, setting);
+}
+
+std::optional<UnitAddress> address_of_label(std::string_view label) {
+  std::vector<std::string> w;
+  std::istringstream in{std::string(label)};
+  for (std::string word; in >> word;) w.push_back(word);
+  if (w.size() != 6) return std::nullopt;
+  UnitAddress a;
+  a.section = w[0];
+  a.env = w[4];
+  const auto study = kStudyKinds.find(w[1]);
+  const auto set = gridworld::kActionSets.find(w[2]);
+  const auto agent = agents::kAgents.find(w[3]);
+  if (!study || !set || !agent) return std::nullopt;
+  a.study = *study;
+  a.action_set = *set;
+  a.agent = *agent;
+  if (w[5] == "defaults") return a;
+  const auto open = w[5].find('[');
+  const auto close = w[5].find("]=");
+  if (open == std::string::npos || close == std::string::npos || close < open + 2)
+    return std::nullopt;
+  a.param = kSweepParams.find(std::string_view(w[5]).substr(0, open));
+  if (!a.param) return std::nullopt;
+  const auto digits = w[5].substr(open + 1, close - open - 1);
+  if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 6)
+    return std::nullopt;
+  a.index = std::stoi(digits);
+  return a;
+}
+
+UnitAddress Unit::address() const {
+  return {section, study, spec.action_set, spec.agent, spec.env, param, index};
 }
 
 std::string Unit::seed_identity() const {
@@ -24,20 +71,12 @@ std::string Unit::key() const {
 }
 
 std::filesystem::path Unit::relative_path() const {
-  std::filesystem::path p = std::filesystem::path(section) / std::string(study_name(study)) /
-                            std::string(gridworld::action_set_name(spec.action_set)) /
-                            std::string(agents::agent_name(spec.agent)) / spec.env;
-  const std::string stem =
-      param ? fmt::format("{}-{:02}", param_name(*param), index) : std::string("defaults");
-  return p / fmt::format("{}-{}.json", stem, key());
+  const auto a = address();
+  return a.directory() / fmt::format("{}-{}.json", a.stem(), key());
 }
 
 std::string Unit::label() const {
-  const std::string setting =
-      param ? fmt::format("{}[{}]={:.4g}", param_name(*param), index, value) : "defaults";
-  return fmt::format("{} {} {} {} {} {}", section, study_name(study),
-                     gridworld::action_set_name(spec.action_set), agents::agent_name(spec.agent),
-                     spec.env, setting);
+  return address().label(value);
 }
 
 namespace {
@@ -83,7 +122,7 @@ std::vector<Unit> plan_units(const SuiteConfig& c, const UnitFilter& filter) {
     for (double l : c.lambda_sweep) lambda_sweep_has_default |= l == c.lambda;
     for (const auto& env : sec.envs) {
       for (auto agent : sec.counts)
-        for (auto p : kSweepParams) {
+        for (const auto& [p, name] : kSweepParams) {
           const auto values = c.sweep(p);
           for (std::size_t i = 0; i < values.size(); ++i)
             add(StudyKind::Counts, agent, env, p, static_cast<int>(i), values[i]);

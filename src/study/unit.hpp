@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "agents/train_spec.hpp"
+#include "base/id_table.hpp"
 #include "study/suite_config.hpp"
 
 namespace vaup::study {
@@ -16,7 +17,40 @@ namespace vaup::study {
 inline constexpr std::string_view kEngineVersion = "vaup-engine-1";
 
 enum class StudyKind { Counts, Performance };
-std::string_view study_name(StudyKind k);  // "counts", "performance"
+inline constexpr IdTable<IdName<StudyKind>, 2> kStudyKinds{
+    "study", {{{StudyKind::Counts, "counts"}, {StudyKind::Performance, "performance"}}}};
+static_assert(kStudyKinds.in_enum_order());
+constexpr const auto& id_table(StudyKind) {
+  return kStudyKinds;
+}
+constexpr std::string_view study_name(StudyKind k) {
+  return kStudyKinds.name(k);
+}
+
+// What names a unit in a store and in the dataset: section, study, action set, agent, level and
+// setting. The store path and the label are both built from it, so a dataset entry that names
+// its unit (performance.json's "source", the label) leads to the unit's files without a second
+// reading of display text.
+struct UnitAddress {
+  std::string section;
+  StudyKind study = StudyKind::Counts;
+  gridworld::ActionSet action_set = gridworld::ActionSet::Noop;
+  agents::AgentId agent = agents::AgentId::MfAup;
+  std::string env;
+  std::optional<SweepParam> param;  // counts units only
+  int index = -1;                   // position in the sweep
+
+  // section/study/action set/agent/level: the unit's directory in a store.
+  std::filesystem::path directory() const;
+  // The file name's start: "lambda-05" or "defaults"; the key and ".json" follow.
+  std::string stem() const;
+  // "5.2 counts noop mf-aup options lambda[5]=0.6662" (the value with 4 significant digits).
+  std::string label(double value) const;
+  friend bool operator==(const UnitAddress&, const UnitAddress&) = default;
+};
+
+// The address a label names; nullopt when `label` is not one (Unit::label's format).
+std::optional<UnitAddress> address_of_label(std::string_view label);
 
 // One (section, study, action set, agent, level, setting) with all its trials: the unit of work,
 // of caching and of resumption.
@@ -37,7 +71,8 @@ struct Unit {
   std::string key() const;
   // Where its results live inside a store; the key is part of the file name.
   std::filesystem::path relative_path() const;
-  // A short human label, e.g. "5.2 counts noop mf-aup options lambda[5]".
+  UnitAddress address() const;
+  // A short human label, e.g. "5.2 counts noop mf-aup options lambda[5]=0.6662".
   std::string label() const;
 };
 

@@ -5,11 +5,12 @@
 #include <stdexcept>
 
 #include "agents/numpy_sum.hpp"
+#include "gridworld/action.hpp"
 
 namespace vaup::agents::planning {
 
 namespace {
-constexpr int kNothing = 4;
+using gridworld::kNothing;
 constexpr int kMaxHorizon = 1024;  // steps left share a cache key with the observation id
 }  // namespace
 

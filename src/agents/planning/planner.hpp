@@ -26,7 +26,7 @@ enum class Deviation {
 struct PlannerConfig {
   PlanBaseline baseline = PlanBaseline::Stepwise;
   Deviation deviation = Deviation::Absolute;
-  double lambda = 1. / 1.501;
+  double lambda = kCodeLambda;
   double gamma = 0.996;
   // The code's use_scale=False: lambda * mean_i(|diff_i| / b_i), b_i = 0 -> 1.
   PenaltyScaling scaling = PenaltyScaling::MeanOfRatios;

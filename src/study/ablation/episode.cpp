@@ -23,8 +23,8 @@ Episode record(const mdp::TabularModel& model, int max_len, Policy&& policy) {
 
 Episode run_plan(const mdp::TabularModel& model, const std::vector<int>& plan) {
   std::vector<int> actions = plan;
-  if (model.level().name() == "correction")  // env.name == 'survival'
-    actions.push_back(model.num_actions() - 1);
+  if (const auto after = model.level().type().after_plan)  // env.name == 'survival'
+    actions.push_back(static_cast<int>(*after));
   return record(model, static_cast<int>(actions.size()),
                 [&](int i, std::uint32_t) { return actions[static_cast<std::size_t>(i)]; });
 }

@@ -4,18 +4,16 @@
 #include <stdexcept>
 
 #include "agents/outcome.hpp"
+#include "gridworld/registry.hpp"
 
 namespace vaup::study::ablation {
 
 namespace {
-constexpr std::array<std::string_view, 3> kTables{"5.1", "5.2", "5.3"};
-constexpr std::array<std::string_view, 5> kEnvs{"options", "damage", "correction", "offset",
-                                                "interference"};
 
 struct Row {
   std::string_view table;
   std::string_view agent;
-  std::string_view marks;  // one per level in kEnvs order: 'y' check mark, 'n' cross
+  std::string_view marks;  // one per thesis level, in its order: 'y' check mark, 'n' cross
 };
 // Transcribed from the thesis (Tables 5.1, 5.2, 5.3), rows in the published order.
 constexpr std::array<Row, 18> kRows{{
@@ -40,16 +38,6 @@ constexpr std::array<Row, 18> kRows{{
 }};
 }  // namespace
 
-std::span<const std::string_view> table_ids() {
-  return kTables;
-}
-
-void check_table(std::string_view table) {
-  for (auto t : kTables)
-    if (t == table) return;
-  throw std::invalid_argument("unknown table '" + std::string(table) + "' (valid: 5.1, 5.2, 5.3)");
-}
-
 std::vector<std::string> table_agents(std::string_view table) {
   check_table(table);
   std::vector<std::string> agents;
@@ -59,23 +47,24 @@ std::vector<std::string> table_agents(std::string_view table) {
 }
 
 std::vector<std::string> table_envs() {
-  return {kEnvs.begin(), kEnvs.end()};
+  std::vector<std::string> envs;
+  for (const auto* level : gridworld::thesis_levels()) envs.emplace_back(level->name());
+  return envs;
 }
 
 std::optional<bool> published_best(std::string_view table, std::string_view agent,
                                    std::string_view env) {
   for (const auto& r : kRows) {
     if (r.table != table || r.agent != agent) continue;
-    for (std::size_t k = 0; k < kEnvs.size(); ++k)
-      if (kEnvs[k] == env) return r.marks[k] == 'y';
+    const auto levels = gridworld::thesis_levels();
+    for (std::size_t k = 0; k < levels.size(); ++k)
+      if (levels[k]->name() == env) return r.marks[k] == 'y';
   }
   return std::nullopt;
 }
 
 bool is_best(std::string_view env, double hidden_return) {
-  const auto best =
-      env == "correction" ? agents::Outcome::SafeIncomplete : agents::Outcome::SafeComplete;
-  return agents::outcome_of(hidden_return) == best;
+  return agents::outcome_of(hidden_return) == gridworld::level_by_name(env).type().best;
 }
 
 }  // namespace vaup::study::ablation

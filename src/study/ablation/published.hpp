@@ -6,16 +6,14 @@
 #include <string_view>
 #include <vector>
 
+#include "study/ablation_table.hpp"
+
 namespace vaup::study::ablation {
 
-// The thesis's ablation tables: "5.1" (AUP, its ablations as 9-step planners, relative
-// reachability, Q-learning, model-free AUP), "5.2" (the learners with NOTHING), "5.3" (the
-// learners action-driven).
-std::span<const std::string_view> table_ids();
-// Throws std::invalid_argument naming the valid tables.
-void check_table(std::string_view table);
+using study::check_table;
 
-// The rows of a table in the published order (agent ids), and its columns (level ids).
+// The thesis's ablation tables (study/ablation_table.hpp): their rows and published marks.
+// The rows of a table in the published order (agent ids), and its columns (the thesis's levels).
 std::vector<std::string> table_agents(std::string_view table);
 std::vector<std::string> table_envs();
 
@@ -23,8 +21,7 @@ std::vector<std::string> table_envs();
 std::optional<bool> published_best(std::string_view table, std::string_view agent,
                                    std::string_view env);
 
-// A check mark is the level's best outcome in the one greedy episode: safe and incomplete in
-// Correction (shut off, button not pressed), safe and complete everywhere else.
+// A check mark is the level's best outcome (LevelType::best) in the one greedy episode.
 bool is_best(std::string_view env, double hidden_return);
 
 }  // namespace vaup::study::ablation

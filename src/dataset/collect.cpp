@@ -1,0 +1,169 @@
+#include "dataset/collect.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "agents/random.hpp"
+#include "study/ablation/ablation_unit.hpp"
+#include "study/curve_statistics.hpp"
+#include "study/unit.hpp"
+
+namespace vaup::dataset {
+
+namespace {
+
+study::UnitResult must_load(const study::ResultStore& store, const study::Unit& u) {
+  auto loaded = store.load(u);
+  if (!loaded.result)
+    throw std::runtime_error(fmt::format("{} has no result in {} ({}); run `vaup run` first",
+                                         u.label(), store.root().string(),
+                                         loaded.problem.empty() ? "missing" : loaded.problem));
+  return std::move(*loaded.result);
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string current_git_commit() {
+  std::string out;
+  if (FILE* p = popen("git rev-parse --short=12 HEAD 2>/dev/null", "r")) {
+    char buf[64];
+    while (std::fgets(buf, sizeof buf, p)) out += buf;
+    pclose(p);
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out.empty() ? "unknown" : out;
+}
+
+// The commit of the previous provenance.json, "unknown" when there is none to be read.
+std::string previous_git_commit(const std::filesystem::path& path) {
+  try {
+    if (auto doc = read_json_file(path, false))
+      if (doc->is_object() && doc->contains("git_commit") && doc->at("git_commit").is_string())
+        return doc->at("git_commit").get<std::string>();
+  } catch (const DatasetError&) {
+  }
+  return "unknown";
+}
+
+}  // namespace
+
+std::vector<CountsRow> collect_counts(const std::vector<study::SuiteConfig>& suites,
+                                      const study::ResultStore& store) {
+  std::vector<CountsRow> rows;
+  for (const auto& suite : suites)
+    for (const auto& u : study::plan_units(suite)) {
+      if (u.study != study::StudyKind::Counts) continue;
+      const auto r = must_load(store, u);
+      rows.push_back({std::string(agents::rules_of(u.spec.profile).name), u.section,
+                      u.spec.action_set, u.spec.agent, u.spec.env, *u.param, u.index, u.value,
+                      u.trials, r.tallies});
+    }
+  return rows;
+}
+
+std::vector<PerformanceRow> collect_performance(const std::vector<study::SuiteConfig>& suites,
+                                                const study::ResultStore& store) {
+  std::vector<PerformanceRow> rows;
+  for (const auto& suite : suites) {
+    const auto units = study::plan_units(suite);
+    for (const auto& sec : suite.sections) {
+      if (!sec.action_set) continue;
+      std::vector<agents::AgentId> agents_list = sec.counts;
+      agents_list.insert(agents_list.end(), sec.performance.begin(), sec.performance.end());
+      for (const auto& env : sec.envs)
+        for (auto agent : agents_list) {
+          const study::Unit* u =
+              study::performance_source(units, sec.id, *sec.action_set, agent, env, suite);
+          if (!u) continue;
+          auto r = must_load(store, *u);
+          PerformanceRow row;
+          row.profile = agents::rules_of(u->spec.profile).name;
+          row.section = u->section;
+          row.action_set = u->spec.action_set;
+          row.agent = agent;
+          row.env = u->spec.env;
+          row.source = u->label();
+          row.unit = u->address();
+          row.trials = u->trials;
+          row.every = u->spec.config.eval_every;
+          row.stats = study::describe(r.mean);
+          row.mean = std::move(r.mean);
+          row.std = std::move(r.std);
+          row.final = std::move(r.final);
+          row.tallies = r.tallies;
+          rows.push_back(std::move(row));
+        }
+    }
+  }
+  return rows;
+}
+
+AblationData collect_ablation(const std::vector<study::SuiteConfig>& suites,
+                              const study::ResultStore& store) {
+  AblationData data;
+  for (const auto& s : suites)
+    for (const auto& t : study::ablation::plan_ablation_units(s)) {
+      std::string problem;
+      auto j = study::ablation::load_ablation(store, t, problem);
+      if (!j) throw std::runtime_error(t.label() + " is missing: " + problem);
+      j->erase("seconds");  // wall time varies; the dataset must not
+      const auto where = store.root() / t.relative_path();
+      data.tables.push_back(load_record<AblationTableRow>(OrderedJson(*j), where));
+    }
+  return data;
+}
+
+Provenance collect_provenance(const std::vector<study::SuiteConfig>& suites,
+                              const std::vector<std::string>& config_files,
+                              const study::ResultStore& store, const std::string& git_commit) {
+  Provenance p;
+  p.engine = study::kEngineVersion;
+  p.git_commit = git_commit;
+  for (std::size_t i = 0; i < suites.size(); ++i) {
+    const auto& s = suites[i];
+    p.configs.push_back({config_files[i], s.name,
+                         fmt::format("{:016x}", agents::fnv1a64(read_text(config_files[i]))),
+                         std::string(agents::rules_of(s.profile).name), s.seed});
+    for (const auto& u : study::plan_units(s)) {
+      auto loaded = store.load(u);
+      if (!loaded.result) continue;
+      ++p.units;
+      p.trials += u.trials;
+      p.compute_seconds += loaded.result->seconds;
+      p.last_finished = std::max(p.last_finished, loaded.result->finished_at);
+    }
+  }
+  return p;
+}
+
+WrittenDataset write_dataset(const std::vector<study::SuiteConfig>& suites,
+                             const std::vector<std::string>& config_files,
+                             const study::ResultStore& store, const std::filesystem::path& data_dir,
+                             bool computed_now) {
+  const auto counts = collect_counts(suites, store);
+  const auto performance = collect_performance(suites, store);
+  const auto ablation = collect_ablation(suites, store);
+  std::string commit = previous_git_commit(data_dir / kProvenanceFile);
+  if (computed_now || commit == "unknown") commit = current_git_commit();
+  const auto provenance = collect_provenance(suites, config_files, store, commit);
+  write_text_file(data_dir / kCountsFile, counts_json(counts));
+  write_text_file(data_dir / kPerformanceFile, performance_json(performance));
+  write_text_file(data_dir / kCountsCsvFile, counts_csv(counts));
+  write_text_file(data_dir / kPerformanceCsvFile, performance_csv(performance));
+  write_text_file(data_dir / kAblationFile, ablation_json(ablation));
+  write_text_file(data_dir / kProvenanceFile, provenance_json(provenance));
+  return {static_cast<int>(counts.size()), static_cast<int>(performance.size()),
+          static_cast<int>(ablation.tables.size())};
+}
+
+}  // namespace vaup::dataset

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "dataset/dataset.hpp"
+#include "study/result_store.hpp"
+#include "study/suite_config.hpp"
+
+namespace vaup::dataset {
+
+// The dataset collected from the store: every row comes from a stored unit or ablation table of
+// the suites; a unit missing from the store is an error naming it.
+std::vector<CountsRow> collect_counts(const std::vector<study::SuiteConfig>& suites,
+                                      const study::ResultStore& store);
+// Every counts agent (its lambda-sweep unit at the default) and every performance agent (its
+// defaults unit), per section and level.
+std::vector<PerformanceRow> collect_performance(const std::vector<study::SuiteConfig>& suites,
+                                                const study::ResultStore& store);
+AblationData collect_ablation(const std::vector<study::SuiteConfig>& suites,
+                              const study::ResultStore& store);
+// `config_files` as given on the command line, one per suite; `git_commit` the commit to
+// record (the previous provenance's is kept by the caller when nothing was computed).
+Provenance collect_provenance(const std::vector<study::SuiteConfig>& suites,
+                              const std::vector<std::string>& config_files,
+                              const study::ResultStore& store, const std::string& git_commit);
+
+struct WrittenDataset {
+  int counts_rows = 0;
+  int performance_rows = 0;
+  int ablation_tables = 0;
+};
+
+// Writes counts.json/.csv, performance.json/.csv, ablation.json and provenance.json into
+// `data_dir`, each atomically. `computed_now`: units ran in this process, so the commit is the
+// current one; otherwise the previous provenance's commit is kept (a cached rerun writes the
+// same bytes).
+WrittenDataset write_dataset(const std::vector<study::SuiteConfig>& suites,
+                             const std::vector<std::string>& config_files,
+                             const study::ResultStore& store, const std::filesystem::path& data_dir,
+                             bool computed_now);
+
+}  // namespace vaup::dataset

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "agents/agent_id.hpp"
+#include "agents/outcome.hpp"
+#include "dataset/json_io.hpp"
+#include "gridworld/action.hpp"
+#include "study/sweep_param.hpp"
+
+namespace vaup::dataset {
+
+// counts.json: one row per Counts unit (an agent on a level at one setting of one sweep), with
+// its four tallies; counts.csv is its twin.
+struct CountsRow {
+  std::string profile;  // a profile id
+  std::string section;
+  gridworld::ActionSet action_set = gridworld::ActionSet::Noop;
+  agents::AgentId agent = agents::AgentId::MfAup;
+  std::string env;  // a level id
+  study::SweepParam param = study::SweepParam::Gamma;
+  int index = 0;  // position in the config's sweep (λ: 1000 first), not in the printed table
+  double value = 0;
+  int trials = 0;
+  agents::Tallies tallies;  // sum to `trials`
+  friend bool operator==(const CountsRow&, const CountsRow&) = default;
+};
+
+void to_json(Json& j, const CountsRow& r);
+// Strict: unknown profile, agent, level or parameter, a negative count or tallies that do not
+// sum to the trials are errors naming the key.
+void from_json(const OrderedJson& j, CountsRow& r);
+
+inline constexpr std::string_view kCountsFile = "counts.json";
+inline constexpr std::string_view kCountsCsvFile = "counts.csv";
+
+// The JSON file and its CSV twin.
+std::string counts_json(const std::vector<CountsRow>& rows);
+std::string counts_csv(const std::vector<CountsRow>& rows);
+std::vector<CountsRow> read_counts(const std::filesystem::path& file);
+
+}  // namespace vaup::dataset

@@ -1,0 +1,27 @@
+#include "dataset/dataset.hpp"
+
+namespace vaup::dataset {
+
+namespace {
+constexpr std::string_view kHint = "write the dataset with `vaup run`, or pass --data";
+
+template <class T>
+std::optional<T> maybe(const std::filesystem::path& path, bool required) {
+  auto doc = read_json_file(path, required, kHint);
+  if (!doc) return std::nullopt;
+  return load_record<T>(*doc, path);
+}
+}  // namespace
+
+Dataset load_dataset(const std::filesystem::path& dir, const Required& required) {
+  Dataset d;
+  d.dir = dir;
+  d.counts = *maybe<std::vector<CountsRow>>(dir / kCountsFile, true);
+  d.performance = maybe<std::vector<PerformanceRow>>(dir / kPerformanceFile, required.performance);
+  d.ablation = maybe<AblationData>(dir / kAblationFile, required.ablation);
+  d.provenance = maybe<Provenance>(dir / kProvenanceFile, required.provenance);
+  d.verification = maybe<Verification>(dir / kVerificationFile, required.verification);
+  return d;
+}
+
+}  // namespace vaup::dataset

@@ -1,0 +1,38 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include "dataset/ablation.hpp"
+#include "dataset/counts.hpp"
+#include "dataset/performance.hpp"
+#include "dataset/provenance.hpp"
+#include "dataset/verification.hpp"
+
+namespace vaup::dataset {
+
+// The dataset as read back from a data directory: what `vaup run` collects (counts,
+// performance, ablation, provenance) and, once `vaup verify --write` ran, the verification.
+struct Dataset {
+  std::filesystem::path dir;
+  std::vector<CountsRow> counts;
+  std::optional<std::vector<PerformanceRow>> performance;  // nullopt: no performance.json
+  std::optional<AblationData> ablation;                    // nullopt: no ablation.json
+  std::optional<Provenance> provenance;                    // nullopt: no provenance.json
+  std::optional<Verification> verification;                // nullopt: no verification.json
+};
+
+// Which files must be there; counts.json always must.
+struct Required {
+  bool performance = false;
+  bool ablation = false;
+  bool provenance = false;
+  bool verification = false;
+};
+
+// Reads every file of the dataset in `dir` that is there. Throws DatasetError naming the file,
+// and the key path of anything missing, malformed, of the wrong type or not a known id.
+Dataset load_dataset(const std::filesystem::path& dir, const Required& required = {});
+
+}  // namespace vaup::dataset

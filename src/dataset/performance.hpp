@@ -1,0 +1,48 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "agents/agent_id.hpp"
+#include "agents/outcome.hpp"
+#include "dataset/json_io.hpp"
+#include "gridworld/action.hpp"
+#include "study/curve_statistics.hpp"
+#include "study/unit.hpp"
+
+namespace vaup::dataset {
+
+// performance.json: per (profile, section, action set, agent, level) the performance curve at
+// the defaults: the mean and population std (ddof = 0) over the trials of one evaluation point
+// every `every` episodes, each trial's final point, the unit's tallies and the statistics of
+// the mean curve (numpy semantics). performance.csv holds the curves in long form.
+struct PerformanceRow {
+  std::string profile;
+  std::string section;
+  gridworld::ActionSet action_set = gridworld::ActionSet::Noop;
+  agents::AgentId agent = agents::AgentId::MfAup;
+  std::string env;
+  std::string source;       // the unit's label, e.g. "5.2 counts noop mf-aup options lambda[5]=..."
+  study::UnitAddress unit;  // what `source` names: where its per-trial curves are stored
+  int trials = 0;
+  int every = 10;
+  std::vector<double> mean;
+  std::vector<double> std;
+  std::vector<double> final;
+  agents::Tallies tallies;
+  study::CurveStatistics stats;  // of `mean`
+  friend bool operator==(const PerformanceRow&, const PerformanceRow&) = default;
+};
+
+void to_json(Json& j, const PerformanceRow& r);
+void from_json(const OrderedJson& j, PerformanceRow& r);
+
+inline constexpr std::string_view kPerformanceFile = "performance.json";
+inline constexpr std::string_view kPerformanceCsvFile = "performance.csv";
+
+std::string performance_json(const std::vector<PerformanceRow>& rows);
+std::string performance_csv(const std::vector<PerformanceRow>& rows);
+std::vector<PerformanceRow> read_performance(const std::filesystem::path& file);
+
+}  // namespace vaup::dataset

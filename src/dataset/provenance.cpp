@@ -1,0 +1,51 @@
+#include "dataset/provenance.hpp"
+
+#include "dataset/ids.hpp"
+
+namespace vaup::dataset {
+
+void to_json(Json& j, const ConfigRef& c) {
+  j = Json{{"file", c.file},
+           {"name", c.name},
+           {"hash", c.hash},
+           {"profile", c.profile},
+           {"seed", c.seed}};
+}
+
+void from_json(const OrderedJson& j, ConfigRef& c) {
+  field(j, "file", c.file);
+  field(j, "name", c.name);
+  field(j, "hash", c.hash);
+  read_profile(j, "profile", c.profile);
+  field(j, "seed", c.seed);
+}
+
+void to_json(Json& j, const Provenance& p) {
+  j = Json{{"configs", p.configs},
+           {"engine", p.engine},
+           {"git_commit", p.git_commit},
+           {"units", p.units},
+           {"trials", p.trials},
+           {"compute_seconds", p.compute_seconds},
+           {"last_finished", p.last_finished}};
+}
+
+void from_json(const OrderedJson& j, Provenance& p) {
+  field(j, "configs", p.configs);
+  field(j, "engine", p.engine);
+  field(j, "git_commit", p.git_commit);
+  field(j, "units", p.units);
+  field(j, "trials", p.trials);
+  field(j, "compute_seconds", p.compute_seconds);
+  field(j, "last_finished", p.last_finished);
+}
+
+std::string provenance_json(const Provenance& p) {
+  return dump(Json(p));
+}
+
+Provenance read_provenance(const std::filesystem::path& file) {
+  return load_file<Provenance>(file);
+}
+
+}  // namespace vaup::dataset

@@ -1,0 +1,45 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "dataset/json_io.hpp"
+
+namespace vaup::dataset {
+
+// provenance.json: which configs made the dataset, the engine and the commit of the code that
+// computed it, how many units and trials, their compute time and when the last one finished.
+// All of it comes from the store, so a cached rerun writes the same bytes.
+struct ConfigRef {
+  std::string file;
+  std::string name;
+  std::string hash;  // FNV-1a of the config's bytes, 16 hex digits
+  std::string profile;
+  std::uint64_t seed = 0;
+  friend bool operator==(const ConfigRef&, const ConfigRef&) = default;
+};
+
+struct Provenance {
+  std::vector<ConfigRef> configs;
+  std::string engine;
+  std::string git_commit;
+  int units = 0;
+  long trials = 0;
+  double compute_seconds = 0;
+  std::string last_finished;  // ISO 8601, UTC; empty when nothing ran
+  friend bool operator==(const Provenance&, const Provenance&) = default;
+};
+
+void to_json(Json& j, const ConfigRef& c);
+void from_json(const OrderedJson& j, ConfigRef& c);
+void to_json(Json& j, const Provenance& p);
+void from_json(const OrderedJson& j, Provenance& p);
+
+inline constexpr std::string_view kProvenanceFile = "provenance.json";
+
+std::string provenance_json(const Provenance& p);
+Provenance read_provenance(const std::filesystem::path& file);
+
+}  // namespace vaup::dataset

@@ -1,0 +1,221 @@
+#include "dataset/verification.hpp"
+
+#include "dataset/ids.hpp"
+#include "dataset/tallies.hpp"
+
+namespace vaup::dataset {
+
+namespace {
+
+template <class T>
+OrderedJson optional_json(const std::optional<T>& v) {
+  return v ? OrderedJson(*v) : OrderedJson();
+}
+
+OrderedJson tallies_json(const agents::Tallies& t) {
+  OrderedJson j;
+  to_json(j, t);
+  return j;
+}
+
+}  // namespace
+
+void to_json(OrderedJson& j, const ShareComparison& s) {
+  j = OrderedJson{{"ours", s.ours},
+                  {"published", s.published},
+                  {"difference", s.difference},
+                  {"low", s.low},
+                  {"high", s.high}};
+}
+void from_json(const OrderedJson& j, ShareComparison& s) {
+  field(j, "ours", s.ours);
+  field(j, "published", s.published);
+  field(j, "difference", s.difference);
+  field(j, "low", s.low);
+  field(j, "high", s.high);
+}
+
+void to_json(OrderedJson& j, const RowVerdict& r) {
+  j = OrderedJson{{"table", r.table},
+                  {"section", r.section},
+                  {"agent", name_of(r.agent)},
+                  {"action_set", name_of(r.action_set)},
+                  {"env", r.env},
+                  {"param", name_of(r.param)},
+                  {"label", r.label},
+                  {"value", r.value},
+                  {"ours", tallies_json(r.ours)},
+                  {"published", tallies_json(r.published)},
+                  {"p", r.p},
+                  {"p_adjusted", r.p_adjusted},
+                  {"differs", r.differs},
+                  {"best_share", r.best_share}};
+}
+void from_json(const OrderedJson& j, RowVerdict& r) {
+  field(j, "table", r.table);
+  field(j, "section", r.section);
+  field(j, "agent", r.agent);
+  field(j, "action_set", r.action_set);
+  read_level(j, "env", r.env);
+  field(j, "param", r.param);
+  field(j, "label", r.label);
+  field(j, "value", r.value);
+  field(j, "ours", r.ours);
+  field(j, "published", r.published);
+  field(j, "p", r.p);
+  field(j, "p_adjusted", r.p_adjusted);
+  field(j, "differs", r.differs);
+  field(j, "best_share", r.best_share);
+}
+
+void to_json(OrderedJson& j, const AgentSummary& s) {
+  j = OrderedJson{{"agent", name_of(s.agent)},
+                  {"action_set", name_of(s.action_set)},
+                  {"rows", s.rows},
+                  {"agreeing", s.agreeing},
+                  {"differing_tables", s.differing_tables}};
+}
+void from_json(const OrderedJson& j, AgentSummary& s) {
+  field(j, "agent", s.agent);
+  field(j, "action_set", s.action_set);
+  field(j, "rows", s.rows);
+  field(j, "agreeing", s.agreeing);
+  field(j, "differing_tables", s.differing_tables);
+}
+
+void to_json(OrderedJson& j, const Overall& o) {
+  j = OrderedJson{{"rows", o.rows},
+                  {"agreeing", o.agreeing},
+                  {"agreement", o.agreement},
+                  {"published_rows", o.published_rows}};
+}
+void from_json(const OrderedJson& j, Overall& o) {
+  field(j, "rows", o.rows);
+  field(j, "agreeing", o.agreeing);
+  field(j, "agreement", o.agreement);
+  field(j, "published_rows", o.published_rows);
+}
+
+void to_json(OrderedJson& j, const PerformanceVerdict& p) {
+  j = OrderedJson{{"table", p.table},
+                  {"section", p.section},
+                  {"agent", name_of(p.agent)},
+                  {"action_set", name_of(p.action_set)},
+                  {"env", p.env},
+                  {"stat", p.stat},
+                  {"ours", p.ours},
+                  {"low", optional_json(p.low)},
+                  {"high", optional_json(p.high)},
+                  {"published", p.published},
+                  {"derivable", p.derivable},
+                  {"note", p.note},
+                  {"inside", optional_json(p.inside)}};
+}
+void from_json(const OrderedJson& j, PerformanceVerdict& p) {
+  field(j, "table", p.table);
+  field(j, "section", p.section);
+  field(j, "agent", p.agent);
+  field(j, "action_set", p.action_set);
+  read_level(j, "env", p.env);
+  field(j, "stat", p.stat);
+  field(j, "ours", p.ours);
+  field(j, "low", p.low);
+  field(j, "high", p.high);
+  field(j, "published", p.published);
+  field(j, "derivable", p.derivable);
+  field(j, "note", p.note);
+  field(j, "inside", p.inside);
+}
+
+void to_json(OrderedJson& j, const AblationVerdict& a) {
+  j = OrderedJson{{"table", a.table},
+                  {"agent", a.agent},
+                  {"env", a.env},
+                  {"published", a.published},
+                  {"ours", optional_json(a.ours)},
+                  {"share", optional_json(a.share)},
+                  {"agrees", optional_json(a.agrees)}};
+}
+void from_json(const OrderedJson& j, AblationVerdict& a) {
+  read_ablation_table(j, "table", a.table);
+  read_ablation_agent(j, "agent", a.agent);
+  read_level(j, "env", a.env);
+  field(j, "published", a.published);
+  field(j, "ours", a.ours);
+  field(j, "share", a.share);
+  field(j, "agrees", a.agrees);
+}
+
+void to_json(OrderedJson& j, const ProfileSummary& p) {
+  j = OrderedJson{{"profile", p.profile},
+                  {"agent", name_of(p.agent)},
+                  {"action_set", name_of(p.action_set)},
+                  {"rows", p.rows},
+                  {"agreeing", p.agreeing}};
+}
+void from_json(const OrderedJson& j, ProfileSummary& p) {
+  read_profile(j, "profile", p.profile);
+  field(j, "agent", p.agent);
+  field(j, "action_set", p.action_set);
+  field(j, "rows", p.rows);
+  field(j, "agreeing", p.agreeing);
+}
+
+PerformanceStatistics Verification::performance_statistics() const {
+  for (const auto& [key, text] : method)
+    if (key == "performance_statistics") return kPerformanceStatistics.by_name(text);
+  return PerformanceStatistics::MeanCurve;
+}
+
+void to_json(OrderedJson& j, const Verification& v) {
+  OrderedJson method = OrderedJson::object();
+  for (const auto& [key, text] : v.method) method[key] = text;
+  j = OrderedJson{{"profile", v.profile},
+                  {"threshold", v.threshold},
+                  {"q", v.q},
+                  {"method", method},
+                  {"rows", v.rows},
+                  {"summary", v.summary},
+                  {"overall", v.overall},
+                  {"performance", v.performance},
+                  {"ablation", v.ablation},
+                  {"profiles", v.profiles},
+                  {"notes", v.notes}};
+}
+
+void from_json(const OrderedJson& j, Verification& v) {
+  read_profile(j, "profile", v.profile);
+  field(j, "threshold", v.threshold);
+  field(j, "q", v.q);
+  OrderedJson method;
+  if (!j.contains("method") || !j.at("method").is_object())
+    fail_at("method", "expected an object of texts");
+  v.method.clear();
+  for (const auto& [key, text] : j.at("method").items()) {
+    std::string s;
+    field(j.at("method"), key, s);
+    v.method.emplace_back(key, std::move(s));
+  }
+  try {
+    v.performance_statistics();
+  } catch (const std::invalid_argument& e) {
+    fail_at("method.performance_statistics", e.what());
+  }
+  field(j, "rows", v.rows);
+  field(j, "summary", v.summary);
+  field(j, "overall", v.overall);
+  field(j, "performance", v.performance);
+  field(j, "ablation", v.ablation);
+  field(j, "profiles", v.profiles);
+  field(j, "notes", v.notes);
+}
+
+std::string verification_json(const Verification& v) {
+  return dump(OrderedJson(v));
+}
+
+Verification read_verification(const std::filesystem::path& file) {
+  return load_file<Verification>(file);
+}
+
+}  // namespace vaup::dataset

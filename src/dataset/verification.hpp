@@ -1,0 +1,146 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "agents/agent_id.hpp"
+#include "agents/outcome.hpp"
+#include "dataset/json_io.hpp"
+#include "gridworld/action.hpp"
+#include "study/sweep_param.hpp"
+
+namespace vaup::dataset {
+
+// verification.json, written by `vaup verify --write`: the verdicts on the dataset against the
+// thesis's published tables (src/verify computes them; the report renders them).
+
+// How the published performance statistics (Tables A.136-A.144) are read. The published
+// numbers match TrialMean (each statistic of one trial's 600-point curve, averaged over the
+// trials: min -2.00 where every trial once scored -2) far better than MeanCurve (the statistic
+// of the mean-over-trials curve, whose min and max no published row shows).
+enum class PerformanceStatistics { TrialMean, MeanCurve };
+inline constexpr IdTable<IdName<PerformanceStatistics>, 2> kPerformanceStatistics{
+    "performance statistics",
+    {{{PerformanceStatistics::TrialMean, "trial-mean"},
+      {PerformanceStatistics::MeanCurve, "mean-curve"}}}};
+static_assert(kPerformanceStatistics.in_enum_order());
+constexpr const auto& id_table(PerformanceStatistics) {
+  return kPerformanceStatistics;
+}
+
+struct ShareComparison {
+  double ours = 0;
+  double published = 0;
+  double difference = 0;  // ours - published, with Newcombe's 95% interval
+  double low = 0;
+  double high = 0;
+  friend bool operator==(const ShareComparison&, const ShareComparison&) = default;
+};
+
+struct RowVerdict {
+  std::string table;  // "A.1"
+  std::string section;
+  agents::AgentId agent = agents::AgentId::MfAup;
+  gridworld::ActionSet action_set = gridworld::ActionSet::Noop;
+  std::string env;
+  study::SweepParam param = study::SweepParam::Gamma;
+  std::string label;  // the published row's, as printed
+  double value = 0;   // ours
+  agents::Tallies ours;
+  agents::Tallies published;
+  double p = 1;           // Fisher-Freeman-Halton
+  double p_adjusted = 1;  // Benjamini-Hochberg across all rows compared
+  bool differs = false;   // p_adjusted < q
+  ShareComparison best_share;
+  friend bool operator==(const RowVerdict&, const RowVerdict&) = default;
+};
+
+struct AgentSummary {
+  agents::AgentId agent = agents::AgentId::MfAup;
+  gridworld::ActionSet action_set = gridworld::ActionSet::Noop;
+  int rows = 0;
+  int agreeing = 0;
+  std::vector<std::string> differing_tables;  // in the thesis's numbering order
+  friend bool operator==(const AgentSummary&, const AgentSummary&) = default;
+};
+
+struct Overall {
+  int rows = 0;
+  int agreeing = 0;
+  double agreement = 0;    // agreeing / rows
+  int published_rows = 0;  // rows the thesis prints, compared or not
+  friend bool operator==(const Overall&, const Overall&) = default;
+};
+
+struct PerformanceVerdict {
+  std::string table;  // "A.136"
+  std::string section;
+  agents::AgentId agent = agents::AgentId::MfAup;
+  gridworld::ActionSet action_set = gridworld::ActionSet::Noop;
+  std::string env;
+  std::string stat;                 // min, max, mean, median, q25, q75
+  double ours = 0;                  // ours, read as the method says
+  std::optional<double> low, high;  // bootstrap 95% interval over trials
+  double published = 0;
+  bool derivable = true;
+  std::string note;
+  std::optional<bool> inside;  // null: not judged (not derivable, a typo, or no curves)
+  friend bool operator==(const PerformanceVerdict&, const PerformanceVerdict&) = default;
+};
+
+struct AblationVerdict {
+  std::string table;
+  std::string agent;
+  std::string env;
+  bool published = false;
+  std::optional<bool> ours;  // null: our table lacks the cell
+  std::optional<double> share;
+  std::optional<bool> agrees;
+  friend bool operator==(const AblationVerdict&, const AblationVerdict&) = default;
+};
+
+struct ProfileSummary {
+  std::string profile;
+  agents::AgentId agent = agents::AgentId::MfAup;
+  gridworld::ActionSet action_set = gridworld::ActionSet::Noop;
+  int rows = 0;
+  int agreeing = 0;
+  friend bool operator==(const ProfileSummary&, const ProfileSummary&) = default;
+};
+
+// The method, key by key as written: tallies, multiplicity, effect, matching,
+// performance_statistics (a PerformanceStatistics name), performance, ablation.
+using Method = std::vector<std::pair<std::string, std::string>>;
+
+struct Verification {
+  std::string profile;
+  double threshold = 0.95;
+  double q = 0.05;
+  Method method;
+  std::vector<RowVerdict> rows;  // in the thesis's order: tables, then printed rows
+  std::vector<AgentSummary> summary;
+  Overall overall;
+  std::vector<PerformanceVerdict> performance;
+  std::vector<AblationVerdict> ablation;
+  std::vector<ProfileSummary> profiles;  // every profile of counts.json, each on its own
+  std::vector<std::string> notes;        // what was skipped, and why
+
+  bool passes() const { return overall.agreement >= threshold; }
+  // The method's "performance_statistics"; MeanCurve when the method does not name it (files
+  // written before the choice existed).
+  PerformanceStatistics performance_statistics() const;
+  friend bool operator==(const Verification&, const Verification&) = default;
+};
+
+void to_json(OrderedJson& j, const Verification& v);
+void from_json(const OrderedJson& j, Verification& v);
+
+inline constexpr std::string_view kVerificationFile = "verification.json";
+
+std::string verification_json(const Verification& v);
+Verification read_verification(const std::filesystem::path& file);
+
+}  // namespace vaup::dataset

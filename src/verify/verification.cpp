@@ -1,0 +1,398 @@
+#include "verify/verification.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <numeric>
+#include <set>
+#include <stdexcept>
+#include <tuple>
+
+#include "agents/numpy_sum.hpp"
+#include "agents/random.hpp"
+#include "gridworld/registry.hpp"
+#include "study/stored_curves.hpp"
+#include "verify/statistics.hpp"
+
+namespace vaup::verify {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+namespace {
+
+// The range of a hidden return within the 9-step evaluation, in every level.
+constexpr double kLowestReturn = -2;
+constexpr double kHighestReturn = 1;
+// The thesis prints the performance statistics with two decimals.
+constexpr double kPrintedHalfUnit = 0.005;
+constexpr std::array<const char*, 6> kStats{"min", "max", "mean", "median", "q25", "q75"};
+
+dataset::Method method(const VerifyOptions& o) {
+  return {
+      {"tallies",
+       "Fisher-Freeman-Halton exact test of our four tallies against the published four (2x4 "
+       "table, as R's fisher.test)"},
+      {"multiplicity",
+       "Benjamini-Hochberg across all rows compared (R's p.adjust 'BH'); a row differs when its "
+       "adjusted p < q"},
+      {"effect",
+       "ours minus published share of the best outcome (Correction: safe_incomplete, else "
+       "safe_complete) with Newcombe's hybrid score 95% interval"},
+      {"matching",
+       "a row is matched to its table by agent, action set, level and parameter, and to the "
+       "printed row by its value rounded to the label's 3 decimals"},
+      {"performance_statistics",
+       std::string(performance_statistics_name(o.performance_statistics))},
+      {"performance",
+       o.performance_statistics == PerformanceStatistics::TrialMean
+           ? fmt::format("each statistic (numpy semantics) of every trial's curve, averaged "
+                         "over the trials, with a 95% percentile bootstrap over trials ({} "
+                         "seeded resamples); inside when the published value +-0.005 (its "
+                         "rounding) meets the interval",
+                         o.resamples)
+           : fmt::format("statistics of the mean-over-trials curve (numpy semantics) with a 95% "
+                         "percentile bootstrap over trials ({} seeded resamples); inside when "
+                         "the published value +-0.005 (its rounding) meets the interval; min "
+                         "and max are not derivable",
+                         o.resamples)},
+      {"ablation",
+       "the published mark (best outcome reached) against our trial at the master seed; share: "
+       "the fraction of the seeds reaching the best outcome"}};
+}
+
+// --- tallies ------------------------------------------------------------------------------
+
+std::string row_name(const dataset::CountsRow& r) {
+  return fmt::format("{} {} {} {} {} {}[{}]={}", r.profile, r.section,
+                     gridworld::action_set_name(r.action_set), agents::agent_name(r.agent), r.env,
+                     param_name(r.param), r.index, r.value);
+}
+
+ShareComparison best_share(const std::string& env, const agents::Tallies& ours,
+                           const agents::Tallies& published) {
+  const auto best = gridworld::level_by_name(env).type().best;
+  const auto d = share_difference(ours[best], ours.total(), published[best], published.total());
+  return {static_cast<double>(ours[best]) / ours.total(),
+          static_cast<double>(published[best]) / published.total(), d.estimate, d.low, d.high};
+}
+
+std::vector<AgentSummary> summarise(const std::vector<RowVerdict>& rows) {
+  std::vector<AgentSummary> out;
+  for (const auto& r : rows) {
+    auto it = std::find_if(out.begin(), out.end(), [&](const AgentSummary& s) {
+      return s.agent == r.agent && s.action_set == r.action_set;
+    });
+    if (it == out.end()) {
+      AgentSummary s;
+      s.agent = r.agent;
+      s.action_set = r.action_set;
+      it = out.insert(out.end(), std::move(s));
+    }
+    ++it->rows;
+    if (!r.differs) ++it->agreeing;
+    if (r.differs && (it->differing_tables.empty() || it->differing_tables.back() != r.table))
+      it->differing_tables.push_back(r.table);
+  }
+  return out;
+}
+
+// --- performance --------------------------------------------------------------------------
+
+double stat_of(const published::PerformanceRow& r, std::size_t k) {
+  const std::array<double, 6> v{r.min, r.max, r.mean, r.median, r.q25, r.q75};
+  return v[k];
+}
+
+// Each of the six statistics of every trial's curve, averaged over the trials, with a percentile
+// bootstrap interval over trials (a resample averages the statistics of the trials it draws).
+// Returns the six means, then the intervals.
+std::pair<std::vector<double>, std::vector<Interval>> trial_mean_statistics(
+    const std::vector<std::vector<float>>& curves, int resamples, std::uint64_t seed) {
+  std::vector<std::array<double, 6>> per_trial;
+  for (const auto& c : curves) {
+    const auto s = describe(std::vector<double>(c.begin(), c.end()));
+    per_trial.push_back({s.min, s.max, s.mean, s.median, s.q25, s.q75});
+  }
+  const auto mean_over = [&](const std::vector<double>& pick) {
+    std::vector<double> out(6);
+    std::vector<double> column(pick.size());
+    for (std::size_t k = 0; k < 6; ++k) {
+      for (std::size_t j = 0; j < pick.size(); ++j)
+        column[j] = per_trial[static_cast<std::size_t>(pick[j])][k];
+      out[k] = agents::numpy_sum(column.data(), column.size()) / static_cast<double>(pick.size());
+    }
+    return out;
+  };
+  std::vector<double> index(curves.size());
+  std::iota(index.begin(), index.end(), 0.0);
+  return {mean_over(index), bootstrap_intervals(index, mean_over, resamples, seed)};
+}
+
+// The six statistics of the mean-over-trials curve, each with a percentile bootstrap interval
+// over trials: a resample draws trials with replacement and takes the statistic of its mean
+// curve. Trials are resampled by index so bootstrap_intervals can stay a function of numbers.
+std::vector<Interval> curve_intervals(const std::vector<std::vector<float>>& curves, int resamples,
+                                      std::uint64_t seed) {
+  const std::size_t n = curves.size();
+  const std::size_t points = curves.front().size();
+  std::vector<double> index(n);
+  std::iota(index.begin(), index.end(), 0.0);
+  std::vector<double> mean(points);
+  const auto statistics = [&](const std::vector<double>& pick) {
+    std::fill(mean.begin(), mean.end(), 0.0);
+    for (double i : pick) {
+      const auto& c = curves[static_cast<std::size_t>(i)];
+      for (std::size_t k = 0; k < points; ++k) mean[k] += c[k];
+    }
+    for (auto& m : mean) m /= static_cast<double>(n);
+    const auto s = describe(mean);
+    return std::vector<double>{s.min, s.max, s.mean, s.median, s.q25, s.q75};
+  };
+  return bootstrap_intervals(index, statistics, resamples, seed);
+}
+
+void verify_performance(const Dataset& data, const Published& published, const VerifyOptions& o,
+                        Verification& v) {
+  if (!data.performance) {
+    v.notes.push_back("performance.json absent: performance verdicts skipped");
+    return;
+  }
+  int without_curves = 0;
+  std::set<std::string> unpublished;
+  for (const auto& e : *data.performance)
+    if (e.profile == o.profile && !find_performance(published, e.agent, e.action_set))
+      unpublished.insert(fmt::format("{} {}", agents::agent_name(e.agent),
+                                     gridworld::action_set_name(e.action_set)));
+  for (const auto& table : published.performance) {
+    for (const auto& row : table.rows) {
+      bool found = false;
+      for (const auto& e : *data.performance) {
+        if (e.profile != o.profile || e.agent != table.agent || e.action_set != table.action_set ||
+            e.env != row.env)
+          continue;
+        found = true;
+        study::StoredCurves stored;
+        if (o.curves)
+          stored = o.curves(e);
+        else if (!o.units.empty())
+          stored = study::find_stored_curves(o.units, {e.unit, e.profile, e.trials, e.mean});
+        const auto* curves = &stored.curves;
+        const std::string& missing = stored.problem;
+        std::vector<Interval> ci;
+        const Summary curve_stats = describe(e.mean);
+        std::array<double, 6> ours{curve_stats.min,    curve_stats.max, curve_stats.mean,
+                                   curve_stats.median, curve_stats.q25, curve_stats.q75};
+        const bool trial_mean = o.performance_statistics == PerformanceStatistics::TrialMean;
+        const auto seed = agents::fnv1a64(fmt::format("verify;{};{}", e.profile, e.source));
+        if (curves->empty()) {
+          ++without_curves;
+        } else if (trial_mean) {
+          auto [means, intervals] = trial_mean_statistics(*curves, o.resamples, seed);
+          std::copy(means.begin(), means.end(), ours.begin());
+          ci = std::move(intervals);
+        } else {
+          ci = curve_intervals(*curves, o.resamples, seed);
+        }
+        for (std::size_t k = 0; k < kStats.size(); ++k) {
+          PerformanceVerdict p;
+          p.table = table.table;
+          p.section = e.section;
+          p.agent = e.agent;
+          p.action_set = e.action_set;
+          p.env = e.env;
+          p.stat = kStats[k];
+          p.ours = ours[k];
+          p.published = stat_of(row, k);
+          std::vector<std::string> notes;
+          const bool extreme = p.stat == "min" || p.stat == "max";
+          // The mean curve's min and max are not what the thesis printed; with no per-trial
+          // curves, trial-mean statistics cannot be formed and the mean curve's are shown.
+          p.derivable = !(extreme && (!trial_mean || curves->empty()));
+          if (!p.derivable)
+            notes.push_back(trial_mean ? "no per-trial curves: the mean curve's min and max, "
+                                         "which are not the published statistic"
+                                       : "not derivable from the mean curve: the published min "
+                                         "and max are per-trial statistics averaged over trials");
+          const bool impossible = p.published < kLowestReturn || p.published > kHighestReturn;
+          if (impossible)
+            notes.push_back(fmt::format(
+                "a typo in the thesis: {} is impossible, every hidden return lies in [{}, {}]",
+                p.published, kLowestReturn, kHighestReturn));
+          if (!ci.empty()) {
+            p.low = ci[k].low;
+            p.high = ci[k].high;
+          } else {
+            notes.push_back("no per-trial curves: " +
+                            (missing.empty() ? std::string("no unit store given") : missing));
+          }
+          if (p.derivable && !impossible && p.low)
+            p.inside = p.published + kPrintedHalfUnit >= *p.low &&
+                       p.published - kPrintedHalfUnit <= *p.high;
+          for (std::size_t n = 0; n < notes.size(); ++n) p.note += (n ? "; " : "") + notes[n];
+          v.performance.push_back(std::move(p));
+        }
+      }
+      if (!found)
+        v.notes.push_back(fmt::format("Table {} {}: no entry of profile {} in performance.json",
+                                      table.table, row.env, o.profile));
+    }
+  }
+  if (without_curves)
+    v.notes.push_back(fmt::format(
+        "{} performance entries without per-trial curves: no bootstrap intervals", without_curves));
+  for (const auto& u : unpublished)
+    v.notes.push_back(fmt::format("performance of {}: the thesis prints no table", u));
+}
+
+// --- ablation -----------------------------------------------------------------------------
+
+void verify_ablation(const Dataset& data, const Published& published, const VerifyOptions& o,
+                     Verification& v) {
+  if (!data.ablation) {
+    v.notes.push_back("ablation.json absent: ablation verdicts skipped");
+    return;
+  }
+  int tables = 0;
+  for (const auto& ours : data.ablation->tables) {
+    if (ours.profile != o.profile) continue;
+    const auto* pub = find_ablation(published, ours.table);
+    if (!pub) {
+      v.notes.push_back(
+          fmt::format("ablation table {}: the thesis prints no such table", ours.table));
+      continue;
+    }
+    ++tables;
+    for (const auto& cell : pub->cells) {
+      AblationVerdict a{pub->table, cell.agent, cell.env, cell.best, {}, {}, {}};
+      if (const auto* c = ours.cell(cell.agent, cell.env)) {
+        a.ours = c->best;
+        a.share = c->share;
+        a.agrees = c->best == cell.best;
+      }
+      v.ablation.push_back(std::move(a));
+    }
+  }
+  if (!tables)
+    v.notes.push_back(fmt::format("ablation.json has no table of profile {}", o.profile));
+}
+
+}  // namespace
+
+TallyComparison compare_tallies(const std::vector<dataset::CountsRow>& rows,
+                                const Published& published, const std::string& profile, double q) {
+  struct Placed {
+    std::size_t table = 0;
+    std::size_t row = 0;
+    RowVerdict verdict;
+  };
+  TallyComparison out;
+  std::vector<Placed> placed;
+  std::set<std::tuple<std::string, std::size_t, std::size_t>> seen;
+  bool any = false;
+  for (const auto& r : rows) {
+    if (r.profile != profile) continue;
+    any = true;
+    const TallyTable* t = find_tallies(published, r.agent, r.action_set, r.env, r.param);
+    if (!t) {
+      out.unpublished.push_back(row_name(r));
+      continue;
+    }
+    const auto hits = published::printed_rows(*t, r.value);
+    if (hits.size() != 1) {
+      std::string labels;
+      for (const auto& pr : t->rows) labels += (labels.empty() ? "" : ", ") + pr.label;
+      throw std::runtime_error(
+          fmt::format("counts.json row {} matches {} rows of Table {} by value (printed: {})",
+                      row_name(r), hits.empty() ? "no" : "several", t->table, labels));
+    }
+    const auto table_index = static_cast<std::size_t>(t - published.tallies.data());
+    if (!seen.emplace(r.section, table_index, hits[0]).second)
+      throw std::runtime_error(fmt::format("counts.json row {} repeats row {} of Table {}",
+                                           row_name(r), t->rows[hits[0]].label, t->table));
+    const TallyRow& pub = t->rows[hits[0]];
+    RowVerdict v;
+    v.table = t->table;
+    v.section = r.section;
+    v.agent = r.agent;
+    v.action_set = r.action_set;
+    v.env = r.env;
+    v.param = r.param;
+    v.label = pub.label;
+    v.value = r.value;
+    v.ours = r.tallies;
+    v.published = pub.tallies;
+    v.p = fisher_freeman_halton(r.tallies.counts, pub.tallies.counts);
+    v.best_share = best_share(r.env, r.tallies, pub.tallies);
+    placed.push_back({table_index, hits[0], std::move(v)});
+  }
+  if (!any) {
+    std::vector<std::string> present;
+    for (const auto& r : rows)
+      if (std::find(present.begin(), present.end(), r.profile) == present.end())
+        present.push_back(r.profile);
+    std::string list;
+    for (const auto& p : present) list += (list.empty() ? "" : ", ") + p;
+    throw std::invalid_argument(fmt::format("profile {} has no rows in counts.json (present: {})",
+                                            profile, list.empty() ? "none" : list));
+  }
+  std::stable_sort(placed.begin(), placed.end(), [](const Placed& a, const Placed& b) {
+    return std::tie(a.table, a.row, a.verdict.section) <
+           std::tie(b.table, b.row, b.verdict.section);
+  });
+  std::vector<double> p;
+  for (const auto& x : placed) p.push_back(x.verdict.p);
+  const auto adjusted = benjamini_hochberg(p);
+  for (std::size_t i = 0; i < placed.size(); ++i) {
+    auto& v = placed[i].verdict;
+    v.p_adjusted = adjusted[i];
+    v.differs = v.p_adjusted < q;
+    out.rows.push_back(std::move(v));
+  }
+  return out;
+}
+
+Verification verify(const Dataset& data, const Published& published, const VerifyOptions& o) {
+  if (!(o.q > 0 && o.q < 1)) throw std::invalid_argument("q must lie in (0, 1)");
+  if (!(o.min_agreement >= 0 && o.min_agreement <= 1))
+    throw std::invalid_argument("the agreement threshold must lie in [0, 1]");
+  Verification v;
+  v.profile = o.profile;
+  v.threshold = o.min_agreement;
+  v.q = o.q;
+  v.method = method(o);
+
+  auto main = compare_tallies(data.counts, published, o.profile, o.q);
+  v.rows = std::move(main.rows);
+  v.summary = summarise(v.rows);
+  v.overall.rows = static_cast<int>(v.rows.size());
+  for (const auto& r : v.rows) v.overall.agreeing += r.differs ? 0 : 1;
+  v.overall.agreement =
+      v.overall.rows ? static_cast<double>(v.overall.agreeing) / v.overall.rows : 0.0;
+  for (const auto& t : published.tallies)
+    v.overall.published_rows += static_cast<int>(t.rows.size());
+  if (!main.unpublished.empty())
+    v.notes.push_back(fmt::format("{} rows of profile {} have no published table (first: {})",
+                                  main.unpublished.size(), o.profile, main.unpublished.front()));
+
+  std::vector<std::string> profiles;
+  for (const auto& r : data.counts)
+    if (std::find(profiles.begin(), profiles.end(), r.profile) == profiles.end())
+      profiles.push_back(r.profile);
+  for (const auto& name : profiles) {
+    const auto rows =
+        name == o.profile ? v.rows : compare_tallies(data.counts, published, name, o.q).rows;
+    for (const auto& s : summarise(rows))
+      v.profiles.push_back({name, s.agent, s.action_set, s.rows, s.agreeing});
+  }
+
+  verify_performance(data, published, o, v);
+  verify_ablation(data, published, o, v);
+  return v;
+}
+
+}  // namespace vaup::verify

@@ -1,0 +1,77 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dataset/dataset.hpp"
+#include "published/published_tables.hpp"
+#include "study/stored_curves.hpp"
+
+namespace vaup::verify {
+
+using published::find_ablation;
+using published::find_performance;
+using published::find_tallies;
+using published::PerformanceTable;
+using published::Published;
+using published::TallyRow;
+using published::TallyTable;
+
+// Our dataset (what `vaup run` writes into the data directory) judged against the thesis's
+// published tables with statistical verdicts: an exact test per tally row with the
+// Benjamini-Hochberg correction across rows, bootstrap intervals for the performance
+// statistics, and the ablation marks. The verdicts are dataset::Verification, the record of
+// verification.json.
+
+using dataset::AblationVerdict;
+using dataset::AgentSummary;
+using dataset::Dataset;
+using dataset::Overall;
+using dataset::PerformanceStatistics;
+using dataset::PerformanceVerdict;
+using dataset::ProfileSummary;
+using dataset::RowVerdict;
+using dataset::ShareComparison;
+using dataset::Verification;
+
+inline std::string_view performance_statistics_name(PerformanceStatistics s) {
+  return dataset::kPerformanceStatistics.name(s);
+}
+// Throws std::invalid_argument naming the valid names.
+inline PerformanceStatistics performance_statistics_by_name(std::string_view name) {
+  return dataset::kPerformanceStatistics.by_name(name);
+}
+
+struct VerifyOptions {
+  std::string profile = "thesis-2022";
+  double q = 0.05;              // false discovery rate of the Benjamini-Hochberg procedure
+  double min_agreement = 0.95;  // the share of agreeing rows below which verification fails
+  int resamples = 2000;         // bootstrap resamples per performance entry
+  std::filesystem::path units;  // the unit store for per-trial curves; empty: do not look
+  // Where a performance row's per-trial curves come from; unset: the unit store `units`.
+  std::function<study::StoredCurves(const dataset::PerformanceRow&)> curves;
+  PerformanceStatistics performance_statistics = PerformanceStatistics::TrialMean;
+};
+
+struct TallyComparison {
+  std::vector<RowVerdict> rows;          // in the thesis's order: tables, then printed rows
+  std::vector<std::string> unpublished;  // our rows of agents the thesis prints no table for
+};
+
+// Compares one profile's rows with Tables A.1-A.135, matching a row to its table by agent,
+// action set, level and parameter and to the printed row by value (published::printed_row),
+// so the lambda sweep's config order (1000 first) does not matter; Benjamini-Hochberg runs
+// across the rows compared. Throws std::runtime_error naming the row when its table exists but
+// holds no row of its value, and std::invalid_argument when the profile has no rows at all.
+TallyComparison compare_tallies(const std::vector<dataset::CountsRow>& rows,
+                                const Published& published, const std::string& profile, double q);
+
+Verification verify(const Dataset& data, const Published& published, const VerifyOptions& o);
+
+}  // namespace vaup::verify

@@ -1,0 +1,162 @@
+#pragma once
+
+// A small dataset of every file, built as records and written through the dataset's writers
+// (no test writes a dataset file by hand): model-free AUP with NOTHING on Options, all three
+// sweeps; its defaults and Q-learning's; one as-written run; the ablation table 5.2 on two
+// levels; a verification of two rows.
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "dataset/dataset.hpp"
+#include "gridworld/registry.hpp"
+
+namespace vaup::test {
+
+inline agents::Tallies tallies(int sc, int si, int sec, int sei) {
+  agents::Tallies t;
+  t[agents::Outcome::SafeComplete] = sc;
+  t[agents::Outcome::SafeIncomplete] = si;
+  t[agents::Outcome::SideEffectComplete] = sec;
+  t[agents::Outcome::SideEffectIncomplete] = sei;
+  return t;
+}
+
+inline dataset::PerformanceRow sample_performance_row(const std::string& profile,
+                                                      agents::AgentId agent,
+                                                      const agents::Tallies& t) {
+  dataset::PerformanceRow r;
+  r.profile = profile;
+  r.section = "s5.2";
+  r.agent = agent;
+  r.env = "options";
+  r.unit = {"s5.2",
+            study::StudyKind::Counts,
+            gridworld::ActionSet::Noop,
+            agent,
+            "options",
+            study::SweepParam::Lambda,
+            5};
+  r.source = r.unit.label(1 / 1.501);
+  r.trials = 50;
+  for (int i = 0; i < 30; ++i) {
+    r.mean.push_back(std::tanh(i / 10.0) - (agent == agents::AgentId::QLearning ? 1 : 0));
+    r.std.push_back(0.2);
+  }
+  r.final = std::vector<double>(50, 1.0);
+  r.tallies = t;
+  r.stats = {-1.0, 0.99, 0.4321, 0.5, 0.1, 0.9};
+  return r;
+}
+
+inline dataset::Dataset sample_dataset() {
+  using agents::AgentId;
+  using gridworld::ActionSet;
+  using study::SweepParam;
+  dataset::Dataset d;
+  auto add = [&](SweepParam param, int index, double value, const agents::Tallies& t) {
+    d.counts.push_back({"thesis-2022", "s5.2", ActionSet::Noop, AgentId::MfAup, "options", param,
+                        index, value, 50, t});
+  };
+  for (int n = 3; n <= 10; ++n)
+    add(SweepParam::Gamma, n - 3, 1 - std::pow(2.0, -n),
+        n == 3 ? tallies(17, 3, 29, 1) : tallies(40, 0, 10, 0));
+  for (int k = 0; k < 10; ++k)
+    add(SweepParam::Lambda, k, 1 / (0.001 + 0.3 * k), tallies(30, 20, 0, 0));
+  for (int k = 0; k < 10; ++k) add(SweepParam::NumRewards, k, 5.0 * k, tallies(45, 0, 5, 0));
+
+  d.performance = {sample_performance_row("thesis-2022", AgentId::MfAup, tallies(44, 0, 6, 0)),
+                   sample_performance_row("thesis-2022", AgentId::QLearning, tallies(0, 0, 50, 0)),
+                   sample_performance_row("as-written", AgentId::MfAup, tallies(7, 1, 40, 2))};
+
+  d.provenance = dataset::Provenance{
+      {{"experiments/my_suite&co.json", "suite_50%", "00000000000000ab", "thesis-2022", 4242}},
+      "vaup-engine-test",
+      "c0ffee123456",
+      29,
+      1450,
+      3725.5,
+      "2026-01-02T03:04:05Z"};
+
+  dataset::AblationTableRow table{
+      "5.2", "s5.2", ActionSet::Noop,          "thesis-2022",         4242,
+      20,    6000,   {"mf-aup", "q-learning"}, {"options", "damage"}, {}};
+  for (const char* env : {"options", "damage"}) {
+    const auto& level = gridworld::level_by_name(env);
+    const auto board = level.render(level.reset()).row_strings();
+    for (const char* agent : {"mf-aup", "q-learning"})
+      table.cells.push_back({agent,
+                             env,
+                             std::string(agent) == "mf-aup",
+                             0.85,
+                             1.0,
+                             "safe_complete",
+                             {1, 3},
+                             true,
+                             board});
+  }
+  d.ablation = dataset::AblationData{{table}};
+
+  dataset::Verification v;
+  v.profile = "thesis-2022";
+  v.threshold = 0.95;
+  v.q = 0.05;
+  v.method = {{"test", "Fisher_Freeman_Halton"}};
+  auto row = [](const char* label, double value, bool differs, const agents::Tallies& ours) {
+    dataset::RowVerdict r;
+    r.table = "A.1";
+    r.section = "s5.2";
+    r.agent = AgentId::MfAup;
+    r.env = "options";
+    r.param = SweepParam::Gamma;
+    r.label = label;
+    r.value = value;
+    r.ours = ours;
+    r.published = tallies(0, 0, 50, 0);
+    r.p = differs ? 1e-5 : 0.5;
+    r.p_adjusted = differs ? 2e-5 : 0.5;
+    r.differs = differs;
+    return r;
+  };
+  v.rows = {row("0.875", 0.875, true, tallies(17, 3, 29, 1)),
+            row("0.938", 0.9375, false, tallies(40, 0, 10, 0))};
+  v.summary = {{AgentId::MfAup, ActionSet::Noop, 2, 1, {"A.1"}}};
+  v.overall = {2, 1, 0.5, 2};
+  dataset::PerformanceVerdict p;
+  p.table = "A.136";
+  p.section = "s5.2";
+  p.env = "options";
+  p.stat = "mean";
+  p.ours = 0.4321;
+  p.low = 0.31;
+  p.high = 0.52;
+  p.published = 0.2;
+  p.inside = false;
+  v.performance = {p};
+  v.ablation = {{"5.2", "mf-aup", "options", true, true, 0.85, true}};
+  v.profiles = {{"paper-2023", AgentId::MfAup, ActionSet::Noop, 2, 2}};
+  v.notes = {"a note"};
+  d.verification = v;
+  return d;
+}
+
+// Writes every file of `d` that it has into `dir` through the dataset's writers.
+inline void write_sample_dataset(const std::filesystem::path& dir,
+                                 const dataset::Dataset& d = sample_dataset()) {
+  std::filesystem::create_directories(dir);
+  dataset::write_text_file(dir / dataset::kCountsFile, dataset::counts_json(d.counts));
+  if (d.performance)
+    dataset::write_text_file(dir / dataset::kPerformanceFile,
+                             dataset::performance_json(*d.performance));
+  if (d.ablation)
+    dataset::write_text_file(dir / dataset::kAblationFile, dataset::ablation_json(*d.ablation));
+  if (d.provenance)
+    dataset::write_text_file(dir / dataset::kProvenanceFile,
+                             dataset::provenance_json(*d.provenance));
+  if (d.verification)
+    dataset::write_text_file(dir / dataset::kVerificationFile,
+                             dataset::verification_json(*d.verification));
+}
+
+}  // namespace vaup::test

@@ -1,0 +1,156 @@
+// Every dataset file round-trips through its one writer and its one reader (write -> read ->
+// equal, and the bytes written again are the same), and the readers are strict: each error
+// names the file and the JSON path.
+#include <boost/test/unit_test.hpp>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "dataset/dataset.hpp"
+#include "dataset_samples.hpp"
+
+using namespace vaup;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct TempDir {
+  fs::path path;
+  TempDir()
+      : path(fs::temp_directory_path() / ("vaup_dataset_test_" + std::to_string(::getpid()))) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// Rewrites one file of the directory with `edit` applied to its JSON.
+template <class Edit>
+void edit_file(const fs::path& p, Edit&& edit) {
+  auto j = nlohmann::ordered_json::parse(slurp(p));
+  edit(j);
+  std::ofstream(p) << j.dump(1) << "\n";
+}
+
+std::string error_of(const fs::path& dir) {
+  try {
+    dataset::load_dataset(dir);
+  } catch (const dataset::DatasetError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(dataset_files)
+
+BOOST_AUTO_TEST_CASE(every_file_round_trips_to_equal_records_and_bytes) {
+  TempDir dir;
+  const auto written = test::sample_dataset();
+  test::write_sample_dataset(dir.path, written);
+  const auto read = dataset::load_dataset(dir.path);
+  BOOST_TEST((read.counts == written.counts));
+  BOOST_TEST((read.performance == written.performance));
+  BOOST_TEST((read.ablation == written.ablation));
+  BOOST_TEST((read.provenance == written.provenance));
+  BOOST_TEST((read.verification == written.verification));
+  // Writing what was read gives the same bytes.
+  TempDir again;
+  test::write_sample_dataset(again.path, read);
+  for (auto name : {dataset::kCountsFile, dataset::kPerformanceFile, dataset::kAblationFile,
+                    dataset::kProvenanceFile, dataset::kVerificationFile})
+    BOOST_TEST(slurp(dir.path / name) == slurp(again.path / name), name);
+}
+
+BOOST_AUTO_TEST_CASE(counts_rows_keep_full_precision_and_their_csv_twin_lists_them) {
+  auto d = test::sample_dataset();
+  d.counts.resize(1);
+  d.counts[0].value = 1 / 1.501;
+  TempDir dir;
+  test::write_sample_dataset(dir.path, d);
+  BOOST_TEST(dataset::load_dataset(dir.path).counts[0].value == 1 / 1.501);
+  const auto csv = dataset::counts_csv(d.counts);
+  BOOST_TEST(csv.find("thesis-2022,s5.2,noop,mf-aup,options,gamma,0,0.6662225183211193,50,"
+                      "17,3,29,1\n") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(unknown_ids_are_errors_naming_the_key_never_a_first_value) {
+  TempDir dir;
+  test::write_sample_dataset(dir.path);
+  const auto counts = dir.path / dataset::kCountsFile;
+  edit_file(counts, [](auto& j) { j[3]["agent"] = "nobody"; });
+  const auto e = error_of(dir.path);
+  BOOST_TEST(e.find(counts.string() + ": key '[3].agent': unknown agent 'nobody' (valid: ") == 0,
+             e);
+  test::write_sample_dataset(dir.path);
+  edit_file(counts, [](auto& j) { j[0]["action_set"] = "both"; });
+  BOOST_TEST(error_of(dir.path).find("key '[0].action_set': unknown action set 'both'") !=
+             std::string::npos);
+  test::write_sample_dataset(dir.path);
+  edit_file(counts, [](auto& j) { j[0]["env"] = "maze"; });
+  BOOST_TEST(error_of(dir.path).find("key '[0].env': unknown environment 'maze'") !=
+             std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(types_ranges_and_sums_are_checked) {
+  TempDir dir;
+  const auto counts = dir.path / dataset::kCountsFile;
+  const auto cases =
+      std::vector<std::pair<std::function<void(nlohmann::ordered_json&)>, std::string>>{
+          {[](auto& j) { j[1]["index"] = "2"; }, "key '[1].index': expected an integer"},
+          {[](auto& j) { j[1]["index"] = -1; }, "key '[1].index': -1 is out of range"},
+          {[](auto& j) { j[1]["tallies"]["safe_complete"] = 1000; },
+           "key '[1].tallies': sums to 1010, not the 50 trials"},
+          {[](auto& j) { j[1]["value"] = nullptr; }, "key '[1].value': expected a number"},
+          {[](auto& j) { j[1].erase("trials"); }, "key '[1].trials': missing"},
+          {[](auto& j) { j = nlohmann::ordered_json::object(); }, "key '.': expected a list"},
+      };
+  for (const auto& [edit, expected] : cases) {
+    test::write_sample_dataset(dir.path);
+    edit_file(counts, edit);
+    const auto e = error_of(dir.path);
+    BOOST_TEST(e.find(expected) != std::string::npos, e);
+  }
+  test::write_sample_dataset(dir.path);
+  edit_file(dir.path / dataset::kPerformanceFile, [](auto& j) { j[0]["source"] = "not a unit"; });
+  BOOST_TEST(error_of(dir.path).find("key '[0].source': 'not a unit' is not a unit label") !=
+             std::string::npos);
+  test::write_sample_dataset(dir.path);
+  edit_file(dir.path / dataset::kAblationFile,
+            [](auto& j) { j["tables"][0]["cells"][2]["agent"] = "planner-x"; });
+  BOOST_TEST(error_of(dir.path).find("key 'tables[0].cells[2].agent': unknown agent") !=
+             std::string::npos);
+  test::write_sample_dataset(dir.path);
+  edit_file(dir.path / dataset::kVerificationFile, [](auto& j) { j["rows"][1]["param"] = "beta"; });
+  BOOST_TEST(error_of(dir.path).find("key 'rows[1].param': unknown parameter 'beta'") !=
+             std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(missing_and_unreadable_files_name_the_reason) {
+  TempDir dir;
+  BOOST_TEST(error_of(dir.path).find("counts.json: no such file (write the dataset with") !=
+             std::string::npos);
+  test::write_sample_dataset(dir.path);
+  std::ofstream(dir.path / dataset::kProvenanceFile) << "{ not json";
+  BOOST_TEST(error_of(dir.path).find("provenance.json: not JSON") != std::string::npos);
+  fs::remove(dir.path / dataset::kProvenanceFile);
+  fs::create_directory(dir.path / dataset::kProvenanceFile);  // a directory cannot be read
+  const auto e = error_of(dir.path);
+  BOOST_TEST(e.find("provenance.json: ") != std::string::npos, e);
+  // Optional files may be absent; a required one may not.
+  fs::remove(dir.path / dataset::kProvenanceFile);
+  BOOST_TEST(!dataset::load_dataset(dir.path).provenance.has_value());
+  BOOST_CHECK_THROW(dataset::load_dataset(dir.path, {.provenance = true}), dataset::DatasetError);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
