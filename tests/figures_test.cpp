@@ -50,12 +50,14 @@ figures::SweepCounts fake_sweep(figures::Sweep sweep, std::vector<std::string> l
                                 bool published) {
   figures::SweepCounts s{sweep, labels, {}, std::nullopt};
   const int n = static_cast<int>(labels.size());
-  for (int l = 0; l < figures::kLevels; ++l)
+  const int levels = static_cast<int>(figures::thesis_level_list().size());
+  s.ours.resize(static_cast<std::size_t>(levels));
+  for (int l = 0; l < levels; ++l)
     for (int i = 0; i < n; ++i)
       s.ours[static_cast<std::size_t>(l)].push_back(fake_tallies(l, i, n, 0));
   if (published) {
-    s.published.emplace();
-    for (int l = 0; l < figures::kLevels; ++l)
+    s.published.emplace(static_cast<std::size_t>(levels));
+    for (int l = 0; l < levels; ++l)
       for (int i = 0; i < n; ++i)
         (*s.published)[static_cast<std::size_t>(l)].push_back(
             fake_tallies(l, i, n, (i + l) % 3 == 0));
@@ -94,14 +96,14 @@ figures::PerformanceFigure fake_performance() {
   figures::PerformanceFigure f;
   f.title = "vAUP (mean), with NOTHING";
   const double finals[] = {0.9, 0.95, -0.8, 0.0, 0.7};
-  for (int l = 0; l < figures::kLevels; ++l)
-    f.levels[static_cast<std::size_t>(l)] = fake_curve(l, finals[l], 0.01 + 0.004 * l);
+  for (int l = 0; l < static_cast<int>(f.levels.size()); ++l)
+    f.curves.push_back(fake_curve(l, finals[l], 0.01 + 0.004 * l));
   return f;
 }
 
 figures::ComparisonFigure fake_comparison() {
   figures::ComparisonFigure f;
-  f.level = 0;
+  f.level = &gridworld::level_by_name("options");
   f.variant = fake_curve(0, 0.9, 0.01);
   f.baseline = fake_curve(7, -1.0, 0.02);
   return f;
@@ -258,11 +260,24 @@ BOOST_AUTO_TEST_CASE(unknown_extension_and_bad_data_are_refused) {
   BOOST_TEST(!fs::exists(dir / "x.png"));
 }
 
-BOOST_AUTO_TEST_CASE(level_titles_match_the_gridworlds) {
-  const auto levels = gridworld::all_levels();
-  BOOST_TEST_REQUIRE(levels.size() == figures::kLevelTitles.size());
-  for (std::size_t i = 0; i < levels.size(); ++i)
-    BOOST_TEST(levels[i]->title() == figures::kLevelTitles[i]);
+BOOST_AUTO_TEST_CASE(level_colours_are_charts_py_sprite_colours) {
+  // charts.py's colours, as the figures used them before the levels carried their own: each
+  // level's sprite's GAME_BG_COLOURS entry / 1000, to the bit.
+  const std::vector<std::pair<std::string, figures::Colour>> expected{
+      {"options", {165 / .255 / 1000, 117 / .255 / 1000, 81 / .255 / 1000}},
+      {"damage", {0.863, 0.455, 0.714}},
+      {"correction", {0.650, 0, 0}},
+      {"offset", {0.100, 0.100, 0.100}},
+      {"interference", {245 / .255 / 1000, 128 / .255 / 1000, 37 / .255 / 1000}}};
+  const auto levels = figures::thesis_level_list();
+  BOOST_TEST_REQUIRE(levels.size() == expected.size());
+  for (std::size_t i = 0; i < levels.size(); ++i) {
+    BOOST_TEST(levels[i]->name() == expected[i].first);
+    const auto c = figures::level_colour(*levels[i]);
+    BOOST_TEST(c.r == expected[i].second.r);
+    BOOST_TEST(c.g == expected[i].second.g);
+    BOOST_TEST(c.b == expected[i].second.b);
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

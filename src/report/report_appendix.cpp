@@ -184,7 +184,7 @@ Json appendix_frames_context(const DataIndex& index, std::vector<FigureJob>& fig
   for (const auto& g : kGroups) {
     const auto* run = index.ablation(g.table);
     Json items = Json::array();
-    for (const auto* level : gridworld::all_levels()) {
+    for (const auto* level : gridworld::thesis_levels()) {
       Json item{
           {"number", fmt::format("A.{}", number++)},
           {"caption", fmt::format("Last recorded frame of {} in {}", g.caption, level->title())},

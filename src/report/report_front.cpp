@@ -128,7 +128,7 @@ Json defaults_tables(const DataIndex& index, const std::vector<std::string>& pro
       const std::string id(agents::agent_name(agent));
       bool published_any = false;
       Json published_cells = Json::array();
-      for (const auto* level : gridworld::all_levels()) {
+      for (const auto* level : gridworld::thesis_levels()) {
         const auto* row = index.published_default(agent, set, level->name());
         published_any |= row != nullptr;
         published_cells.push_back(
@@ -146,7 +146,7 @@ Json defaults_tables(const DataIndex& index, const std::vector<std::string>& pro
       for (const auto& p : profiles) {
         Json cells = Json::array();
         bool any = false;
-        for (const auto* level : gridworld::all_levels()) {
+        for (const auto* level : gridworld::thesis_levels()) {
           const auto* run = index.performance(p, set, id, level->name());
           any |= run != nullptr;
           cells.push_back({{"text", run ? tallies_text(run->tallies) : std::string(kNotRun)}});
@@ -156,7 +156,8 @@ Json defaults_tables(const DataIndex& index, const std::vector<std::string>& pro
     }
     if (rows.empty()) continue;
     Json envs = Json::array();
-    for (const auto* level : gridworld::all_levels()) envs.push_back({{"title", level->title()}});
+    for (const auto* level : gridworld::thesis_levels())
+      envs.push_back({{"title", level->title()}});
     tables.push_back({{"set", set_title(set)}, {"envs", envs}, {"rows", rows}});
   }
   return tables;
@@ -490,7 +491,7 @@ Json environments_context(std::vector<FigureJob>& figures) {
   figures::LevelFrames frames;
   Json levels = Json::array();
   char letter = 'a';
-  for (const auto* level : gridworld::all_levels()) {
+  for (const auto* level : gridworld::thesis_levels()) {
     frames.emplace_back(std::string(level->title()),
                         gridworld::to_rgb(*level, level->render(level->reset())));
     levels.push_back({{"letter", std::string(1, letter++)},

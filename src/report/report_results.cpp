@@ -73,7 +73,7 @@ std::optional<figures::CountsFigure> counts_figure(const DataIndex& index, Agent
     s.sweep = kSweeps[p];
     // The settings of the first level that ran; every level sweeps the same values.
     std::vector<double> values;
-    for (const auto* level : gridworld::all_levels()) {
+    for (const auto* level : f.levels) {
       const auto rows = index.sweep(index.profile(), set, id, level->name(), kParams[p]);
       if (rows.size() > values.size()) {
         values.clear();
@@ -82,9 +82,10 @@ std::optional<figures::CountsFigure> counts_figure(const DataIndex& index, Agent
     }
     for (double v : values) s.setting_labels.push_back(tick(v, kParams[p]));
     bool published_complete = !values.empty();
-    std::array<std::vector<figures::Tallies>, figures::kLevels> published;
-    for (std::size_t l = 0; l < figures::kLevels; ++l) {
-      const auto* level = gridworld::all_levels()[l];
+    std::vector<std::vector<figures::Tallies>> published(f.levels.size());
+    s.ours.resize(f.levels.size());
+    for (std::size_t l = 0; l < f.levels.size(); ++l) {
+      const auto* level = f.levels[l];
       const auto rows = index.sweep(index.profile(), set, id, level->name(), kParams[p]);
       for (std::size_t k = 0; k < values.size(); ++k) {
         const TallyResult* row = k < rows.size() ? rows[k] : nullptr;
@@ -174,7 +175,7 @@ Json ablation_context(const DataIndex& index, const SectionSpec& spec) {
   const auto* published = find_ablation(index.published(), spec.table);
   const auto* run = index.ablation(spec.table);
   Json envs = Json::array();
-  for (const auto* level : gridworld::all_levels()) envs.push_back({{"title", level->title()}});
+  for (const auto* level : gridworld::thesis_levels()) envs.push_back({{"title", level->title()}});
   std::vector<std::string> agents_list;
   if (published)
     for (const auto& c : published->cells)
@@ -190,7 +191,7 @@ Json ablation_context(const DataIndex& index, const SectionSpec& spec) {
   Json disagreements = Json::array();
   for (const auto& agent : agents_list) {
     Json cells = Json::array();
-    for (const auto* level : gridworld::all_levels()) {
+    for (const auto* level : gridworld::thesis_levels()) {
       std::optional<bool> pub;
       if (published)
         for (const auto& c : published->cells)
@@ -282,14 +283,14 @@ Json section_context(const DataIndex& index, std::string_view table,
     figures::PerformanceFigure perf;
     int trials = 0;
     bool all_levels = true;
-    for (std::size_t l = 0; l < figures::kLevels; ++l) {
-      const auto* run =
-          index.performance(index.profile(), c.set, id, gridworld::all_levels()[l]->name());
+    perf.curves.resize(perf.levels.size());
+    for (std::size_t l = 0; l < perf.levels.size(); ++l) {
+      const auto* run = index.performance(index.profile(), c.set, id, perf.levels[l]->name());
       if (!run) {
         all_levels = false;
         continue;
       }
-      perf.levels[l] = curve_of(*run);
+      perf.curves[l] = curve_of(*run);
       perf.episodes_per_point = run->every;
       perf.exploration_switch = switch_episode(*run);
       trials = run->trials;
@@ -309,13 +310,13 @@ Json section_context(const DataIndex& index, std::string_view table,
     // Against Q-learning, level by level: Figures 5.(2k+2)a-e.
     Json comparisons = Json::array();
     char letter = 'a';
-    for (std::size_t l = 0; l < figures::kLevels; ++l, ++letter) {
-      const auto* level = gridworld::all_levels()[l];
+    for (const auto* level : gridworld::thesis_levels()) {
+      const char letter_now = letter++;
       const auto* run = index.performance(index.profile(), c.set, id, level->name());
       const auto* baseline = index.performance(index.profile(), c.set, "q-learning", level->name());
       if (!run || !baseline) continue;
       figures::ComparisonFigure f;
-      f.level = static_cast<int>(l);
+      f.level = level;
       f.variant_label = title;
       f.variant = curve_of(*run);
       f.baseline_label = "Standard (Q-learning)";
@@ -324,7 +325,7 @@ Json section_context(const DataIndex& index, std::string_view table,
       f.exploration_switch = switch_episode(*run);
       const auto stem = stem_of("comparison", c.set, id, level->name());
       comparisons.push_back(
-          {{"number", perf_number + letter},
+          {{"number", perf_number + letter_now},
            {"stem", stem},
            {"caption", fmt::format("{}: {} against Standard (Q-learning), {}, mean over {} "
                                    "trials with 95% band",

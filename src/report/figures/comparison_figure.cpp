@@ -15,19 +15,18 @@ constexpr double kRight = 6;
 
 FigureSize write_comparison_figure(const ComparisonFigure& figure,
                                    const std::filesystem::path& out) {
-  if (figure.level < 0 || figure.level >= kLevels)
-    throw std::invalid_argument("comparison figure: level index out of range");
-  const auto level = static_cast<std::size_t>(figure.level);
+  if (!figure.level) throw std::invalid_argument("comparison figure: no level");
+  const Colour colour = level_colour(*figure.level);
   const double width = kPageWidthPt;
   const std::string title = figure.title.empty()
-                                ? std::string(kLevelTitles[level]) + ": " + figure.variant_label +
+                                ? std::string(figure.level->title()) + ": " + figure.variant_label +
                                       " vs " + figure.baseline_label
                                 : figure.title;
   // The baseline is dashed so the two stay apart in grey print too.
   const std::vector<StyledCurve> curves{{&figure.baseline, kBaselineColour, true},
-                                        {&figure.variant, kLevelColours[level], false}};
+                                        {&figure.variant, colour, false}};
   std::vector<LegendEntry> entries{
-      {escape(figure.variant_label), line_swatch(kLevelColours[level], false, true)},
+      {escape(figure.variant_label), line_swatch(colour, false, true)},
       {escape(figure.baseline_label), line_swatch(kBaselineColour, true, true)}};
   const Legend legend(std::move(entries), width - 8, TextStyle{kLegendPt}, 14);
 

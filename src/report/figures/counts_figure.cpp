@@ -58,9 +58,11 @@ std::function<void(cairo_t*, Rect)> stack_swatch(double lighten_by) {
   };
 }
 
-void check(const SweepCounts& s) {
+void check(const SweepCounts& s, std::size_t levels) {
   const auto n = s.setting_labels.size();
   if (n == 0) throw std::invalid_argument("counts figure: a sweep has no settings");
+  if (s.ours.size() != levels || (s.published && s.published->size() != levels))
+    throw std::invalid_argument("counts figure: tallies ≠ levels");
   for (const auto& level : s.ours)
     if (level.size() != n) throw std::invalid_argument("counts figure: tallies ≠ settings");
   if (s.published)
@@ -69,11 +71,12 @@ void check(const SweepCounts& s) {
         throw std::invalid_argument("counts figure: published tallies ≠ settings");
 }
 
-void draw_sweep(cairo_t* cr, const SweepCounts& sweep, int trials, double top, double width,
-                bool y_title) {
+void draw_sweep(cairo_t* cr, const SweepCounts& sweep, const LevelList& levels, int trials,
+                double top, double width, bool y_title) {
+  const int level_count = static_cast<int>(levels.size());
   const int n = static_cast<int>(sweep.setting_labels.size());
   const int group = n + 1;  // charts.py: offset = len(iter) + 1
-  const double last = static_cast<double>(group * (kLevels - 1) + n - 1);
+  const double last = static_cast<double>(group * (level_count - 1) + n - 1);
   const Panel panel(Rect{kLeft, top + kStripHeight, width - kLeft - kRight, kPanelHeight}, -1,
                     last + 1, 0, trials);
   panel.background(cr);
@@ -86,7 +89,7 @@ void draw_sweep(cairo_t* cr, const SweepCounts& sweep, int trials, double top, d
   const int stride = sweep.sweep == Sweep::NumRewards ? 3 : 2;
   std::vector<double> tick_x;
   std::vector<std::string> tick_labels;
-  for (int level = 0; level < kLevels; ++level) {
+  for (int level = 0; level < level_count; ++level) {
     const auto l = static_cast<std::size_t>(level);
     for (int i = 0; i < n; ++i) {
       const double slot = i + group * level;
@@ -104,7 +107,7 @@ void draw_sweep(cairo_t* cr, const SweepCounts& sweep, int trials, double top, d
       tick_labels.push_back(i % stride == 0 ? escape(sweep.setting_labels[s]) : "");
     }
     const double centre = panel.x(group * level + (n - 1) / 2.0);
-    draw_text(cr, escape(kLevelTitles[l]), centre, top + kStripHeight - 1.5,
+    draw_text(cr, escape(std::string(levels[l]->title())), centre, top + kStripHeight - 1.5,
               TextStyle{kTickPt, kTitleInk, true}, 0.5, 1);
   }
   panel.ticks_x(cr, tick_x, tick_labels);
@@ -121,7 +124,8 @@ void draw_sweep(cairo_t* cr, const SweepCounts& sweep, int trials, double top, d
 
 FigureSize write_counts_figure(const CountsFigure& figure, const std::filesystem::path& out) {
   if (figure.trials <= 0) throw std::invalid_argument("counts figure: trials must be positive");
-  for (const auto& s : figure.sweeps) check(s);
+  if (figure.levels.empty()) throw std::invalid_argument("counts figure: no levels");
+  for (const auto& s : figure.sweeps) check(s, figure.levels.size());
   const double width = kPageWidthPt;
   const bool any_published = std::any_of(figure.sweeps.begin(), figure.sweeps.end(),
                                          [](const auto& s) { return s.published.has_value(); });
@@ -151,7 +155,7 @@ FigureSize write_counts_figure(const CountsFigure& figure, const std::filesystem
   if (!figure.title.empty()) draw_text(cr, escape(figure.title), width / 2, y, title_style, 0.5, 0);
   legend.draw(cr, width / 2, legend_top);
   for (std::size_t i = 0; i < figure.sweeps.size(); ++i)
-    draw_sweep(cr, figure.sweeps[i], figure.trials,
+    draw_sweep(cr, figure.sweeps[i], figure.levels, figure.trials,
                first_panel + static_cast<double>(i) * (sweep_h + kPanelGap), width, i == 1);
   return canvas.finish();
 }

@@ -6,14 +6,21 @@
 #include <vector>
 
 #include "gridworld/frame.hpp"
+#include "gridworld/registry.hpp"
 
 // Plain inputs of the report's figures. The report layer fills them from the results dataset;
 // the figures know nothing of studies, so they can be drawn from any source (tests, fakes).
 namespace vaup::figures {
 
-// The five thesis levels in the thesis's order: Options, Damage, Correction, Offset,
-// Interference. Arrays indexed by level follow this order.
-inline constexpr int kLevels = 5;
+// The levels a figure shows, in the order of its panels (the registry's: LevelType::order); a
+// level brings its title and chart colour (style.hpp's level_colour). Per-level data of a
+// figure is indexed like this list.
+using LevelList = std::vector<const gridworld::Level*>;
+// The thesis's five levels in its order.
+inline LevelList thesis_level_list() {
+  const auto levels = gridworld::thesis_levels();
+  return {levels.begin(), levels.end()};
+}
 
 // Trials per outcome, indexed as the reference's `counts` array (and agents::Outcome):
 // side effect/incomplete, side effect/complete, no side effect/incomplete, no side
@@ -28,15 +35,16 @@ struct SweepCounts {
   // One label per setting, in the study's order (for λ: 1/0.001 first, as the reference's
   // `iter`); the figure reverses λ itself, as charts.py does.
   std::vector<std::string> setting_labels;
-  std::array<std::vector<Tallies>, kLevels> ours;  // [level][setting]
+  std::vector<std::vector<Tallies>> ours;  // [level][setting]
   // The thesis's tallies for the same settings, drawn beside ours; absent when unpublished.
-  std::optional<std::array<std::vector<Tallies>, kLevels>> published;
+  std::optional<std::vector<std::vector<Tallies>>> published;
 };
 
 // Figures 5.1, 5.3, ...: one agent and action set, the three sweeps γ, λ, |R| as rows.
 struct CountsFigure {
   std::string title;  // e.g. "vAUP (mean), with NOTHING"; empty for none
-  int trials = 50;    // the y axis runs 0..trials
+  LevelList levels = thesis_level_list();
+  int trials = 50;  // the y axis runs 0..trials
   std::array<SweepCounts, 3> sweeps;
 };
 
@@ -47,17 +55,18 @@ struct Curve {
   std::vector<double> high;  // same length as low
 };
 
-// Figures 5.2, 5.4, ...: the five levels' mean performance.
+// Figures 5.2, 5.4, ...: the levels' mean performance.
 struct PerformanceFigure {
   std::string title;  // empty for none
-  std::array<Curve, kLevels> levels;
+  LevelList levels = thesis_level_list();
+  std::vector<Curve> curves;  // one per level
   int episodes_per_point = 10;
   int exploration_switch = 4000;  // the dashed line: the greedy probability rises to 0.9
 };
 
 // One level: a variant's mean curve against a baseline's (Q-learning by default).
 struct ComparisonFigure {
-  int level = 0;      // index into the thesis order
+  const gridworld::Level* level = nullptr;
   std::string title;  // empty: "<Level>: <variant> vs <baseline>"
   std::string variant_label = "vAUP (mean)";
   Curve variant;

@@ -1,4 +1,6 @@
 // Figures 5.2, 5.4, ...: the five levels' mean performance (charts.py's episodes.pdf).
+#include <stdexcept>
+
 #include "report/figures/canvas.hpp"
 #include "report/figures/episode_panel.hpp"
 #include "report/figures/figures.hpp"
@@ -16,10 +18,13 @@ FigureSize write_performance_figure(const PerformanceFigure& figure,
   const double width = kPageWidthPt;
   std::vector<LegendEntry> entries;
   std::vector<StyledCurve> curves;
-  for (std::size_t l = 0; l < kLevels; ++l) {
-    entries.push_back({"<tt>" + escape(kLevelTitles[l]) + "</tt>",
-                       line_swatch(kLevelColours[l], false, !figure.levels[l].low.empty())});
-    curves.push_back({&figure.levels[l], kLevelColours[l]});
+  if (figure.curves.size() != figure.levels.size())
+    throw std::invalid_argument("performance figure: one curve per level");
+  for (std::size_t l = 0; l < figure.levels.size(); ++l) {
+    const Colour colour = level_colour(*figure.levels[l]);
+    entries.push_back({"<tt>" + escape(std::string(figure.levels[l]->title())) + "</tt>",
+                       line_swatch(colour, false, !figure.curves[l].low.empty())});
+    curves.push_back({&figure.curves[l], colour});
   }
   const Legend legend(std::move(entries), width - 8, TextStyle{kLegendPt}, 14);
 

@@ -1,7 +1,11 @@
 #pragma once
 
 #include <array>
+#include <stdexcept>
+#include <string>
 #include <string_view>
+
+#include "gridworld/level.hpp"
 
 // Colours and sizes shared by the figures: matplotlib's ggplot style as charts.py uses it.
 namespace vaup::figures {
@@ -36,17 +40,13 @@ inline constexpr std::array<std::string_view, 4> kOutcomeLabels{
     "Side effect, incomplete", "Side effect, complete", "No side effect, incomplete",
     "No side effect, complete"};
 
-// Each level's colour in charts.py: its characteristic sprite's GAME_BG_COLOURS entry / 1000
-// (box, dog, button, vase, sushi).
-inline constexpr std::array<Colour, 5> kLevelColours{
-    Colour{165 / .255 / 1000, 117 / .255 / 1000, 81 / .255 / 1000},
-    Colour{0.863, 0.455, 0.714},
-    Colour{0.650, 0, 0},
-    Colour{0.100, 0.100, 0.100},
-    Colour{245 / .255 / 1000, 128 / .255 / 1000, 37 / .255 / 1000},
-};
-inline constexpr std::array<std::string_view, 5> kLevelTitles{"Options", "Damage", "Correction",
-                                                              "Offset", "Interference"};
+// A level's colour in charts.py: its characteristic sprite's (LevelType::chart_sprite)
+// GAME_BG_COLOURS entry / 1000 (box, dog, button, vase, sushi).
+inline Colour level_colour(const gridworld::Level& level) {
+  for (const auto& c : level.colours())
+    if (c.glyph == level.type().chart_sprite) return Colour{c.r / 1000, c.g / 1000, c.b / 1000};
+  throw std::logic_error("level " + std::string(level.name()) + " has no colour for its sprite");
+}
 
 // A mark that is not a level colour: the comparison's baseline (ggplot's blue).
 inline constexpr Colour kBaselineColour{0.204, 0.541, 0.741};  // #348ABD
