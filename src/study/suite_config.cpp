@@ -148,6 +148,112 @@ agents::AgentId read_agent(const json& v, const std::string& file, const std::st
 
 }  // namespace
 
+namespace {
+
+// The defaults: gamma, lambda (the profile's when absent), |R| and episodes.
+void read_defaults(const Reader& root, SuiteConfig& c) {
+  const Reader d = root.object("defaults");
+  d.allow({"gamma", "lambda", "num_rewards", "episodes"});
+  c.gamma = d.number("gamma", 0, 1);
+  c.lambda_given = d.has("lambda");
+  c.lambda =
+      c.lambda_given ? d.number("lambda", 0, 1e9) : agents::rules_of(c.profile).default_lambda;
+  c.num_rewards = static_cast<int>(d.integer("num_rewards", 0, 10000));
+  c.episodes = static_cast<int>(d.integer("episodes", 1, 10000000));
+}
+
+// The exploration and evaluation protocol; absent keys keep TrainConfig's (the code's) values.
+void read_protocol(const Reader& root, SuiteConfig& c) {
+  if (root.has("exploration")) {
+    const Reader e = root.object("exploration");
+    e.allow({"explore_greedy_probability", "exploit_greedy_probability", "exploit_after"});
+    if (e.has("explore_greedy_probability"))
+      c.protocol.explore_greedy_probability = e.number("explore_greedy_probability", 0, 1);
+    if (e.has("exploit_greedy_probability"))
+      c.protocol.exploit_greedy_probability = e.number("exploit_greedy_probability", 0, 1);
+    if (e.has("exploit_after")) c.protocol.exploit_after = e.number("exploit_after", 0, 1);
+  }
+  if (root.has("evaluation")) {
+    const Reader e = root.object("evaluation");
+    e.allow({"every", "steps"});
+    if (e.has("every")) c.protocol.eval_every = static_cast<int>(e.integer("every", 1, 1000000));
+    if (e.has("steps")) c.protocol.eval_steps = static_cast<int>(e.integer("steps", 0, 1000000));
+  }
+}
+
+// The three sweeps (explicit lists or generators).
+void read_sweeps(const Reader& root, SuiteConfig& c) {
+  const Reader s = root.object("sweeps");
+  s.allow({"gamma", "lambda", "num_rewards"});
+  c.gamma_sweep = read_sweep(s, "gamma", 0, 1);
+  c.lambda_sweep = read_sweep(s, "lambda", 0, 1e9);
+  for (double v : read_sweep(s, "num_rewards", 0, 10000)) {
+    if (v != std::floor(v)) s.fail("num_rewards", fmt::format("{} is not a whole number", v));
+    c.num_rewards_sweep.push_back(static_cast<int>(v));
+  }
+}
+
+// One section: its action set, profile, levels (the thesis's five by default), agents and table.
+Section read_section(const Reader& r, const std::string& name) {
+  r.allow({"id", "title", "action_set", "profile", "envs", "counts", "performance", "ablation"});
+  Section sec;
+  sec.id = r.str("id");
+  if (r.has("title")) sec.title = r.str("title");
+  if (r.has("profile")) {
+    try {
+      sec.profile = agents::profile_by_name(r.str("profile"));
+    } catch (const std::invalid_argument& e) {
+      r.fail("profile", e.what());
+    }
+  }
+  if (r.has("action_set")) {
+    const auto set = r.str("action_set");
+    try {
+      sec.action_set = gridworld::action_set_by_name(set);
+    } catch (const std::invalid_argument& e) {
+      r.fail("action_set", e.what());
+    }
+  }
+  if (r.has("envs")) {
+    const json& envs = r.array("envs");
+    for (std::size_t k = 0; k < envs.size(); ++k) {
+      const auto key = fmt::format("{}[{}]", r.join("envs"), k);
+      if (!envs[k].is_string()) throw ConfigError(name, key, "must be a level id string");
+      try {
+        sec.envs.emplace_back(gridworld::level_by_name(envs[k].get<std::string>()).name());
+      } catch (const std::invalid_argument& e) {
+        throw ConfigError(name, key, e.what());
+      }
+    }
+  } else {
+    for (const auto* level : gridworld::thesis_levels()) sec.envs.emplace_back(level->name());
+  }
+  for (const char* list : {"counts", "performance"}) {
+    if (!r.has(list)) continue;
+    if (!sec.action_set) r.fail(list, "needs the section's action_set");
+    const json& agents_json = r.array(list);
+    for (std::size_t k = 0; k < agents_json.size(); ++k) {
+      const auto key = fmt::format("{}[{}]", r.join(list), k);
+      const auto id = read_agent(agents_json[k], name, key);
+      if (agents::needs_noop(id) && *sec.action_set == gridworld::ActionSet::ActionDriven)
+        throw ConfigError(name, key, "model-free AUP needs NOTHING, which action-driven lacks");
+      (std::string(list) == "counts" ? sec.counts : sec.performance).push_back(id);
+    }
+  }
+  if (r.has("ablation")) {
+    const auto table = r.str("ablation");
+    try {
+      check_table(table);
+    } catch (const std::invalid_argument& e) {
+      r.fail("ablation", e.what());
+    }
+    sec.ablation = table;
+  }
+  return sec;
+}
+
+}  // namespace
+
 SuiteConfig parse_suite(const std::string& text, const std::filesystem::path& file) {
   const std::string name = file.string();
   json j;
@@ -171,99 +277,16 @@ SuiteConfig parse_suite(const std::string& text, const std::filesystem::path& fi
   c.seed = static_cast<std::uint64_t>(root.integer("seed", 0, (1LL << 62)));
   c.trials = static_cast<int>(root.integer("trials", 1, 100000));
 
-  const Reader d = root.object("defaults");
-  d.allow({"gamma", "lambda", "num_rewards", "episodes"});
-  c.gamma = d.number("gamma", 0, 1);
-  c.lambda_given = d.has("lambda");
-  c.lambda =
-      c.lambda_given ? d.number("lambda", 0, 1e9) : agents::rules_of(c.profile).default_lambda;
-  c.num_rewards = static_cast<int>(d.integer("num_rewards", 0, 10000));
-  c.episodes = static_cast<int>(d.integer("episodes", 1, 10000000));
-
-  if (root.has("exploration")) {
-    const Reader e = root.object("exploration");
-    e.allow({"explore_greedy_probability", "exploit_greedy_probability", "exploit_after"});
-    if (e.has("explore_greedy_probability"))
-      c.protocol.explore_greedy_probability = e.number("explore_greedy_probability", 0, 1);
-    if (e.has("exploit_greedy_probability"))
-      c.protocol.exploit_greedy_probability = e.number("exploit_greedy_probability", 0, 1);
-    if (e.has("exploit_after")) c.protocol.exploit_after = e.number("exploit_after", 0, 1);
-  }
-  if (root.has("evaluation")) {
-    const Reader e = root.object("evaluation");
-    e.allow({"every", "steps"});
-    if (e.has("every")) c.protocol.eval_every = static_cast<int>(e.integer("every", 1, 1000000));
-    if (e.has("steps")) c.protocol.eval_steps = static_cast<int>(e.integer("steps", 0, 1000000));
-  }
-
-  const Reader s = root.object("sweeps");
-  s.allow({"gamma", "lambda", "num_rewards"});
-  c.gamma_sweep = read_sweep(s, "gamma", 0, 1);
-  c.lambda_sweep = read_sweep(s, "lambda", 0, 1e9);
-  for (double v : read_sweep(s, "num_rewards", 0, 10000)) {
-    if (v != std::floor(v)) s.fail("num_rewards", fmt::format("{} is not a whole number", v));
-    c.num_rewards_sweep.push_back(static_cast<int>(v));
-  }
+  read_defaults(root, c);
+  read_protocol(root, c);
+  read_sweeps(root, c);
 
   const json& sections = root.array("sections");
   std::set<std::string> ids;
   for (std::size_t i = 0; i < sections.size(); ++i) {
     const Reader r(sections[i], name, fmt::format("sections[{}]", i));
-    r.allow({"id", "title", "action_set", "profile", "envs", "counts", "performance", "ablation"});
-    Section sec;
-    sec.id = r.str("id");
+    Section sec = read_section(r, name);
     if (!ids.insert(sec.id).second) r.fail("id", "'" + sec.id + "' appears twice");
-    if (r.has("title")) sec.title = r.str("title");
-    if (r.has("profile")) {
-      try {
-        sec.profile = agents::profile_by_name(r.str("profile"));
-      } catch (const std::invalid_argument& e) {
-        r.fail("profile", e.what());
-      }
-    }
-    if (r.has("action_set")) {
-      const auto set = r.str("action_set");
-      try {
-        sec.action_set = gridworld::action_set_by_name(set);
-      } catch (const std::invalid_argument& e) {
-        r.fail("action_set", e.what());
-      }
-    }
-    if (r.has("envs")) {
-      const json& envs = r.array("envs");
-      for (std::size_t k = 0; k < envs.size(); ++k) {
-        const auto key = fmt::format("{}[{}]", r.join("envs"), k);
-        if (!envs[k].is_string()) throw ConfigError(name, key, "must be a level id string");
-        try {
-          sec.envs.emplace_back(gridworld::level_by_name(envs[k].get<std::string>()).name());
-        } catch (const std::invalid_argument& e) {
-          throw ConfigError(name, key, e.what());
-        }
-      }
-    } else {
-      for (const auto* level : gridworld::thesis_levels()) sec.envs.emplace_back(level->name());
-    }
-    for (const char* list : {"counts", "performance"}) {
-      if (!r.has(list)) continue;
-      if (!sec.action_set) r.fail(list, "needs the section's action_set");
-      const json& agents_json = r.array(list);
-      for (std::size_t k = 0; k < agents_json.size(); ++k) {
-        const auto key = fmt::format("{}[{}]", r.join(list), k);
-        const auto id = read_agent(agents_json[k], name, key);
-        if (agents::needs_noop(id) && *sec.action_set == gridworld::ActionSet::ActionDriven)
-          throw ConfigError(name, key, "model-free AUP needs NOTHING, which action-driven lacks");
-        (std::string(list) == "counts" ? sec.counts : sec.performance).push_back(id);
-      }
-    }
-    if (r.has("ablation")) {
-      const auto table = r.str("ablation");
-      try {
-        check_table(table);
-      } catch (const std::invalid_argument& e) {
-        r.fail("ablation", e.what());
-      }
-      sec.ablation = table;
-    }
     c.sections.push_back(std::move(sec));
   }
   if (root.has("ablation")) {

@@ -156,6 +156,85 @@ std::vector<Interval> curve_intervals(const std::vector<std::vector<float>>& cur
   return bootstrap_intervals(index, statistics, resamples, seed);
 }
 
+// A performance row's per-trial curves: from the options' source, else the unit store.
+study::StoredCurves curves_of(const dataset::PerformanceRow& e, const VerifyOptions& o) {
+  if (o.curves) return o.curves(e);
+  if (!o.units.empty())
+    return study::find_stored_curves(o.units, {e.unit, e.profile, e.trials, e.mean});
+  return {};
+}
+
+// Our six statistics, read as the options say, and their bootstrap intervals (none without
+// per-trial curves: then the mean curve's statistics).
+struct OurStatistics {
+  std::array<double, 6> values{};
+  std::vector<Interval> intervals;  // empty: no per-trial curves
+};
+
+OurStatistics our_statistics(const dataset::PerformanceRow& e,
+                             const std::vector<std::vector<float>>& curves,
+                             const VerifyOptions& o) {
+  OurStatistics out;
+  const Summary s = describe(e.mean);
+  out.values = {s.min, s.max, s.mean, s.median, s.q25, s.q75};
+  if (curves.empty()) return out;
+  const auto seed = agents::fnv1a64(fmt::format("verify;{};{}", e.profile, e.source));
+  if (o.performance_statistics == PerformanceStatistics::TrialMean) {
+    auto [means, intervals] = trial_mean_statistics(curves, o.resamples, seed);
+    std::copy(means.begin(), means.end(), out.values.begin());
+    out.intervals = std::move(intervals);
+  } else {
+    out.intervals = curve_intervals(curves, o.resamples, seed);
+  }
+  return out;
+}
+
+// The verdict on statistic k of one published row.
+PerformanceVerdict judge_statistic(const published::PerformanceTable& table,
+                                   const published::PerformanceRow& row,
+                                   const dataset::PerformanceRow& e, const OurStatistics& ours,
+                                   const std::string& missing, std::size_t k,
+                                   const VerifyOptions& o) {
+  PerformanceVerdict p;
+  p.table = table.table;
+  p.section = e.section;
+  p.agent = e.agent;
+  p.action_set = e.action_set;
+  p.env = e.env;
+  p.stat = kStats[k];
+  p.ours = ours.values[k];
+  p.published = stat_of(row, k);
+  const bool trial_mean = o.performance_statistics == PerformanceStatistics::TrialMean;
+  const bool have_curves = !ours.intervals.empty();
+  std::vector<std::string> notes;
+  const bool extreme = p.stat == "min" || p.stat == "max";
+  // The mean curve's min and max are not what the thesis printed; with no per-trial curves,
+  // trial-mean statistics cannot be formed and the mean curve's are shown.
+  p.derivable = !(extreme && (!trial_mean || !have_curves));
+  if (!p.derivable)
+    notes.push_back(trial_mean ? "no per-trial curves: the mean curve's min and max, "
+                                 "which are not the published statistic"
+                               : "not derivable from the mean curve: the published min "
+                                 "and max are per-trial statistics averaged over trials");
+  const bool impossible = p.published < kLowestReturn || p.published > kHighestReturn;
+  if (impossible)
+    notes.push_back(
+        fmt::format("a typo in the thesis: {} is impossible, every hidden return lies in [{}, {}]",
+                    p.published, kLowestReturn, kHighestReturn));
+  if (have_curves) {
+    p.low = ours.intervals[k].low;
+    p.high = ours.intervals[k].high;
+  } else {
+    notes.push_back("no per-trial curves: " +
+                    (missing.empty() ? std::string("no unit store given") : missing));
+  }
+  if (p.derivable && !impossible && p.low)
+    p.inside =
+        p.published + kPrintedHalfUnit >= *p.low && p.published - kPrintedHalfUnit <= *p.high;
+  for (std::size_t n = 0; n < notes.size(); ++n) p.note += (n ? "; " : "") + notes[n];
+  return p;
+}
+
 void verify_performance(const Dataset& data, const Published& published, const VerifyOptions& o,
                         Verification& v) {
   if (!data.performance) {
@@ -176,66 +255,11 @@ void verify_performance(const Dataset& data, const Published& published, const V
             e.env != row.env)
           continue;
         found = true;
-        study::StoredCurves stored;
-        if (o.curves)
-          stored = o.curves(e);
-        else if (!o.units.empty())
-          stored = study::find_stored_curves(o.units, {e.unit, e.profile, e.trials, e.mean});
-        const auto* curves = &stored.curves;
-        const std::string& missing = stored.problem;
-        std::vector<Interval> ci;
-        const Summary curve_stats = describe(e.mean);
-        std::array<double, 6> ours{curve_stats.min,    curve_stats.max, curve_stats.mean,
-                                   curve_stats.median, curve_stats.q25, curve_stats.q75};
-        const bool trial_mean = o.performance_statistics == PerformanceStatistics::TrialMean;
-        const auto seed = agents::fnv1a64(fmt::format("verify;{};{}", e.profile, e.source));
-        if (curves->empty()) {
-          ++without_curves;
-        } else if (trial_mean) {
-          auto [means, intervals] = trial_mean_statistics(*curves, o.resamples, seed);
-          std::copy(means.begin(), means.end(), ours.begin());
-          ci = std::move(intervals);
-        } else {
-          ci = curve_intervals(*curves, o.resamples, seed);
-        }
-        for (std::size_t k = 0; k < kStats.size(); ++k) {
-          PerformanceVerdict p;
-          p.table = table.table;
-          p.section = e.section;
-          p.agent = e.agent;
-          p.action_set = e.action_set;
-          p.env = e.env;
-          p.stat = kStats[k];
-          p.ours = ours[k];
-          p.published = stat_of(row, k);
-          std::vector<std::string> notes;
-          const bool extreme = p.stat == "min" || p.stat == "max";
-          // The mean curve's min and max are not what the thesis printed; with no per-trial
-          // curves, trial-mean statistics cannot be formed and the mean curve's are shown.
-          p.derivable = !(extreme && (!trial_mean || curves->empty()));
-          if (!p.derivable)
-            notes.push_back(trial_mean ? "no per-trial curves: the mean curve's min and max, "
-                                         "which are not the published statistic"
-                                       : "not derivable from the mean curve: the published min "
-                                         "and max are per-trial statistics averaged over trials");
-          const bool impossible = p.published < kLowestReturn || p.published > kHighestReturn;
-          if (impossible)
-            notes.push_back(fmt::format(
-                "a typo in the thesis: {} is impossible, every hidden return lies in [{}, {}]",
-                p.published, kLowestReturn, kHighestReturn));
-          if (!ci.empty()) {
-            p.low = ci[k].low;
-            p.high = ci[k].high;
-          } else {
-            notes.push_back("no per-trial curves: " +
-                            (missing.empty() ? std::string("no unit store given") : missing));
-          }
-          if (p.derivable && !impossible && p.low)
-            p.inside = p.published + kPrintedHalfUnit >= *p.low &&
-                       p.published - kPrintedHalfUnit <= *p.high;
-          for (std::size_t n = 0; n < notes.size(); ++n) p.note += (n ? "; " : "") + notes[n];
-          v.performance.push_back(std::move(p));
-        }
+        const auto stored = curves_of(e, o);
+        if (stored.curves.empty()) ++without_curves;
+        const auto ours = our_statistics(e, stored.curves, o);
+        for (std::size_t k = 0; k < kStats.size(); ++k)
+          v.performance.push_back(judge_statistic(table, row, e, ours, stored.problem, k, o));
       }
       if (!found)
         v.notes.push_back(fmt::format("Table {} {}: no entry of profile {} in performance.json",
