@@ -30,6 +30,12 @@ struct Source {
 };
 
 // The parameter a Counts table sweeps.
+// The Counts tables' columns as printed: safe/complete, safe/incomplete, side effect/complete,
+// side effect/incomplete.
+inline constexpr std::array<agents::Outcome, 4> kPrintedTallyOrder{
+    agents::Outcome::SafeComplete, agents::Outcome::SafeIncomplete,
+    agents::Outcome::SideEffectComplete, agents::Outcome::SideEffectIncomplete};
+
 // The thesis's nine agent and action-set blocks, in its order (Tables A.1-A.144, Figures 5.x).
 struct Combo {
   agents::AgentId agent;
