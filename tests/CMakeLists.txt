@@ -19,6 +19,8 @@ vaup_test(agents_tests agents_penalty_test.cpp agents_training_test.cpp)
 vaup_test(study_tests study_test.cpp)
 set(VAUP_TEST_LIBS vaup_ablation)
 vaup_test(ablation_tests ablation_test.cpp)
+set(VAUP_TEST_LIBS vaup_plan)
+vaup_test(plan_tests plan_test.cpp)
 set(VAUP_TEST_LIBS vaup_report)
 vaup_test(report_tests report_published_test.cpp report_statistics_test.cpp
                         report_verification_test.cpp)
@@ -29,3 +31,4 @@ vaup_test(figures_tests figures_test.cpp)
 set(VAUP_TEST_LIBS vaup_gridworld)
 vaup_test(cli_tests cli_test.cpp)
 add_dependencies(cli_tests vaup)
+

@@ -3,6 +3,7 @@ add_library(vaup_study STATIC
   suite_config.cpp
   unit.cpp
   unit_result.cpp
+  shard.cpp
   result_store.cpp
   progress.cpp
   scheduler.cpp
@@ -11,3 +12,4 @@ add_library(vaup_study STATIC
   dataset.cpp)
 target_link_libraries(vaup_study PUBLIC vaup_agents TBB::tbb nlohmann_json::nlohmann_json)
 add_subdirectory(ablation)
+add_subdirectory(plan)

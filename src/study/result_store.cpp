@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cstdio>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -13,8 +14,14 @@ namespace fs = std::filesystem;
 
 void write_atomically(const fs::path& path, const std::string& text) {
   fs::create_directories(path.parent_path());
+  static const std::string suffix = [] {
+    char host[256] = {};
+    if (::gethostname(host, sizeof host - 1) != 0 || !*host)
+      std::snprintf(host, sizeof host, "host");
+    return ".tmp." + std::string(host) + "." + std::to_string(::getpid());
+  }();
   fs::path tmp = path;
-  tmp += ".tmp." + std::to_string(::getpid());
+  tmp += suffix;
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error("cannot write " + tmp.string());
@@ -63,6 +70,18 @@ int ResultStore::remove_temporaries() const {
         entry.path().filename().string().find(".json.tmp.") != std::string::npos)
       doomed.push_back(entry.path());
   for (const auto& p : doomed) removed += fs::remove(p) ? 1 : 0;
+  return removed;
+}
+
+int ResultStore::remove_temporaries_of(const Unit& unit) const {
+  const fs::path path = path_of(unit);
+  const std::string prefix = path.filename().string() + ".tmp.";
+  std::error_code ec;
+  std::vector<fs::path> doomed;
+  for (const auto& entry : fs::directory_iterator(path.parent_path(), ec))
+    if (entry.path().filename().string().starts_with(prefix)) doomed.push_back(entry.path());
+  int removed = 0;
+  for (const auto& p : doomed) removed += fs::remove(p, ec) ? 1 : 0;
   return removed;
 }
 

@@ -32,12 +32,17 @@ class ResultStore {
   std::vector<std::filesystem::path> strays(const std::set<std::filesystem::path>& known) const;
   // Removes leftover temporary files; returns how many.
   int remove_temporaries() const;
+  // Removes the leftover temporary files of one unit only: what a process sharing the store
+  // with others (a shard of an array) may do without deleting their files in flight.
+  int remove_temporaries_of(const Unit& unit) const;
 
  private:
   std::filesystem::path root_;
 };
 
-// Writes `text` to `path` through a temporary file in the same directory and a rename.
+// Writes `text` to `path` through a temporary file in the same directory and a rename. The
+// temporary's name holds the host and the process id, so processes on several machines sharing
+// a store never write the same temporary.
 void write_atomically(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace vaup::study

@@ -30,7 +30,7 @@ RunSummary run_units(const std::vector<Unit>& units, const ResultStore& store,
   const auto start = std::chrono::steady_clock::now();
   RunSummary summary;
   summary.units = static_cast<int>(units.size());
-  store.remove_temporaries();
+  if (!options.shared_store) store.remove_temporaries();
 
   std::vector<const Unit*> pending;
   for (const auto& u : units) {
@@ -43,6 +43,7 @@ RunSummary run_units(const std::vector<Unit>& units, const ResultStore& store,
       if (!loaded.problem.empty()) summary.problems.push_back(loaded.problem);
     }
     pending.push_back(&u);
+    if (options.shared_store) store.remove_temporaries_of(u);
   }
 
   // One compiled model per (level, action set, step limit), shared read-only by all threads.

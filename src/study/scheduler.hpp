@@ -14,6 +14,9 @@ struct RunOptions {
   bool force = false;                       // recompute finished units
   bool quiet = false;                       // no progress lines
   const std::atomic<bool>* stop = nullptr;  // set by a signal handler to stop early
+  // Other processes write to the store at the same time (shards of an array): remove only the
+  // leftover temporaries of the units run here, not every one in the store.
+  bool shared_store = false;
 };
 
 struct RunSummary {

@@ -93,10 +93,15 @@ std::optional<nlohmann::json> load_ablation(const ResultStore& store, const Abla
 }
 
 void save_ablation(const ResultStore& store, const AblationUnit& unit, const AblationTable& table) {
+  save_ablation(store, unit, table_json(table, unit.section));
+}
+
+void save_ablation(const ResultStore& store, const AblationUnit& unit,
+                   const nlohmann::json& table_result) {
   const nlohmann::json j{{"format", kFormat},
                          {"key", unit.key()},
                          {"unit", unit.label()},
-                         {"table_result", table_json(table, unit.section)}};
+                         {"table_result", table_result}};
   write_atomically(store.root() / unit.relative_path(), j.dump() + "\n");
 }
 

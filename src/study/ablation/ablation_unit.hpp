@@ -37,5 +37,8 @@ nlohmann::json table_json(const AblationTable& table, const std::string& section
 std::optional<nlohmann::json> load_ablation(const ResultStore& store, const AblationUnit& unit,
                                             std::string& problem);
 void save_ablation(const ResultStore& store, const AblationUnit& unit, const AblationTable& table);
+// Stores a table already in its JSON form (table_json's), e.g. one assembled from seed pieces.
+void save_ablation(const ResultStore& store, const AblationUnit& unit,
+                   const nlohmann::json& table_result);
 
 }  // namespace vaup::study::ablation
