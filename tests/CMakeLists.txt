@@ -31,4 +31,6 @@ vaup_test(figures_tests figures_test.cpp)
 set(VAUP_TEST_LIBS vaup_gridworld)
 vaup_test(cli_tests cli_test.cpp)
 add_dependencies(cli_tests vaup)
+vaup_test(plan_cli_tests plan_cli_test.cpp)
+add_dependencies(plan_cli_tests vaup)
 

@@ -1,6 +1,6 @@
 # One file per command; every cli/*.cpp belongs to the executable.
 file(GLOB VAUP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(vaup ${VAUP_CLI_SOURCES})
-target_link_libraries(vaup PRIVATE vaup_study vaup_report vaup_ablation CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(vaup PRIVATE vaup_study vaup_report vaup_ablation vaup_plan CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 # The binary lands in build/src/ where the Makefile, the tests and the README expect it.
 set_target_properties(vaup PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/src)

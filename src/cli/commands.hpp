@@ -14,5 +14,7 @@ void add_ablate_command(CLI::App& app);
 void add_run_commands(CLI::App& app);  // run, status
 void add_report_command(CLI::App& app);
 void add_verify_command(CLI::App& app);
+void add_plan_command(CLI::App& app);   // plan
+void add_slurm_command(CLI::App& app);  // slurm submit
 
 }  // namespace vaup::cli

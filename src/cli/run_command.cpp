@@ -1,6 +1,7 @@
 #include <fmt/core.h>
 
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -12,9 +13,11 @@
 #include "agents/random.hpp"
 #include "cli/commands.hpp"
 #include "cli/usage_error.hpp"
+#include "study/ablation/ablation_seeds.hpp"
 #include "study/ablation/ablation_unit.hpp"
 #include "study/config_error.hpp"
 #include "study/dataset.hpp"
+#include "study/plan/plan.hpp"
 #include "study/scheduler.hpp"
 
 namespace vaup::cli {
@@ -35,6 +38,8 @@ struct RunArgs {
   int jobs = 0;
   bool force = false;
   bool quiet = false;
+  std::string shard;  // "K/N": run only shard K of N (implies no dataset)
+  bool no_dataset = false;
 };
 
 std::vector<study::SuiteConfig> load_suites(const std::vector<std::string>& files) {
@@ -124,6 +129,11 @@ int run_ablation_tables(const std::vector<study::ablation::AblationUnit>& tables
   for (const auto& t : tables) {
     std::string problem;
     if (!args.force && study::ablation::load_ablation(store, t, problem)) continue;
+    // Seeds computed by the shards of an array: the missing ones, then the table from them.
+    if (!args.force && study::ablation::complete_from_pieces(store, t, args.jobs)) {
+      ++run;
+      continue;
+    }
     if (!problem.empty()) fmt::print(stderr, "vaup: recomputed {}\n", problem);
     if (g_stop.load())
       throw CommandExit(130, "interrupted before " + t.label() + "; run again to resume");
@@ -155,6 +165,46 @@ int write_ablation_dataset(const std::vector<study::SuiteConfig>& suites,
   return static_cast<int>(tables.size());
 }
 
+// One task of an array: its shard's units and ablation seeds, into a store other tasks fill too.
+// No dataset: a later `vaup run` (everything cached) writes it.
+void run_shard(const std::vector<study::Unit>& units,
+               const std::vector<study::ablation::AblationUnit>& tables,
+               const study::ResultStore& store, const RunArgs& args) {
+  study::Shard shard;
+  try {
+    shard = study::parse_shard(args.shard);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(fmt::format("--shard {}", e.what()));
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const auto plan = study::make_plan(units, tables, shard.count);
+  const auto mine = plan.shard_units(shard.index);
+  auto options = study::RunOptions{args.jobs, args.force, args.quiet, &g_stop};
+  options.shared_store = true;
+  const auto summary = study::run_units(mine, store, options);
+  for (const auto& p : summary.problems) fmt::print(stderr, "vaup: recomputed {}\n", p);
+  if (summary.interrupted)
+    throw CommandExit(130, fmt::format("interrupted: shard {}/{}: {} of {} units done; run it "
+                                       "again to resume",
+                                       shard.index, shard.count, summary.cached + summary.computed,
+                                       summary.units));
+  int seeds_run = 0;
+  const auto pieces = plan.shard_pieces(shard.index);
+  for (const auto& p : pieces) {
+    if (g_stop.load())
+      throw CommandExit(130, fmt::format("interrupted: shard {}/{} before {} seed {}", shard.index,
+                                         shard.count, p.label(), p.seed));
+    seeds_run += study::ablation::run_piece(store, p, args.jobs, args.force) ? 1 : 0;
+  }
+  if (!args.quiet)
+    fmt::print(
+        "shard {}/{}: {} units ({} cached, {} computed, {} trials), {} ablation seeds ({} "
+        "computed) in {:.1f} s\n",
+        shard.index, shard.count, summary.units, summary.cached, summary.computed, summary.trials,
+        pieces.size(), seeds_run,
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+
 void add_suite_options(CLI::App* cmd, RunArgs& a) {
   cmd->add_option("--config", a.configs, "Suite config(s) (default experiments/thesis.json)");
   cmd->add_option("--results", a.results, "Unit result store (default report/data/units)");
@@ -174,6 +224,9 @@ void add_run_commands(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   run->add_flag("--force", args->force, "Recompute finished units");
   run->add_flag("--quiet", args->quiet, "No progress lines");
+  run->add_option("--shard", args->shard,
+                  "K/N: only shard K (0-based) of N, cost-balanced; writes units, no dataset");
+  run->add_flag("--no-dataset", args->no_dataset, "Run units only; do not write the dataset");
   run->callback([args] {
     const auto suites = load_suites(args->configs);
     study::UnitFilter filter;
@@ -198,6 +251,7 @@ void add_run_commands(CLI::App& app) {
     const study::ResultStore store(args->results);
     std::signal(SIGINT, request_stop);
     std::signal(SIGTERM, request_stop);
+    if (!args->shard.empty()) return run_shard(units, tables, store, *args);
     const auto summary =
         study::run_units(units, store, {args->jobs, args->force, args->quiet, &g_stop});
     for (const auto& p : summary.problems) fmt::print(stderr, "vaup: recomputed {}\n", p);
@@ -211,6 +265,7 @@ void add_run_commands(CLI::App& app) {
                  summary.cached, summary.computed, summary.trials, summary.seconds);
     const int tables_run = run_ablation_tables(tables, store, *args);
     const bool computed_now = summary.computed > 0 || tables_run > 0;
+    if (args->no_dataset) return;
     // The dataset covers whole suites, so it is written only when every unit is there.
     bool complete = true;
     for (const auto& s : suites) {
@@ -271,13 +326,20 @@ void add_run_commands(CLI::App& app) {
     for (const auto& s : suites)
       for (const auto& t : study::ablation::plan_ablation_units(s)) {
         known.insert(t.relative_path());
+        for (const auto& p : study::ablation::seed_pieces(t)) known.insert(p.relative_path());
         std::string problem;
         const bool done = study::ablation::load_ablation(store, t, problem).has_value();
         fmt::print("{:<32} {:>6} {:>8} {:>9}\n", t.section + " ablation " + t.table, done ? 1 : 0,
                    done || !problem.empty() ? 0 : 1, problem.empty() ? 0 : 1);
+        if (const int seeds = done ? 0 : study::ablation::stored_pieces(store, t); seeds > 0)
+          fmt::print("{:<32} {} of {} seeds done by shards\n", "", seeds, t.seeds);
         if (!problem.empty()) fmt::print("unusable: {}\n", problem);
       }
-    const auto strays = store.strays(known);
+    auto strays = store.strays(known);
+    // `vaup slurm submit` keeps its scripts and logs in the store's slurm/ directory.
+    std::erase_if(strays, [&](const std::filesystem::path& p) {
+      return *std::filesystem::relative(p, store.root()).begin() == "slurm";
+    });
     if (!strays.empty())
       fmt::print(
           "{} stale file(s) in {} from other configs or engine versions (not used), e.g. {}\n",

@@ -1,0 +1,111 @@
+#include <fmt/core.h>
+
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.hpp"
+#include "cli/suite_selection.hpp"
+#include "cli/usage_error.hpp"
+#include "study/plan/plan.hpp"
+
+namespace vaup::cli {
+
+namespace {
+
+struct PlanArgs {
+  std::vector<std::string> configs{"experiments/thesis.json"};
+  std::string results = "report/data/units";
+  std::string only;
+  std::string section;
+  int shards = 1;
+  bool json = false;
+};
+
+std::string_view kind_name(study::WorkItem::Kind k) {
+  return k == study::WorkItem::Kind::Unit ? "unit" : "ablation-seed";
+}
+
+}  // namespace
+
+void add_plan_command(CLI::App& app) {
+  auto args = std::make_shared<PlanArgs>();
+  auto* cmd = app.add_subcommand(
+      "plan", "The units and ablation seeds a run would compute: key, label, cost, stored");
+  cmd->add_option("--config", args->configs, "Suite config(s) (default experiments/thesis.json)");
+  cmd->add_option("--results", args->results, "Unit result store (default report/data/units)");
+  cmd->add_option("--only", args->only, "counts, performance or ablation")
+      ->check(CLI::IsMember({"counts", "performance", "ablation"}));
+  cmd->add_option("--section", args->section, "Only this section, e.g. 5.2");
+  cmd->add_option("--shards", args->shards, "Split into N shards as `vaup run --shard K/N` does")
+      ->check(CLI::Range(1, 1000000));
+  cmd->add_flag("--json", args->json, "Print the plan as JSON");
+  cmd->callback([args] {
+    const auto suites = load_suite_files(args->configs);
+    auto work = select_work(suites, args->only, args->section);
+    const auto plan = study::make_plan(std::move(work.units), std::move(work.tables), args->shards);
+    const study::ResultStore store(args->results);
+
+    struct Total {
+      int items = 0, stored = 0;
+      double cost = 0, missing_cost = 0;
+    };
+    Total all;
+    std::vector<Total> per_shard(static_cast<std::size_t>(plan.shards));
+    nlohmann::json items = nlohmann::json::array();
+    for (const auto& item : plan.items) {
+      const bool stored = study::is_stored(plan, item, store);
+      for (Total* t : {&all, &per_shard[static_cast<std::size_t>(item.shard)]}) {
+        ++t->items;
+        t->stored += stored ? 1 : 0;
+        t->cost += item.cost;
+        t->missing_cost += stored ? 0 : item.cost;
+      }
+      if (args->json)
+        items.push_back({{"kind", kind_name(item.kind)},
+                         {"key", item.key},
+                         {"label", item.label},
+                         {"path", item.path.string()},
+                         {"cost", item.cost},
+                         {"stored", stored},
+                         {"shard", item.shard}});
+      else
+        fmt::print("{:>4} {:<6} {:>12.0f} {} {}\n", item.shard, stored ? "stored" : "to-run",
+                   item.cost, item.key, item.label);
+    }
+    auto total_json = [](const Total& t) {
+      return nlohmann::json{{"items", t.items},
+                            {"stored", t.stored},
+                            {"cost", t.cost},
+                            {"missing_cost", t.missing_cost}};
+    };
+    if (args->json) {
+      nlohmann::json shards = nlohmann::json::array();
+      for (std::size_t k = 0; k < per_shard.size(); ++k) {
+        auto j = total_json(per_shard[k]);
+        j["shard"] = k;
+        shards.push_back(std::move(j));
+      }
+      const nlohmann::json out{{"configs", args->configs},   {"store", args->results},
+                               {"cost_unit", "trial-steps"}, {"items", items},
+                               {"total", total_json(all)},   {"shards", shards}};
+      fmt::print("{}\n", out.dump(1));
+      return;
+    }
+    fmt::print(
+        "{} items ({} units, {} ablation seeds): {} stored, {} to run; cost {:.4g} "
+        "trial-steps, {:.4g} to run\n",
+        all.items, plan.units.size(), plan.pieces.size(), all.stored, all.items - all.stored,
+        all.cost, all.missing_cost);
+    if (plan.shards > 1) {
+      double most = 0;
+      for (const auto& t : per_shard) most = std::max(most, t.cost);
+      for (std::size_t k = 0; k < per_shard.size(); ++k)
+        fmt::print("shard {}: {} items, cost {:.4g} ({:.4g} to run)\n", k, per_shard[k].items,
+                   per_shard[k].cost, per_shard[k].missing_cost);
+      fmt::print("largest shard {:.4g} = {:.3f} x the mean\n", most,
+                 all.cost > 0 ? most * plan.shards / all.cost : 0.0);
+    }
+  });
+}
+
+}  // namespace vaup::cli

@@ -1,0 +1,243 @@
+#include <fmt/core.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/suite_selection.hpp"
+#include "cli/usage_error.hpp"
+#include "study/plan/plan.hpp"
+#include "study/result_store.hpp"
+
+namespace vaup::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct SlurmArgs {
+  std::vector<std::string> configs{"experiments/thesis.json"};
+  int tasks = 0;
+  int max_running = 0;  // 0: as many as the cluster gives
+  std::string partition;
+  std::string time;
+  int cpus = 1;
+  std::string store = "report/data/units";
+  std::string data = "report/data";
+  std::string job_name;
+  bool report = false;
+  std::string report_out = "report";
+  bool dry_run = false;
+  bool wait = false;
+};
+
+// A word for the shell, whatever it holds.
+std::string quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string config_args(const SlurmArgs& a) {
+  std::string out;
+  for (const auto& c : a.configs) out += " --config " + quote(c);
+  return out;
+}
+
+std::string header(const SlurmArgs& a, const std::string& name, const fs::path& logs,
+                   const std::string& log_pattern) {
+  std::string h = "#!/bin/bash\n";
+  h += fmt::format("#SBATCH --job-name={}\n", name);
+  h += fmt::format("#SBATCH --cpus-per-task={}\n", a.cpus);
+  if (!a.time.empty()) h += fmt::format("#SBATCH --time={}\n", a.time);
+  if (!a.partition.empty()) h += fmt::format("#SBATCH --partition={}\n", a.partition);
+  h += fmt::format("#SBATCH --output={}\n", (logs / log_pattern).string());
+  return h;
+}
+
+// Each task runs its shard into the shared store. The shard count is written out rather than
+// taken from $SLURM_ARRAY_TASK_COUNT, so resubmitting some tasks only (sbatch --array=3,5)
+// still splits the plan the same way.
+std::string array_script(const SlurmArgs& a, const std::string& vaup, const fs::path& cwd,
+                         const std::string& name, const fs::path& logs) {
+  std::string s = header(a, name, logs, name + "-%A_%a.out");
+  s += fmt::format("#SBATCH --array=0-{}{}\n", a.tasks - 1,
+                   a.max_running > 0 ? fmt::format("%{}", a.max_running) : "");
+  s += "# Written by `vaup slurm submit`: task K runs shard K of the plan (`vaup plan --shards\n"
+       "# N`) into the shared store and writes no dataset; finished units stay when a task is\n"
+       "# killed, and a resubmission computes only what is missing.\n";
+  s += "set -euo pipefail\n";
+  s += fmt::format("cd {}\n", quote(cwd.string()));
+  s += fmt::format(
+      "exec {} run{} --results {} --shard \"${{SLURM_ARRAY_TASK_ID}}/{}\" --no-dataset "
+      "--jobs \"${{SLURM_CPUS_PER_TASK:-{}}}\"\n",
+      quote(vaup), config_args(a), quote(a.store), a.tasks, a.cpus);
+  return s;
+}
+
+// After every task succeeded: the dataset from the store (all cached), and the report.
+std::string dataset_script(const SlurmArgs& a, const std::string& vaup, const fs::path& cwd,
+                           const std::string& name, const fs::path& logs) {
+  std::string s = header(a, name + "-dataset", logs, name + "-dataset-%j.out");
+  s += "# Written by `vaup slurm submit`: runs once the array has succeeded.\n";
+  s += "set -euo pipefail\n";
+  s += fmt::format("cd {}\n", quote(cwd.string()));
+  s += fmt::format("{} run{} --results {} --data {} --jobs \"${{SLURM_CPUS_PER_TASK:-{}}}\"\n",
+                   quote(vaup), config_args(a), quote(a.store), quote(a.data), a.cpus);
+  if (a.report) {
+    s += fmt::format("{} verify --data {} --results {} --write --min-agreement 0\n", quote(vaup),
+                     quote(a.data), quote(a.store));
+    s += fmt::format("{} report --data {} --out {}\n", quote(vaup), quote(a.data),
+                     quote(a.report_out));
+  }
+  return s;
+}
+
+// Runs a shell command; returns its standard output, throws with it on failure.
+std::string run_captured(const std::string& command) {
+  std::string out;
+  FILE* p = popen((command + " 2>&1").c_str(), "r");
+  if (!p) throw std::runtime_error("cannot run " + command);
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, p)) out += buf;
+  const int status = pclose(p);
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  if (status != 0) {
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+    std::string line = out;  // one line: sbatch's own lines joined
+    for (auto& c : line)
+      if (c == '\n') c = ';';
+    throw CommandExit(code == 0 ? 1 : code, fmt::format("`{}` failed: {}", command, line));
+  }
+  return out;
+}
+
+// `sbatch --parsable` prints "jobid" or "jobid;cluster".
+std::string job_id(const std::string& parsable) {
+  const auto line = parsable.substr(parsable.find_last_of('\n') + 1);
+  return line.substr(0, line.find(';'));
+}
+
+}  // namespace
+
+void add_slurm_command(CLI::App& app) {
+  auto* slurm = app.add_subcommand("slurm", "Run a suite as a Slurm job array");
+  slurm->require_subcommand(1);
+  auto args = std::make_shared<SlurmArgs>();
+  auto* submit = slurm->add_subcommand(
+      "submit", "Submit the suite's shards as an array, then a job writing the dataset");
+  submit->add_option("--config", args->configs,
+                     "Suite config(s) (default experiments/thesis.json)");
+  submit->add_option("--tasks", args->tasks, "Array tasks = shards")
+      ->required()
+      ->check(CLI::Range(1, 1000000));
+  submit
+      ->add_option("--max-running", args->max_running,
+                   "At most this many tasks at once (sbatch --array=...%M)")
+      ->check(CLI::Range(1, 1000000));
+  submit->add_option("--partition", args->partition, "Slurm partition (default: the cluster's)");
+  submit->add_option("--time", args->time, "Time limit per task, e.g. 00:30:00");
+  submit->add_option("--cpus-per-task", args->cpus, "Threads per task (default 1)")
+      ->check(CLI::Range(1, 1000000));
+  submit->add_option("--store", args->store,
+                     "Unit store on a filesystem all nodes share (default report/data/units)");
+  submit->add_option("--data", args->data, "Where the dataset goes (default report/data)");
+  submit->add_option("--job-name", args->job_name, "Job name (default vaup-<suite names>)");
+  submit->add_flag("--report", args->report, "The dependent job also renders the report");
+  submit->add_option("--report-out", args->report_out, "With --report: its --out (report)");
+  submit->add_flag("--dry-run", args->dry_run, "Print the scripts; submit nothing");
+  submit->add_flag("--wait", args->wait, "Return when the dataset job has ended, with its code");
+  submit->callback([args] {
+    const auto suites = load_suite_files(args->configs);
+    auto work = select_work(suites, "", "");
+    const auto plan = study::make_plan(std::move(work.units), std::move(work.tables), args->tasks);
+    std::string name = args->job_name;
+    if (name.empty()) {
+      name = "vaup";
+      for (const auto& s : suites) name += "-" + s.name;
+    }
+    for (char c : name)
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.')
+        throw UsageError(fmt::format("--job-name {}: use letters, digits, '-', '_', '.'", name));
+    std::error_code ec;
+    const fs::path vaup = fs::read_symlink("/proc/self/exe", ec);
+    if (ec) throw std::runtime_error("cannot find the vaup binary: " + ec.message());
+    const fs::path cwd = fs::current_path();
+    const fs::path dir = fs::absolute(args->store) / "slurm";
+    const fs::path logs = dir / "logs";
+    const auto array = array_script(*args, vaup.string(), cwd, name, logs);
+    const auto dataset = dataset_script(*args, vaup.string(), cwd, name, logs);
+
+    const auto costs = plan.shard_costs();
+    double most = 0, total = 0;
+    for (double c : costs) {
+      most = std::max(most, c);
+      total += c;
+    }
+    const auto summary = fmt::format(
+        "{} items ({} units, {} ablation seeds) in {} shards; largest shard {:.4g} trial-steps "
+        "({:.3f} x the mean; `vaup plan --shards {}` lists them)",
+        plan.items.size(), plan.units.size(), plan.pieces.size(), args->tasks, most,
+        total > 0 ? most * args->tasks / total : 0.0, args->tasks);
+    const fs::path array_file = dir / (name + "-array.sh");
+    const fs::path dataset_file = dir / (name + "-dataset.sh");
+    if (args->dry_run) {
+      fmt::print(
+          "# {}\n# would run: sbatch --parsable {}\n#            sbatch --parsable "
+          "--dependency=afterok:<array job> --kill-on-invalid-dep=yes {}\n# {}\n{}\n# {}\n{}",
+          summary, quote(array_file.string()), quote(dataset_file.string()), array_file.string(),
+          array, dataset_file.string(), dataset);
+      return;
+    }
+    if (std::system("command -v sbatch >/dev/null 2>&1") != 0)
+      throw CommandExit(1,
+                        "sbatch is not on PATH: submit from a Slurm login node, or use "
+                        "--dry-run to see the scripts");
+    fs::create_directories(logs, ec);
+    if (ec)
+      throw CommandExit(1, fmt::format("--store {}: cannot create {}: {}", args->store,
+                                       logs.string(), ec.message()));
+    study::write_atomically(array_file, array);
+    study::write_atomically(dataset_file, dataset);
+    fmt::print("{}\n", summary);
+    const auto array_id = job_id(run_captured("sbatch --parsable " + quote(array_file.string())));
+    fmt::print("submitted array job {} ({} tasks): {}\n", array_id, args->tasks,
+               array_file.string());
+    std::fflush(stdout);
+    const std::string dependent =
+        fmt::format("sbatch --parsable --dependency=afterok:{} --kill-on-invalid-dep=yes{} {}",
+                    array_id, args->wait ? " --wait" : "", quote(dataset_file.string()));
+    if (!args->wait) {
+      const auto id = job_id(run_captured(dependent));
+      fmt::print("submitted dataset job {} (runs when array job {} has succeeded): {}\n", id,
+                 array_id, dataset_file.string());
+      fmt::print("logs in {}; `vaup status` shows what is done\n", logs.string());
+      return;
+    }
+    // sbatch --wait prints the job id at once and exits when the job has ended.
+    FILE* p = popen((dependent + " 2>&1").c_str(), "r");
+    if (!p) throw std::runtime_error("cannot run " + dependent);
+    char buf[512];
+    for (bool first = true; std::fgets(buf, sizeof buf, p); first = false) {
+      std::string line = buf;
+      while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
+      if (first)
+        fmt::print("submitted dataset job {} (runs when array job {} has succeeded); waiting\n",
+                   job_id(line), array_id);
+      else
+        fmt::print("{}\n", line);
+      std::fflush(stdout);
+    }
+    const int status = pclose(p);
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+    if (code != 0)
+      throw CommandExit(code, fmt::format("the dataset job did not succeed (sbatch --wait exit "
+                                          "{}); logs in {}; `vaup status` shows what is done",
+                                          code, logs.string()));
+    fmt::print("dataset written to {}\n", args->data);
+  });
+}
+
+}  // namespace vaup::cli
