@@ -8,13 +8,18 @@ BUILD_PACKAGES := g++ cmake ninja-build pkg-config libfmt-dev nlohmann-json3-dev
 # Only `make report` needs TeX (report.pdf); `make test` stays light.
 REPORT_PACKAGES := latexmk texlive-latex-base texlive-latex-recommended texlive-fonts-recommended \
   texlive-latex-extra
+# The Slurm test (ctest label slurm) brings up a one-node cluster from these (tools/slurm-cluster).
+SLURM_PACKAGES := slurmctld slurmd slurm-client munge
 
-.PHONY: all deps build test report verify bench clean format
+.PHONY: all deps slurm-deps build test report verify bench clean format
 
 all: build
 
 deps:
 	@tools/install-packages $(BUILD_PACKAGES)
+
+slurm-deps:
+	@tools/install-packages $(SLURM_PACKAGES)
 
 $(BUILD)/build.ninja: CMakeLists.txt | deps
 	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
@@ -22,7 +27,7 @@ $(BUILD)/build.ninja: CMakeLists.txt | deps
 build: deps $(BUILD)/build.ninja
 	cmake --build $(BUILD) -j $(JOBS)
 
-test: build
+test: build slurm-deps
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 report: build

@@ -34,3 +34,10 @@ add_dependencies(cli_tests vaup)
 vaup_test(plan_cli_tests plan_cli_test.cpp)
 add_dependencies(plan_cli_tests vaup)
 
+# A real single-node Slurm (tools/slurm-cluster, as root): quick.json as an 8-task array equals a
+# local run byte for byte, and a cancelled array resubmitted loses nothing. It runs its array
+# tasks on both cores, so ctest gives it both.
+add_test(NAME slurm_array_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:vaup>)
+set_tests_properties(slurm_array_test PROPERTIES LABELS slurm PROCESSORS 2 TIMEOUT 900)
