@@ -122,13 +122,14 @@ BOOST_AUTO_TEST_CASE(slurm_dry_run_prints_the_array_and_its_dependent_job) {
   const Dir d;
   const auto r = run_vaup(fmt::format(
       "slurm submit {} --tasks 4 --cpus-per-task 2 --time 00:05:00 --partition short --store {} "
-      "--dry-run",
+      "--setup 'module load gcc/12' --dry-run",
       d.suite(), (d.root / "units").string()));
   BOOST_TEST_REQUIRE(r.status == 0);
   for (const char* want :
        {"#SBATCH --array=0-3\n", "#SBATCH --cpus-per-task=2\n", "#SBATCH --time=00:05:00\n",
         "#SBATCH --partition=short\n", "--shard \"${SLURM_ARRAY_TASK_ID}/4\" --no-dataset",
-        "--dependency=afterok:", "#SBATCH --job-name=vaup-shardy-dataset\n"}) {
+        "--dependency=afterok:", "#SBATCH --job-name=vaup-shardy-dataset\n",
+        "\nmodule load gcc/12\nset -euo pipefail\n"}) {
     BOOST_TEST_INFO(want);
     BOOST_TEST(r.out.find(want) != std::string::npos);
   }

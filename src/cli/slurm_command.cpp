@@ -27,6 +27,7 @@ struct SlurmArgs {
   std::string store = "report/data/units";
   std::string data = "report/data";
   std::string job_name;
+  std::vector<std::string> setup;  // site lines run before vaup, e.g. "module load gcc/12"
   bool report = false;
   std::string report_out = "report";
   bool dry_run = false;
@@ -57,6 +58,15 @@ std::string header(const SlurmArgs& a, const std::string& name, const fs::path& 
   return h;
 }
 
+// The site's lines (module load ...) first: such scripts are often not safe under `set -u`.
+std::string prelude(const SlurmArgs& a, const fs::path& cwd) {
+  std::string s;
+  for (const auto& line : a.setup) s += line + "\n";
+  s += "set -euo pipefail\n";
+  s += fmt::format("cd {}\n", quote(cwd.string()));
+  return s;
+}
+
 // Each task runs its shard into the shared store. The shard count is written out rather than
 // taken from $SLURM_ARRAY_TASK_COUNT, so resubmitting some tasks only (sbatch --array=3,5)
 // still splits the plan the same way.
@@ -68,8 +78,7 @@ std::string array_script(const SlurmArgs& a, const std::string& vaup, const fs::
   s += "# Written by `vaup slurm submit`: task K runs shard K of the plan (`vaup plan --shards\n"
        "# N`) into the shared store and writes no dataset; finished units stay when a task is\n"
        "# killed, and a resubmission computes only what is missing.\n";
-  s += "set -euo pipefail\n";
-  s += fmt::format("cd {}\n", quote(cwd.string()));
+  s += prelude(a, cwd);
   s += fmt::format(
       "exec {} run{} --results {} --shard \"${{SLURM_ARRAY_TASK_ID}}/{}\" --no-dataset "
       "--jobs \"${{SLURM_CPUS_PER_TASK:-{}}}\"\n",
@@ -82,8 +91,7 @@ std::string dataset_script(const SlurmArgs& a, const std::string& vaup, const fs
                            const std::string& name, const fs::path& logs) {
   std::string s = header(a, name + "-dataset", logs, name + "-dataset-%j.out");
   s += "# Written by `vaup slurm submit`: runs once the array has succeeded.\n";
-  s += "set -euo pipefail\n";
-  s += fmt::format("cd {}\n", quote(cwd.string()));
+  s += prelude(a, cwd);
   s += fmt::format("{} run{} --results {} --data {} --jobs \"${{SLURM_CPUS_PER_TASK:-{}}}\"\n",
                    quote(vaup), config_args(a), quote(a.store), quote(a.data), a.cpus);
   if (a.report) {
@@ -145,6 +153,8 @@ void add_slurm_command(CLI::App& app) {
                      "Unit store on a filesystem all nodes share (default report/data/units)");
   submit->add_option("--data", args->data, "Where the dataset goes (default report/data)");
   submit->add_option("--job-name", args->job_name, "Job name (default vaup-<suite names>)");
+  submit->add_option("--setup", args->setup,
+                     "A line each script runs before vaup, e.g. 'module load gcc' (repeatable)");
   submit->add_flag("--report", args->report, "The dependent job also renders the report");
   submit->add_option("--report-out", args->report_out, "With --report: its --out (report)");
   submit->add_flag("--dry-run", args->dry_run, "Print the scripts; submit nothing");
