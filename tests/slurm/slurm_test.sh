@@ -90,21 +90,24 @@ echo "$out"
 job=$(echo "$out" | sed -n 's/^submitted array job \([0-9]*\) .*/\1/p')
 [ -n "$job" ] || fail "no array job id in the submit output"
 total=$(to_run kill/units)
-for _ in $(seq 600); do  # until the first task has stored its units (at most 60 s)
+deadline=$((SECONDS + 60))
+while :; do  # until the first task has stored units (at most 60 s)
   left=$(to_run kill/units)
   [ "$left" -lt "$total" ] && break
+  [ "$SECONDS" -lt "$deadline" ] || fail "no unit stored within 60 s of submitting"
   sleep 0.1
 done
-[ "$left" -lt "$total" ] || fail "no unit stored within 60 s"
 sleep 0.3  # a task is running: it is killed while it runs, the ones after it never start
 scancel "$job"
-for _ in $(seq 300); do  # the array and its dependent job are gone (at most 30 s)
-  [ -z "$(squeue -h -o %i 2>/dev/null)" ] && break
+deadline=$((SECONDS + 30))
+while [ -n "$(squeue -h -o %i 2>/dev/null)" ]; do  # the array and its dependent job gone
+  [ "$SECONDS" -lt "$deadline" ] || fail "jobs still queued 30 s after scancel: $(squeue -h)"
   sleep 0.1
 done
-[ -z "$(squeue -h -o %i)" ] || fail "jobs still queued 30 s after scancel: $(squeue -h)"
 left=$(to_run kill/units)
-log "cancelled array job $job: $((total - left)) of $total items stored, $left missing"
+killed=$(grep -l "CANCELLED\|interrupted" kill/units/slurm/logs/*-"${job}"_*.out 2>/dev/null | wc -l)
+log "cancelled array job $job: $((total - left)) of $total items stored, $left missing;" \
+  "$killed task(s) stopped while running"
 [ "$left" -gt 0 ] || fail "the array finished before it was cancelled: nothing to resubmit"
 [ ! -e kill/data/counts.json ] || fail "a cancelled array must not write the dataset"
 "$vaup" status --config "$config" --results kill/units | tail -n 4
