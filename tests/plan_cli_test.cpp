@@ -111,6 +111,13 @@ BOOST_AUTO_TEST_CASE(shards_then_one_run_give_the_local_runs_dataset) {
     BOOST_TEST(!read(d.root / "data" / f).empty());
     BOOST_TEST(read(d.root / "data" / f) == read(d.root / "local-data" / f));
   }
+  // Shards over a store a whole run filled compute nothing (ablation seeds of stored tables too).
+  for (int k = 0; k < 3; ++k) {
+    const auto r = run_vaup(
+        fmt::format("run {} --results {} --shard {}/3", d.suite(), (d.root / "local").string(), k));
+    BOOST_TEST(r.out.find(" 0 computed, 0 trials)") != std::string::npos);
+    BOOST_TEST(r.out.find("seeds (0 computed)") != std::string::npos);
+  }
   // --no-dataset on a whole run: units only.
   const auto nodata = run_vaup(fmt::format("run {} --results {} --data {} --no-dataset --quiet",
                                            d.suite(), store, (d.root / "nodata").string()));

@@ -189,19 +189,24 @@ void run_shard(const std::vector<study::Unit>& units,
                                        shard.index, shard.count, summary.cached + summary.computed,
                                        summary.units));
   int seeds_run = 0;
-  const auto pieces = plan.shard_pieces(shard.index);
-  for (const auto& p : pieces) {
+  std::size_t pieces = 0;
+  for (const auto& item : plan.items) {
+    if (item.shard != shard.index || item.kind != study::WorkItem::Kind::AblationSeed) continue;
+    ++pieces;
+    // A seed whose whole table is stored already (run locally before) is not needed.
+    if (!args.force && study::is_stored(plan, item, store)) continue;
     if (g_stop.load())
-      throw CommandExit(130, fmt::format("interrupted: shard {}/{} before {} seed {}", shard.index,
-                                         shard.count, p.label(), p.seed));
-    seeds_run += study::ablation::run_piece(store, p, args.jobs, args.force) ? 1 : 0;
+      throw CommandExit(130, fmt::format("interrupted: shard {}/{} before {}", shard.index,
+                                         shard.count, item.label));
+    seeds_run +=
+        study::ablation::run_piece(store, plan.pieces[item.index], args.jobs, true) ? 1 : 0;
   }
   if (!args.quiet)
     fmt::print(
         "shard {}/{}: {} units ({} cached, {} computed, {} trials), {} ablation seeds ({} "
         "computed) in {:.1f} s\n",
         shard.index, shard.count, summary.units, summary.cached, summary.computed, summary.trials,
-        pieces.size(), seeds_run,
+        pieces, seeds_run,
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
 
