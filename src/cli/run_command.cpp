@@ -1,7 +1,6 @@
 #include <fmt/core.h>
 
 #include <atomic>
-#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -12,12 +11,12 @@
 
 #include "agents/random.hpp"
 #include "cli/commands.hpp"
+#include "cli/shard_run.hpp"
 #include "cli/usage_error.hpp"
 #include "study/ablation/ablation_seeds.hpp"
 #include "study/ablation/ablation_unit.hpp"
 #include "study/config_error.hpp"
 #include "study/dataset.hpp"
-#include "study/plan/plan.hpp"
 #include "study/scheduler.hpp"
 
 namespace vaup::cli {
@@ -165,51 +164,6 @@ int write_ablation_dataset(const std::vector<study::SuiteConfig>& suites,
   return static_cast<int>(tables.size());
 }
 
-// One task of an array: its shard's units and ablation seeds, into a store other tasks fill too.
-// No dataset: a later `vaup run` (everything cached) writes it.
-void run_shard(const std::vector<study::Unit>& units,
-               const std::vector<study::ablation::AblationUnit>& tables,
-               const study::ResultStore& store, const RunArgs& args) {
-  study::Shard shard;
-  try {
-    shard = study::parse_shard(args.shard);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(fmt::format("--shard {}", e.what()));
-  }
-  const auto start = std::chrono::steady_clock::now();
-  const auto plan = study::make_plan(units, tables, shard.count);
-  const auto mine = plan.shard_units(shard.index);
-  auto options = study::RunOptions{args.jobs, args.force, args.quiet, &g_stop};
-  options.shared_store = true;
-  const auto summary = study::run_units(mine, store, options);
-  for (const auto& p : summary.problems) fmt::print(stderr, "vaup: recomputed {}\n", p);
-  if (summary.interrupted)
-    throw CommandExit(130, fmt::format("interrupted: shard {}/{}: {} of {} units done; run it "
-                                       "again to resume",
-                                       shard.index, shard.count, summary.cached + summary.computed,
-                                       summary.units));
-  int seeds_run = 0;
-  std::size_t pieces = 0;
-  for (const auto& item : plan.items) {
-    if (item.shard != shard.index || item.kind != study::WorkItem::Kind::AblationSeed) continue;
-    ++pieces;
-    // A seed whose whole table is stored already (run locally before) is not needed.
-    if (!args.force && study::is_stored(plan, item, store)) continue;
-    if (g_stop.load())
-      throw CommandExit(130, fmt::format("interrupted: shard {}/{} before {}", shard.index,
-                                         shard.count, item.label));
-    seeds_run +=
-        study::ablation::run_piece(store, plan.pieces[item.index], args.jobs, true) ? 1 : 0;
-  }
-  if (!args.quiet)
-    fmt::print(
-        "shard {}/{}: {} units ({} cached, {} computed, {} trials), {} ablation seeds ({} "
-        "computed) in {:.1f} s\n",
-        shard.index, shard.count, summary.units, summary.cached, summary.computed, summary.trials,
-        pieces, seeds_run,
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-}
-
 void add_suite_options(CLI::App* cmd, RunArgs& a) {
   cmd->add_option("--config", a.configs, "Suite config(s) (default experiments/thesis.json)");
   cmd->add_option("--results", a.results, "Unit result store (default report/data/units)");
@@ -256,7 +210,9 @@ void add_run_commands(CLI::App& app) {
     const study::ResultStore store(args->results);
     std::signal(SIGINT, request_stop);
     std::signal(SIGTERM, request_stop);
-    if (!args->shard.empty()) return run_shard(units, tables, store, *args);
+    if (!args->shard.empty())
+      return run_shard(args->shard, units, tables, store,
+                       {args->jobs, args->force, args->quiet, &g_stop});
     const auto summary =
         study::run_units(units, store, {args->jobs, args->force, args->quiet, &g_stop});
     for (const auto& p : summary.problems) fmt::print(stderr, "vaup: recomputed {}\n", p);
