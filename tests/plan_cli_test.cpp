@@ -31,8 +31,12 @@ Run run_vaup(const std::string& args) {
   std::array<char, 4096> buf{};
   while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
   const int raw = pclose(pipe);
-  std::ifstream in(err_path);
-  std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string err;
+  {
+    std::ifstream in(err_path);
+    err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  fs::remove(err_path);
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out, err};
 }
 
