@@ -25,6 +25,8 @@ set(VAUP_TEST_LIBS vaup_published)
 vaup_test(published_tests published_test.cpp)
 set(VAUP_TEST_LIBS vaup_verify)
 vaup_test(verify_tests verify_statistics_test.cpp verify_verification_test.cpp)
+set(VAUP_TEST_LIBS vaup_plan)
+vaup_test(plan_tests plan_test.cpp)
 set(VAUP_TEST_LIBS vaup_report)
 vaup_test(report_render_tests report_render_test.cpp)
 set(VAUP_TEST_LIBS vaup_figures)
@@ -33,3 +35,13 @@ set(VAUP_TEST_LIBS vaup_gridworld)
 vaup_test(cli_tests cli_test.cpp)
 add_dependencies(cli_tests vaup)
 add_test(NAME layers_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh)
+vaup_test(plan_cli_tests plan_cli_test.cpp)
+add_dependencies(plan_cli_tests vaup)
+
+# A real single-node Slurm (tools/slurm-cluster, as root): quick.json as an 8-task array equals a
+# local run byte for byte, and a cancelled array resubmitted loses nothing. It runs its array
+# tasks on both cores, so ctest gives it both.
+add_test(NAME slurm_array_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:vaup>)
+set_tests_properties(slurm_array_test PROPERTIES LABELS slurm PROCESSORS 2 TIMEOUT 900)

@@ -10,8 +10,10 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/shard_run.hpp"
 #include "cli/usage_error.hpp"
 #include "dataset/collect.hpp"
+#include "study/ablation/ablation_seeds.hpp"
 #include "study/ablation/ablation_unit.hpp"
 #include "study/config_error.hpp"
 #include "study/scheduler.hpp"
@@ -34,6 +36,8 @@ struct RunArgs {
   int jobs = 0;
   bool force = false;
   bool quiet = false;
+  std::string shard;  // "K/N": run only shard K of N (implies no dataset)
+  bool no_dataset = false;
 };
 
 std::vector<study::SuiteConfig> load_suites(const std::vector<std::string>& files) {
@@ -63,6 +67,11 @@ int run_ablation_tables(const std::vector<study::ablation::AblationUnit>& tables
   for (const auto& t : tables) {
     std::string problem;
     if (!args.force && study::ablation::load_ablation(store, t, problem)) continue;
+    // Seeds computed by the shards of an array: the missing ones, then the table from them.
+    if (!args.force && study::ablation::complete_from_pieces(store, t, args.jobs)) {
+      ++run;
+      continue;
+    }
     if (!problem.empty()) fmt::print(stderr, "vaup: recomputed {}\n", problem);
     if (g_stop.load())
       throw CommandExit(130, "interrupted before " + t.label() + "; run again to resume");
@@ -97,6 +106,9 @@ void add_run_commands(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   run->add_flag("--force", args->force, "Recompute finished units");
   run->add_flag("--quiet", args->quiet, "No progress lines");
+  run->add_option("--shard", args->shard,
+                  "K/N: only shard K (0-based) of N, cost-balanced; writes units, no dataset");
+  run->add_flag("--no-dataset", args->no_dataset, "Run units only; do not write the dataset");
   run->callback([args] {
     const auto suites = load_suites(args->configs);
     study::UnitFilter filter;
@@ -121,6 +133,9 @@ void add_run_commands(CLI::App& app) {
     const study::ResultStore store(args->results);
     std::signal(SIGINT, request_stop);
     std::signal(SIGTERM, request_stop);
+    if (!args->shard.empty())
+      return run_shard(args->shard, units, tables, store,
+                       {args->jobs, args->force, args->quiet, &g_stop});
     const auto summary =
         study::run_units(units, store, {args->jobs, args->force, args->quiet, &g_stop});
     for (const auto& p : summary.problems) fmt::print(stderr, "vaup: recomputed {}\n", p);
@@ -134,6 +149,7 @@ void add_run_commands(CLI::App& app) {
                  summary.cached, summary.computed, summary.trials, summary.seconds);
     const int tables_run = run_ablation_tables(tables, store, *args);
     const bool computed_now = summary.computed > 0 || tables_run > 0;
+    if (args->no_dataset) return;
     // The dataset covers whole suites, so it is written only when every unit is there.
     bool complete = true;
     for (const auto& s : suites) {
@@ -192,13 +208,20 @@ void add_run_commands(CLI::App& app) {
     for (const auto& s : suites)
       for (const auto& t : study::ablation::plan_ablation_units(s)) {
         known.insert(t.relative_path());
+        for (const auto& p : study::ablation::seed_pieces(t)) known.insert(p.relative_path());
         std::string problem;
         const bool done = study::ablation::load_ablation(store, t, problem).has_value();
         fmt::print("{:<32} {:>6} {:>8} {:>9}\n", t.section + " ablation " + t.table, done ? 1 : 0,
                    done || !problem.empty() ? 0 : 1, problem.empty() ? 0 : 1);
+        if (const int seeds = done ? 0 : study::ablation::stored_pieces(store, t); seeds > 0)
+          fmt::print("{:<32} {} of {} seeds done by shards\n", "", seeds, t.seeds);
         if (!problem.empty()) fmt::print("unusable: {}\n", problem);
       }
-    const auto strays = store.strays(known);
+    auto strays = store.strays(known);
+    // `vaup slurm submit` keeps its scripts and logs in the store's slurm/ directory.
+    std::erase_if(strays, [&](const std::filesystem::path& p) {
+      return *std::filesystem::relative(p, store.root()).begin() == "slurm";
+    });
     if (!strays.empty())
       fmt::print(
           "{} stale file(s) in {} from other configs or engine versions (not used), e.g. {}\n",
