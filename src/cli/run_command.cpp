@@ -11,6 +11,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/shard_run.hpp"
+#include "cli/suite_selection.hpp"
 #include "cli/usage_error.hpp"
 #include "dataset/collect.hpp"
 #include "study/ablation/ablation_seeds.hpp"
@@ -39,25 +40,6 @@ struct RunArgs {
   std::string shard;  // "K/N": run only shard K of N (implies no dataset)
   bool no_dataset = false;
 };
-
-std::vector<study::SuiteConfig> load_suites(const std::vector<std::string>& files) {
-  std::vector<study::SuiteConfig> suites;
-  std::set<std::string> sections;
-  for (const auto& f : files) {
-    try {
-      suites.push_back(study::load_suite(f));
-    } catch (const study::ConfigError& e) {
-      throw UsageError(e.what());
-    }
-    for (const auto& s : suites.back().sections)
-      if (!sections.insert(s.id).second)
-        throw UsageError(
-            fmt::format("{}: key 'sections': section '{}' is already defined by "
-                        "another config",
-                        f, s.id));
-  }
-  return suites;
-}
 
 // Ablation tables run one after another, each on all cores; a stop request is honoured between
 // tables (one takes seconds).
@@ -110,26 +92,8 @@ void add_run_commands(CLI::App& app) {
                   "K/N: only shard K (0-based) of N, cost-balanced; writes units, no dataset");
   run->add_flag("--no-dataset", args->no_dataset, "Run units only; do not write the dataset");
   run->callback([args] {
-    const auto suites = load_suites(args->configs);
-    study::UnitFilter filter;
-    if (!args->only.empty())
-      filter.only =
-          args->only == "counts" ? study::StudyKind::Counts : study::StudyKind::Performance;
-    if (!args->section.empty()) filter.section = args->section;
-    std::vector<study::Unit> units;
-    std::vector<study::ablation::AblationUnit> tables;
-    for (const auto& s : suites) {
-      if (args->only != "ablation") {
-        auto u = study::plan_units(s, filter);
-        units.insert(units.end(), std::make_move_iterator(u.begin()),
-                     std::make_move_iterator(u.end()));
-      }
-      if (args->only.empty() || args->only == "ablation")
-        for (auto& t : study::ablation::plan_ablation_units(s, filter.section)) tables.push_back(t);
-    }
-    if (units.empty() && tables.empty() && filter.section)
-      throw UsageError(fmt::format("--section {}: no such section with units in the config(s)",
-                                   *filter.section));
+    const auto suites = load_suite_files(args->configs);
+    auto [units, tables] = select_work(suites, args->only, args->section);
     const study::ResultStore store(args->results);
     std::signal(SIGINT, request_stop);
     std::signal(SIGTERM, request_stop);
@@ -174,7 +138,7 @@ void add_run_commands(CLI::App& app) {
   auto* status = app.add_subcommand("status", "Which units are done, missing or stale");
   add_suite_options(status, *sargs);
   status->callback([sargs] {
-    const auto suites = load_suites(sargs->configs);
+    const auto suites = load_suite_files(sargs->configs);
     const study::ResultStore store(sargs->results);
     std::vector<study::Unit> all;
     std::map<std::string, std::array<int, 3>> rows;  // done, missing, unusable
