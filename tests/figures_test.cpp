@@ -210,53 +210,48 @@ BOOST_AUTO_TEST_SUITE(figures_smoke)
 BOOST_AUTO_TEST_CASE(counts_figure_with_published_tallies) {
   const auto f = fake_counts(true);
   check_figure(
-      "counts", [&](const fs::path& p) { return figures::write_counts_figure(f, p); }, 12);
+      "counts", [&](const fs::path& p) { return figures::draw(f, p); }, 12);
 }
 
 BOOST_AUTO_TEST_CASE(counts_figure_without_published_tallies) {
   const auto f = fake_counts(false);
-  check_figure("counts_ours",
-               [&](const fs::path& p) { return figures::write_counts_figure(f, p); });
+  check_figure("counts_ours", [&](const fs::path& p) { return figures::draw(f, p); });
 }
 
 BOOST_AUTO_TEST_CASE(performance_figure) {
   const auto f = fake_performance();
   check_figure(
-      "performance", [&](const fs::path& p) { return figures::write_performance_figure(f, p); },
-      10);
+      "performance", [&](const fs::path& p) { return figures::draw(f, p); }, 10);
 }
 
 BOOST_AUTO_TEST_CASE(comparison_figure) {
   const auto f = fake_comparison();
-  check_figure("comparison",
-               [&](const fs::path& p) { return figures::write_comparison_figure(f, p); });
+  check_figure("comparison", [&](const fs::path& p) { return figures::draw(f, p); });
 }
 
 BOOST_AUTO_TEST_CASE(levels_figure) {
   const auto f = fake_levels();
   check_figure(
-      "levels", [&](const fs::path& p) { return figures::write_levels_figure(f, p); }, 10);
+      "levels", [&](const fs::path& p) { return figures::draw(f, p); }, 10);
 }
 
 BOOST_AUTO_TEST_CASE(last_frames_figure) {
   const auto f = fake_last_frames();
-  check_figure("last_frames",
-               [&](const fs::path& p) { return figures::write_last_frames_figure(f, p); });
+  check_figure("last_frames", [&](const fs::path& p) { return figures::draw(f, p); });
 }
 
 BOOST_AUTO_TEST_CASE(heat_map_of_135_tables) {
   const auto m = fake_heat_map();
   check_figure(
-      "heat_map", [&](const fs::path& p) { return figures::write_heat_map(m, p); }, 20);
+      "heat_map", [&](const fs::path& p) { return figures::draw(m, p); }, 20);
 }
 
 BOOST_AUTO_TEST_CASE(unknown_extension_and_bad_data_are_refused) {
   const auto dir = output_dir();
-  BOOST_CHECK_THROW(figures::write_performance_figure(fake_performance(), dir / "x.svg"),
-                    std::invalid_argument);
+  BOOST_CHECK_THROW(figures::draw(fake_performance(), dir / "x.svg"), std::invalid_argument);
   auto counts = fake_counts(false);
   counts.sweeps[1].ours[2].pop_back();
-  BOOST_CHECK_THROW(figures::write_counts_figure(counts, dir / "x.png"), std::invalid_argument);
+  BOOST_CHECK_THROW(figures::draw(counts, dir / "x.png"), std::invalid_argument);
   BOOST_TEST(!fs::exists(dir / "x.png"));
 }
 

@@ -1,15 +1,5 @@
-add_library(vaup_figures STATIC
-  canvas.cpp
-  text.cpp
-  panel.cpp
-  legend.cpp
-  episode_panel.cpp
-  frame_grid.cpp
-  counts_figure.cpp
-  performance_figure.cpp
-  comparison_figure.cpp
-  levels_figure.cpp
-  last_frames_figure.cpp
-  heat_map.cpp)
+# One file per kind of figure and per drawing concern; every figures/*.cpp is part of the library.
+file(GLOB VAUP_FIGURE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(vaup_figures STATIC ${VAUP_FIGURE_SOURCES})
 target_link_libraries(vaup_figures PUBLIC vaup_gridworld PkgConfig::CAIRO PkgConfig::PANGOCAIRO
                                           fmt::fmt)

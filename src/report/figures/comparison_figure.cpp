@@ -13,8 +13,7 @@ constexpr double kPanelHeight = 118;
 constexpr double kRight = 6;
 }  // namespace
 
-FigureSize write_comparison_figure(const ComparisonFigure& figure,
-                                   const std::filesystem::path& out) {
+FigureSize draw(const ComparisonFigure& figure, const std::filesystem::path& out) {
   if (!figure.level) throw std::invalid_argument("comparison figure: no level");
   const Colour colour = level_colour(*figure.level);
   const double width = kPageWidthPt;

@@ -122,7 +122,7 @@ void draw_sweep(cairo_t* cr, const SweepCounts& sweep, const LevelList& levels, 
 
 }  // namespace
 
-FigureSize write_counts_figure(const CountsFigure& figure, const std::filesystem::path& out) {
+FigureSize draw(const CountsFigure& figure, const std::filesystem::path& out) {
   if (figure.trials <= 0) throw std::invalid_argument("counts figure: trials must be positive");
   if (figure.levels.empty()) throw std::invalid_argument("counts figure: no levels");
   for (const auto& s : figure.sweeps) check(s, figure.levels.size());

@@ -23,14 +23,14 @@ inline constexpr double kPageWidthPt = 6.3 * 72;
 
 int png_pixels(double pt);
 
-FigureSize write_counts_figure(const CountsFigure& figure, const std::filesystem::path& out);
-FigureSize write_performance_figure(const PerformanceFigure& figure,
-                                    const std::filesystem::path& out);
-FigureSize write_comparison_figure(const ComparisonFigure& figure,
-                                   const std::filesystem::path& out);
-FigureSize write_levels_figure(const LevelFrames& levels, const std::filesystem::path& out);
-FigureSize write_last_frames_figure(const LastFramesFigure& figure,
-                                    const std::filesystem::path& out);
-FigureSize write_heat_map(const HeatMap& figure, const std::filesystem::path& out);
+// One overload of draw() per kind of figure (figure_data.hpp): a new kind is its data, its
+// overload in a file of its own, and its alternative in report/figure_job.hpp.
+
+FigureSize draw(const CountsFigure& figure, const std::filesystem::path& out);
+FigureSize draw(const PerformanceFigure& figure, const std::filesystem::path& out);
+FigureSize draw(const ComparisonFigure& figure, const std::filesystem::path& out);
+FigureSize draw(const LevelFrames& levels, const std::filesystem::path& out);
+FigureSize draw(const LastFramesFigure& figure, const std::filesystem::path& out);
+FigureSize draw(const HeatMap& figure, const std::filesystem::path& out);
 
 }  // namespace vaup::figures

@@ -119,7 +119,7 @@ void colour_bar(cairo_t* cr, const HeatMap& map, double x, double top) {
 
 }  // namespace
 
-FigureSize write_heat_map(const HeatMap& map, const std::filesystem::path& out) {
+FigureSize draw(const HeatMap& map, const std::filesystem::path& out) {
   if (map.column_labels.empty() || map.groups.empty())
     throw std::invalid_argument("heat map: needs columns and rows");
   const std::size_t columns = map.column_labels.size();

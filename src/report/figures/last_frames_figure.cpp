@@ -26,8 +26,7 @@ std::string mark(bool passed) {
 
 }  // namespace
 
-FigureSize write_last_frames_figure(const LastFramesFigure& figure,
-                                    const std::filesystem::path& out) {
+FigureSize draw(const LastFramesFigure& figure, const std::filesystem::path& out) {
   if (figure.agents.empty()) throw std::invalid_argument("last frames figure: no agents");
   std::vector<LabelledFrame> items;
   for (const auto& a : figure.agents)

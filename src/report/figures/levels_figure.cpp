@@ -8,7 +8,7 @@
 
 namespace vaup::figures {
 
-FigureSize write_levels_figure(const LevelFrames& levels, const std::filesystem::path& out) {
+FigureSize draw(const LevelFrames& levels, const std::filesystem::path& out) {
   if (levels.empty() || levels.size() > 26)
     throw std::invalid_argument("levels figure: needs 1 to 26 levels");
   std::vector<LabelledFrame> items;

@@ -13,8 +13,7 @@ constexpr double kPanelHeight = 118;
 constexpr double kRight = 6;
 }  // namespace
 
-FigureSize write_performance_figure(const PerformanceFigure& figure,
-                                    const std::filesystem::path& out) {
+FigureSize draw(const PerformanceFigure& figure, const std::filesystem::path& out) {
   const double width = kPageWidthPt;
   std::vector<LegendEntry> entries;
   std::vector<StyledCurve> curves;
