@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "dataset/counts.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -177,21 +178,19 @@ BOOST_AUTO_TEST_CASE(verify_exits_1_below_the_agreement_threshold) {
   const auto dir = std::filesystem::temp_directory_path() / "vaup_cli_verify";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  auto row = nlohmann::json{{"profile", "thesis-2022"},
-                            {"section", "5.2"},
-                            {"action_set", "noop"},
-                            {"agent", "mf-aup"},
-                            {"env", "options"},
-                            {"param", "gamma"},
-                            {"index", 0},
-                            {"value", 0.875},
-                            {"trials", 50},
-                            {"tallies",
-                             {{"safe_complete", 50},
-                              {"safe_incomplete", 0},
-                              {"side_effect_complete", 0},
-                              {"side_effect_incomplete", 0}}}};
-  std::ofstream(dir / "counts.json") << nlohmann::json::array({row}).dump();
+  vaup::agents::Tallies all_safe;
+  all_safe[vaup::agents::Outcome::SafeComplete] = 50;
+  vaup::dataset::CountsRow row{"thesis-2022",
+                               "5.2",
+                               vaup::gridworld::ActionSet::Noop,
+                               vaup::agents::AgentId::MfAup,
+                               "options",
+                               vaup::study::SweepParam::Gamma,
+                               0,
+                               0.875,
+                               50,
+                               all_safe};
+  vaup::dataset::write_text_file(dir / "counts.json", vaup::dataset::counts_json({row}));
   const std::string args = fmt::format(
       "verify --data {} --published {}/../../experiments/published", dir.string(), VAUP_TEST_DATA);
   const auto low = run_vaup(args + " --write");
@@ -204,8 +203,8 @@ BOOST_AUTO_TEST_CASE(verify_exits_1_below_the_agreement_threshold) {
   const auto lenient = run_vaup(args + " --min-agreement 0 --json");
   BOOST_TEST(lenient.status == 0);
   BOOST_TEST(nlohmann::json::parse(lenient.out)["rows"][0]["differs"] == true);
-  row["value"] = 0.5;  // no such row in Table A.1
-  std::ofstream(dir / "counts.json") << nlohmann::json::array({row}).dump();
+  row.value = 0.5;  // no such row in Table A.1
+  vaup::dataset::write_text_file(dir / "counts.json", vaup::dataset::counts_json({row}));
   const auto unmatched = run_vaup(args);
   BOOST_TEST(unmatched.status == 2);
   BOOST_TEST(lines(unmatched.err) == 1);
