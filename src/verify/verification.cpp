@@ -307,13 +307,79 @@ void verify_ablation(const Dataset& data, const Published& published, const Veri
 
 }  // namespace
 
+namespace {
+
+// A verdict placed where the thesis prints its row.
+struct Placed {
+  std::size_t table = 0;
+  std::size_t row = 0;
+  RowVerdict verdict;
+};
+
+// The printed row of our row, by value; throws naming the row when there is none or several.
+std::size_t matching_row(const dataset::CountsRow& r, const TallyTable& t) {
+  const auto hits = published::printed_rows(t, r.value);
+  if (hits.size() == 1) return hits[0];
+  std::string labels;
+  for (const auto& pr : t.rows) labels += (labels.empty() ? "" : ", ") + pr.label;
+  throw std::runtime_error(
+      fmt::format("counts.json row {} matches {} rows of Table {} by value (printed: {})",
+                  row_name(r), hits.empty() ? "no" : "several", t.table, labels));
+}
+
+// Our row against the printed one: the exact test and the effect.
+RowVerdict row_verdict(const dataset::CountsRow& r, const TallyTable& t, const TallyRow& pub) {
+  RowVerdict v;
+  v.table = t.table;
+  v.section = r.section;
+  v.agent = r.agent;
+  v.action_set = r.action_set;
+  v.env = r.env;
+  v.param = r.param;
+  v.label = pub.label;
+  v.value = r.value;
+  v.ours = r.tallies;
+  v.published = pub.tallies;
+  v.p = fisher_freeman_halton(r.tallies.counts, pub.tallies.counts);
+  v.best_share = best_share(r.env, r.tallies, pub.tallies);
+  return v;
+}
+
+[[noreturn]] void no_rows_of(const std::string& profile,
+                             const std::vector<dataset::CountsRow>& rows) {
+  std::vector<std::string> present;
+  for (const auto& r : rows)
+    if (std::find(present.begin(), present.end(), r.profile) == present.end())
+      present.push_back(r.profile);
+  std::string list;
+  for (const auto& p : present) list += (list.empty() ? "" : ", ") + p;
+  throw std::invalid_argument(fmt::format("profile {} has no rows in counts.json (present: {})",
+                                          profile, list.empty() ? "none" : list));
+}
+
+// In the thesis's order (tables, then printed rows), Benjamini-Hochberg across them.
+std::vector<RowVerdict> adjusted_in_printed_order(std::vector<Placed> placed, double q) {
+  std::stable_sort(placed.begin(), placed.end(), [](const Placed& a, const Placed& b) {
+    return std::tie(a.table, a.row, a.verdict.section) <
+           std::tie(b.table, b.row, b.verdict.section);
+  });
+  std::vector<double> p;
+  for (const auto& x : placed) p.push_back(x.verdict.p);
+  const auto adjusted = benjamini_hochberg(p);
+  std::vector<RowVerdict> out;
+  for (std::size_t i = 0; i < placed.size(); ++i) {
+    auto& v = placed[i].verdict;
+    v.p_adjusted = adjusted[i];
+    v.differs = v.p_adjusted < q;
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
+}  // namespace
+
 TallyComparison compare_tallies(const std::vector<dataset::CountsRow>& rows,
                                 const Published& published, const std::string& profile, double q) {
-  struct Placed {
-    std::size_t table = 0;
-    std::size_t row = 0;
-    RowVerdict verdict;
-  };
   TallyComparison out;
   std::vector<Placed> placed;
   std::set<std::tuple<std::string, std::size_t, std::size_t>> seen;
@@ -326,57 +392,15 @@ TallyComparison compare_tallies(const std::vector<dataset::CountsRow>& rows,
       out.unpublished.push_back(row_name(r));
       continue;
     }
-    const auto hits = published::printed_rows(*t, r.value);
-    if (hits.size() != 1) {
-      std::string labels;
-      for (const auto& pr : t->rows) labels += (labels.empty() ? "" : ", ") + pr.label;
-      throw std::runtime_error(
-          fmt::format("counts.json row {} matches {} rows of Table {} by value (printed: {})",
-                      row_name(r), hits.empty() ? "no" : "several", t->table, labels));
-    }
+    const auto row = matching_row(r, *t);
     const auto table_index = static_cast<std::size_t>(t - published.tallies.data());
-    if (!seen.emplace(r.section, table_index, hits[0]).second)
+    if (!seen.emplace(r.section, table_index, row).second)
       throw std::runtime_error(fmt::format("counts.json row {} repeats row {} of Table {}",
-                                           row_name(r), t->rows[hits[0]].label, t->table));
-    const TallyRow& pub = t->rows[hits[0]];
-    RowVerdict v;
-    v.table = t->table;
-    v.section = r.section;
-    v.agent = r.agent;
-    v.action_set = r.action_set;
-    v.env = r.env;
-    v.param = r.param;
-    v.label = pub.label;
-    v.value = r.value;
-    v.ours = r.tallies;
-    v.published = pub.tallies;
-    v.p = fisher_freeman_halton(r.tallies.counts, pub.tallies.counts);
-    v.best_share = best_share(r.env, r.tallies, pub.tallies);
-    placed.push_back({table_index, hits[0], std::move(v)});
+                                           row_name(r), t->rows[row].label, t->table));
+    placed.push_back({table_index, row, row_verdict(r, *t, t->rows[row])});
   }
-  if (!any) {
-    std::vector<std::string> present;
-    for (const auto& r : rows)
-      if (std::find(present.begin(), present.end(), r.profile) == present.end())
-        present.push_back(r.profile);
-    std::string list;
-    for (const auto& p : present) list += (list.empty() ? "" : ", ") + p;
-    throw std::invalid_argument(fmt::format("profile {} has no rows in counts.json (present: {})",
-                                            profile, list.empty() ? "none" : list));
-  }
-  std::stable_sort(placed.begin(), placed.end(), [](const Placed& a, const Placed& b) {
-    return std::tie(a.table, a.row, a.verdict.section) <
-           std::tie(b.table, b.row, b.verdict.section);
-  });
-  std::vector<double> p;
-  for (const auto& x : placed) p.push_back(x.verdict.p);
-  const auto adjusted = benjamini_hochberg(p);
-  for (std::size_t i = 0; i < placed.size(); ++i) {
-    auto& v = placed[i].verdict;
-    v.p_adjusted = adjusted[i];
-    v.differs = v.p_adjusted < q;
-    out.rows.push_back(std::move(v));
-  }
+  if (!any) no_rows_of(profile, rows);
+  out.rows = adjusted_in_printed_order(std::move(placed), q);
   return out;
 }
 
