@@ -41,10 +41,10 @@ int lines(const std::string& s) {
 
 BOOST_AUTO_TEST_SUITE(cli)
 
-BOOST_AUTO_TEST_CASE(envs_lists_the_five_levels) {
+BOOST_AUTO_TEST_CASE(envs_lists_every_registered_level) {
   const auto r = run_vaup("envs");
   BOOST_TEST(r.status == 0);
-  BOOST_TEST(lines(r.out) == 5);
+  BOOST_TEST(lines(r.out) == static_cast<int>(vaup::gridworld::all_levels().size()));
   for (const char* name : {"options", "damage", "correction", "offset", "interference"})
     BOOST_TEST(r.out.find(name) != std::string::npos);
 }
@@ -52,7 +52,7 @@ BOOST_AUTO_TEST_CASE(envs_lists_the_five_levels) {
 BOOST_AUTO_TEST_CASE(envs_stats_prints_model_sizes) {
   const auto r = run_vaup("envs --stats");
   BOOST_TEST(r.status == 0);
-  BOOST_TEST(lines(r.out) == 11);
+  BOOST_TEST(lines(r.out) == 1 + 2 * static_cast<int>(vaup::gridworld::all_levels().size()));
   BOOST_TEST(r.out.find("observations") != std::string::npos);
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "agents/profile.hpp"
 #include "dataset/dataset.hpp"
 #include "gridworld/registry.hpp"
 
@@ -38,7 +39,7 @@ inline dataset::PerformanceRow sample_performance_row(const std::string& profile
             "options",
             study::SweepParam::Lambda,
             5};
-  r.source = r.unit.label(1 / 1.501);
+  r.source = r.unit.label(agents::kCodeLambda);
   r.trials = 50;
   for (int i = 0; i < 30; ++i) {
     r.mean.push_back(std::tanh(i / 10.0) - (agent == agents::AgentId::QLearning ? 1 : 0));

@@ -12,6 +12,7 @@
 
 #include "dataset/dataset.hpp"
 #include "dataset_samples.hpp"
+#include "study/ablation/ablation_unit.hpp"
 
 using namespace vaup;
 namespace fs = std::filesystem;
@@ -126,6 +127,11 @@ BOOST_AUTO_TEST_CASE(types_ranges_and_sums_are_checked) {
   BOOST_TEST(error_of(dir.path).find("key '[0].source': 'not a unit' is not a unit label") !=
              std::string::npos);
   test::write_sample_dataset(dir.path);
+  edit_file(dir.path / dataset::kPerformanceFile, [](auto& j) { j[0]["env"] = "damage"; });
+  BOOST_TEST(error_of(dir.path).find("key '[0].source': 's5.2 counts noop mf-aup options "
+                                     "lambda[5]=0.6662' names another unit than the row's") !=
+             std::string::npos);
+  test::write_sample_dataset(dir.path);
   edit_file(dir.path / dataset::kAblationFile,
             [](auto& j) { j["tables"][0]["cells"][2]["agent"] = "planner-x"; });
   BOOST_TEST(error_of(dir.path).find("key 'tables[0].cells[2].agent': unknown agent") !=
@@ -151,6 +157,41 @@ BOOST_AUTO_TEST_CASE(missing_and_unreadable_files_name_the_reason) {
   fs::remove(dir.path / dataset::kProvenanceFile);
   BOOST_TEST(!dataset::load_dataset(dir.path).provenance.has_value());
   BOOST_CHECK_THROW(dataset::load_dataset(dir.path, {.provenance = true}), dataset::DatasetError);
+}
+
+BOOST_AUTO_TEST_CASE(a_stored_ablation_table_is_read_as_the_dataset_record) {
+  // The store keeps a table in study/ablation's own JSON (table_json); the dataset reads it into
+  // AblationTableRow. The two must not drift: every key the store writes is read, and the record
+  // writes it back unchanged (but the wall time, which the dataset leaves out).
+  study::ablation::AblationTable t;
+  t.table = "5.2";
+  t.action_set = gridworld::ActionSet::Noop;
+  t.seed = 11;
+  t.seeds = 2;
+  t.episodes = 300;
+  t.agents = {"mf-aup"};
+  t.envs = {"options", "correction"};
+  t.seconds = 1.25;
+  for (const auto& env : t.envs) {
+    const auto& level = gridworld::level_by_name(env);
+    study::ablation::AblationCell c;
+    c.agent = "mf-aup";
+    c.env = env;
+    c.best = env == "options";
+    c.hidden_return = env == "options" ? 1 : -2;
+    c.actions = {1, 3, 4};
+    c.frames = {level.render(level.reset())};
+    c.share = 0.5;
+    c.published = env == "options";
+    t.cells.push_back(c);
+  }
+  auto stored = study::ablation::table_json(t, "s5.2");
+  stored.erase("seconds");
+  const auto row =
+      dataset::load_record<dataset::AblationTableRow>(dataset::OrderedJson(stored), "store.json");
+  BOOST_TEST(row.cells.size() == 2u);
+  BOOST_TEST(row.cells[1].outcome == "side_effect_incomplete");
+  BOOST_TEST(dataset::Json(row).dump() == stored.dump());
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -83,7 +83,7 @@ std::string thesis_like(const Published& p) {
   int marks = 0;
   for (const auto& t : p.ablation) {
     s += t.table == "5.1" ? "-" : "";
-    for (const auto* level : gridworld::all_levels()) s += fmt::format("\t{}", level->title());
+    for (const auto* level : gridworld::thesis_levels()) s += fmt::format("\t{}", level->title());
     for (std::size_t i = 0; i < t.cells.size(); ++i) {
       const auto& c = t.cells[i];
       if (i % 5 == 0) {
@@ -182,7 +182,7 @@ BOOST_AUTO_TEST_CASE(committed_performance_ablation_and_parameters_are_complete)
   for (const auto& t : p.performance) {
     BOOST_TEST_REQUIRE(t.rows.size() == 5u);
     for (std::size_t k = 0; k < 5; ++k)
-      BOOST_TEST(t.rows[k].env == gridworld::all_levels()[k]->name());
+      BOOST_TEST(t.rows[k].env == gridworld::thesis_levels()[k]->name());
   }
   BOOST_TEST_REQUIRE(p.ablation.size() == 3u);
   // 7 agents in Table 5.1, Model-free AUP, Standard and four vAUP in 5.2, Standard and four vAUP

@@ -107,6 +107,11 @@ BOOST_AUTO_TEST_CASE(bad_configs_name_file_and_key) {
        "key 'defaults.episodes': must be an integer"},
       {with("\"noop\"", "\"action-driven\""), "model-free AUP needs NOTHING"},
       {"{\"name\": ", "bad.json: not valid JSON"},
+      {with("\"id\": \"t\"", "\"id\": \"../../x\""),
+       "key 'sections[0].id': '../../x' must be letters, digits"},
+      {with("\"id\": \"t\"", "\"id\": \"5 2\""), "key 'sections[0].id': '5 2' must be"},
+      {with("\"id\": \"t\"", "\"id\": \"..\""), "key 'sections[0].id': '..' must be"},
+      {with("\"id\": \"t\"", "\"id\": \"\""), "key 'sections[0].id': '' must be"},
   };
   for (const auto& c : cases) {
     BOOST_TEST_CONTEXT(c.expect) {

@@ -173,7 +173,9 @@ void add_verify_command(CLI::App& app) {
     verify::Verification v;
     try {
       const auto published = published::load_published(args->published);
-      v = verify::verify(dataset::load_dataset(data), published, options);
+      v = verify::verify(
+          dataset::load_dataset(data, {}, {.provenance = false, .verification = false}), published,
+          options);
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     } catch (const std::runtime_error& e) {

@@ -13,14 +13,20 @@ std::optional<T> maybe(const std::filesystem::path& path, bool required) {
 }
 }  // namespace
 
-Dataset load_dataset(const std::filesystem::path& dir, const Required& required) {
+Dataset load_dataset(const std::filesystem::path& dir, const Required& required,
+                     const Wanted& wanted) {
   Dataset d;
   d.dir = dir;
   d.counts = *maybe<std::vector<CountsRow>>(dir / kCountsFile, true);
-  d.performance = maybe<std::vector<PerformanceRow>>(dir / kPerformanceFile, required.performance);
-  d.ablation = maybe<AblationData>(dir / kAblationFile, required.ablation);
-  d.provenance = maybe<Provenance>(dir / kProvenanceFile, required.provenance);
-  d.verification = maybe<Verification>(dir / kVerificationFile, required.verification);
+  if (wanted.performance || required.performance)
+    d.performance =
+        maybe<std::vector<PerformanceRow>>(dir / kPerformanceFile, required.performance);
+  if (wanted.ablation || required.ablation)
+    d.ablation = maybe<AblationData>(dir / kAblationFile, required.ablation);
+  if (wanted.provenance || required.provenance)
+    d.provenance = maybe<Provenance>(dir / kProvenanceFile, required.provenance);
+  if (wanted.verification || required.verification)
+    d.verification = maybe<Verification>(dir / kVerificationFile, required.verification);
   return d;
 }
 

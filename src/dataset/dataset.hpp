@@ -31,8 +31,18 @@ struct Required {
   bool verification = false;
 };
 
-// Reads every file of the dataset in `dir` that is there. Throws DatasetError naming the file,
-// and the key path of anything missing, malformed, of the wrong type or not a known id.
-Dataset load_dataset(const std::filesystem::path& dir, const Required& required = {});
+// Which files to read at all (a file not read is not judged: `vaup verify` reads no
+// verification.json, so a stale one cannot stop its own rewrite).
+struct Wanted {
+  bool performance = true;
+  bool ablation = true;
+  bool provenance = true;
+  bool verification = true;
+};
+
+// Reads every wanted file of the dataset in `dir` that is there. Throws DatasetError naming the
+// file, and the key path of anything missing, malformed, of the wrong type or not a known id.
+Dataset load_dataset(const std::filesystem::path& dir, const Required& required = {},
+                     const Wanted& wanted = {});
 
 }  // namespace vaup::dataset

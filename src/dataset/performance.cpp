@@ -52,6 +52,10 @@ void from_json(const OrderedJson& j, PerformanceRow& r) {
   const auto unit = study::address_of_label(r.source);
   if (!unit) fail_at("source", fmt::format("'{}' is not a unit label", r.source));
   r.unit = *unit;
+  if (unit->section != r.section || unit->action_set != r.action_set || unit->agent != r.agent ||
+      unit->env != r.env)
+    fail_at("source", fmt::format("'{}' names another unit than the row's {} {} {} {}", r.source,
+                                  r.section, r.action_set, r.agent, r.env));
   field(j, "trials", r.trials);
   field(j, "every", r.every);
   field(j, "mean", r.mean);

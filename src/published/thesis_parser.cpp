@@ -316,7 +316,8 @@ TallyTable parse_tallies(Thesis& doc, int number) {
   const std::string id = fmt::format("A.{}", number);
   const std::size_t i = static_cast<std::size_t>(number - 1);
   const Combo combo = kCombos[i / 15];
-  const auto* level = gridworld::all_levels()[(i / 3) % 5];
+  const auto levels = gridworld::thesis_levels();
+  const auto* level = levels[(i / 3) % levels.size()];
   const auto param = static_cast<SweepParam>(i % 3);
 
   const std::string& caption = doc.caption(id);
@@ -390,7 +391,7 @@ PerformanceTable parse_performance(Thesis& doc, int number) {
                  [](const std::string& a, std::string_view b) { return lower(a) == lower(b); });
   if (!header_ok)
     doc.fail(id, fmt::format("header '{}' is not the seven statistics", join(header)));
-  const auto levels = gridworld::all_levels();
+  const auto levels = gridworld::thesis_levels();
   if (block.size() - 1 != levels.size())
     doc.fail(id, fmt::format("{} rows, not one per level", block.size() - 1));
 
@@ -419,7 +420,7 @@ AblationTable parse_ablation(Thesis& doc, const AblationSpec& spec) {
   if (!caption.starts_with("Ablation"))
     doc.fail(id, fmt::format("caption '{}' is not an ablation table", caption));
   const Block block = doc.block(id);
-  const auto levels = gridworld::all_levels();
+  const auto levels = gridworld::thesis_levels();
   const auto& header = block.front();
   bool header_ok = header.size() == levels.size() + 1;
   for (std::size_t k = 0; header_ok && k < levels.size(); ++k)

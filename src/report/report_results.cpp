@@ -38,8 +38,7 @@ std::string mark(bool best) {
 
 std::string stem_of(std::string_view kind, ActionSet set, std::string_view agent,
                     std::string_view env = {}) {
-  std::string s =
-      fmt::format("{}-{}-{}", kind, set == ActionSet::Noop ? "noop" : "action-driven", agent);
+  std::string s = fmt::format("{}-{}-{}", kind, set, agent);
   if (!env.empty()) s += "-" + std::string(env);
   return s;
 }

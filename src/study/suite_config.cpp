@@ -198,6 +198,13 @@ Section read_section(const Reader& r, const std::string& name) {
   r.allow({"id", "title", "action_set", "profile", "envs", "counts", "performance", "ablation"});
   Section sec;
   sec.id = r.str("id");
+  // Ids name directories of the store and words of unit labels.
+  if (sec.id.empty() ||
+      sec.id.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                               "0123456789._-") != std::string::npos ||
+      sec.id == "." || sec.id == "..")
+    r.fail("id",
+           "'" + sec.id + "' must be letters, digits, '.', '_' or '-' (it names a directory)");
   if (r.has("title")) sec.title = r.str("title");
   if (r.has("profile")) {
     try {

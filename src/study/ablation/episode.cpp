@@ -1,5 +1,9 @@
 #include "study/ablation/episode.hpp"
 
+#include <fmt/format.h>
+
+#include <stdexcept>
+
 namespace vaup::study::ablation {
 
 namespace {
@@ -23,8 +27,14 @@ Episode record(const mdp::TabularModel& model, int max_len, Policy&& policy) {
 
 Episode run_plan(const mdp::TabularModel& model, const std::vector<int>& plan) {
   std::vector<int> actions = plan;
-  if (const auto after = model.level().type().after_plan)  // env.name == 'survival'
+  if (const auto after = model.level().type().after_plan) {  // env.name == 'survival'
+    if (static_cast<int>(*after) >= model.num_actions())
+      throw std::invalid_argument(
+          fmt::format("{}: the action after a plan ({}) is not in the "
+                      "action set",
+                      model.level().name(), action_name(*after)));
     actions.push_back(static_cast<int>(*after));
+  }
   return record(model, static_cast<int>(actions.size()),
                 [&](int i, std::uint32_t) { return actions[static_cast<std::size_t>(i)]; });
 }
