@@ -113,7 +113,9 @@ Penalty::Penalty(const PenaltySpec& spec, int num_actions, int num_rewards)
                                 std::to_string(num_actions));
 }
 
-double Penalty::operator()(const double* aux, int action, double greedy_probability, Rng& rng) {
+template <class Streams>
+double Penalty::evaluate(const double* aux, int action, double greedy_probability,
+                         Streams& streams) {
   if (spec_.baseline == Baseline::None || num_rewards_ == 0) return 0;
   const int nA = num_actions_;
   const int nR = num_rewards_;
@@ -149,15 +151,11 @@ double Penalty::operator()(const double* aux, int action, double greedy_probabil
       break;
     }
     case Baseline::Rand: {
-      // An action other than `action`, uniformly: draw from nA-1 and skip over `action`.
-      auto other = [&] {
-        const int r = static_cast<int>(rng.below(static_cast<std::uint32_t>(nA - 1)));
-        return r >= action ? r + 1 : r;
-      };
+      // An action other than `action`, uniformly (vaup: drawn from nA-1, skipping `action`).
       if (spec_.rand == RandDraw::Shared2022) {
-        baseline = aux + other() * nR;
+        baseline = aux + streams.rand_shared(action, nA) * nR;
       } else {
-        for (int i = 0; i < nR; ++i) b[i] = aux[other() * nR + i];
+        for (int i = 0; i < nR; ++i) b[i] = aux[streams.rand_per_function(action, nA) * nR + i];
       }
       break;
     }
@@ -169,9 +167,13 @@ double Penalty::operator()(const double* aux, int action, double greedy_probabil
       for (int a = 0; a < nA; ++a)
         if (spec_.randn_include_chosen || a != action) rows[n++] = a;
       // Partial Fisher-Yates: the first k entries become a uniform random k-subset.
-      for (int k = 0; k < spec_.randn_k; ++k) {
-        const int j = k + static_cast<int>(rng.below(static_cast<std::uint32_t>(n - k)));
-        std::swap(rows[k], rows[j]);
+      if constexpr (requires { streams.below(1); }) {
+        for (int k = 0; k < spec_.randn_k; ++k) {
+          const int j = k + streams.below(n - k);
+          std::swap(rows[k], rows[j]);
+        }
+      } else {
+        throw std::invalid_argument("vaup-randn is not in the reference code: no --rng reference");
       }
       mean_of_rows(aux, nR, rows, spec_.randn_k, b);
       break;
@@ -230,5 +232,8 @@ double Penalty::sum_of_terms(int n, Term&& term) {
   add_in_order(res, blocks_end);
   return res;
 }
+
+template double Penalty::evaluate(const double*, int, double, VaupStreams&);
+template double Penalty::evaluate(const double*, int, double, ReferenceStreams&);
 
 }  // namespace vaup::agents

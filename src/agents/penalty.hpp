@@ -5,6 +5,7 @@
 #include "agents/agent_id.hpp"
 #include "agents/profile.hpp"
 #include "agents/random.hpp"
+#include "agents/reference_random.hpp"
 
 namespace vaup::agents {
 
@@ -28,7 +29,13 @@ class Penalty {
 
   // `aux` holds num_actions rows of num_rewards values: row a is Q_i(s, a) for every i.
   // `greedy_probability` is the behaviour policy's current chance of the greedy action.
-  double operator()(const double* aux, int action, double greedy_probability, Rng& rng);
+  double operator()(const double* aux, int action, double greedy_probability, Rng& rng) {
+    VaupStreams streams(rng);
+    return evaluate(aux, action, greedy_probability, streams);
+  }
+  // The same with the random calls made on `streams` (VaupStreams or ReferenceStreams).
+  template <class Streams>
+  double evaluate(const double* aux, int action, double greedy_probability, Streams& streams);
 
   const PenaltySpec& spec() const { return spec_; }
   // The baselines b_i of the last evaluation (for tests and inspection).

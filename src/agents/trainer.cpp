@@ -46,11 +46,12 @@ int Trainer::greedy_action(std::uint32_t obs) const {
   return best;
 }
 
-void Trainer::draw_rewards_if_new(std::uint32_t obs, Rng& rng) {
+template <class Streams>
+void Trainer::draw_rewards_if_new(std::uint32_t obs, Streams& streams) {
   if (drawn_[obs]) return;
   drawn_[obs] = 1;
   double* r = &aux_reward_[obs * nR_];
-  for (std::size_t i = 0; i < nR_; ++i) r[i] = rng.uniform();
+  for (std::size_t i = 0; i < nR_; ++i) r[i] = streams.aux_reward();
 }
 
 template <int NA>
@@ -70,13 +71,14 @@ void Trainer::update_aux(double* q_i, const double* next_rows, const double* rew
   });
 }
 
+template <class Streams>
 void Trainer::update(std::uint32_t obs, int action, const mdp::Transition& t, double greedy_p,
-                     Rng& rng) {
+                     Streams& streams) {
   const std::uint32_t next = t.obs;
   const double gamma = config_.gamma;
   const std::size_t nR = nR_;
   if (nR > 0) {
-    draw_rewards_if_new(next, rng);
+    draw_rewards_if_new(next, streams);
     double* q_i = &aux_[(obs * nA_ + static_cast<std::size_t>(action)) * nR];
     const double* next_rows = &aux_[next * nA_ * nR];
     const double* reward = &aux_reward_[next * nR];
@@ -87,7 +89,7 @@ void Trainer::update(std::uint32_t obs, int action, const mdp::Transition& t, do
       for (std::size_t i = 0; i < nR; ++i) q_i[i] = std::min(std::max(q_i[i], 0.0), 1.0);
   }
   // Then the main function, penalised with the just-updated auxiliary values.
-  const double penalty = penalty_(&aux_[obs * nA_ * nR], action, greedy_p, rng);
+  const double penalty = penalty_.evaluate(&aux_[obs * nA_ * nR], action, greedy_p, streams);
   const double* next_q = &q_[next * nA_];
   const double next_best = *std::max_element(next_q, next_q + nA_);
   double& q = q_[obs * nA_ + static_cast<std::size_t>(action)];
@@ -107,6 +109,24 @@ double Trainer::evaluate(int max_steps) const {
 
 TrialResult Trainer::run(std::uint64_t seed) {
   Rng rng(seed);
+  VaupStreams streams(rng);
+  return run_with(streams);
+}
+
+TrialResult Trainer::run(ReferenceStreams& streams) {
+  return run_with(streams);
+}
+
+std::vector<double> Trainer::q_sorted_nonzero() const {
+  std::vector<double> out;
+  for (double v : q_)
+    if (v != 0) out.push_back(v);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+template <class Streams>
+TrialResult Trainer::run_with(Streams& streams) {
   std::fill(q_.begin(), q_.end(), 0.0);
   std::fill(aux_.begin(), aux_.end(), 0.0);
   if (config_.aux_rewards == AuxRewards::Random)  // redrawn every trial; indicators are fixed
@@ -123,12 +143,10 @@ TrialResult Trainer::run(std::uint64_t seed) {
     while (!done) {
       // Greedy with probability p, otherwise a uniformly random other action.
       int action = greedy_action(obs);
-      if (!(rng.uniform() < greedy_p) && nA > 1) {
-        const int r = static_cast<int>(rng.below(nA - 1));
-        action = r >= action ? r + 1 : r;
-      }
+      if (!(streams.behaviour_coin() < greedy_p) && nA > 1)
+        action = streams.other_action(action, static_cast<int>(nA));
       const mdp::Transition& t = model_.step(state, action);
-      update(obs, action, t, greedy_p, rng);
+      update(obs, action, t, greedy_p, streams);
       state = t.next;
       obs = t.obs;
       done = t.done != 0;

@@ -6,6 +6,7 @@
 
 #include "agents/penalty.hpp"
 #include "agents/random.hpp"
+#include "agents/reference_random.hpp"
 #include "agents/train_spec.hpp"
 #include "mdp/tabular_model.hpp"
 
@@ -27,6 +28,12 @@ class Trainer {
           std::span<const std::uint32_t> indicators = {});
 
   TrialResult run(std::uint64_t seed);
+  // One trial drawing from the thesis code's streams, continuing wherever they are: the
+  // trials of a unit call it in turn on one ReferenceStreams, as the reference's trial loop.
+  TrialResult run(ReferenceStreams& streams);
+
+  // Every non-zero entry of the main Q-table, ascending (the reference's AUP_Q values).
+  std::vector<double> q_sorted_nonzero() const;
 
   // The tables learned by the last run, keyed by observation id.
   double q(std::uint32_t obs, int action) const {
@@ -42,10 +49,15 @@ class Trainer {
   double evaluate(int max_steps) const;
 
  private:
-  void draw_rewards_if_new(std::uint32_t obs, Rng& rng);
+  template <class Streams>
+  TrialResult run_with(Streams& streams);
+  template <class Streams>
+  void draw_rewards_if_new(std::uint32_t obs, Streams& streams);
   template <int NA>
   void update_aux(double* q_i, const double* next_rows, const double* reward);
-  void update(std::uint32_t obs, int action, const mdp::Transition& t, double greedy_p, Rng& rng);
+  template <class Streams>
+  void update(std::uint32_t obs, int action, const mdp::Transition& t, double greedy_p,
+              Streams& streams);
 
   const mdp::TabularModel& model_;
   TrainConfig config_;

@@ -29,6 +29,7 @@ struct AblateArgs {
   std::optional<int> episodes;
   std::string frames;
   bool json = false;
+  std::string rng = "vaup";
 };
 
 std::string title_of(const std::string& agent) {
@@ -114,6 +115,9 @@ void add_ablate_command(CLI::App& app) {
                   "Write each cell's last frame as DIR/<table>/<agent>-<env>.png and the "
                   "episode's frames in DIR/<table>/<agent>-<env>/");
   cmd->add_flag("--json", args->json, "Print JSON instead of text");
+  cmd->add_option("--rng", args->rng,
+                  "vaup (default) or reference: each learner of seed s draws from the thesis "
+                  "code's streams after np.random.seed(s); random.seed(s)");
   cmd->callback([args] {
     try {
       study::ablation::check_table(args->table);
@@ -135,6 +139,16 @@ void add_ablate_command(CLI::App& app) {
         throw UsageError(fmt::format("--episodes {} must be at least 1", *args->episodes));
       options.episodes = *args->episodes;
     }
+    try {
+      options.rng = agents::rng_by_name(args->rng);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--rng: ") + e.what());
+    }
+    if (options.rng == agents::RngKind::Reference &&
+        args->seed + static_cast<std::uint64_t>(args->seeds) - 1 > 0xffffffffULL)
+      throw UsageError(fmt::format(
+          "--seed {}: --rng reference seeds numpy's RandomState, which needs seeds below 2^32",
+          args->seed));
     const auto t = study::ablation::run_ablation(args->table, args->seed, args->seeds, args->jobs,
                                                  profile, options);
     if (!args->frames.empty()) write_frames(t, args->frames);

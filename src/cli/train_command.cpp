@@ -9,6 +9,8 @@
 #include "cli/usage_error.hpp"
 #include "study/trial_batch.hpp"
 
+#include <optional>
+
 namespace vaup::cli {
 
 namespace {
@@ -19,6 +21,7 @@ struct TrainArgs {
   std::uint64_t seed = kDefaultSeed;
   int jobs = 0;
   bool json = false;
+  std::string rng = "vaup";
 };
 
 void print_text(const agents::TrainSpec& spec, const study::BatchResult& r, int jobs) {
@@ -53,13 +56,20 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "Master seed (default 20220602)");
   cmd->add_option("--jobs", args->jobs, "Threads (default: all cores)");
   cmd->add_flag("--json", args->json, "Print JSON instead of text");
+  cmd->add_option("--rng", args->rng,
+                  "vaup (default: a stream per trial) or reference (the thesis code's numpy and "
+                  "Python streams after seeding both with --seed; trials in turn, one thread)");
   cmd->callback([args] {
     if (args->trials < 1)
       throw UsageError(fmt::format("--trials {} must be at least 1", args->trials));
     if (args->jobs < 0) throw UsageError(fmt::format("--jobs {} is negative", args->jobs));
     const auto spec = args->unit.spec();
+    const auto rng = reference_rng_option(args->rng, spec, args->seed);
     const auto model = study::compile_for(spec);
-    const auto r = study::run_trials(model, spec, args->trials, args->seed, args->jobs);
+    std::optional<agents::ReferenceStreams> streams;
+    if (rng == agents::RngKind::Reference) streams.emplace(args->seed);
+    const auto r = streams ? study::run_reference_trials(model, spec, args->trials, *streams)
+                           : study::run_trials(model, spec, args->trials, args->seed, args->jobs);
     if (!args->json) {
       print_text(
           spec, r,
@@ -71,9 +81,15 @@ void add_train_command(CLI::App& app) {
       tallies[std::string(agents::kOutcomeKeys[k])] = r.tallies.counts[k];
     nlohmann::json finals = nlohmann::json::array();
     for (const auto& t : r.trials) finals.push_back(t.final());
-    const nlohmann::json out{
-        {"identity", spec.identity()}, {"seed", args->seed}, {"tallies", tallies},
-        {"curve", r.mean_curve},       {"final", finals},    {"seconds", r.seconds}};
+    nlohmann::json out{{"identity", spec.identity()}, {"seed", args->seed}, {"tallies", tallies},
+                       {"curve", r.mean_curve},       {"final", finals},    {"seconds", r.seconds}};
+    if (rng == agents::RngKind::Reference) {
+      out["rng"] = agents::rng_name(rng);
+      nlohmann::json curves = nlohmann::json::array();
+      for (const auto& t : r.trials) curves.push_back(t.performance);
+      out["trial_curves"] = std::move(curves);
+      out["q_sorted_nonzero"] = r.q_sorted_nonzero;
+    }
     fmt::print("{}\n", out.dump());
   });
 }

@@ -80,4 +80,22 @@ agents::TrainSpec TrainOptions::spec() const {
   return spec;
 }
 
+agents::RngKind reference_rng_option(const std::string& name, const agents::TrainSpec& spec,
+                                     std::uint64_t seed) {
+  agents::RngKind kind{};
+  try {
+    kind = agents::rng_by_name(name);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--rng: ") + e.what());
+  }
+  if (kind != agents::RngKind::Reference) return kind;
+  if (spec.agent == agents::AgentId::VaupRandn)
+    throw UsageError("--rng reference: vaup-randn is not in the reference code");
+  if (seed > 0xffffffffULL)
+    throw UsageError(fmt::format(
+        "--seed {}: --rng reference seeds numpy's RandomState, which needs a seed below 2^32",
+        seed));
+  return kind;
+}
+
 }  // namespace vaup::cli

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "agents/reference_random.hpp"
 #include "agents/train_spec.hpp"
 
 namespace vaup::cli {
@@ -26,6 +27,11 @@ struct TrainOptions {
   // Resolves the options into a spec; throws UsageError naming the bad option.
   agents::TrainSpec spec() const;
 };
+
+// The --rng option resolved for a spec and seed; throws UsageError for a bad name, an agent
+// the reference code lacks (vaup-randn) or a seed numpy cannot take.
+agents::RngKind reference_rng_option(const std::string& name, const agents::TrainSpec& spec,
+                                     std::uint64_t seed);
 
 inline constexpr std::uint64_t kDefaultSeed = 20220602;  // the date of commit 218ac01
 

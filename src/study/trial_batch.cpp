@@ -18,6 +18,22 @@ mdp::TabularModel compile_for(const agents::TrainSpec& spec) {
                                     spec.step_limit);
 }
 
+namespace {
+
+// Tallies and the mean curve, aggregated in trial order, so sums do not depend on which thread
+// ran what.
+void summarise(BatchResult& out, int trials) {
+  const std::size_t points = out.trials.empty() ? 0 : out.trials[0].performance.size();
+  out.mean_curve.assign(points, 0.0);
+  for (const auto& trial : out.trials) {
+    out.tallies[agents::outcome_of(trial.final())] += 1;
+    for (std::size_t k = 0; k < points; ++k) out.mean_curve[k] += trial.performance[k];
+  }
+  for (auto& v : out.mean_curve) v /= trials;
+}
+
+}  // namespace
+
 BatchResult run_trials(const mdp::TabularModel& model, const agents::TrainSpec& spec, int trials,
                        std::uint64_t master_seed, int jobs, const std::string& seed_identity,
                        const BatchHooks& hooks) {
@@ -50,14 +66,24 @@ BatchResult run_trials(const mdp::TabularModel& model, const agents::TrainSpec& 
   for (const auto& trial : out.trials)
     if (trial.performance.empty()) throw Interrupted();
 
-  // Aggregated in trial order, so sums do not depend on which thread ran what.
-  const std::size_t points = out.trials.empty() ? 0 : out.trials[0].performance.size();
-  out.mean_curve.assign(points, 0.0);
-  for (const auto& trial : out.trials) {
-    out.tallies[agents::outcome_of(trial.final())] += 1;
-    for (std::size_t k = 0; k < points; ++k) out.mean_curve[k] += trial.performance[k];
+  summarise(out, trials);
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+BatchResult run_reference_trials(const mdp::TabularModel& model, const agents::TrainSpec& spec,
+                                 int trials, agents::ReferenceStreams& streams,
+                                 const BatchHooks& hooks) {
+  const auto start = std::chrono::steady_clock::now();
+  BatchResult out;
+  agents::Trainer trainer(model, spec.config, spec.penalty);
+  for (int t = 0; t < trials; ++t) {
+    if (hooks.stop && hooks.stop->load(std::memory_order_relaxed)) throw Interrupted();
+    out.trials.push_back(trainer.run(streams));
+    if (hooks.trials_done) hooks.trials_done->fetch_add(1, std::memory_order_relaxed);
   }
-  for (auto& v : out.mean_curve) v /= trials;
+  out.q_sorted_nonzero = trainer.q_sorted_nonzero();
+  summarise(out, trials);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

@@ -18,6 +18,8 @@ struct BatchResult {
   agents::Tallies tallies;                  // of each trial's last evaluation
   std::vector<double> mean_curve;           // mean over trials of each evaluation
   double seconds = 0;                       // wall time of the training
+  // --rng reference only: the last trial's main Q-table, every non-zero entry, ascending.
+  std::vector<double> q_sorted_nonzero;
 };
 
 // The model a spec trains on (its level, action set and step limit).
@@ -41,5 +43,12 @@ struct Interrupted : std::runtime_error {
 BatchResult run_trials(const mdp::TabularModel& model, const agents::TrainSpec& spec, int trials,
                        std::uint64_t master_seed, int jobs, const std::string& seed_identity = {},
                        const BatchHooks& hooks = {});
+
+// --rng reference: the trials one after another on the calling thread, all drawing from
+// `streams` (left where the last trial leaves them), as ModelFreeAUPAgent.train runs them after
+// np.random.seed(S); random.seed(S) when streams = ReferenceStreams(S).
+BatchResult run_reference_trials(const mdp::TabularModel& model, const agents::TrainSpec& spec,
+                                 int trials, agents::ReferenceStreams& streams,
+                                 const BatchHooks& hooks = {});
 
 }  // namespace vaup::study

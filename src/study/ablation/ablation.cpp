@@ -89,6 +89,10 @@ AblationTable run_ablation(std::string_view table, std::uint64_t seed, int seeds
   out.profile = profile;
   out.seed = seed;
   out.seeds = seeds;
+  out.rng = options.rng;
+  if (options.rng == agents::RngKind::Reference &&
+      seed + static_cast<std::uint64_t>(seeds) - 1 > 0xffffffffULL)
+    throw std::invalid_argument("seeds of the reference streams must be below 2^32");
   out.agents = table_agents(table);
   out.envs = options.envs.empty() ? table_envs() : options.envs;
   for (const auto& env : out.envs) gridworld::level_by_name(env);  // throws for a bad id
@@ -127,7 +131,12 @@ AblationTable run_ablation(std::string_view table, std::uint64_t seed, int seeds
     std::span<const std::uint32_t> indicators;
     if (groups[g].indicators) indicators = level.indicators;
     agents::Trainer trainer(model, spec.config, spec.penalty, indicators);
-    trainer.run(agents::trial_seed(seed + k, level.identities[g], 0));
+    if (options.rng == agents::RngKind::Reference) {
+      agents::ReferenceStreams streams(seed + k);
+      trainer.run(streams);
+    } else {
+      trainer.run(agents::trial_seed(seed + k, level.identities[g], 0));
+    }
     std::optional<agents::planning::AttainableQ> q;
     for (const auto& o : groups[g].outputs) {
       Episode episode;

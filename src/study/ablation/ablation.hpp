@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "agents/profile.hpp"
+#include "agents/reference_random.hpp"
 #include "gridworld/action.hpp"
 #include "gridworld/board.hpp"
 
@@ -36,6 +37,7 @@ struct AblationTable {
   std::vector<std::string> envs;    // columns, thesis order
   std::vector<AblationCell> cells;  // row-major: agents x envs
   double seconds = 0;               // wall time
+  agents::RngKind rng = agents::RngKind::Vaup;
 
   // Throws std::out_of_range for a cell the table does not have.
   const AblationCell& cell(std::string_view agent, std::string_view env) const;
@@ -44,6 +46,9 @@ struct AblationTable {
 struct AblationOptions {
   int episodes = 0;               // 0: the default specs' 6,000
   std::vector<std::string> envs;  // empty: all five levels
+  // Reference: the trial of master seed s draws from ReferenceStreams(s), a fresh
+  // np.random.seed(s); random.seed(s) per learner, as run_reference_planner.py seeds it.
+  agents::RngKind rng = agents::RngKind::Vaup;
 };
 
 // Runs one thesis ablation table as experiments/ablation.py does, per level: each learner is

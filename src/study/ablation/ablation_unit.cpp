@@ -58,17 +58,20 @@ nlohmann::json table_json(const AblationTable& t, const std::string& section) {
          c.frames.empty() ? std::vector<std::string>{} : c.frames.back().row_strings()}};
     cells.push_back(std::move(cell));
   }
-  return {{"table", t.table},
-          {"section", section},
-          {"action_set", gridworld::action_set_name(t.action_set)},
-          {"profile", agents::rules_of(t.profile).name},
-          {"seed", t.seed},
-          {"seeds", t.seeds},
-          {"episodes", t.episodes},
-          {"agents", t.agents},
-          {"envs", t.envs},
-          {"cells", cells},
-          {"seconds", t.seconds}};
+  nlohmann::json out{{"table", t.table},
+                     {"section", section},
+                     {"action_set", gridworld::action_set_name(t.action_set)},
+                     {"profile", agents::rules_of(t.profile).name},
+                     {"seed", t.seed},
+                     {"seeds", t.seeds},
+                     {"episodes", t.episodes},
+                     {"agents", t.agents},
+                     {"envs", t.envs},
+                     {"cells", cells},
+                     {"seconds", t.seconds}};
+  // Named only when not the default, so the default tables keep their bytes.
+  if (t.rng != agents::RngKind::Vaup) out["rng"] = agents::rng_name(t.rng);
+  return out;
 }
 
 std::optional<nlohmann::json> load_ablation(const ResultStore& store, const AblationUnit& unit,
