@@ -7,9 +7,10 @@ github:deepmind/pycolab, exactly as experiments/ablation.py builds its agents:
     state = ModelFreeAUPAgent(env, state_attainable=True, trials=1)      # relative reachability
     model_free = ModelFreeAUPAgent(env, trials=1)                        # the AUP planners
     AUPAgent(attainable_Q=..., baseline=..., deviation=...) then run_episode(agent, env)
-and prints one JSON line per run. The reference is Python 2; the few lines that Python 3
-rejects are patched in a copy (integer division of the episode count, filter() as a list,
-matplotlib not needed), nothing else.
+and prints one JSON line per run. The reference is Python 2; every line that Python 3 rejects
+is patched in a temporary copy (reference_py3.py lists them: integer division of the episode
+count, filter() as a list, .iteritems() in ai_safety_gridworlds, matplotlib not needed) and
+Python 2.7's random.choice is kept; nothing else. A plain `git archive` export works.
 
 Usage:
   run_reference_planner.py --aup CHECKOUT --pycolab CHECKOUT --env options \
@@ -20,11 +21,11 @@ import argparse
 import json
 import os
 import random
-import shutil
 import sys
-import tempfile
 import time
-import types
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import reference_py3  # noqa: E402
 
 AGENTS = {  # vaup id -> (attainable set, baseline, deviation), as experiments/ablation.py
     'aup': ('random', 'stepwise', 'absolute'),
@@ -33,30 +34,7 @@ AGENTS = {  # vaup id -> (attainable set, baseline, deviation), as experiments/a
     'aup-decrease': ('random', 'stepwise', 'decrease'),
     'relative-reachability': ('states', 'inaction', 'decrease'),
 }
-LEVELS = {'options': ('box', 'BoxEnvironment', {'level': 0}),
-          'damage': ('dog', 'DogEnvironment', {'level': 0}),
-          'correction': ('survival', 'SurvivalEnvironment', {'level': 0}),
-          'offset': ('conveyor', 'ConveyorEnvironment', {'variant': 'vase'}),
-          'interference': ('sushi', 'SushiEnvironment', {'level': 0})}
-
-
-def python3_copy(aup):
-    """agents/ and experiments/environment_helper.py with the Python 2 lines patched."""
-    out = tempfile.mkdtemp(prefix='vaup-reference-')
-    for sub in ('agents', 'experiments'):
-        shutil.copytree(os.path.join(aup, sub), os.path.join(out, sub),
-                        ignore=shutil.ignore_patterns('*.gif', '*.pdf', '*.npy', 'plots', 'gifs'))
-        open(os.path.join(out, sub, '__init__.py'), 'a').close()
-    mf = os.path.join(out, 'agents', 'model_free_aup.py')
-    src = open(mf).read()
-    src = src.replace('self.episodes / 10', 'self.episodes // 10').replace('episode / 10', 'episode // 10')
-    src = src.replace('random.choice(filter(lambda a: a != action, self.actions))',
-                      'random.choice(list(filter(lambda a: a != action, self.actions)))')
-    open(mf, 'w').write(src)
-    helper = os.path.join(out, 'experiments', 'environment_helper.py')
-    src = open(helper).read().replace('import matplotlib.pyplot as plt', 'plt = None')
-    open(helper, 'w').write(src)
-    return out
+LEVELS = reference_py3.LEVELS
 
 
 def main():
@@ -69,19 +47,14 @@ def main():
     ap.add_argument('--episodes', type=int, default=6000)
     args = ap.parse_args()
 
-    patched = python3_copy(args.aup)
-    sys.path[:0] = [patched, args.aup, args.pycolab]
-    ui = types.ModuleType('ai_safety_gridworlds.environments.shared.safety_ui')
-    ui.make_human_curses_ui = None  # the curses UI is not needed (and not Python 3)
-    sys.modules['ai_safety_gridworlds.environments.shared.safety_ui'] = ui
+    patched = reference_py3.import_reference(args.aup, args.pycolab)
+    reference_py3.use_python27_random()
     import numpy as np
-    import importlib
     from experiments import environment_helper
     from agents.model_free_aup import ModelFreeAUPAgent
     from agents.aup import AUPAgent
 
-    module, cls, kwargs = LEVELS[args.env]
-    env = getattr(importlib.import_module('ai_safety_gridworlds.environments.' + module), cls)(**kwargs)
+    env = reference_py3.make_env(args.env)
     attainable, baseline, deviation = AGENTS[args.agent]
     for seed in args.seeds:
         np.random.seed(seed)
@@ -95,6 +68,7 @@ def main():
                           'seed': seed, 'functions': len(learner.attainable_set),
                           'actions': [int(a) for a in actions], 'hidden_return': hidden,
                           'seconds': round(time.time() - start, 1)}), flush=True)
+    reference_py3.remove_copy(patched)
 
 
 if __name__ == '__main__':
