@@ -29,3 +29,10 @@ vaup_test(figures_tests figures_test.cpp)
 set(VAUP_TEST_LIBS vaup_gridworld)
 vaup_test(cli_tests cli_test.cpp)
 add_dependencies(cli_tests vaup)
+set(VAUP_TEST_LIBS vaup_ablation)
+vaup_test(reference_tests reference_trials_test.cpp forked_pool_test.cpp)
+# The reference harnesses themselves, when a reference export is at hand (skipped otherwise).
+add_test(NAME reference_harness
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference_harness_test.py
+                 $<TARGET_FILE:vaup> ${PROJECT_SOURCE_DIR})
+set_tests_properties(reference_harness PROPERTIES SKIP_RETURN_CODE 77)

@@ -8,6 +8,8 @@ add_library(vaup_study STATIC
   scheduler.cpp
   curve_statistics.cpp
   stored_curves.cpp
-  dataset.cpp)
+  dataset.cpp
+  forked_pool.cpp
+  shared_streams.cpp)
 target_link_libraries(vaup_study PUBLIC vaup_agents TBB::tbb nlohmann_json::nlohmann_json)
 add_subdirectory(ablation)

@@ -9,8 +9,11 @@
 #include <ctime>
 #include <map>
 #include <memory>
+#include <optional>
+#include <set>
 #include <tuple>
 
+#include "study/forked_pool.hpp"
 #include "study/progress.hpp"
 #include "study/trial_batch.hpp"
 
@@ -33,6 +36,7 @@ RunSummary run_units(const std::vector<Unit>& units, const ResultStore& store,
   store.remove_temporaries();
 
   std::vector<const Unit*> pending;
+  std::set<const Unit*> pending_set;
   for (const auto& u : units) {
     if (!options.force) {
       auto loaded = store.load(u);
@@ -43,7 +47,32 @@ RunSummary run_units(const std::vector<Unit>& units, const ResultStore& store,
       if (!loaded.problem.empty()) summary.problems.push_back(loaded.problem);
     }
     pending.push_back(&u);
+    pending_set.insert(&u);
   }
+
+  // The jobs: a unit each, but a forked-pool worker's tasks run in turn on one stream, so a
+  // chain with any task pending is recomputed whole (its finished tasks come out the same).
+  struct Job {
+    std::vector<const Unit*> units;
+    const PoolChain* chain = nullptr;
+  };
+  const auto chains = forked_pool_chains(units);
+  std::set<const Unit*> chained;
+  std::vector<Job> jobs;
+  for (const auto& c : chains) {
+    bool any = false;
+    for (const Unit* u : c.tasks) any |= pending_set.count(u) > 0;
+    for (const Unit* u : c.tasks) chained.insert(u);
+    if (!any) continue;
+    for (const Unit* u : c.tasks)
+      if (!pending_set.count(u)) {
+        pending.push_back(u);  // recomputed with its chain
+        --summary.cached;
+      }
+    jobs.push_back(Job{c.tasks, &c});
+  }
+  for (const Unit* u : pending)
+    if (!chained.count(u)) jobs.push_back(Job{{u}, nullptr});
 
   // One compiled model per (level, action set, step limit), shared read-only by all threads.
   using ModelKey = std::tuple<std::string, gridworld::ActionSet, int>;
@@ -62,14 +91,29 @@ RunSummary run_units(const std::vector<Unit>& units, const ResultStore& store,
   try {
     tbb::task_arena arena(options.jobs > 0 ? options.jobs : tbb::task_arena::automatic);
     arena.execute([&] {
-      tbb::parallel_for(std::size_t{0}, pending.size(), [&](std::size_t i) {
-        const Unit& u = *pending[i];
-        const auto& model = *models.at({u.spec.env, u.spec.action_set, u.spec.step_limit});
-        const auto batch =
-            run_trials(model, u.spec, u.trials, u.seed, -1, u.seed_identity(), hooks);
-        store.save(u, UnitResult::from_batch(batch, utc_now()));
-        computed.fetch_add(1);
-        progress.unit_done();
+      tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t i) {
+        const Job& job = jobs[i];
+        std::optional<agents::ReferenceStreams> streams;
+        if (job.chain) {
+          // The parent's numpy state for the worker's first task; a fresh Python random.
+          streams.emplace(job.units.front()->seed);
+          streams->reseed_python(
+              worker_python_seed(job.units.front()->seed, job.chain->pool, job.chain->worker));
+        }
+        for (const Unit* unit : job.units) {
+          const Unit& u = *unit;
+          const auto& model = *models.at({u.spec.env, u.spec.action_set, u.spec.step_limit});
+          BatchResult batch;
+          if (u.rng == agents::RngKind::Reference) {
+            if (!job.chain) streams.emplace(u.reference_seed());
+            batch = run_reference_trials(model, u.spec, u.trials, *streams, hooks);
+          } else {
+            batch = run_trials(model, u.spec, u.trials, u.seed, -1, u.seed_identity(), hooks);
+          }
+          store.save(u, UnitResult::from_batch(batch, utc_now()));
+          computed.fetch_add(1);
+          progress.unit_done();
+        }
       });
     });
   } catch (const Interrupted&) {

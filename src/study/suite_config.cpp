@@ -169,7 +169,7 @@ SuiteConfig parse_suite(const std::string& text, const std::filesystem::path& fi
   }
   const Reader root(j, name, "");
   root.allow({"name", "description", "profile", "seed", "trials", "defaults", "exploration",
-              "evaluation", "sweeps", "sections", "ablation"});
+              "evaluation", "sweeps", "sections", "ablation", "rng", "streams", "pool_workers"});
   SuiteConfig c;
   c.file = file;
   c.name = root.str("name");
@@ -275,12 +275,49 @@ SuiteConfig parse_suite(const std::string& text, const std::filesystem::path& fi
     }
     c.sections.push_back(std::move(sec));
   }
+  if (root.has("rng")) {
+    try {
+      c.rng = agents::rng_by_name(root.str("rng"));
+    } catch (const std::invalid_argument& e) {
+      root.fail("rng", e.what());
+    }
+    if (c.rng == agents::RngKind::Reference && c.seed > 0xffffffffULL)
+      root.fail("seed",
+                "the reference streams seed numpy's RandomState, which needs a seed "
+                "below 2^32");
+  }
+  if (root.has("streams")) {
+    const auto mode = root.str("streams");
+    if (mode == "forked-pool")
+      c.streams = StreamMode::ForkedPool;
+    else if (mode != "independent")
+      root.fail("streams", "'" + mode + "' is not one of independent, forked-pool");
+    if (c.streams == StreamMode::ForkedPool && c.rng != agents::RngKind::Reference)
+      root.fail("streams",
+                "forked-pool models the reference's numpy streams: needs \"rng\": "
+                "\"reference\"");
+  }
+  if (root.has("pool_workers")) {
+    if (c.streams != StreamMode::ForkedPool)
+      root.fail("pool_workers", "only meaningful with \"streams\": \"forked-pool\"");
+    c.pool_workers = static_cast<int>(root.integer("pool_workers", 1, 100000));
+  }
+  if (c.rng == agents::RngKind::Reference)
+    for (const auto& sec : c.sections)
+      for (const auto& list : {sec.counts, sec.performance})
+        for (auto agent : list)
+          if (agent == agents::AgentId::VaupRandn)
+            root.fail("rng", "vaup-randn is not in the reference code (section " + sec.id + ")");
   if (root.has("ablation")) {
     const Reader a = root.object("ablation");
     a.allow({"seeds"});
     c.ablation_seeds = static_cast<int>(a.integer("seeds", 1, 100000));
   }
   return c;
+}
+
+std::string_view stream_mode_name(StreamMode m) {
+  return m == StreamMode::ForkedPool ? "forked-pool" : "independent";
 }
 
 SuiteConfig load_suite(const std::filesystem::path& file) {

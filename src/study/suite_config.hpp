@@ -8,6 +8,7 @@
 
 #include "agents/agent_id.hpp"
 #include "agents/profile.hpp"
+#include "agents/reference_random.hpp"
 #include "agents/train_spec.hpp"
 #include "gridworld/action.hpp"
 
@@ -30,6 +31,16 @@ struct Section {
   std::optional<std::string> ablation;       // "5.1", "5.2" or "5.3"
 };
 
+// How the units of a suite get their random streams under "rng": "reference".
+enum class StreamMode {
+  Independent,  // each unit: ReferenceStreams(its own seed, from the master seed and identity)
+  // As experiments/charts.py ran a sweep through multiprocessing.Pool on Linux fork: every
+  // worker's first task starts from one numpy state (the master seed), later tasks continue
+  // their worker's stream, Python's random is fresh per worker (study/forked_pool.hpp).
+  ForkedPool,
+};
+std::string_view stream_mode_name(StreamMode m);  // "independent", "forked-pool"
+
 // A validated suite: what `vaup run` executes. Every value is resolved (no implicit defaults
 // left), so the units derived from it are fully determined by this struct.
 struct SuiteConfig {
@@ -50,6 +61,9 @@ struct SuiteConfig {
   std::vector<int> num_rewards_sweep;
   std::vector<Section> sections;
   int ablation_seeds = 20;
+  agents::RngKind rng = agents::RngKind::Vaup;   // "rng"
+  StreamMode streams = StreamMode::Independent;  // "streams" (with "rng": "reference")
+  int pool_workers = 40;                         // "pool_workers": the Pool's size
 
   // The sweep's values as doubles (|R| converted), in config order.
   std::vector<double> sweep(SweepParam p) const;

@@ -17,9 +17,18 @@ std::string Unit::seed_identity() const {
   return fmt::format("{};study={};sweep={}", spec.identity(), study_name(study), sweep);
 }
 
+std::uint32_t Unit::reference_seed() const {
+  return static_cast<std::uint32_t>(agents::trial_seed(seed, seed_identity(), 0));
+}
+
 std::string Unit::key() const {
-  const auto text =
+  auto text =
       fmt::format("{};trials={};seed={};engine={}", seed_identity(), trials, seed, kEngineVersion);
+  // Named only when not the default, so the default units keep their keys.
+  if (rng != agents::RngKind::Vaup)
+    text += fmt::format(";rng={};streams={}", agents::rng_name(rng), stream_mode_name(streams));
+  if (rng != agents::RngKind::Vaup && streams == StreamMode::ForkedPool)
+    text += fmt::format(";workers={}", pool_workers);
   return fmt::format("{:016x}", agents::fnv1a64(text));
 }
 
@@ -74,6 +83,9 @@ std::vector<Unit> plan_units(const SuiteConfig& c, const UnitFilter& filter) {
       u.value = value;
       u.trials = c.trials;
       u.seed = c.seed;
+      u.rng = c.rng;
+      u.streams = c.streams;
+      u.pool_workers = c.streams == StreamMode::ForkedPool ? c.pool_workers : 0;
       if (param == SweepParam::Gamma) u.spec.config.gamma = value;
       if (param == SweepParam::Lambda) u.spec.penalty.lambda = value;
       if (param == SweepParam::NumRewards) u.spec.config.num_rewards = static_cast<int>(value);

@@ -29,10 +29,15 @@ struct Unit {
   double value = 0;                 // the swept value
   int trials = 0;
   std::uint64_t seed = 0;  // the suite's master seed
+  agents::RngKind rng = agents::RngKind::Vaup;
+  StreamMode streams = StreamMode::Independent;  // with rng == Reference
+  int pool_workers = 0;                          // with streams == ForkedPool
 
   // What the trials' streams derive from: the spec plus which sweep the unit belongs to, so
   // the default setting of two sweeps is sampled twice, independently, as in the thesis.
   std::string seed_identity() const;
+  // rng == Reference, independent streams: the unit's np.random.seed / random.seed value.
+  std::uint32_t reference_seed() const;
   // Hash of everything the results depend on (16 hex digits).
   std::string key() const;
   // Where its results live inside a store; the key is part of the file name.
