@@ -158,13 +158,8 @@ class ReferenceStreams {
 
   double behaviour_coin() { return numpy_.random(); }
   int other_action(int greedy, int nA) {
-    // probs[greedy] = 1/(nA-1) everywhere but at greedy; cdf as numpy computes it.
-    const double p = 1.0 / (nA - 1);
-    double cdf[8];
-    double sum = 0;
-    for (int a = 0; a < nA; ++a) cdf[a] = sum += (a == greedy ? 0.0 : p);
-    const double last = cdf[nA - 1];
-    for (int a = 0; a < nA; ++a) cdf[a] /= last;
+    if (nA != cdf_actions_) fill_cdf(nA);
+    const double* cdf = cdf_[greedy];
     const double u = numpy_.random();
     int idx = 0;
     while (idx < nA && !(u < cdf[idx])) ++idx;  // searchsorted(cdf, u, side='right')
@@ -194,8 +189,24 @@ class ReferenceStreams {
   Mt19937& python() { return python_; }
 
  private:
+  // probs[greedy] = 1/(nA-1) everywhere but at greedy; its cdf as numpy computes it (cumsum,
+  // then divided by its last value), once per action count rather than per call.
+  void fill_cdf(int nA) {
+    const double p = 1.0 / (nA - 1);
+    for (int greedy = 0; greedy < nA; ++greedy) {
+      double* cdf = cdf_[greedy];
+      double sum = 0;
+      for (int a = 0; a < nA; ++a) cdf[a] = sum += (a == greedy ? 0.0 : p);
+      const double last = cdf[nA - 1];
+      for (int a = 0; a < nA; ++a) cdf[a] /= last;
+    }
+    cdf_actions_ = nA;
+  }
+
   Mt19937 numpy_;
   Mt19937 python_;
+  double cdf_[8][8]{};
+  int cdf_actions_ = 0;
 };
 
 }  // namespace vaup::agents

@@ -2,6 +2,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -112,8 +113,10 @@ void add_bench_command(CLI::App& app) {
     if (!args->json)
       fmt::print(
           "single core, defaults (gamma 0.996, lambda 1/1.501, |R| 30, 6000 episodes), "
-          "thesis-2022, {} trials each\n{:<14} {:<14} {:<12} {:>10}\n",
-          args->trials, "level", "actions", "agent", "ms/trial");
+          "thesis-2022, {} trials each; --rng vaup, then --rng reference\n"
+          "{:<14} {:<14} {:<12} {:>10} {:>10} {:>6}\n",
+          args->trials, "level", "actions", "agent", "ms/trial", "reference", "ratio");
+    double worst_ratio = 0, vaup_total = 0, reference_total = 0;
     for (const auto* level : gridworld::all_levels()) {
       for (auto set : {gridworld::ActionSet::Noop, gridworld::ActionSet::ActionDriven}) {
         for (int a = 0; a <= static_cast<int>(agents::AgentId::VaupRandn); ++a) {
@@ -124,16 +127,35 @@ void add_bench_command(CLI::App& app) {
           const auto model = study::compile_for(spec);
           const auto r = study::run_trials(model, spec, args->trials, 1, 1);
           const double ms = 1000 * r.seconds / args->trials;
-          rows.push_back({{"env", level->name()},
-                          {"actions", gridworld::action_set_name(set)},
-                          {"agent", agents::agent_name(id)},
-                          {"ms_per_trial", ms}});
+          nlohmann::json row{{"env", level->name()},
+                             {"actions", gridworld::action_set_name(set)},
+                             {"agent", agents::agent_name(id)},
+                             {"ms_per_trial", ms}};
+          std::string reference = "-", ratio = "";
+          if (id != agents::AgentId::VaupRandn) {  // not in the reference code
+            agents::ReferenceStreams streams(1);
+            const auto rr = study::run_reference_trials(model, spec, args->trials, streams);
+            const double ref_ms = 1000 * rr.seconds / args->trials;
+            row["reference_ms_per_trial"] = ref_ms;
+            reference = fmt::format("{:.2f}", ref_ms);
+            ratio = fmt::format("{:.2f}", ref_ms / ms);
+            worst_ratio = std::max(worst_ratio, ref_ms / ms);
+            vaup_total += ms;
+            reference_total += ref_ms;
+          }
+          rows.push_back(std::move(row));
           if (!args->json)
-            fmt::print("{:<14} {:<14} {:<12} {:>10.2f}\n", level->name(),
-                       gridworld::action_set_name(set), agents::agent_name(id), ms);
+            fmt::print("{:<14} {:<14} {:<12} {:>10.2f} {:>10} {:>6}\n", level->name(),
+                       gridworld::action_set_name(set), agents::agent_name(id), ms, reference,
+                       ratio);
         }
       }
     }
+    if (!args->json)
+      fmt::print(
+          "--rng reference over --rng vaup: {:.2f}x in total over the agents of the reference, "
+          "{:.2f}x at worst\n",
+          reference_total / vaup_total, worst_ratio);
     const auto spec = agents::default_spec("options", gridworld::ActionSet::Noop,
                                            agents::AgentId::MfAup, agents::Profile::Thesis2022);
     const auto model = study::compile_for(spec);
@@ -159,11 +181,13 @@ void add_bench_command(CLI::App& app) {
             args->suite, t.units, t.trials, t.tables, minutes(t.wall_seconds), t.cpu_seconds / 60);
     }
     if (args->json) {
-      nlohmann::json out{{"single_core", rows},
-                         {"all_cores",
-                          {{"cores", cores},
-                           {"trials", args->parallel_trials},
-                           {"trials_per_second", per_second}}}};
+      nlohmann::json out{
+          {"single_core", rows},
+          {"reference_ratio", {{"total", reference_total / vaup_total}, {"worst", worst_ratio}}},
+          {"all_cores",
+           {{"cores", cores},
+            {"trials", args->parallel_trials},
+            {"trials_per_second", per_second}}}};
       if (!suite.is_null()) out["suite"] = suite;
       fmt::print("{}\n", out.dump());
     }
