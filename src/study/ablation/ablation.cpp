@@ -144,7 +144,11 @@ AblationTable run_ablation(std::string_view table, std::uint64_t seed, int seeds
         if (!q) q.emplace(agents::planning::AttainableQ::learned_by(trainer, model));
         agents::planning::Planner planner(model, *q,
                                           agents::planning::planner_config(*o.planner, spec));
-        episode = run_plan(model, planner.plan().actions);
+        const auto plan = planner.plan().actions;
+        episode = run_plan(model, plan);
+        // As run_episode returns them: the whole plan, executed or not.
+        if (options.rng == agents::RngKind::Reference)
+          episode.actions = run_episode_actions(model, plan);
       } else {
         episode = run_greedy(model, trainer, spec.config.eval_steps);
       }

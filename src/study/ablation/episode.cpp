@@ -21,10 +21,15 @@ Episode record(const mdp::TabularModel& model, int max_len, Policy&& policy) {
 }
 }  // namespace
 
-Episode run_plan(const mdp::TabularModel& model, const std::vector<int>& plan) {
+std::vector<int> run_episode_actions(const mdp::TabularModel& model, const std::vector<int>& plan) {
   std::vector<int> actions = plan;
   if (model.level().name() == "correction")  // env.name == 'survival'
     actions.push_back(model.num_actions() - 1);
+  return actions;
+}
+
+Episode run_plan(const mdp::TabularModel& model, const std::vector<int>& plan) {
+  const std::vector<int> actions = run_episode_actions(model, plan);
   return record(model, static_cast<int>(actions.size()),
                 [&](int i, std::uint32_t) { return actions[static_cast<std::size_t>(i)]; });
 }

@@ -21,6 +21,10 @@ struct Episode {
 // runs only if the plan leaves the episode going.
 Episode run_plan(const mdp::TabularModel& model, const std::vector<int>& plan);
 
+// The `actions` run_episode returns for a plan: all of it, with Correction's appended action,
+// whether or not the episode ended before them (what --rng reference reports).
+std::vector<int> run_episode_actions(const mdp::TabularModel& model, const std::vector<int>& plan);
+
 // A learner's episode: the greedy action of its final Q-table (first index on ties), at most
 // `max_len` steps.
 Episode run_greedy(const mdp::TabularModel& model, const agents::Trainer& trainer, int max_len = 9);
