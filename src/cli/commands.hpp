@@ -14,5 +14,7 @@ void add_ablate_command(CLI::App& app);
 void add_run_commands(CLI::App& app);  // run, status
 void add_report_command(CLI::App& app);
 void add_verify_command(CLI::App& app);
+void add_streams_command(CLI::App& app);      // shared random streams in one sweep
+void add_trial_exact_command(CLI::App& app);  // --rng reference against the fixtures
 
 }  // namespace vaup::cli

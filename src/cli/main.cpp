@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   vaup::cli::add_run_commands(app);
   vaup::cli::add_report_command(app);
   vaup::cli::add_verify_command(app);
+  vaup::cli::add_streams_command(app);
+  vaup::cli::add_trial_exact_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
