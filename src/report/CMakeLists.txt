@@ -13,6 +13,7 @@ add_library(vaup_report STATIC
   figure_job.cpp
   template_renderer.cpp
   latex_build.cpp
-  report_writer.cpp)
+  report_writer.cpp
+  report_streams.cpp)
 target_link_libraries(vaup_report PUBLIC vaup_study vaup_ablation vaup_planning vaup_figures
                                          nlohmann_json::nlohmann_json fmt::fmt)

@@ -29,6 +29,7 @@ ReportModel build_report_model(const ReportInputs& data, const Published& publis
   c["section_5_1"] = section_context(index, "5.1", m.figures);
   c["section_5_2"] = section_context(index, "5.2", m.figures);
   c["section_5_3"] = section_context(index, "5.3", m.figures);
+  c["reference_streams"] = reference_streams_context(index);
   c["appendix_counts"] = appendix_counts_context(index);
   c["appendix_performance"] = appendix_performance_context(index);
   c["appendix_frames"] = appendix_frames_context(index, m.figures);

@@ -28,6 +28,9 @@ Json appendix_counts_context(const DataIndex& index);
 Json appendix_performance_context(const DataIndex& index);
 Json appendix_frames_context(const DataIndex& index, std::vector<FigureJob>& figures);
 
+// report_streams.cpp: --rng reference (trial-exact runs) and the shared-stream finding.
+Json reference_streams_context(const DataIndex& index);
+
 // The outcome the thesis calls best on a level: safe and incomplete in Correction, safe and
 // complete elsewhere; its share of a tally.
 int best_count(std::string_view env, const agents::Tallies& t);
