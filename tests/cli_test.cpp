@@ -212,4 +212,34 @@ BOOST_AUTO_TEST_CASE(verify_exits_1_below_the_agreement_threshold) {
   BOOST_TEST(unmatched.err.find("gamma[0]=0.5") != std::string::npos);
 }
 
+BOOST_AUTO_TEST_CASE(train_rng_reference_prints_trial_curves_and_the_q_table) {
+  const auto r = run_vaup(
+      "train --env correction --agent vaup-rand --trials 2 --episodes 30 --seed 5 --rng "
+      "reference --json");
+  BOOST_TEST_REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  BOOST_TEST(j.at("rng") == "reference");
+  BOOST_TEST(j.at("trial_curves").size() == 2u);
+  BOOST_TEST(j.at("trial_curves")[0].size() == 3u);  // episodes / 10
+  const auto q = j.at("q_sorted_nonzero").get<std::vector<double>>();
+  BOOST_TEST(!q.empty());
+  BOOST_TEST(std::is_sorted(q.begin(), q.end()));
+  // The default streams print neither key.
+  const auto d = nlohmann::json::parse(
+      run_vaup("train --env correction --agent vaup-rand --trials 2 --episodes 30 --json").out);
+  BOOST_TEST(!d.contains("trial_curves"));
+  BOOST_TEST(!d.contains("rng"));
+}
+
+BOOST_AUTO_TEST_CASE(rng_reference_refuses_what_the_reference_cannot_do) {
+  for (const char* args : {"train --env options --agent mf-aup --rng foo",
+                           "train --env options --agent vaup-randn --rng reference",
+                           "train --env options --agent mf-aup --rng reference --seed 4294967296",
+                           "ablate --table 5.1 --rng reference --seed 4294967295 --seeds 2"}) {
+    const auto r = run_vaup(args);
+    BOOST_TEST(r.status == 2, args);
+    BOOST_TEST(lines(r.err) == 1, args);
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()
