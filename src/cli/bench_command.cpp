@@ -77,6 +77,7 @@ SuiteTiming time_suite(const std::string& file, int jobs) {
   for (const auto& table : tables) {
     fmt::print(stderr, "{} ...\n", table.label());
     study::ablation::AblationOptions options;
+    options.rng = table.rng;
     options.episodes = table.episodes;
     study::ablation::run_ablation(table.table, table.seed, table.seeds, jobs, table.profile,
                                   options);

@@ -129,6 +129,7 @@ int run_ablation_tables(const std::vector<study::ablation::AblationUnit>& tables
       throw CommandExit(130, "interrupted before " + t.label() + "; run again to resume");
     if (!args.quiet) fmt::print(stderr, "{} ...\n", t.label());
     study::ablation::AblationOptions options;
+    options.rng = t.rng;
     options.episodes = t.episodes;
     const auto table =
         study::ablation::run_ablation(t.table, t.seed, t.seeds, args.jobs, t.profile, options);

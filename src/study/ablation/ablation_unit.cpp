@@ -16,9 +16,11 @@ constexpr const char* kFormat = "vaup-ablation/1";
 }
 
 std::string AblationUnit::key() const {
-  const auto text =
+  auto text =
       fmt::format("ablation;table={};profile={};seed={};seeds={};episodes={};engine={}", table,
                   agents::rules_of(profile).name, seed, seeds, episodes, kEngineVersion);
+  // Named only when not the default, so the default tables keep their keys.
+  if (rng != agents::RngKind::Vaup) text += fmt::format(";rng={}", agents::rng_name(rng));
   return fmt::format("{:016x}", agents::fnv1a64(text));
 }
 
@@ -36,7 +38,7 @@ std::vector<AblationUnit> plan_ablation_units(const SuiteConfig& c,
   for (const auto& s : c.sections) {
     if (!s.ablation || (section && *section != s.id)) continue;
     units.push_back(AblationUnit{s.id, *s.ablation, s.profile.value_or(c.profile), c.seed,
-                                 c.ablation_seeds, c.episodes});
+                                 c.ablation_seeds, c.episodes, c.rng});
   }
   return units;
 }

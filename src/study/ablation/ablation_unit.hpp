@@ -20,6 +20,7 @@ struct AblationUnit {
   std::uint64_t seed = 0;
   int seeds = 1;
   int episodes = 0;
+  agents::RngKind rng = agents::RngKind::Vaup;  // the suite's "rng"
 
   std::string key() const;  // hash of everything above and the engine version
   std::filesystem::path relative_path() const;
