@@ -32,7 +32,13 @@ add_dependencies(cli_tests vaup)
 set(VAUP_TEST_LIBS vaup_ablation)
 vaup_test(reference_tests reference_trials_test.cpp forked_pool_test.cpp)
 # The reference harnesses themselves, when a reference export is at hand (skipped otherwise).
-add_test(NAME reference_harness
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference_harness_test.py
-                 $<TARGET_FILE:vaup> ${PROJECT_SOURCE_DIR})
-set_tests_properties(reference_harness PROPERTIES SKIP_RETURN_CODE 77)
+# Debian's python3 (where python3-numpy installs), not whatever python3 comes first on PATH.
+find_program(VAUP_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(VAUP_SYSTEM_PYTHON3)
+  add_test(NAME reference_harness
+           COMMAND ${VAUP_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/reference_harness_test.py
+                   $<TARGET_FILE:vaup> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(reference_harness PROPERTIES SKIP_RETURN_CODE 77)
+else()
+  message(STATUS "reference_harness: no /usr/bin/python3, so no test of the reference harnesses")
+endif()
