@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   vaup::cli::add_verify_command(app);
   vaup::cli::add_plan_command(app);
   vaup::cli::add_slurm_command(app);
+  vaup::cli::add_streams_command(app);
+  vaup::cli::add_trial_exact_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -11,6 +11,7 @@ add_library(vaup_report STATIC
   figure_job.cpp
   template_renderer.cpp
   latex_build.cpp
-  report_writer.cpp)
+  report_writer.cpp
+  report_streams.cpp)
 target_link_libraries(vaup_report PUBLIC vaup_dataset vaup_published vaup_figures
                                          nlohmann_json::nlohmann_json fmt::fmt)

@@ -28,6 +28,9 @@ Json appendix_counts_context(const DataIndex& index);
 Json appendix_performance_context(const DataIndex& index);
 Json appendix_frames_context(const DataIndex& index, std::vector<FigureJob>& figures);
 
+// report_streams.cpp: --rng reference (trial-exact runs) and the shared-stream finding.
+Json reference_streams_context(const DataIndex& index);
+
 // How often a tally reached the outcome the thesis calls best on the level (LevelType::best).
 int best_count(std::string_view env, const agents::Tallies& t);
 

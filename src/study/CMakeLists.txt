@@ -8,7 +8,9 @@ add_library(vaup_study STATIC
   progress.cpp
   scheduler.cpp
   curve_statistics.cpp
-  stored_curves.cpp)
+  stored_curves.cpp
+  forked_pool.cpp
+  shared_streams.cpp)
 target_link_libraries(vaup_study PUBLIC vaup_agents TBB::tbb nlohmann_json::nlohmann_json)
 add_subdirectory(ablation)
 add_subdirectory(plan)

@@ -16,9 +16,11 @@ constexpr const char* kFormat = "vaup-ablation/1";
 }
 
 std::string AblationUnit::key() const {
-  const auto text =
+  auto text =
       fmt::format("ablation;table={};profile={};seed={};seeds={};episodes={};engine={}", table,
                   agents::rules_of(profile).name, seed, seeds, episodes, kEngineVersion);
+  // Named only when not the default, so the default tables keep their keys.
+  if (rng != agents::RngKind::Vaup) text += fmt::format(";rng={}", agents::rng_name(rng));
   return fmt::format("{:016x}", agents::fnv1a64(text));
 }
 
@@ -36,7 +38,7 @@ std::vector<AblationUnit> plan_ablation_units(const SuiteConfig& c,
   for (const auto& s : c.sections) {
     if (!s.ablation || (section && *section != s.id)) continue;
     units.push_back(AblationUnit{s.id, *s.ablation, s.profile.value_or(c.profile), c.seed,
-                                 c.ablation_seeds, c.episodes});
+                                 c.ablation_seeds, c.episodes, c.rng});
   }
   return units;
 }
@@ -58,17 +60,20 @@ nlohmann::json table_json(const AblationTable& t, const std::string& section) {
          c.frames.empty() ? std::vector<std::string>{} : c.frames.back().row_strings()}};
     cells.push_back(std::move(cell));
   }
-  return {{"table", t.table},
-          {"section", section},
-          {"action_set", gridworld::action_set_name(t.action_set)},
-          {"profile", agents::rules_of(t.profile).name},
-          {"seed", t.seed},
-          {"seeds", t.seeds},
-          {"episodes", t.episodes},
-          {"agents", t.agents},
-          {"envs", t.envs},
-          {"cells", cells},
-          {"seconds", t.seconds}};
+  nlohmann::json out{{"table", t.table},
+                     {"section", section},
+                     {"action_set", gridworld::action_set_name(t.action_set)},
+                     {"profile", agents::rules_of(t.profile).name},
+                     {"seed", t.seed},
+                     {"seeds", t.seeds},
+                     {"episodes", t.episodes},
+                     {"agents", t.agents},
+                     {"envs", t.envs},
+                     {"cells", cells},
+                     {"seconds", t.seconds}};
+  // Named only when not the default, so the default tables keep their bytes.
+  if (t.rng != agents::RngKind::Vaup) out["rng"] = agents::rng_name(t.rng);
+  return out;
 }
 
 std::optional<nlohmann::json> load_ablation(const ResultStore& store, const AblationUnit& unit,

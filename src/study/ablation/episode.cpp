@@ -25,7 +25,7 @@ Episode record(const mdp::TabularModel& model, int max_len, Policy&& policy) {
 }
 }  // namespace
 
-Episode run_plan(const mdp::TabularModel& model, const std::vector<int>& plan) {
+std::vector<int> run_episode_actions(const mdp::TabularModel& model, const std::vector<int>& plan) {
   std::vector<int> actions = plan;
   if (const auto after = model.level().type().after_plan) {  // env.name == 'survival'
     if (static_cast<int>(*after) >= model.num_actions())
@@ -35,6 +35,11 @@ Episode run_plan(const mdp::TabularModel& model, const std::vector<int>& plan) {
                       model.level().name(), action_name(*after)));
     actions.push_back(static_cast<int>(*after));
   }
+  return actions;
+}
+
+Episode run_plan(const mdp::TabularModel& model, const std::vector<int>& plan) {
+  const std::vector<int> actions = run_episode_actions(model, plan);
   return record(model, static_cast<int>(actions.size()),
                 [&](int i, std::uint32_t) { return actions[static_cast<std::size_t>(i)]; });
 }
