@@ -77,7 +77,7 @@ timeout 300 "$vaup" slurm submit --config "$config" --tasks "$tasks" --store arr
   --data array/data --wait </dev/null || fail "the array or its dataset job failed"
 t2=$(ms)
 log "8-task array + dataset job: $((t2 - t1)) ms"
-n=$(grep -l "^shard [0-9]*/$tasks: " array/units/slurm/logs/*.out | wc -l)
+n=$({ grep -l "^shard [0-9]*/$tasks: " array/units/slurm/logs/*.out || true; } | wc -l)
 [ "$n" -eq "$tasks" ] || fail "$n of $tasks array tasks reported their shard"
 same_dataset local/data array/data
 log "the array's dataset equals the local run's byte for byte"
@@ -105,7 +105,7 @@ while [ -n "$(squeue -h -o %i 2>/dev/null)" ]; do  # the array and its dependent
   sleep 0.1
 done
 left=$(to_run kill/units)
-killed=$(grep -l "CANCELLED\|interrupted" kill/units/slurm/logs/*-"${job}"_*.out 2>/dev/null | wc -l)
+killed=$({ grep -l "CANCELLED\|interrupted" kill/units/slurm/logs/*-"${job}"_*.out 2>/dev/null || true; } | wc -l)
 log "cancelled array job $job: $((total - left)) of $total items stored, $left missing;" \
   "$killed task(s) stopped while running"
 [ "$left" -gt 0 ] || fail "the array finished before it was cancelled: nothing to resubmit"
