@@ -83,8 +83,4 @@ std::string ablation_json(const AblationData& d) {
   return dump(Json(d));
 }
 
-AblationData read_ablation(const std::filesystem::path& file) {
-  return load_file<AblationData>(file);
-}
-
 }  // namespace vaup::dataset

@@ -60,6 +60,5 @@ void from_json(const OrderedJson& j, AblationData& d);
 inline constexpr std::string_view kAblationFile = "ablation.json";
 
 std::string ablation_json(const AblationData& d);
-AblationData read_ablation(const std::filesystem::path& file);
 
 }  // namespace vaup::dataset

@@ -51,9 +51,4 @@ std::string counts_csv(const std::vector<CountsRow>& rows) {
   return csv;
 }
 
-std::vector<CountsRow> read_counts(const std::filesystem::path& file) {
-  return load_file<std::vector<CountsRow>>(file,
-                                           "write the dataset with `vaup run`, or pass --data");
-}
-
 }  // namespace vaup::dataset

@@ -39,6 +39,5 @@ inline constexpr std::string_view kCountsCsvFile = "counts.csv";
 // The JSON file and its CSV twin.
 std::string counts_json(const std::vector<CountsRow>& rows);
 std::string counts_csv(const std::vector<CountsRow>& rows);
-std::vector<CountsRow> read_counts(const std::filesystem::path& file);
 
 }  // namespace vaup::dataset

@@ -89,8 +89,4 @@ std::string performance_csv(const std::vector<PerformanceRow>& rows) {
   return csv;
 }
 
-std::vector<PerformanceRow> read_performance(const std::filesystem::path& file) {
-  return load_file<std::vector<PerformanceRow>>(file);
-}
-
 }  // namespace vaup::dataset

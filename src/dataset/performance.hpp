@@ -43,6 +43,5 @@ inline constexpr std::string_view kPerformanceCsvFile = "performance.csv";
 
 std::string performance_json(const std::vector<PerformanceRow>& rows);
 std::string performance_csv(const std::vector<PerformanceRow>& rows);
-std::vector<PerformanceRow> read_performance(const std::filesystem::path& file);
 
 }  // namespace vaup::dataset

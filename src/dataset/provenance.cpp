@@ -44,8 +44,4 @@ std::string provenance_json(const Provenance& p) {
   return dump(Json(p));
 }
 
-Provenance read_provenance(const std::filesystem::path& file) {
-  return load_file<Provenance>(file);
-}
-
 }  // namespace vaup::dataset

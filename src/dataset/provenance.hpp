@@ -40,6 +40,5 @@ void from_json(const OrderedJson& j, Provenance& p);
 inline constexpr std::string_view kProvenanceFile = "provenance.json";
 
 std::string provenance_json(const Provenance& p);
-Provenance read_provenance(const std::filesystem::path& file);
 
 }  // namespace vaup::dataset

@@ -214,8 +214,4 @@ std::string verification_json(const Verification& v) {
   return dump(OrderedJson(v));
 }
 
-Verification read_verification(const std::filesystem::path& file) {
-  return load_file<Verification>(file);
-}
-
 }  // namespace vaup::dataset

@@ -141,6 +141,5 @@ void from_json(const OrderedJson& j, Verification& v);
 inline constexpr std::string_view kVerificationFile = "verification.json";
 
 std::string verification_json(const Verification& v);
-Verification read_verification(const std::filesystem::path& file);
 
 }  // namespace vaup::dataset
