@@ -194,4 +194,18 @@ BOOST_AUTO_TEST_CASE(a_stored_ablation_table_is_read_as_the_dataset_record) {
   BOOST_TEST(dataset::Json(row).dump() == stored.dump());
 }
 
+BOOST_AUTO_TEST_CASE(the_committed_reference_evidence_round_trips) {
+  // trial_exact.json and shared_streams.json as committed: read as records, written back to the
+  // same bytes.
+  const fs::path data = fs::path(VAUP_TEST_DATA) / "../../report/data";
+  const auto d = dataset::load_dataset(data);
+  BOOST_TEST_REQUIRE(d.trial_exact.has_value());
+  BOOST_TEST_REQUIRE(d.shared_streams.has_value());
+  BOOST_TEST(dataset::dump(dataset::Json(*d.trial_exact)) ==
+             slurp(data / dataset::kTrialExactFile));
+  BOOST_TEST(dataset::dump(dataset::Json(*d.shared_streams)) ==
+             slurp(data / dataset::kSharedStreamsFile));
+  BOOST_TEST(d.trial_exact->identical == d.trial_exact->runs);
+}
+
 BOOST_AUTO_TEST_SUITE_END()

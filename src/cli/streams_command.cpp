@@ -8,9 +8,11 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+
 #include <optional>
 #include <set>
 #include <string>
+#include "dataset/reference_evidence.hpp"
 
 #include "cli/commands.hpp"
 #include "cli/usage_error.hpp"
@@ -167,20 +169,16 @@ std::string tally_text(const agents::Tallies& t) {
   return fmt::format("{}/{}/{}/{}", t.counts[0], t.counts[1], t.counts[2], t.counts[3]);
 }
 
-nlohmann::json test_json(const study::SharedStreamTest& t) {
-  nlohmann::json cases = nlohmann::json::array();
+dataset::StreamTest test_record(const study::SharedStreamTest& t) {
+  dataset::StreamTest out;
   for (const auto& p : t.cases)
-    cases.push_back({{"agent", p.agent},
-                     {"action_set", p.action_set},
-                     {"env", p.env},
-                     {"lambda_row", tally_text(p.lambda_row)},
-                     {"rewards_row", tally_text(p.rewards_row)},
-                     {"identical", p.identical()}});
-  return {{"cases", cases},
-          {"pairs", t.cases.size()},
-          {"identical", t.identical},
-          {"expected", t.expected},
-          {"p_value", t.p_value}};
+    out.cases.push_back({p.agent, p.action_set, p.env, tally_text(p.lambda_row),
+                         tally_text(p.rewards_row), p.identical()});
+  out.pairs = static_cast<long>(t.cases.size());
+  out.identical = t.identical;
+  out.expected = t.expected;
+  out.p_value = t.p_value;
+  return out;
 }
 
 void print_test(const std::string& title, const study::SharedStreamTest& t) {
@@ -241,20 +239,16 @@ void add_streams_command(CLI::App& app) {
         rerun_pairs(c, study::StreamMode::Independent, args->workers, args->jobs));
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const nlohmann::json out{{"config", args->config},
-                             {"seed", c.seed},
-                             {"trials", c.trials},
-                             {"episodes", c.episodes},
-                             {"workers", args->workers},
-                             {"chunksize", study::pool_chunksize(50, args->workers)},
-                             {"published", test_json(published)},
-                             {"forked_pool", test_json(pooled)},
-                             {"independent", test_json(independent)},
-                             {"seconds", seconds}};
+    const dataset::Json out(
+        dataset::SharedStreams{args->config, c.seed, c.trials, c.episodes, args->workers,
+                               study::pool_chunksize(50, args->workers), test_record(published),
+                               test_record(pooled), test_record(independent), seconds});
     if (!args->out.empty()) {
-      std::ofstream f(args->out);
-      if (!f) throw UsageError(fmt::format("--out {}: cannot be written", args->out));
-      f << out.dump(1) << "\n";
+      try {
+        dataset::write_text_file(args->out, dataset::dump(out));
+      } catch (const dataset::DatasetError& e) {
+        throw UsageError(fmt::format("--out {}: {}", args->out, e.what()));
+      }
     }
     if (args->json) {
       fmt::print("{}\n", out.dump());

@@ -5,8 +5,10 @@
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
+
 #include <string>
 #include <vector>
+#include "dataset/reference_evidence.hpp"
 
 #include "cli/commands.hpp"
 #include "cli/usage_error.hpp"
@@ -47,31 +49,26 @@ void add_trial_exact_command(CLI::App& app) {
     } catch (const std::runtime_error& e) {
       throw UsageError(e.what());
     }
-    int identical = 0, trainer = 0, planner = 0;
-    long curve_values = 0, q_values = 0;
-    nlohmann::json rows = nlohmann::json::array();
+    dataset::TrialExact summary;
+    summary.runs = static_cast<long>(checks.size());
     for (const auto& c : checks) {
-      identical += c.identical();
-      (c.kind == "trainer" ? trainer : planner) += 1;
-      curve_values += c.curve_values;
-      q_values += c.q_values;
-      rows.push_back({{"name", c.name},
-                      {"kind", c.kind},
-                      {"what", c.what},
-                      {"identical", c.identical()},
-                      {"curve_values", c.curve_values},
-                      {"q_values", c.q_values},
-                      {"reference_seconds", c.reference_seconds},
-                      {"vaup_seconds", c.vaup_seconds}});
+      summary.identical += c.identical() ? 1 : 0;
+      (c.kind == "trainer" ? summary.trainer_runs : summary.planner_runs) += 1;
+      summary.curve_values += c.curve_values;
+      summary.q_values += c.q_values;
+      summary.checks.push_back({c.name, c.kind, c.what, c.identical(), c.curve_values, c.q_values,
+                                c.reference_seconds, c.vaup_seconds});
     }
-    const nlohmann::json out{
-        {"runs", checks.size()},   {"identical", identical},       {"trainer_runs", trainer},
-        {"planner_runs", planner}, {"curve_values", curve_values}, {"q_values", q_values},
-        {"checks", rows}};
+    const long identical = summary.identical;
+    const long trainer = summary.trainer_runs, planner = summary.planner_runs;
+    const long curve_values = summary.curve_values, q_values = summary.q_values;
+    const dataset::Json out(summary);
     if (!args->out.empty()) {
-      std::ofstream f(args->out);
-      if (!f) throw UsageError(fmt::format("--out {}: cannot be written", args->out));
-      f << out.dump(1) << "\n";
+      try {
+        dataset::write_text_file(args->out, dataset::dump(out));
+      } catch (const dataset::DatasetError& e) {
+        throw UsageError(fmt::format("--out {}: {}", args->out, e.what()));
+      }
     }
     if (args->json) {
       fmt::print("{}\n", out.dump());

@@ -174,8 +174,9 @@ void add_verify_command(CLI::App& app) {
     try {
       const auto published = published::load_published(args->published);
       v = verify::verify(
-          dataset::load_dataset(data, {}, {.provenance = false, .verification = false}), published,
-          options);
+          dataset::load_dataset(
+              data, {}, {.provenance = false, .verification = false, .reference_evidence = false}),
+          published, options);
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     } catch (const std::runtime_error& e) {

@@ -9,6 +9,7 @@ add_library(vaup_dataset STATIC
   provenance.cpp
   verification.cpp
   dataset.cpp
-  collect.cpp)
+  collect.cpp
+  reference_evidence.cpp)
 target_link_libraries(vaup_dataset PUBLIC vaup_study vaup_ablation nlohmann_json::nlohmann_json
                                           fmt::fmt)

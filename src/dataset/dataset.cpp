@@ -27,6 +27,10 @@ Dataset load_dataset(const std::filesystem::path& dir, const Required& required,
     d.provenance = maybe<Provenance>(dir / kProvenanceFile, required.provenance);
   if (wanted.verification || required.verification)
     d.verification = maybe<Verification>(dir / kVerificationFile, required.verification);
+  if (wanted.reference_evidence) {
+    d.trial_exact = maybe<TrialExact>(dir / kTrialExactFile, false);
+    d.shared_streams = maybe<SharedStreams>(dir / kSharedStreamsFile, false);
+  }
   return d;
 }
 

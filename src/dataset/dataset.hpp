@@ -8,6 +8,7 @@
 #include "dataset/counts.hpp"
 #include "dataset/performance.hpp"
 #include "dataset/provenance.hpp"
+#include "dataset/reference_evidence.hpp"
 #include "dataset/verification.hpp"
 
 namespace vaup::dataset {
@@ -21,6 +22,9 @@ struct Dataset {
   std::optional<AblationData> ablation;                    // nullopt: no ablation.json
   std::optional<Provenance> provenance;                    // nullopt: no provenance.json
   std::optional<Verification> verification;                // nullopt: no verification.json
+  // Evidence from runs of the thesis code (`vaup trial-exact --out`, `vaup streams --out`).
+  std::optional<TrialExact> trial_exact;
+  std::optional<SharedStreams> shared_streams;
 };
 
 // Which files must be there; counts.json always must.
@@ -38,6 +42,7 @@ struct Wanted {
   bool ablation = true;
   bool provenance = true;
   bool verification = true;
+  bool reference_evidence = true;  // trial_exact.json and shared_streams.json
 };
 
 // Reads every wanted file of the dataset in `dir` that is there. Throws DatasetError naming the

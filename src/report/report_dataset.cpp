@@ -36,6 +36,8 @@ ReportInputs load_report_inputs(const std::filesystem::path& dir) {
   in.provenance = std::move(*d.provenance);
   if (d.ablation) in.ablation = std::move(d.ablation->tables);
   in.verification = std::move(d.verification);
+  in.trial_exact = std::move(d.trial_exact);
+  in.shared_streams = std::move(d.shared_streams);
   return in;
 }
 

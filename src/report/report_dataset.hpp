@@ -28,8 +28,10 @@ struct ReportInputs {
   std::vector<TallyResult> counts;
   std::vector<PerformanceRun> performance;
   Provenance provenance;
-  std::vector<AblationRunTable> ablation;       // empty: ablation.json not there
-  std::optional<VerificationDoc> verification;  // verification.json not there
+  std::vector<AblationRunTable> ablation;                // empty: ablation.json not there
+  std::optional<VerificationDoc> verification;           // verification.json not there
+  std::optional<dataset::TrialExact> trial_exact;        // trial_exact.json not there
+  std::optional<dataset::SharedStreams> shared_streams;  // shared_streams.json not there
 };
 
 // Bad or missing input: one line naming the file and the key.

@@ -1,10 +1,8 @@
 // The chapter on the thesis code's random streams: trial-exact evidence (report/data/
 // trial_exact.json, written by `vaup trial-exact --out`) and the shared-stream finding
-// (report/data/shared_streams.json, written by `vaup streams --out`). Either file may be
-// missing; the chapter then says how to make it.
+// (report/data/shared_streams.json, written by `vaup streams --out`), both read as dataset
+// records. Either file may be missing; the chapter then says how to make it.
 #include <fmt/format.h>
-
-#include <fstream>
 
 #include "report/report_parts.hpp"
 
@@ -12,29 +10,19 @@ namespace vaup::report {
 
 namespace {
 
-std::optional<Json> read_json(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) return std::nullopt;
-  try {
-    return Json::parse(in);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(path.string() + ": " + e.what());
-  }
-}
-
-Json test_context(const Json& t) {
+Json test_context(const dataset::StreamTest& t) {
   Json cases = Json::array();
-  for (const auto& c : t.at("cases"))
-    cases.push_back({{"agent", c.at("agent")},
-                     {"action_set", c.at("action_set")},
-                     {"env", c.at("env")},
-                     {"lambda_row", c.at("lambda_row")},
-                     {"rewards_row", c.at("rewards_row")},
-                     {"identical", c.at("identical").get<bool>() ? "=" : ""}});
-  return {{"pairs", t.at("pairs")},
-          {"identical", t.at("identical")},
-          {"expected", fmt::format("{:.1f}", t.at("expected").get<double>())},
-          {"p_value", fmt::format("{:.2g}", t.at("p_value").get<double>())},
+  for (const auto& c : t.cases)
+    cases.push_back({{"agent", c.agent},
+                     {"action_set", c.action_set},
+                     {"env", c.env},
+                     {"lambda_row", c.lambda_row},
+                     {"rewards_row", c.rewards_row},
+                     {"identical", c.identical ? "=" : ""}});
+  return {{"pairs", t.pairs},
+          {"identical", t.identical},
+          {"expected", fmt::format("{:.1f}", t.expected)},
+          {"p_value", fmt::format("{:.2g}", t.p_value)},
           {"cases", cases}};
 }
 
@@ -42,33 +30,29 @@ Json test_context(const Json& t) {
 
 Json reference_streams_context(const DataIndex& index) {
   Json c;
-  const auto dir = index.data().dir;
-  if (auto t = read_json(dir / "trial_exact.json")) {
+  if (const auto& t = index.data().trial_exact) {
     Json full = Json::array();
-    for (const auto& row : t->at("checks"))
-      if (row.at("kind") == "trainer" &&
-          row.at("what").get<std::string>().find("x6000") != std::string::npos)
-        full.push_back(
-            {{"what", row.at("what")},
-             {"reference_seconds",
-              fmt::format("{:.1f}", row.at("reference_seconds").get<double>())},
-             {"vaup_ms", fmt::format("{:.1f}", 1000 * row.at("vaup_seconds").get<double>())}});
-    c["trial_exact"] = {{"runs", t->at("runs")},
-                        {"identical", t->at("identical")},
-                        {"trainer_runs", t->at("trainer_runs")},
-                        {"planner_runs", t->at("planner_runs")},
-                        {"curve_values", t->at("curve_values")},
-                        {"q_values", t->at("q_values")},
+    for (const auto& row : t->checks)
+      if (row.kind == "trainer" && row.what.find("x6000") != std::string::npos)
+        full.push_back({{"what", row.what},
+                        {"reference_seconds", fmt::format("{:.1f}", row.reference_seconds)},
+                        {"vaup_ms", fmt::format("{:.1f}", 1000 * row.vaup_seconds)}});
+    c["trial_exact"] = {{"runs", t->runs},
+                        {"identical", t->identical},
+                        {"trainer_runs", t->trainer_runs},
+                        {"planner_runs", t->planner_runs},
+                        {"curve_values", t->curve_values},
+                        {"q_values", t->q_values},
                         {"full", full}};
   }
-  if (auto s = read_json(dir / "shared_streams.json")) {
-    c["shared_streams"] = {{"trials", s->at("trials")},
-                           {"episodes", s->at("episodes")},
-                           {"workers", s->at("workers")},
-                           {"chunksize", s->at("chunksize")},
-                           {"published", test_context(s->at("published"))},
-                           {"forked_pool", test_context(s->at("forked_pool"))},
-                           {"independent", test_context(s->at("independent"))}};
+  if (const auto& s = index.data().shared_streams) {
+    c["shared_streams"] = {{"trials", s->trials},
+                           {"episodes", s->episodes},
+                           {"workers", s->workers},
+                           {"chunksize", s->chunksize},
+                           {"published", test_context(s->published)},
+                           {"forked_pool", test_context(s->forked_pool)},
+                           {"independent", test_context(s->independent)}};
   }
   return c;
 }
