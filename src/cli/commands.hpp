@@ -14,8 +14,8 @@ void add_ablate_command(CLI::App& app);
 void add_run_commands(CLI::App& app);  // run, status
 void add_report_command(CLI::App& app);
 void add_verify_command(CLI::App& app);
-void add_plan_command(CLI::App& app);   // plan
-void add_slurm_command(CLI::App& app);  // slurm submit
+void add_plan_command(CLI::App& app);         // plan
+void add_slurm_command(CLI::App& app);        // slurm submit
 void add_streams_command(CLI::App& app);      // shared random streams in one sweep
 void add_trial_exact_command(CLI::App& app);  // --rng reference against the fixtures
 

@@ -12,6 +12,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include "cli/out_file.hpp"
 #include "dataset/reference_evidence.hpp"
 
 #include "cli/commands.hpp"
@@ -243,13 +244,7 @@ void add_streams_command(CLI::App& app) {
         dataset::SharedStreams{args->config, c.seed, c.trials, c.episodes, args->workers,
                                study::pool_chunksize(50, args->workers), test_record(published),
                                test_record(pooled), test_record(independent), seconds});
-    if (!args->out.empty()) {
-      try {
-        dataset::write_text_file(args->out, dataset::dump(out));
-      } catch (const dataset::DatasetError& e) {
-        throw UsageError(fmt::format("--out {}: {}", args->out, e.what()));
-      }
-    }
+    write_out_option(args->out, out);
     if (args->json) {
       fmt::print("{}\n", out.dump());
       return;

@@ -8,6 +8,7 @@
 
 #include <string>
 #include <vector>
+#include "cli/out_file.hpp"
 #include "dataset/reference_evidence.hpp"
 
 #include "cli/commands.hpp"
@@ -63,13 +64,7 @@ void add_trial_exact_command(CLI::App& app) {
     const long trainer = summary.trainer_runs, planner = summary.planner_runs;
     const long curve_values = summary.curve_values, q_values = summary.q_values;
     const dataset::Json out(summary);
-    if (!args->out.empty()) {
-      try {
-        dataset::write_text_file(args->out, dataset::dump(out));
-      } catch (const dataset::DatasetError& e) {
-        throw UsageError(fmt::format("--out {}: {}", args->out, e.what()));
-      }
-    }
+    write_out_option(args->out, out);
     if (args->json) {
       fmt::print("{}\n", out.dump());
     } else {
