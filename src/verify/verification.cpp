@@ -3,9 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cmath>
-#include <fstream>
-#include <map>
 #include <numeric>
 #include <set>
 #include <stdexcept>
@@ -18,10 +15,6 @@
 #include "verify/statistics.hpp"
 
 namespace vaup::verify {
-
-namespace fs = std::filesystem;
-using nlohmann::json;
-using nlohmann::ordered_json;
 
 namespace {
 
