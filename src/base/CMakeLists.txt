@@ -1,4 +1,4 @@
-# Header-only helpers below every layer: the id tables.
-add_library(vaup_base INTERFACE)
-target_include_directories(vaup_base INTERFACE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(vaup_base INTERFACE fmt::fmt)
+# Helpers below every layer: the id tables and files written whole or not at all.
+add_library(vaup_base STATIC atomic_file.cpp)
+target_include_directories(vaup_base PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(vaup_base PUBLIC fmt::fmt)

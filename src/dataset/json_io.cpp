@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "study/result_store.hpp"
+#include "base/atomic_file.hpp"
 
 namespace vaup::dataset {
 
@@ -51,7 +51,14 @@ std::optional<OrderedJson> read_json_file(const std::filesystem::path& path, boo
 
 void write_text_file(const std::filesystem::path& path, const std::string& text) {
   try {
-    study::write_atomically(path, text);
+    if (path.has_parent_path()) {
+      std::error_code ec;
+      std::filesystem::create_directories(path.parent_path(), ec);
+      if (ec)
+        throw std::runtime_error(
+            fmt::format("cannot create {}: {}", path.parent_path().string(), ec.message()));
+    }
+    base::write_file_atomically(path, text);
   } catch (const std::exception& e) {
     throw DatasetError(e.what());
   }

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "base/atomic_file.hpp"
+
 namespace vaup::gridworld {
 
 RgbFrame to_rgb(const Level& level, const Board& board) {
@@ -31,11 +33,14 @@ void write_png(const RgbFrame& frame, const std::filesystem::path& path, int cel
     }
   }
   cairo_surface_flush(surface.get());
-  auto tmp = path;
-  tmp += ".tmp";
-  if (cairo_surface_write_to_png(surface.get(), tmp.c_str()) != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error("cannot write " + tmp.string());
-  std::filesystem::rename(tmp, path);
+  std::string png;
+  const auto append = [](void* closure, const unsigned char* data, unsigned int length) {
+    static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+    return CAIRO_STATUS_SUCCESS;
+  };
+  if (cairo_surface_write_to_png_stream(surface.get(), append, &png) != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error("cannot encode " + path.string() + " as PNG");
+  base::write_file_atomically(path, png);
 }
 
 }  // namespace vaup::gridworld

@@ -17,6 +17,7 @@
 #include <stdexcept>
 
 #include "agents/planning/planner_id.hpp"
+#include "base/atomic_file.hpp"
 #include "gridworld/registry.hpp"
 #include "published/sha256.hpp"
 
@@ -289,16 +290,7 @@ void write_published(const Published& p, const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
   const auto docs = published_documents(p);
   for (std::size_t k = 0; k < docs.size(); ++k) {
-    const auto path = dir / kPublishedFiles[k];
-    auto tmp = path;
-    tmp += ".tmp";
-    {
-      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-      out << render_document(docs[k]);
-      out.close();
-      if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    }
-    std::filesystem::rename(tmp, path);
+    base::write_file_atomically(dir / kPublishedFiles[k], render_document(docs[k]));
   }
 }
 

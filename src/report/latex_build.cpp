@@ -2,11 +2,16 @@
 
 #include <fmt/core.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
+#include <fstream>
 #include <iomanip>
 #include <sstream>
+
+#include "base/atomic_file.hpp"
 
 namespace vaup::report {
 
@@ -59,14 +64,17 @@ void build_pdf(const std::filesystem::path& tex, const std::filesystem::path& bu
   if (std::system(command.c_str()) != 0)
     throw LatexError(fmt::format("latexmk failed on {}; see {} and {}", tex.string(), log.string(),
                                  (build / (stem + ".log")).string()));
-  std::error_code ec;
-  const auto tmp = std::filesystem::path(pdf.string() + ".tmp");
-  std::filesystem::copy_file(build / (stem + ".pdf"), tmp,
-                             std::filesystem::copy_options::overwrite_existing, ec);
-  if (!ec) std::filesystem::rename(tmp, pdf, ec);
-  if (ec)
-    throw LatexError(fmt::format("cannot copy {} to {}: {}", (build / (stem + ".pdf")).string(),
-                                 pdf.string(), ec.message()));
+  const auto built = build / (stem + ".pdf");
+  std::ifstream in(built, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  if (!in)
+    throw LatexError(fmt::format("cannot read {}: {}", built.string(), std::strerror(errno)));
+  try {
+    base::write_file_atomically(pdf, bytes.str());
+  } catch (const std::runtime_error& e) {
+    throw LatexError(e.what());
+  }
 }
 
 }  // namespace vaup::report

@@ -10,6 +10,8 @@
 
 #include <fmt/format.h>
 
+#include "base/atomic_file.hpp"
+
 namespace vaup::figures {
 
 int png_pixels(double pt) {
@@ -21,17 +23,6 @@ namespace {
 cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned int length) {
   static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
   return CAIRO_STATUS_SUCCESS;
-}
-
-void write_atomically(const std::filesystem::path& out, const std::string& bytes) {
-  auto tmp = out;
-  tmp += ".tmp";
-  {
-    std::ofstream file(tmp, std::ios::binary | std::ios::trunc);
-    file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!file) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  std::filesystem::rename(tmp, out);
 }
 
 }  // namespace
@@ -98,7 +89,7 @@ FigureSize Canvas::finish() {
   }
   if (cairo_surface_status(surface_) != CAIRO_STATUS_SUCCESS)
     throw std::runtime_error("cannot write " + out_.string());
-  write_atomically(out_, bytes_);
+  base::write_file_atomically(out_, bytes_);
   return size_;
 }
 
