@@ -14,9 +14,9 @@
 
 #include <unistd.h>
 
+#include "base/sha256.hpp"
 #include "gridworld/registry.hpp"
 #include "published/published_tables.hpp"
-#include "published/sha256.hpp"
 
 using namespace vaup;
 using namespace vaup::published;
@@ -245,7 +245,7 @@ BOOST_AUTO_TEST_CASE(reextraction_equals_the_committed_files) {
   }
   TempDir dir("published");
   const auto p = extract_published(kThesis);
-  BOOST_TEST(p.source.sha256 == sha256_hex(slurp(kThesis)));
+  BOOST_TEST(p.source.sha256 == base::sha256_hex(slurp(kThesis)));
   BOOST_TEST((p == committed()));
   write_published(p, dir.path);
   for (auto name : kPublishedFiles) {
@@ -311,12 +311,13 @@ BOOST_AUTO_TEST_CASE(loading_names_the_file_and_key) {
 }
 
 BOOST_AUTO_TEST_CASE(sha256_known_answers) {
-  BOOST_TEST(sha256_hex("") == "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
-  BOOST_TEST(sha256_hex("abc") ==
+  BOOST_TEST(base::sha256_hex("") ==
+             "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  BOOST_TEST(base::sha256_hex("abc") ==
              "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
-  BOOST_TEST(sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq") ==
+  BOOST_TEST(base::sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq") ==
              "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
-  BOOST_TEST(sha256_hex(std::string(1'000'000, 'a')) ==
+  BOOST_TEST(base::sha256_hex(std::string(1'000'000, 'a')) ==
              "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
 }
 

@@ -1,4 +1,4 @@
-# Helpers below every layer: the id tables and files written whole or not at all.
-add_library(vaup_base STATIC atomic_file.cpp)
+# Helpers below every layer: the id tables, files written whole or not at all, SHA-256.
+add_library(vaup_base STATIC atomic_file.cpp sha256.cpp)
 target_include_directories(vaup_base PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(vaup_base PUBLIC fmt::fmt)
+target_link_libraries(vaup_base PUBLIC fmt::fmt PkgConfig::NETTLE)

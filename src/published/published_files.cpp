@@ -19,7 +19,7 @@
 #include "agents/planning/planner_id.hpp"
 #include "base/atomic_file.hpp"
 #include "gridworld/registry.hpp"
-#include "published/sha256.hpp"
+#include "base/sha256.hpp"
 
 namespace vaup::published {
 

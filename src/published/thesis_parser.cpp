@@ -17,7 +17,7 @@
 
 #include "agents/planning/planner_id.hpp"
 #include "gridworld/registry.hpp"
-#include "published/sha256.hpp"
+#include "base/sha256.hpp"
 
 namespace vaup::published {
 
@@ -497,7 +497,7 @@ Published extract_published(const std::filesystem::path& thesis) {
   std::ifstream in(thesis, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read thesis " + thesis.string());
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return parse_thesis(text, {thesis.filename().string(), sha256_hex(text)});
+  return parse_thesis(text, {thesis.filename().string(), base::sha256_hex(text)});
 }
 
 const TallyTable* find_tallies(const Published& p, AgentId agent, ActionSet set,

@@ -1,10 +1,10 @@
-#include "published/sha256.hpp"
+#include "base/sha256.hpp"
 
 #include <nettle/sha2.h>
 
 #include <array>
 
-namespace vaup::published {
+namespace vaup::base {
 
 std::string sha256_hex(std::string_view bytes) {
   sha256_ctx ctx;
@@ -21,4 +21,4 @@ std::string sha256_hex(std::string_view bytes) {
   return out;
 }
 
-}  // namespace vaup::published
+}  // namespace vaup::base
