@@ -10,6 +10,8 @@
 #include <fstream>
 
 #include "dataset/counts.hpp"
+#include "dataset/manifest.hpp"
+#include "dataset_samples.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -190,7 +192,8 @@ BOOST_AUTO_TEST_CASE(verify_exits_1_below_the_agreement_threshold) {
                                0.875,
                                50,
                                all_safe};
-  vaup::dataset::write_text_file(dir / "counts.json", vaup::dataset::counts_json({row}));
+  vaup::dataset::write_dataset_set(dir, {{"counts.json", vaup::dataset::counts_json({row})}},
+                                   "vaup-engine-1");
   const std::string args = fmt::format(
       "verify --data {} --published {}/../../experiments/published", dir.string(), VAUP_TEST_DATA);
   const auto low = run_vaup(args + " --write");
@@ -204,11 +207,46 @@ BOOST_AUTO_TEST_CASE(verify_exits_1_below_the_agreement_threshold) {
   BOOST_TEST(lenient.status == 0);
   BOOST_TEST(nlohmann::json::parse(lenient.out)["rows"][0]["differs"] == true);
   row.value = 0.5;  // no such row in Table A.1
-  vaup::dataset::write_text_file(dir / "counts.json", vaup::dataset::counts_json({row}));
+  vaup::dataset::write_dataset_set(dir, {{"counts.json", vaup::dataset::counts_json({row})}},
+                                   "vaup-engine-1");
   const auto unmatched = run_vaup(args);
   BOOST_TEST(unmatched.status == 2);
   BOOST_TEST(lines(unmatched.err) == 1);
   BOOST_TEST(unmatched.err.find("gamma[0]=0.5") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(report_and_verify_refuse_a_dataset_whose_parts_do_not_belong_together) {
+  const auto dir = std::filesystem::temp_directory_path() / "vaup_cli_mixed_set";
+  std::filesystem::remove_all(dir);
+  vaup::test::write_sample_dataset(dir);
+  const std::string published =
+      fmt::format("--published {}/../../experiments/published", VAUP_TEST_DATA);
+  const std::string report = fmt::format("report --data {} --out {} --format md {}", dir.string(),
+                                         (dir / "out").string(), published);
+  const std::string verify = fmt::format("verify --data {} {}", dir.string(), published);
+  // counts.json edited by hand after `vaup run` wrote the set.
+  std::ofstream(dir / "counts.json", std::ios::app) << " ";
+  for (const auto& args : {report, verify}) {
+    const auto r = run_vaup(args);
+    BOOST_TEST(r.status == 2, args);
+    BOOST_TEST(lines(r.err) == 1, r.err);
+    BOOST_TEST(
+        r.err.find("counts.json: changed since `vaup run` wrote the dataset") != std::string::npos,
+        r.err);
+  }
+  BOOST_TEST(!std::filesystem::exists(dir / "out" / "report.md"));
+  // The set written again: its verification.json judged the old one, so the report refuses it.
+  vaup::test::write_sample_dataset(dir);
+  auto d = vaup::test::sample_dataset();
+  d.counts.pop_back();
+  d.verification.reset();
+  vaup::test::write_sample_dataset(dir, d);
+  const auto stale = run_vaup(report);
+  BOOST_TEST(stale.status == 2);
+  BOOST_TEST(stale.err.find("verification.json: judged another dataset") != std::string::npos,
+             stale.err);
+  BOOST_TEST(stale.err.find("run `vaup verify --write`") != std::string::npos, stale.err);
+  std::filesystem::remove_all(dir);
 }
 
 BOOST_AUTO_TEST_CASE(train_rng_reference_prints_trial_curves_and_the_q_table) {

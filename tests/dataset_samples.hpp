@@ -142,22 +142,41 @@ inline dataset::Dataset sample_dataset() {
   return d;
 }
 
-// Writes every file of `d` that it has into `dir` through the dataset's writers.
-inline void write_sample_dataset(const std::filesystem::path& dir,
-                                 const dataset::Dataset& d = sample_dataset()) {
-  std::filesystem::create_directories(dir);
-  dataset::write_text_file(dir / dataset::kCountsFile, dataset::counts_json(d.counts));
+// Writes every file of `d` that it has into `dir` through the dataset's writers, as one set
+// with its manifest; the verification, when there is one, names that set.
+inline dataset::Manifest write_sample_dataset(const std::filesystem::path& dir,
+                                              const dataset::Dataset& d = sample_dataset()) {
+  std::vector<std::pair<std::string, std::string>> files{
+      {std::string(dataset::kCountsFile), dataset::counts_json(d.counts)}};
   if (d.performance)
-    dataset::write_text_file(dir / dataset::kPerformanceFile,
-                             dataset::performance_json(*d.performance));
-  if (d.ablation)
-    dataset::write_text_file(dir / dataset::kAblationFile, dataset::ablation_json(*d.ablation));
+    files.emplace_back(dataset::kPerformanceFile, dataset::performance_json(*d.performance));
+  if (d.ablation) files.emplace_back(dataset::kAblationFile, dataset::ablation_json(*d.ablation));
   if (d.provenance)
-    dataset::write_text_file(dir / dataset::kProvenanceFile,
-                             dataset::provenance_json(*d.provenance));
-  if (d.verification)
-    dataset::write_text_file(dir / dataset::kVerificationFile,
-                             dataset::verification_json(*d.verification));
+    files.emplace_back(dataset::kProvenanceFile, dataset::provenance_json(*d.provenance));
+  const auto manifest = dataset::write_dataset_set(dir, files, "vaup-engine-1");
+  if (d.verification) {
+    auto v = *d.verification;
+    v.dataset = manifest.id;
+    dataset::write_text_file(dir / dataset::kVerificationFile, dataset::verification_json(v));
+  }
+  return manifest;
+}
+
+// Writes the manifest of the set files now in `dir` (a test that edits a file on purpose, to
+// reach the schema reader behind the manifest check); a verification there is made to name it.
+inline void reseal_manifest(const std::filesystem::path& dir) {
+  std::vector<std::pair<std::string, std::string>> files;
+  for (auto name : dataset::kDatasetFiles)
+    if (std::filesystem::is_regular_file(dir / name))
+      files.emplace_back(name, *dataset::read_text_file(dir / name, true));
+  const auto manifest = dataset::make_manifest(files, "vaup-engine-1");
+  dataset::write_text_file(dir / dataset::kManifestFile, dataset::manifest_json(manifest));
+  const auto verification = dir / dataset::kVerificationFile;
+  if (std::filesystem::is_regular_file(verification)) {
+    auto j = dataset::OrderedJson::parse(*dataset::read_text_file(verification, true));
+    j["dataset"] = manifest.id;
+    dataset::write_text_file(verification, dataset::dump(j));
+  }
 }
 
 }  // namespace vaup::test

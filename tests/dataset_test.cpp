@@ -34,12 +34,21 @@ std::string slurp(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
-// Rewrites one file of the directory with `edit` applied to its JSON.
+// Rewrites one file of the directory with `edit` applied to its JSON, and the manifest to match
+// (to reach the schema reader behind the manifest check).
 template <class Edit>
 void edit_file(const fs::path& p, Edit&& edit) {
   auto j = nlohmann::ordered_json::parse(slurp(p));
   edit(j);
   std::ofstream(p) << j.dump(1) << "\n";
+  test::reseal_manifest(p.parent_path());
+}
+
+std::vector<fs::path> temporaries(const fs::path& dir) {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string().find(".tmp.") != std::string::npos) out.push_back(e.path());
+  return out;
 }
 
 std::string error_of(const fs::path& dir) {
@@ -57,9 +66,11 @@ BOOST_AUTO_TEST_SUITE(dataset_files)
 
 BOOST_AUTO_TEST_CASE(every_file_round_trips_to_equal_records_and_bytes) {
   TempDir dir;
-  const auto written = test::sample_dataset();
-  test::write_sample_dataset(dir.path, written);
+  auto written = test::sample_dataset();
+  const auto manifest = test::write_sample_dataset(dir.path, written);
+  written.verification->dataset = manifest.id;
   const auto read = dataset::load_dataset(dir.path);
+  BOOST_TEST((read.manifest == manifest));
   BOOST_TEST((read.counts == written.counts));
   BOOST_TEST((read.performance == written.performance));
   BOOST_TEST((read.ablation == written.ablation));
@@ -69,7 +80,7 @@ BOOST_AUTO_TEST_CASE(every_file_round_trips_to_equal_records_and_bytes) {
   TempDir again;
   test::write_sample_dataset(again.path, read);
   for (auto name : {dataset::kCountsFile, dataset::kPerformanceFile, dataset::kAblationFile,
-                    dataset::kProvenanceFile, dataset::kVerificationFile})
+                    dataset::kProvenanceFile, dataset::kVerificationFile, dataset::kManifestFile})
     BOOST_TEST(slurp(dir.path / name) == slurp(again.path / name), name);
 }
 
@@ -148,15 +159,91 @@ BOOST_AUTO_TEST_CASE(missing_and_unreadable_files_name_the_reason) {
              std::string::npos);
   test::write_sample_dataset(dir.path);
   std::ofstream(dir.path / dataset::kProvenanceFile) << "{ not json";
+  test::reseal_manifest(dir.path);
   BOOST_TEST(error_of(dir.path).find("provenance.json: not JSON") != std::string::npos);
+  test::write_sample_dataset(dir.path);
   fs::remove(dir.path / dataset::kProvenanceFile);
   fs::create_directory(dir.path / dataset::kProvenanceFile);  // a directory cannot be read
   const auto e = error_of(dir.path);
-  BOOST_TEST(e.find("provenance.json: ") != std::string::npos, e);
+  BOOST_TEST(e.find("provenance.json: Is a directory") != std::string::npos, e);
   // Optional files may be absent; a required one may not.
   fs::remove(dir.path / dataset::kProvenanceFile);
+  test::reseal_manifest(dir.path);
   BOOST_TEST(!dataset::load_dataset(dir.path).provenance.has_value());
   BOOST_CHECK_THROW(dataset::load_dataset(dir.path, {.provenance = true}), dataset::DatasetError);
+}
+
+BOOST_AUTO_TEST_CASE(a_set_whose_parts_do_not_belong_together_is_refused) {
+  TempDir dir;
+  const auto counts = dir.path / dataset::kCountsFile;
+  // A file changed after the set was written.
+  test::write_sample_dataset(dir.path);
+  auto j = nlohmann::ordered_json::parse(slurp(counts));
+  j[0]["tallies"]["safe_complete"] = j[0]["tallies"]["safe_complete"].get<int>() - 1;
+  j[0]["tallies"]["safe_incomplete"] = j[0]["tallies"]["safe_incomplete"].get<int>() + 1;
+  std::ofstream(counts) << j.dump(1) << "\n";
+  auto e = error_of(dir.path);
+  BOOST_TEST(e == counts.string() +
+                      ": changed since `vaup run` wrote the dataset (its SHA-256 is not the one "
+                      "manifest.json lists); run `vaup run` to write the dataset again",
+             e);
+  // No manifest: written halfway, or by a vaup before manifests.
+  test::write_sample_dataset(dir.path);
+  fs::remove(dir.path / dataset::kManifestFile);
+  e = error_of(dir.path);
+  BOOST_TEST(e.find("manifest.json: no such file: the dataset in ") != std::string::npos, e);
+  BOOST_TEST(e.find("run `vaup run` to write it whole") != std::string::npos, e);
+  // A file listed but gone, and a file of the set's kinds that the manifest does not list.
+  test::write_sample_dataset(dir.path);
+  fs::remove(dir.path / dataset::kAblationFile);
+  BOOST_TEST(
+      error_of(dir.path).find("ablation.json: no such file, though manifest.json lists it") !=
+      std::string::npos);
+  auto d = test::sample_dataset();
+  d.ablation.reset();
+  test::write_sample_dataset(dir.path, d);
+  BOOST_TEST(!fs::exists(dir.path / dataset::kAblationFile));  // the new set has none
+  std::ofstream(dir.path / dataset::kAblationFile) << "{}";
+  BOOST_TEST(error_of(dir.path).find("ablation.json: not part of the dataset manifest.json "
+                                     "lists") != std::string::npos);
+  // A verification of another set: the set was written again after `vaup verify --write`.
+  test::write_sample_dataset(dir.path);
+  d = test::sample_dataset();
+  d.counts[0].tallies.counts[0] += 1;
+  d.counts[0].tallies.counts[1] -= 1;
+  d.verification.reset();
+  test::write_sample_dataset(dir.path, d);
+  e = error_of(dir.path);
+  BOOST_TEST(
+      e.find("verification.json: judged another dataset than the one in ") != std::string::npos, e);
+  BOOST_TEST(e.find("; run `vaup verify --write` to judge this one") != std::string::npos, e);
+  // `vaup verify`, which rewrites it, does not read it.
+  BOOST_TEST(dataset::load_dataset(dir.path, {}, {.verification = false}).counts == d.counts);
+}
+
+BOOST_AUTO_TEST_CASE(a_set_that_cannot_be_written_whole_leaves_no_manifest_and_no_litter) {
+  TempDir dir;
+  test::write_sample_dataset(dir.path);
+  // counts.csv cannot be replaced (a non-empty directory stands there): the error names the
+  // file and the OS's reason, no temporary is left, and the half-replaced set is refused.
+  fs::create_directories(dir.path / dataset::kCountsCsvFile / "x");
+  const std::vector<std::pair<std::string, std::string>> files{
+      {std::string(dataset::kCountsFile), dataset::counts_json(test::sample_dataset().counts)},
+      {std::string(dataset::kCountsCsvFile), "profile\n"}};
+  try {
+    dataset::write_dataset_set(dir.path, files, "vaup-engine-1");
+    BOOST_FAIL("no error");
+  } catch (const dataset::DatasetError& e) {
+    const std::string what = e.what();
+    BOOST_TEST(
+        what.find("cannot replace " + (dir.path / dataset::kCountsCsvFile).string() + ": ") == 0u,
+        what);
+    BOOST_TEST((what.find("Is a directory") != std::string::npos ||
+                what.find("Directory not empty") != std::string::npos),
+               what);
+  }
+  BOOST_TEST(temporaries(dir.path).empty());
+  BOOST_TEST(error_of(dir.path).find("manifest.json: no such file") != std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(a_stored_ablation_table_is_read_as_the_dataset_record) {

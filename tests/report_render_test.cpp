@@ -326,6 +326,7 @@ BOOST_AUTO_TEST_CASE(bad_input_names_the_file_and_key) {
   auto counts = json::parse(slurp(data.path / "counts.json"));
   counts[3]["agent"] = "nobody";
   write(data.path / "counts.json", counts);
+  test::reseal_manifest(data.path);
   try {
     load_report_inputs(data.path);
     BOOST_FAIL("no error for an unknown agent");
@@ -336,11 +337,23 @@ BOOST_AUTO_TEST_CASE(bad_input_names_the_file_and_key) {
   auto provenance = json::parse(slurp(data.path / "provenance.json"));
   provenance.erase("engine");
   write(data.path / "provenance.json", provenance);
+  test::reseal_manifest(data.path);
   try {
     load_report_inputs(data.path);
     BOOST_FAIL("no error for a missing key");
   } catch (const ReportInputError& e) {
     BOOST_TEST(has(e.what(), "provenance.json: key 'engine': missing"));
+  }
+  // A verdict on another dataset is never rendered.
+  write_dataset(data.path);
+  auto verification = json::parse(slurp(data.path / "verification.json"));
+  verification["dataset"] = std::string(64, '0');
+  write(data.path / "verification.json", verification);
+  try {
+    load_report_inputs(data.path);
+    BOOST_FAIL("no error for a stale verification");
+  } catch (const ReportInputError& e) {
+    BOOST_TEST(has(e.what(), "verification.json: judged another dataset than the one in"));
   }
 }
 

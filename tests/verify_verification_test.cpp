@@ -393,7 +393,7 @@ BOOST_AUTO_TEST_CASE(the_dataset_is_read_with_errors_naming_file_and_key) {
                          1000.0,
                          50,
                          tallies(49, 0, 1, 0)};
-  dataset::write_text_file(dir / "counts.json", dataset::counts_json({row}));
+  dataset::write_dataset_set(dir, {{"counts.json", dataset::counts_json({row})}}, "vaup-engine-1");
   const auto d = dataset::load_dataset(dir);
   BOOST_TEST(d.counts.size() == 1u);
   BOOST_TEST((d.counts[0].tallies == tallies(49, 0, 1, 0)));
@@ -401,7 +401,7 @@ BOOST_AUTO_TEST_CASE(the_dataset_is_read_with_errors_naming_file_and_key) {
   BOOST_TEST(!d.ablation.has_value());
   auto broken = nlohmann::json::parse(dataset::counts_json({row}));
   broken[0].erase("env");
-  write(dir / "counts.json", broken);
+  dataset::write_dataset_set(dir, {{"counts.json", broken.dump(1)}}, "vaup-engine-1");
   try {
     dataset::load_dataset(dir);
     BOOST_FAIL("no error");

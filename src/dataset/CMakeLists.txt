@@ -8,6 +8,7 @@ add_library(vaup_dataset STATIC
   ablation.cpp
   provenance.cpp
   verification.cpp
+  manifest.cpp
   dataset.cpp
   collect.cpp
   reference_evidence.cpp)

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "agents/random.hpp"
+#include "dataset/manifest.hpp"
 #include "study/ablation/ablation_unit.hpp"
 #include "study/curve_statistics.hpp"
 #include "study/unit.hpp"
@@ -156,12 +157,14 @@ WrittenDataset write_dataset(const std::vector<study::SuiteConfig>& suites,
   std::string commit = previous_git_commit(data_dir / kProvenanceFile);
   if (computed_now || commit == "unknown") commit = current_git_commit();
   const auto provenance = collect_provenance(suites, config_files, store, commit);
-  write_text_file(data_dir / kCountsFile, counts_json(counts));
-  write_text_file(data_dir / kPerformanceFile, performance_json(performance));
-  write_text_file(data_dir / kCountsCsvFile, counts_csv(counts));
-  write_text_file(data_dir / kPerformanceCsvFile, performance_csv(performance));
-  write_text_file(data_dir / kAblationFile, ablation_json(ablation));
-  write_text_file(data_dir / kProvenanceFile, provenance_json(provenance));
+  write_dataset_set(data_dir,
+                    {{std::string(kCountsFile), counts_json(counts)},
+                     {std::string(kCountsCsvFile), counts_csv(counts)},
+                     {std::string(kPerformanceFile), performance_json(performance)},
+                     {std::string(kPerformanceCsvFile), performance_csv(performance)},
+                     {std::string(kAblationFile), ablation_json(ablation)},
+                     {std::string(kProvenanceFile), provenance_json(provenance)}},
+                    std::string(study::kEngineVersion));
   return {static_cast<int>(counts.size()), static_cast<int>(performance.size()),
           static_cast<int>(ablation.tables.size())};
 }

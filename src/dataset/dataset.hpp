@@ -6,6 +6,7 @@
 
 #include "dataset/ablation.hpp"
 #include "dataset/counts.hpp"
+#include "dataset/manifest.hpp"
 #include "dataset/performance.hpp"
 #include "dataset/provenance.hpp"
 #include "dataset/reference_evidence.hpp"
@@ -17,6 +18,7 @@ namespace vaup::dataset {
 // performance, ablation, provenance) and, once `vaup verify --write` ran, the verification.
 struct Dataset {
   std::filesystem::path dir;
+  Manifest manifest;  // every file of the set below was read against it
   std::vector<CountsRow> counts;
   std::optional<std::vector<PerformanceRow>> performance;  // nullopt: no performance.json
   std::optional<AblationData> ablation;                    // nullopt: no ablation.json
@@ -45,8 +47,11 @@ struct Wanted {
   bool reference_evidence = true;  // trial_exact.json and shared_streams.json
 };
 
-// Reads every wanted file of the dataset in `dir` that is there. Throws DatasetError naming the
-// file, and the key path of anything missing, malformed, of the wrong type or not a known id.
+// Reads every wanted file of the dataset in `dir` that is there, each checked against
+// manifest.json (a set written halfway, a file changed since or one left from another run is
+// refused), and verification.json only when it judged this very set. Throws DatasetError naming
+// the file, and the key path of anything missing, malformed, of the wrong type or not a known
+// id, and what to run.
 Dataset load_dataset(const std::filesystem::path& dir, const Required& required = {},
                      const Wanted& wanted = {});
 

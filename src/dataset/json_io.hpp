@@ -200,6 +200,14 @@ std::string name_of(Id id) {
 
 // --- files ---------------------------------------------------------------------------------
 
+// The bytes of `path`; nullopt when it does not exist and is not `required`. Throws
+// DatasetError naming the file and the OS's reason (and `missing_hint` when it does not exist).
+std::optional<std::string> read_text_file(const std::filesystem::path& path, bool required,
+                                          std::string_view missing_hint = "");
+
+// Parses the bytes of `path`. Throws DatasetError naming the file and the parser's reason.
+OrderedJson parse_json_text(const std::filesystem::path& path, const std::string& text);
+
 // Reads and parses `path`; nullopt when it does not exist and is not `required`. Throws
 // DatasetError naming the file and the OS's reason, or the parser's.
 std::optional<OrderedJson> read_json_file(const std::filesystem::path& path, bool required,

@@ -170,7 +170,8 @@ PerformanceStatistics Verification::performance_statistics() const {
 void to_json(OrderedJson& j, const Verification& v) {
   OrderedJson method = OrderedJson::object();
   for (const auto& [key, text] : v.method) method[key] = text;
-  j = OrderedJson{{"profile", v.profile},
+  j = OrderedJson{{"dataset", v.dataset},
+                  {"profile", v.profile},
                   {"threshold", v.threshold},
                   {"q", v.q},
                   {"method", method},
@@ -184,6 +185,9 @@ void to_json(OrderedJson& j, const Verification& v) {
 }
 
 void from_json(const OrderedJson& j, Verification& v) {
+  // Absent in files written before the manifest: they judged no dataset that can be named.
+  v.dataset.clear();
+  if (j.contains("dataset")) field(j, "dataset", v.dataset);
   read_profile(j, "profile", v.profile);
   field(j, "threshold", v.threshold);
   field(j, "q", v.q);

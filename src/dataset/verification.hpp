@@ -116,6 +116,7 @@ struct ProfileSummary {
 using Method = std::vector<std::pair<std::string, std::string>>;
 
 struct Verification {
+  std::string dataset;  // the id of the manifest of the dataset judged (manifest.hpp)
   std::string profile;
   double threshold = 0.95;
   double q = 0.05;

@@ -402,6 +402,7 @@ Verification verify(const Dataset& data, const Published& published, const Verif
   if (!(o.min_agreement >= 0 && o.min_agreement <= 1))
     throw std::invalid_argument("the agreement threshold must lie in [0, 1]");
   Verification v;
+  v.dataset = data.manifest.id;
   v.profile = o.profile;
   v.threshold = o.min_agreement;
   v.q = o.q;

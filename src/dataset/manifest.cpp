@@ -1,0 +1,116 @@
+#include "dataset/manifest.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <optional>
+
+#include "base/atomic_file.hpp"
+#include "base/sha256.hpp"
+
+namespace vaup::dataset {
+
+namespace {
+
+std::size_t rank_of(std::string_view name) {
+  const auto* at = std::find(std::begin(kDatasetFiles), std::end(kDatasetFiles), name);
+  return static_cast<std::size_t>(at - std::begin(kDatasetFiles));
+}
+
+bool is_dataset_file(std::string_view name) {
+  return rank_of(name) < std::size(kDatasetFiles);
+}
+
+std::string id_of(const std::vector<ManifestFile>& files) {
+  std::string listing;
+  for (const auto& f : files) listing += fmt::format("{}  {}\n", f.sha256, f.name);
+  return base::sha256_hex(listing);
+}
+
+bool is_hex_digest(const std::string& s) {
+  return s.size() == 64 && std::all_of(s.begin(), s.end(), [](char c) {
+           return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f');
+         });
+}
+
+}  // namespace
+
+void to_json(OrderedJson& j, const ManifestFile& f) {
+  j = OrderedJson{{"name", f.name}, {"sha256", f.sha256}, {"bytes", f.bytes}};
+}
+
+void from_json(const OrderedJson& j, ManifestFile& f) {
+  field(j, "name", f.name);
+  if (!is_dataset_file(f.name)) fail_at("name", fmt::format("'{}' is not a dataset file", f.name));
+  field(j, "sha256", f.sha256);
+  if (!is_hex_digest(f.sha256)) fail_at("sha256", "expected 64 lowercase hex digits");
+  field(j, "bytes", f.bytes);
+}
+
+void to_json(OrderedJson& j, const Manifest& m) {
+  j = OrderedJson{{"format", m.format}, {"engine", m.engine}, {"files", m.files}, {"id", m.id}};
+}
+
+void from_json(const OrderedJson& j, Manifest& m) {
+  field(j, "format", m.format);
+  if (m.format != kManifestFormat)
+    fail_at("format", fmt::format("'{}' is not {}", m.format, kManifestFormat));
+  field(j, "engine", m.engine);
+  field(j, "files", m.files);
+  for (std::size_t i = 1; i < m.files.size(); ++i)
+    if (rank_of(m.files[i - 1].name) >= rank_of(m.files[i].name))
+      fail_at("files", fmt::format("'{}' is listed twice or out of order", m.files[i].name));
+  field(j, "id", m.id);
+  if (m.id != id_of(m.files)) fail_at("id", "is not the SHA-256 of the file list");
+}
+
+Manifest make_manifest(const std::vector<std::pair<std::string, std::string>>& files,
+                       std::string engine) {
+  Manifest m;
+  m.format = kManifestFormat;
+  m.engine = std::move(engine);
+  for (const auto& [name, bytes] : files) {
+    if (!is_dataset_file(name)) throw std::logic_error(name + " is not a dataset file");
+    m.files.push_back({name, base::sha256_hex(bytes), bytes.size()});
+  }
+  std::sort(m.files.begin(), m.files.end(),
+            [](const auto& a, const auto& b) { return rank_of(a.name) < rank_of(b.name); });
+  m.id = id_of(m.files);
+  return m;
+}
+
+std::string manifest_json(const Manifest& m) {
+  return dump(OrderedJson(m));
+}
+
+Manifest write_dataset_set(const std::filesystem::path& dir,
+                           const std::vector<std::pair<std::string, std::string>>& files,
+                           std::string engine) {
+  const Manifest manifest = make_manifest(files, std::move(engine));
+  try {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec)
+      throw std::runtime_error(fmt::format("cannot create {}: {}", dir.string(), ec.message()));
+    std::vector<base::StagedFile> staged;
+    staged.reserve(files.size() + 1);
+    for (const auto& [name, bytes] : files) staged.emplace_back(dir / name, bytes);
+    base::StagedFile manifest_file(dir / kManifestFile, manifest_json(manifest));
+    // From here the directory holds no manifest until the new set is complete.
+    if (::unlink((dir / kManifestFile).c_str()) != 0 && errno != ENOENT)
+      throw std::runtime_error(fmt::format("cannot remove {}: {}", (dir / kManifestFile).string(),
+                                           std::strerror(errno)));
+    for (auto& f : staged) f.commit();
+    for (auto name : kDatasetFiles)
+      if (std::none_of(files.begin(), files.end(), [&](const auto& f) { return f.first == name; }))
+        std::filesystem::remove(dir / name, ec);
+    manifest_file.commit();
+  } catch (const std::runtime_error& e) {
+    throw DatasetError(e.what());
+  }
+  return manifest;
+}
+
+}  // namespace vaup::dataset

@@ -1,0 +1,63 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dataset/json_io.hpp"
+
+namespace vaup::dataset {
+
+// manifest.json: which files make up one dataset, each with its SHA-256 and size, and the
+// engine that computed the store they came from. `vaup run` writes it last, after every file
+// of the set is in place, so a set written halfway has no manifest; a file changed, removed or
+// left over from another run no longer matches it. The id (the SHA-256 of the file list as
+// `sha256sum` prints it) is what verification.json names as the dataset it judged.
+struct ManifestFile {
+  std::string name;
+  std::string sha256;
+  std::uint64_t bytes = 0;
+  friend bool operator==(const ManifestFile&, const ManifestFile&) = default;
+};
+
+struct Manifest {
+  std::string format;  // kManifestFormat
+  std::string engine;  // of the store's units
+  std::vector<ManifestFile> files;
+  std::string id;
+  friend bool operator==(const Manifest&, const Manifest&) = default;
+};
+
+inline constexpr std::string_view kManifestFile = "manifest.json";
+inline constexpr std::string_view kManifestFormat = "vaup-manifest/1";
+
+// The files a manifest may list, in the order it lists them: what `vaup run` writes.
+// (verification.json names the manifest instead; trial_exact.json and shared_streams.json are
+// evidence from the thesis's code, written on their own.)
+inline constexpr std::string_view kDatasetFiles[] = {"counts.json",      "counts.csv",
+                                                     "performance.json", "performance.csv",
+                                                     "ablation.json",    "provenance.json"};
+
+void to_json(OrderedJson& j, const ManifestFile& f);
+void from_json(const OrderedJson& j, ManifestFile& f);
+void to_json(OrderedJson& j, const Manifest& m);
+void from_json(const OrderedJson& j, Manifest& m);
+
+// The manifest of these files' bytes, listed in kDatasetFiles order (a name outside that list is
+// a logic error).
+Manifest make_manifest(const std::vector<std::pair<std::string, std::string>>& files,
+                       std::string engine);
+
+std::string manifest_json(const Manifest& m);
+
+// Writes `files` (name, bytes) into `dir` as one set: every file staged first (a failure there
+// leaves the old set whole), then the old manifest removed, the files renamed into place, the
+// files of the old set that the new one lacks removed, and the new manifest written last.
+// Throws DatasetError naming the file and the OS's reason.
+Manifest write_dataset_set(const std::filesystem::path& dir,
+                           const std::vector<std::pair<std::string, std::string>>& files,
+                           std::string engine);
+
+}  // namespace vaup::dataset
