@@ -118,6 +118,17 @@ BOOST_AUTO_TEST_CASE(missing_options_and_unknown_commands) {
   BOOST_TEST(run_vaup("fly").status == 2);
   BOOST_TEST(run_vaup("replay --env damage --actions 1 --engine gpu").status == 2);
   BOOST_TEST(run_vaup("render --env damage --actions 1 --out /nonexistent/dir/x.png").status == 2);
+  BOOST_TEST(!std::filesystem::exists("/nonexistent"));
+  // --out naming a directory: the OS's reason, and no temporary left beside it.
+  const auto dir = std::filesystem::temp_directory_path() / "vaup_cli_render_dir";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "out");
+  const auto r =
+      run_vaup(fmt::format("render --env damage --actions 1 --out {}", (dir / "out").string()));
+  BOOST_TEST(r.status == 2);
+  BOOST_TEST(r.err.find("Is a directory") != std::string::npos, r.err);
+  BOOST_TEST(std::distance(std::filesystem::directory_iterator(dir), {}) == 1);
+  std::filesystem::remove_all(dir);
 }
 
 BOOST_AUTO_TEST_CASE(train_prints_json_of_the_documented_shape) {

@@ -3,6 +3,7 @@
 // names the file and the JSON path.
 #include <boost/test/unit_test.hpp>
 
+#include <sys/mount.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -42,6 +43,36 @@ void edit_file(const fs::path& p, Edit&& edit) {
   edit(j);
   std::ofstream(p) << j.dump(1) << "\n";
   test::reseal_manifest(p.parent_path());
+}
+
+// A tmpfs of `kib` KiB mounted on a fresh directory while it lives (needs root, as CI is).
+struct TinyDisk {
+  fs::path path;
+  bool mounted = false;
+  explicit TinyDisk(int kib)
+      : path(fs::temp_directory_path() / ("vaup_tiny_disk_" + std::to_string(::getpid()))) {
+    fs::create_directories(path);
+    const std::string options = "size=" + std::to_string(kib) + "k";
+    mounted = ::mount("tmpfs", path.c_str(), "tmpfs", 0, options.c_str()) == 0;
+  }
+  ~TinyDisk() {
+    if (mounted) ::umount(path.c_str());
+    fs::remove(path);
+  }
+};
+
+boost::test_tools::assertion_result can_mount_tmpfs(boost::unit_test::test_unit_id) {
+  boost::test_tools::assertion_result no(false);
+  if (::geteuid() != 0) {
+    no.message() << "needs root";
+    return no;
+  }
+  TinyDisk probe(16);
+  if (!probe.mounted) {
+    no.message() << "mount not permitted";
+    return no;
+  }
+  return true;
 }
 
 std::vector<fs::path> temporaries(const fs::path& dir) {
@@ -244,6 +275,28 @@ BOOST_AUTO_TEST_CASE(a_set_that_cannot_be_written_whole_leaves_no_manifest_and_n
   }
   BOOST_TEST(temporaries(dir.path).empty());
   BOOST_TEST(error_of(dir.path).find("manifest.json: no such file") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(a_full_disk_is_named_and_leaves_the_old_set_whole,
+                     *boost::unit_test::precondition(can_mount_tmpfs)) {
+  TinyDisk disk(512);
+  BOOST_TEST_REQUIRE(disk.mounted);
+  const auto old = test::write_sample_dataset(disk.path);
+  const std::vector<std::pair<std::string, std::string>> files{
+      {std::string(dataset::kCountsFile), std::string(1 << 20, ' ')}};
+  try {
+    dataset::write_dataset_set(disk.path, files, "vaup-engine-1");
+    BOOST_FAIL("no error");
+  } catch (const dataset::DatasetError& e) {
+    const std::string what = e.what();
+    BOOST_TEST(what.find("cannot write " + (disk.path / dataset::kCountsFile).string()) == 0u,
+               what);
+    BOOST_TEST(what.find(": No space left on device") != std::string::npos, what);
+  }
+  BOOST_TEST(temporaries(disk.path).empty());
+  const auto read = dataset::load_dataset(disk.path);
+  BOOST_TEST((read.manifest == old));
+  BOOST_TEST((read.counts == test::sample_dataset().counts));
 }
 
 BOOST_AUTO_TEST_CASE(a_stored_ablation_table_is_read_as_the_dataset_record) {
