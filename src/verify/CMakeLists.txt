@@ -1,5 +1,7 @@
 # Statistics and verdicts: the dataset judged against the published tables.
 add_library(vaup_verify STATIC
+  equivalence.cpp
+  global_test.cpp
   statistics.cpp
   verification.cpp)
-target_link_libraries(vaup_verify PUBLIC vaup_dataset vaup_published fmt::fmt)
+target_link_libraries(vaup_verify PUBLIC vaup_dataset vaup_published fmt::fmt Boost::headers)

@@ -244,4 +244,34 @@ std::vector<Interval> bootstrap_intervals(
   return out;
 }
 
+std::vector<Interval> two_sample_intervals(
+    const std::vector<double>& sample,
+    std::function<std::vector<double>(const std::vector<double>&)> statistics, std::size_t n_other,
+    int resamples, std::uint64_t seed, double level) {
+  if (sample.empty() || n_other == 0)
+    throw std::invalid_argument("two-sample interval of an empty sample");
+  if (resamples < 1) throw std::invalid_argument("two-sample interval needs a resample");
+  check_level(level);
+  const std::vector<double> estimates = statistics(sample);
+  agents::Rng rng(seed);
+  const auto n = static_cast<std::uint32_t>(sample.size());
+  std::vector<double> ours(sample.size()), other(n_other);
+  std::vector<std::vector<double>> differences(estimates.size());
+  for (int r = 0; r < resamples; ++r) {
+    for (auto& v : ours) v = sample[rng.below(n)];
+    for (auto& v : other) v = sample[rng.below(n)];
+    const auto a = statistics(ours);
+    const auto b = statistics(other);
+    if (a.size() != estimates.size() || b.size() != estimates.size())
+      throw std::invalid_argument("two-sample statistics changed their number");
+    for (std::size_t k = 0; k < a.size(); ++k) differences[k].push_back(b[k] - a[k]);
+  }
+  const double alpha = (1 - level) / 2;
+  std::vector<Interval> out;
+  for (std::size_t k = 0; k < estimates.size(); ++k)
+    out.push_back({estimates[k], estimates[k] + percentile(differences[k], 100 * alpha),
+                   estimates[k] + percentile(differences[k], 100 * (1 - alpha))});
+  return out;
+}
+
 }  // namespace vaup::verify

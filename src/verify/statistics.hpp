@@ -59,4 +59,16 @@ std::vector<Interval> bootstrap_intervals(
     std::function<std::vector<double>(const std::vector<double>&)> statistics, int resamples,
     std::uint64_t seed, double level = 0.95);
 
+// Where a second, independent run would land: the statistics of one resample of `n_other`
+// trials minus those of another of sample.size() trials, both drawn with replacement from
+// `sample` (the trials' stand-in for the law both runs come from), over `resamples` seeded
+// draws. Interval k is the estimate (statistic k of the sample) plus the 95% percentile range
+// of that difference: a published value from its own run of n_other trials lies outside it with
+// probability about 1 - level when both runs share one law. Each statistic takes the sample's
+// values picked by a resample (the indices are resampled, so any per-trial record works).
+std::vector<Interval> two_sample_intervals(
+    const std::vector<double>& sample,
+    std::function<std::vector<double>(const std::vector<double>&)> statistics, std::size_t n_other,
+    int resamples, std::uint64_t seed, double level = 0.95);
+
 }  // namespace vaup::verify
