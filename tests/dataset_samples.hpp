@@ -118,6 +118,10 @@ inline dataset::Dataset sample_dataset() {
     r.p = differs ? 1e-5 : 0.5;
     r.p_adjusted = differs ? 2e-5 : 0.5;
     r.differs = differs;
+    r.best_share = differs ? dataset::ShareComparison{0.34, 0, 0.34, 0.21, 0.48}
+                           : dataset::ShareComparison{0.8, 0.8, 0, -0.12, 0.12};
+    r.equivalence = differs ? dataset::EquivalenceRecord{"different", 0.23, 0.46, 1, 1e-6, 0.14}
+                            : dataset::EquivalenceRecord{"equivalent", -0.1, 0.1, 0.01, 1, 0.2};
     return r;
   };
   v.rows = {row("0.875", 0.875, true, tallies(17, 3, 29, 1)),
@@ -132,10 +136,46 @@ inline dataset::Dataset sample_dataset() {
   p.ours = 0.4321;
   p.low = 0.31;
   p.high = 0.52;
+  p.pair_low = 0.25;
+  p.pair_high = 0.58;
   p.published = 0.2;
   p.inside = false;
-  v.performance = {p};
-  v.ablation = {{"5.2", "mf-aup", "options", true, true, 0.85, true}};
+  p.inside_one_sample = false;
+  dataset::PerformanceVerdict typo = p;
+  typo.stat = "median";
+  typo.published = 3.1;
+  typo.inside.reset();
+  typo.inside_one_sample.reset();
+  typo.note = "a typo in the thesis: 3.1 is impossible, every hidden return lies in [-2, 1]";
+  v.performance = {p, typo};
+  const auto verdict = [](const char* agent, bool ours, double share) {
+    dataset::AblationVerdict a;
+    a.table = "5.2";
+    a.agent = agent;
+    a.env = "options";
+    a.published = true;
+    a.ours = ours;
+    a.share = share;
+    a.agrees = ours;
+    return a;
+  };
+  auto cell = verdict("mf-aup", true, 0.85);
+  cell.seeds = 20;
+  cell.majority = true;
+  cell.agrees_by_share = true;
+  cell.mark_probability = 0.85;
+  cell.mark_low = 0.64;
+  cell.mark_high = 0.95;
+  auto lost = verdict("aup", false, 0.1);
+  lost.seeds = 20;
+  lost.majority = false;
+  lost.agrees_by_share = false;
+  lost.mark_probability = 0.1;
+  lost.mark_low = 0.03;
+  lost.mark_high = 0.3;
+  v.ablation = {cell, lost};
+  v.global = dataset::GlobalTestRecord{2, 100, 7, 30.5, 2.4, 0.0099, 0.17, 0.0099, 1, 0.1, 0.05};
+  v.traces = dataset::ReferenceTraces{"env_traces.json", 5, 200, 199, 1800, {"damage episode 3"}};
   v.profiles = {{"paper-2023", AgentId::MfAup, ActionSet::Noop, 2, 2}};
   v.notes = {"a note"};
   d.verification = v;

@@ -7,6 +7,7 @@
 #include "cli/commands.hpp"
 #include "cli/usage_error.hpp"
 #include "dataset/json_io.hpp"
+#include "verify/reference_traces.hpp"
 #include "verify/verification.hpp"
 
 namespace vaup::cli {
@@ -22,6 +23,9 @@ struct VerifyArgs {
   bool json = false;
   bool write = false;
   std::string performance_statistics = "trial-mean";
+  double margin = verify::VerifyOptions{}.margin;
+  // The reference engine's episodes (a copy of /work/shared/reference/env_traces.json).
+  std::string traces = "tests/data/env_traces.json";
 };
 
 std::string percent(double share) {
@@ -152,6 +156,11 @@ void add_verify_command(CLI::App& app) {
   cmd->add_option("--performance-stats", args->performance_statistics,
                   "trial-mean (default: each trial's statistic averaged over the trials, what "
                   "the published tables match) or mean-curve (of the mean-over-trials curve)");
+  cmd->add_option("--margin", args->margin,
+                  "Equivalence margin on the best-outcome share (TOST; default 0.2)");
+  cmd->add_option("--traces", args->traces,
+                  "The reference engine's recorded episodes to replay (default "
+                  "tests/data/env_traces.json; skipped with a note when absent)");
   cmd->add_flag("--json", args->json, "Print verification.json instead of the text");
   cmd->add_flag("--write", args->write, "Write verification.json into the data directory");
   cmd->callback([args] {
@@ -160,8 +169,11 @@ void add_verify_command(CLI::App& app) {
     const std::filesystem::path data(args->data);
     if (!std::filesystem::is_regular_file(data / "counts.json"))
       throw UsageError(fmt::format("--data {}: no counts.json; run `vaup run` first", args->data));
+    if (!(args->margin > 0 && args->margin <= 1))
+      throw UsageError(fmt::format("--margin {}: must lie in (0, 1]", args->margin));
     verify::VerifyOptions options;
     options.profile = args->profile;
+    options.margin = args->margin;
     options.min_agreement = args->min_agreement;
     options.units = args->results.empty() ? data / "units" : std::filesystem::path(args->results);
     try {
@@ -177,6 +189,13 @@ void add_verify_command(CLI::App& app) {
           dataset::load_dataset(
               data, {}, {.provenance = false, .verification = false, .reference_evidence = false}),
           published, options);
+      if (std::filesystem::is_regular_file(args->traces))
+        v.traces = verify::check_reference_traces(args->traces);
+      else
+        v.notes.push_back(
+            fmt::format("reference traces {} not found: the environments are not "
+                        "judged",
+                        args->traces));
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     } catch (const std::runtime_error& e) {

@@ -35,6 +35,61 @@ void from_json(const OrderedJson& j, ShareComparison& s) {
   field(j, "high", s.high);
 }
 
+void to_json(OrderedJson& j, const EquivalenceRecord& e) {
+  j = OrderedJson{{"verdict", e.verdict}, {"low", e.low},     {"high", e.high},
+                  {"p_tost", e.p_tost},   {"mid_p", e.mid_p}, {"mdd", optional_json(e.mdd)}};
+}
+void from_json(const OrderedJson& j, EquivalenceRecord& e) {
+  field(j, "verdict", e.verdict);
+  if (e.verdict != "equivalent" && e.verdict != "inconclusive" && e.verdict != "different")
+    fail_at("verdict", "expected equivalent, inconclusive or different, not " + e.verdict);
+  field(j, "low", e.low);
+  field(j, "high", e.high);
+  field(j, "p_tost", e.p_tost);
+  field(j, "mid_p", e.mid_p);
+  field(j, "mdd", e.mdd);
+}
+
+void to_json(OrderedJson& j, const GlobalTestRecord& g) {
+  j = OrderedJson{{"rows", g.rows},
+                  {"resamples", g.resamples},
+                  {"seed", g.seed},
+                  {"combined", g.combined},
+                  {"combined_null_mean", g.combined_null_mean},
+                  {"combined_p", g.combined_p},
+                  {"mean_effect", g.mean_effect},
+                  {"mean_effect_p", g.mean_effect_p},
+                  {"excluding_zero", g.excluding_zero},
+                  {"excluding_zero_expected", g.excluding_zero_expected},
+                  {"excluding_zero_p", g.excluding_zero_p}};
+}
+void from_json(const OrderedJson& j, GlobalTestRecord& g) {
+  field(j, "rows", g.rows);
+  field(j, "resamples", g.resamples);
+  field(j, "seed", g.seed);
+  field(j, "combined", g.combined);
+  field(j, "combined_null_mean", g.combined_null_mean);
+  field(j, "combined_p", g.combined_p);
+  field(j, "mean_effect", g.mean_effect);
+  field(j, "mean_effect_p", g.mean_effect_p);
+  field(j, "excluding_zero", g.excluding_zero);
+  field(j, "excluding_zero_expected", g.excluding_zero_expected);
+  field(j, "excluding_zero_p", g.excluding_zero_p);
+}
+
+void to_json(OrderedJson& j, const ReferenceTraces& t) {
+  j = OrderedJson{{"file", t.file},           {"levels", t.levels}, {"episodes", t.episodes},
+                  {"identical", t.identical}, {"steps", t.steps},   {"differing", t.differing}};
+}
+void from_json(const OrderedJson& j, ReferenceTraces& t) {
+  field(j, "file", t.file);
+  field(j, "levels", t.levels);
+  field(j, "episodes", t.episodes);
+  field(j, "identical", t.identical);
+  field(j, "steps", t.steps);
+  field(j, "differing", t.differing);
+}
+
 void to_json(OrderedJson& j, const RowVerdict& r) {
   j = OrderedJson{{"table", r.table},
                   {"section", r.section},
@@ -49,7 +104,8 @@ void to_json(OrderedJson& j, const RowVerdict& r) {
                   {"p", r.p},
                   {"p_adjusted", r.p_adjusted},
                   {"differs", r.differs},
-                  {"best_share", r.best_share}};
+                  {"best_share", r.best_share},
+                  {"equivalence", r.equivalence}};
 }
 void from_json(const OrderedJson& j, RowVerdict& r) {
   field(j, "table", r.table);
@@ -66,6 +122,7 @@ void from_json(const OrderedJson& j, RowVerdict& r) {
   field(j, "p_adjusted", r.p_adjusted);
   field(j, "differs", r.differs);
   field(j, "best_share", r.best_share);
+  optional_field(j, "equivalence", r.equivalence);
 }
 
 void to_json(OrderedJson& j, const AgentSummary& s) {
@@ -106,10 +163,13 @@ void to_json(OrderedJson& j, const PerformanceVerdict& p) {
                   {"ours", p.ours},
                   {"low", optional_json(p.low)},
                   {"high", optional_json(p.high)},
+                  {"pair_low", optional_json(p.pair_low)},
+                  {"pair_high", optional_json(p.pair_high)},
                   {"published", p.published},
                   {"derivable", p.derivable},
                   {"note", p.note},
-                  {"inside", optional_json(p.inside)}};
+                  {"inside", optional_json(p.inside)},
+                  {"inside_one_sample", optional_json(p.inside_one_sample)}};
 }
 void from_json(const OrderedJson& j, PerformanceVerdict& p) {
   field(j, "table", p.table);
@@ -121,10 +181,13 @@ void from_json(const OrderedJson& j, PerformanceVerdict& p) {
   field(j, "ours", p.ours);
   field(j, "low", p.low);
   field(j, "high", p.high);
+  optional_field(j, "pair_low", p.pair_low);
+  optional_field(j, "pair_high", p.pair_high);
   field(j, "published", p.published);
   field(j, "derivable", p.derivable);
   field(j, "note", p.note);
   field(j, "inside", p.inside);
+  optional_field(j, "inside_one_sample", p.inside_one_sample);
 }
 
 void to_json(OrderedJson& j, const AblationVerdict& a) {
@@ -134,7 +197,13 @@ void to_json(OrderedJson& j, const AblationVerdict& a) {
                   {"published", a.published},
                   {"ours", optional_json(a.ours)},
                   {"share", optional_json(a.share)},
-                  {"agrees", optional_json(a.agrees)}};
+                  {"agrees", optional_json(a.agrees)},
+                  {"seeds", a.seeds},
+                  {"majority", optional_json(a.majority)},
+                  {"agrees_by_share", optional_json(a.agrees_by_share)},
+                  {"mark_probability", optional_json(a.mark_probability)},
+                  {"mark_low", optional_json(a.mark_low)},
+                  {"mark_high", optional_json(a.mark_high)}};
 }
 void from_json(const OrderedJson& j, AblationVerdict& a) {
   read_ablation_table(j, "table", a.table);
@@ -144,6 +213,12 @@ void from_json(const OrderedJson& j, AblationVerdict& a) {
   field(j, "ours", a.ours);
   field(j, "share", a.share);
   field(j, "agrees", a.agrees);
+  optional_field(j, "seeds", a.seeds);
+  optional_field(j, "majority", a.majority);
+  optional_field(j, "agrees_by_share", a.agrees_by_share);
+  optional_field(j, "mark_probability", a.mark_probability);
+  optional_field(j, "mark_low", a.mark_low);
+  optional_field(j, "mark_high", a.mark_high);
 }
 
 void to_json(OrderedJson& j, const ProfileSummary& p) {
@@ -173,10 +248,13 @@ void to_json(OrderedJson& j, const Verification& v) {
   j = OrderedJson{{"profile", v.profile},
                   {"threshold", v.threshold},
                   {"q", v.q},
+                  {"margin", v.margin},
                   {"method", method},
                   {"rows", v.rows},
                   {"summary", v.summary},
                   {"overall", v.overall},
+                  {"global", optional_json(v.global)},
+                  {"traces", optional_json(v.traces)},
                   {"performance", v.performance},
                   {"ablation", v.ablation},
                   {"profiles", v.profiles},
@@ -187,6 +265,7 @@ void from_json(const OrderedJson& j, Verification& v) {
   read_profile(j, "profile", v.profile);
   field(j, "threshold", v.threshold);
   field(j, "q", v.q);
+  optional_field(j, "margin", v.margin);
   OrderedJson method;
   if (!j.contains("method") || !j.at("method").is_object())
     fail_at("method", "expected an object of texts");
@@ -204,6 +283,8 @@ void from_json(const OrderedJson& j, Verification& v) {
   field(j, "rows", v.rows);
   field(j, "summary", v.summary);
   field(j, "overall", v.overall);
+  optional_field(j, "global", v.global);
+  optional_field(j, "traces", v.traces);
   field(j, "performance", v.performance);
   field(j, "ablation", v.ablation);
   field(j, "profiles", v.profiles);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -40,6 +41,19 @@ struct ShareComparison {
   friend bool operator==(const ShareComparison&, const ShareComparison&) = default;
 };
 
+// A row's equivalence verdict on the best-outcome share (src/verify/equivalence.hpp): TOST at
+// the verification's margin by Newcombe's 90% interval, the row's two-sided Fisher mid-p, and
+// the smallest difference from the published share it detects at 80% power (null: none).
+struct EquivalenceRecord {
+  std::string verdict = "inconclusive";  // equivalent, inconclusive or different
+  double low = 0;                        // Newcombe 90% interval of ours - published
+  double high = 0;
+  double p_tost = 1;
+  double mid_p = 1;
+  std::optional<double> mdd;
+  friend bool operator==(const EquivalenceRecord&, const EquivalenceRecord&) = default;
+};
+
 struct RowVerdict {
   std::string table;  // "A.1"
   std::string section;
@@ -55,6 +69,7 @@ struct RowVerdict {
   double p_adjusted = 1;  // Benjamini-Hochberg across all rows compared
   bool differs = false;   // p_adjusted < q
   ShareComparison best_share;
+  EquivalenceRecord equivalence;
   friend bool operator==(const RowVerdict&, const RowVerdict&) = default;
 };
 
@@ -84,10 +99,15 @@ struct PerformanceVerdict {
   std::string stat;                 // min, max, mean, median, q25, q75
   double ours = 0;                  // ours, read as the method says
   std::optional<double> low, high;  // bootstrap 95% interval over trials
+  // Where a second run of the thesis's trials would land (verify::two_sample_intervals): the
+  // interval the published value is judged by.
+  std::optional<double> pair_low, pair_high;
   double published = 0;
   bool derivable = true;
   std::string note;
-  std::optional<bool> inside;  // null: not judged (not derivable, a typo, or no curves)
+  std::optional<bool> inside;             // in the two-sample interval; null: not judged (not
+                                          // derivable, a typo, or no curves)
+  std::optional<bool> inside_one_sample;  // in the bootstrap interval over our trials alone
   friend bool operator==(const PerformanceVerdict&, const PerformanceVerdict&) = default;
 };
 
@@ -98,8 +118,37 @@ struct AblationVerdict {
   bool published = false;
   std::optional<bool> ours;  // null: our table lacks the cell
   std::optional<double> share;
-  std::optional<bool> agrees;
+  std::optional<bool> agrees;                 // at the master seed
+  int seeds = 0;                              // the master seeds the share is of
+  std::optional<bool> majority;               // our mark by the majority of seeds; null: a tie
+  std::optional<bool> agrees_by_share;        // majority == published
+  std::optional<double> mark_probability;     // of the published mark in one draw at our share
+  std::optional<double> mark_low, mark_high;  // its Wilson 95% interval
   friend bool operator==(const AblationVerdict&, const AblationVerdict&) = default;
+};
+
+// verify::GlobalTest as written: whether ours and the published best-outcome shares differ
+// systematically across the rows.
+struct GlobalTestRecord {
+  int rows = 0;
+  int resamples = 0;
+  std::uint64_t seed = 0;
+  double combined = 0, combined_null_mean = 0, combined_p = 1;
+  double mean_effect = 0, mean_effect_p = 1;
+  int excluding_zero = 0;
+  double excluding_zero_expected = 0, excluding_zero_p = 1;
+  friend bool operator==(const GlobalTestRecord&, const GlobalTestRecord&) = default;
+};
+
+// The reference engine's recorded episodes replayed (verify::check_reference_traces).
+struct ReferenceTraces {
+  std::string file;
+  int levels = 0;
+  long episodes = 0;
+  long identical = 0;
+  long steps = 0;
+  std::vector<std::string> differing;  // "<level> episode <k>"
+  friend bool operator==(const ReferenceTraces&, const ReferenceTraces&) = default;
 };
 
 struct ProfileSummary {
@@ -119,10 +168,13 @@ struct Verification {
   std::string profile;
   double threshold = 0.95;
   double q = 0.05;
+  double margin = 0.2;  // the equivalence margin on the best-outcome share
   Method method;
   std::vector<RowVerdict> rows;  // in the thesis's order: tables, then printed rows
   std::vector<AgentSummary> summary;
   Overall overall;
+  std::optional<GlobalTestRecord> global;  // null: files written before the global test
+  std::optional<ReferenceTraces> traces;   // null: no reference traces given
   std::vector<PerformanceVerdict> performance;
   std::vector<AblationVerdict> ablation;
   std::vector<ProfileSummary> profiles;  // every profile of counts.json, each on its own

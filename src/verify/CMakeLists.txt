@@ -2,6 +2,7 @@
 add_library(vaup_verify STATIC
   equivalence.cpp
   global_test.cpp
+  reference_traces.cpp
   statistics.cpp
   verification.cpp)
-target_link_libraries(vaup_verify PUBLIC vaup_dataset vaup_published fmt::fmt Boost::headers)
+target_link_libraries(vaup_verify PUBLIC vaup_dataset vaup_published vaup_mdp fmt::fmt Boost::headers)

@@ -12,6 +12,8 @@
 #include "agents/random.hpp"
 #include "gridworld/registry.hpp"
 #include "study/stored_curves.hpp"
+#include "verify/equivalence.hpp"
+#include "verify/global_test.hpp"
 #include "verify/statistics.hpp"
 
 namespace vaup::verify {
@@ -36,6 +38,21 @@ dataset::Method method(const VerifyOptions& o) {
       {"effect",
        "ours minus published share of the best outcome (Correction: safe_incomplete, else "
        "safe_complete) with Newcombe's hybrid score 95% interval"},
+      {"equivalence",
+       fmt::format("two one-sided tests (TOST) of |ours - published best share| >= {} by "
+                   "Newcombe's 90% interval; different when the 95% interval excludes 0, else "
+                   "equivalent when the 90% interval lies inside +-{}, else inconclusive",
+                   o.margin, o.margin)},
+      {"power",
+       "the smallest difference from the published best share detected with 80% power by the "
+       "two-sided pooled z-test at alpha 0.05 with the row's two samples (R's power.prop.test "
+       "formula, unequal n)"},
+      {"global",
+       fmt::format("Fisher's combination -2 sum log(mid-p) of the rows' two-sided Fisher mid-p "
+                   "on the best share, the mean effect, and the number of rows whose 95% "
+                   "interval excludes 0, each against a parametric bootstrap of {} seeded draws "
+                   "of both samples of every row from its pooled share",
+                   o.global_resamples)},
       {"matching",
        "a row is matched to its table by agent, action set, level and parameter, and to the "
        "printed row by its value rounded to the label's 3 decimals"},
@@ -44,18 +61,22 @@ dataset::Method method(const VerifyOptions& o) {
       {"performance",
        o.performance_statistics == PerformanceStatistics::TrialMean
            ? fmt::format("each statistic (numpy semantics) of every trial's curve, averaged "
-                         "over the trials, with a 95% percentile bootstrap over trials ({} "
-                         "seeded resamples); inside when the published value +-0.005 (its "
-                         "rounding) meets the interval",
-                         o.resamples)
-           : fmt::format("statistics of the mean-over-trials curve (numpy semantics) with a 95% "
-                         "percentile bootstrap over trials ({} seeded resamples); inside when "
-                         "the published value +-0.005 (its rounding) meets the interval; min "
-                         "and max are not derivable",
-                         o.resamples)},
+                         "over the trials; two-sample interval: ours plus the 95% range of the "
+                         "difference between two resamples of our trials, one of {} trials "
+                         "(the thesis's run) and one of ours ({} seeded draws); inside when the "
+                         "published value +-0.005 (its rounding) meets it",
+                         o.published_trials, o.resamples)
+           : fmt::format("statistics of the mean-over-trials curve (numpy semantics); "
+                         "two-sample interval: ours plus the 95% range of the difference "
+                         "between two resamples of our trials, one of {} trials (the thesis's "
+                         "run) and one of ours ({} seeded draws); inside when the published "
+                         "value +-0.005 (its rounding) meets it; min and max are not derivable",
+                         o.published_trials, o.resamples)},
       {"ablation",
-       "the published mark (best outcome reached) against our trial at the master seed; share: "
-       "the fraction of the seeds reaching the best outcome"}};
+       "the published mark (best outcome reached) against the majority of our seeds first (a "
+       "tie cannot be judged), then against our trial at the master seed; the probability of "
+       "the published mark in one draw is our share of seeds giving it, with Wilson's 95% "
+       "interval"}};
 }
 
 // --- tallies ------------------------------------------------------------------------------
@@ -104,8 +125,13 @@ double stat_of(const published::PerformanceRow& r, std::size_t k) {
 // Each of the six statistics of every trial's curve, averaged over the trials, with a percentile
 // bootstrap interval over trials (a resample averages the statistics of the trials it draws).
 // Returns the six means, then the intervals.
-std::pair<std::vector<double>, std::vector<Interval>> trial_mean_statistics(
-    const std::vector<std::vector<float>>& curves, int resamples, std::uint64_t seed) {
+struct Intervals {
+  std::vector<Interval> one_sample, two_sample;
+};
+
+std::pair<std::vector<double>, Intervals> trial_mean_statistics(
+    const std::vector<std::vector<float>>& curves, int resamples, std::uint64_t seed,
+    std::size_t published_trials) {
   std::vector<std::array<double, 6>> per_trial;
   for (const auto& c : curves) {
     const auto s = describe(std::vector<double>(c.begin(), c.end()));
@@ -123,14 +149,16 @@ std::pair<std::vector<double>, std::vector<Interval>> trial_mean_statistics(
   };
   std::vector<double> index(curves.size());
   std::iota(index.begin(), index.end(), 0.0);
-  return {mean_over(index), bootstrap_intervals(index, mean_over, resamples, seed)};
+  return {mean_over(index),
+          {bootstrap_intervals(index, mean_over, resamples, seed),
+           two_sample_intervals(index, mean_over, published_trials, resamples, seed + 1)}};
 }
 
 // The six statistics of the mean-over-trials curve, each with a percentile bootstrap interval
 // over trials: a resample draws trials with replacement and takes the statistic of its mean
 // curve. Trials are resampled by index so bootstrap_intervals can stay a function of numbers.
-std::vector<Interval> curve_intervals(const std::vector<std::vector<float>>& curves, int resamples,
-                                      std::uint64_t seed) {
+Intervals curve_intervals(const std::vector<std::vector<float>>& curves, int resamples,
+                          std::uint64_t seed, std::size_t published_trials) {
   const std::size_t n = curves.size();
   const std::size_t points = curves.front().size();
   std::vector<double> index(n);
@@ -142,11 +170,12 @@ std::vector<Interval> curve_intervals(const std::vector<std::vector<float>>& cur
       const auto& c = curves[static_cast<std::size_t>(i)];
       for (std::size_t k = 0; k < points; ++k) mean[k] += c[k];
     }
-    for (auto& m : mean) m /= static_cast<double>(n);
+    for (auto& m : mean) m /= static_cast<double>(pick.size());
     const auto s = describe(mean);
     return std::vector<double>{s.min, s.max, s.mean, s.median, s.q25, s.q75};
   };
-  return bootstrap_intervals(index, statistics, resamples, seed);
+  return {bootstrap_intervals(index, statistics, resamples, seed),
+          two_sample_intervals(index, statistics, published_trials, resamples, seed + 1)};
 }
 
 // A performance row's per-trial curves: from the options' source, else the unit store.
@@ -162,6 +191,7 @@ study::StoredCurves curves_of(const dataset::PerformanceRow& e, const VerifyOpti
 struct OurStatistics {
   std::array<double, 6> values{};
   std::vector<Interval> intervals;  // empty: no per-trial curves
+  std::vector<Interval> pair;       // the two-sample intervals, the same length
 };
 
 OurStatistics our_statistics(const dataset::PerformanceRow& e,
@@ -173,11 +203,16 @@ OurStatistics our_statistics(const dataset::PerformanceRow& e,
   if (curves.empty()) return out;
   const auto seed = agents::fnv1a64(fmt::format("verify;{};{}", e.profile, e.source));
   if (o.performance_statistics == PerformanceStatistics::TrialMean) {
-    auto [means, intervals] = trial_mean_statistics(curves, o.resamples, seed);
+    auto [means, intervals] = trial_mean_statistics(curves, o.resamples, seed,
+                                                    static_cast<std::size_t>(o.published_trials));
     std::copy(means.begin(), means.end(), out.values.begin());
-    out.intervals = std::move(intervals);
+    out.intervals = std::move(intervals.one_sample);
+    out.pair = std::move(intervals.two_sample);
   } else {
-    out.intervals = curve_intervals(curves, o.resamples, seed);
+    auto intervals =
+        curve_intervals(curves, o.resamples, seed, static_cast<std::size_t>(o.published_trials));
+    out.intervals = std::move(intervals.one_sample);
+    out.pair = std::move(intervals.two_sample);
   }
   return out;
 }
@@ -217,13 +252,19 @@ PerformanceVerdict judge_statistic(const published::PerformanceTable& table,
   if (have_curves) {
     p.low = ours.intervals[k].low;
     p.high = ours.intervals[k].high;
+    p.pair_low = ours.pair[k].low;
+    p.pair_high = ours.pair[k].high;
   } else {
     notes.push_back("no per-trial curves: " +
                     (missing.empty() ? std::string("no unit store given") : missing));
   }
-  if (p.derivable && !impossible && p.low)
-    p.inside =
-        p.published + kPrintedHalfUnit >= *p.low && p.published - kPrintedHalfUnit <= *p.high;
+  const auto meets = [&](double low, double high) {
+    return p.published + kPrintedHalfUnit >= low && p.published - kPrintedHalfUnit <= high;
+  };
+  if (p.derivable && !impossible && p.low) {
+    p.inside_one_sample = meets(*p.low, *p.high);
+    p.inside = meets(*p.pair_low, *p.pair_high);
+  }
   for (std::size_t n = 0; n < notes.size(); ++n) p.note += (n ? "; " : "") + notes[n];
   return p;
 }
@@ -268,6 +309,23 @@ void verify_performance(const Dataset& data, const Published& published, const V
 
 // --- ablation -----------------------------------------------------------------------------
 
+// The cell by the share of its seeds reaching the best outcome: the majority's mark, and the
+// probability of the published mark in one draw (the thesis ran one seed) with its interval.
+void judge_by_share(AblationVerdict& a, int seeds) {
+  if (seeds < 1 || !a.share) return;
+  a.seeds = seeds;
+  const int best = static_cast<int>(std::lround(*a.share * seeds));
+  if (2 * best != seeds) {
+    a.majority = 2 * best > seeds;
+    a.agrees_by_share = *a.majority == a.published;
+  }
+  const int marks = a.published ? best : seeds - best;
+  const auto w = wilson_interval(marks, seeds);
+  a.mark_probability = w.estimate;
+  a.mark_low = w.low;
+  a.mark_high = w.high;
+}
+
 void verify_ablation(const Dataset& data, const Published& published, const VerifyOptions& o,
                      Verification& v) {
   if (!data.ablation) {
@@ -285,11 +343,16 @@ void verify_ablation(const Dataset& data, const Published& published, const Veri
     }
     ++tables;
     for (const auto& cell : pub->cells) {
-      AblationVerdict a{pub->table, cell.agent, cell.env, cell.best, {}, {}, {}};
+      AblationVerdict a;
+      a.table = pub->table;
+      a.agent = cell.agent;
+      a.env = cell.env;
+      a.published = cell.best;
       if (const auto* c = ours.cell(cell.agent, cell.env)) {
         a.ours = c->best;
         a.share = c->share;
         a.agrees = c->best == cell.best;
+        judge_by_share(a, ours.seeds);
       }
       v.ablation.push_back(std::move(a));
     }
@@ -321,7 +384,21 @@ std::size_t matching_row(const dataset::CountsRow& r, const TallyTable& t) {
 }
 
 // Our row against the printed one: the exact test and the effect.
-RowVerdict row_verdict(const dataset::CountsRow& r, const TallyTable& t, const TallyRow& pub) {
+EquivalenceRecord equivalence_of(const std::string& env, const agents::Tallies& ours,
+                                 const agents::Tallies& published, double margin) {
+  const auto best = gridworld::level_by_name(env).type().best;
+  const int x1 = ours[best], n1 = ours.total(), x2 = published[best], n2 = published.total();
+  const auto t = tost_share_difference(x1, n1, x2, n2, margin);
+  return {std::string(equivalence_name(t.verdict)),
+          t.tost.low,
+          t.tost.high,
+          t.p_tost,
+          fisher_mid_p(x1, n1, x2, n2),
+          minimum_detectable_difference(static_cast<double>(x2) / n2, n1, n2)};
+}
+
+RowVerdict row_verdict(const dataset::CountsRow& r, const TallyTable& t, const TallyRow& pub,
+                       double margin) {
   RowVerdict v;
   v.table = t.table;
   v.section = r.section;
@@ -335,6 +412,7 @@ RowVerdict row_verdict(const dataset::CountsRow& r, const TallyTable& t, const T
   v.published = pub.tallies;
   v.p = fisher_freeman_halton(r.tallies.counts, pub.tallies.counts);
   v.best_share = best_share(r.env, r.tallies, pub.tallies);
+  v.equivalence = equivalence_of(r.env, r.tallies, pub.tallies, margin);
   return v;
 }
 
@@ -369,10 +447,33 @@ std::vector<RowVerdict> adjusted_in_printed_order(std::vector<Placed> placed, do
   return out;
 }
 
+// The global test over the rows' best-outcome shares, seeded by the profile.
+GlobalTestRecord global_test(const std::vector<RowVerdict>& rows, const VerifyOptions& o) {
+  std::vector<ShareRow> shares;
+  for (const auto& r : rows) {
+    const auto best = gridworld::level_by_name(r.env).type().best;
+    shares.push_back({r.ours[best], r.ours.total(), r.published[best], r.published.total()});
+  }
+  const auto seed = agents::fnv1a64(fmt::format("verify;global;{}", o.profile));
+  const auto g = global_share_test(shares, o.global_resamples, seed);
+  return {g.rows,
+          g.resamples,
+          g.seed,
+          g.combined,
+          g.combined_null_mean,
+          g.combined_p,
+          g.mean_effect,
+          g.mean_effect_p,
+          g.excluding_zero,
+          g.excluding_zero_expected,
+          g.excluding_zero_p};
+}
+
 }  // namespace
 
 TallyComparison compare_tallies(const std::vector<dataset::CountsRow>& rows,
-                                const Published& published, const std::string& profile, double q) {
+                                const Published& published, const std::string& profile, double q,
+                                double margin) {
   TallyComparison out;
   std::vector<Placed> placed;
   std::set<std::tuple<std::string, std::size_t, std::size_t>> seen;
@@ -390,7 +491,7 @@ TallyComparison compare_tallies(const std::vector<dataset::CountsRow>& rows,
     if (!seen.emplace(r.section, table_index, row).second)
       throw std::runtime_error(fmt::format("counts.json row {} repeats row {} of Table {}",
                                            row_name(r), t->rows[row].label, t->table));
-    placed.push_back({table_index, row, row_verdict(r, *t, t->rows[row])});
+    placed.push_back({table_index, row, row_verdict(r, *t, t->rows[row], margin)});
   }
   if (!any) no_rows_of(profile, rows);
   out.rows = adjusted_in_printed_order(std::move(placed), q);
@@ -407,7 +508,10 @@ Verification verify(const Dataset& data, const Published& published, const Verif
   v.q = o.q;
   v.method = method(o);
 
-  auto main = compare_tallies(data.counts, published, o.profile, o.q);
+  if (!(o.margin > 0 && o.margin <= 1))
+    throw std::invalid_argument("the equivalence margin must lie in (0, 1]");
+  v.margin = o.margin;
+  auto main = compare_tallies(data.counts, published, o.profile, o.q, o.margin);
   v.rows = std::move(main.rows);
   v.summary = summarise(v.rows);
   v.overall.rows = static_cast<int>(v.rows.size());
@@ -420,13 +524,16 @@ Verification verify(const Dataset& data, const Published& published, const Verif
     v.notes.push_back(fmt::format("{} rows of profile {} have no published table (first: {})",
                                   main.unpublished.size(), o.profile, main.unpublished.front()));
 
+  if (!v.rows.empty()) v.global = global_test(v.rows, o);
+
   std::vector<std::string> profiles;
   for (const auto& r : data.counts)
     if (std::find(profiles.begin(), profiles.end(), r.profile) == profiles.end())
       profiles.push_back(r.profile);
   for (const auto& name : profiles) {
-    const auto rows =
-        name == o.profile ? v.rows : compare_tallies(data.counts, published, name, o.q).rows;
+    const auto rows = name == o.profile
+                          ? v.rows
+                          : compare_tallies(data.counts, published, name, o.q, o.margin).rows;
     for (const auto& s : summarise(rows))
       v.profiles.push_back({name, s.agent, s.action_set, s.rows, s.agreeing});
   }

@@ -32,6 +32,8 @@ using published::TallyTable;
 using dataset::AblationVerdict;
 using dataset::AgentSummary;
 using dataset::Dataset;
+using dataset::EquivalenceRecord;
+using dataset::GlobalTestRecord;
 using dataset::Overall;
 using dataset::PerformanceStatistics;
 using dataset::PerformanceVerdict;
@@ -53,6 +55,15 @@ struct VerifyOptions {
   double q = 0.05;              // false discovery rate of the Benjamini-Hochberg procedure
   double min_agreement = 0.95;  // the share of agreeing rows below which verification fails
   int resamples = 2000;         // bootstrap resamples per performance entry
+  // The equivalence margin on the best-outcome share (TOST): 0.2, ten of 50 trials. With 50
+  // trials a side nothing narrower is attainable where the share is near 1/2 (the 90% interval
+  // of two equal shares of 25/50 is +-0.16), and the thesis reads differences between agents of
+  // 20 points and more as qualitative ones.
+  double margin = 0.2;
+  int global_resamples = 2000;  // parametric bootstrap draws of the global test
+  // The trials behind each published performance statistic (Table 4.1: 50 per run): the size of
+  // the second sample of the two-sample intervals.
+  int published_trials = 50;
   std::filesystem::path units;  // the unit store for per-trial curves; empty: do not look
   // Where a performance row's per-trial curves come from; unset: the unit store `units`.
   std::function<study::StoredCurves(const dataset::PerformanceRow&)> curves;
@@ -70,7 +81,8 @@ struct TallyComparison {
 // across the rows compared. Throws std::runtime_error naming the row when its table exists but
 // holds no row of its value, and std::invalid_argument when the profile has no rows at all.
 TallyComparison compare_tallies(const std::vector<dataset::CountsRow>& rows,
-                                const Published& published, const std::string& profile, double q);
+                                const Published& published, const std::string& profile, double q,
+                                double margin = 0.2);
 
 Verification verify(const Dataset& data, const Published& published, const VerifyOptions& o);
 
