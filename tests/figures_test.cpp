@@ -144,7 +144,7 @@ figures::HeatMap fake_heat_map() {
   for (int g = 0; g < 9; ++g) {
     figures::HeatMapGroup group{groups[g], {}};
     for (int r = 0; r < 15; ++r, ++table) {
-      figures::HeatMapRow row{"A." + std::to_string(table), {}};
+      figures::HeatMapRow row{"A." + std::to_string(table), {}, {}};
       const int n = r % 3 == 0 ? 8 : 10;  // γ sweeps have 8 settings
       for (int c = 0; c < n; ++c) {
         const double v = std::clamp(0.5 + noise(table, c) * 1.4 + (g - 4) * 0.08, 0.0, 1.0);
@@ -244,6 +244,28 @@ BOOST_AUTO_TEST_CASE(heat_map_of_135_tables) {
   const auto m = fake_heat_map();
   check_figure(
       "heat_map", [&](const fs::path& p) { return figures::draw(m, p); }, 20);
+}
+
+BOOST_AUTO_TEST_CASE(heat_map_of_signed_effects) {
+  // The same cells as signed effects on the diverging scale, every seventh marked: the purple
+  // and orange halves both appear, and the map differs from the p-value one.
+  auto m = fake_heat_map();
+  m.diverging = true;
+  m.value_title = "ours - published share";
+  m.mark_title = "95% interval excludes 0";
+  int k = 0;
+  for (auto& g : m.groups)
+    for (auto& r : g.rows)
+      for (auto& c : r.cells) {
+        if (c) c = *c - 0.5;
+        r.marked.push_back(++k % 7 == 0);
+      }
+  check_figure(
+      "heat_map_signed", [&](const fs::path& p) { return figures::draw(m, p); }, 20);
+  const auto dir = output_dir();
+  figures::draw(m, dir / "signed.png");
+  figures::draw(fake_heat_map(), dir / "p.png");
+  BOOST_TEST(bytes_of(dir / "signed.png") != bytes_of(dir / "p.png"));
 }
 
 BOOST_AUTO_TEST_CASE(unknown_extension_and_bad_data_are_refused) {

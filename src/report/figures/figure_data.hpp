@@ -95,6 +95,7 @@ struct LastFramesFigure {
 struct HeatMapRow {
   std::string label;                         // e.g. "A.1"
   std::vector<std::optional<double>> cells;  // one per column; nullopt or short: blank
+  std::vector<bool> marked;                  // a dot in the cell (diverging maps); may be short
 };
 
 struct HeatMapGroup {
@@ -110,6 +111,12 @@ struct HeatMap {
   std::string column_title = "Setting";
   std::string value_title = "adjusted p-value";
   double threshold = 0.05;  // cells below it are drawn in a strong colour
+  // A signed value on a diverging scale (ColorBrewer PuOr, safe for colour-vision deficiency)
+  // from -limit (orange) through 0 (near white) to +limit (purple), clamped; `threshold` then
+  // plays no part, and `mark_title` names what a dot in a cell means (a line per '\n').
+  bool diverging = false;
+  double limit = 0.5;
+  std::string mark_title;
 };
 
 }  // namespace vaup::figures

@@ -1,6 +1,7 @@
-// A heat map of adjusted p-values: tables as rows (in labelled groups), settings as columns,
-// split into side-by-side blocks so 135 rows stay legible at page width.
+// A heat map of adjusted p-values or of a signed effect: tables as rows (in labelled groups),
+// settings as columns, split into side-by-side blocks so 135 rows stay legible at page width.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -41,6 +42,20 @@ Colour colour_of(double v, double threshold) {
   return mix({0.13, 0.44, 0.71}, {0.80, 0.87, 0.94}, std::sqrt(t));
 }
 
+// ColorBrewer PuOr (11 classes): its ends, quarter points and centre, linear between them.
+Colour diverging_colour(double v, double limit) {
+  constexpr std::array<Colour, 5> kStops{Colour{0.498, 0.231, 0.031}, Colour{0.878, 0.510, 0.078},
+                                         Colour{0.969, 0.969, 0.969}, Colour{0.502, 0.451, 0.675},
+                                         Colour{0.176, 0.0, 0.294}};
+  const double t = (std::clamp(v / limit, -1.0, 1.0) + 1) * 2;  // 0..4
+  const auto k = static_cast<std::size_t>(std::min(3.0, std::floor(t)));
+  return mix(kStops[k], kStops[k + 1], t - static_cast<double>(k));
+}
+
+Colour cell_colour(const HeatMap& map, double v) {
+  return map.diverging ? diverging_colour(v, map.limit) : colour_of(v, map.threshold);
+}
+
 struct Block {
   std::size_t first_group = 0, groups = 0;
   double height = 0;
@@ -72,7 +87,53 @@ double bar_fraction(double v, double threshold) {
   return kBarBelowShare + (v - threshold) / (1 - threshold) * (1 - kBarBelowShare);
 }
 
+void diverging_bar(cairo_t* cr, const HeatMap& map, double x, double top) {
+  const double bottom = top + kBarHeight;
+  const int steps = 200;
+  for (int i = 0; i < steps; ++i) {
+    const double f0 = static_cast<double>(i) / steps, f1 = static_cast<double>(i + 1) / steps;
+    const double v = ((f0 + f1) - 1) * map.limit;
+    fill_rect(cr, Rect{x, bottom - f1 * kBarHeight - 0.2, kBarWidth, (f1 - f0) * kBarHeight + 0.4},
+              diverging_colour(v, map.limit));
+  }
+  const TextStyle tick_style{kLabelPtSmall};
+  cairo_set_source_rgb(cr, kInk.r, kInk.g, kInk.b);
+  cairo_set_line_width(cr, 0.5);
+  for (int k = -2; k <= 2; ++k) {
+    const double y = bottom - (k + 2) / 4.0 * kBarHeight;
+    cairo_move_to(cr, x + kBarWidth, y);
+    cairo_line_to(cr, x + kBarWidth + 2.5, y);
+  }
+  cairo_stroke(cr);
+  for (int k = -2; k <= 2; ++k) {
+    const double y = bottom - (k + 2) / 4.0 * kBarHeight;
+    const double v = k * map.limit / 2;
+    std::string label = k == 0 ? "0" : fmt::format("{:+g}", v);
+    if (k == 2 || k == -2) label = (k < 0 ? "\u2264" : "\u2265") + label;
+    draw_text(cr, escape(label), x + kBarWidth + 4, y, tick_style, 0, 0.5);
+  }
+  draw_text(cr, escape(map.value_title), x - 4, top + kBarHeight / 2, TextStyle{kLabelPt}, 0.5, 1,
+            std::numbers::pi / 2);
+  if (!map.mark_title.empty()) {
+    // The dot and its meaning under the bar, a line per '\n' of the title, left of the ticks'
+    // column so that it stays inside the figure.
+    const double left = x - 14;
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_arc(cr, left, bottom + 12, 1.6, 0, 2 * std::numbers::pi);
+    cairo_fill(cr);
+    double y = bottom + 12;
+    std::string_view rest = map.mark_title;
+    while (!rest.empty()) {
+      const auto cut = rest.find('\n');
+      draw_text(cr, escape(rest.substr(0, cut)), left + 4, y, tick_style, 0, 0.5);
+      rest = cut == std::string_view::npos ? std::string_view{} : rest.substr(cut + 1);
+      y += kLabelPtSmall + 2;
+    }
+  }
+}
+
 void colour_bar(cairo_t* cr, const HeatMap& map, double x, double top) {
+  if (map.diverging) return diverging_bar(cr, map, x, top);
   const double bottom = top + kBarHeight;
   const int steps = 200;
   for (int i = 0; i < steps; ++i) {
@@ -181,9 +242,16 @@ FigureSize draw(const HeatMap& map, const std::filesystem::path& out) {
       for (const auto& row : group.rows) {
         draw_text(cr, escape(row.label), cells_x - 3, y + kRowHeight / 2, row_style, 1, 0.5);
         for (std::size_t c = 0; c < columns && c < row.cells.size(); ++c)
-          if (row.cells[c])
+          if (row.cells[c]) {
             fill_rect(cr, Rect{cells_x + c * cell_w + 0.3, y + 0.3, cell_w - 0.6, kRowHeight - 0.6},
-                      colour_of(*row.cells[c], map.threshold));
+                      cell_colour(map, *row.cells[c]));
+            if (c < row.marked.size() && row.marked[c]) {
+              cairo_set_source_rgb(cr, 0, 0, 0);
+              cairo_arc(cr, cells_x + (c + 0.5) * cell_w, y + kRowHeight / 2, 1.4, 0,
+                        2 * std::numbers::pi);
+              cairo_fill(cr);
+            }
+          }
         y += kRowHeight;
       }
     }
