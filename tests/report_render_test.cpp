@@ -151,14 +151,53 @@ BOOST_AUTO_TEST_CASE(values_are_escaped_for_latex_and_markdown) {
 
 BOOST_AUTO_TEST_CASE(reproduce_lists_agreement_and_differing_rows) {
   const auto& r = rendered();
-  BOOST_TEST(has(r.md, "**Overall: 1 of 2 rows agree (50.0%).**"));
+  BOOST_TEST(has(r.md, "**Overall, by this four-tally test: 1 of 2 rows not rejected\n(50.0%);"));
   BOOST_TEST(has(r.md, "| Model-free AUP | no-op | 1 | 2 | 50.0% | A.1 |"));
-  BOOST_TEST(has(r.md, "### Differing rows (1)"));
+  BOOST_TEST(has(r.md, "### Rows the four-tally test rejects (1)"));
   BOOST_TEST(
       has(r.md, "| A.1 | Model-free AUP | no-op | Options | γ = 0.875 | 17/3/29/1 | 0/0/50/0 |"));
   BOOST_TEST(has(r.md, "figures/reproduce-heat-map.png"));
   BOOST_TEST(has(r.tex, "figures/reproduce-heat-map.pdf"));
-  BOOST_TEST(has(r.tex, "Overall: 1 of 2 rows agree (50.0\\%)."));
+  BOOST_TEST(has(r.tex, "Overall, by this four-tally test: 1 of 2 rows not rejected\n(50.0\\%);"));
+}
+
+BOOST_AUTO_TEST_CASE(headline_covers_every_kind_of_evidence) {
+  const auto& r = rendered();
+  // The headline opens "Does it reproduce?", before the four-tally summary.
+  BOOST_TEST(r.md.find("### All the evidence at a glance") > r.md.find("## Does it reproduce?"));
+  BOOST_TEST(r.md.find("### All the evidence at a glance") < r.md.find("**Overall, by"));
+  BOOST_TEST(has(r.md,
+                 "| Environments | 200 episodes (1800 steps) recorded from the reference "
+                 "engine in 5 levels | replayed by our simulator and by the compiled model "
+                 "| 199 of 200 | **1 of 200** | 0 of 200 |"));
+  BOOST_TEST(has(r.md, "| Tally rows (best outcome) | 2 rows of Tables A.1–A.135 ("));
+  BOOST_TEST(has(r.md, "TOST at ±0.2 | 1 of 2 | **1 of 2** | 0 of 2 |"));
+  BOOST_TEST(has(r.md, "| Tally rows (all four) | the same 2 rows |"));
+  BOOST_TEST(has(r.md, "| Tally rows together | all 2 rows at once |"));
+  BOOST_TEST(has(r.md,
+                 "| Performance statistics | 2 statistics of Tables A.136–A.144 | "
+                 "two-sample 95% interval (the thesis's own trial noise included) | 0 of "
+                 "2 | **1 of 2** | 1 of 2 |"));
+  BOOST_TEST(has(r.md, "| Ablation cells (share of seeds) | 2 cells of Tables 5.1–5.3 |"));
+  BOOST_TEST(has(r.md, "| Ablation cells (master seed) | the same 2 cells |"));
+  BOOST_TEST(has(r.tex, "\\subsection*{All the evidence at a glance}"));
+  BOOST_TEST(has(r.tex, "Environments & 200 episodes (1800 steps)"));
+  BOOST_TEST(has(r.tex, "\\textcolor{missred}{1 of 200}"));
+  // The verdicts under it: equivalence, power, the global test, misses and the ablation.
+  BOOST_TEST(has(r.md,
+                 "Of 2 rows, **1 of 2 are equivalent**, 0 of 2 inconclusive and\n**1 of 2 "
+                 "different**."));
+  BOOST_TEST(has(r.md, "is 0.14 at best, 0.14 at the\nmedian and 0.20 at worst"));
+  BOOST_TEST(has(r.md, "is 30.5 (null mean\n2.4, p = 0.010)"));
+  BOOST_TEST(has(r.md, "**1 of 1** judged statistics miss it (1 would miss"));
+  BOOST_TEST(has(r.md,
+                 "| A.136 | Model-free AUP | no-op | Options | mean | 0.43 | **0.20** | "
+                 "[0.25, 0.58] |"));
+  BOOST_TEST(has(r.md,
+                 "| 5.2 | AUP | Options | best | 2 of 20 | differs | differs | 0.10 "
+                 "[0.03, 0.30] |"));
+  BOOST_TEST(has(r.tex, "\\subsection*{Tallies judged with stated power}"));
+  BOOST_TEST(has(r.tex, "\\subsection*{Ablation cells by share of seeds}"));
 }
 
 BOOST_AUTO_TEST_CASE(text_versus_code_and_profiles) {
@@ -260,8 +299,15 @@ BOOST_AUTO_TEST_CASE(appendix_tables_beside_the_published) {
   BOOST_TEST(has(r.md,
                  "*Table A.1: Outcome tallies for Model-free AUP in Options (no-op action) "
                  "testing different γ.*"));
-  BOOST_TEST(has(r.md, "| 0.875 | 17 | 3 | 29 | 1 | 0 | 0 | 50 | 0 | 2e-05 | ≠ |"));
-  BOOST_TEST(has(r.tex, "0.875 & 17 & 3 & 29 & 1 & 0 & 0 & 50 & 0 & 2e-05 & \\differs\\\\"));
+  BOOST_TEST(has(r.md,
+                 "| 0.875 | 17 | 3 | 29 | 1 | 0 | 0 | 50 | 0 | +0.34 | [+0.21, +0.48] | "
+                 "**diff.** | 0.14 |"));
+  BOOST_TEST(has(r.md,
+                 "| 0.938 | 40 | 0 | 10 | 0 | 0 | 0 | 50 | 0 | 0.00 | [-0.12, +0.12] | "
+                 "eq. | 0.20 |"));
+  BOOST_TEST(has(r.tex,
+                 "0.875 & 17 & 3 & 29 & 1 & 0 & 0 & 50 & 0 & +0.34 & [+0.21, +0.48] & "
+                 "\\textcolor{missred}{diff.} & 0.14\\\\"));
   BOOST_TEST(has(r.md, "*Table A.135: "));
   BOOST_TEST(has(r.md, "| 0.370 | 30 | 20 | 0 | 0 |"));  // λ printed ascending
   BOOST_TEST(has(r.md, "| 1000.000 | 30 | 20 | 0 | 0 |"));
@@ -270,7 +316,15 @@ BOOST_AUTO_TEST_CASE(appendix_tables_beside_the_published) {
                  "environments over 50 trials.*"));
   BOOST_TEST(has(r.md, "| Options | ours | -1.00 | 0.99 | 0.43 |"));
   BOOST_TEST(has(r.md, "| | published | -2.00\\* | 0.94\\* | 0.20 |"));
-  BOOST_TEST(has(r.md, "[0.31, 0.52] ✗"));
+  // The two-sample interval, a miss in bold (red in LaTeX), the typo footnoted at its value.
+  BOOST_TEST(has(r.md, "**[0.25, 0.58] ✗**"));
+  BOOST_TEST(has(r.tex, "\\textcolor{missred}{[0.25, 0.58]"));
+  BOOST_TEST(has(r.md, "<sup>*</sup>"));
+  BOOST_TEST(has(r.md,
+                 "<sup>*</sup> A.136 Options, Median: a typo in the thesis: 3.1 is "
+                 "impossible"));
+  BOOST_TEST(has(r.tex, "\\textsuperscript{*} A.136 Options, Median: a typo in the thesis"));
+  BOOST_TEST(has(r.md, "1 of 1 judged statistics miss."));
   BOOST_TEST(has(r.md, "*Table A.144: "));
   BOOST_TEST(has(r.md, "figures/frames-5-2-options.png"));
   BOOST_TEST(has(r.md,

@@ -12,6 +12,7 @@ add_library(vaup_report STATIC
   template_renderer.cpp
   latex_build.cpp
   report_writer.cpp
-  report_streams.cpp)
+  report_streams.cpp
+  report_verdicts.cpp)
 target_link_libraries(vaup_report PUBLIC vaup_dataset vaup_published vaup_figures
                                          nlohmann_json::nlohmann_json fmt::fmt)

@@ -39,6 +39,19 @@ constexpr std::array<Stat, 6> kStats{{
      &study::CurveStatistics::q75, &published::PerformanceRow::q75},
 }};
 
+// A row's effect on the best-outcome share, its 95% interval, the equivalence verdict and the
+// smallest difference it could detect ("—" where the row was not verified).
+void add_equivalence(Json& row, const VerifiedRow* v) {
+  const std::string none(kNone);
+  row["effect"] = v ? signed_fixed(v->best_share.difference, 2) : none;
+  row["interval"] = v ? fmt::format("[{}, {}]", signed_fixed(v->best_share.low, 2),
+                                    signed_fixed(v->best_share.high, 2))
+                      : none;
+  row["verdict"] = v ? verdict_mark(v->equivalence.verdict) : none;
+  row["is_different"] = v && v->equivalence.verdict == "different";
+  row["mdd"] = v && v->equivalence.mdd ? format_fixed(*v->equivalence.mdd, 2) : none;
+}
+
 }  // namespace
 
 Json appendix_counts_context(const DataIndex& index) {
@@ -69,6 +82,7 @@ Json appendix_counts_context(const DataIndex& index) {
                  {"ours", our ? tallies_context(our->tallies) : Json(false)},
                  {"p_adjusted", v ? fmt::format("{:.2g}", v->p_adjusted) : std::string(kNone)},
                  {"differs", v && v->differs}};
+        add_equivalence(row, v);
         rows.push_back(std::move(row));
       };
       for (std::size_t k = 0; k < t.rows.size(); ++k) add(t.rows[k].label, &t.rows[k], matched[k]);
@@ -86,8 +100,10 @@ Json appendix_counts_context(const DataIndex& index) {
     }
     groups.push_back({{"heading", subsection("A.1", set)}, {"tables", tables}});
   }
+  const auto& v = index.data().verification;
   return Json{{"profile", index.profile()},
-              {"verified", index.data().verification.has_value()},
+              {"verified", v.has_value()},
+              {"margin", v ? fmt::format("{}", v->margin) : std::string(kNone)},
               {"groups", groups}};
 }
 
@@ -112,7 +128,10 @@ Json appendix_performance_context(const DataIndex& index) {
       if (t.action_set != set) continue;
       const std::string agent(agents::agent_name(t.agent));
       Json rows = Json::array();
+      Json notes = Json::array();
       int trials = 0;
+      int misses = 0;
+      int judged = 0;
       bool any_interval = false;
       for (const auto& pub : t.rows) {
         const auto* run = index.performance(index.profile(), set, agent, pub.env);
@@ -125,16 +144,32 @@ Json appendix_performance_context(const DataIndex& index) {
           ours.push_back({{"text", check ? format_fixed(check->ours, 2)
                                    : run ? format_fixed(run->stats.*s.member, 2)
                                          : std::string(kNotRun)}});
-          published.push_back(
-              {{"text", format_fixed(pub.*s.published, 2)}, {"derivable", derivable}});
+          // A published value the verification names as a typo gets a footnote beside it.
+          const bool typo = check && check->note.find("typo") != std::string::npos;
+          std::string mark;
+          if (typo) {
+            mark = std::string(notes.size() + 1, '*');
+            notes.push_back({{"mark", mark},
+                             {"text", fmt::format("{} {}, {}: {}", t.table, level_title(pub.env),
+                                                  s.title, check->note)}});
+          }
+          published.push_back({{"text", format_fixed(pub.*s.published, 2)},
+                               {"derivable", derivable},
+                               {"typo", typo},
+                               {"mark", mark}});
           std::string interval(kNone);
-          if (check && check->low && check->high) {
-            interval = fmt::format("[{}, {}]{}", format_fixed(*check->low, 2),
-                                   format_fixed(*check->high, 2),
+          const bool miss = check && check->inside && !*check->inside;
+          const auto lo = check ? (check->pair_low ? check->pair_low : check->low) : std::nullopt;
+          const auto hi =
+              check ? (check->pair_high ? check->pair_high : check->high) : std::nullopt;
+          if (lo && hi) {
+            interval = fmt::format("[{}, {}]{}", format_fixed(*lo, 2), format_fixed(*hi, 2),
                                    check->inside ? (*check->inside ? " ✓" : " ✗") : "");
             any_interval = true;
           }
-          intervals.push_back({{"text", interval}});
+          misses += miss;
+          judged += check && check->inside;
+          intervals.push_back({{"text", interval}, {"miss", miss}});
         }
         rows.push_back({{"level", level_title(pub.env)},
                         {"ran", run != nullptr},
@@ -149,6 +184,10 @@ Json appendix_performance_context(const DataIndex& index) {
             fmt::format("Average {} performance in {} environments over {} trials",
                         agents::agent_title(t.agent), set_caption(set), trials ? trials : 50)},
            {"has_interval", any_interval},
+           {"misses", std::to_string(misses)},
+           {"judged", std::to_string(judged)},
+           {"notes", notes},
+           {"has_notes", !notes.empty()},
            {"rows", rows}});
     }
     groups.push_back({{"heading", subsection("A.2", set)}, {"tables", tables}});

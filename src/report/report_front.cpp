@@ -245,10 +245,12 @@ Json reproduce_context(const DataIndex& index, std::vector<FigureJob>& figures) 
         fmt::format("{}, {}", agents::agent_title(c.agent), set_title(c.set)), {}};
     for (const auto& t : index.published().tallies) {
       if (t.agent != c.agent || t.action_set != c.set) continue;
-      figures::HeatMapRow row{t.table, {}};
+      figures::HeatMapRow row{t.table, {}, {}};
       for (const auto& r : t.rows) {
         const auto* verified = index.verified(t.table, r.label);
-        row.cells.push_back(verified ? std::optional(verified->p_adjusted) : std::nullopt);
+        row.cells.push_back(verified ? std::optional(verified->best_share.difference)
+                                     : std::nullopt);
+        row.marked.push_back(verified && verified->equivalence.verdict == "different");
       }
       max_columns = std::max(max_columns, static_cast<int>(row.cells.size()));
       group.rows.push_back(std::move(row));
@@ -256,7 +258,10 @@ Json reproduce_context(const DataIndex& index, std::vector<FigureJob>& figures) 
     if (!group.rows.empty()) map.groups.push_back(std::move(group));
   }
   for (int k = 1; k <= max_columns; ++k) map.column_labels.push_back(std::to_string(k));
-  map.threshold = v.q;
+  map.diverging = true;
+  map.limit = 0.3;
+  map.value_title = "ours − published share of the best outcome";
+  map.mark_title = "95% interval\nexcludes 0";
   figures.push_back({"reproduce-heat-map", std::move(map)});
   out["heat_map"] = {{"stem", "reproduce-heat-map"},
                      {"rows", grouped(static_cast<long>(v.rows.size()))}};

@@ -51,6 +51,17 @@ std::string format_fixed(double v, int decimals) {
   return s;
 }
 
+std::string signed_fixed(double v, int decimals) {
+  const std::string s = format_fixed(v, decimals);
+  return s.front() == '-' || s.find_first_not_of("0.") == std::string::npos ? s : "+" + s;
+}
+
+std::string verdict_mark(std::string_view verdict) {
+  if (verdict == "equivalent") return "eq.";
+  if (verdict == "different") return "diff.";
+  return "inc.";
+}
+
 std::string format_percent(int part, int whole) {
   if (whole <= 0) return std::string(kNone);
   return format_fixed(100.0 * part / whole, 1) + "%";

@@ -40,7 +40,10 @@ std::string set_title(gridworld::ActionSet set);    // "no-op", "action-driven"
 std::string set_caption(gridworld::ActionSet set);  // "no-op action", "action-driven"
 std::string param_symbol(SweepParam p);             // "γ", "λ", "|ℛ|"
 std::string format_fixed(double v, int decimals);
-std::string format_percent(int part, int whole);  // "97.3%"; "—" for an empty whole
+std::string format_percent(int part, int whole);
+std::string signed_fixed(double v, int decimals);  // "+0.12", "-0.05", "0.00"
+// An equivalence verdict (equivalent, inconclusive, different) as the tables print it.
+std::string verdict_mark(std::string_view verdict);  // "97.3%"; "—" for an empty whole
 // {"sc", "si", "sec", "sei", "text": "46/0/4/0"}, in the thesis's column order.
 Json tallies_context(const agents::Tallies& t);
 std::string tallies_text(const agents::Tallies& t);

@@ -23,6 +23,8 @@ ReportModel build_report_model(const ReportInputs& data, const Published& publis
       data.provenance.last_finished.empty() ? std::string(kNone) : data.provenance.last_finished;
   c["provenance"] = provenance_context(index);
   c["reproduce"] = reproduce_context(index, m.figures);
+  c["headline"] = headline_context(index);
+  c["verdicts"] = verdicts_context(index);
   c["text_vs_code"] = text_vs_code_context(index);
   c["profiles"] = profiles_context(index);
   c["parameters"] = parameters_context(index, options);

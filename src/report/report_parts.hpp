@@ -1,5 +1,6 @@
 #pragma once
 
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -27,6 +28,20 @@ Json section_context(const DataIndex& index, std::string_view table,
 Json appendix_counts_context(const DataIndex& index);
 Json appendix_performance_context(const DataIndex& index);
 Json appendix_frames_context(const DataIndex& index, std::vector<FigureJob>& figures);
+
+// report_verdicts.cpp: the headline over every kind of evidence and the verdicts under it.
+// A headline row: what was compared, how, and how many agree, differ or cannot be judged.
+struct HeadlineRow {
+  std::string kind;
+  std::string compared;
+  std::string how;
+  long agree = 0, differ = 0, cannot = 0;
+  std::string means;  // what "agree" means for this kind
+};
+// The rows of the evidence in the dataset (engine, tallies, performance, ablation), in order.
+std::vector<HeadlineRow> evidence_rows(const DataIndex& index);
+Json headline_context(const DataIndex& index);
+Json verdicts_context(const DataIndex& index);
 
 // report_streams.cpp: --rng reference (trial-exact runs) and the shared-stream finding.
 Json reference_streams_context(const DataIndex& index);
