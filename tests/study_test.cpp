@@ -3,6 +3,7 @@
 #include <unistd.h>
 #include <boost/test/unit_test.hpp>
 
+#include <limits>
 #include <set>
 
 #include <atomic>
@@ -121,6 +122,189 @@ BOOST_AUTO_TEST_CASE(bad_configs_name_file_and_key) {
       BOOST_TEST(what.find('\n') == std::string::npos);
     }
   }
+}
+
+// Issue 12, case 4: a section id is a directory of the store, so only a plain word is one.
+BOOST_AUTO_TEST_CASE(section_ids_cannot_name_a_path_outside_the_store) {
+  for (const char* id :
+       {"../../x", "../x", "/tmp/x", "/", "a/b", "..", ".", "a\\b", "x\u0000", "5 2", "\u00e9"}) {
+    BOOST_TEST_CONTEXT(id) {
+      const auto what = error_of(with("\"id\": \"t\"", fmt::format("\"id\": \"{}\"", id)));
+      BOOST_TEST(what.find("bad.json: key 'sections[0].id': ") == 0u, what);
+      BOOST_TEST(what.find("must be letters, digits, '.', '_' or '-'") != std::string::npos, what);
+    }
+  }
+  // What is allowed stays one directory below the store's root.
+  for (const char* id : {"5.2", "V.paper-noop", "q_5-2", "..x", "x.."}) {
+    BOOST_TEST_CONTEXT(id) {
+      const auto c =
+          study::parse_suite(with("\"id\": \"t\"", fmt::format("\"id\": \"{}\"", id)), "ok.json");
+      for (const auto& u : study::plan_units(c)) {
+        const auto path = u.relative_path();
+        BOOST_TEST(path.is_relative());
+        BOOST_TEST(path.begin()->string() == id);
+        for (const auto& part : path) BOOST_TEST((part != ".." && part != "."));
+      }
+    }
+  }
+}
+
+// Issue 12, case 5: a list entry that would schedule one unit twice is refused, by name.
+BOOST_AUTO_TEST_CASE(entries_that_would_run_a_unit_twice_are_refused) {
+  struct Case {
+    std::string text, expect;
+  };
+  const std::vector<Case> cases{
+      {with("[\"correction\", \"offset\"]", "[\"correction\", \"offset\", \"correction\"]"),
+       "key 'sections[0].envs[2]': level 'correction' is listed twice"},
+      {with("[\"mf-aup\", \"vaup-rand\"]", "[\"mf-aup\", \"vaup-rand\", \"mf-aup\"]"),
+       "key 'sections[0].counts[2]': agent 'mf-aup' is listed twice"},
+      {with("[\"q-learning\"]", "[\"q-learning\", \"q-learning\"]"),
+       "key 'sections[0].performance[1]': agent 'q-learning' is listed twice"},
+      {with("[\"q-learning\"]", "[\"q-learning\", \"vaup-rand\"]"),
+       "key 'sections[0].performance[1]': agent 'vaup-rand' is already in counts"},
+      {with("\"sections\": [{\"id\": \"t\"", "\"sections\": [{\"id\": \"t\"}, {\"id\": \"t\""),
+       "key 'sections[1].id': 't' appears twice"},
+  };
+  for (const auto& c : cases) {
+    BOOST_TEST_CONTEXT(c.expect) {
+      const auto what = error_of(c.text);
+      BOOST_TEST(what.find("bad.json: ") == 0u, what);
+      BOOST_TEST(what.find(c.expect) != std::string::npos, what);
+    }
+  }
+  // The shipped suites, together as `make report` runs them, plan every unit once.
+  std::set<fs::path> paths;
+  std::size_t units = 0;
+  for (const char* f : {"thesis.json", "verify.json"})
+    for (const auto& u :
+         study::plan_units(study::load_suite(fs::path(VAUP_TEST_DATA) / "../../experiments" / f))) {
+      paths.insert(u.relative_path());
+      ++units;
+    }
+  BOOST_TEST(paths.size() == units);
+}
+
+// Issue 12, case 7: every size has a cap, named in the message, checked before allocating.
+BOOST_AUTO_TEST_CASE(sizes_beyond_their_caps_are_refused_naming_the_cap) {
+  const std::string arange =
+      "{\"reciprocal_arange\": {\"start\": 0.001, \"stop\": 3.001, \"step\": 1.5}}";
+  std::string long_list = "[0.5";
+  for (int k = 0; k < 10000; ++k) long_list += ", 0.5";
+  std::string many_points = with("\"trials\": 3", "\"trials\": 20000");
+  many_points.replace(many_points.find("\"episodes\": 60"), 15, "\"episodes\": 60000");
+  // 5 levels x 7 agents x (3 sweeps of 10000 + the performance unit) units.
+  const std::string arange10k =
+      "{\"reciprocal_arange\": {\"start\": 1, \"stop\": 10001, \"step\": 1}}";
+  std::string zeros = "[0";
+  for (int k = 1; k < 10000; ++k) zeros += ", 0";
+  const std::string many_units = fmt::format(R"({{
+    "name": "many", "profile": "thesis-2022", "seed": 7, "trials": 1,
+    "defaults": {{"gamma": 0.996, "num_rewards": 4, "episodes": 10}},
+    "sweeps": {{"gamma": {0}, "lambda": {0}, "num_rewards": {1}]}},
+    "sections": [{{"id": "t", "action_set": "noop",
+                  "counts": ["mf-aup", "vaup-mean", "vaup-oth", "vaup-adv", "vaup-rand",
+                             "vaup-zero", "vaup-randn"]}}]}})",
+                                             arange10k, zeros);
+  struct Case {
+    std::string text, expect;
+  };
+  const std::vector<Case> cases{
+      {with("\"trials\": 3", "\"trials\": 1000000000"),
+       "key 'trials': 1000000000 exceeds the cap of 100000"},
+      {with("\"trials\": 3", "\"trials\": 0"), "key 'trials': 0 must be at least 1"},
+      {with("\"episodes\": 60", "\"episodes\": 20000000"),
+       "key 'defaults.episodes': 20000000 exceeds the cap of 10000000"},
+      {with("\"num_rewards\": 4", "\"num_rewards\": 20000000"),
+       "key 'defaults.num_rewards': 20000000 exceeds the cap of 10000"},
+      {with("\"num_rewards\": [0, 4]", "\"num_rewards\": [0, 20000]"),
+       "key 'sweeps.num_rewards[1]': 20000 is outside [0, 10000]"},
+      {with(arange, "{\"reciprocal_arange\": {\"start\": 1, \"stop\": 1000000001, \"step\": 1}}"),
+       "key 'sweeps.lambda.reciprocal_arange': gives 1000000000 values, more than the cap of "
+       "10000"},
+      {with(arange, "{\"reciprocal_arange\": {\"start\": 1e-12, \"stop\": 1e12, \"step\": 1e-12}}"),
+       "more than the cap of 10000"},
+      {with("\"gamma\": [0.9, 0.99]", "\"gamma\": " + long_list + "]"),
+       "key 'sweeps.gamma': 10001 values exceed the cap of 10000"},
+      {many_points,
+       "key 'trials': 20000 trials x 6001 evaluations are 120020000 curve points a "
+       "unit, more than the cap of 100000000"},
+      {many_units, "key 'sections': plan up to 1050035 units, more than the cap of 1000000"},
+      {with("\"seed\": 7", "\"seed\": 7, \"evaluation\": {\"steps\": 1000001}"),
+       "key 'evaluation.steps': 1000001 exceeds the cap of 1000000"},
+      {with("\"seed\": 7", "\"seed\": 7, \"ablation\": {\"seeds\": 100001}"),
+       "key 'ablation.seeds': 100001 exceeds the cap of 100000"},
+  };
+  for (const auto& c : cases) {
+    BOOST_TEST_CONTEXT(c.expect) {
+      const auto what = error_of(c.text);
+      BOOST_TEST(what.find("bad.json: ") == 0u, what);
+      BOOST_TEST(what.find(c.expect) != std::string::npos, what);
+    }
+  }
+}
+
+// Issue 12, case 7: a seed is any of 0 ... 2^64 - 1, read exactly; nothing else is one.
+BOOST_AUTO_TEST_CASE(seeds_are_exact_unsigned_64_bit_integers) {
+  const auto seeded = [](const std::string& v) { return with("\"seed\": 7", "\"seed\": " + v); };
+  BOOST_TEST(study::parse_suite(seeded("18446744073709551615"), "s.json").seed ==
+             std::numeric_limits<std::uint64_t>::max());
+  BOOST_TEST(study::parse_suite(seeded("9223372036854775808"), "s.json").seed == std::uint64_t{1}
+                                                                                     << 63);
+  BOOST_TEST(study::parse_suite(seeded("0"), "s.json").seed == 0u);
+  const std::vector<std::pair<std::string, std::string>> bad{
+      {"-1", "key 'seed': -1 is negative"},
+      {"18446744073709551616",
+       "key 'seed': 1.8446744073709552e+19 is not an integer in 0 ... 2^64 - 1"},
+      {"7.0", "key 'seed': 7.0 is not an integer"},
+      {"7e0", "is not an integer"},
+      {"\"7\"", "key 'seed': \"7\" is not an integer"},
+      {"true", "is not an integer"},
+  };
+  for (const auto& [v, expect] : bad) BOOST_TEST_CONTEXT(v) {
+      const auto what = error_of(seeded(v));
+      BOOST_TEST(what.find(expect) != std::string::npos, what);
+    }
+  // Other integers are not wrapped either: 2^64 - 1 trials is named as written.
+  BOOST_TEST(error_of(with("\"trials\": 3", "\"trials\": 18446744073709551615"))
+                 .find("18446744073709551615 is beyond any range or cap here") !=
+             std::string::npos);
+}
+
+// Issue 12, case 7: a config that is not JSON names the file and the byte, a number too large
+// for a double ("1e999", which nlohmann reports apart from its parse errors) included.
+BOOST_AUTO_TEST_CASE(json_errors_name_the_file_and_the_byte) {
+  const auto overflow = with("\"gamma\": 0.996", "\"gamma\": 1e999");
+  const auto at = overflow.find("1e999");
+  struct Case {
+    std::string text, expect;
+  };
+  const std::vector<Case> cases{
+      {overflow,
+       fmt::format("bad.json: not valid JSON at byte {}: number overflow parsing '1e999'", at + 5)},
+      {"{\"name\": ", "bad.json: not valid JSON at byte 10: syntax error"},
+      {std::string(kSuite) + "x", "bad.json: not valid JSON at byte"},
+      {std::string("{\"name\"\0: 1}", 12), "bad.json: not valid JSON at byte 8"},
+      {"", "bad.json: not valid JSON at byte 1"},
+  };
+  for (const auto& c : cases) {
+    BOOST_TEST_CONTEXT(c.expect) {
+      const auto what = error_of(c.text);
+      BOOST_TEST(what.find(c.expect) == 0u, what);
+      BOOST_TEST(what.find('\n') == std::string::npos);
+    }
+  }
+  // Read from a file, the error names the file's path.
+  const auto file = temp_store("json_errors").replace_extension(".json");
+  std::ofstream(file) << overflow;
+  try {
+    study::load_suite(file);
+    BOOST_TEST(false);
+  } catch (const study::ConfigError& e) {
+    BOOST_TEST(std::string(e.what()).find(file.string() + ": not valid JSON at byte") == 0u,
+               e.what());
+  }
+  fs::remove(file);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -17,6 +17,7 @@
 #include <stdexcept>
 
 #include "agents/planning/planner_id.hpp"
+#include "base/json_text.hpp"
 #include "gridworld/registry.hpp"
 #include "published/sha256.hpp"
 
@@ -309,11 +310,10 @@ Published load_published(const std::filesystem::path& dir) {
     names[k] = (dir / kPublishedFiles[k]).string();
     std::ifstream in(dir / kPublishedFiles[k], std::ios::binary);
     if (!in) throw std::runtime_error("cannot read " + names[k]);
-    try {
-      docs[k] = json::parse(in);
-    } catch (const json::parse_error& e) {
-      throw std::runtime_error(fmt::format("{}: not JSON: {}", names[k], e.what()));
-    }
+    // Every error names the file and the byte, a number overflow ("1e999") included.
+    docs[k] = parse_json_text(
+        std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()),
+        names[k]);
   }
   const auto root = [&](std::size_t k) { return Node(docs[k], names[k], ""); };
   Published p;

@@ -10,6 +10,8 @@ class ConfigError : public std::runtime_error {
  public:
   ConfigError(const std::string& file, const std::string& key, const std::string& what)
       : std::runtime_error(file + ": " + (key.empty() ? "" : "key '" + key + "': ") + what) {}
+  // A message that already names the file (a JsonTextError's).
+  explicit ConfigError(const std::string& message) : std::runtime_error(message) {}
 };
 
 }  // namespace vaup::study

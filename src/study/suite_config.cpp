@@ -2,15 +2,19 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
+#include "base/json_text.hpp"
 #include "gridworld/registry.hpp"
 #include "study/ablation_table.hpp"
 #include "study/config_error.hpp"
+#include "study/limits.hpp"
 
 namespace vaup::study {
 
@@ -72,11 +76,24 @@ class Reader {
     return x;
   }
   long long integer(const char* key, long long low, long long high) const {
-    const auto& v = at(key);
-    if (!v.is_number_integer()) fail(key, "must be an integer");
-    const auto x = v.get<long long>();
+    const auto x = whole(key);
     if (x < low || x > high) fail(key, fmt::format("{} is outside [{}, {}]", x, low, high));
     return x;
+  }
+  // A size: at least `low`, at most one of the caps of study/limits.hpp.
+  long long count(const char* key, long long low, long long cap) const {
+    const auto x = whole(key);
+    if (x < low) fail(key, fmt::format("{} must be at least {}", x, low));
+    if (x > cap) fail(key, fmt::format("{} exceeds the cap of {}", x, cap));
+    return x;
+  }
+  // Any of 0 ... 2^64 - 1, exactly: nlohmann reads integers above 2^63 - 1 as unsigned and those
+  // above 2^64 - 1 as doubles (rounded), so only an unsigned or non-negative integer is one.
+  std::uint64_t unsigned64(const char* key) const {
+    const auto& v = at(key);
+    if (v.is_number_unsigned()) return v.get<std::uint64_t>();
+    if (v.is_number_integer()) fail(key, fmt::format("{} is negative", v.get<long long>()));
+    fail(key, fmt::format("{} is not an integer in 0 ... 2^64 - 1", v.dump()));
   }
   Reader object(const char* key) const { return Reader(at(key), file_, join(key)); }
   const json& array(const char* key) const {
@@ -87,6 +104,16 @@ class Reader {
   const std::string& file() const { return file_; }
 
  private:
+  // An integer that fits a long long; an unsigned beyond it is named as written, not wrapped.
+  long long whole(const char* key) const {
+    const auto& v = at(key);
+    if (!v.is_number_integer()) fail(key, "must be an integer");
+    if (v.is_number_unsigned() &&
+        v.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<long long>::max()))
+      fail(key, fmt::format("{} is beyond any range or cap here", v.get<std::uint64_t>()));
+    return v.get<long long>();
+  }
+
   const json& j_;
   std::string file_;
   std::string path_;
@@ -98,6 +125,9 @@ std::vector<double> read_sweep(const Reader& sweeps, const char* key, double low
   std::vector<double> out;
   const std::string path = sweeps.join(key);
   if (v.is_array()) {
+    if (v.size() > static_cast<std::size_t>(limits::kSweepValues))
+      sweeps.fail(key,
+                  fmt::format("{} values exceed the cap of {}", v.size(), limits::kSweepValues));
     for (std::size_t i = 0; i < v.size(); ++i) {
       if (!v[i].is_number())
         throw ConfigError(sweeps.file(), fmt::format("{}[{}]", path, i), "must be a number");
@@ -119,8 +149,13 @@ std::vector<double> read_sweep(const Reader& sweeps, const char* key, double low
       r.allow({"start", "stop", "step"});
       const double start = r.number("start", 1e-12, 1e12), stop = r.number("stop", start, 1e12),
                    step = r.number("step", 1e-12, 1e12);
-      const auto count = static_cast<long>(std::ceil((stop - start) / step));
-      for (long k = 0; k < count; ++k) out.push_back(1 / (start + static_cast<double>(k) * step));
+      // Counted before anything is allocated: start 1e-12, step 1e-12 would be 10^24 values.
+      const double count = std::ceil((stop - start) / step);
+      if (!(count <= static_cast<double>(limits::kSweepValues)))
+        r.fail("", fmt::format("gives {:.0f} values, more than the cap of {}", count,
+                               limits::kSweepValues));
+      for (long k = 0; k < static_cast<long>(count); ++k)
+        out.push_back(1 / (start + static_cast<double>(k) * step));
     } else {
       gen.fail(
           "",
@@ -156,10 +191,10 @@ void read_defaults(const Reader& root, SuiteConfig& c) {
   d.allow({"gamma", "lambda", "num_rewards", "episodes"});
   c.gamma = d.number("gamma", 0, 1);
   c.lambda_given = d.has("lambda");
-  c.lambda =
-      c.lambda_given ? d.number("lambda", 0, 1e9) : agents::rules_of(c.profile).default_lambda;
-  c.num_rewards = static_cast<int>(d.integer("num_rewards", 0, 10000));
-  c.episodes = static_cast<int>(d.integer("episodes", 1, 10000000));
+  c.lambda = c.lambda_given ? d.number("lambda", 0, limits::kLambda)
+                            : agents::rules_of(c.profile).default_lambda;
+  c.num_rewards = static_cast<int>(d.count("num_rewards", 0, limits::kNumRewards));
+  c.episodes = static_cast<int>(d.count("episodes", 1, limits::kEpisodes));
 }
 
 // The exploration and evaluation protocol; absent keys keep TrainConfig's (the code's) values.
@@ -176,8 +211,10 @@ void read_protocol(const Reader& root, SuiteConfig& c) {
   if (root.has("evaluation")) {
     const Reader e = root.object("evaluation");
     e.allow({"every", "steps"});
-    if (e.has("every")) c.protocol.eval_every = static_cast<int>(e.integer("every", 1, 1000000));
-    if (e.has("steps")) c.protocol.eval_steps = static_cast<int>(e.integer("steps", 0, 1000000));
+    if (e.has("every"))
+      c.protocol.eval_every = static_cast<int>(e.count("every", 1, limits::kEvalEvery));
+    if (e.has("steps"))
+      c.protocol.eval_steps = static_cast<int>(e.count("steps", 0, limits::kEvalSteps));
   }
 }
 
@@ -186,8 +223,8 @@ void read_sweeps(const Reader& root, SuiteConfig& c) {
   const Reader s = root.object("sweeps");
   s.allow({"gamma", "lambda", "num_rewards"});
   c.gamma_sweep = read_sweep(s, "gamma", 0, 1);
-  c.lambda_sweep = read_sweep(s, "lambda", 0, 1e9);
-  for (double v : read_sweep(s, "num_rewards", 0, 10000)) {
+  c.lambda_sweep = read_sweep(s, "lambda", 0, limits::kLambda);
+  for (double v : read_sweep(s, "num_rewards", 0, static_cast<double>(limits::kNumRewards))) {
     if (v != std::floor(v)) s.fail("num_rewards", fmt::format("{} is not a whole number", v));
     c.num_rewards_sweep.push_back(static_cast<int>(v));
   }
@@ -226,11 +263,16 @@ Section read_section(const Reader& r, const std::string& name) {
     for (std::size_t k = 0; k < envs.size(); ++k) {
       const auto key = fmt::format("{}[{}]", r.join("envs"), k);
       if (!envs[k].is_string()) throw ConfigError(name, key, "must be a level id string");
+      std::string level;
       try {
-        sec.envs.emplace_back(gridworld::level_by_name(envs[k].get<std::string>()).name());
+        level = gridworld::level_by_name(envs[k].get<std::string>()).name();
       } catch (const std::invalid_argument& e) {
         throw ConfigError(name, key, e.what());
       }
+      if (std::find(sec.envs.begin(), sec.envs.end(), level) != sec.envs.end())
+        throw ConfigError(name, key,
+                          "level '" + level + "' is listed twice (its units would run twice)");
+      sec.envs.push_back(std::move(level));
     }
   } else {
     for (const auto* level : gridworld::thesis_levels()) sec.envs.emplace_back(level->name());
@@ -244,7 +286,19 @@ Section read_section(const Reader& r, const std::string& name) {
       const auto id = read_agent(agents_json[k], name, key);
       if (agents::needs_noop(id) && *sec.action_set == gridworld::ActionSet::ActionDriven)
         throw ConfigError(name, key, "model-free AUP needs NOTHING, which action-driven lacks");
-      (std::string(list) == "counts" ? sec.counts : sec.performance).push_back(id);
+      auto& into = std::string(list) == "counts" ? sec.counts : sec.performance;
+      const auto agent = std::string(agents::agent_name(id));
+      if (std::find(into.begin(), into.end(), id) != into.end())
+        throw ConfigError(name, key,
+                          "agent '" + agent + "' is listed twice (its units would run twice)");
+      // A counts agent's curves come from its lambda sweep, or from a performance unit planned
+      // for it when the sweep misses the default: listed here too, that unit would run twice.
+      if (&into == &sec.performance &&
+          std::find(sec.counts.begin(), sec.counts.end(), id) != sec.counts.end())
+        throw ConfigError(
+            name, key,
+            "agent '" + agent + "' is already in counts, whose units give its performance curves");
+      into.push_back(id);
     }
   }
   if (r.has("ablation")) {
@@ -259,15 +313,35 @@ Section read_section(const Reader& r, const std::string& name) {
   return sec;
 }
 
+// The caps on products of sizes: the curve points one unit stores, the units the suite plans.
+void check_sizes(const Reader& root, const SuiteConfig& c) {
+  const long long points = limits::curve_points(c.trials, c.episodes, c.protocol.eval_every);
+  if (points > limits::kCurvePoints)
+    root.fail("trials", fmt::format("{} trials x {} evaluations are {} curve points a unit, more "
+                                    "than the cap of {}",
+                                    c.trials, c.episodes / c.protocol.eval_every + 1, points,
+                                    limits::kCurvePoints));
+  const auto settings = static_cast<long long>(c.gamma_sweep.size() + c.lambda_sweep.size() +
+                                               c.num_rewards_sweep.size());
+  long long units = 0;
+  for (const auto& sec : c.sections)
+    units += static_cast<long long>(sec.envs.size()) *
+             (static_cast<long long>(sec.counts.size()) * (settings + 1) +
+              static_cast<long long>(sec.performance.size()));
+  if (units > limits::kUnits)
+    root.fail("sections",
+              fmt::format("plan up to {} units, more than the cap of {}", units, limits::kUnits));
+}
+
 }  // namespace
 
 SuiteConfig parse_suite(const std::string& text, const std::filesystem::path& file) {
   const std::string name = file.string();
   json j;
   try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw ConfigError(name, "", std::string("not valid JSON: ") + e.what());
+    j = parse_json_text(text, name);
+  } catch (const JsonTextError& e) {
+    throw ConfigError(e.what());
   }
   const Reader root(j, name, "");
   root.allow({"name", "description", "profile", "seed", "trials", "defaults", "exploration",
@@ -281,14 +355,17 @@ SuiteConfig parse_suite(const std::string& text, const std::filesystem::path& fi
   } catch (const std::invalid_argument& e) {
     root.fail("profile", e.what());
   }
-  c.seed = static_cast<std::uint64_t>(root.integer("seed", 0, (1LL << 62)));
-  c.trials = static_cast<int>(root.integer("trials", 1, 100000));
+  c.seed = root.unsigned64("seed");
+  c.trials = static_cast<int>(root.count("trials", 1, limits::kTrials));
 
   read_defaults(root, c);
   read_protocol(root, c);
   read_sweeps(root, c);
 
   const json& sections = root.array("sections");
+  if (sections.size() > static_cast<std::size_t>(limits::kSections))
+    root.fail("sections",
+              fmt::format("{} sections exceed the cap of {}", sections.size(), limits::kSections));
   std::set<std::string> ids;
   for (std::size_t i = 0; i < sections.size(); ++i) {
     const Reader r(sections[i], name, fmt::format("sections[{}]", i));
@@ -321,7 +398,7 @@ SuiteConfig parse_suite(const std::string& text, const std::filesystem::path& fi
   if (root.has("pool_workers")) {
     if (c.streams != StreamMode::ForkedPool)
       root.fail("pool_workers", "only meaningful with \"streams\": \"forked-pool\"");
-    c.pool_workers = static_cast<int>(root.integer("pool_workers", 1, 100000));
+    c.pool_workers = static_cast<int>(root.count("pool_workers", 1, limits::kPoolWorkers));
   }
   if (c.rng == agents::RngKind::Reference)
     for (const auto& sec : c.sections)
@@ -332,8 +409,9 @@ SuiteConfig parse_suite(const std::string& text, const std::filesystem::path& fi
   if (root.has("ablation")) {
     const Reader a = root.object("ablation");
     a.allow({"seeds"});
-    c.ablation_seeds = static_cast<int>(a.integer("seeds", 1, 100000));
+    c.ablation_seeds = static_cast<int>(a.count("seeds", 1, limits::kAblationSeeds));
   }
+  check_sizes(root, c);
   return c;
 }
 
