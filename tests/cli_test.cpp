@@ -8,6 +8,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <utility>
+#include <vector>
 
 #include "dataset/counts.hpp"
 #include "test_support.hpp"
@@ -239,6 +242,112 @@ BOOST_AUTO_TEST_CASE(rng_reference_refuses_what_the_reference_cannot_do) {
     BOOST_TEST(r.status == 2, args);
     BOOST_TEST(lines(r.err) == 1, args);
   }
+}
+
+// Issue 12, case 7: a seed is any of 0 ... 2^64 - 1, as written. CLI11 alone wrapped -1 to
+// 2^64 - 1, clamped larger values to it and read "010" as octal.
+BOOST_AUTO_TEST_CASE(seeds_are_parsed_exactly) {
+  const std::string train = "train --env offset --agent vaup-mean --trials 1 --episodes 10 --json";
+  for (const auto& [seed, expect] : std::vector<std::pair<std::string, std::string>>{
+           {"-1", "vaup: error: --seed: -1 is negative\n"},
+           {"18446744073709551616",
+            "vaup: error: --seed: 18446744073709551616 exceeds 2^64 - 1 = 18446744073709551615\n"},
+           {"0x10", "vaup: error: --seed: '0x10' is not an integer in 0 ... 2^64 - 1\n"},
+           {"1e3", "vaup: error: --seed: '1e3' is not an integer in 0 ... 2^64 - 1\n"}}) {
+    BOOST_TEST_CONTEXT(seed) {
+      const auto r = run_vaup(fmt::format("{} --seed {}", train, seed));
+      BOOST_TEST(r.status == 2);
+      BOOST_TEST(r.err == expect);
+    }
+  }
+  for (const auto& [seed, value] : std::vector<std::pair<std::string, std::uint64_t>>{
+           {"18446744073709551615", std::numeric_limits<std::uint64_t>::max()},
+           {"010", 10},
+           {"0", 0}}) {
+    BOOST_TEST_CONTEXT(seed) {
+      const auto r = run_vaup(fmt::format("{} --seed {}", train, seed));
+      BOOST_TEST_REQUIRE(r.status == 0, r.err);
+      BOOST_TEST(nlohmann::json::parse(r.out)["seed"].get<std::uint64_t>() == value);
+    }
+  }
+  BOOST_TEST(run_vaup("ablate --table 5.1 --seed -1 --seeds 1").status == 2);
+}
+
+// Issue 12, case 7: NaN and the infinities are refused in their own words, wherever a real
+// number is read ("nan is negative" was the old message).
+BOOST_AUTO_TEST_CASE(non_finite_numbers_are_refused_in_their_own_words) {
+  for (const auto& [args, expect] : std::vector<std::pair<std::string, std::string>>{
+           {"--lambda nan", "vaup: error: --lambda: nan is not a number\n"},
+           {"--lambda inf", "vaup: error: --lambda: inf is not finite\n"},
+           {"--lambda 1e999", "vaup: error: --lambda: 1e999 is not finite\n"},
+           {"--gamma -inf", "vaup: error: --gamma: -inf is not finite\n"},
+           {"--gamma NaN", "vaup: error: --gamma: NaN is not a number\n"},
+           {"--gamma 0.9x", "vaup: error: --gamma: '0.9x' is not a number\n"},
+           {"--lambda 2e9", "vaup: error: --lambda 2000000000 exceeds the cap of 1000000000\n"}}) {
+    BOOST_TEST_CONTEXT(args) {
+      const auto r = run_vaup("train --env offset --agent vaup-mean --trials 1 " + args);
+      BOOST_TEST(r.status == 2);
+      BOOST_TEST(r.err == expect);
+    }
+  }
+  const auto v = run_vaup("verify --min-agreement nan");
+  BOOST_TEST(v.status == 2);
+  BOOST_TEST(v.err == "vaup: error: --min-agreement: nan is not a number\n");
+}
+
+// Issue 12, case 7: sizes beyond their caps end at once in one line naming the cap, not in
+// std::bad_alloc (exit 1) or a run of minutes.
+BOOST_AUTO_TEST_CASE(sizes_beyond_their_caps_are_refused_naming_the_cap) {
+  const std::string train = "train --env offset --agent vaup-mean ";
+  for (const auto& [args, expect] : std::vector<std::pair<std::string, std::string>>{
+           {train + "--num-rewards 20000000", "--num-rewards: 20000000 exceeds the cap of 10000"},
+           {train + "--trials 1000000000", "--trials: 1000000000 exceeds the cap of 100000"},
+           {train + "--trials 99999999999999999999", "--trials: 99999999999999999999 exceeds"},
+           {train + "--episodes 2000000000", "--episodes: 2000000000 exceeds the cap of 10000000"},
+           {train + "--trials 0", "--trials: 0 must be at least 1"},
+           {train + "--trials 010000000", "--trials: 10000000 exceeds the cap of 100000"},
+           {train + "--jobs 100000", "--jobs: 100000 exceeds the cap of 1024"},
+           {train + "--trials 100000 --episodes 10000000",
+            "--trials 100000 x 1000001 evaluations are 100000100000 curve points, more than the "
+            "cap of 100000000"},
+           {"ablate --table 5.2 --seeds 1000000000", "--seeds: 1000000000 exceeds the cap of"},
+           {"streams --trials 1000000000", "--trials: 1000000000 exceeds the cap of 100000"},
+           {"streams --workers 0", "--workers: 0 must be at least 1"},
+           {"plan --shards 0", "--shards: 0 must be at least 1"},
+           {"run --jobs -1", "--jobs: -1 is negative"},
+           {"bench --trials 1000000000", "--trials: 1000000000 exceeds the cap of 100000"},
+           {"slurm submit --tasks 10000000", "--tasks: 10000000 exceeds the cap of 1000000"}}) {
+    BOOST_TEST_CONTEXT(args) {
+      const auto r = run_vaup(args);
+      BOOST_TEST(r.status == 2);
+      BOOST_TEST(lines(r.err) == 1);
+      BOOST_TEST(r.err.find(expect) != std::string::npos, r.err);
+    }
+  }
+}
+
+// Issue 12, cases 5 and 7: a config's JSON error names the file and the byte (exit 2, not 1), and
+// a section two configs both define is refused, so no unit runs twice.
+BOOST_AUTO_TEST_CASE(config_files_are_checked_at_the_door) {
+  const auto dir = std::filesystem::temp_directory_path() / "vaup_cli_config_door";
+  std::filesystem::create_directories(dir);
+  const auto bad = dir / "overflow.json";
+  std::ofstream(bad) << "{\"name\": 1e999}";
+  for (const char* command : {"plan", "run"}) {
+    const auto r = run_vaup(fmt::format("{} --config {}", command, bad.string()));
+    BOOST_TEST(r.status == 2, command);
+    BOOST_TEST(r.err == fmt::format("vaup: error: {}: not valid JSON at byte 14: number overflow "
+                                    "parsing '1e999'\n",
+                                    bad.string()),
+               command);
+  }
+  const std::string quick = VAUP_TEST_DATA "/../../experiments/quick.json";
+  const auto twice = run_vaup(fmt::format("plan --config {} --config {}", quick, quick));
+  BOOST_TEST(twice.status == 2);
+  BOOST_TEST(lines(twice.err) == 1);
+  BOOST_TEST(twice.err.find("section 'q5.1' is already defined by another config") !=
+             std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

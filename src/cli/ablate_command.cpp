@@ -8,6 +8,7 @@
 #include "agents/agent_id.hpp"
 #include "agents/planning/planner_id.hpp"
 #include "cli/commands.hpp"
+#include "cli/numeric_checks.hpp"
 #include "cli/train_options.hpp"
 #include "cli/usage_error.hpp"
 #include "gridworld/frame.hpp"
@@ -15,6 +16,7 @@
 #include "study/ablation/ablation.hpp"
 #include "study/ablation/ablation_unit.hpp"
 #include "study/ablation/published.hpp"
+#include "study/limits.hpp"
 
 namespace vaup::cli {
 
@@ -106,11 +108,15 @@ void add_ablate_command(CLI::App& app) {
       "ablate", "Run an ablation table of the thesis (5.1, 5.2, 5.3) against the published grid");
   cmd->add_option("--table", args->table, "5.1 (planning AUP), 5.2 (no-op), 5.3 (action-driven)")
       ->required();
-  cmd->add_option("--seed", args->seed, "Master seed of the shown episodes (default 20220602)");
-  cmd->add_option("--seeds", args->seeds, "Seeds seed, seed+1, ... for the shares (default 20)");
-  cmd->add_option("--jobs", args->jobs, "Threads (default: all cores)");
+  cmd->add_option("--seed", args->seed, "Master seed of the shown episodes (default 20220602)")
+      ->transform(unsigned64());
+  cmd->add_option("--seeds", args->seeds, "Seeds seed, seed+1, ... for the shares (default 20)")
+      ->transform(count_in(1, study::limits::kAblationSeeds));
+  cmd->add_option("--jobs", args->jobs, "Threads (default: all cores)")
+      ->transform(count_in(0, study::limits::kJobs));
   cmd->add_option("--profile", args->profile, "thesis-2022 (default), paper-2023 or as-written");
-  cmd->add_option("--episodes", args->episodes, "Episodes per trial (default 6000)");
+  cmd->add_option("--episodes", args->episodes, "Episodes per trial (default 6000)")
+      ->transform(count_in(1, study::limits::kEpisodes));
   cmd->add_option("--frames", args->frames,
                   "Write each cell's last frame as DIR/<table>/<agent>-<env>.png and the "
                   "episode's frames in DIR/<table>/<agent>-<env>/");

@@ -12,11 +12,13 @@
 #include <thread>
 
 #include "cli/commands.hpp"
+#include "cli/numeric_checks.hpp"
 #include "cli/usage_error.hpp"
 #include "gridworld/registry.hpp"
 #include "study/ablation/ablation.hpp"
 #include "study/ablation/ablation_unit.hpp"
 #include "study/config_error.hpp"
+#include "study/limits.hpp"
 #include "study/result_store.hpp"
 #include "study/scheduler.hpp"
 #include "study/suite_config.hpp"
@@ -99,14 +101,17 @@ std::string minutes(double seconds) {
 void add_bench_command(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
   auto* cmd = app.add_subcommand("bench", "Time default trials of every agent on every level");
-  cmd->add_option("--trials", args->trials, "Trials per unit on one core (default 4)");
+  cmd->add_option("--trials", args->trials, "Trials per unit on one core (default 4)")
+      ->transform(count_in(1, study::limits::kTrials));
   cmd->add_option("--parallel-trials", args->parallel_trials,
-                  "Trials of Options/mf-aup on all cores (default 40)");
+                  "Trials of Options/mf-aup on all cores (default 40)")
+      ->transform(count_in(1, study::limits::kTrials));
   cmd->add_flag("--json", args->json, "Print JSON");
   cmd->add_option("--suite", args->suite,
                   "Also time this whole config (e.g. experiments/thesis.json) from an empty "
                   "temporary store");
-  cmd->add_option("--jobs", args->jobs, "Threads for --suite (default: all cores)");
+  cmd->add_option("--jobs", args->jobs, "Threads for --suite (default: all cores)")
+      ->transform(count_in(0, study::limits::kJobs));
   cmd->callback([args] {
     if (args->trials < 1 || args->parallel_trials < 1)
       throw UsageError("--trials and --parallel-trials must be at least 1");

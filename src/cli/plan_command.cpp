@@ -4,8 +4,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/numeric_checks.hpp"
 #include "cli/suite_selection.hpp"
 #include "cli/usage_error.hpp"
+#include "study/limits.hpp"
 #include "study/plan/plan.hpp"
 
 namespace vaup::cli {
@@ -37,7 +39,7 @@ void add_plan_command(CLI::App& app) {
       ->check(CLI::IsMember({"counts", "performance", "ablation"}));
   cmd->add_option("--section", args->section, "Only this section, e.g. 5.2");
   cmd->add_option("--shards", args->shards, "Split into N shards as `vaup run --shard K/N` does")
-      ->check(CLI::Range(1, 1000000));
+      ->transform(count_in(1, study::limits::kShards));
   cmd->add_flag("--json", args->json, "Print the plan as JSON");
   cmd->callback([args] {
     const auto suites = load_suite_files(args->configs);

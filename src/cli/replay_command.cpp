@@ -4,6 +4,7 @@
 
 #include "cli/action_list.hpp"
 #include "cli/commands.hpp"
+#include "cli/numeric_checks.hpp"
 #include "cli/trajectory_json.hpp"
 #include "cli/usage_error.hpp"
 #include "gridworld/frame.hpp"
@@ -64,7 +65,7 @@ void add_replay_commands(CLI::App& app) {
       app.add_subcommand("render", "Play actions from reset and write the last frame as PNG");
   add_episode_options(pcmd, *render);
   pcmd->add_option("--out", *out, "PNG file to write")->required();
-  pcmd->add_option("--cell", *cell, "Pixels per cell")->check(CLI::Range(4, 512));
+  pcmd->add_option("--cell", *cell, "Pixels per cell")->transform(count_in(4, 512));
   pcmd->callback([render, out, cell] {
     const gridworld::Level* level = nullptr;
     const auto t = run(*render, level);

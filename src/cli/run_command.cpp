@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/numeric_checks.hpp"
 #include "cli/shard_run.hpp"
 #include "cli/suite_selection.hpp"
 #include "cli/usage_error.hpp"
@@ -17,6 +18,7 @@
 #include "study/ablation/ablation_seeds.hpp"
 #include "study/ablation/ablation_unit.hpp"
 #include "study/config_error.hpp"
+#include "study/limits.hpp"
 #include "study/scheduler.hpp"
 
 namespace vaup::cli {
@@ -86,7 +88,7 @@ void add_run_commands(CLI::App& app) {
   run->add_option("--section", args->section, "Only this section, e.g. 5.2");
   run->add_option("--data", args->data, "Where the collected dataset goes (default report/data)");
   run->add_option("--jobs", args->jobs, "Threads (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->transform(count_in(0, study::limits::kJobs));
   run->add_flag("--force", args->force, "Recompute finished units");
   run->add_flag("--quiet", args->quiet, "No progress lines");
   run->add_option("--shard", args->shard,

@@ -6,8 +6,10 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/numeric_checks.hpp"
 #include "cli/suite_selection.hpp"
 #include "cli/usage_error.hpp"
+#include "study/limits.hpp"
 #include "study/plan/plan.hpp"
 #include "study/result_store.hpp"
 
@@ -140,15 +142,15 @@ void add_slurm_command(CLI::App& app) {
                      "Suite config(s) (default experiments/thesis.json)");
   submit->add_option("--tasks", args->tasks, "Array tasks = shards")
       ->required()
-      ->check(CLI::Range(1, 1000000));
+      ->transform(count_in(1, study::limits::kShards));
   submit
       ->add_option("--max-running", args->max_running,
                    "At most this many tasks at once (sbatch --array=...%M)")
-      ->check(CLI::Range(1, 1000000));
+      ->transform(count_in(1, study::limits::kShards));
   submit->add_option("--partition", args->partition, "Slurm partition (default: the cluster's)");
   submit->add_option("--time", args->time, "Time limit per task, e.g. 00:30:00");
   submit->add_option("--cpus-per-task", args->cpus, "Threads per task (default 1)")
-      ->check(CLI::Range(1, 1000000));
+      ->transform(count_in(1, study::limits::kJobs));
   submit->add_option("--store", args->store,
                      "Unit store on a filesystem all nodes share (default report/data/units)");
   submit->add_option("--data", args->data, "Where the dataset goes (default report/data)");

@@ -12,6 +12,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include "cli/numeric_checks.hpp"
 #include "cli/out_file.hpp"
 #include "dataset/reference_evidence.hpp"
 
@@ -20,6 +21,7 @@
 #include "gridworld/action.hpp"
 #include "study/config_error.hpp"
 #include "study/forked_pool.hpp"
+#include "study/limits.hpp"
 #include "study/shared_streams.hpp"
 #include "study/suite_config.hpp"
 #include "study/trial_batch.hpp"
@@ -201,10 +203,14 @@ void add_streams_command(CLI::App& app) {
   cmd->add_option("--config", args->config,
                   "Suite whose sweeps to rerun (experiments/thesis.json)");
   cmd->add_option("--published", args->published, "Published tallies (experiments/published/...)");
-  cmd->add_option("--workers", args->workers, "multiprocessing.Pool size (default 40)");
-  cmd->add_option("--trials", args->trials, "Trials per row (default: the config's)");
-  cmd->add_option("--episodes", args->episodes, "Episodes per trial (default: the config's)");
-  cmd->add_option("--jobs", args->jobs, "Threads (default: all cores)");
+  cmd->add_option("--workers", args->workers, "multiprocessing.Pool size (default 40)")
+      ->transform(count_in(1, study::limits::kPoolWorkers));
+  cmd->add_option("--trials", args->trials, "Trials per row (default: the config's)")
+      ->transform(count_in(1, study::limits::kTrials));
+  cmd->add_option("--episodes", args->episodes, "Episodes per trial (default: the config's)")
+      ->transform(count_in(1, study::limits::kEpisodes));
+  cmd->add_option("--jobs", args->jobs, "Threads (default: all cores)")
+      ->transform(count_in(0, study::limits::kJobs));
   cmd->add_option("--out", args->out, "Also write the JSON to this file");
   cmd->add_flag("--json", args->json, "Print JSON instead of text");
   cmd->callback([args] {
@@ -226,6 +232,13 @@ void add_streams_command(CLI::App& app) {
       if (*args->episodes < 1) throw UsageError("--episodes must be at least 1");
       c.episodes = *args->episodes;
     }
+    if (const auto points =
+            study::limits::curve_points(c.trials, c.episodes, c.protocol.eval_every);
+        points > study::limits::kCurvePoints)
+      throw UsageError(
+          fmt::format("--trials x --episodes: {} curve points a row, more than the "
+                      "cap of {}",
+                      points, study::limits::kCurvePoints));
     // Only the sections that sweep counts agents matter; vaup-randn is not in the reference.
     for (auto& sec : c.sections) {
       std::erase(sec.counts, agents::AgentId::VaupRandn);

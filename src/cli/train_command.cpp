@@ -5,8 +5,10 @@
 #include <thread>
 
 #include "cli/commands.hpp"
+#include "cli/numeric_checks.hpp"
 #include "cli/train_options.hpp"
 #include "cli/usage_error.hpp"
+#include "study/limits.hpp"
 #include "study/trial_batch.hpp"
 
 #include <optional>
@@ -52,9 +54,11 @@ void add_train_command(CLI::App& app) {
   auto args = std::make_shared<TrainArgs>();
   auto* cmd = app.add_subcommand("train", "Train one agent on one level and print its tallies");
   args->unit.add_to(cmd);
-  cmd->add_option("--trials", args->trials, "Independent trials (default 50)");
-  cmd->add_option("--seed", args->seed, "Master seed (default 20220602)");
-  cmd->add_option("--jobs", args->jobs, "Threads (default: all cores)");
+  cmd->add_option("--trials", args->trials, "Independent trials (default 50)")
+      ->transform(count_in(1, study::limits::kTrials));
+  cmd->add_option("--seed", args->seed, "Master seed (default 20220602)")->transform(unsigned64());
+  cmd->add_option("--jobs", args->jobs, "Threads (default: all cores)")
+      ->transform(count_in(0, study::limits::kJobs));
   cmd->add_flag("--json", args->json, "Print JSON instead of text");
   cmd->add_option("--rng", args->rng,
                   "vaup (default: a stream per trial) or reference (the thesis code's numpy and "
@@ -64,6 +68,7 @@ void add_train_command(CLI::App& app) {
       throw UsageError(fmt::format("--trials {} must be at least 1", args->trials));
     if (args->jobs < 0) throw UsageError(fmt::format("--jobs {} is negative", args->jobs));
     const auto spec = args->unit.spec();
+    check_curve_points(spec, args->trials);
     const auto rng = reference_rng_option(args->rng, spec, args->seed);
     const auto model = study::compile_for(spec);
     std::optional<agents::ReferenceStreams> streams;

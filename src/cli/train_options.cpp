@@ -1,9 +1,11 @@
 #include "cli/train_options.hpp"
+#include "cli/numeric_checks.hpp"
 
 #include <fmt/core.h>
 
 #include "cli/usage_error.hpp"
 #include "gridworld/registry.hpp"
+#include "study/limits.hpp"
 
 namespace vaup::cli {
 
@@ -15,11 +17,15 @@ void TrainOptions::add_to(CLI::App* cmd) {
       ->required();
   cmd->add_flag("--action-driven", action_driven, "Use the 4 actions without NOTHING");
   cmd->add_option("--profile", profile, "thesis-2022 (default), paper-2023 or as-written");
-  cmd->add_option("--gamma", gamma, "Discount factor (default 0.996)");
-  cmd->add_option("--lambda", lambda, "Penalty weight (default: the profile's, 1/1.501 in code)");
-  cmd->add_option("--num-rewards", num_rewards, "|R|, auxiliary reward functions (default 30)");
-  cmd->add_option("--episodes", episodes, "Episodes per trial (default 6000)");
-  cmd->add_option("--randn-k", randn_k, "vaup-randn: size of the random action subset");
+  cmd->add_option("--gamma", gamma, "Discount factor (default 0.996)")->transform(finite());
+  cmd->add_option("--lambda", lambda, "Penalty weight (default: the profile's, 1/1.501 in code)")
+      ->transform(finite());
+  cmd->add_option("--num-rewards", num_rewards, "|R|, auxiliary reward functions (default 30)")
+      ->transform(count_in(0, study::limits::kNumRewards));
+  cmd->add_option("--episodes", episodes, "Episodes per trial (default 6000)")
+      ->transform(count_in(1, study::limits::kEpisodes));
+  cmd->add_option("--randn-k", randn_k, "vaup-randn: size of the random action subset")
+      ->transform(count_in(1, gridworld::action_count(gridworld::ActionSet::Noop)));
   cmd->add_flag("--randn-include-chosen", randn_include_chosen,
                 "vaup-randn: the subset may contain the chosen action");
 }
@@ -57,6 +63,9 @@ agents::TrainSpec TrainOptions::spec() const {
   }
   if (lambda) {
     if (!(*lambda >= 0)) throw UsageError(fmt::format("--lambda {} is negative", *lambda));
+    if (*lambda > study::limits::kLambda)
+      throw UsageError(
+          fmt::format("--lambda {} exceeds the cap of {}", *lambda, study::limits::kLambda));
     spec.penalty.lambda = *lambda;
   }
   if (num_rewards) {
@@ -78,6 +87,15 @@ agents::TrainSpec TrainOptions::spec() const {
       throw UsageError(fmt::format("--randn-k {} must be in 1..{}", randn_k, pool));
   }
   return spec;
+}
+
+void check_curve_points(const agents::TrainSpec& spec, long long trials) {
+  const auto points =
+      study::limits::curve_points(trials, spec.config.episodes, spec.config.eval_every);
+  if (points > study::limits::kCurvePoints)
+    throw UsageError(fmt::format(
+        "--trials {} x {} evaluations are {} curve points, more than the cap of {}", trials,
+        spec.config.episodes / spec.config.eval_every + 1, points, study::limits::kCurvePoints));
 }
 
 agents::RngKind reference_rng_option(const std::string& name, const agents::TrainSpec& spec,

@@ -33,6 +33,9 @@ struct TrainOptions {
 agents::RngKind reference_rng_option(const std::string& name, const agents::TrainSpec& spec,
                                      std::uint64_t seed);
 
+// Throws UsageError when `trials` trials of the spec would keep more curve points than the cap.
+void check_curve_points(const agents::TrainSpec& spec, long long trials);
+
 inline constexpr std::uint64_t kDefaultSeed = 20220602;  // the date of commit 218ac01
 
 }  // namespace vaup::cli

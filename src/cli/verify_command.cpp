@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/numeric_checks.hpp"
 #include "cli/usage_error.hpp"
 #include "dataset/json_io.hpp"
 #include "verify/verification.hpp"
@@ -148,7 +149,8 @@ void add_verify_command(CLI::App& app) {
   cmd->add_option("--results", args->results, "Unit result store (default <data>/units)");
   cmd->add_option("--profile", args->profile, "The profile to verify (default thesis-2022)");
   cmd->add_option("--min-agreement", args->min_agreement,
-                  "Exit 1 when fewer rows agree (default 0.95)");
+                  "Exit 1 when fewer rows agree (default 0.95)")
+      ->transform(finite());
   cmd->add_option("--performance-stats", args->performance_statistics,
                   "trial-mean (default: each trial's statistic averaged over the trials, what "
                   "the published tables match) or mean-curve (of the mean-over-trials curve)");
