@@ -18,6 +18,19 @@ if(VAUP_WERROR)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3")
 
+# `make fuzz`: a separate build (build-fuzz, clang) of the libFuzzer targets in tests/fuzz. All
+# code is compiled with coverage for libFuzzer and with AddressSanitizer and UBSan, every
+# finding fatal. Off by default; the normal build does not change.
+option(VAUP_FUZZ "Build the libFuzzer targets (clang) instead of vaup and its tests" OFF)
+if(VAUP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VAUP_FUZZ needs clang++ (-DCMAKE_CXX_COMPILER=clang++), not "
+                        "${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -30,4 +43,8 @@ pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
 add_subdirectory(src)
 
 enable_testing()
-add_subdirectory(tests)
+if(VAUP_FUZZ)
+  add_subdirectory(tests/fuzz)
+else()
+  add_subdirectory(tests)
+endif()

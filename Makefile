@@ -12,7 +12,13 @@ REPORT_PACKAGES := latexmk texlive-latex-base texlive-latex-recommended texlive-
 # The Slurm test (ctest label slurm) brings up a one-node cluster from these (tools/slurm-cluster).
 SLURM_PACKAGES := slurmctld slurmd slurm-client munge
 
-.PHONY: all deps slurm-deps build test report verify bench clean format
+# `make fuzz`: the libFuzzer targets (tests/fuzz), built by clang in FUZZ_BUILD with ASan and
+# UBSan, each run for FUZZ_SECONDS.
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 300
+FUZZ_PACKAGES := clang libclang-rt-14-dev
+
+.PHONY: all deps slurm-deps build test report verify bench clean format fuzz
 
 all: build
 
@@ -47,8 +53,15 @@ BENCH_SUITE ?= experiments/thesis.json
 bench: build
 	$(BUILD)/src/vaup bench --suite $(BENCH_SUITE)
 
+fuzz: deps
+	@tools/install-packages $(FUZZ_PACKAGES)
+	cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ \
+	  -DVAUP_FUZZ=ON
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz
+	FUZZ_SECONDS=$(FUZZ_SECONDS) tools/fuzz-run $(FUZZ_BUILD)
+
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(FUZZ_BUILD)

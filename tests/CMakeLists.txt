@@ -58,3 +58,6 @@ if(VAUP_SYSTEM_PYTHON3)
 else()
   message(STATUS "reference_harness: no /usr/bin/python3, so no test of the reference harnesses")
 endif()
+
+# The fuzz targets' regressions and seeds, replayed once in this build (tests/fuzz).
+add_subdirectory(fuzz)
