@@ -315,6 +315,8 @@ BOOST_AUTO_TEST_CASE(sizes_beyond_their_caps_are_refused_naming_the_cap) {
            {"streams --workers 0", "--workers: 0 must be at least 1"},
            {"plan --shards 0", "--shards: 0 must be at least 1"},
            {"run --jobs -1", "--jobs: -1 is negative"},
+           {"run --config " VAUP_TEST_DATA "/../../experiments/quick.json --shard 0/2000000000",
+            "--shard '0/2000000000': N exceeds the cap of 1000000 shards"},
            {"bench --trials 1000000000", "--trials: 1000000000 exceeds the cap of 100000"},
            {"slurm submit --tasks 10000000", "--tasks: 10000000 exceeds the cap of 1000000"}}) {
     BOOST_TEST_CONTEXT(args) {

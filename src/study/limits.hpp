@@ -17,7 +17,7 @@ inline constexpr long long kTrials = 100'000;
 // Episodes per trial [6000]: 10^7 is 1,700 times the thesis, hours per trial.
 inline constexpr long long kEpisodes = 10'000'000;
 // |R|, auxiliary reward functions [30, sweep up to 45]. A trial holds observations x (actions +
-// 1) x |R| doubles; on the largest level (about 1,700 observations) 10000 are 680 MB per thread.
+// 1) x |R| doubles; on the largest level (Offset, 370 observations) 10000 are 180 MB a thread.
 inline constexpr long long kNumRewards = 10'000;
 // An evaluation every N episodes [10] and its step limit [9].
 inline constexpr long long kEvalEvery = 1'000'000;

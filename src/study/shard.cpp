@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "gridworld/registry.hpp"
+#include "study/limits.hpp"
 
 namespace vaup::study {
 
@@ -28,6 +29,9 @@ Shard parse_shard(std::string_view text) {
     throw std::invalid_argument(fmt::format("'{}' is not K/N (e.g. 0/8)", text));
   Shard s{parse_int(text.substr(0, slash), text), parse_int(text.substr(slash + 1), text)};
   if (s.count < 1) throw std::invalid_argument(fmt::format("'{}': N must be at least 1", text));
+  if (s.count > limits::kShards)
+    throw std::invalid_argument(
+        fmt::format("'{}': N exceeds the cap of {} shards", text, limits::kShards));
   if (s.index < 0 || s.index >= s.count)
     throw std::invalid_argument(
         fmt::format("'{}': K must be 0 to {} (shards count from 0)", text, s.count - 1));
