@@ -101,7 +101,7 @@ BOOST_AUTO_TEST_CASE(bad_configs_name_file_and_key) {
       {with("\"vaup-rand\"", "\"vaup-best\""),
        "key 'sections[0].counts[1]': unknown agent 'vaup-best'"},
       {with("\"thesis-2022\"", "\"thesis-2021\""), "key 'profile': unknown profile 'thesis-2021'"},
-      {with("\"trials\": 3", "\"trials\": -3"), "key 'trials': -3 is outside"},
+      {with("\"trials\": 3", "\"trials\": -3"), "key 'trials': -3 must be at least 1"},
       {with("\"gamma\": [0.9, 0.99]", "\"gamma\": [0.9, 1.5]"),
        "key 'sweeps.gamma[1]': 1.5 is outside [0, 1]"},
       {with("\"episodes\": 60", "\"episodes\": \"many\""),
@@ -113,6 +113,8 @@ BOOST_AUTO_TEST_CASE(bad_configs_name_file_and_key) {
       {with("\"id\": \"t\"", "\"id\": \"5 2\""), "key 'sections[0].id': '5 2' must be"},
       {with("\"id\": \"t\"", "\"id\": \"..\""), "key 'sections[0].id': '..' must be"},
       {with("\"id\": \"t\"", "\"id\": \"\""), "key 'sections[0].id': '' must be"},
+      // A control character of the config's text is escaped, so the message stays one line.
+      {with("\"seed\": 7", "\"seed\": 7, \"a\\nb\": 1"), "key 'a\\x0ab': unknown key"},
   };
   for (const auto& c : cases) {
     BOOST_TEST_CONTEXT(c.expect) {
@@ -126,8 +128,8 @@ BOOST_AUTO_TEST_CASE(bad_configs_name_file_and_key) {
 
 // Issue 12, case 4: a section id is a directory of the store, so only a plain word is one.
 BOOST_AUTO_TEST_CASE(section_ids_cannot_name_a_path_outside_the_store) {
-  for (const char* id :
-       {"../../x", "../x", "/tmp/x", "/", "a/b", "..", ".", "a\\b", "x\u0000", "5 2", "\u00e9"}) {
+  for (const char* id : {"../../x", "../x", "/tmp/x", "/", "a/b", "..", ".", "a\\\\b", "x\\u0000",
+                         "5 2", "\\u00e9"}) {
     BOOST_TEST_CONTEXT(id) {
       const auto what = error_of(with("\"id\": \"t\"", fmt::format("\"id\": \"{}\"", id)));
       BOOST_TEST(what.find("bad.json: key 'sections[0].id': ") == 0u, what);
@@ -192,7 +194,7 @@ BOOST_AUTO_TEST_CASE(sizes_beyond_their_caps_are_refused_naming_the_cap) {
   std::string long_list = "[0.5";
   for (int k = 0; k < 10000; ++k) long_list += ", 0.5";
   std::string many_points = with("\"trials\": 3", "\"trials\": 20000");
-  many_points.replace(many_points.find("\"episodes\": 60"), 15, "\"episodes\": 60000");
+  many_points.replace(many_points.find("\"episodes\": 60"), 14, "\"episodes\": 60000");
   // 5 levels x 7 agents x (3 sweeps of 10000 + the performance unit) units.
   const std::string arange10k =
       "{\"reciprocal_arange\": {\"start\": 1, \"stop\": 10001, \"step\": 1}}";
@@ -282,7 +284,8 @@ BOOST_AUTO_TEST_CASE(json_errors_name_the_file_and_the_byte) {
   const std::vector<Case> cases{
       {overflow,
        fmt::format("bad.json: not valid JSON at byte {}: number overflow parsing '1e999'", at + 5)},
-      {"{\"name\": ", "bad.json: not valid JSON at byte 10: syntax error"},
+      {"{\"name\": ",
+       "bad.json: not valid JSON at byte 10: parse error at line 1, column 10: syntax error"},
       {std::string(kSuite) + "x", "bad.json: not valid JSON at byte"},
       {std::string("{\"name\"\0: 1}", 12), "bad.json: not valid JSON at byte 8"},
       {"", "bad.json: not valid JSON at byte 1"},
