@@ -1,5 +1,6 @@
 // The command line as a user meets it: output shapes and the error paths.
 #include <sys/wait.h>
+#include <unistd.h>
 #include <boost/test/unit_test.hpp>
 
 #include <fmt/core.h>
@@ -24,7 +25,9 @@ struct Run {
 };
 
 Run run_vaup(const std::string& args) {
-  const auto err_path = std::filesystem::temp_directory_path() / "vaup_cli_test.err";
+  // One file per test process: the worktrees of a machine run this suite at the same time.
+  const auto err_path =
+      std::filesystem::temp_directory_path() / fmt::format("vaup_cli_test_{}.err", ::getpid());
   const std::string cmd = fmt::format("{} {} 2>{}", VAUP_BINARY, args, err_path.string());
   FILE* pipe = popen(cmd.c_str(), "r");
   std::string out;
@@ -33,6 +36,8 @@ Run run_vaup(const std::string& args) {
   const int raw = pclose(pipe);
   std::ifstream in(err_path);
   std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  std::filesystem::remove(err_path);
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out, err};
 }
 
