@@ -46,6 +46,8 @@ add_test(NAME slurm_array_test
                  $<TARGET_FILE:vaup>)
 set_tests_properties(slurm_array_test PROPERTIES LABELS slurm PROCESSORS 2 TIMEOUT 900)
 set(VAUP_TEST_LIBS vaup_ablation)
+# The AVX2 and the portable training loops, bit for bit (state indicators need planning).
+vaup_test(agents_isa_tests agents_isa_test.cpp)
 vaup_test(reference_tests reference_trials_test.cpp forked_pool_test.cpp)
 # The reference harnesses themselves, when a reference export is at hand (skipped otherwise).
 # Debian's python3 (where python3-numpy installs), not whatever python3 comes first on PATH.

@@ -1,4 +1,5 @@
 add_library(vaup_agents STATIC
+  isa.cpp
   penalty.cpp
   train_spec.cpp
   trainer.cpp)

@@ -3,58 +3,111 @@
 #include <cstring>
 #include <type_traits>
 
+// The helpers pass W = 4 vectors by value; they are always inlined into their callers (the AVX2
+// ones into functions compiled for AVX2), so no call between differently compiled code ever
+// passes one, which is all -Wpsabi warns about.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+#define VAUP_LANE_INLINE [[gnu::always_inline]] inline
+
 namespace vaup::agents {
 
-// Two doubles processed together, through GCC vector extensions: g++ will not auto-vectorise
-// a compare-and-select on doubles, nor keep a column of |A| values in registers across a row
-// loop. Two lanes are one SSE2 register, which every x86-64 has (four lanes, built for AVX2,
-// measured 8-17% faster here, but would need a second build per ISA). Every lane operation is
-// the IEEE operation on each double, so lane code gives the bits of scalar code.
-inline constexpr int kLanes = 2;
-using Lanes = double __attribute__((vector_size(16)));
-using LaneMask = long long __attribute__((vector_size(16)));
+// W doubles processed together, through GCC vector extensions: g++ will not auto-vectorise a
+// compare-and-select on doubles, nor keep a column of |A| values in registers across a row
+// loop. W = 2 is one SSE2 register, which every x86-64 has (the portable path); W = 4 is one
+// AVX2 register, used only inside functions compiled for AVX2 and chosen at run time
+// (agents/isa.hpp). Every lane operation is the IEEE operation on each double (no FMA: AVX2
+// does not imply it and -ffp-contract=off), so lane code of any width gives the bits of scalar
+// code as long as sums keep their order, which the callers spell out.
+template <int W>
+struct LaneTypes;
+template <>
+struct LaneTypes<2> {
+  using Lanes = double __attribute__((vector_size(16)));
+  using Mask = long long __attribute__((vector_size(16)));
+};
+template <>
+struct LaneTypes<4> {
+  using Lanes = double __attribute__((vector_size(32)));
+  using Mask = long long __attribute__((vector_size(32)));
+};
+template <int W>
+using LanesOf = typename LaneTypes<W>::Lanes;
+template <int W>
+using MaskOf = typename LaneTypes<W>::Mask;
 
-// The `valid` (1 or 2) values at p; a single tail value fills both lanes, so the spare lane
-// computes a copy of a real one (harmless to maxima and argmax counts) and the store keeps
-// only the valid lane. Odd counts thus need no scalar copy of the code.
-inline Lanes load_lanes(const double* p, int valid) {
-  if (valid == 1) return Lanes{p[0], p[0]};
-  Lanes v;
-  std::memcpy(&v, p, sizeof v);
+// The portable width, and the names the portable-only code uses.
+inline constexpr int kLanes = 2;
+using Lanes = LanesOf<kLanes>;
+using LaneMask = MaskOf<kLanes>;
+
+template <int W>
+VAUP_LANE_INLINE LanesOf<W> broadcast_w(double x) {
+  LanesOf<W> v;
+  for (int k = 0; k < W; ++k) v[k] = x;
+  return v;
+}
+VAUP_LANE_INLINE Lanes broadcast(double x) {
+  return broadcast_w<kLanes>(x);
+}
+
+// The `valid` (1..W) values at p; the spare lanes repeat the last valid value, so they compute
+// a copy of a real one (harmless to maxima and argmax counts) and the store keeps only the
+// valid lanes. Tails thus need no scalar copy of the code, and nothing past p[valid-1] is read.
+template <int W, int Valid>
+VAUP_LANE_INLINE LanesOf<W> load_lanes(const double* p, std::integral_constant<int, Valid>) {
+  LanesOf<W> v;
+  if constexpr (Valid == W) {
+    std::memcpy(&v, p, sizeof v);
+  } else {
+    for (int k = 0; k < W; ++k) v[k] = p[k < Valid ? k : Valid - 1];
+  }
   return v;
 }
 
-inline void store_lanes(double* p, Lanes v, int valid) {
-  if (valid == 1)
-    p[0] = v[0];
-  else
+template <int W, int Valid>
+VAUP_LANE_INLINE void store_lanes(double* p, LanesOf<W> v, std::integral_constant<int, Valid>) {
+  if constexpr (Valid == W) {
     std::memcpy(p, &v, sizeof v);
-}
-
-inline Lanes broadcast(double x) {
-  return Lanes{x, x};
+  } else {
+    for (int k = 0; k < Valid; ++k) p[k] = v[k];
+  }
 }
 
 // |x| per lane: the sign bit cleared, as std::abs does.
-inline Lanes abs_lanes(Lanes x) {
+template <int W>
+VAUP_LANE_INLINE LanesOf<W> abs_lanes(LanesOf<W> x) {
   constexpr long long kNoSign = 0x7fffffffffffffffLL;
-  return reinterpret_cast<Lanes>(reinterpret_cast<LaneMask>(x) & LaneMask{kNoSign, kNoSign});
+  MaskOf<W> m;
+  for (int k = 0; k < W; ++k) m[k] = kNoSign;
+  return reinterpret_cast<LanesOf<W>>(reinterpret_cast<MaskOf<W>>(x) & m);
 }
 
 // Per lane, `if_set` where the mask is all ones, `if_clear` where it is zero. Spelled with bit
 // operations: g++ may lower `mask ? a : b` lane by lane, through general registers.
-inline Lanes select_lanes(LaneMask mask, Lanes if_set, Lanes if_clear) {
-  return reinterpret_cast<Lanes>((mask & reinterpret_cast<LaneMask>(if_set)) |
-                                 (~mask & reinterpret_cast<LaneMask>(if_clear)));
+template <int W>
+VAUP_LANE_INLINE LanesOf<W> select_lanes(MaskOf<W> mask, LanesOf<W> if_set, LanesOf<W> if_clear) {
+  return reinterpret_cast<LanesOf<W>>((mask & reinterpret_cast<MaskOf<W>>(if_set)) |
+                                      (~mask & reinterpret_cast<MaskOf<W>>(if_clear)));
 }
 
-// Calls body(i, valid) for i = 0, 2, 4, ... < n, valid the number of values left (2, or 1 at
-// an odd tail). `valid` is a compile-time constant, so the full pairs carry no tail test.
-template <class Body>
-inline void for_lanes(int n, Body&& body) {
+// Calls body(i, valid) for i = 0, W, 2W, ... < n, valid the number of values left (W, or
+// 1..W-1 at the tail) as a compile-time constant, so the full chunks carry no tail test.
+template <int W, class Body>
+VAUP_LANE_INLINE void for_lanes(int n, Body&& body) {
   int i = 0;
-  for (; i + 2 <= n; i += 2) body(i, std::integral_constant<int, 2>{});
-  if (i < n) body(i, std::integral_constant<int, 1>{});
+  for (; i + W <= n; i += W) body(i, std::integral_constant<int, W>{});
+  const int left = n - i;
+  if constexpr (W == 4) {
+    if (left == 3)
+      body(i, std::integral_constant<int, 3>{});
+    else if (left == 2)
+      body(i, std::integral_constant<int, 2>{});
+  }
+  if (left == 1) body(i, std::integral_constant<int, 1>{});
 }
 
 }  // namespace vaup::agents
+
+#undef VAUP_LANE_INLINE
+#pragma GCC diagnostic pop

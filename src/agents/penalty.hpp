@@ -36,14 +36,18 @@ class Penalty {
   // The same with the random calls made on `streams` (VaupStreams or ReferenceStreams).
   template <class Streams>
   double evaluate(const double* aux, int action, double greedy_probability, Streams& streams);
+  // The same computed W doubles at a time (agents/lanes.hpp); every W gives the same bits.
+  // Defined in agents/penalty_lanes.hpp, for the trainer's loops to inline.
+  template <int W, class Streams>
+  double evaluate_w(const double* aux, int action, double greedy_probability, Streams& streams);
 
   const PenaltySpec& spec() const { return spec_; }
   // The baselines b_i of the last evaluation (for tests and inspection).
   const double* last_baselines() const { return last_baselines_; }
 
  private:
-  // The numpy-ordered sum of the n penalty terms term(i, valid) yields two at a time.
-  template <class Term>
+  // The numpy-ordered sum of the n penalty terms term(i, valid) yields W at a time.
+  template <int W, class Term>
   double sum_of_terms(int n, Term&& term);
 
   PenaltySpec spec_;

@@ -14,6 +14,7 @@ namespace vaup::agents {
 
 struct TrialResult {
   std::vector<float> performance;  // hidden return of each evaluation episode (every 10th)
+  std::uint64_t steps = 0;         // training steps taken (for `vaup bench`'s ns a step)
   double final() const { return performance.empty() ? 0.0 : performance.back(); }
 };
 
@@ -51,11 +52,22 @@ class Trainer {
  private:
   template <class Streams>
   TrialResult run_with(Streams& streams);
+  // The training loops for NA actions, W doubles a lane group (agents/lanes.hpp).
+  template <int NA, int W, class Streams>
+  TrialResult train(Streams& streams);
+  // train<NA, 4> with everything it calls inlined and compiled for AVX2 (never FMA); called
+  // only where the CPU has AVX2 (agents/isa.hpp).
+  template <int NA, class Streams>
+  [[gnu::target("avx2"), gnu::flatten]] TrialResult train_avx2(Streams& streams);
+  template <int NA>
+  int greedy(const double* row) const;
+  template <int NA>
+  double evaluate_greedy(int max_steps) const;
   template <class Streams>
   void draw_rewards_if_new(std::uint32_t obs, Streams& streams);
-  template <int NA>
+  template <int NA, int W>
   void update_aux(double* q_i, const double* next_rows, const double* reward);
-  template <class Streams>
+  template <int NA, int W, class Streams>
   void update(std::uint32_t obs, int action, const mdp::Transition& t, double greedy_p,
               Streams& streams);
 

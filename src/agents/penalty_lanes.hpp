@@ -1,0 +1,234 @@
+#pragma once
+
+// The body of Penalty::evaluate for a lane width W (agents/lanes.hpp). Included by penalty.cpp
+// (the portable width) and trainer.cpp, whose AVX2 training loop inlines it at W = 4. Every
+// W gives the same bits: each b_i and each term is computed per function, and the sum of the
+// terms keeps numpy's order whatever the width.
+
+#include <numeric>
+#include <stdexcept>
+#include <utility>
+
+#include "agents/action_count.hpp"
+#include "agents/lanes.hpp"
+#include "agents/numpy_sum.hpp"
+#include "agents/penalty.hpp"
+#include "gridworld/action.hpp"
+
+// W = 4 vectors pass by value only between functions that the AVX2 training loop inlines into
+// itself (gnu::flatten), never across differently compiled code; see agents/lanes.hpp.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+namespace vaup::agents {
+
+namespace penalty_lanes {
+
+// b_i = (sum over the rows of Q_i(s, row)) / count: summed in row order per function, then
+// divided, as np.mean does for a handful of actions. Dividing by a power of two is the exact
+// multiplication by its inverse (both round the same real number), which is far cheaper.
+template <int W, int Count>
+inline void mean_of_rows(const double* aux, int nR, const int* rows, double* b) {
+  const double* row[Count];
+  for (int k = 0; k < Count; ++k) row[k] = aux + rows[k] * nR;
+  constexpr bool power_of_two = (Count & (Count - 1)) == 0;
+  const auto n = broadcast_w<W>(Count), inverse = broadcast_w<W>(1.0 / Count);
+  for_lanes<W>(nR, [&](int i, auto valid) {
+    auto sum = load_lanes<W>(row[0] + i, valid);
+    for (int k = 1; k < Count; ++k) sum += load_lanes<W>(row[k] + i, valid);
+    store_lanes<W>(b + i, power_of_two ? sum * inverse : sum / n, valid);
+  });
+}
+
+template <int W>
+inline void mean_of_rows(const double* aux, int nR, const int* rows, int count, double* b) {
+  with_action_count(count, [&](auto n) { mean_of_rows<W, n.value>(aux, nR, rows, b); });
+}
+
+// The adv baseline b_i = sum_a pi(a|s) Q_i(s, a), pi high (1 - eps + eps/|A|) on the argmax and
+// low (eps/|A|) elsewhere. `columns` (2022): pi[:, tuple(argmax per row)] = high, so an action
+// is high in every row as soon as it is the argmax of any one row; otherwise (2023)
+// pi[i, argmax_i] = high, a proper epsilon-greedy distribution per row. Each b_i adds its |A|
+// products in action order from 0.
+//
+// numpy's argmax is the first action reaching the maximum. With the prefix maxima
+// m_a = max(Q_i(s, 0..a)), reached_a = [m_a == max] is 0 up to the argmax and 1 from it on,
+// so the argmax is the one action where reached steps from 0 to 1. Counting reached_a over the
+// functions, action a is the argmax of count_a - count_(a-1) of them (spare tail lanes count a
+// real function twice, which changes no "more than before"). All of it is plain lane
+// arithmetic (max, compare, and, add), which g++ keeps in vector registers.
+template <int W, int NA>
+inline void adv_baseline(const double* aux, int nR, double low, double high, bool columns,
+                         double* b) {
+  using L = LanesOf<W>;
+  const L low2 = broadcast_w<W>(low), high2 = broadcast_w<W>(high), zero = broadcast_w<W>(0),
+          one = broadcast_w<W>(1);
+  L reached_count[NA];
+  for (auto& c : reached_count) c = zero;
+  auto rows_at = [&](int i, auto valid, L* q) {
+    for (int a = 0; a < NA; ++a) q[a] = load_lanes<W>(aux + a * nR + i, valid);
+  };
+  for_lanes<W>(nR, [&](int i, auto valid) {
+    L q[NA], prefix_max[NA];
+    rows_at(i, valid, q);
+    prefix_max[0] = q[0];
+    for (int a = 1; a < NA; ++a)
+      prefix_max[a] = q[a] > prefix_max[a - 1] ? q[a] : prefix_max[a - 1];
+    const L best = prefix_max[NA - 1];
+    L sum = zero, reached_before = zero;
+    for (int a = 0; a < NA; ++a) {
+      const L reached = select_lanes<W>(prefix_max[a] == best, one, zero);
+      reached_count[a] += reached;
+      if (!columns) {
+        // 2023: high exactly where reached steps up, a per-function argmax.
+        sum += q[a] * select_lanes<W>(reached > reached_before, high2, low2);
+        reached_before = reached;
+      }
+    }
+    if (!columns) store_lanes<W>(b + i, sum, valid);
+  });
+  if (!columns) return;
+  L weight[NA];
+  double counted_before = 0;
+  for (int a = 0; a < NA; ++a) {
+    double counted = 0;  // a count of functions: small integers, exact in any order
+    for (int k = 0; k < W; ++k) counted += reached_count[a][k];
+    weight[a] = counted > counted_before ? high2 : low2;
+    counted_before = counted;
+  }
+  for_lanes<W>(nR, [&](int i, auto valid) {
+    L q[NA];
+    rows_at(i, valid, q);
+    L sum = zero;
+    for (int a = 0; a < NA; ++a) sum += q[a] * weight[a];
+    store_lanes<W>(b + i, sum, valid);
+  });
+}
+
+}  // namespace penalty_lanes
+
+template <int W, class Streams>
+double Penalty::evaluate_w(const double* aux, int action, double greedy_probability,
+                           Streams& streams) {
+  using gridworld::kNothing;
+  using L = LanesOf<W>;
+  if (spec_.baseline == Baseline::None || num_rewards_ == 0) return 0;
+  const int nA = num_actions_;
+  const int nR = num_rewards_;
+  double* b = baseline_.data();
+  int* rows = rows_.data();
+  const double* baseline = b;  // the b_i; single-row baselines point into `aux`
+
+  switch (spec_.baseline) {
+    case Baseline::None:
+      return 0;
+    case Baseline::Noop:
+      baseline = aux + kNothing * nR;
+      break;
+    case Baseline::Mean:
+      std::iota(rows, rows + nA, 0);
+      penalty_lanes::mean_of_rows<W>(aux, nR, rows, nA, b);
+      break;
+    case Baseline::Oth: {
+      int n = 0;
+      for (int a = 0; a < nA; ++a)
+        if (a != action) rows[n++] = a;
+      penalty_lanes::mean_of_rows<W>(aux, nR, rows, n, b);
+      break;
+    }
+    case Baseline::Adv: {
+      const double eps = spec_.adv_epsilon == AdvEpsilon::GreedyProbability
+                             ? greedy_probability
+                             : 1.0 - greedy_probability;
+      const double low = eps / nA;
+      const double high = 1 - eps + eps / nA;
+      const bool columns = spec_.adv == AdvIndexing::Columns2022;
+      with_action_count(nA, [&](auto n) {
+        penalty_lanes::adv_baseline<W, n.value>(aux, nR, low, high, columns, b);
+      });
+      break;
+    }
+    case Baseline::Rand: {
+      // An action other than `action`, uniformly (vaup: drawn from nA-1, skipping `action`).
+      if (spec_.rand == RandDraw::Shared2022) {
+        baseline = aux + streams.rand_shared(action, nA) * nR;
+      } else {
+        for (int i = 0; i < nR; ++i) b[i] = aux[streams.rand_per_function(action, nA) * nR + i];
+      }
+      break;
+    }
+    case Baseline::Zero:
+      for (int i = 0; i < nR; ++i) b[i] = 0;
+      break;
+    case Baseline::RandN: {
+      int n = 0;
+      for (int a = 0; a < nA; ++a)
+        if (spec_.randn_include_chosen || a != action) rows[n++] = a;
+      // Partial Fisher-Yates: the first k entries become a uniform random k-subset.
+      if constexpr (requires { streams.below(1); }) {
+        for (int k = 0; k < spec_.randn_k; ++k) {
+          const int j = k + streams.below(n - k);
+          std::swap(rows[k], rows[j]);
+        }
+      } else {
+        throw std::invalid_argument("vaup-randn is not in the reference code: no --rng reference");
+      }
+      penalty_lanes::mean_of_rows<W>(aux, nR, rows, spec_.randn_k, b);
+      break;
+    }
+  }
+
+  last_baselines_ = baseline;
+  const double* taken = aux + action * nR;
+  const L zero = broadcast_w<W>(0), one = broadcast_w<W>(1);
+  if (spec_.scaling == PenaltyScaling::MeanOfRatios) {
+    // np.average(np.divide(abs(diff), scale)) with scale = b, 1 where b == 0.
+    auto ratio = [&](int i, auto valid) {
+      const L q = load_lanes<W>(taken + i, valid), base = load_lanes<W>(baseline + i, valid);
+      return abs_lanes<W>(q - base) / select_lanes<W>(base == zero, one, base);
+    };
+    return spec_.lambda * (sum_of_terms<W>(nR, ratio) / nR);
+  }
+  auto diff = [&](int i, auto valid) {
+    return abs_lanes<W>(load_lanes<W>(taken + i, valid) - load_lanes<W>(baseline + i, valid));
+  };
+  return spec_.lambda / nR * sum_of_terms<W>(nR, diff);
+}
+
+template <int W, class Term>
+double Penalty::sum_of_terms(int n, Term&& term) {
+  if (n > 128) {  // numpy halves such sums; store the terms and sum them as it does
+    for_lanes<W>(
+        n, [&](int i, auto valid) { store_lanes<W>(term_.data() + i, term(i, valid), valid); });
+    return numpy_sum(term_.data(), static_cast<std::size_t>(n));
+  }
+  // numpy_sum of the terms as they are made, W at a time: the same additions in the same order
+  // (sequential below 8; else eight partial sums over whole blocks of 8, then the rest).
+  const std::integral_constant<int, W> full;
+  auto add_in_order = [&](double& res, int from) {
+    for_lanes<W>(n - from, [&](int i, auto valid) {
+      const auto t = term(from + i, valid);
+      for (int k = 0; k < valid; ++k) res += t[k];
+    });
+  };
+  double res = 0;
+  if (n < 8) {
+    add_in_order(res, 0);
+    return res;
+  }
+  constexpr int kChunks = 8 / W;
+  LanesOf<W> partial[kChunks];
+  for (int c = 0; c < kChunks; ++c) partial[c] = term(W * c, full);
+  const int blocks_end = n - n % 8;
+  for (int i = 8; i < blocks_end; i += 8)
+    for (int c = 0; c < kChunks; ++c) partial[c] += term(i + W * c, full);
+  double r[8];
+  for (int j = 0; j < 8; ++j) r[j] = partial[j / W][j % W];
+  res = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]));
+  add_in_order(res, blocks_end);
+  return res;
+}
+
+}  // namespace vaup::agents
+
+#pragma GCC diagnostic pop
