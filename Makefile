@@ -41,10 +41,15 @@ report: build
 verify: build
 	$(BUILD)/src/vaup verify --write
 
-# The per-unit timings, then the whole thesis suite from an empty temporary store (about
-# 10 minutes on 2 cores); BENCH_SUITE=experiments/quick.json for a quick look.
+# Today's build against the previous release's, trials alternating between the two binaries
+# (CPU-time ratios, and whether their results agree); then the per-unit timings and the whole
+# thesis suite from an empty temporary store (BENCH_SUITE=experiments/quick.json for a quick
+# look). The previous release is the newest tag v* before HEAD, or else HEAD's parent commit
+# (the previous commit of main), built once by tools/build-baseline under $(BUILD).
 BENCH_SUITE ?= experiments/thesis.json
+BENCH_BASELINE ?= $(shell git describe --tags --abbrev=0 --match 'v*' HEAD~1 2>/dev/null || echo HEAD~1)
 bench: build
+	$(BUILD)/src/vaup bench --baseline $$(tools/build-baseline $(BENCH_BASELINE) $(BUILD))
 	$(BUILD)/src/vaup bench --suite $(BENCH_SUITE)
 
 format:

@@ -1,15 +1,25 @@
+#include <fcntl.h>
 #include <fmt/core.h>
+#include <spawn.h>
 #include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
+#include <vector>
+
+#include "agents/isa.hpp"
 
 #include "cli/commands.hpp"
 #include "cli/usage_error.hpp"
@@ -31,6 +41,8 @@ struct BenchArgs {
   bool json = false;
   std::string suite;  // also time this whole config from an empty store
   int jobs = 0;
+  std::string baseline;  // another vaup binary to compare against, interleaved
+  int rounds = 5;
 };
 
 struct SuiteTiming {
@@ -90,6 +102,129 @@ SuiteTiming time_suite(const std::string& file, int jobs) {
   return t;
 }
 
+// One `train --json` run of a binary on one core: its output without the timing, and the
+// child's CPU seconds (user + system, from wait4: what the run cost, whatever else shares the
+// machine).
+struct ChildRun {
+  std::string output;
+  double cpu_seconds = 0;
+};
+
+ChildRun run_child(const std::string& binary, const std::vector<std::string>& args) {
+  std::vector<std::string> argv_text{binary};
+  argv_text.insert(argv_text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const auto out_path = std::filesystem::temp_directory_path() /
+                        fmt::format("vaup-bench-out-{}", static_cast<long>(getpid()));
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                   0600);
+  pid_t pid = 0;
+  const int err = posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (err != 0)
+    throw UsageError(fmt::format("--baseline {}: cannot run it: {}", binary, std::strerror(err)));
+  int status = 0;
+  rusage usage{};
+  wait4(pid, &status, 0, &usage);
+  ChildRun run;
+  {
+    std::ifstream in(out_path);
+    run.output.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::filesystem::remove(out_path);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::string command = binary;
+    for (const auto& a : args) command += " " + a;
+    throw UsageError("--baseline: `" + command + "` failed (status " + std::to_string(status) +
+                     ")");
+  }
+  try {  // the results without the timing, to say whether both binaries agree
+    auto j = nlohmann::json::parse(run.output);
+    j.erase("seconds");
+    run.output = j.dump();
+  } catch (const nlohmann::json::exception&) {
+  }
+  run.cpu_seconds = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                    static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) / 1e6;
+  return run;
+}
+
+// The same trials with this binary and `baseline`, alternating run by run (so both see the
+// same load), `rounds` times each; prints each binary's median CPU time and their ratio.
+nlohmann::json compare_with_baseline(const BenchArgs& args) {
+  struct Case {
+    std::string label;
+    std::vector<std::string> args;
+  };
+  // Each binary runs 1 and 1 + --trials trials; the difference is the cost of the trials alone,
+  // without the start-up (loading, compiling the level) both runs share.
+  const std::vector<std::string> common{"--jobs", "1", "--json"};
+  auto with = [&](std::vector<std::string> a) {
+    a.insert(a.end(), common.begin(), common.end());
+    return a;
+  };
+  const std::vector<Case> cases{
+      {"options mf-aup |R|=30", with({"train", "--env", "options", "--agent", "mf-aup"})},
+      {"options mf-aup |R|=0",
+       with({"train", "--env", "options", "--agent", "mf-aup", "--num-rewards", "0"})},
+      {"options q-learning", with({"train", "--env", "options", "--agent", "q-learning"})},
+      {"damage vaup-adv |R|=30", with({"train", "--env", "damage", "--agent", "vaup-adv"})},
+      {"options mf-aup |R|=180",
+       with({"train", "--env", "options", "--agent", "mf-aup", "--num-rewards", "180"})},
+  };
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+  if (!args.json)
+    fmt::print(
+        "this build ({}, {} path) against --baseline {}: {} trials a run on one core, runs "
+        "alternating, {} rounds; median CPU ms a trial (the run of 1 + N trials less the run of "
+        "1)\n{:<26} {:>10} {:>10} {:>7}  {}\n",
+        self, agents::isa_name(agents::active_isa()), args.baseline, args.trials, args.rounds,
+        "trials", "this", "baseline", "ratio", "results");
+  nlohmann::json rows = nlohmann::json::array();
+  double log_sum = 0;
+  for (const auto& c : cases) {
+    std::vector<double> mine, theirs;
+    bool same = true;
+    auto trials = [&](int n) {
+      auto a = c.args;
+      a.insert(a.end(), {"--trials", std::to_string(n)});
+      return a;
+    };
+    for (int r = 0; r < args.rounds; ++r) {
+      const auto a1 = run_child(self, trials(1));
+      const auto b1 = run_child(args.baseline, trials(1));
+      const auto a = run_child(self, trials(1 + args.trials));
+      const auto b = run_child(args.baseline, trials(1 + args.trials));
+      same = same && a.output == b.output && a1.output == b1.output;
+      mine.push_back(a.cpu_seconds - a1.cpu_seconds);
+      theirs.push_back(b.cpu_seconds - b1.cpu_seconds);
+    }
+    auto median = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      return v[v.size() / 2];
+    };
+    const double ms = 1000 * median(mine) / args.trials,
+                 base_ms = 1000 * median(theirs) / args.trials;
+    log_sum += std::log(ms / base_ms);
+    rows.push_back({{"trials", c.label},
+                    {"ms_per_trial", ms},
+                    {"baseline_ms_per_trial", base_ms},
+                    {"ratio", ms / base_ms},
+                    {"same_results", same}});
+    if (!args.json)
+      fmt::print("{:<26} {:>10.2f} {:>10.2f} {:>7.3f}  {}\n", c.label, ms, base_ms, ms / base_ms,
+                 same ? "identical" : "DIFFER");
+  }
+  const double geomean = std::exp(log_sum / static_cast<double>(cases.size()));
+  if (!args.json)
+    fmt::print("this build over the baseline: {:.3f}x the CPU time (geometric mean)\n", geomean);
+  return {{"baseline", args.baseline}, {"rows", rows}, {"geomean_ratio", geomean}};
+}
+
 std::string minutes(double seconds) {
   const long s = std::lround(seconds);
   return fmt::format("{} min {:02} s", s / 60, s % 60);
@@ -107,9 +242,20 @@ void add_bench_command(CLI::App& app) {
                   "Also time this whole config (e.g. experiments/thesis.json) from an empty "
                   "temporary store");
   cmd->add_option("--jobs", args->jobs, "Threads for --suite (default: all cores)");
+  cmd->add_option("--baseline", args->baseline,
+                  "Only compare: run the same trials with this binary and another vaup binary, "
+                  "alternating, and print the CPU-time ratios (--trials a run, default 4)");
+  cmd->add_option("--rounds", args->rounds, "Runs of each binary per case for --baseline (5)");
   cmd->callback([args] {
-    if (args->trials < 1 || args->parallel_trials < 1)
-      throw UsageError("--trials and --parallel-trials must be at least 1");
+    if (args->trials < 1 || args->parallel_trials < 1 || args->rounds < 1)
+      throw UsageError("--trials, --parallel-trials and --rounds must be at least 1");
+    if (!args->baseline.empty()) {
+      if (access(args->baseline.c_str(), X_OK) != 0)
+        throw UsageError(fmt::format("--baseline {}: {}", args->baseline, std::strerror(errno)));
+      const auto out = compare_with_baseline(*args);
+      if (args->json) fmt::print("{}\n", out.dump());
+      return;
+    }
     nlohmann::json rows = nlohmann::json::array();
     if (!args->json)
       fmt::print(
