@@ -195,7 +195,8 @@ void read_sweeps(const Reader& root, SuiteConfig& c) {
 
 // One section: its action set, profile, levels (the thesis's five by default), agents and table.
 Section read_section(const Reader& r, const std::string& name) {
-  r.allow({"id", "title", "action_set", "profile", "envs", "counts", "performance", "ablation"});
+  r.allow({"id", "title", "action_set", "profile", "envs", "counts", "performance", "ablation",
+           "switches"});
   Section sec;
   sec.id = r.str("id");
   // Ids name directories of the store and words of unit labels.
@@ -245,6 +246,23 @@ Section read_section(const Reader& r, const std::string& name) {
       if (agents::needs_noop(id) && *sec.action_set == gridworld::ActionSet::ActionDriven)
         throw ConfigError(name, key, "model-free AUP needs NOTHING, which action-driven lacks");
       (std::string(list) == "counts" ? sec.counts : sec.performance).push_back(id);
+    }
+  }
+  if (r.has("switches")) {
+    const json& sw = r.at("switches");
+    if (!sw.is_object()) r.fail("switches", "must be an object of switch names and values");
+    for (const auto& [key, value] : sw.items()) {
+      const auto where = r.join("switches") + "." + key;
+      const auto id = agents::kTextCodeSwitches.find(key);
+      if (!id)
+        throw ConfigError(name, where,
+                          "unknown switch (valid: " + agents::kTextCodeSwitches.names() + ")");
+      const auto& values = agents::kTextCodeSwitches[*id].values;
+      const std::string v = value.is_string() ? value.get<std::string>() : std::string();
+      if (v != values[0] && v != values[1])
+        throw ConfigError(name, where,
+                          fmt::format("must be \"{}\" or \"{}\"", values[0], values[1]));
+      sec.switches.emplace_back(*id, v == values[0] ? 0 : 1);
     }
   }
   if (r.has("ablation")) {

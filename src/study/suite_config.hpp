@@ -9,6 +9,7 @@
 #include "agents/agent_id.hpp"
 #include "agents/profile.hpp"
 #include "agents/reference_random.hpp"
+#include "agents/text_code_switch.hpp"
 #include "agents/train_spec.hpp"
 #include "gridworld/action.hpp"
 #include "study/sweep_param.hpp"
@@ -24,6 +25,9 @@ struct Section {
   std::vector<agents::AgentId> counts;       // agents swept over every parameter
   std::vector<agents::AgentId> performance;  // extra agents run at the defaults only
   std::optional<std::string> ablation;       // "5.1", "5.2" or "5.3"
+  // Single text-versus-code differences applied on top of the profile ("switches": {"name":
+  // "value"}), each with the index of its value (agents::SwitchInfo::values), in file order.
+  std::vector<std::pair<agents::TextCodeSwitch, int>> switches;
 };
 
 // How the units of a suite get their random streams under "rng": "reference".
