@@ -8,6 +8,8 @@ add_library(vaup_dataset STATIC
   ablation.cpp
   provenance.cpp
   verification.cpp
+  claims.cpp
+  differences.cpp
   dataset.cpp
   collect.cpp
   reference_evidence.cpp)

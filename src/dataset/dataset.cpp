@@ -31,6 +31,8 @@ Dataset load_dataset(const std::filesystem::path& dir, const Required& required,
     d.trial_exact = maybe<TrialExact>(dir / kTrialExactFile, false);
     d.shared_streams = maybe<SharedStreams>(dir / kSharedStreamsFile, false);
   }
+  if (wanted.claims) d.claims = maybe<ClaimsRecord>(dir / kClaimsFile, false);
+  if (wanted.reference_evidence) d.differences = maybe<Differences>(dir / kDifferencesFile, false);
   return d;
 }
 

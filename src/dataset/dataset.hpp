@@ -5,7 +5,9 @@
 #include <vector>
 
 #include "dataset/ablation.hpp"
+#include "dataset/claims.hpp"
 #include "dataset/counts.hpp"
+#include "dataset/differences.hpp"
 #include "dataset/performance.hpp"
 #include "dataset/provenance.hpp"
 #include "dataset/reference_evidence.hpp"
@@ -25,6 +27,10 @@ struct Dataset {
   // Evidence from runs of the thesis code (`vaup trial-exact --out`, `vaup streams --out`).
   std::optional<TrialExact> trial_exact;
   std::optional<SharedStreams> shared_streams;
+  // The thesis's claims judged (`vaup claims --write`).
+  std::optional<ClaimsRecord> claims;
+  // Each text-versus-code difference on its own (`vaup differences --out`).
+  std::optional<Differences> differences;
 };
 
 // Which files must be there; counts.json always must.
@@ -43,6 +49,7 @@ struct Wanted {
   bool provenance = true;
   bool verification = true;
   bool reference_evidence = true;  // trial_exact.json and shared_streams.json
+  bool claims = true;              // claims.json
 };
 
 // Reads every wanted file of the dataset in `dir` that is there. Throws DatasetError naming the
