@@ -18,5 +18,7 @@ void add_plan_command(CLI::App& app);         // plan
 void add_slurm_command(CLI::App& app);        // slurm submit
 void add_streams_command(CLI::App& app);      // shared random streams in one sweep
 void add_trial_exact_command(CLI::App& app);  // --rng reference against the fixtures
+void add_claims_command(CLI::App& app);       // the thesis's claims judged
+void add_differences_command(CLI::App& app);  // text versus code, one difference at a time
 
 }  // namespace vaup::cli

@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   vaup::cli::add_slurm_command(app);
   vaup::cli::add_streams_command(app);
   vaup::cli::add_trial_exact_command(app);
+  vaup::cli::add_claims_command(app);
+  vaup::cli::add_differences_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,5 +1,6 @@
 #include <fmt/core.h>
 
+#include <cstdio>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -14,6 +15,18 @@
 namespace vaup::cli {
 
 namespace {
+// The output of a shell command, its trailing newline removed; empty when it fails.
+std::string command_output(const char* command) {
+  std::string out;
+  if (FILE* p = popen(command, "r")) {
+    char buf[256];
+    while (std::fgets(buf, sizeof buf, p)) out += buf;
+    if (pclose(p) != 0) return {};
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out;
+}
+
 struct ReportArgs {
   std::string data = "report/data";
   std::string published = "experiments/published";
@@ -38,8 +51,20 @@ void add_report_command(CLI::App& app) {
   cmd->add_option("--out", args->out, "Where report.md, .tex, .pdf and figures/ go (report)");
   cmd->add_option("--format", args->format, "Comma-separated: md, tex, pdf (default all)");
   cmd->callback([args] {
-    report::ReportOptions options{
-        args->data, args->published, args->templates, args->out, false, false, false};
+    report::ReportOptions options;
+    options.data = args->data;
+    options.published = args->published;
+    options.templates = args->templates;
+    options.out = args->out;
+    options.markdown = options.latex = options.pdf = false;
+    // The commit that renders, and whether tracked files outside report/ (the outputs being
+    // rewritten) differ from it.
+    options.rendered_commit = command_output("git rev-parse --short=12 HEAD 2>/dev/null");
+    options.rendered_dirty =
+        !options.rendered_commit.empty() &&
+        !command_output(
+             "git status --porcelain --untracked-files=no -- . ':(exclude)report' 2>/dev/null")
+             .empty();
     if (!args->reference.empty()) {
       options.reference = args->reference;
       options.reference_required = true;
