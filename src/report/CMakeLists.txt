@@ -12,6 +12,8 @@ add_library(vaup_report STATIC
   template_renderer.cpp
   latex_build.cpp
   report_writer.cpp
-  report_streams.cpp)
+  report_streams.cpp
+  report_claims.cpp
+  report_differences.cpp)
 target_link_libraries(vaup_report PUBLIC vaup_dataset vaup_published vaup_figures
                                          nlohmann_json::nlohmann_json fmt::fmt)

@@ -38,6 +38,8 @@ ReportInputs load_report_inputs(const std::filesystem::path& dir) {
   in.verification = std::move(d.verification);
   in.trial_exact = std::move(d.trial_exact);
   in.shared_streams = std::move(d.shared_streams);
+  in.claims = std::move(d.claims);
+  in.differences = std::move(d.differences);
   return in;
 }
 

@@ -32,6 +32,8 @@ struct ReportInputs {
   std::optional<VerificationDoc> verification;           // verification.json not there
   std::optional<dataset::TrialExact> trial_exact;        // trial_exact.json not there
   std::optional<dataset::SharedStreams> shared_streams;  // shared_streams.json not there
+  std::optional<dataset::ClaimsRecord> claims;           // claims.json not there
+  std::optional<dataset::Differences> differences;       // differences.json not there
 };
 
 // Bad or missing input: one line naming the file and the key.

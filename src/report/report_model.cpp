@@ -24,6 +24,7 @@ ReportModel build_report_model(const ReportInputs& data, const Published& publis
   c["provenance"] = provenance_context(index);
   c["reproduce"] = reproduce_context(index, m.figures);
   c["text_vs_code"] = text_vs_code_context(index);
+  c["differences"] = differences_context(index);
   c["profiles"] = profiles_context(index);
   c["parameters"] = parameters_context(index, options);
   c["environments"] = environments_context(m.figures);
@@ -31,6 +32,12 @@ ReportModel build_report_model(const ReportInputs& data, const Published& publis
   c["section_5_2"] = section_context(index, "5.2", m.figures);
   c["section_5_3"] = section_context(index, "5.3", m.figures);
   c["reference_streams"] = reference_streams_context(index);
+  c["claims"] = claims_context(index);
+  c["conclusion"] = conclusion_context(index);
+  c["rerun"] = rerun_context(index, options);
+  c["rendered"] = {
+      {"commit", options.rendered_commit.empty() ? std::string(kNone) : options.rendered_commit},
+      {"dirty", options.rendered_dirty ? "yes" : "no"}};
   c["appendix_counts"] = appendix_counts_context(index);
   c["appendix_performance"] = appendix_performance_context(index);
   c["appendix_frames"] = appendix_frames_context(index, m.figures);

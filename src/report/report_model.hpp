@@ -27,11 +27,16 @@ struct ModelOptions {
   std::filesystem::path config_root = ".";
   // Runs of the reference code shown beside the ablation cells they concern; may be null.
   const ReferenceRuns* reference = nullptr;
+  // The commit of the code that renders the report (empty: unknown) and whether its tree had
+  // changes outside report/ then; the results' commit is provenance.json's.
+  std::string rendered_commit;
+  bool rendered_dirty = false;
 };
 
 // Top-level keys, one per template partial: provenance, reproduce, text_vs_code, profiles,
 // parameters, environments, section_5_1, section_5_2, section_5_3, appendix_counts,
-// appendix_performance, appendix_frames; plus title and date.
+// appendix_performance, appendix_frames, claims, conclusion, rerun; plus title, date and
+// rendered (the rendering commit).
 ReportModel build_report_model(const ReportInputs& data, const Published& published,
                                const ModelOptions& options = {});
 

@@ -31,6 +31,13 @@ Json appendix_frames_context(const DataIndex& index, std::vector<FigureJob>& fig
 // report_streams.cpp: --rng reference (trial-exact runs) and the shared-stream finding.
 Json reference_streams_context(const DataIndex& index);
 
+// report_claims.cpp: the thesis's claims judged, the conclusion and limitations, how to rerun.
+Json claims_context(const DataIndex& index);
+Json conclusion_context(const DataIndex& index);
+Json rerun_context(const DataIndex& index, const ModelOptions& options);
+// report_differences.cpp: each text-versus-code difference on its own.
+Json differences_context(const DataIndex& index);
+
 // How often a tally reached the outcome the thesis calls best on the level (LevelType::best).
 int best_count(std::string_view env, const agents::Tallies& t);
 

@@ -32,7 +32,9 @@ ReportFiles write_report(const ReportOptions& options) {
   if (options.reference_required || fs::exists(options.reference))
     reference = load_reference_runs(options.reference);
   const ReportModel model =
-      build_report_model(data, published, {options.config_root, reference ? &*reference : nullptr});
+      build_report_model(data, published,
+                         {options.config_root, reference ? &*reference : nullptr,
+                          options.rendered_commit, options.rendered_dirty});
 
   // Templates first: a broken one fails before anything is drawn or written.
   const std::string markdown =

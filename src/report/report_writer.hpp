@@ -21,6 +21,8 @@ struct ReportOptions {
   // `reference_required` (the user named it).
   std::filesystem::path reference = std::string(kReferenceRunsFile);
   bool reference_required = false;
+  std::string rendered_commit;  // see ModelOptions
+  bool rendered_dirty = false;
 };
 
 struct ReportFiles {

@@ -1,0 +1,146 @@
+// The closing chapters: the thesis's claims judged (report/data/claims.json, written by
+// `vaup claims --write`), the conclusion and limitations drawn from the dataset's verdicts, how
+// to rerun everything, and the references.
+#include <fmt/format.h>
+
+#include "report/report_parts.hpp"
+
+namespace vaup::report {
+
+namespace {
+
+using dataset::CheckResult;
+using dataset::ClaimVerdict;
+
+std::string verdict_text(ClaimVerdict v) {
+  return dataset::name_of(v);
+}
+
+std::string result_mark(CheckResult r) {
+  switch (r) {
+    case CheckResult::Holds:
+      return "holds";
+    case CheckResult::Fails:
+      return "fails";
+    case CheckResult::Inconclusive:
+      return "inconclusive";
+  }
+  return {};
+}
+
+Json checks_context(const dataset::ClaimJudgement& j) {
+  Json out = Json::array();
+  for (const auto& k : j.checks)
+    out.push_back({{"subject", k.subject},
+                   {"evidence", k.evidence},
+                   {"result", result_mark(k.result)},
+                   {"fails", k.result == CheckResult::Fails}});
+  return out;
+}
+
+Json counts_context(const dataset::VerdictCounts& n) {
+  return {{"supported", n.supported},
+          {"not_supported", n.not_supported},
+          {"mixed", n.mixed},
+          {"not_judged", n.not_judged},
+          {"total", n.total()}};
+}
+
+std::string ids_with(const dataset::ClaimsRecord& r, ClaimVerdict v) {
+  std::string s;
+  for (const auto& c : r.claims)
+    if (c.ours.verdict == v) s += fmt::format("{}{}", s.empty() ? "" : ", ", c.id);
+  return s.empty() ? std::string(kNone) : s;
+}
+
+}  // namespace
+
+Json claims_context(const DataIndex& index) {
+  const auto& rec = index.data().claims;
+  if (!rec) return Json{{"present", false}};
+  Json rows = Json::array();
+  int disagree = 0;
+  for (const auto& c : rec->claims) {
+    const bool differs = c.ours.verdict != c.published.verdict;
+    disagree += differs ? 1 : 0;
+    rows.push_back({{"id", c.id},
+                    {"section", c.section},
+                    {"quote", c.quote},
+                    {"kind", c.kind},
+                    {"test", c.test},
+                    {"shows", c.shows},
+                    {"ours", verdict_text(c.ours.verdict)},
+                    {"published", verdict_text(c.published.verdict)},
+                    {"differs", differs},
+                    {"note", c.note},
+                    {"ours_checks", checks_context(c.ours)},
+                    {"published_checks", checks_context(c.published)}});
+  }
+  return {{"present", true},
+          {"source", rec->source},
+          {"hash", rec->hash},
+          {"profile", rec->profile},
+          {"alpha", fmt::format("{:g}", rec->alpha)},
+          {"margin", fmt::format("{:g}", rec->margin * 100)},
+          {"threshold", fmt::format("{:g}", rec->threshold * 100)},
+          {"permutations", rec->permutations},
+          {"seed", std::to_string(rec->seed)},
+          {"count", rec->claims.size()},
+          {"ours", counts_context(rec->ours)},
+          {"published", counts_context(rec->published)},
+          {"verdicts_differ", disagree},
+          {"claims", rows}};
+}
+
+Json conclusion_context(const DataIndex& index) {
+  Json c;
+  const auto& d = index.data();
+  if (d.verification) {
+    const auto& o = d.verification->overall;
+    int outside = 0, judged = 0;
+    for (const auto& p : d.verification->performance)
+      if (p.inside) {
+        ++judged;
+        outside += *p.inside ? 0 : 1;
+      }
+    int cells = 0, cells_differ = 0;
+    for (const auto& a : d.verification->ablation)
+      if (a.agrees) {
+        ++cells;
+        cells_differ += *a.agrees ? 0 : 1;
+      }
+    c["verification"] = {{"agreeing", o.agreeing},          {"rows", o.rows},
+                         {"performance_outside", outside},  {"performance_judged", judged},
+                         {"ablation_differ", cells_differ}, {"ablation_cells", cells}};
+  }
+  if (d.claims) {
+    c["claims"] = {{"total", d.claims->claims.size()},
+                   {"ours", counts_context(d.claims->ours)},
+                   {"published", counts_context(d.claims->published)},
+                   {"supported_ids", ids_with(*d.claims, ClaimVerdict::Supported)},
+                   {"not_supported_ids", ids_with(*d.claims, ClaimVerdict::NotSupported)},
+                   {"mixed_ids", ids_with(*d.claims, ClaimVerdict::Mixed)}};
+  }
+  if (d.shared_streams)
+    c["streams"] = {{"identical", d.shared_streams->published.identical},
+                    {"pairs", d.shared_streams->published.pairs}};
+  if (d.trial_exact)
+    c["trial_exact"] = {{"identical", d.trial_exact->identical}, {"runs", d.trial_exact->runs}};
+  return c;
+}
+
+Json rerun_context(const DataIndex& index, const ModelOptions& options) {
+  const auto& p = index.data().provenance;
+  Json configs = Json::array();
+  for (const auto& c : p.configs) configs.push_back({{"file", c.file}});
+  return {{"configs", configs},
+          {"units", p.units},
+          {"trials", p.trials},
+          {"compute_hours", fmt::format("{:.2f}", p.compute_seconds / 3600)},
+          {"compute_minutes_two_cores", fmt::format("{:.0f}", p.compute_seconds / 120)},
+          {"results_commit", p.git_commit},
+          {"rendered_commit",
+           options.rendered_commit.empty() ? std::string(kNone) : options.rendered_commit}};
+}
+
+}  // namespace vaup::report

@@ -1,0 +1,82 @@
+// Each text-versus-code difference on its own (report/data/differences.json, written by
+// `vaup differences --write`): one row per switch, profile, agent and action set, one cell per
+// level with the effect on the best-outcome share and its interval.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <map>
+#include <tuple>
+
+#include "agents/text_code_switch.hpp"
+#include "gridworld/registry.hpp"
+#include "report/report_parts.hpp"
+
+namespace vaup::report {
+
+namespace {
+
+std::string points(double v) {
+  const long p = std::lround(100 * v);
+  return p == 0 ? "0" : fmt::format("{:+d}", p);
+}
+
+}  // namespace
+
+Json differences_context(const DataIndex& index) {
+  const auto& d = index.data().differences;
+  if (!d) return Json{{"present", false}};
+  Json switches = Json::array();
+  for (const auto& info : agents::kTextCodeSwitches)
+    switches.push_back({{"name", std::string(info.name)},
+                        {"values", fmt::format("{} / {}", info.values[0], info.values[1])},
+                        {"meaning", std::string(info.meaning)}});
+  // Rows in the record's order, grouped by (switch, profile, action set, agent).
+  using Key =
+      std::tuple<std::string, std::string, std::string, gridworld::ActionSet, agents::AgentId>;
+  std::vector<Key> order;
+  std::map<Key, std::map<std::string, const dataset::DifferenceRow*>> cells;
+  int excluding_zero = 0;
+  for (const auto& r : d->rows) {
+    const Key k{r.name, r.value, r.profile, r.action_set, r.agent};
+    if (!cells.count(k)) order.push_back(k);
+    cells[k][r.env] = &r;
+    excluding_zero += (r.low > 0 || r.high < 0) ? 1 : 0;
+  }
+  Json levels = Json::array();
+  for (const auto* level : gridworld::thesis_levels())
+    levels.push_back({{"title", std::string(level->type().title)}});
+  Json rows = Json::array();
+  for (const auto& k : order) {
+    const auto& [name, value, profile, set, agent] = k;
+    Json out = Json::array();
+    for (const auto* level : gridworld::thesis_levels()) {
+      const auto it = cells[k].find(std::string(level->name()));
+      if (it == cells[k].end()) {
+        out.push_back({{"text", std::string(kNone)}, {"clear", false}});
+        continue;
+      }
+      const auto& r = *it->second;
+      out.push_back(
+          {{"text", fmt::format("{} [{}, {}]", points(r.effect), points(r.low), points(r.high))},
+           {"base", fmt::format("{}→{}", r.base_best, r.switched_best)},
+           {"clear", r.low > 0 || r.high < 0}});
+    }
+    rows.push_back({{"switch", name},
+                    {"value", value},
+                    {"profile", profile},
+                    {"set", set_title(set)},
+                    {"agent", agent_title(agents::agent_name(agent))},
+                    {"cells", out}});
+  }
+  return {{"present", true},
+          {"config", d->config},
+          {"trials", d->trials},
+          {"seed", std::to_string(d->seed)},
+          {"runs", d->rows.size()},
+          {"clear", excluding_zero},
+          {"switches", switches},
+          {"levels", levels},
+          {"rows", rows}};
+}
+
+}  // namespace vaup::report
