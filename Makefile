@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 
 BUILD_PACKAGES := g++ cmake ninja-build pkg-config libfmt-dev nlohmann-json3-dev \
-  libboost-test-dev libcairo2-dev libpango1.0-dev libkainjow-mustache-dev libcli11-dev libtbb-dev \
+  libboost-test-dev libboost-math-dev libcairo2-dev libpango1.0-dev libkainjow-mustache-dev libcli11-dev libtbb-dev \
   nettle-dev \
   fonts-dejavu-core
 # Only `make report` needs TeX (report.pdf); `make test` stays light.
@@ -34,8 +34,12 @@ test: build slurm-deps
 report: build
 	@tools/install-packages $(REPORT_PACKAGES)
 	$(BUILD)/src/vaup run --config experiments/thesis.json --config experiments/verify.json
+	@# Each text-versus-code difference on its own: 410 units at the defaults, about 6 CPU-min.
+	$(BUILD)/src/vaup run --config experiments/text_vs_code.json --no-dataset
+	$(BUILD)/src/vaup differences --write
 	@# The report shows the verdict whatever it is; `make verify` is the gate.
 	$(BUILD)/src/vaup verify --write --min-agreement 0
+	$(BUILD)/src/vaup claims --write
 	$(BUILD)/src/vaup report
 
 verify: build

@@ -233,7 +233,8 @@ std::vector<ClaimCheck> insensitive(const ClaimTest& t, const ClaimsConfig& c, c
                : hi - lo <= c.margin + 1e-12 ? CheckResult::Holds
                                              : CheckResult::Inconclusive;
     k.evidence = fmt::format(
-        "{} rows; chi-square {:.2f}, df {}, permutation p = {:.3g} (asymptotic {:.3g}); best-outcome "
+        "{} rows; chi-square {:.2f}, df {}, permutation p = {:.3g} (asymptotic {:.3g}); "
+        "best-outcome "
         "share {}-{} (range {})",
         rows.size(), h.statistic, h.df, h.p_permutation, h.p_asymptotic, pct(lo), pct(hi),
         pct(hi - lo));
