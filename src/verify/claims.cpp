@@ -378,7 +378,9 @@ std::string note_of(const ClaimTest& t) {
                  ? "The thesis prints no Counts table for Q-learning: its published tallies "
                    "are the |R| = 0 row of the compared agent's |R| table, which may share a "
                    "stream with the compared row. Ours is the Q-learning run at the defaults."
-                 : "Two published rows at the defaults, from different sweeps' pools.";
+                 : "Both published rows are the lambda tables' row 0.666 of the two agents; "
+                   "if each was a pool worker's first task, both started from the same numpy "
+                   "state, so their likeness may be overstated. Ours are independent runs.";
     case ClaimKind::Ablation:
       return "A published mark is one trial (one seed) per cell; ours is the share over the "
              "ablation's seeds.";
