@@ -40,8 +40,12 @@ test: build slurm-deps
 report: build
 	@tools/install-packages $(REPORT_PACKAGES)
 	$(BUILD)/src/vaup run --config experiments/thesis.json --config experiments/verify.json
+	@# Each text-versus-code difference on its own: 410 units at the defaults, about 6 CPU-min.
+	$(BUILD)/src/vaup run --config experiments/text_vs_code.json --no-dataset
+	$(BUILD)/src/vaup differences --write
 	@# The report shows the verdict whatever it is; `make verify` is the gate.
 	$(BUILD)/src/vaup verify --write --min-agreement 0
+	$(BUILD)/src/vaup claims --write
 	$(BUILD)/src/vaup report
 
 verify: build

@@ -9,6 +9,8 @@ add_library(vaup_dataset STATIC
   provenance.cpp
   verification.cpp
   manifest.cpp
+  claims.cpp
+  differences.cpp
   dataset.cpp
   collect.cpp
   reference_evidence.cpp)

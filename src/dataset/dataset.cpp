@@ -115,6 +115,17 @@ Dataset load_dataset(const std::filesystem::path& dir, const Required& required,
     d.trial_exact = maybe_outside<TrialExact>(dir / kTrialExactFile);
     d.shared_streams = maybe_outside<SharedStreams>(dir / kSharedStreamsFile);
   }
+  if (wanted.claims) {
+    d.claims = maybe_outside<ClaimsRecord>(dir / kClaimsFile);
+    if (d.claims && d.claims->dataset != d.manifest.id)
+      throw DatasetError(fmt::format(
+          "{}: judged another dataset than the one in {}; run `vaup claims --write` to judge "
+          "this one",
+          (dir / kClaimsFile).string(), dir.string()));
+  }
+  // Runs of their own store (experiments/text_vs_code.json), not of the dataset's.
+  if (wanted.reference_evidence)
+    d.differences = maybe_outside<Differences>(dir / kDifferencesFile);
   return d;
 }
 

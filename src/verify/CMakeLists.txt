@@ -4,5 +4,9 @@ add_library(vaup_verify STATIC
   global_test.cpp
   reference_traces.cpp
   statistics.cpp
+  claim_statistics.cpp
+  claim_spec.cpp
+  claims.cpp
+  differences.cpp
   verification.cpp)
 target_link_libraries(vaup_verify PUBLIC vaup_dataset vaup_published vaup_mdp fmt::fmt Boost::headers)
