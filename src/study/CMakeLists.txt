@@ -1,3 +1,47 @@
+# The code fingerprint: a hash of the sources that determine a unit's results, computed by the
+# build, never by hand. Hashed: base, gridworld (levels/ too), mdp and agents (planning/ too),
+# whole; of study the trial code only — what turns a unit into trials and its stored result
+# (trial_batch, unit, unit_result, sweep_param, forked_pool) and what computes an ablation table
+# (ablation/ but for trial_exact, which checks fixtures) — and the compiler with its flags. Not
+# hashed: how work is scheduled, stored, planned, shown or sharded (scheduler, result_store,
+# staleness, progress, shard, plan/, suite_config, ...). A changed fingerprint makes `vaup run`
+# sample the stored units (staleness.hpp).
+set(VAUP_SRC ${PROJECT_SOURCE_DIR}/src)
+file(GLOB_RECURSE VAUP_RESULT_SOURCES CONFIGURE_DEPENDS
+     ${VAUP_SRC}/base/*.hpp ${VAUP_SRC}/base/*.cpp
+     ${VAUP_SRC}/gridworld/*.hpp ${VAUP_SRC}/gridworld/*.cpp
+     ${VAUP_SRC}/mdp/*.hpp ${VAUP_SRC}/mdp/*.cpp
+     ${VAUP_SRC}/agents/*.hpp ${VAUP_SRC}/agents/*.cpp
+     ${VAUP_SRC}/study/ablation/*.hpp ${VAUP_SRC}/study/ablation/*.cpp)
+list(FILTER VAUP_RESULT_SOURCES EXCLUDE REGEX "/study/ablation/trial_exact\\.(hpp|cpp)$")
+foreach(f trial_batch.hpp trial_batch.cpp unit.hpp unit.cpp unit_result.hpp unit_result.cpp
+          sweep_param.hpp forked_pool.hpp forked_pool.cpp ablation_table.hpp)
+  list(APPEND VAUP_RESULT_SOURCES ${VAUP_SRC}/study/${f})
+endforeach()
+list(SORT VAUP_RESULT_SOURCES)
+set(VAUP_FINGERPRINT_LIST "")
+foreach(f IN LISTS VAUP_RESULT_SOURCES)
+  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${f})
+  string(APPEND VAUP_FINGERPRINT_LIST "${rel}\n")
+endforeach()
+string(TOUPPER "${CMAKE_BUILD_TYPE}" VAUP_BUILD_TYPE)
+get_directory_property(VAUP_COMPILE_OPTIONS COMPILE_OPTIONS)
+string(APPEND VAUP_FINGERPRINT_LIST
+       "flags: ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_CXX_FLAGS} "
+       "${CMAKE_CXX_FLAGS_${VAUP_BUILD_TYPE}} ${VAUP_COMPILE_OPTIONS}\n")
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/code_fingerprint_inputs.txt
+     CONTENT "${VAUP_FINGERPRINT_LIST}")
+set(VAUP_FINGERPRINT_CPP ${CMAKE_CURRENT_BINARY_DIR}/code_fingerprint_value.cpp)
+add_custom_command(
+  OUTPUT ${VAUP_FINGERPRINT_CPP}
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+          -DLIST=${CMAKE_CURRENT_BINARY_DIR}/code_fingerprint_inputs.txt
+          -DOUT=${VAUP_FINGERPRINT_CPP} -P ${CMAKE_CURRENT_SOURCE_DIR}/code_fingerprint.cmake
+  DEPENDS ${VAUP_RESULT_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/code_fingerprint_inputs.txt
+          ${CMAKE_CURRENT_SOURCE_DIR}/code_fingerprint.cmake
+  COMMENT "Fingerprinting the code that determines results"
+  VERBATIM)
+
 add_library(vaup_study STATIC
   trial_batch.cpp
   suite_config.cpp
@@ -5,12 +49,15 @@ add_library(vaup_study STATIC
   unit_result.cpp
   shard.cpp
   result_store.cpp
+  store_lock.cpp
+  staleness.cpp
   progress.cpp
   scheduler.cpp
   curve_statistics.cpp
   stored_curves.cpp
   forked_pool.cpp
-  shared_streams.cpp)
+  shared_streams.cpp
+  ${VAUP_FINGERPRINT_CPP})
 target_link_libraries(vaup_study PUBLIC vaup_agents TBB::tbb nlohmann_json::nlohmann_json)
 add_subdirectory(ablation)
 add_subdirectory(plan)
