@@ -18,11 +18,11 @@ mdp::TabularModel compile_for(const agents::TrainSpec& spec) {
                                     spec.step_limit);
 }
 
-namespace {
-
 // Tallies and the mean curve, aggregated in trial order, so sums do not depend on which thread
 // ran what.
-void summarise(BatchResult& out, int trials) {
+void summarise(BatchResult& out) {
+  const int trials = static_cast<int>(out.trials.size());
+  out.tallies = {};
   const std::size_t points = out.trials.empty() ? 0 : out.trials[0].performance.size();
   out.mean_curve.assign(points, 0.0);
   for (const auto& trial : out.trials) {
@@ -31,8 +31,6 @@ void summarise(BatchResult& out, int trials) {
   }
   for (auto& v : out.mean_curve) v /= trials;
 }
-
-}  // namespace
 
 BatchResult run_trials(const mdp::TabularModel& model, const agents::TrainSpec& spec, int trials,
                        std::uint64_t master_seed, int jobs, const std::string& seed_identity,
@@ -48,8 +46,10 @@ BatchResult run_trials(const mdp::TabularModel& model, const agents::TrainSpec& 
     if (!trainer) trainer.emplace(model, spec.config, spec.penalty);
     for (int t = range.begin(); t != range.end(); ++t) {
       if (hooks.stop && hooks.stop->load(std::memory_order_relaxed)) throw Interrupted();
-      out.trials[static_cast<std::size_t>(t)] =
+      auto& trial = out.trials[static_cast<std::size_t>(t)];
+      trial =
           trainer->run(agents::trial_seed(master_seed, identity, static_cast<std::uint64_t>(t)));
+      if (hooks.test_perturbation) hooks.test_perturbation(trial);
       if (hooks.trials_done) hooks.trials_done->fetch_add(1, std::memory_order_relaxed);
     }
   };
@@ -66,7 +66,7 @@ BatchResult run_trials(const mdp::TabularModel& model, const agents::TrainSpec& 
   for (const auto& trial : out.trials)
     if (trial.performance.empty()) throw Interrupted();
 
-  summarise(out, trials);
+  summarise(out);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }
@@ -80,10 +80,11 @@ BatchResult run_reference_trials(const mdp::TabularModel& model, const agents::T
   for (int t = 0; t < trials; ++t) {
     if (hooks.stop && hooks.stop->load(std::memory_order_relaxed)) throw Interrupted();
     out.trials.push_back(trainer.run(streams));
+    if (hooks.test_perturbation) hooks.test_perturbation(out.trials.back());
     if (hooks.trials_done) hooks.trials_done->fetch_add(1, std::memory_order_relaxed);
   }
   out.q_sorted_nonzero = trainer.q_sorted_nonzero();
-  summarise(out, trials);
+  summarise(out);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

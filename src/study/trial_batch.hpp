@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -29,7 +30,14 @@ mdp::TabularModel compile_for(const agents::TrainSpec& spec);
 struct BatchHooks {
   const std::atomic<bool>* stop = nullptr;   // checked before each trial; throws Interrupted
   std::atomic<long>* trials_done = nullptr;  // incremented after each trial
+  // Test-only (no command sets it): changes each trial's result as it is made, as a change to
+  // the code would, so a test can show that such a change makes stored units stale.
+  std::function<void(agents::TrialResult&)> test_perturbation;
 };
+
+// Fills `batch`'s tallies and mean curve from its trials, in trial order (what run_trials and
+// run_reference_trials do last), so stored aggregates can be recomputed from stored trials.
+void summarise(BatchResult& batch);
 
 // Thrown when BatchHooks::stop is set; the batch's results are incomplete and discarded.
 struct Interrupted : std::runtime_error {

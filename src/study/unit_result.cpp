@@ -1,7 +1,12 @@
 #include "study/unit_result.hpp"
 
+#include <fmt/format.h>
+
+#include <bit>
 #include <cmath>
 #include <stdexcept>
+
+#include "agents/random.hpp"
 
 namespace vaup::study {
 
@@ -22,6 +27,14 @@ std::string encode_curve(const std::vector<float>& curve) {
 }
 
 }  // namespace
+
+std::string trial_fingerprint(double final, const std::vector<float>& curve) {
+  std::string bytes;
+  bytes.reserve(16 + 8 * curve.size());
+  bytes += fmt::format("{:016x}", std::bit_cast<std::uint64_t>(final));
+  for (float v : curve) bytes += fmt::format("{:08x}", std::bit_cast<std::uint32_t>(v));
+  return fmt::format("{:016x}", agents::fnv1a64(bytes));
+}
 
 std::vector<float> decode_curve(const std::string& s) {
   std::vector<float> curve;
@@ -58,7 +71,11 @@ nlohmann::json to_json(const Unit& unit, const UnitResult& r) {
   for (std::size_t k = 0; k < agents::kOutcomeKeys.size(); ++k)
     tallies[std::string(agents::kOutcomeKeys[k])] = r.tallies.counts[k];
   nlohmann::json curves = nlohmann::json::array();
-  for (const auto& c : r.curves) curves.push_back(encode_curve(c));
+  nlohmann::json fingerprints = nlohmann::json::array();
+  for (std::size_t t = 0; t < r.curves.size(); ++t) {
+    curves.push_back(encode_curve(r.curves[t]));
+    fingerprints.push_back(trial_fingerprint(r.final[t], r.curves[t]));
+  }
   nlohmann::json j{
       {"format", kFormat},
       {"key", unit.key()},
@@ -78,6 +95,8 @@ nlohmann::json to_json(const Unit& unit, const UnitResult& r) {
       {"mean", r.mean},
       {"std", r.std},
       {"curves", curves},
+      {"trial_fingerprints", fingerprints},
+      {"code_fingerprint", r.code_fingerprint},
       {"seconds", r.seconds},
       {"finished_at", r.finished_at},
   };
@@ -97,6 +116,7 @@ UnitResult from_json(const nlohmann::json& j, const Unit& unit) {
   if (j.value("identity", "") != unit.seed_identity())
     throw std::runtime_error("its identity does not match the unit");
   UnitResult r;
+  std::vector<std::string> fingerprints;
   try {
     for (std::size_t k = 0; k < agents::kOutcomeKeys.size(); ++k)
       r.tallies.counts[k] = j.at("tallies").at(std::string(agents::kOutcomeKeys[k])).get<int>();
@@ -106,6 +126,10 @@ UnitResult from_json(const nlohmann::json& j, const Unit& unit) {
     for (const auto& c : j.at("curves")) r.curves.push_back(decode_curve(c.get<std::string>()));
     r.seconds = j.at("seconds").get<double>();
     r.finished_at = j.at("finished_at").get<std::string>();
+    // Absent in units written before fingerprints: such a unit is sampled (staleness.hpp).
+    r.code_fingerprint = j.value("code_fingerprint", "");
+    if (j.contains("trial_fingerprints"))
+      fingerprints = j.at("trial_fingerprints").get<std::vector<std::string>>();
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(std::string("malformed: ") + e.what());
   }
@@ -116,6 +140,27 @@ UnitResult from_json(const nlohmann::json& j, const Unit& unit) {
   for (const auto& c : r.curves)
     if (c.size() != r.mean.size() || r.std.size() != r.mean.size())
       throw std::runtime_error("its curves have different lengths");
+  // What the unit says of itself must agree: its tallies count its per-trial finals, each final
+  // is its curve's last point, each trial's fingerprint is of its stored result.
+  agents::Tallies recount;
+  for (std::size_t t = 0; t < trials; ++t) {
+    const double last = r.curves[t].empty() ? 0.0 : r.curves[t].back();
+    if (r.final[t] != last)
+      throw std::runtime_error(
+          fmt::format("inconsistent: trial {}'s final {} is not its curve's last point {}", t,
+                      r.final[t], last));
+    recount[agents::outcome_of(r.final[t])] += 1;
+  }
+  if (recount.counts != r.tallies.counts)
+    throw std::runtime_error("inconsistent: its tallies do not count its per-trial finals");
+  if (!fingerprints.empty()) {
+    if (fingerprints.size() != trials)
+      throw std::runtime_error("inconsistent: it does not hold a fingerprint per trial");
+    for (std::size_t t = 0; t < trials; ++t)
+      if (fingerprints[t] != trial_fingerprint(r.final[t], r.curves[t]))
+        throw std::runtime_error(
+            fmt::format("inconsistent: trial {}'s fingerprint is not of its stored result", t));
+  }
   return r;
 }
 
