@@ -4,6 +4,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "study/unit.hpp"
@@ -26,14 +27,18 @@ class ResultStore {
   };
   Loaded load(const Unit& unit) const;
   void save(const Unit& unit, const UnitResult& result) const;
+  // Rewrites a stored unit (atomically) with `code_fingerprint` and its trial fingerprints, its
+  // results' bytes unchanged: what a sample that reproduced the unit's first trial does.
+  void restamp(const Unit& unit, std::string_view code_fingerprint) const;
 
   // Files under the root other than the `known` result paths (relative to the root): results
   // of older configs or engines, and temporary files left by a killed run.
   std::vector<std::filesystem::path> strays(const std::set<std::filesystem::path>& known) const;
-  // Removes leftover temporary files; returns how many.
+  // Removes leftover temporary files whose writer is gone: written on this host by a process
+  // that is no longer alive, or on another host more than a day ago. A live writer's are kept.
+  // Returns how many it removed.
   int remove_temporaries() const;
-  // Removes the leftover temporary files of one unit only: what a process sharing the store
-  // with others (a shard of an array) may do without deleting their files in flight.
+  // The same for the temporaries of one unit only: what a shard of an array does.
   int remove_temporaries_of(const Unit& unit) const;
 
  private:
@@ -41,8 +46,11 @@ class ResultStore {
 };
 
 // Writes `text` to `path` through a temporary file in the same directory and a rename. The
-// temporary's name holds the host and the process id, so processes on several machines sharing
-// a store never write the same temporary.
+// temporary's name (temporary_suffix) holds the host, the process id and a number unique in the
+// process, so no two writers (processes, machines or threads) ever write the same temporary.
+// Throws std::runtime_error with the OS's reason ("cannot write P: No space left on device").
 void write_atomically(const std::filesystem::path& path, const std::string& text);
+// ".tmp.<host>.<pid>-<n>", n counting the process's writes.
+std::string temporary_suffix();
 
 }  // namespace vaup::study
