@@ -13,8 +13,10 @@
 #include <set>
 #include <tuple>
 
+#include "study/code_fingerprint.hpp"
 #include "study/forked_pool.hpp"
 #include "study/progress.hpp"
+#include "study/staleness.hpp"
 #include "study/trial_batch.hpp"
 
 namespace vaup::study {
@@ -28,28 +30,137 @@ std::string utc_now() {
 }
 }  // namespace
 
+namespace {
+
+using ModelKey = std::tuple<std::string, gridworld::ActionSet, int>;
+using Models = std::map<ModelKey, std::unique_ptr<mdp::TabularModel>>;
+
+const mdp::TabularModel& model_of(Models& models, const Unit& u) {
+  auto& m = models[{u.spec.env, u.spec.action_set, u.spec.step_limit}];
+  if (!m) m = std::make_unique<mdp::TabularModel>(compile_for(u.spec));
+  return *m;
+}
+
+BatchHooks hooks_for(const Unit& u, const RunOptions& options, std::atomic<long>* trials_done) {
+  BatchHooks hooks{options.stop, trials_done, {}};
+  if (options.test_perturbation && options.test_perturb_unit && options.test_perturb_unit(u))
+    hooks.test_perturbation = options.test_perturbation;
+  return hooks;
+}
+
+struct Candidate {
+  const Unit* unit;
+  UnitResult stored;
+  bool agrees = false;
+  std::string why;
+};
+
+// Reruns the first trial of each candidate (on `arena`'s threads) and compares. Each sample
+// draws the stream its trial 0 drew, so the verdicts do not depend on threads or order.
+void sample(std::vector<Candidate>& candidates, const Models& models, const RunOptions& options,
+            tbb::task_arena& arena) {
+  Progress progress(static_cast<int>(candidates.size()), static_cast<long>(candidates.size()),
+                    options.quiet || candidates.empty());
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, candidates.size(), [&](std::size_t i) {
+      auto& c = candidates[i];
+      const Unit& u = *c.unit;
+      const auto& model = *models.at({u.spec.env, u.spec.action_set, u.spec.step_limit});
+      const auto hooks = hooks_for(u, options, &progress.trials());
+      BatchResult first;
+      if (u.rng == agents::RngKind::Reference) {
+        agents::ReferenceStreams streams(u.reference_seed());
+        first = run_reference_trials(model, u.spec, 1, streams, hooks);
+      } else {
+        first = run_trials(model, u.spec, 1, u.seed, -1, u.seed_identity(), hooks);
+      }
+      c.agrees = sample_agrees(u, c.stored, first.trials.at(0), c.why);
+      progress.unit_done();
+    });
+  });
+  progress.finish();
+}
+
+}  // namespace
+
 RunSummary run_units(const std::vector<Unit>& units, const ResultStore& store,
                      const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   RunSummary summary;
   summary.units = static_cast<int>(units.size());
+  const std::string fingerprint =
+      options.code_fingerprint.empty() ? std::string(code_fingerprint()) : options.code_fingerprint;
   if (!options.shared_store) store.remove_temporaries();
+  StaleRecord record = load_stale_record(store);
+  if (record.code_fingerprint != fingerprint) record = {fingerprint, {}};
 
   std::vector<const Unit*> pending;
   std::set<const Unit*> pending_set;
+  std::vector<Candidate> candidates;
+  auto add_pending = [&](const Unit& u) {
+    pending.push_back(&u);
+    if (options.shared_store) store.remove_temporaries_of(u);
+    pending_set.insert(&u);
+  };
   for (const auto& u : units) {
     if (!options.force) {
       auto loaded = store.load(u);
       if (loaded.result) {
-        ++summary.cached;
-        continue;
+        const auto f = freshness_of(u, *loaded.result, fingerprint, record);
+        if (f == Freshness::Current) {
+          ++summary.cached;
+          continue;
+        }
+        const bool can_sample = !options.shared_store && !(u.rng == agents::RngKind::Reference &&
+                                                           u.streams == StreamMode::ForkedPool);
+        if (f != Freshness::FoundStale && can_sample) {
+          candidates.push_back({&u, std::move(*loaded.result), false, {}});
+          continue;
+        }
+        ++summary.stale;
+      } else if (!loaded.problem.empty()) {
+        summary.problems.push_back(loaded.problem);
       }
-      if (!loaded.problem.empty()) summary.problems.push_back(loaded.problem);
     }
-    pending.push_back(&u);
-    if (options.shared_store) store.remove_temporaries_of(u);
-    pending_set.insert(&u);
+    add_pending(u);
   }
+
+  // One compiled model per (level, action set, step limit), shared read-only by all threads.
+  Models models;
+  for (const auto& c : candidates) model_of(models, *c.unit);
+  for (const Unit* u : pending) model_of(models, *u);
+
+  tbb::task_arena arena(options.jobs > 0 ? options.jobs : tbb::task_arena::automatic);
+  if (!candidates.empty()) {
+    try {
+      sample(candidates, models, options, arena);
+    } catch (const Interrupted&) {
+      summary.interrupted = true;
+      summary.seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      return summary;
+    }
+    summary.sampled = static_cast<int>(candidates.size());
+    // A kind is stale when any of its samples differs (the first such unit, in plan order, is
+    // named); its sampled units are recomputed, the others' are re-stamped.
+    bool found = false;
+    for (const auto& c : candidates)
+      if (!c.agrees && !record.kinds.count(stale_kind(*c.unit))) {
+        record.kinds[stale_kind(*c.unit)] = c.why;
+        found = true;
+      }
+    if (found) save_stale_record(store, record);  // a stopped run need not sample them again
+    for (const auto& c : candidates) {
+      if (record.kinds.count(stale_kind(*c.unit))) {
+        ++summary.stale;
+        add_pending(*c.unit);
+      } else {
+        store.restamp(*c.unit, fingerprint);
+        ++summary.restamped;
+      }
+    }
+  }
+  for (const auto& [kind, why] : record.kinds) summary.stale_kinds.push_back(kind + ": " + why);
 
   // The jobs: a unit each, but a forked-pool worker's tasks run in turn on one stream, so a
   // chain with any task pending is recomputed whole (its finished tasks come out the same).
@@ -68,6 +179,7 @@ RunSummary run_units(const std::vector<Unit>& units, const ResultStore& store,
     for (const Unit* u : c.tasks)
       if (!pending_set.count(u)) {
         pending.push_back(u);  // recomputed with its chain
+        model_of(models, *u);
         --summary.cached;
       }
     jobs.push_back(Job{c.tasks, &c});
@@ -75,22 +187,13 @@ RunSummary run_units(const std::vector<Unit>& units, const ResultStore& store,
   for (const Unit* u : pending)
     if (!chained.count(u)) jobs.push_back(Job{{u}, nullptr});
 
-  // One compiled model per (level, action set, step limit), shared read-only by all threads.
-  using ModelKey = std::tuple<std::string, gridworld::ActionSet, int>;
-  std::map<ModelKey, std::unique_ptr<mdp::TabularModel>> models;
   long trials_total = 0;
-  for (const Unit* u : pending) {
-    auto& m = models[{u->spec.env, u->spec.action_set, u->spec.step_limit}];
-    if (!m) m = std::make_unique<mdp::TabularModel>(compile_for(u->spec));
-    trials_total += u->trials;
-  }
+  for (const Unit* u : pending) trials_total += u->trials;
 
   Progress progress(static_cast<int>(pending.size()), trials_total,
                     options.quiet || pending.empty());
-  BatchHooks hooks{options.stop, &progress.trials()};
   std::atomic<int> computed{0};
   try {
-    tbb::task_arena arena(options.jobs > 0 ? options.jobs : tbb::task_arena::automatic);
     arena.execute([&] {
       tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t i) {
         const Job& job = jobs[i];
@@ -104,6 +207,7 @@ RunSummary run_units(const std::vector<Unit>& units, const ResultStore& store,
         for (const Unit* unit : job.units) {
           const Unit& u = *unit;
           const auto& model = *models.at({u.spec.env, u.spec.action_set, u.spec.step_limit});
+          const auto hooks = hooks_for(u, options, &progress.trials());
           BatchResult batch;
           if (u.rng == agents::RngKind::Reference) {
             if (!job.chain) streams.emplace(u.reference_seed());
@@ -111,7 +215,9 @@ RunSummary run_units(const std::vector<Unit>& units, const ResultStore& store,
           } else {
             batch = run_trials(model, u.spec, u.trials, u.seed, -1, u.seed_identity(), hooks);
           }
-          store.save(u, UnitResult::from_batch(batch, utc_now()));
+          auto result = UnitResult::from_batch(batch, utc_now());
+          result.code_fingerprint = fingerprint;
+          store.save(u, result);
           computed.fetch_add(1);
           progress.unit_done();
         }
