@@ -7,6 +7,7 @@
 
 #include "agents/outcome.hpp"
 #include "agents/random.hpp"
+#include "study/code_fingerprint.hpp"
 #include "study/unit.hpp"
 
 namespace vaup::study::ablation {
@@ -87,6 +88,11 @@ std::optional<nlohmann::json> load_ablation(const ResultStore& store, const Abla
     auto j = nlohmann::json::parse(text.str());
     if (j.value("format", "") != kFormat) throw std::runtime_error("not a vaup ablation result");
     if (j.value("key", "") != unit.key()) throw std::runtime_error("it belongs to another unit");
+    // Not sampled like units (a table is seconds of work): computed by other code, recomputed.
+    if (const auto fp = j.value("code_fingerprint", ""); fp != code_fingerprint())
+      throw std::runtime_error(
+          fmt::format("stale: computed by other code (code fingerprint {}, this binary's {})",
+                      fp.empty() ? "none" : fp, code_fingerprint()));
     auto table = j.at("table_result");
     if (table.at("cells").size() != table.at("agents").size() * table.at("envs").size())
       throw std::runtime_error("incomplete: cells missing");
@@ -105,6 +111,7 @@ void save_ablation(const ResultStore& store, const AblationUnit& unit,
                    const nlohmann::json& table_result) {
   const nlohmann::json j{{"format", kFormat},
                          {"key", unit.key()},
+                         {"code_fingerprint", code_fingerprint()},
                          {"unit", unit.label()},
                          {"table_result", table_result}};
   write_atomically(store.root() / unit.relative_path(), j.dump() + "\n");

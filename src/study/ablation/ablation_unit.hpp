@@ -34,7 +34,9 @@ std::vector<AblationUnit> plan_ablation_units(const SuiteConfig& config,
 // cell's actions and its last board as rows of level-art characters.
 nlohmann::json table_json(const AblationTable& table, const std::string& section);
 
-// Loads a stored table; nullopt when absent, `problem` set when the file is unusable.
+// Loads a stored table; nullopt when absent, `problem` set when the file is unusable, or stale:
+// a table (or seed piece) whose code fingerprint (code_fingerprint.hpp) is not the binary's, or
+// that has none, is recomputed whole, not sampled: the thesis's three tables take 15 s.
 std::optional<nlohmann::json> load_ablation(const ResultStore& store, const AblationUnit& unit,
                                             std::string& problem);
 void save_ablation(const ResultStore& store, const AblationUnit& unit, const AblationTable& table);
