@@ -16,8 +16,11 @@
 #include "dataset/collect.hpp"
 #include "study/ablation/ablation_seeds.hpp"
 #include "study/ablation/ablation_unit.hpp"
+#include "study/code_fingerprint.hpp"
 #include "study/config_error.hpp"
 #include "study/scheduler.hpp"
+#include "study/staleness.hpp"
+#include "study/store_lock.hpp"
 
 namespace vaup::cli {
 
@@ -39,7 +42,21 @@ struct RunArgs {
   bool quiet = false;
   std::string shard;  // "K/N": run only shard K of N (implies no dataset)
   bool no_dataset = false;
+  bool wait_lock = false;
 };
+
+// The store's lock for this run (store_lock.hpp): shared for a shard, else exclusive; a busy
+// store is exit 2 unless --wait-lock.
+std::unique_ptr<study::StoreLock> lock_store(const study::ResultStore& store, const RunArgs& a) {
+  try {
+    return std::make_unique<study::StoreLock>(
+        store.root(),
+        a.shard.empty() ? study::StoreLock::Mode::Exclusive : study::StoreLock::Mode::Shared,
+        a.wait_lock, a.quiet);
+  } catch (const study::StoreBusy& e) {
+    throw CommandExit(2, e.what());
+  }
+}
 
 // Ablation tables run one after another, each on all cores; a stop request is honoured between
 // tables (one takes seconds).
@@ -92,26 +109,37 @@ void add_run_commands(CLI::App& app) {
   run->add_option("--shard", args->shard,
                   "K/N: only shard K (0-based) of N, cost-balanced; writes units, no dataset");
   run->add_flag("--no-dataset", args->no_dataset, "Run units only; do not write the dataset");
+  run->add_flag("--wait-lock", args->wait_lock,
+                "When another vaup run holds the store, wait for it instead of exiting 2");
   run->callback([args] {
     const auto suites = load_suite_files(args->configs);
     auto [units, tables] = select_work(suites, args->only, args->section);
     const study::ResultStore store(args->results);
     std::signal(SIGINT, request_stop);
     std::signal(SIGTERM, request_stop);
+    const auto lock = lock_store(store, *args);
     if (!args->shard.empty())
       return run_shard(args->shard, units, tables, store,
                        {args->jobs, args->force, args->quiet, &g_stop});
     const auto summary =
         study::run_units(units, store, {args->jobs, args->force, args->quiet, &g_stop});
     for (const auto& p : summary.problems) fmt::print(stderr, "vaup: recomputed {}\n", p);
+    for (const auto& k : summary.stale_kinds) fmt::print(stderr, "vaup: stale: {}\n", k);
     if (summary.interrupted)
       throw CommandExit(
           130, fmt::format("interrupted: {} of {} units done ({} stored now); run the "
                            "same command again to resume",
-                           summary.cached + summary.computed, summary.units, summary.computed));
-    if (!args->quiet)
+                           summary.cached + summary.restamped + summary.computed, summary.units,
+                           summary.computed));
+    if (!args->quiet) {
       fmt::print("{} units: {} cached, {} computed ({} trials) in {:.1f} s\n", summary.units,
                  summary.cached, summary.computed, summary.trials, summary.seconds);
+      if (summary.sampled > 0 || summary.stale > 0)
+        fmt::print(
+            "code fingerprint {}: {} units of another sampled (first trial), {} re-stamped, {} "
+            "stale and recomputed\n",
+            study::code_fingerprint(), summary.sampled, summary.restamped, summary.stale);
+    }
     const int tables_run = run_ablation_tables(tables, store, *args);
     const bool computed_now = summary.computed > 0 || tables_run > 0;
     if (args->no_dataset) return;
@@ -143,14 +171,20 @@ void add_run_commands(CLI::App& app) {
     const study::ResultStore store(sargs->results);
     std::vector<study::Unit> all;
     std::map<std::string, std::array<int, 3>> rows;  // done, missing, unusable
+    const auto fingerprint = study::code_fingerprint();
+    const auto record = study::load_stale_record(store);
+    // Stored units of another code fingerprint, by kind and why: to be sampled or recomputed.
+    std::map<std::string, std::map<study::Freshness, int>> stale;
     for (const auto& s : suites) {
       for (auto& u : study::plan_units(s)) {
         auto loaded = store.load(u);
         auto& r = rows[fmt::format("{} {} {}", u.section, study::study_name(u.study),
                                    gridworld::action_set_name(u.spec.action_set))];
-        if (loaded.result)
+        if (loaded.result) {
           ++r[0];
-        else if (loaded.problem.empty())
+          const auto f = study::freshness_of(u, *loaded.result, fingerprint, record);
+          if (f != study::Freshness::Current) ++stale[study::stale_kind(u)][f];
+        } else if (loaded.problem.empty())
           ++r[1];
         else {
           ++r[2];
@@ -168,6 +202,19 @@ void add_run_commands(CLI::App& app) {
         total[static_cast<std::size_t>(i)] += r[static_cast<std::size_t>(i)];
     }
     fmt::print("{:<32} {:>6} {:>8} {:>9}\n", "all", total[0], total[1], total[2]);
+    for (const auto& [kind, by] : stale)
+      for (const auto& [f, n] : by) {
+        std::string why;
+        if (f == study::Freshness::FoundStale)
+          why = "stale: a sample found a mismatch (" + record.kinds.at(kind) +
+                "); `vaup run` recomputes them";
+        else if (f == study::Freshness::Unstamped)
+          why = "no code fingerprint (written before fingerprints); not yet sampled";
+        else
+          why = fmt::format("code fingerprint differs from this binary's {}; not yet sampled",
+                            fingerprint);
+        fmt::print("{} done unit(s) of {}: {}\n", n, kind, why);
+      }
     std::set<std::filesystem::path> known;
     for (const auto& u : all) known.insert(u.relative_path());
     for (const auto& s : suites)
