@@ -92,7 +92,9 @@ std::string dataset_script(const SlurmArgs& a, const std::string& vaup, const fs
   std::string s = header(a, name + "-dataset", logs, name + "-dataset-%j.out");
   s += "# Written by `vaup slurm submit`: runs once the array has succeeded.\n";
   s += prelude(a, cwd);
-  s += fmt::format("{} run{} --results {} --data {} --jobs \"${{SLURM_CPUS_PER_TASK:-{}}}\"\n",
+  // --wait-lock: a task of a cancelled array may still hold the store (shared) as it exits.
+  s += fmt::format(
+      "{} run{} --results {} --data {} --wait-lock --jobs \"${{SLURM_CPUS_PER_TASK:-{}}}\"\n",
                    quote(vaup), config_args(a), quote(a.store), quote(a.data), a.cpus);
   if (a.report) {
     s += fmt::format("{} verify --data {} --results {} --write --min-agreement 0\n", quote(vaup),
