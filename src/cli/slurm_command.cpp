@@ -95,7 +95,7 @@ std::string dataset_script(const SlurmArgs& a, const std::string& vaup, const fs
   // --wait-lock: a task of a cancelled array may still hold the store (shared) as it exits.
   s += fmt::format(
       "{} run{} --results {} --data {} --wait-lock --jobs \"${{SLURM_CPUS_PER_TASK:-{}}}\"\n",
-                   quote(vaup), config_args(a), quote(a.store), quote(a.data), a.cpus);
+      quote(vaup), config_args(a), quote(a.store), quote(a.data), a.cpus);
   if (a.report) {
     s += fmt::format("{} verify --data {} --results {} --write --min-agreement 0\n", quote(vaup),
                      quote(a.data), quote(a.store));
