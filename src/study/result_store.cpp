@@ -39,24 +39,38 @@ bool all_digits(std::string_view s) {
   return !s.empty() && s.find_first_not_of("0123456789") == std::string_view::npos;
 }
 
-// A temporary whose writer is gone: its process is not alive on this host, or it was written on
-// another host more than a day ago (a live writer renames its temporary within seconds).
-bool owner_gone(const fs::path& tmp, std::string_view owner) {
-  // owner: "<host>.<pid>-<n>" (or "<host>.<pid>" from before writers were numbered).
+struct Owner {
+  std::string host;
+  long pid = -1;  // -1: not a name vaup writes
+};
+
+// owner: "<host>.<pid>-<n>" (or "<host>.<pid>" from before writers were numbered).
+Owner parse_owner(std::string_view owner) {
   const auto dot = owner.rfind('.');
-  if (dot == std::string_view::npos) return true;  // not a name vaup writes
-  const std::string_view host = owner.substr(0, dot);
+  if (dot == std::string_view::npos) return {};
   std::string_view pid_text = owner.substr(dot + 1);
   if (const auto dash = pid_text.find('-'); dash != std::string_view::npos) {
-    if (!all_digits(pid_text.substr(dash + 1))) return true;
+    if (!all_digits(pid_text.substr(dash + 1))) return {};
     pid_text = pid_text.substr(0, dash);
   }
   long pid = 0;
   if (!all_digits(pid_text) ||
       std::from_chars(pid_text.data(), pid_text.data() + pid_text.size(), pid).ec != std::errc())
-    return true;
-  if (host == this_host())
-    return pid != ::getpid() && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+    return {};
+  return {std::string(owner.substr(0, dot)), pid};
+}
+
+bool alive_here(const Owner& o) {
+  return o.pid > 0 && o.host == this_host() &&
+         (o.pid == ::getpid() || ::kill(static_cast<pid_t>(o.pid), 0) == 0 || errno == EPERM);
+}
+
+// A temporary whose writer is gone: its process is not alive on this host, or it was written on
+// another host more than a day ago (a live writer renames its temporary within seconds).
+bool owner_gone(const fs::path& tmp, std::string_view owner) {
+  const auto o = parse_owner(owner);
+  if (o.pid < 0) return true;
+  if (o.host == this_host()) return !alive_here(o);
   std::error_code ec;
   const auto written = fs::last_write_time(tmp, ec);
   return !ec && fs::file_time_type::clock::now() - written > std::chrono::hours(24);
@@ -180,7 +194,9 @@ int ResultStore::remove_temporaries_of(const Unit& unit) const {
   std::vector<fs::path> doomed;
   for (const auto& entry : fs::directory_iterator(path.parent_path(), ec)) {
     const auto name = entry.path().filename().string();
-    if (name.starts_with(prefix) && owner_gone(entry.path(), *temporary_owner(name)))
+    // The unit is this shard's alone: a temporary of it is a leftover unless its writer is a
+    // live process here (another shard given the same unit twice).
+    if (name.starts_with(prefix) && !alive_here(parse_owner(*temporary_owner(name))))
       doomed.push_back(entry.path());
   }
   int removed = 0;

@@ -38,7 +38,9 @@ class ResultStore {
   // that is no longer alive, or on another host more than a day ago. A live writer's are kept.
   // Returns how many it removed.
   int remove_temporaries() const;
-  // The same for the temporaries of one unit only: what a shard of an array does.
+  // Removes the temporaries of one unit only, but for those of a live process on this host:
+  // what a shard of an array does with the units it alone computes (another host's temporary
+  // of such a unit is a killed attempt's).
   int remove_temporaries_of(const Unit& unit) const;
 
  private:
