@@ -266,7 +266,7 @@ BOOST_AUTO_TEST_CASE(the_report_section_renders_in_both_formats) {
   fs::remove_all(dir);
   auto data = test::sample_dataset();
   const auto published = published::load_published(kRoot / "experiments/published");
-  test::write_sample_dataset(dir, data);
+  data.manifest = test::write_sample_dataset(dir, data);
   const auto record = verify::evaluate_claims(sample_claims(), data, published);
   dataset::write_text_file(dir / dataset::kClaimsFile, dataset::claims_json(record));
   const auto inputs = report::load_report_inputs(dir);
@@ -282,6 +282,9 @@ BOOST_AUTO_TEST_CASE(the_report_section_renders_in_both_formats) {
   fs::remove_all(dir);
   for (const auto* doc : {&md, &tex}) {
     BOOST_CHECK(doc->find("The thesis's claims") != std::string::npos);
+    // Its row of the headline table.
+    BOOST_CHECK(doc->find("the same verdict on both; ours: 4 supported, 2 not supported") !=
+                std::string::npos);
     BOOST_CHECK(doc->find("4 supported, 2 not supported,") != std::string::npos);
     BOOST_CHECK(doc->find("does not solve Options") != std::string::npos);
     BOOST_CHECK(doc->find("Conclusion and limitations") != std::string::npos);

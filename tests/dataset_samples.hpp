@@ -74,6 +74,7 @@ inline dataset::Dataset sample_dataset() {
   d.provenance = dataset::Provenance{
       {{"experiments/my_suite&co.json", "suite_50%", "00000000000000ab", "thesis-2022", 4242}},
       "vaup-engine-test",
+      "0123456789abcdef",
       "c0ffee123456",
       29,
       1450,

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "base/atomic_file.hpp"
 #include "study/code_fingerprint.hpp"
 #include "study/scheduler.hpp"
 #include "study/staleness.hpp"
@@ -350,7 +351,7 @@ BOOST_AUTO_TEST_CASE(only_temporaries_of_gone_writers_are_swept) {
 }
 
 BOOST_AUTO_TEST_CASE(every_write_has_its_own_temporary) {
-  BOOST_TEST(study::temporary_suffix() != study::temporary_suffix());
+  BOOST_TEST(base::temp_suffix() != base::temp_suffix());
   // Eight threads writing one file at once: no collision, and the file is one whole write.
   const auto root = temp_store("threads");
   const auto path = root / "u.json";

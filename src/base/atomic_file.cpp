@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cerrno>
 #include <charconv>
+#include <chrono>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -17,52 +18,39 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string os_reason(int error) {
-  return std::strerror(error);
-}
-
 [[noreturn]] void fail(std::string_view what, const fs::path& path, int error) {
-  throw std::runtime_error(std::string(what) + " " + path.string() + ": " + os_reason(error));
-}
-
-fs::path temp_for(const fs::path& target) {
-  static std::atomic<unsigned long> counter{0};
-  fs::path temp = target;
-  temp += std::string(kTempMarker) + host_name() + "." + std::to_string(::getpid()) + "." +
-          std::to_string(counter.fetch_add(1));
-  return temp;
+  throw std::runtime_error(std::string(what) + " " + path.string() + ": " + std::strerror(error));
 }
 
 // Writes the temporary; removes it and throws on any failure.
 void write_temp(const fs::path& temp, std::string_view bytes) {
   const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) fail("cannot write", temp, errno);
+  const auto give_up = [&](int error) {
+    ::close(fd);
+    ::unlink(temp.c_str());
+    fail("cannot write", temp, error);
+  };
   const char* p = bytes.data();
   std::size_t left = bytes.size();
   while (left > 0) {
     const ssize_t n = ::write(fd, p, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const int error = errno;
-      ::close(fd);
-      ::unlink(temp.c_str());
-      fail("cannot write", temp, error);
-    }
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) give_up(n < 0 ? errno : EIO);
     p += n;
     left -= static_cast<std::size_t>(n);
   }
   // A full disk may only show when the data is flushed or the file closed.
-  if (::fsync(fd) != 0 && errno != EINVAL && errno != EROFS) {
-    const int error = errno;
-    ::close(fd);
-    ::unlink(temp.c_str());
-    fail("cannot write", temp, error);
-  }
+  if (::fsync(fd) != 0 && errno != EINVAL && errno != EROFS) give_up(errno);
   if (::close(fd) != 0) {
     const int error = errno;
     ::unlink(temp.c_str());
     fail("cannot write", temp, error);
   }
+}
+
+bool all_digits(std::string_view s) {
+  return !s.empty() && s.find_first_not_of("0123456789") == std::string_view::npos;
 }
 
 }  // namespace
@@ -71,12 +59,15 @@ const std::string& host_name() {
   static const std::string name = [] {
     char host[256] = {};
     if (::gethostname(host, sizeof host - 1) != 0 || !*host) return std::string("host");
-    std::string h(host);
-    for (char& c : h)
-      if (c == '.' || c == '/') c = '_';  // keeps the suffix parseable
-    return h;
+    return std::string(host);
   }();
   return name;
+}
+
+std::string temp_suffix() {
+  static const std::string owner = ".tmp." + host_name() + "." + std::to_string(::getpid());
+  static std::atomic<long> written{0};
+  return owner + "-" + std::to_string(written.fetch_add(1));
 }
 
 void write_file_atomically(const fs::path& path, std::string_view bytes) {
@@ -84,9 +75,10 @@ void write_file_atomically(const fs::path& path, std::string_view bytes) {
 }
 
 StagedFile::StagedFile(fs::path target, std::string_view bytes) : target_(std::move(target)) {
-  const auto temp = temp_for(target_);
+  fs::path temp = target_;
+  temp += temp_suffix();
   write_temp(temp, bytes);
-  temp_ = temp;
+  temp_ = std::move(temp);
 }
 
 StagedFile::StagedFile(StagedFile&& other) noexcept
@@ -109,27 +101,36 @@ void StagedFile::commit() {
   temp_.clear();
 }
 
-std::optional<TempOwner> temp_owner(const fs::path& temp) {
-  const std::string name = temp.filename().string();
-  const auto at = name.rfind(kTempMarker);
-  if (at == std::string::npos) return std::nullopt;
-  const std::string rest = name.substr(at + kTempMarker.size());  // host.pid.counter
-  const auto last = rest.rfind('.');
-  if (last == std::string::npos || last == 0) return std::nullopt;
-  const auto middle = rest.rfind('.', last - 1);
-  if (middle == std::string::npos || middle == 0) return std::nullopt;
-  TempOwner owner;
-  owner.host = rest.substr(0, middle);
-  const std::string pid = rest.substr(middle + 1, last - middle - 1);
-  const auto [end, ec] = std::from_chars(pid.data(), pid.data() + pid.size(), owner.pid);
-  if (ec != std::errc() || end != pid.data() + pid.size() || owner.pid <= 0) return std::nullopt;
-  return owner;
+std::optional<TempOwner> temp_owner(std::string_view name) {
+  static constexpr std::string_view mark = ".tmp.";
+  const auto at = name.find(mark);
+  if (at == std::string_view::npos) return std::nullopt;
+  const std::string_view owner = name.substr(at + mark.size());
+  const auto dot = owner.rfind('.');
+  if (dot == std::string_view::npos) return TempOwner{};
+  std::string_view pid_text = owner.substr(dot + 1);
+  if (const auto dash = pid_text.find('-'); dash != std::string_view::npos) {
+    if (!all_digits(pid_text.substr(dash + 1))) return TempOwner{};
+    pid_text = pid_text.substr(0, dash);
+  }
+  long pid = 0;
+  if (!all_digits(pid_text) ||
+      std::from_chars(pid_text.data(), pid_text.data() + pid_text.size(), pid).ec != std::errc())
+    return TempOwner{};
+  return TempOwner{std::string(owner.substr(0, dot)), pid};
 }
 
-bool temp_owner_gone(const fs::path& temp) {
-  const auto owner = temp_owner(temp);
-  if (!owner || owner->host != host_name()) return false;
-  return ::kill(static_cast<pid_t>(owner->pid), 0) != 0 && errno == ESRCH;
+bool alive_here(const TempOwner& o) {
+  return o.pid > 0 && o.host == host_name() &&
+         (o.pid == ::getpid() || ::kill(static_cast<pid_t>(o.pid), 0) == 0 || errno == EPERM);
+}
+
+bool temp_owner_gone(const fs::path& temp, const TempOwner& o) {
+  if (o.pid < 0) return true;
+  if (o.host == host_name()) return !alive_here(o);
+  std::error_code ec;
+  const auto written = fs::last_write_time(temp, ec);
+  return !ec && fs::file_time_type::clock::now() - written > std::chrono::hours(24);
 }
 
 }  // namespace vaup::base

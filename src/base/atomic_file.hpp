@@ -6,13 +6,14 @@
 #include <string_view>
 
 // Files written whole or not at all: the bytes go to a temporary beside the target, named for
-// its writer (host, process and a per-process counter, so no two writers ever share one), and
-// are renamed over the target only when complete. On any failure the temporary is removed and
-// the error names the file and the OS's reason ("cannot write x.json: No space left on device").
+// its writer (host, process and a number counting the process's writes, so no two writers —
+// processes, machines or threads — ever share one), and are renamed over the target only when
+// complete. On any failure the temporary is removed and the error names the file and the OS's
+// reason ("cannot write x.json.tmp.h.42-7: No space left on device").
 namespace vaup::base {
 
-// The marker between a target's name and its writer's suffix: "units/a.json.tmp.host.42.7".
-inline constexpr std::string_view kTempMarker = ".tmp.";
+// ".tmp.<host>.<pid>-<n>", n counting this process's writes: the suffix of a new temporary.
+std::string temp_suffix();
 
 // Writes `bytes` to `path` atomically; its directory must exist. Throws std::runtime_error
 // naming the path and the OS's reason.
@@ -36,19 +37,24 @@ class StagedFile {
   std::filesystem::path temp_;  // empty once committed or moved from
 };
 
-// The writer of a temporary named by this module: its host and process id; nullopt for any
-// other name.
+// The writer named in a temporary's file name ("<target>.tmp.<host>.<pid>-<n>", or
+// "….<host>.<pid>" from before writes were numbered); nullopt when the name is no temporary.
+// A temporary whose writer cannot be read has pid -1.
 struct TempOwner {
   std::string host;
-  long pid = 0;
+  long pid = -1;
 };
-std::optional<TempOwner> temp_owner(const std::filesystem::path& temp);
+std::optional<TempOwner> temp_owner(std::string_view file_name);
 
 // This host's name, as temporaries carry it.
 const std::string& host_name();
 
-// Whether a temporary's writer is gone: it ran on this host and its process no longer exists.
-// A temporary of another host is never judged gone (that host may still be writing it).
-bool temp_owner_gone(const std::filesystem::path& temp);
+// Whether the writer is a live process on this host (this one included).
+bool alive_here(const TempOwner& owner);
+
+// Whether a temporary's writer is gone: its process is not alive on this host, it names no
+// writer, or it was written on another host more than a day ago (a live writer renames its
+// temporary within seconds).
+bool temp_owner_gone(const std::filesystem::path& temp, const TempOwner& owner);
 
 }  // namespace vaup::base

@@ -84,17 +84,13 @@ void from_json(const OrderedJson& j, VerdictCounts& c) {
 }
 
 void to_json(OrderedJson& j, const ClaimsRecord& c) {
-  j = OrderedJson{{"dataset", c.dataset},
-                  {"source", c.source},
-                  {"hash", c.hash},
-                  {"profile", c.profile},
-                  {"alpha", c.alpha},
-                  {"margin", c.margin},
-                  {"threshold", c.threshold},
-                  {"permutations", c.permutations},
-                  {"seed", c.seed},
-                  {"counts", {{"ours", c.ours}, {"published", c.published}}},
-                  {"claims", c.claims}};
+  j = OrderedJson{
+      {"dataset", c.dataset},     {"source", c.source},
+      {"hash", c.hash},           {"profile", c.profile},
+      {"alpha", c.alpha},         {"margin", c.margin},
+      {"threshold", c.threshold}, {"permutations", c.permutations},
+      {"seed", c.seed},           {"counts", {{"ours", c.ours}, {"published", c.published}}},
+      {"claims", c.claims}};
 }
 
 void from_json(const OrderedJson& j, ClaimsRecord& c) {

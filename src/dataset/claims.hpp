@@ -80,7 +80,7 @@ struct VerdictCounts {
 struct ClaimsRecord {
   std::string dataset;  // the id of the manifest of the dataset judged (manifest.hpp)
   std::string source;   // the claims file
-  std::string hash;    // FNV-1a 64 of its bytes, 16 hex digits
+  std::string hash;     // FNV-1a 64 of its bytes, 16 hex digits
   std::string profile;
   double alpha = 0.05;
   double margin = 0.2;

@@ -11,6 +11,7 @@
 #include "agents/random.hpp"
 #include "dataset/manifest.hpp"
 #include "study/ablation/ablation_unit.hpp"
+#include "study/code_fingerprint.hpp"
 #include "study/curve_statistics.hpp"
 #include "study/unit.hpp"
 
@@ -129,6 +130,7 @@ Provenance collect_provenance(const std::vector<study::SuiteConfig>& suites,
                               const study::ResultStore& store, const std::string& git_commit) {
   Provenance p;
   p.engine = study::kEngineVersion;
+  p.code_fingerprint = study::code_fingerprint();
   p.git_commit = git_commit;
   for (std::size_t i = 0; i < suites.size(); ++i) {
     const auto& s = suites[i];
@@ -164,7 +166,7 @@ WrittenDataset write_dataset(const std::vector<study::SuiteConfig>& suites,
                      {std::string(kPerformanceCsvFile), performance_csv(performance)},
                      {std::string(kAblationFile), ablation_json(ablation)},
                      {std::string(kProvenanceFile), provenance_json(provenance)}},
-                    std::string(study::kEngineVersion));
+                    std::string(study::code_fingerprint()));
   return {static_cast<int>(counts.size()), static_cast<int>(performance.size()),
           static_cast<int>(ablation.tables.size())};
 }

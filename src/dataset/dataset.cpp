@@ -124,8 +124,7 @@ Dataset load_dataset(const std::filesystem::path& dir, const Required& required,
           (dir / kClaimsFile).string(), dir.string()));
   }
   // Runs of their own store (experiments/text_vs_code.json), not of the dataset's.
-  if (wanted.reference_evidence)
-    d.differences = maybe_outside<Differences>(dir / kDifferencesFile);
+  if (wanted.reference_evidence) d.differences = maybe_outside<Differences>(dir / kDifferencesFile);
   return d;
 }
 

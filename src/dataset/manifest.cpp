@@ -50,14 +50,17 @@ void from_json(const OrderedJson& j, ManifestFile& f) {
 }
 
 void to_json(OrderedJson& j, const Manifest& m) {
-  j = OrderedJson{{"format", m.format}, {"engine", m.engine}, {"files", m.files}, {"id", m.id}};
+  j = OrderedJson{{"format", m.format},
+                  {"code_fingerprint", m.code_fingerprint},
+                  {"files", m.files},
+                  {"id", m.id}};
 }
 
 void from_json(const OrderedJson& j, Manifest& m) {
   field(j, "format", m.format);
   if (m.format != kManifestFormat)
     fail_at("format", fmt::format("'{}' is not {}", m.format, kManifestFormat));
-  field(j, "engine", m.engine);
+  field(j, "code_fingerprint", m.code_fingerprint);
   field(j, "files", m.files);
   for (std::size_t i = 1; i < m.files.size(); ++i)
     if (rank_of(m.files[i - 1].name) >= rank_of(m.files[i].name))
@@ -67,10 +70,10 @@ void from_json(const OrderedJson& j, Manifest& m) {
 }
 
 Manifest make_manifest(const std::vector<std::pair<std::string, std::string>>& files,
-                       std::string engine) {
+                       std::string code_fingerprint) {
   Manifest m;
   m.format = kManifestFormat;
-  m.engine = std::move(engine);
+  m.code_fingerprint = std::move(code_fingerprint);
   for (const auto& [name, bytes] : files) {
     if (!is_dataset_file(name)) throw std::logic_error(name + " is not a dataset file");
     m.files.push_back({name, base::sha256_hex(bytes), bytes.size()});
@@ -87,8 +90,8 @@ std::string manifest_json(const Manifest& m) {
 
 Manifest write_dataset_set(const std::filesystem::path& dir,
                            const std::vector<std::pair<std::string, std::string>>& files,
-                           std::string engine) {
-  const Manifest manifest = make_manifest(files, std::move(engine));
+                           std::string code_fingerprint) {
+  const Manifest manifest = make_manifest(files, std::move(code_fingerprint));
   try {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);

@@ -11,10 +11,11 @@
 namespace vaup::dataset {
 
 // manifest.json: which files make up one dataset, each with its SHA-256 and size, and the
-// engine that computed the store they came from. `vaup run` writes it last, after every file
-// of the set is in place, so a set written halfway has no manifest; a file changed, removed or
-// left over from another run no longer matches it. The id (the SHA-256 of the file list as
-// `sha256sum` prints it) is what verification.json names as the dataset it judged.
+// code fingerprint (study/code_fingerprint.hpp) of the store's units they came from. `vaup run`
+// writes it last, after every file of the set is in place, so a set written halfway has no
+// manifest; a file changed, removed or left over from another run no longer matches it. The id (the
+// SHA-256 of the file list as `sha256sum` prints it) is what verification.json names as the dataset
+// it judged.
 struct ManifestFile {
   std::string name;
   std::string sha256;
@@ -23,8 +24,8 @@ struct ManifestFile {
 };
 
 struct Manifest {
-  std::string format;  // kManifestFormat
-  std::string engine;  // of the store's units
+  std::string format;            // kManifestFormat
+  std::string code_fingerprint;  // of the store's units
   std::vector<ManifestFile> files;
   std::string id;
   friend bool operator==(const Manifest&, const Manifest&) = default;
@@ -48,7 +49,7 @@ void from_json(const OrderedJson& j, Manifest& m);
 // The manifest of these files' bytes, listed in kDatasetFiles order (a name outside that list is
 // a logic error).
 Manifest make_manifest(const std::vector<std::pair<std::string, std::string>>& files,
-                       std::string engine);
+                       std::string code_fingerprint);
 
 std::string manifest_json(const Manifest& m);
 
@@ -58,6 +59,6 @@ std::string manifest_json(const Manifest& m);
 // Throws DatasetError naming the file and the OS's reason.
 Manifest write_dataset_set(const std::filesystem::path& dir,
                            const std::vector<std::pair<std::string, std::string>>& files,
-                           std::string engine);
+                           std::string code_fingerprint);
 
 }  // namespace vaup::dataset

@@ -23,6 +23,7 @@ void from_json(const OrderedJson& j, ConfigRef& c) {
 void to_json(Json& j, const Provenance& p) {
   j = Json{{"configs", p.configs},
            {"engine", p.engine},
+           {"code_fingerprint", p.code_fingerprint},
            {"git_commit", p.git_commit},
            {"units", p.units},
            {"trials", p.trials},
@@ -33,6 +34,7 @@ void to_json(Json& j, const Provenance& p) {
 void from_json(const OrderedJson& j, Provenance& p) {
   field(j, "configs", p.configs);
   field(j, "engine", p.engine);
+  field(j, "code_fingerprint", p.code_fingerprint);
   field(j, "git_commit", p.git_commit);
   field(j, "units", p.units);
   field(j, "trials", p.trials);

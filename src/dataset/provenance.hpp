@@ -24,6 +24,7 @@ struct ConfigRef {
 struct Provenance {
   std::vector<ConfigRef> configs;
   std::string engine;
+  std::string code_fingerprint;  // of the code that computed (or re-checked) every unit
   std::string git_commit;
   int units = 0;
   long trials = 0;

@@ -1,7 +1,8 @@
 // The verdicts at the top of "Does it reproduce?": one headline row per kind of evidence, then
 // the tallies judged with stated power (equivalence, detectable difference, the global test),
 // the performance statistics by two-sample intervals and the ablation cells by share of seeds.
-// Everything is read from verification.json and trial_exact.json; nothing is recomputed here.
+// Everything is read from verification.json, trial_exact.json and claims.json; nothing is
+// recomputed here.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -124,11 +125,28 @@ std::vector<HeadlineRow> evidence_rows(const DataIndex& index) {
                     "our trial at the master seed against the published mark", seed_agree,
                     seed_differ, seed_cannot, "the same mark"});
   }
+  if (const auto& c = index.data().claims) {
+    long same = 0, other = 0, not_judged = 0;
+    for (const auto& claim : c->claims) {
+      using dataset::ClaimVerdict;
+      if (claim.ours.verdict == ClaimVerdict::NotJudged ||
+          claim.published.verdict == ClaimVerdict::NotJudged)
+        ++not_judged;
+      else
+        (claim.ours.verdict == claim.published.verdict ? same : other) += 1;
+    }
+    rows.push_back(
+        {"The thesis's claims",
+         fmt::format("{} claims of Sections 5–7 ({})", c->claims.size(), c->source),
+         "each by its test fixed in advance, on our reruns and on the published tables", same,
+         other, not_judged,
+         fmt::format("the same verdict on both; ours: {} supported, {} not supported, {} mixed",
+                     c->ours.supported, c->ours.not_supported, c->ours.mixed)});
+  }
   return rows;
 }
 
 Json headline_context(const DataIndex& index) {
-  // Kinds of evidence kept elsewhere (the thesis's claims) append their rows to this list.
   const auto rows = evidence_rows(index);
   Json out = Json::array();
   for (const auto& r : rows) out.push_back(row_json(r));

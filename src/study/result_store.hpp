@@ -47,12 +47,9 @@ class ResultStore {
   std::filesystem::path root_;
 };
 
-// Writes `text` to `path` through a temporary file in the same directory and a rename. The
-// temporary's name (temporary_suffix) holds the host, the process id and a number unique in the
-// process, so no two writers (processes, machines or threads) ever write the same temporary.
-// Throws std::runtime_error with the OS's reason ("cannot write P: No space left on device").
+// Writes `text` to `path` (creating its directory) whole or not at all, through a temporary of
+// its own writer (base/atomic_file.hpp). Throws std::runtime_error with the OS's reason
+// ("cannot write P: No space left on device").
 void write_atomically(const std::filesystem::path& path, const std::string& text);
-// ".tmp.<host>.<pid>-<n>", n counting the process's writes.
-std::string temporary_suffix();
 
 }  // namespace vaup::study
