@@ -187,10 +187,12 @@ void add_verify_command(CLI::App& app) {
     verify::Verification v;
     try {
       const auto published = published::load_published(args->published);
-      v = verify::verify(
-          dataset::load_dataset(
-              data, {}, {.provenance = false, .verification = false, .reference_evidence = false}),
-          published, options);
+      v = verify::verify(dataset::load_dataset(data, {},
+                                               {.provenance = false,
+                                                .verification = false,
+                                                .reference_evidence = false,
+                                                .claims = false}),
+                         published, options);
       if (std::filesystem::is_regular_file(args->traces))
         v.traces = verify::check_reference_traces(args->traces);
       else

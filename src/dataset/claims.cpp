@@ -94,7 +94,9 @@ void to_json(OrderedJson& j, const ClaimsRecord& c) {
 }
 
 void from_json(const OrderedJson& j, ClaimsRecord& c) {
-  field(j, "dataset", c.dataset);
+  // Absent in files written before the manifest: they judged no dataset that can be named.
+  c.dataset.clear();
+  if (j.contains("dataset")) field(j, "dataset", c.dataset);
   field(j, "source", c.source);
   field(j, "hash", c.hash);
   field(j, "profile", c.profile);

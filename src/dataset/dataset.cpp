@@ -119,9 +119,9 @@ Dataset load_dataset(const std::filesystem::path& dir, const Required& required,
     d.claims = maybe_outside<ClaimsRecord>(dir / kClaimsFile);
     if (d.claims && d.claims->dataset != d.manifest.id)
       throw DatasetError(fmt::format(
-          "{}: judged another dataset than the one in {}; run `vaup claims --write` to judge "
-          "this one",
-          (dir / kClaimsFile).string(), dir.string()));
+          "{}: judged {} than the one in {}; run `vaup claims --write` to judge this one",
+          (dir / kClaimsFile).string(),
+          d.claims->dataset.empty() ? "a dataset older" : "another dataset", dir.string()));
   }
   // Runs of their own store (experiments/text_vs_code.json), not of the dataset's.
   if (wanted.reference_evidence) d.differences = maybe_outside<Differences>(dir / kDifferencesFile);
