@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "base/atomic_file.hpp"
 #include "dataset/dataset.hpp"
 #include "dataset_samples.hpp"
 #include "study/ablation/ablation_unit.hpp"
@@ -275,6 +276,20 @@ BOOST_AUTO_TEST_CASE(a_set_that_cannot_be_written_whole_leaves_no_manifest_and_n
   }
   BOOST_TEST(temporaries(dir.path).empty());
   BOOST_TEST(error_of(dir.path).find("manifest.json: no such file") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(a_write_sweeps_the_temporaries_of_gone_writers_only) {
+  TempDir dir;
+  // A write killed midway left its temporary (a pid no process has); one of this live process
+  // stays.
+  const auto dead = dir.path / ("counts.json.tmp." + base::host_name() + ".999999999-0");
+  const auto live =
+      dir.path / ("counts.csv.tmp." + base::host_name() + "." + std::to_string(::getpid()) + "-0");
+  std::ofstream(dead) << "[";
+  std::ofstream(live) << "x";
+  test::write_sample_dataset(dir.path);
+  BOOST_TEST(!fs::exists(dead));
+  BOOST_TEST(fs::exists(live));
 }
 
 BOOST_AUTO_TEST_CASE(a_full_disk_is_named_and_leaves_the_old_set_whole,

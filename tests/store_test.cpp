@@ -98,6 +98,17 @@ BOOST_AUTO_TEST_CASE(the_build_computes_the_code_fingerprint) {
   BOOST_TEST(fp.size() == 16u);
   BOOST_TEST(fp.find_first_not_of("0123456789abcdef") == std::string_view::npos);
   BOOST_TEST(study::code_fingerprint_sources() > 40);
+  // What it hashes: the engine, the learners and their penalties, the trial code and the
+  // scheduler that picks a unit's runner and streams; not the store or the progress line.
+  std::ifstream list(VAUP_CODE_FINGERPRINT_INPUTS);
+  const std::string inputs((std::istreambuf_iterator<char>(list)), {});
+  for (const char* hashed :
+       {"src/gridworld/levels/options.cpp\n", "src/mdp/tabular_model.cpp\n",
+        "src/agents/penalty.cpp\n", "src/agents/trainer.cpp\n", "src/study/trial_batch.cpp\n",
+        "src/study/scheduler.cpp\n", "src/study/ablation/ablation.cpp\n"})
+    BOOST_TEST(inputs.find(hashed) != std::string::npos, hashed);
+  for (const char* not_hashed : {"src/study/result_store.cpp\n", "src/study/progress.cpp\n"})
+    BOOST_TEST(inputs.find(not_hashed) == std::string::npos, not_hashed);
   // A unit computed now is stamped with it.
   const auto units = tiny_units();
   const study::ResultStore store(temp_store("stamp"));

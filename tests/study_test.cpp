@@ -129,15 +129,17 @@ BOOST_AUTO_TEST_CASE(bad_configs_name_file_and_key) {
 // Issue 12, case 4: a section id is a directory of the store, so only a plain word is one.
 BOOST_AUTO_TEST_CASE(section_ids_cannot_name_a_path_outside_the_store) {
   for (const char* id : {"../../x", "../x", "/tmp/x", "/", "a/b", "..", ".", "a\\\\b", "x\\u0000",
-                         "5 2", "\\u00e9"}) {
+                         "5 2", "\\u00e9", "..x", ".vaup-lock", ".hidden"}) {
     BOOST_TEST_CONTEXT(id) {
       const auto what = error_of(with("\"id\": \"t\"", fmt::format("\"id\": \"{}\"", id)));
       BOOST_TEST(what.find("bad.json: key 'sections[0].id': ") == 0u, what);
       BOOST_TEST(what.find("must be letters, digits, '.', '_' or '-'") != std::string::npos, what);
     }
   }
+  BOOST_TEST(error_of(with("\"id\": \"t\"", "\"id\": \"slurm\""))
+                 .find("'slurm' is the store's directory") != std::string::npos);
   // What is allowed stays one directory below the store's root.
-  for (const char* id : {"5.2", "V.paper-noop", "q_5-2", "..x", "x.."}) {
+  for (const char* id : {"5.2", "V.paper-noop", "q_5-2", "x..", "x.y"}) {
     BOOST_TEST_CONTEXT(id) {
       const auto c =
           study::parse_suite(with("\"id\": \"t\"", fmt::format("\"id\": \"{}\"", id)), "ok.json");

@@ -146,17 +146,35 @@ void add_run_commands(CLI::App& app) {
     const bool computed_now = summary.computed > 0 || tables_run > 0;
     if (args->no_dataset) return;
     // The dataset covers whole suites, so it is written only when every unit is there.
-    bool complete = true;
+    // and of this code: a unit of other code not sampled yet (outside --section or --only) may
+    // hold results this code would not give, and the dataset would carry its fingerprint.
+    int missing = 0, unchecked = 0;
     for (const auto& s : suites) {
-      for (const auto& u : study::plan_units(s)) complete &= store.load(u).result.has_value();
+      for (const auto& u : study::plan_units(s)) {
+        const auto loaded = store.load(u);
+        if (!loaded.result)
+          ++missing;
+        else if (loaded.result->code_fingerprint != study::code_fingerprint())
+          ++unchecked;
+      }
       for (const auto& t : study::ablation::plan_ablation_units(s)) {
         std::string problem;
-        complete &= study::ablation::load_ablation(store, t, problem).has_value();
+        missing += study::ablation::load_ablation(store, t, problem).has_value() ? 0 : 1;
       }
     }
-    if (!complete) {
-      if (!args->quiet)
-        fmt::print("dataset not written: the suite has units still to run (see `vaup status`)\n");
+    if (missing > 0 || unchecked > 0) {
+      if (!args->quiet) {
+        if (missing > 0)
+          fmt::print(
+              "dataset not written: the suite has {} units still to run (see `vaup "
+              "status`)\n",
+              missing);
+        else
+          fmt::print(
+              "dataset not written: {} units of the suite are of other code and not yet "
+              "checked; run `vaup run` on the whole suite (without --section or --only)\n",
+              unchecked);
+      }
       return;
     }
     const auto d = dataset::write_dataset(suites, args->configs, store, args->data, computed_now);

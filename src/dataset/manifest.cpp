@@ -97,6 +97,17 @@ Manifest write_dataset_set(const std::filesystem::path& dir,
     std::filesystem::create_directories(dir, ec);
     if (ec)
       throw std::runtime_error(fmt::format("cannot create {}: {}", dir.string(), ec.message()));
+    // Temporaries of an earlier write killed midway (their writers gone) are litter.
+    for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+      const auto name = entry.path().filename().string();
+      const auto owner = base::temp_owner(name);
+      const bool ours = std::any_of(std::begin(kDatasetFiles), std::end(kDatasetFiles),
+                                    [&](std::string_view f) { return name.starts_with(f); }) ||
+                        name.starts_with(kManifestFile);
+      std::error_code ignored;
+      if (owner && ours && base::temp_owner_gone(entry.path(), *owner))
+        std::filesystem::remove(entry.path(), ignored);
+    }
     std::vector<base::StagedFile> staged;
     staged.reserve(files.size() + 1);
     for (const auto& [name, bytes] : files) staged.emplace_back(dir / name, bytes);

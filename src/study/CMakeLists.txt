@@ -1,10 +1,11 @@
 # The code fingerprint: a hash of the sources that determine a unit's results, computed by the
 # build, never by hand. Hashed: base, gridworld (levels/ too), mdp and agents (planning/ too),
 # whole; of study the trial code only — what turns a unit into trials and its stored result
-# (trial_batch, unit, unit_result, sweep_param, forked_pool) and what computes an ablation table
-# (ablation/ but for trial_exact, which checks fixtures) — and the compiler with its flags. Not
-# hashed: how work is scheduled, stored, planned, shown or sharded (scheduler, result_store,
-# staleness, progress, shard, plan/, suite_config, ...). A changed fingerprint makes `vaup run`
+# (trial_batch, unit, unit_result, sweep_param, forked_pool; scheduler too, which picks the
+# trial runner and sets up the seeds and shared streams of a unit) and what computes an ablation
+# table (ablation/ but for trial_exact, which checks fixtures) — and the compiler with its
+# flags. Not hashed: how work is stored, planned, shown or sharded (result_store, staleness,
+# progress, shard, plan/, suite_config, ...). A changed fingerprint makes `vaup run`
 # sample the stored units (staleness.hpp).
 set(VAUP_SRC ${PROJECT_SOURCE_DIR}/src)
 file(GLOB_RECURSE VAUP_RESULT_SOURCES CONFIGURE_DEPENDS
@@ -15,7 +16,8 @@ file(GLOB_RECURSE VAUP_RESULT_SOURCES CONFIGURE_DEPENDS
      ${VAUP_SRC}/study/ablation/*.hpp ${VAUP_SRC}/study/ablation/*.cpp)
 list(FILTER VAUP_RESULT_SOURCES EXCLUDE REGEX "/study/ablation/trial_exact\\.(hpp|cpp)$")
 foreach(f trial_batch.hpp trial_batch.cpp unit.hpp unit.cpp unit_result.hpp unit_result.cpp
-          sweep_param.hpp forked_pool.hpp forked_pool.cpp ablation_table.hpp)
+          sweep_param.hpp forked_pool.hpp forked_pool.cpp ablation_table.hpp scheduler.hpp
+          scheduler.cpp)
   list(APPEND VAUP_RESULT_SOURCES ${VAUP_SRC}/study/${f})
 endforeach()
 list(SORT VAUP_RESULT_SOURCES)

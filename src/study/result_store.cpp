@@ -15,6 +15,8 @@
 #include <stdexcept>
 
 #include "base/atomic_file.hpp"
+#include "study/code_fingerprint.hpp"
+#include "study/staleness.hpp"
 
 namespace vaup::study {
 
@@ -49,7 +51,14 @@ ResultStore::Loaded ResultStore::load(const Unit& unit) const {
   std::stringstream text;
   text << in.rdbuf();
   try {
-    return {from_json(nlohmann::json::parse(text.str()), unit), ""};
+    auto result = from_json(nlohmann::json::parse(text.str()), unit);
+    // A unit of this very code must hold the aggregates this code makes of its trials (one of
+    // other code is sampled instead: staleness.hpp).
+    if (result.code_fingerprint == code_fingerprint() && !aggregates_agree(result))
+      return {std::nullopt, path.string() +
+                                ": inconsistent: its tallies, mean or std are not those of its "
+                                "stored trials"};
+    return {std::move(result), ""};
   } catch (const nlohmann::json::parse_error&) {
     return {std::nullopt, path.string() + ": corrupt (not valid JSON)"};
   } catch (const std::exception& e) {

@@ -63,17 +63,20 @@ bool sample_agrees(const Unit& unit, const UnitResult& stored, const agents::Tri
                       sample.final(), then, stored.final[0]);
     return false;
   }
-  // The aggregates as the current code makes them from the stored trials.
-  BatchResult batch;
-  for (const auto& c : stored.curves) batch.trials.push_back(agents::TrialResult{c});
-  summarise(batch);
-  const auto again = UnitResult::from_batch(batch, "");
-  if (again.tallies != stored.tallies || again.mean != stored.mean || again.std != stored.std) {
+  if (!aggregates_agree(stored)) {
     why = fmt::format("the tallies, mean or std of {} made from its stored trials differ",
                       unit.label());
     return false;
   }
   return true;
+}
+
+bool aggregates_agree(const UnitResult& stored) {
+  BatchResult batch;
+  for (const auto& c : stored.curves) batch.trials.push_back(agents::TrialResult{c});
+  summarise(batch);
+  const auto again = UnitResult::from_batch(batch, "");
+  return again.tallies == stored.tallies && again.mean == stored.mean && again.std == stored.std;
 }
 
 }  // namespace vaup::study

@@ -240,9 +240,13 @@ Section read_section(const Reader& r, const std::string& name) {
   if (sec.id.empty() ||
       sec.id.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
                                "0123456789._-") != std::string::npos ||
-      sec.id == "." || sec.id == "..")
+      sec.id.front() == '.')
     r.fail("id",
-           "'" + sec.id + "' must be letters, digits, '.', '_' or '-' (it names a directory)");
+           "'" + sec.id +
+               "' must be letters, digits, '.', '_' or '-', not starting with '.' (it names a "
+               "directory)");
+  // The store's own directory of Slurm arrays (vaup slurm).
+  if (sec.id == "slurm") r.fail("id", "'slurm' is the store's directory of Slurm arrays");
   if (r.has("title")) sec.title = r.str("title");
   if (r.has("profile")) {
     try {
