@@ -16,8 +16,8 @@
 #include <stdexcept>
 
 #include "agents/planning/planner_id.hpp"
-#include "gridworld/registry.hpp"
 #include "base/sha256.hpp"
+#include "gridworld/registry.hpp"
 
 namespace vaup::published {
 
