@@ -277,6 +277,17 @@ BOOST_AUTO_TEST_CASE(seeds_are_exact_unsigned_64_bit_integers) {
 
 // Issue 12, case 7: a config that is not JSON names the file and the byte, a number too large
 // for a double ("1e999", which nlohmann reports apart from its parse errors) included.
+BOOST_AUTO_TEST_CASE(a_config_that_cannot_be_read_names_the_os_reason) {
+  try {
+    study::load_suite("/nonexistent/suite.json");
+    BOOST_FAIL("no error");
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    BOOST_TEST(what.find("/nonexistent/suite.json") != std::string::npos, what);
+    BOOST_TEST(what.find("cannot be read: No such file or directory") != std::string::npos, what);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(json_errors_name_the_file_and_the_byte) {
   const auto overflow = with("\"gamma\": 0.996", "\"gamma\": 1e999");
   const auto at = overflow.find("1e999");

@@ -117,9 +117,11 @@ void add_run_commands(CLI::App& app) {
     const auto suites = load_suite_files(args->configs);
     auto [units, tables] = select_work(suites, args->only, args->section);
     const study::ResultStore store(args->results);
+    // The lock first: while --wait-lock waits, Ctrl-C ends the process at once (nothing is in
+    // flight yet); the handlers, which let units in flight finish, come after.
+    const auto lock = lock_store(store, *args);
     std::signal(SIGINT, request_stop);
     std::signal(SIGTERM, request_stop);
-    const auto lock = lock_store(store, *args);
     if (!args->shard.empty())
       return run_shard(args->shard, units, tables, store,
                        {args->jobs, args->force, args->quiet, &g_stop});

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -443,7 +445,8 @@ std::string_view stream_mode_name(StreamMode m) {
 
 SuiteConfig load_suite(const std::filesystem::path& file) {
   std::ifstream in(file);
-  if (!in) throw ConfigError(file.string(), "", "cannot be read");
+  if (!in)
+    throw ConfigError(file.string(), "", std::string("cannot be read: ") + std::strerror(errno));
   std::stringstream text;
   text << in.rdbuf();
   return parse_suite(text.str(), file);
