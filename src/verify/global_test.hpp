@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "dataset/verification.hpp"
+
 namespace vaup::verify {
 
 // One row's share of the best outcome: ours x1 of n1 trials, the thesis's x2 of n2.
@@ -22,18 +24,12 @@ double fisher_mid_p(int x1, int n1, int x2, int n2);
 // the row's pooled share), from a parametric bootstrap drawing both samples of every row
 // independently (binomial, by inversion of the CDF with a vaup::agents::Rng seeded by `seed`,
 // so the same rows and seed give the same answer on every machine).
-struct GlobalTest {
-  int rows = 0;
-  int resamples = 0;
-  std::uint64_t seed = 0;
-  // Fisher's combination -2 sum log(mid-p): large when many rows differ a little or few a lot.
-  double combined = 0, combined_null_mean = 0, combined_p = 1;
-  // The mean over rows of ours - published share: a shift common to the rows (two-sided).
-  double mean_effect = 0, mean_effect_p = 1;
-  // Rows whose Newcombe 95% interval excludes 0, against the number expected by chance.
-  int excluding_zero = 0;
-  double excluding_zero_expected = 0, excluding_zero_p = 1;
-};
+// The record verification.json keeps (dataset::GlobalTestRecord): rows, resamples, seed;
+// Fisher's combination -2 sum log(mid-p) (large when many rows differ a little or few a lot)
+// with its null mean and p; the mean over rows of ours - published share (a shift common to the
+// rows, two-sided) and its p; the rows whose Newcombe 95% interval excludes 0, against the
+// number expected by chance, and its p.
+using GlobalTest = dataset::GlobalTestRecord;
 
 // p-values are (1 + #{null statistic >= observed}) / (1 + resamples). Throws
 // std::invalid_argument for no rows, a row without trials or resamples < 1.

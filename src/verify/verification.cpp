@@ -455,18 +455,7 @@ GlobalTestRecord global_test(const std::vector<RowVerdict>& rows, const VerifyOp
     shares.push_back({r.ours[best], r.ours.total(), r.published[best], r.published.total()});
   }
   const auto seed = agents::fnv1a64(fmt::format("verify;global;{}", o.profile));
-  const auto g = global_share_test(shares, o.global_resamples, seed);
-  return {g.rows,
-          g.resamples,
-          g.seed,
-          g.combined,
-          g.combined_null_mean,
-          g.combined_p,
-          g.mean_effect,
-          g.mean_effect_p,
-          g.excluding_zero,
-          g.excluding_zero_expected,
-          g.excluding_zero_p};
+  return global_share_test(shares, o.global_resamples, seed);
 }
 
 }  // namespace
