@@ -19,24 +19,15 @@
 #include "study/staleness.hpp"
 #include "study/store_lock.hpp"
 #include "study/suite_config.hpp"
+#include "tiny_suite.hpp"
 
 using namespace vaup;
 namespace fs = std::filesystem;
 
 namespace {
 
-// Two counts agents and Q-learning on two levels, 3 trials of 60 episodes: 26 units.
-const char* kSuite = R"({
-  "name": "tiny", "profile": "thesis-2022", "seed": 7, "trials": 3,
-  "defaults": {"gamma": 0.996, "num_rewards": 4, "episodes": 60},
-  "sweeps": {"gamma": [0.9, 0.99], "lambda": {"reciprocal_arange": {"start": 0.001, "stop": 3.001, "step": 1.5}},
-             "num_rewards": [0, 4]},
-  "sections": [{"id": "t", "action_set": "noop", "envs": ["correction", "offset"],
-                "counts": ["mf-aup", "vaup-rand"], "performance": ["q-learning"]}]
-})";
-
 std::vector<study::Unit> tiny_units() {
-  return study::plan_units(study::parse_suite(kSuite, "tiny.json"));
+  return study::plan_units(test::tiny_suite());
 }
 
 fs::path temp_store(const char* name) {

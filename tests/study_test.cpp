@@ -14,24 +14,17 @@
 #include "study/config_error.hpp"
 #include "study/scheduler.hpp"
 #include "study/suite_config.hpp"
+#include "tiny_suite.hpp"
 
 using namespace vaup;
 namespace fs = std::filesystem;
 
 namespace {
 
-// A suite small enough for a test: two agents, two levels, short sweeps.
-const char* kSuite = R"({
-  "name": "tiny", "profile": "thesis-2022", "seed": 7, "trials": 3,
-  "defaults": {"gamma": 0.996, "num_rewards": 4, "episodes": 60},
-  "sweeps": {"gamma": [0.9, 0.99], "lambda": {"reciprocal_arange": {"start": 0.001, "stop": 3.001, "step": 1.5}},
-             "num_rewards": [0, 4]},
-  "sections": [{"id": "t", "action_set": "noop", "envs": ["correction", "offset"],
-                "counts": ["mf-aup", "vaup-rand"], "performance": ["q-learning"]}]
-})";
+const char* const kSuite = test::kTinySuite;
 
 study::SuiteConfig tiny() {
-  return study::parse_suite(kSuite, "tiny.json");
+  return test::tiny_suite();
 }
 
 std::string error_of(const std::string& text) {
