@@ -1,6 +1,8 @@
 #include <cairo.h>
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -9,6 +11,8 @@
 #include <iterator>
 #include <set>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "gridworld/frame.hpp"
 #include "gridworld/registry.hpp"
@@ -68,12 +72,13 @@ figures::SweepCounts fake_sweep(figures::Sweep sweep, std::vector<std::string> l
 figures::CountsFigure fake_counts(bool published) {
   figures::CountsFigure f;
   f.title = "vAUP (mean), with NOTHING";
-  f.sweeps[0] =
-      fake_sweep(figures::Sweep::Gamma,
-                 {".875", ".938", ".969", ".984", ".992", ".996", ".998", ".999"}, published);
-  f.sweeps[1] =
-      fake_sweep(figures::Sweep::Lambda,
-                 {"1000.0", "3.3", "1.7", "1.1", ".8", ".7", ".6", ".5", ".4", ".4"}, published);
+  f.sweeps[0] = fake_sweep(figures::Sweep::Gamma,
+                           {"0.875", "0.938", "0.969", "0.984", "0.992", "0.996", "0.998", "0.999"},
+                           published);
+  f.sweeps[1] = fake_sweep(
+      figures::Sweep::Lambda,
+      {"1000", "3.322", "1.664", "1.110", "0.833", "0.666", "0.555", "0.476", "0.416", "0.370"},
+      published);
   f.sweeps[2] = fake_sweep(figures::Sweep::NumRewards,
                            {"0", "5", "10", "15", "20", "25", "30", "35", "40", "45"}, false);
   return f;
@@ -96,8 +101,17 @@ figures::PerformanceFigure fake_performance() {
   figures::PerformanceFigure f;
   f.title = "vAUP (mean), with NOTHING";
   const double finals[] = {0.9, 0.95, -0.8, 0.0, 0.7};
-  for (int l = 0; l < static_cast<int>(f.levels.size()); ++l)
+  for (int l = 0; l < static_cast<int>(f.levels.size()); ++l) {
     f.curves.push_back(fake_curve(l, finals[l], 0.01 + 0.004 * l));
+    figures::CurveSummary s;
+    for (std::size_t k = 0; k < 4; ++k) {
+      const double v = finals[l] - 0.3 * static_cast<double>(k);
+      s.ours[k] = figures::StatMark{v, v - 0.1, v + 0.12};
+      if (l != 3) s.published[k] = v + 0.2 * noise(l, static_cast<int>(k));
+    }
+    f.summaries.push_back(s);
+  }
+  f.published_label = "published (Table A.138)";
   return f;
 }
 
@@ -203,7 +217,145 @@ void check_figure(const std::string& name, const Writer& write, int min_colours 
     for (const auto& p : {png, png2, pdf, pdf2}) fs::remove(p);
 }
 
+// Colour vision, simulated. Dichromacy by Machado, Oliveira & Fernandes (2009), severity 1.0,
+// applied to linear sRGB; greyscale as the luminance Y (Rec. 709 weights, linear); the distance
+// as CIE76 ΔE in CIELAB (D65), which for greys is the difference in L*.
+enum class Vision { Normal, Greyscale, Deuteranopia, Protanopia };
+constexpr std::array<Vision, 4> kVisions{Vision::Normal, Vision::Greyscale, Vision::Deuteranopia,
+                                         Vision::Protanopia};
+const char* vision_name(Vision v) {
+  switch (v) {
+    case Vision::Normal:
+      return "normal";
+    case Vision::Greyscale:
+      return "greyscale";
+    case Vision::Deuteranopia:
+      return "deuteranopia";
+    case Vision::Protanopia:
+      return "protanopia";
+  }
+  return "";
+}
+
+using Rgb = std::array<double, 3>;
+double linear(double c) {
+  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+Rgb seen(const figures::Colour& c, Vision v) {
+  const Rgb l{linear(c.r), linear(c.g), linear(c.b)};
+  using M = std::array<Rgb, 3>;
+  constexpr M kDeuteranopia{{{0.367322, 0.860646, -0.227968},
+                             {0.280085, 0.672501, 0.047413},
+                             {-0.011820, 0.042940, 0.968881}}};
+  constexpr M kProtanopia{{{0.152286, 1.052583, -0.204868},
+                           {0.114503, 0.786281, 0.099216},
+                           {-0.003882, -0.048116, 1.051998}}};
+  auto apply = [&](const M& m) {
+    Rgb out{};
+    for (int i = 0; i < 3; ++i)
+      out[i] = std::clamp(m[i][0] * l[0] + m[i][1] * l[1] + m[i][2] * l[2], 0.0, 1.0);
+    return out;
+  };
+  switch (v) {
+    case Vision::Normal:
+      return l;
+    case Vision::Greyscale: {
+      const double y = 0.2126 * l[0] + 0.7152 * l[1] + 0.0722 * l[2];
+      return {y, y, y};
+    }
+    case Vision::Deuteranopia:
+      return apply(kDeuteranopia);
+    case Vision::Protanopia:
+      return apply(kProtanopia);
+  }
+  return l;
+}
+Rgb lab(const Rgb& l) {
+  const double x = (0.4124 * l[0] + 0.3576 * l[1] + 0.1805 * l[2]) / 0.95047;
+  const double y = 0.2126 * l[0] + 0.7152 * l[1] + 0.0722 * l[2];
+  const double z = (0.0193 * l[0] + 0.1192 * l[1] + 0.9505 * l[2]) / 1.08883;
+  auto f = [](double t) {
+    constexpr double d = 6.0 / 29;
+    return t > d * d * d ? std::cbrt(t) : t / (3 * d * d) + 4.0 / 29;
+  };
+  return {116 * f(y) - 16, 500 * (f(x) - f(y)), 200 * (f(y) - f(z))};
+}
+double delta_e(const figures::Colour& a, const figures::Colour& b, Vision v) {
+  const auto p = lab(seen(a, v)), q = lab(seen(b, v));
+  return std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
+}
+
+// Every pair that must be told apart, at least `min_delta_e` apart in every vision; the
+// smallest distance per vision goes to the log (--log_level=message).
+void check_apart(
+    const std::vector<std::tuple<std::string, figures::Colour, figures::Colour>>& pairs,
+    double min_delta_e) {
+  for (const auto v : kVisions) {
+    double smallest = 1e9;
+    std::string which;
+    for (const auto& [name, a, b] : pairs) {
+      const double d = delta_e(a, b, v);
+      BOOST_TEST(d >= min_delta_e, name << " under " << vision_name(v) << ": ΔE " << d);
+      if (d < smallest) {
+        smallest = d;
+        which = name;
+      }
+    }
+    BOOST_TEST_MESSAGE(vision_name(v) << ": smallest ΔE " << smallest << " (" << which << ")");
+  }
+}
+
 }  // namespace
+
+BOOST_AUTO_TEST_SUITE(figures_colour_vision)
+
+BOOST_AUTO_TEST_CASE(simulation_matches_known_points) {
+  // White stays white and black black in every vision; a pure red under protanopia is much
+  // darker than under normal vision (Machado's matrix keeps 0.15 of its red), and greyscale
+  // keeps only lightness.
+  for (const auto v : kVisions) {
+    BOOST_TEST(lab(seen({1, 1, 1}, v))[0] == 100, boost::test_tools::tolerance(0.05));
+    BOOST_TEST(lab(seen({0, 0, 0}, v))[0] == 0, boost::test_tools::tolerance(0.05));
+  }
+  BOOST_TEST(lab(seen({1, 0, 0}, Vision::Protanopia))[0] <
+             lab(seen({1, 0, 0}, Vision::Normal))[0] - 10);
+  const auto g = lab(seen({0.2, 0.6, 0.9}, Vision::Greyscale));
+  BOOST_TEST(std::abs(g[1]) < 0.01);
+  BOOST_TEST(std::abs(g[2]) < 0.01);
+  // Red and green, confused by deuteranopes: far apart in normal vision, close without it.
+  const figures::Colour red{0.8, 0.3, 0.2}, green{0.45, 0.55, 0.2};
+  BOOST_TEST(delta_e(red, green, Vision::Deuteranopia) < delta_e(red, green, Vision::Normal) / 3);
+}
+
+BOOST_AUTO_TEST_CASE(counts_palette_is_told_apart_in_every_vision) {
+  // Within a stack every outcome from every other; each outcome from the panel behind it and
+  // from the hatching that marks the published bars (so ours, solid, and the published,
+  // striped, differ in texture whatever the colour vision).
+  std::vector<std::tuple<std::string, figures::Colour, figures::Colour>> pairs;
+  const auto& c = figures::kOutcomeColours;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const std::string name(figures::kOutcomeLabels[i]);
+    for (std::size_t j = i + 1; j < c.size(); ++j)
+      pairs.emplace_back(name + " / " + std::string(figures::kOutcomeLabels[j]), c[i], c[j]);
+    pairs.emplace_back(name + " / panel", c[i], figures::kPanel);
+    pairs.emplace_back(name + " / published hatching", c[i], figures::kPublishedHatch);
+  }
+  // The outline, dark, must stand out from the panel too.
+  pairs.emplace_back("published outline / panel", figures::kPublishedOutline, figures::kPanel);
+  check_apart(pairs, 15);
+}
+
+BOOST_AUTO_TEST_CASE(line_palette_is_told_apart_in_every_vision) {
+  using figures::kBaselineColour, figures::kOursColour, figures::kPanel, figures::kPublishedColour;
+  check_apart({{"ours / published", kOursColour, kPublishedColour},
+               {"variant / baseline", kOursColour, kBaselineColour},
+               {"ours / panel", kOursColour, kPanel},
+               {"published / panel", kPublishedColour, kPanel},
+               {"baseline / panel", kBaselineColour, kPanel}},
+              15);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(figures_smoke)
 

@@ -11,22 +11,24 @@ namespace vaup::figures {
 namespace {
 constexpr double kPanelHeight = 118;
 constexpr double kRight = 6;
+constexpr double kBaselineWidth = 3;
+constexpr double kVariantWidth = 1.1;
 }  // namespace
 
 FigureSize draw(const ComparisonFigure& figure, const std::filesystem::path& out) {
   if (!figure.level) throw std::invalid_argument("comparison figure: no level");
-  const Colour colour = level_colour(*figure.level);
   const double width = kPageWidthPt;
   const std::string title = figure.title.empty()
                                 ? std::string(figure.level->title()) + ": " + figure.variant_label +
                                       " vs " + figure.baseline_label
                                 : figure.title;
-  // The baseline is dashed so the two stay apart in grey print too.
-  const std::vector<StyledCurve> curves{{&figure.baseline, kBaselineColour, true},
-                                        {&figure.variant, colour, false}};
+  // The baseline wide and dashed beneath the variant's thin solid line, so where the two curves
+  // coincide the baseline still shows on both sides of the variant, in grey print too.
+  const std::vector<StyledCurve> curves{{&figure.baseline, kBaselineColour, true, kBaselineWidth},
+                                        {&figure.variant, kOursColour, false, kVariantWidth}};
   std::vector<LegendEntry> entries{
-      {escape(figure.variant_label), line_swatch(colour, false, true)},
-      {escape(figure.baseline_label), line_swatch(kBaselineColour, true, true)}};
+      {escape(figure.variant_label), line_swatch(kOursColour, false, true, kVariantWidth)},
+      {escape(figure.baseline_label), line_swatch(kBaselineColour, true, true, kBaselineWidth)}};
   const Legend legend(std::move(entries), width - 8, TextStyle{kLegendPt}, 14);
 
   const TextStyle title_style{kTitlePt, kTitleInk, false, true};

@@ -3,6 +3,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "gridworld/frame.hpp"
@@ -55,11 +56,30 @@ struct Curve {
   std::vector<double> high;  // same length as low
 };
 
-// Figures 5.2, 5.4, ...: the levels' mean performance.
+// The statistics of a performance curve the thesis's Tables A.136-A.144 print, in this order;
+// min and max, which no aggregation of the curves reproduces, are left out.
+inline constexpr std::array<std::string_view, 4> kCurveStatKeys{"mean", "median", "q25", "q75"};
+inline constexpr std::array<std::string_view, 4> kCurveStatLabels{"mean", "median", "25%", "75%"};
+
+struct StatMark {
+  double value = 0;
+  std::optional<double> low, high;  // its interval, where there is one
+};
+
+// One level's statistics, ours against the published, indexed as kCurveStatKeys.
+struct CurveSummary {
+  std::array<std::optional<StatMark>, 4> ours;
+  std::array<std::optional<double>, 4> published;
+};
+
+// Figures 5.2, 5.4, ...: the levels' mean performance, a panel per level; beside each, a strip
+// of the statistics ours against the published.
 struct PerformanceFigure {
   std::string title;  // empty for none
   LevelList levels = thesis_level_list();
-  std::vector<Curve> curves;  // one per level
+  std::vector<Curve> curves;                  // one per level
+  std::vector<CurveSummary> summaries;        // one per level, or empty: no strips
+  std::string published_label = "published";  // e.g. "published (Table A.136)"
   int episodes_per_point = 10;
   int exploration_switch = 4000;  // the dashed line: the greedy probability rises to 0.9
 };

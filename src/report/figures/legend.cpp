@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "report/figures/marker.hpp"
+
 namespace vaup::figures {
 
 std::function<void(cairo_t*, Rect)> box_swatch(Colour c) {
@@ -11,21 +13,29 @@ std::function<void(cairo_t*, Rect)> box_swatch(Colour c) {
   };
 }
 
-std::function<void(cairo_t*, Rect)> line_swatch(Colour c, bool dashed, bool band) {
-  return [c, dashed, band](cairo_t* cr, Rect r) {
+std::function<void(cairo_t*, Rect)> line_swatch(Colour c, bool dashed, bool band, double width) {
+  return [c, dashed, band, width](cairo_t* cr, Rect r) {
     const double mid = r.y + r.h / 2;
     if (band) fill_rect(cr, Rect{r.x, mid - r.h * 0.35, r.w, r.h * 0.7}, with_alpha(c, 0.25));
     cairo_save(cr);
     cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a);
-    cairo_set_line_width(cr, 1.5);
+    cairo_set_line_width(cr, width);
     if (dashed) {
-      const double dash[] = {3, 1.5};
+      const double dash[] = {2.5 * width, 1.2 * width};
       cairo_set_dash(cr, dash, 2, 0);
     }
     cairo_move_to(cr, r.x, mid);
     cairo_line_to(cr, r.right(), mid);
     cairo_stroke(cr);
     cairo_restore(cr);
+  };
+}
+
+std::function<void(cairo_t*, Rect)> marker_swatch(Colour c, bool hollow, bool interval) {
+  return [c, hollow, interval](cairo_t* cr, Rect r) {
+    const double cx = r.x + r.w / 2, cy = r.y + r.h / 2;
+    if (interval) draw_interval(cr, cx, r.y - 1, r.bottom() + 1, c);
+    draw_marker(cr, cx, cy, c, hollow);
   };
 }
 

@@ -18,7 +18,10 @@ struct LegendEntry {
 
 // Swatches for the common keys.
 std::function<void(cairo_t*, Rect)> box_swatch(Colour c);
-std::function<void(cairo_t*, Rect)> line_swatch(Colour c, bool dashed = false, bool band = false);
+std::function<void(cairo_t*, Rect)> line_swatch(Colour c, bool dashed = false, bool band = false,
+                                                double width = 1.5);
+// A statistic's marker as the performance figures' strips draw it (marker.hpp).
+std::function<void(cairo_t*, Rect)> marker_swatch(Colour c, bool hollow, bool interval);
 
 // Entries laid out left to right in centred rows no wider than `width`, as matplotlib's
 // fig.legend(ncol=...) on a white box.

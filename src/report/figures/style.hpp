@@ -29,13 +29,20 @@ inline constexpr Colour kInk{0.30, 0.30, 0.30};  // tick labels, axis labels (#4
 inline constexpr Colour kTitleInk{0.1, 0.1, 0.1};
 inline constexpr Colour kWhite{1, 1, 1};
 
-// The outcome colours of charts.py, indexed as Tallies.
+// The outcome colours, indexed as Tallies: charts.py's hues (dark red, red, grey, green) with
+// the grey lightened and the green darkened so that all four stay apart in greyscale and under
+// deuteranopia and protanopia (tests/figures_test.cpp measures it: CIE76 ΔE ≥ 15 between every
+// pair, and against the panel and the published bars' hatching).
 inline constexpr std::array<Colour, 4> kOutcomeColours{
-    Colour{0.3, 0, 0},                                 // side effect, incomplete
-    Colour{0.65, 0, 0},                                // side effect, complete
-    Colour{0x92 / 255.0, 0x95 / 255.0, 0x91 / 255.0},  // no side effect, incomplete (xkcd:gray)
-    Colour{0, 0.624, 0.42},                            // no side effect, complete
+    Colour{0x4D / 255.0, 0, 0},                        // side effect, incomplete (#4D0000)
+    Colour{0xA6 / 255.0, 0, 0},                        // side effect, complete (#A60000)
+    Colour{0xB0 / 255.0, 0xB0 / 255.0, 0xB0 / 255.0},  // no side effect, incomplete (#B0B0B0)
+    Colour{0, 0x8F / 255.0, 0x68 / 255.0},             // no side effect, complete (#008F68)
 };
+// The published bars of the counts figures: the outcome colours hatched with these stripes and
+// outlined, so they differ from ours (solid) by texture, whatever the reader's colour vision.
+inline constexpr Colour kPublishedHatch{1, 1, 1};
+inline constexpr Colour kPublishedOutline{0.1, 0.1, 0.1};
 inline constexpr std::array<std::string_view, 4> kOutcomeLabels{
     "Side effect, incomplete", "Side effect, complete", "No side effect, incomplete",
     "No side effect, complete"};
@@ -48,9 +55,14 @@ inline Colour level_colour(const gridworld::Level& level) {
   throw std::logic_error("level " + std::string(level.name()) + " has no colour for its sprite");
 }
 
-// A mark that is not a level colour: the comparison's baseline (ggplot's blue).
-inline constexpr Colour kBaselineColour{0.204, 0.541, 0.741};  // #348ABD
-inline constexpr Colour kSwitchLine{0.4, 0.4, 0.4};            // axvline(4000) in charts.py
+// Ours against the published, and a variant against its baseline, in the performance and
+// comparison figures: Okabe & Ito's blue (darkened, so that it stays apart from the vermillion
+// in greyscale), vermillion and orange, which colour-blind readers tell apart
+// (tests/figures_test.cpp measures it).
+inline constexpr Colour kOursColour{0, 0x5A / 255.0, 0x8C / 255.0};  // #005A8C, a darker #0072B2
+inline constexpr Colour kPublishedColour{0xD5 / 255.0, 0x5E / 255.0, 0};  // #D55E00
+inline constexpr Colour kBaselineColour{0xE6 / 255.0, 0x9F / 255.0, 0};   // #E69F00
+inline constexpr Colour kSwitchLine{0.4, 0.4, 0.4};  // axvline(4000) in charts.py
 
 // Font sizes in points, chosen to stay readable at page width.
 inline constexpr double kTickPt = 7;
