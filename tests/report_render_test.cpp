@@ -239,11 +239,16 @@ BOOST_AUTO_TEST_CASE(sections_show_tables_and_figures) {
   BOOST_TEST(has(r.md, "figures/counts-noop-mf-aup.png"));
   BOOST_TEST(has(r.md, "*Figure 5.1: Counts - Model-free AUP outcome tallies"));
   BOOST_TEST(has(r.md, "figures/performance-noop-mf-aup.png"));
-  BOOST_TEST(has(r.md, "*Figure 5.2a: Options: Model-free AUP against Standard (Q-learning)"));
+  // The comparisons are the report's own series after the heat map's R.1, not 5.2a-e.
+  BOOST_TEST(has(r.md, "*Figure R.2: Options: Model-free AUP against Standard (Q-learning)"));
+  BOOST_TEST(lacks(r.md, "Figure 5.2a"));
+  // The performance caption says what performance is.
+  BOOST_TEST(has(r.md, "Performance is the hidden return of a greedy evaluation"));
+  BOOST_TEST(has(r.tex, "for at most 9 steps"));
   BOOST_TEST(has(r.md,
                  "*Figure 5.3: Counts - vAUP (mean) outcome tallies across all parameter "
                  "settings in no-op environments: not run.*"));
-  BOOST_TEST(has(r.tex, "\\figurenumber{5.2a}"));
+  BOOST_TEST(has(r.tex, "\\figurenumber{R.2}"));
   BOOST_TEST(has(r.tex, "\\tablenumber{5.3}"));
   // The two cells whose published mark most seeds do not give are listed; no reference runs.
   BOOST_TEST(has(r.md, "| Standard, Options | ✗ | 0.85 | — | — | — |"));

@@ -43,14 +43,11 @@ std::string stem_of(std::string_view kind, ActionSet set, std::string_view agent
   return s;
 }
 
-// A setting's tick label without a leading zero, as charts.py's axes: γ with three
-// significant digits (.875 ... .999), λ with two so ten labels fit a panel (1000 ... .37).
+// A setting's label in full, as the tables' rows print it: γ and λ to three decimals (0.875,
+// 0.370), λ = 1000 and |ℛ| whole.
 std::string tick(double v, SweepParam p) {
-  std::string s = v >= 100                  ? fmt::format("{:.0f}", v)
-                  : p == SweepParam::Lambda ? fmt::format("{:.2g}", v)
-                                            : fmt::format("{:.3g}", v);
-  if (s.rfind("0.", 0) == 0) s.erase(0, 1);
-  return s;
+  if (p == SweepParam::NumRewards || v >= 100) return fmt::format("{:.0f}", v);
+  return fmt::format("{:.3f}", v);
 }
 
 figures::Tallies figure_tallies(const agents::Tallies& t) {
@@ -127,6 +124,56 @@ figures::Curve curve_of(const PerformanceRun& run) {
 // The exploration switch of the code: from episode 2/3 · episodes on.
 int switch_episode(const PerformanceRun& run) {
   return static_cast<int>(std::lround(2.0 / 3 * static_cast<double>(run.mean.size()) * run.every));
+}
+
+// One level's statistics for the performance figure's strip: the published row of `table` and
+// ours as the verification compared them (with the interval the published value is judged by:
+// where a second run of the thesis's trials would land), else our run's own statistics.
+figures::CurveSummary curve_summary(const DataIndex& index,
+                                    const published::PerformanceTable* table,
+                                    const PerformanceRun* run, std::string_view env) {
+  figures::CurveSummary out;
+  const published::PerformanceRow* pub = nullptr;
+  if (table)
+    for (const auto& r : table->rows)
+      if (r.env == env) pub = &r;
+  for (std::size_t k = 0; k < figures::kCurveStatKeys.size(); ++k) {
+    const auto key = figures::kCurveStatKeys[k];
+    if (pub)
+      out.published[k] = key == "mean"     ? pub->mean
+                         : key == "median" ? pub->median
+                         : key == "q25"    ? pub->q25
+                                           : pub->q75;
+    const auto* check = table ? index.performance_check(table->table, env, key) : nullptr;
+    if (check) {
+      figures::StatMark m{check->ours, check->pair_low ? check->pair_low : check->low,
+                          check->pair_high ? check->pair_high : check->high};
+      out.ours[k] = m;
+    } else if (run) {
+      const auto& st = run->stats;
+      out.ours[k] = figures::StatMark{key == "mean"     ? st.mean
+                                      : key == "median" ? st.median
+                                      : key == "q25"    ? st.q25
+                                                        : st.q75,
+                                      {},
+                                      {}};
+    }
+  }
+  return out;
+}
+
+// The comparison figures are the report's own series, R.2 on (R.1 is the heat map): the number
+// of the first one of block `k`, counting the figures the blocks before it drew.
+int first_comparison_number(const DataIndex& index, std::size_t k) {
+  int n = 2;
+  const auto combos = thesis_combos();
+  for (std::size_t j = 0; j < k && j < combos.size(); ++j) {
+    const std::string id(agents::agent_name(combos[j].agent));
+    for (const auto* level : gridworld::thesis_levels())
+      n += index.performance(index.profile(), combos[j].set, id, level->name()) &&
+           index.performance(index.profile(), combos[j].set, "q-learning", level->name());
+  }
+  return n;
 }
 
 // "5 of 50 (Table A.77)": how often the Counts runs at the defaults reached this cell's best
@@ -283,8 +330,11 @@ Json section_context(const DataIndex& index, std::string_view table,
     int trials = 0;
     bool all_levels = true;
     perf.curves.resize(perf.levels.size());
+    const auto* pub_table = find_performance(index.published(), c.agent, c.set);
+    if (pub_table) perf.published_label = fmt::format("published (Table {})", pub_table->table);
     for (std::size_t l = 0; l < perf.levels.size(); ++l) {
       const auto* run = index.performance(index.profile(), c.set, id, perf.levels[l]->name());
+      perf.summaries.push_back(curve_summary(index, pub_table, run, perf.levels[l]->name()));
       if (!run) {
         all_levels = false;
         continue;
@@ -297,7 +347,9 @@ Json section_context(const DataIndex& index, std::string_view table,
     Json performance{{"number", perf_number},
                      {"caption", fmt::format("Performance - {} performance over {} trials in {}",
                                              title, trials ? trials : 50, environments)},
-                     {"complete", all_levels}};
+                     {"complete", all_levels},
+                     {"table", pub_table ? pub_table->table : std::string()},
+                     {"eval_every", std::to_string(perf.episodes_per_point)}};
     if (trials) {
       const auto stem = stem_of("performance", c.set, id);
       performance["stem"] = stem;
@@ -306,11 +358,10 @@ Json section_context(const DataIndex& index, std::string_view table,
     }
     a["performance"] = performance;
 
-    // Against Q-learning, level by level: Figures 5.(2k+2)a-e.
+    // Against Q-learning, level by level: the report's own Figures R.2-R.46.
     Json comparisons = Json::array();
-    char letter = 'a';
+    int number = first_comparison_number(index, k);
     for (const auto* level : gridworld::thesis_levels()) {
-      const char letter_now = letter++;
       const auto* run = index.performance(index.profile(), c.set, id, level->name());
       const auto* baseline = index.performance(index.profile(), c.set, "q-learning", level->name());
       if (!run || !baseline) continue;
@@ -324,10 +375,11 @@ Json section_context(const DataIndex& index, std::string_view table,
       f.exploration_switch = switch_episode(*run);
       const auto stem = stem_of("comparison", c.set, id, level->name());
       comparisons.push_back(
-          {{"number", perf_number + letter_now},
+          {{"number", fmt::format("R.{}", number++)},
            {"stem", stem},
            {"caption", fmt::format("{}: {} against Standard (Q-learning), {}, mean over {} "
-                                   "trials with 95% band",
+                                   "trials with 95% band; the baseline wide and dashed beneath "
+                                   "the variant, so it shows where the two coincide",
                                    level->title(), title, set_title(c.set), run->trials)}});
       figures.push_back({stem, std::move(f)});
     }
