@@ -277,6 +277,15 @@ Json section_context(const DataIndex& index, std::string_view table,
       counts["published"] = f->sweeps[0].published.has_value();
       figures.push_back({stem, std::move(*f)});
     }
+    // The appendix tables each figure draws, named in its caption (a link in the PDF).
+    std::vector<std::string> tally_tables;
+    for (const auto& t : index.published().tallies)
+      if (t.agent == c.agent && t.action_set == c.set) tally_tables.push_back(t.table);
+    if (!tally_tables.empty())
+      counts["tables"] =
+          tally_tables.size() == 1
+              ? "Table " + tally_tables.front()
+              : fmt::format("Tables {}–{}", tally_tables.front(), tally_tables.back());
     a["counts"] = counts;
 
     figures::PerformanceFigure perf;
@@ -304,6 +313,8 @@ Json section_context(const DataIndex& index, std::string_view table,
       performance["switch"] = std::to_string(perf.exploration_switch);
       figures.push_back({stem, std::move(perf)});
     }
+    for (const auto& t : index.published().performance)
+      if (t.agent == c.agent && t.action_set == c.set) performance["tables"] = "Table " + t.table;
     a["performance"] = performance;
 
     // Against Q-learning, level by level: Figures 5.(2k+2)a-e.

@@ -115,7 +115,7 @@ std::string render_document(const std::filesystem::path& templates, DocumentForm
           fmt::format("{}: {}", (templates / (name + suffix)).string(), check.error_message()));
   }
   if (format == DocumentFormat::Latex)
-    tmpl.set_custom_escape([](const std::string& s) { return latex_escape(s); });
+    tmpl.set_custom_escape([](const std::string& s) { return latex_escape_linked(s); });
   else
     tmpl.set_custom_escape([](const std::string& s) { return markdown_escape(s); });
   PartialContext ctx(&data, partial_data);
