@@ -10,6 +10,7 @@ add_library(vaup_report STATIC
   report_model.cpp
   figure_job.cpp
   template_renderer.cpp
+  markdown_toc.cpp
   latex_build.cpp
   report_writer.cpp
   report_streams.cpp

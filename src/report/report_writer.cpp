@@ -7,6 +7,7 @@
 
 #include "published/published_tables.hpp"
 #include "report/latex_build.hpp"
+#include "report/markdown_toc.hpp"
 #include "report/report_dataset.hpp"
 #include "report/report_model.hpp"
 #include "report/template_renderer.hpp"
@@ -38,7 +39,8 @@ ReportFiles write_report(const ReportOptions& options) {
 
   // Templates first: a broken one fails before anything is drawn or written.
   const std::string markdown =
-      options.markdown ? render_document(options.templates, DocumentFormat::Markdown, model.context)
+      options.markdown ? insert_markdown_toc(render_document(
+                             options.templates, DocumentFormat::Markdown, model.context))
                        : std::string();
   const std::string tex =
       latex ? render_document(options.templates, DocumentFormat::Latex, model.context)
