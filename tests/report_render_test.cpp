@@ -17,6 +17,7 @@
 #include "dataset_samples.hpp"
 #include "gridworld/registry.hpp"
 #include "report/latex_build.hpp"
+#include "report/markdown_toc.hpp"
 #include "report/report_dataset.hpp"
 #include "report/report_model.hpp"
 #include "report/report_writer.hpp"
@@ -119,6 +120,39 @@ BOOST_AUTO_TEST_CASE(latex_escape_covers_the_special_characters) {
   BOOST_TEST(latex_escape("Müller") == "Müller");  // Latin-1 letters pass (utf8 inputenc)
   BOOST_TEST(latex_escape("😀") == "?");            // nothing pdflatex would choke on
   BOOST_TEST(markdown_escape("a|b `c`") == "a\\|b `c`");
+}
+
+BOOST_AUTO_TEST_CASE(named_tables_figures_and_sections_become_links) {
+  BOOST_TEST(latex_escape_linked("21 of 50 (Table A.32)") ==
+             "21 of 50 (\\xref{tab:A.32}{Table A.32})");
+  BOOST_TEST(latex_escape_linked("Tables A.1–A.15 (γ)") ==
+             "\\xref{tab:A.1}{Tables A.1}--\\xref{tab:A.15}{A.15} ($\\gamma$)");
+  BOOST_TEST(latex_escape_linked("Figures 5.1 and 5.3; Section 5.2, section 4.1: x_y") ==
+             "\\xref{fig:5.1}{Figures 5.1} and \\xref{fig:5.3}{5.3}; \\xref{sec:5.2}{Section 5.2}, "
+             "\\xref{sec:4.1}{section 4.1}: x\\_y");
+  BOOST_TEST(latex_escape_linked("subsection 5.1, Tablespoon 3") == "subsection 5.1, Tablespoon 3");
+}
+
+BOOST_AUTO_TEST_CASE(formulas_are_mathematics_in_latex_and_unicode_in_markdown) {
+  const std::string f = "penalty ⟦λ/|ℛ| · Σ_i |Q_i(s,a) − b_i|⟧, rest_1";
+  BOOST_TEST(latex_escape(f) ==
+             "penalty $\\lambda /|\\mathcal{R} | \\cdot  \\sum_i |Q_i(s,a) -  b_i|$, rest\\_1");
+  BOOST_TEST(markdown_escape(f) == "penalty λ/\\|ℛ\\| · Σᵢ \\|Qᵢ(s,a) − bᵢ\\|, rest_1");
+  BOOST_TEST(latex_escape("⟦mean_i⟧") == "$\\mathrm{mean}_i$");
+}
+
+BOOST_AUTO_TEST_CASE(markdown_contents_link_github_anchors) {
+  BOOST_TEST(github_anchor("5.1. Reproducibility of AUP") == "51-reproducibility-of-aup");
+  BOOST_TEST(github_anchor("A.1. Counts - Outcome tallies") == "a1-counts---outcome-tallies");
+  BOOST_TEST(github_anchor("Which code produced the thesis?") == "which-code-produced-the-thesis");
+  BOOST_TEST(github_anchor("The thesis's claims") == "the-thesiss-claims");
+  BOOST_TEST(github_anchor("`vaup` Über γ ✓") == "vaup-über-γ-");
+  const std::string doc =
+      "# T\n\n<!-- contents -->\n## A b\n```\n## not\n```\n### x\n#### deep\n## A b\n";
+  BOOST_TEST(insert_markdown_toc(doc) ==
+             "# T\n\n## Contents\n\n- [A b](#a-b)\n  - [x](#x)\n- [A b](#a-b-1)\n\n## A b\n```\n"
+             "## not\n```\n### x\n#### deep\n## A b\n");
+  BOOST_TEST(insert_markdown_toc("# T\n") == "# T\n");
 }
 
 BOOST_AUTO_TEST_CASE(provenance_shows_the_run) {
@@ -300,18 +334,15 @@ BOOST_AUTO_TEST_CASE(appendix_tables_beside_the_published) {
   BOOST_TEST(has(r.md,
                  "*Table A.1: Outcome tallies for Model-free AUP in Options (no-op action) "
                  "testing different γ.*"));
-  BOOST_TEST(has(r.md,
-                 "| 0.875 | 17 | 3 | 29 | 1 | 0 | 0 | 50 | 0 | +0.34 | [+0.21, +0.48] | "
-                 "**diff.** | 0.14 |"));
-  BOOST_TEST(has(r.md,
-                 "| 0.938 | 40 | 0 | 10 | 0 | 0 | 0 | 50 | 0 | 0.00 | [-0.12, +0.12] | "
-                 "eq. | 0.20 |"));
+  BOOST_TEST(
+      has(r.md, "| 0.875 | 17/3/29/1 | 0/0/50/0 | +0.34 | [+0.21, +0.48] | **diff.** | 0.14 |"));
+  BOOST_TEST(has(r.md, "| 0.938 | 40/0/10/0 | 0/0/50/0 | 0.00 | [-0.12, +0.12] | eq. | 0.20 |"));
   BOOST_TEST(has(r.tex,
                  "0.875 & 17 & 3 & 29 & 1 & 0 & 0 & 50 & 0 & +0.34 & [+0.21, +0.48] & "
                  "\\textcolor{missred}{diff.} & 0.14\\\\"));
   BOOST_TEST(has(r.md, "*Table A.135: "));
-  BOOST_TEST(has(r.md, "| 0.370 | 30 | 20 | 0 | 0 |"));  // λ printed ascending
-  BOOST_TEST(has(r.md, "| 1000.000 | 30 | 20 | 0 | 0 |"));
+  BOOST_TEST(has(r.md, "| 0.370 | 30/20/0/0 |"));  // λ printed ascending
+  BOOST_TEST(has(r.md, "| 1000.000 | 30/20/0/0 |"));
   BOOST_TEST(has(r.md,
                  "*Table A.136: Average Model-free AUP performance in no-op action "
                  "environments over 50 trials.*"));

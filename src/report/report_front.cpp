@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <fstream>
+#include <initializer_list>
 #include <iterator>
+#include <map>
 #include <set>
 
 #include "agents/profile.hpp"
@@ -51,8 +53,8 @@ std::string join(const std::vector<std::string>& parts, std::string_view sep = "
 // What each profile does, in words, from its rules (agents/profile.cpp).
 std::string scaling_text(agents::PenaltyScaling s) {
   return s == agents::PenaltyScaling::MeanOfRatios
-             ? "λ · mean_i(|Q_i(s,a) − b_i| / b_i), b_i = 0 → 1"
-             : "λ/|ℛ| · Σ_i |Q_i(s,a) − b_i|";
+             ? "⟦λ · mean_i(|Q_i(s,a) − b_i| / b_i)⟧, ⟦b_i = 0 → 1⟧"
+             : "⟦λ/|ℛ| · Σ_i |Q_i(s,a) − b_i|⟧";
 }
 std::string lambda_text(double lambda) {
   return std::abs(lambda - kCodeLambda) < 1e-12 ? "1/1.501 ≈ 0.666" : fmt::format("{}", lambda);
@@ -71,8 +73,8 @@ std::string adv_epsilon_text(agents::AdvEpsilon e) {
              : "ε = the exploration rate 1 − p (0.8, then 0.1)";
 }
 std::string rand_text(agents::RandDraw r) {
-  return r == agents::RandDraw::Shared2022 ? "one a' ≠ a shared by all i"
-                                           : "an independent a'_i ≠ a per function";
+  return r == agents::RandDraw::Shared2022 ? "one ⟦a' ≠ a⟧ shared by all ⟦i⟧"
+                                           : "an independent ⟦a'_i ≠ a⟧ per function";
 }
 
 // Best outcomes over trials at the defaults, summed over the agents, levels and action sets
@@ -205,6 +207,40 @@ Json provenance_context(const DataIndex& index) {
   };
 }
 
+namespace {
+
+// verification.json's method keys as a reader's headings ("performance_statistics" is
+// "Performance statistics"), and its ASCII spellings as the symbols they stand for.
+std::string method_title(const std::string& key) {
+  static const std::map<std::string, std::string, std::less<>> kTitles{
+      {"tallies", "Tallies"},
+      {"multiplicity", "Multiplicity"},
+      {"effect", "Effect"},
+      {"equivalence", "Equivalence"},
+      {"power", "Power"},
+      {"global", "Global test"},
+      {"matching", "Matching"},
+      {"performance_statistics", "Performance statistics read as"},
+      {"performance", "Performance"},
+      {"ablation", "Ablation"}};
+  if (const auto it = kTitles.find(key); it != kTitles.end()) return it->second;
+  std::string title = key;
+  for (auto& c : title)
+    if (c == '_') c = ' ';
+  if (!title.empty() && title[0] >= 'a' && title[0] <= 'z') title[0] = char(title[0] - 'a' + 'A');
+  return title;
+}
+std::string readable_method(std::string text) {
+  for (const auto& [ascii, symbol] : std::initializer_list<std::pair<std::string, std::string>>{
+           {"+-", "±"}, {">=", "≥"}, {"<=", "≤"}, {"alpha ", "α = "}, {" sum log", " Σ log"}}) {
+    for (auto at = text.find(ascii); at != std::string::npos; at = text.find(ascii, at))
+      text.replace(at, ascii.size(), symbol), at += symbol.size();
+  }
+  return text;
+}
+
+}  // namespace
+
 Json reproduce_context(const DataIndex& index, std::vector<FigureJob>& figures) {
   Json out{{"verified", index.data().verification.has_value()}};
   if (!index.data().verification) return out;
@@ -213,7 +249,8 @@ Json reproduce_context(const DataIndex& index, std::vector<FigureJob>& figures) 
   out["threshold"] = fmt::format("{}", v.threshold);
   out["q"] = fmt::format("{}", v.q);
   Json method = Json::array();
-  for (const auto& [key, value] : v.method) method.push_back({{"key", key}, {"value", value}});
+  for (const auto& [key, value] : v.method)
+    method.push_back({{"key", method_title(key)}, {"value", readable_method(value)}});
   out["method"] = method;
   out["overall"] = {{"rows", grouped(v.overall.rows)},
                     {"agreeing", grouped(v.overall.agreeing)},
@@ -318,8 +355,8 @@ Json text_vs_code_context(const DataIndex& index) {
       adv_epsilon_text(code.adv_epsilon), adv_epsilon_text(paper.adv_epsilon),
       adv_epsilon_text(text.adv_epsilon),
       effect_text(index, base, "as-written", {"vaup-adv"}, together));
-  add("vAUP (rand) action", "formula 3.6: one a' ≠ a", rand_text(code.rand), rand_text(paper.rand),
-      rand_text(text.rand),
+  add("vAUP (rand) action", "formula 3.6: one ⟦a' ≠ a⟧", rand_text(code.rand),
+      rand_text(paper.rand), rand_text(text.rand),
       effect_text(index, base, "paper-2023", {"vaup-rand"}, ", only rand's draw differs"));
   add("Evaluation", "not stated", "a greedy episode every 10th episode, cut at 9 steps", "the same",
       "the same (the code's protocol)", "none: the same in every profile");
