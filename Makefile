@@ -6,9 +6,10 @@ BUILD_PACKAGES := g++ cmake ninja-build pkg-config libfmt-dev nlohmann-json3-dev
   libboost-test-dev libboost-math-dev libcairo2-dev libpango1.0-dev libkainjow-mustache-dev libcli11-dev libtbb-dev \
   nettle-dev \
   fonts-dejavu-core
-# Only `make report` needs TeX (report.pdf); `make test` stays light.
+# TeX for report.pdf; poppler-utils and python3 for the test that reads the rendered report
+# (tests/report_check.py, in `make test`).
 REPORT_PACKAGES := latexmk texlive-latex-base texlive-latex-recommended texlive-fonts-recommended \
-  texlive-latex-extra
+  texlive-latex-extra poppler-utils python3
 # The Slurm test (ctest label slurm) brings up a one-node cluster from these (tools/slurm-cluster).
 SLURM_PACKAGES := slurmctld slurmd slurm-client munge
 
@@ -18,7 +19,7 @@ FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 300
 FUZZ_PACKAGES := clang libclang-rt-14-dev
 
-.PHONY: all deps slurm-deps build test report verify bench clean format fuzz
+.PHONY: all deps slurm-deps report-deps build test report verify bench clean format fuzz
 
 all: build
 
@@ -28,17 +29,19 @@ deps:
 slurm-deps:
 	@tools/install-packages $(SLURM_PACKAGES)
 
+report-deps:
+	@tools/install-packages $(REPORT_PACKAGES)
+
 $(BUILD)/build.ninja: CMakeLists.txt | deps
 	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
 
 build: deps $(BUILD)/build.ninja
 	cmake --build $(BUILD) -j $(JOBS)
 
-test: build slurm-deps
+test: build slurm-deps report-deps
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-report: build
-	@tools/install-packages $(REPORT_PACKAGES)
+report: build report-deps
 	$(BUILD)/src/vaup run --config experiments/thesis.json --config experiments/verify.json
 	@# Each text-versus-code difference on its own: 410 units at the defaults, about 6 CPU-min.
 	$(BUILD)/src/vaup run --config experiments/text_vs_code.json --no-dataset

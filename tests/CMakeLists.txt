@@ -67,5 +67,15 @@ else()
   message(STATUS "reference_harness: no /usr/bin/python3, so no test of the reference harnesses")
 endif()
 
+# The rendered report as a reader meets it (tests/report_check.py): the committed dataset
+# rendered twice into a temporary directory, then page box, LaTeX log, figure references,
+# Markdown anchors and tables, byte-identical renders. Needs TeX Live, poppler-utils and python3,
+# which `make test` installs (the Makefile's REPORT_PACKAGES); it fails, naming what is missing,
+# where they are not.
+add_test(NAME report_check
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_check.py $<TARGET_FILE:vaup>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(report_check PROPERTIES LABELS report TIMEOUT 600)
+
 # The fuzz targets' regressions and seeds, replayed once in this build (tests/fuzz).
 add_subdirectory(fuzz)

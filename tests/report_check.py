@@ -1,0 +1,232 @@
+#!/usr/bin/python3
+"""The rendered report as a reader meets it: renders the committed dataset (report/data) twice
+with the built binary into a temporary directory and fails on
+  - text or ink outside the page box (pdftotext -bbox words, pdftoppm images: a blank margin
+    strip round every page),
+  - overfull boxes, undefined references or a float too large in the LaTeX log,
+  - a figure file referenced but missing, or a figure file never referenced (report.tex names the
+    PDFs, report.md the PNGs),
+  - Markdown a reader on GitHub would see broken: a table of contents link that matches no
+    heading's anchor, a table without a blank line before and after it (GitHub would run the
+    caption into it), a table column that is empty in every row,
+  - two renders that differ in any byte of report.md, report.tex, report.pdf or a figure.
+It measures nothing by eye: every rule is general, so figures added later are checked the same.
+
+Usage: report_check.py VAUP_BINARY SOURCE_DIR [KEEP_DIR]
+"""
+
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import unicodedata
+
+# No ink within this distance of the paper's edge (the text block has 2.5 cm margins; the page
+# number sits 1.4 cm above the bottom edge).
+MARGIN_CM = 0.6
+DPI = 30
+
+failures = []
+
+
+def fail(message):
+    failures.append(message)
+
+
+def render(vaup, source, out):
+    command = [vaup, "report", "--data", os.path.join(source, "report", "data"),
+               "--published", os.path.join(source, "experiments", "published"),
+               "--templates", os.path.join(source, "templates"), "--out", out]
+    result = subprocess.run(command, cwd=source, capture_output=True, text=True)
+    if result.returncode != 0:
+        sys.exit(f"report_check: {' '.join(command)} failed ({result.returncode}):\n"
+                 f"{result.stdout}{result.stderr}")
+
+
+def check_log(out):
+    log_path = os.path.join(out, ".tex-build", "report.log")
+    with open(log_path, encoding="latin-1") as f:
+        log = f.read()
+    for pattern, what in [(r"^Overfull \\[hv]box.*$", "overfull box"),
+                          (r"^LaTeX Warning: Reference .* undefined.*$", "undefined reference"),
+                          (r"^LaTeX Warning: Float too large.*$", "float too large"),
+                          (r"^! .*$", "TeX error")]:
+        hits = re.findall(pattern, log, flags=re.M)
+        for h in hits[:5]:
+            fail(f"{log_path}: {what}: {h.strip()}")
+        if len(hits) > 5:
+            fail(f"{log_path}: {len(hits) - 5} more of: {what}")
+
+
+def check_figures(out):
+    with open(os.path.join(out, "report.tex"), encoding="utf-8") as f:
+        tex = f.read()
+    with open(os.path.join(out, "report.md"), encoding="utf-8") as f:
+        md = f.read()
+    referenced = set(re.findall(r"\\includegraphics(?:\[[^\]]*\])?\{(figures/[^}]+)\}", tex))
+    referenced |= set(re.findall(r"!\[[^\]]*\]\((figures/[^)\s]+)\)", md))
+    for name in sorted(referenced):
+        if not os.path.isfile(os.path.join(out, name)):
+            fail(f"{name}: referenced by the report but missing")
+    for name in sorted(os.listdir(os.path.join(out, "figures"))):
+        if f"figures/{name}" not in referenced:
+            fail(f"figures/{name}: drawn but referenced by neither report.tex nor report.md")
+    if not referenced:
+        fail("the report references no figure at all")
+
+
+def check_page_box(out):
+    pdf = os.path.join(out, "report.pdf")
+    bbox = subprocess.run(["pdftotext", "-bbox", pdf, "-"], capture_output=True, text=True,
+                          check=True).stdout
+    margin = MARGIN_CM / 2.54 * 72
+    outside = 0
+    for number, page in enumerate(re.split(r"<page ", bbox)[1:], start=1):
+        size = re.match(r'width="([\d.]+)" height="([\d.]+)"', page)
+        width, height = float(size.group(1)), float(size.group(2))
+        for x0, y0, x1, y1, word in re.findall(
+                r'<word xMin="([\d.-]+)" yMin="([\d.-]+)" xMax="([\d.-]+)" yMax="([\d.-]+)">'
+                r'([^<]*)</word>', page):
+            if (float(x0) < margin or float(y0) < margin or float(x1) > width - margin
+                    or float(y1) > height - margin):
+                outside += 1
+                if outside <= 5:
+                    fail(f"report.pdf page {number}: text '{word}' at ({x0}, {y0})-({x1}, {y1}) "
+                         f"is within {MARGIN_CM} cm of the page edge ({width} x {height} pt)")
+    if outside > 5:
+        fail(f"report.pdf: {outside - 5} more words near or outside the page edge")
+
+    # The images: what pdftotext does not see (a figure or a rule running off the page).
+    images = os.path.join(out, "pages")
+    os.makedirs(images)
+    subprocess.run(["pdftoppm", "-gray", "-r", str(DPI), pdf, os.path.join(images, "p")],
+                   check=True)
+    strip = max(1, int(MARGIN_CM / 2.54 * DPI))
+    for name in sorted(os.listdir(images)):
+        with open(os.path.join(images, name), "rb") as f:
+            data = f.read()
+        header = re.match(rb"P5\s+(\d+)\s+(\d+)\s+(\d+)\s", data)
+        w, h = int(header.group(1)), int(header.group(2))
+        pixels = data[header.end():]
+        inked = []
+        for y in range(h):
+            row = pixels[y * w:(y + 1) * w]
+            if y < strip or y >= h - strip:
+                if min(row) < 128:
+                    inked.append(y)
+            elif min(row[:strip]) < 128 or min(row[w - strip:]) < 128:
+                inked.append(y)
+        if inked:
+            fail(f"report.pdf {name}: ink within {MARGIN_CM} cm of the page edge "
+                 f"(rows {inked[0]}-{inked[-1]} of {h} at {DPI} dpi)")
+
+
+def github_anchor(text):
+    """GitHub's heading anchor: markup dropped, lower case, anything but letters, marks, digits,
+    connector punctuation, spaces and hyphens removed, spaces made hyphens."""
+    text = re.sub(r"[`*]", "", text).lower()
+    kept = "".join(c for c in text
+                   if c in " -" or unicodedata.category(c)[0] in "LMN" or
+                   unicodedata.category(c) == "Pc")
+    return kept.replace(" ", "-")
+
+
+def check_markdown(out):
+    with open(os.path.join(out, "report.md"), encoding="utf-8") as f:
+        lines = f.read().split("\n")
+    anchors = set()
+    seen = {}
+    fenced = False
+    for line in lines:
+        if line.startswith("```"):
+            fenced = not fenced
+        m = re.match(r"(#{1,6}) (.*)$", line)
+        if m and not fenced:
+            anchor = github_anchor(m.group(2))
+            n = seen.get(anchor, 0)
+            seen[anchor] = n + 1
+            anchors.add(anchor if n == 0 else f"{anchor}-{n}")
+    links = re.findall(r"\]\(#([^)]+)\)", "\n".join(lines))
+    if "contents" not in anchors or not links:
+        fail("report.md: no table of contents")
+    for link in links:
+        if link not in anchors:
+            fail(f"report.md: link #{link} matches no heading's anchor")
+
+    # Tables: a blank line before and after, and no column empty in every row.
+    fenced = False
+    i = 0
+    while i < len(lines):
+        if lines[i].startswith("```"):
+            fenced = not fenced
+        if fenced or not lines[i].startswith("|"):
+            i += 1
+            continue
+        start = i
+        while i < len(lines) and lines[i].startswith("|"):
+            i += 1
+        if start > 0 and lines[start - 1].strip():
+            fail(f"report.md line {start + 1}: a table without a blank line before it")
+        if i < len(lines) and lines[i].strip():
+            fail(f"report.md line {i + 1}: text right after a table (GitHub runs it into the "
+                 f"table): {lines[i][:60]}")
+        rows = [re.split(r"(?<!\\)\|", row.strip())[1:-1] for row in lines[start:i]]
+        if len(rows) < 3:
+            continue
+        header, body = rows[0], rows[2:]
+        for c in range(len(header)):
+            if all(c >= len(r) or not r[c].strip() for r in body):
+                fail(f"report.md line {start + 1}: column {c + 1} "
+                     f"('{header[c].strip()}') is empty in every row")
+
+
+def compare(a, b):
+    names = ["report.md", "report.tex", "report.pdf"]
+    names += [os.path.join("figures", n) for n in sorted(os.listdir(os.path.join(a, "figures")))]
+    if sorted(os.listdir(os.path.join(a, "figures"))) != sorted(
+            os.listdir(os.path.join(b, "figures"))):
+        fail("two renders drew different sets of figure files")
+    for name in names:
+        with open(os.path.join(a, name), "rb") as f:
+            first = f.read()
+        with open(os.path.join(b, name), "rb") as f:
+            second = f.read()
+        if first != second:
+            fail(f"{name}: two renders of the same dataset differ")
+
+
+def main():
+    if len(sys.argv) not in (3, 4):
+        sys.exit(__doc__)
+    vaup, source = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+    for tool in ["pdftotext", "pdftoppm", "latexmk", "pdflatex"]:
+        if shutil.which(tool) is None:
+            sys.exit(f"report_check: {tool} is missing (`make test` installs poppler-utils and "
+                     "TeX Live: the Makefile's REPORT_PACKAGES)")
+    keep = sys.argv[3] if len(sys.argv) == 4 else None
+    tmp = keep or tempfile.mkdtemp(prefix="vaup-report-check-")
+    try:
+        first, second = os.path.join(tmp, "a"), os.path.join(tmp, "b")
+        render(vaup, source, first)
+        render(vaup, source, second)
+        compare(first, second)
+        check_log(first)
+        check_figures(first)
+        check_page_box(first)
+        check_markdown(first)
+    finally:
+        if not keep:
+            shutil.rmtree(tmp, ignore_errors=True)
+    for f in failures:
+        print(f"report_check: {f}")
+    if failures:
+        print(f"report_check: {len(failures)} problem(s)")
+        return 1
+    print("report_check: the rendered report passes every check")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
