@@ -4,8 +4,12 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <map>
+#include <string>
+#include <string_view>
 #include <tuple>
+#include <utility>
 
 #include "agents/text_code_switch.hpp"
 #include "gridworld/registry.hpp"
@@ -22,6 +26,23 @@ std::string points(double v) {
 
 }  // namespace
 
+namespace {
+
+// The formulas in the switches' descriptions (agents/text_code_switch.hpp), marked so the
+// report sets them as mathematics; |R| there is the thesis's ℛ.
+std::string with_formulas(std::string_view meaning) {
+  std::string out(meaning);
+  for (const auto& [plain, marked] : std::initializer_list<std::pair<std::string, std::string>>{
+           {"|Q_i(s,a) − b_i| / b_i (b_i = 0 → 1)", "⟦|Q_i(s,a) − b_i| / b_i⟧ (⟦b_i = 0 → 1⟧)"},
+           {"λ/|R| · Σ|Q_i(s,a) − b_i|", "⟦λ/|ℛ| · Σ_i |Q_i(s,a) − b_i|⟧"}}) {
+    if (const auto at = out.find(plain); at != std::string::npos)
+      out.replace(at, plain.size(), marked);
+  }
+  return out;
+}
+
+}  // namespace
+
 Json differences_context(const DataIndex& index) {
   const auto& d = index.data().differences;
   if (!d) return Json{{"present", false}};
@@ -29,7 +50,7 @@ Json differences_context(const DataIndex& index) {
   for (const auto& info : agents::kTextCodeSwitches)
     switches.push_back({{"name", std::string(info.name)},
                         {"values", fmt::format("{} / {}", info.values[0], info.values[1])},
-                        {"meaning", std::string(info.meaning)}});
+                        {"meaning", with_formulas(info.meaning)}});
   // Rows in the record's order, grouped by (switch, profile, action set, agent).
   using Key =
       std::tuple<std::string, std::string, std::string, gridworld::ActionSet, agents::AgentId>;
