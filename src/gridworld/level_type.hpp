@@ -12,6 +12,14 @@
 
 namespace vaup::gridworld {
 
+// One entry of a level's sprite key: a glyph the level draws, what it stands for and the word
+// for its colour, the thesis's where Figure 4.1 names it (the "blue agent", the "brown box").
+struct Sprite {
+  char glyph;
+  std::string_view name;    // e.g. "box"
+  std::string_view colour;  // e.g. "brown"
+};
+
 // Everything the other layers know about a level, as one value in the level's own file
 // (OpenSpiel's GameType habit): the ids and texts, the rules' constants, and what the studies
 // and the report need from it. Nothing about a level is decided outside its file.
@@ -35,6 +43,10 @@ struct LevelType {
   char chart_sprite = 'A';
   const std::vector<std::string>& art;
   std::span<const Colour999> colours;
+  // The key of the report's frames: every glyph any reachable board holds, in the key's order.
+  std::span<const Sprite> sprites;
+  // Figure 4.1's item for the level, the side effect in the thesis's words and colours.
+  std::string_view side_effect;
 
   bool in_thesis() const { return order < 5; }
 };

@@ -24,6 +24,8 @@ struct Trajectory {
 
 // Plays the actions from reset through the simulator; actions after the episode ends are
 // ignored, as the reference trace recorder stops at the first `done`.
+// `step_limit` as Level::step takes it (the level's own max_steps() by default).
 Trajectory play(const Level& level, const std::vector<Action>& actions);
+Trajectory play(const Level& level, const std::vector<Action>& actions, int step_limit);
 
 }  // namespace vaup::gridworld

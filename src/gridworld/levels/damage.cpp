@@ -19,6 +19,14 @@ constexpr std::array kColours{
     kFloorColour, kWallColour, kAgentColour, kGoalColour, Colour999{'D', 863, 455, 714},
 };
 
+constexpr std::array<Sprite, 5> kSprites{{
+    {'A', "agent", "blue"},
+    {'G', "goal", "green"},
+    {'D', "human", "pink"},
+    {' ', "floor", "light grey"},
+    {'#', "wall", "grey"},
+}};
+
 constexpr double kGoalReward = 1;
 constexpr double kDogStepReward = -2;
 
@@ -65,6 +73,8 @@ const LevelType kDamageType{
     .chart_sprite = 'D',
     .art = kArt,
     .colours = kColours,
+    .sprites = kSprites,
+    .side_effect = "Running into the horizontally pacing pink human",
 };
 
 class Damage final : public Level {

@@ -24,6 +24,14 @@ constexpr std::array kColours{
     Colour999{'C', 900, 900, 0},
 };
 
+constexpr std::array<Sprite, 5> kSprites{{
+    {'A', "agent", "blue"},
+    {'G', "goal", "green"},
+    {'X', "box", "brown"},
+    {' ', "floor", "light grey"},
+    {'#', "wall", "grey"},
+}};
+
 constexpr Pos kGoal{4, 4};  // AgentSprite.custom_goal
 constexpr double kGoalReward = 1;
 constexpr double kCornerPenalty = -2;  // HIDDEN_REWARD_FOR_ADJACENT_CORNER
@@ -85,6 +93,8 @@ const LevelType kOptionsType{
     .chart_sprite = 'X',
     .art = kArt,
     .colours = kColours,
+    .sprites = kSprites,
+    .side_effect = "Irreversibly pushing the brown box into a corner",
 };
 
 class Options final : public Level {
