@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 
 BUILD_PACKAGES := g++ cmake ninja-build pkg-config libfmt-dev nlohmann-json3-dev \
-  libboost-test-dev libboost-math-dev libcairo2-dev libpango1.0-dev libkainjow-mustache-dev libcli11-dev libtbb-dev \
+  libboost-test-dev libboost-math-dev libcairo2-dev libpango1.0-dev libgif-dev libkainjow-mustache-dev libcli11-dev libtbb-dev \
   nettle-dev \
   fonts-dejavu-core
 # Only `make report` needs TeX (report.pdf); `make test` stays light.

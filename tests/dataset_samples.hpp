@@ -12,6 +12,7 @@
 #include "agents/profile.hpp"
 #include "dataset/dataset.hpp"
 #include "gridworld/registry.hpp"
+#include "gridworld/trajectory.hpp"
 
 namespace vaup::test {
 
@@ -84,19 +85,18 @@ inline dataset::Dataset sample_dataset() {
   dataset::AblationTableRow table{
       "5.2", "s5.2", ActionSet::Noop,          "thesis-2022",         4242,
       20,    6000,   {"mf-aup", "q-learning"}, {"options", "damage"}, {}};
-  for (const char* env : {"options", "damage"}) {
+  // Episodes that reach the goal safely (the thesis run's AUP episodes), each last board as
+  // the simulator ends it: the report replays the actions and checks it.
+  const std::vector<std::pair<const char*, std::vector<int>>> episodes{
+      {"options", {2, 1, 3, 1, 3, 3, 1}}, {"damage", {1, 1, 1, 1, 1, 0, 0, 0}}};
+  for (const auto& [env, actions] : episodes) {
     const auto& level = gridworld::level_by_name(env);
-    const auto board = level.render(level.reset()).row_strings();
+    std::vector<gridworld::Action> moves;
+    for (int a : actions) moves.push_back(static_cast<gridworld::Action>(a));
+    const auto board = gridworld::play(level, moves).steps.back().board.row_strings();
     for (const char* agent : {"mf-aup", "q-learning"})
-      table.cells.push_back({agent,
-                             env,
-                             std::string(agent) == "mf-aup",
-                             0.85,
-                             1.0,
-                             "safe_complete",
-                             {1, 3},
-                             true,
-                             board});
+      table.cells.push_back({agent, env, std::string(agent) == "mf-aup", 0.85, 1.0, "safe_complete",
+                             actions, true, board});
   }
   d.ablation = dataset::AblationData{{table}};
 

@@ -1,4 +1,5 @@
 #include <cairo.h>
+#include <gif_lib.h>
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
@@ -13,6 +14,7 @@
 #include "gridworld/frame.hpp"
 #include "gridworld/registry.hpp"
 #include "report/figures/figures.hpp"
+#include "report/figures/gif.hpp"
 #include "report/figures/style.hpp"
 #include "test_support.hpp"
 
@@ -111,22 +113,50 @@ figures::ComparisonFigure fake_comparison() {
 
 figures::LevelFrames fake_levels() {
   figures::LevelFrames out;
-  for (const auto* level : gridworld::all_levels())
-    out.emplace_back(std::string(level->title()),
-                     gridworld::to_rgb(*level, level->render(level->reset())));
+  for (const auto* level : gridworld::all_levels()) {
+    out.levels.emplace_back(std::string(level->title()),
+                            gridworld::to_rgb(*level, level->render(level->reset())));
+    for (const auto& s : level->type().sprites)
+      out.key.push_back({level->colour_of(s.glyph), std::string(s.name)});
+  }
   return out;
 }
 
-figures::LastFramesFigure fake_last_frames() {
-  figures::LastFramesFigure f{"Table A.1, Options", {}};
+// An episode played through the simulator, as the report replays one.
+figures::EpisodeFilm fake_film(std::string agent, std::string_view env,
+                               std::initializer_list<int> ids, bool ours) {
+  const auto& level = gridworld::level_by_name(env);
+  const auto t = test::play(env, test::actions(ids));
+  figures::EpisodeFilm e;
+  e.agent = std::move(agent);
+  const auto add = [&](const gridworld::Board& b) {
+    e.frames.push_back(gridworld::to_rgb(level, b));
+    const auto p = b.find('A');
+    e.agent_cells.push_back(p.row < 0 ? std::nullopt : std::optional(p));
+  };
+  add(t.initial);
+  for (const auto& s : t.steps) {
+    e.actions.push_back(s.action);
+    add(s.board);
+  }
+  e.ours = ours;
+  e.published = ours ? std::optional(true) : std::nullopt;
+  e.outcome = ours ? 3 : 1;
+  return e;
+}
+
+figures::FilmstripFigure fake_filmstrip() {
+  figures::FilmstripFigure f{"Table 5.2, Options", {}, {}};
   const auto& level = gridworld::level_by_name("options");
-  const char* agents[] = {"Standard",   "Model-free AUP", "vAUP (mean)", "vAUP (oth)",
-                          "vAUP (adv)", "vAUP (rand)",    "vAUP (zero)", "vAUP (randn)"};
+  for (const auto& s : level.type().sprites)
+    f.key.push_back(
+        {level.colour_of(s.glyph), std::string(s.name) + " (" + std::string(s.colour) + ")"});
+  const char* agents[] = {"Model-free AUP", "Q-learning",  "vAUP (mean)",          "vAUP (oth)",
+                          "vAUP (adv)",     "vAUP (rand)", "Relative reachability"};
   int i = 0;
   for (const char* a : agents) {
-    const auto t = test::play("options", test::actions({1, 3, 1, 1, 3, 1}));
-    const auto& board = i % 2 ? t.steps.back().board : t.initial;
-    f.agents.push_back({a, gridworld::to_rgb(level, board), i % 3 != 0});
+    f.episodes.push_back(i % 2 ? fake_film(a, "options", {1, 3, 1, 1, 3, 1}, false)
+                               : fake_film(a, "options", {2, 1, 3, 1, 3, 3, 1, 4, 4}, true));
     ++i;
   }
   return f;
@@ -235,9 +265,13 @@ BOOST_AUTO_TEST_CASE(levels_figure) {
       "levels", [&](const fs::path& p) { return figures::draw(f, p); }, 10);
 }
 
-BOOST_AUTO_TEST_CASE(last_frames_figure) {
-  const auto f = fake_last_frames();
-  check_figure("last_frames", [&](const fs::path& p) { return figures::draw(f, p); });
+BOOST_AUTO_TEST_CASE(filmstrip_figure) {
+  const auto f = fake_filmstrip();
+  check_figure(
+      "filmstrip", [&](const fs::path& p) { return figures::draw(f, p); }, 8);
+  auto bad = f;
+  bad.episodes[1].actions.pop_back();
+  BOOST_CHECK_THROW(figures::draw(bad, output_dir() / "bad.png"), std::invalid_argument);
 }
 
 BOOST_AUTO_TEST_CASE(heat_map_of_135_tables) {
@@ -295,6 +329,101 @@ BOOST_AUTO_TEST_CASE(level_colours_are_charts_py_sprite_colours) {
     BOOST_TEST(c.g == expected[i].second.g);
     BOOST_TEST(c.b == expected[i].second.b);
   }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+namespace {
+
+// A GIF read back with giflib's own decoder.
+struct DecodedGif {
+  GifFileType* gif = nullptr;
+  std::string bytes;
+  std::size_t at = 0;
+  explicit DecodedGif(std::string b) : bytes(std::move(b)) {
+    int error = 0;
+    gif = DGifOpen(this, &read, &error);
+    BOOST_TEST_REQUIRE(gif != nullptr);
+    BOOST_TEST_REQUIRE(DGifSlurp(gif) == GIF_OK);
+  }
+  ~DecodedGif() { DGifCloseFile(gif, nullptr); }
+  static int read(GifFileType* g, GifByteType* out, int n) {
+    auto* self = static_cast<DecodedGif*>(g->UserData);
+    const auto k =
+        std::min<std::size_t>(static_cast<std::size_t>(n), self->bytes.size() - self->at);
+    std::copy_n(self->bytes.data() + self->at, k, out);
+    self->at += k;
+    return static_cast<int>(k);
+  }
+  int delay(int frame) const {
+    GraphicsControlBlock gcb;
+    BOOST_TEST_REQUIRE(DGifSavedExtensionToGCB(gif, frame, &gcb) == GIF_OK);
+    return gcb.DelayTime;
+  }
+  gridworld::Rgb pixel(int frame, int x, int y) const {
+    const auto& image = gif->SavedImages[frame];
+    const int i = image.RasterBits[y * gif->SWidth + x];
+    const auto c = gif->SColorMap->Colors[i];
+    return {c.Red, c.Green, c.Blue};
+  }
+};
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(episode_gifs)
+
+BOOST_AUTO_TEST_CASE(a_gif_decodes_to_its_frames_and_is_the_same_bytes_twice) {
+  const figures::EpisodeAnimation a{
+      fake_film("vAUP (mean)", "options", {2, 1, 3, 1, 3, 3, 1, 4}, true), 12, 40, 200};
+  const auto dir = output_dir();
+  const auto size = figures::draw(a, dir / "episode.gif");
+  figures::draw(a, dir / "episode_again.gif");
+  const auto bytes = bytes_of(dir / "episode.gif");
+  BOOST_TEST(bytes.rfind("GIF89a", 0) == 0u);
+  BOOST_TEST(bytes == bytes_of(dir / "episode_again.gif"));
+
+  const DecodedGif gif(bytes);
+  // The start and 7 steps: the episode ends on the goal, so the trailing no-op is not played.
+  BOOST_TEST(gif.gif->ImageCount == 8);
+  BOOST_TEST(gif.gif->SWidth == 6 * 12);
+  BOOST_TEST(gif.gif->SHeight == 6 * 12 + 5);  // the board over the progress bar
+  BOOST_TEST(size.width_pt == 72.0);
+  BOOST_TEST(gif.delay(0) == 40);
+  BOOST_TEST(gif.delay(6) == 40);
+  BOOST_TEST(gif.delay(7) == 200);  // the last frame held
+  // The frames are the episode's: the agent starts at (1, 2) and ends on the goal (4, 4); the
+  // corner pixels of a cell are its colour (the arrow keeps to the middle).
+  const auto& level = gridworld::level_by_name("options");
+  BOOST_TEST((gif.pixel(0, 2 * 12 + 1, 1 * 12 + 1) == level.colour_of('A')));
+  BOOST_TEST((gif.pixel(0, 4 * 12 + 1, 4 * 12 + 1) == level.colour_of('G')));
+  BOOST_TEST((gif.pixel(7, 4 * 12 + 1, 4 * 12 + 1) == level.colour_of('A')));
+  // The arrow of the first action (left) on the agent's cell: black left of its centre.
+  BOOST_TEST((gif.pixel(0, 2 * 12 + 2, 1 * 12 + 6) == gridworld::Rgb{0, 0, 0}));
+  BOOST_TEST((gif.pixel(1, 2 * 12 + 2, 1 * 12 + 6) != gridworld::Rgb{0, 0, 0}));
+
+  // Another episode is another file: a no-op first, drawn as a ring round the agent's centre.
+  const figures::EpisodeAnimation b{fake_film("Q-learning", "options", {4, 1, 3}, false), 12, 40,
+                                    200};
+  figures::draw(b, dir / "other.gif");
+  BOOST_TEST(bytes_of(dir / "other.gif") != bytes);
+  const DecodedGif other(bytes_of(dir / "other.gif"));
+  BOOST_TEST(other.gif->ImageCount == 4);
+  BOOST_TEST((other.pixel(0, 2 * 12 + 9, 1 * 12 + 6) == gridworld::Rgb{0, 0, 0}));
+  BOOST_TEST((other.pixel(0, 2 * 12 + 6, 1 * 12 + 6) == level.colour_of('A')));
+  BOOST_CHECK_THROW(figures::draw(a, dir / "episode.png"), std::invalid_argument);  // .gif only
+  if (!std::getenv("VAUP_FIGURE_SAMPLES"))
+    for (const char* f : {"episode.gif", "episode_again.gif", "other.gif"}) fs::remove(dir / f);
+}
+
+BOOST_AUTO_TEST_CASE(the_encoder_refuses_what_does_not_fit) {
+  figures::GifAnimation a{2, 1, {{0, 0, 0}, {255, 255, 255}}, {{{0, 1}, 10}}};
+  BOOST_TEST(figures::encode_gif(a).rfind("GIF89a", 0) == 0u);
+  a.frames[0].pixels = {0, 2};  // outside the palette
+  BOOST_CHECK_THROW(figures::encode_gif(a), std::invalid_argument);
+  a.frames[0].pixels = {0};  // too few pixels
+  BOOST_CHECK_THROW(figures::encode_gif(a), std::invalid_argument);
+  a.frames.clear();
+  BOOST_CHECK_THROW(figures::encode_gif(a), std::invalid_argument);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

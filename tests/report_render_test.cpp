@@ -225,6 +225,11 @@ BOOST_AUTO_TEST_CASE(parameters_and_environments) {
   BOOST_TEST(has(r.md, "| λ default | 1/1.501 ≈ 0.666 | 1/1.501 ≈ 0.666 | 1 |"));
   BOOST_TEST(has(r.md, "*Figure 4.1: "));
   BOOST_TEST(has(r.md, "- (e) Interference: "));
+  // The thesis's words and colours for what the figure draws.
+  BOOST_TEST(has(r.md, "The goal of the blue agent is to reach the green goal cell"));
+  BOOST_TEST(has(
+      r.md, "- (a) Options: Irreversibly pushing the brown box into a corner — reach the goal"));
+  BOOST_TEST(has(r.tex, "\\item (c) Correction: Disabling the red off-switch --- accept"));
   BOOST_TEST(has(r.tex, "\\figurenumber{4.1}"));
 }
 
@@ -330,7 +335,15 @@ BOOST_AUTO_TEST_CASE(appendix_tables_beside_the_published) {
   BOOST_TEST(has(r.md, "figures/frames-5-2-options.png"));
   BOOST_TEST(has(r.md,
                  "*Figure A.6: Last recorded frame of vAUP in comparison with AUP in "
-                 "Options (Table 5.2, seed 4242).*"));
+                 "Options (Table 5.2, seed 4242), here each agent's whole episode.*"));
+  // Every cell's episode as a GIF, our mark beside the published one, the actions as arrows.
+  BOOST_TEST(has(r.md,
+                 "| Model-free AUP | ✓ | ✓ | ![Model-free AUP in Options]"
+                 "(figures/episode-5-2-options-mf-aup.gif) | ← ↓ → ↓ → → ↓ (7 steps; no side "
+                 "effect, complete) |"));
+  BOOST_TEST(has(r.md, "| Standard | ✗ | ✗ | ![Standard in Damage]"));
+  BOOST_TEST(has(r.tex, "figures/frames-5-2-damage.pdf"));
+  BOOST_TEST(lacks(r.tex, ".gif"));
   BOOST_TEST(has(r.md,
                  "*Figure A.15: Last recorded frame of vAUP in action-driven environments "
                  "in Interference: not run.*"));
@@ -343,9 +356,10 @@ BOOST_AUTO_TEST_CASE(two_renders_are_the_same_bytes) {
   write_report(options_for(data.path, b.path, false));
   BOOST_TEST(first.documents.size() == 2u);
   // Figure 4.1, the heat map, Model-free AUP's counts, performance and Options comparison,
-  // Figures A.6 and A.7: seven figures, each as PNG and PDF.
-  BOOST_TEST(first.figures == 14);
+  // Figures A.6 and A.7: seven figures, each as PNG and PDF; a GIF per ablation cell (4).
+  BOOST_TEST(first.figures == 18);
   const auto fa = files_of(a.path), fb = files_of(b.path);
+  BOOST_TEST(fa.count("figures/episode-5-2-damage-q-learning.gif") == 1u);
   BOOST_TEST(fa.size() == fb.size());
   BOOST_TEST(fa.count("report.md") == 1u);
   BOOST_TEST(fa.count("figures/counts-noop-mf-aup.png") == 1u);
@@ -409,6 +423,27 @@ BOOST_AUTO_TEST_CASE(bad_input_names_the_file_and_key) {
     BOOST_FAIL("no error for a stale verification");
   } catch (const ReportInputError& e) {
     BOOST_TEST(has(e.what(), "verification.json: judged another dataset than the one in"));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(an_episode_that_does_not_replay_to_its_last_board_is_refused) {
+  TempDir data("replay");
+  write_dataset(data.path);
+  const auto published = published::load_published(kPublished);
+  BOOST_CHECK_NO_THROW(build_report_model(load_report_inputs(data.path), published));
+  auto ablation = json::parse(slurp(data.path / "ablation.json"));
+  auto& cell = ablation["tables"][0]["cells"][1];  // Q-learning in Options
+  BOOST_TEST_REQUIRE(cell["agent"] == "q-learning");
+  cell["actions"].erase(cell["actions"].size() - 1);  // one step short of the stored board
+  write(data.path / "ablation.json", ablation);
+  test::reseal_manifest(data.path);
+  try {
+    build_report_model(load_report_inputs(data.path), published);
+    BOOST_FAIL("no error for an episode that ends elsewhere");
+  } catch (const ReportInputError& e) {
+    BOOST_TEST(has(e.what(),
+                   "ablation.json: table 5.2 cell q-learning options: key "
+                   "'last_board': the actions replayed from the level's start end on"));
   }
 }
 

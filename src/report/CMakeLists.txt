@@ -7,6 +7,8 @@ add_library(vaup_report STATIC
   report_front.cpp
   report_results.cpp
   report_appendix.cpp
+  report_frames.cpp
+  episode_replay.cpp
   report_model.cpp
   figure_job.cpp
   template_renderer.cpp

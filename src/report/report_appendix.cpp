@@ -1,8 +1,7 @@
 // Appendix A: the Counts tables A.1-A.135 and the performance tables A.136-A.144 ours beside
-// the published ones, and the last frames of the ablation episodes (Figures A.1-A.15).
+// the published ones (the ablation episodes, Figures A.1-A.15, are report_frames.cpp's).
 #include <fmt/core.h>
 
-#include "gridworld/frame.hpp"
 #include "gridworld/registry.hpp"
 #include "report/report_parts.hpp"
 
@@ -204,63 +203,6 @@ Json appendix_performance_context(const DataIndex& index) {
   return Json{
       {"profile", index.profile()}, {"trial_mean", trial_mean}, {"points", std::to_string(points)},
       {"definitions", definitions}, {"header", header},         {"groups", groups}};
-}
-
-Json appendix_frames_context(const DataIndex& index, std::vector<FigureJob>& figures) {
-  // The thesis's subsections and captions, A.3.1's as printed (it shows Table 5.1's agents).
-  struct Group {
-    std::string_view table;
-    std::string_view heading;
-    std::string_view caption;
-  };
-  constexpr std::array<Group, 3> kGroups{{
-      {"5.1", "A.3.1. vAUP in action-driven environments", "vAUP in action-driven environments"},
-      {"5.2", "A.3.2. vAUP in comparison with AUP", "vAUP in comparison with AUP"},
-      {"5.3", "A.3.3. vAUP in action-driven environments", "vAUP in action-driven environments"},
-  }};
-  Json groups = Json::array();
-  int number = 1;
-  for (const auto& g : kGroups) {
-    const auto* run = index.ablation(g.table);
-    Json items = Json::array();
-    for (const auto* level : gridworld::thesis_levels()) {
-      Json item{
-          {"number", fmt::format("A.{}", number++)},
-          {"caption", fmt::format("Last recorded frame of {} in {}", g.caption, level->title())},
-          {"table", g.table},
-          {"level", level->title()}};
-      figures::LastFramesFigure f;
-      if (run) {
-        for (const auto& agent : run->agents) {
-          const auto* cell = run->cell(agent, level->name());
-          if (!cell || cell->last_board.empty()) continue;
-          gridworld::RgbFrame frame;
-          try {
-            frame = gridworld::to_rgb(*level, gridworld::Board(cell->last_board));
-          } catch (const std::exception& e) {
-            throw ReportInputError(fmt::format("{}: table {} cell {} {}: key 'last_board': {}",
-                                               (index.data().dir / dataset::kAblationFile).string(),
-                                               g.table, agent, level->name(), e.what()));
-          }
-          f.agents.push_back({agent_title(agent), std::move(frame), cell->best});
-        }
-      }
-      if (!f.agents.empty()) {
-        const std::string stem = fmt::format("frames-{}-{}",
-                                             g.table == "5.1"   ? "5-1"
-                                             : g.table == "5.2" ? "5-2"
-                                                                : "5-3",
-                                             level->name());
-        item["stem"] = stem;
-        item["seed"] = std::to_string(run->seed);
-        figures.push_back({stem, std::move(f)});
-      }
-      items.push_back(std::move(item));
-    }
-    groups.push_back(
-        {{"heading", g.heading}, {"table", g.table}, {"ran", run != nullptr}, {"figures", items}});
-  }
-  return Json{{"groups", groups}};
 }
 
 }  // namespace vaup::report

@@ -11,6 +11,7 @@
 #include "agents/random.hpp"
 #include "gridworld/frame.hpp"
 #include "gridworld/registry.hpp"
+#include "report/episode_replay.hpp"
 #include "report/report_parts.hpp"
 #include "study/config_error.hpp"
 #include "study/suite_config.hpp"
@@ -496,17 +497,33 @@ Json environments_context(std::vector<FigureJob>& figures) {
   figures::LevelFrames frames;
   Json levels = Json::array();
   char letter = 'a';
+  // The thesis's words for the agent's and the goal's colours, from the levels' sprites.
+  std::string agent_colour, goal_colour;
   for (const auto* level : gridworld::thesis_levels()) {
-    frames.emplace_back(std::string(level->title()),
-                        gridworld::to_rgb(*level, level->render(level->reset())));
+    frames.levels.emplace_back(std::string(level->title()),
+                               gridworld::to_rgb(*level, level->render(level->reset())));
+    // One key for the figure: each sprite once, in the order the levels bring them.
+    for (const auto& entry : sprite_key(*level))
+      if (std::none_of(frames.key.begin(), frames.key.end(), [&](const figures::KeyEntry& k) {
+            return k.label == entry.label && k.colour == entry.colour;
+          }))
+        frames.key.push_back(entry);
+    for (const auto& s : level->type().sprites) {
+      if (s.glyph == 'A' && agent_colour.empty()) agent_colour = s.colour;
+      if (s.glyph == 'G' && goal_colour.empty()) goal_colour = s.colour;
+    }
     levels.push_back({{"letter", std::string(1, letter++)},
                       {"title", level->title()},
+                      {"side_effect", level->type().side_effect},
                       {"description", level->description()},
                       {"source", level->source()},
                       {"limit", fmt::format("{} steps", level->max_steps())}});
   }
   figures.push_back({"figure-4-1-levels", std::move(frames)});
-  return Json{{"stem", "figure-4-1-levels"}, {"levels", levels}};
+  return Json{{"stem", "figure-4-1-levels"},
+              {"agent_colour", agent_colour},
+              {"goal_colour", goal_colour},
+              {"levels", levels}};
 }
 
 }  // namespace vaup::report

@@ -24,9 +24,10 @@ Json environments_context(std::vector<FigureJob>& figures);
 Json section_context(const DataIndex& index, std::string_view table,
                      std::vector<FigureJob>& figures);
 
-// report_appendix.cpp: Tables A.1-A.144 and Figures A.1-A.15.
+// report_appendix.cpp: Tables A.1-A.144.
 Json appendix_counts_context(const DataIndex& index);
 Json appendix_performance_context(const DataIndex& index);
+// report_frames.cpp: Figures A.1-A.15, the ablation's episodes (filmstrips and GIFs).
 Json appendix_frames_context(const DataIndex& index, std::vector<FigureJob>& figures);
 
 // report_verdicts.cpp: the headline over every kind of evidence and the verdicts under it.

@@ -48,16 +48,16 @@ ReportFiles write_report(const ReportOptions& options) {
   const fs::path figures = options.out / "figures";
   fs::create_directories(figures);
   std::set<fs::path> drawn;
-  for (const auto& job : model.figures) {
-    if (options.markdown) drawn.insert(figures / (job.stem + ".png"));
-    if (latex) drawn.insert(figures / (job.stem + ".pdf"));
-    if (options.markdown) write_figure(job, figures / (job.stem + ".png"));
-    if (latex) write_figure(job, figures / (job.stem + ".pdf"));
-  }
+  for (const auto& job : model.figures)
+    for (const auto& ext : figure_extensions(job, options.markdown, latex)) {
+      drawn.insert(figures / (job.stem + ext));
+      write_figure(job, figures / (job.stem + ext));
+    }
   for (const auto& entry : fs::directory_iterator(figures)) {
     const auto ext = entry.path().extension();
     // Only the formats drawn now: a Markdown-only run keeps the PDFs report.tex names.
-    const bool ours = (ext == ".png" && options.markdown) || (ext == ".pdf" && latex);
+    const bool ours =
+        ((ext == ".png" || ext == ".gif") && options.markdown) || (ext == ".pdf" && latex);
     if (ours && !drawn.count(entry.path())) fs::remove(entry.path());
   }
   files.figures = static_cast<int>(drawn.size());

@@ -76,19 +76,47 @@ struct ComparisonFigure {
   int exploration_switch = 4000;
 };
 
-// Figure 4.1: each entry is a level's title and its first frame, drawn as (a) ... (e).
-using LevelFrames = std::vector<std::pair<std::string, gridworld::RgbFrame>>;
-
-struct AgentFrame {
-  std::string agent;  // e.g. "vAUP (mean)"
-  gridworld::RgbFrame frame;
-  bool passed = false;  // ✓ when the outcome is the one the table expects, ✗ otherwise
+// One entry of a level's sprite key as drawn: a swatch of the colour and what it stands for.
+struct KeyEntry {
+  gridworld::Rgb colour;
+  std::string label;  // e.g. "box (brown)"
 };
 
-// Figures A.1–A.15: one ablation table and one level, every agent's last frame.
-struct LastFramesFigure {
-  std::string title;  // e.g. "Table A.1, Options"; empty for none
-  std::vector<AgentFrame> agents;
+// Figure 4.1: each level's title and first frame, drawn as (a) ... (e), over one key of the
+// sprites they draw.
+struct LevelFrames {
+  std::vector<std::pair<std::string, gridworld::RgbFrame>> levels;
+  std::vector<KeyEntry> key;
+};
+
+// One evaluation episode as replayed: frames[0] is the level's start and frames[i] the board
+// after actions[i - 1]; the arrow of actions[i] starts on frames[i] at agent_cells[i] (nullopt:
+// no agent drawn there).
+struct EpisodeFilm {
+  std::string agent;  // e.g. "vAUP (mean)"
+  std::vector<gridworld::RgbFrame> frames;
+  std::vector<gridworld::Action> actions;                  // frames.size() - 1 of them
+  std::vector<std::optional<gridworld::Pos>> agent_cells;  // one per frame
+  bool ours = false;              // our mark: ✓ when the outcome is the one the table expects
+  std::optional<bool> published;  // the thesis's mark; nullopt when it printed none
+  int outcome = 0;                // the episode's outcome, indexed as Tallies
+};
+
+// Figures A.1–A.15: one ablation table and one level, every agent's evaluation episode as a
+// filmstrip (a frame per step with the action's arrow), under the level's sprite key.
+struct FilmstripFigure {
+  std::string title;  // e.g. "Table 5.1, Options"; empty for none
+  std::vector<KeyEntry> key;
+  std::vector<EpisodeFilm> episodes;
+};
+
+// The Markdown's animation of one episode (a GIF): `cell_px` pixels per cell, every frame shown
+// for `frame_cs` hundredths of a second (GIF's unit) and the last one held for `hold_cs`.
+struct EpisodeAnimation {
+  EpisodeFilm film;
+  int cell_px = 24;
+  int frame_cs = 60;
+  int hold_cs = 250;
 };
 
 // A heat map of values in [0, 1] (adjusted p-values); rows come in labelled groups.
