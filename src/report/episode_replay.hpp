@@ -13,8 +13,8 @@
 namespace vaup::report {
 
 // The cell's episode: every frame with the agent's cell and the action taken from it, our mark
-// and the published one as the cell records it. Throws ReportInputError with `where` (file, table and cell) when an
-// action is not one of the level's, or when the replay does not end on the stored
+// and the published one as the cell records it. Throws ReportInputError with `where` (file, table
+// and cell) when an action is not one of the level's, or when the replay does not end on the stored
 // `last_board` or the stored `hidden_return` (the dataset then does not belong to this code).
 // `step_limit` 0 is the level's own.
 figures::EpisodeFilm replay_episode(const gridworld::Level& level,
