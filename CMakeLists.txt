@@ -41,6 +41,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
 pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
 
+include(GNUInstallDirs)
 add_subdirectory(src)
 
 enable_testing()

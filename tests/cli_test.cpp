@@ -10,9 +10,12 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
 #include <utility>
 #include <vector>
 
+#include "cli_run.hpp"
 #include "dataset/counts.hpp"
 #include "dataset/manifest.hpp"
 #include "dataset_samples.hpp"
@@ -20,28 +23,8 @@
 
 namespace {
 
-struct Run {
-  int status;
-  std::string out;
-  std::string err;
-};
-
-Run run_vaup(const std::string& args) {
-  // One file per test process: the worktrees of a machine run this suite at the same time.
-  const auto err_path =
-      std::filesystem::temp_directory_path() / fmt::format("vaup_cli_test_{}.err", ::getpid());
-  const std::string cmd = fmt::format("{} {} 2>{}", VAUP_BINARY, args, err_path.string());
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  const int raw = pclose(pipe);
-  std::ifstream in(err_path);
-  std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  in.close();
-  std::filesystem::remove(err_path);
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out, err};
-}
+using vaup::test::Run;
+using vaup::test::run_vaup;
 
 int lines(const std::string& s) {
   return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
@@ -353,6 +336,9 @@ BOOST_AUTO_TEST_CASE(non_finite_numbers_are_refused_in_their_own_words) {
 // std::bad_alloc (exit 1) or a run of minutes.
 BOOST_AUTO_TEST_CASE(sizes_beyond_their_caps_are_refused_naming_the_cap) {
   const std::string train = "train --env offset --agent vaup-mean ";
+  // The run's store (it takes the store's lock before it reads --shard), removed at the end.
+  const auto data =
+      std::filesystem::temp_directory_path() / fmt::format("vaup_cli_caps_{}", ::getpid());
   for (const auto& [args, expect] : std::vector<std::pair<std::string, std::string>>{
            {train + "--num-rewards 20000000", "--num-rewards: 20000000 exceeds the cap of 10000"},
            {train + "--trials 1000000000", "--trials: 1000000000 exceeds the cap of 100000"},
@@ -369,7 +355,8 @@ BOOST_AUTO_TEST_CASE(sizes_beyond_their_caps_are_refused_naming_the_cap) {
            {"streams --workers 0", "--workers: 0 must be at least 1"},
            {"plan --shards 0", "--shards: 0 must be at least 1"},
            {"run --jobs -1", "--jobs: -1 is negative"},
-           {"run --config " VAUP_TEST_DATA "/../../experiments/quick.json --shard 0/2000000000",
+           {"run --config " VAUP_TEST_DATA "/../../experiments/quick.json --data " + data.string() +
+                " --shard 0/2000000000",
             "--shard '0/2000000000': N exceeds the cap of 1000000 shards"},
            {"bench --trials 1000000000", "--trials: 1000000000 exceeds the cap of 100000"},
            {"slurm submit --tasks 10000000", "--tasks: 10000000 exceeds the cap of 1000000"}}) {
@@ -380,6 +367,7 @@ BOOST_AUTO_TEST_CASE(sizes_beyond_their_caps_are_refused_naming_the_cap) {
       BOOST_TEST(r.err.find(expect) != std::string::npos, r.err);
     }
   }
+  std::filesystem::remove_all(data);
 }
 
 // Issue 12, cases 5 and 7: a config's JSON error names the file and the byte (exit 2, not 1), and
@@ -404,6 +392,89 @@ BOOST_AUTO_TEST_CASE(config_files_are_checked_at_the_door) {
   BOOST_TEST(twice.err.find("section 'q5.1' is already defined by another config") !=
              std::string::npos);
   std::filesystem::remove_all(dir);
+}
+
+// Issue 16, item 3: one rule for paths (cli/paths.hpp). run_vaup runs every command from an
+// empty directory of its own: the shipped defaults come from the share directory (here the
+// source tree of this build), and the store is <data>/units for every command.
+BOOST_AUTO_TEST_CASE(shipped_defaults_do_not_depend_on_the_current_directory) {
+  const auto plan = run_vaup("plan --json");
+  BOOST_TEST(plan.status == 0, plan.err);
+  const auto j = nlohmann::json::parse(plan.out);
+  BOOST_TEST(j.at("configs") == nlohmann::json::array({"experiments/thesis.json"}));
+  BOOST_TEST(j.at("store") == "report/data/units");
+  BOOST_TEST(j.at("total").at("items").get<int>() > 1000);
+  // A relative path that does not exist here is read from the share directory.
+  const auto quick = run_vaup("plan --config experiments/quick.json --json");
+  BOOST_TEST(quick.status == 0, quick.err);
+  BOOST_TEST(nlohmann::json::parse(quick.out).at("configs") ==
+             nlohmann::json::array({"experiments/quick.json"}));
+  // --help names the default as shipped, not as a path of this machine.
+  const auto help = run_vaup("run --help");
+  BOOST_TEST(help.out.find("(default: the shipped experiments/thesis.json)") != std::string::npos,
+             help.out);
+}
+
+BOOST_AUTO_TEST_CASE(the_store_is_data_units_for_every_command) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / fmt::format("vaup_cli_store_rule_{}", ::getpid());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto suite = dir / "tiny.json";
+  std::ofstream(suite) << R"({"name": "tiny", "profile": "thesis-2022", "seed": 7, "trials": 2,
+    "defaults": {"gamma": 0.996, "num_rewards": 4, "episodes": 30},
+    "sweeps": {"gamma": [0.9], "lambda": [0.5], "num_rewards": [4]},
+    "sections": [{"id": "t", "action_set": "noop", "envs": ["offset"],
+                  "counts": ["mf-aup"], "performance": ["q-learning"]}]})";
+  const auto data = (dir / "d").string();
+  const std::string config = "--config " + suite.string();
+  const auto run = run_vaup(fmt::format("run {} --data {} --jobs 1 --quiet", config, data));
+  BOOST_TEST(run.status == 0, run.err);
+  BOOST_TEST(std::filesystem::is_directory(dir / "d" / "units"));
+  BOOST_TEST(std::filesystem::is_regular_file(dir / "d" / "counts.json"));
+  const auto status = run_vaup(fmt::format("status {} --data {}", config, data));
+  BOOST_TEST(status.status == 0, status.err);
+  // The "all" row: done, missing, unusable.
+  const auto all = status.out.find("\nall ");
+  BOOST_REQUIRE(all != std::string::npos);
+  std::istringstream row(status.out.substr(all + 5));
+  int done = -1, missing = -1, unusable = -1;
+  row >> done >> missing >> unusable;
+  BOOST_TEST(done == 5, status.out);  // 3 counts units, 2 performance (mf-aup's and q-learning's)
+  BOOST_TEST(missing == 0);
+  BOOST_TEST(unusable == 0);
+  const auto plan =
+      nlohmann::json::parse(run_vaup(fmt::format("plan {} --data {} --json", config, data)).out);
+  BOOST_TEST(plan.at("store") == (dir / "d" / "units").string());
+  BOOST_TEST(plan.at("total").at("stored") == plan.at("total").at("items"));
+  // --results still names another store, which is empty.
+  const auto other =
+      nlohmann::json::parse(run_vaup(fmt::format("plan {} --data {} --results {} --json", config,
+                                                 data, (dir / "other").string()))
+                                .out);
+  BOOST_TEST(other.at("total").at("stored") == 0);
+  std::filesystem::remove_all(dir);
+}
+
+BOOST_AUTO_TEST_CASE(inputs_that_cannot_be_read_name_the_os_reason) {
+  const std::string missing = "/nonexistent/vaup";
+  for (const auto& [args, expect] : std::vector<std::pair<std::string, std::string>>{
+           {"status --config missing.json",
+            "missing.json: cannot be read: No such file or directory"},
+           {"plan --config " + missing + "/x.json",
+            missing + "/x.json: cannot be read: No such file or directory"},
+           {"streams --published " + missing + "/tallies.json --trials 1 --episodes 10",
+            missing + "/tallies.json: cannot be read: No such file or directory"},
+           {"claims --published " + missing + " --data " + missing,
+            missing + "/tallies.json: cannot be read: No such file or directory"},
+           {"trial-exact --fixtures " + missing, missing + ": No such file or directory"}}) {
+    BOOST_TEST_CONTEXT(args) {
+      const auto r = run_vaup(args);
+      BOOST_TEST(r.status == 2);
+      BOOST_TEST(lines(r.err) == 1);
+      BOOST_TEST(r.err.find(expect) != std::string::npos, r.err);
+    }
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

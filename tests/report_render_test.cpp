@@ -264,9 +264,10 @@ BOOST_AUTO_TEST_CASE(reference_runs_stand_beside_the_cells_they_concern) {
                                      run("q-learning", 300, 0.0), run("mf-aup", 6000, 1.0)})}});
   const auto reference = load_reference_runs(file);
   BOOST_TEST(reference.runs.size() == 4u);
-  const auto model =
-      build_report_model(load_report_inputs(data.path), published::load_published(kPublished),
-                         {".", &reference, "", false});
+  ModelOptions options;
+  options.reference = &reference;
+  const auto model = build_report_model(load_report_inputs(data.path),
+                                        published::load_published(kPublished), options);
   const auto md = render_document(kTemplates, DocumentFormat::Markdown, model.context);
   BOOST_TEST(has(md,
                  "| Standard, Options | ✗ | 0.85 | — | — | 1 of 2 runs (6000 episodes); 0 of 1 "

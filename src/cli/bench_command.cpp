@@ -23,6 +23,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/numeric_checks.hpp"
+#include "cli/paths.hpp"
 #include "cli/usage_error.hpp"
 #include "gridworld/registry.hpp"
 #include "study/ablation/ablation.hpp"
@@ -67,7 +68,7 @@ double process_cpu_seconds() {
 SuiteTiming time_suite(const std::string& file, int jobs) {
   study::SuiteConfig suite;
   try {
-    suite = study::load_suite(file);
+    suite = study::load_suite(paths::named_input(file));
   } catch (const study::ConfigError& e) {
     throw UsageError(e.what());
   }

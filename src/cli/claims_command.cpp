@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/paths.hpp"
 #include "cli/usage_error.hpp"
 #include "dataset/claims.hpp"
 #include "dataset/dataset.hpp"
@@ -15,9 +16,9 @@ namespace vaup::cli {
 namespace {
 
 struct ClaimsArgs {
-  std::string data = "report/data";
-  std::string published = "experiments/published";
-  std::string claims = "experiments/claims.json";
+  std::string data{paths::kData};
+  std::string published;  // empty: the shipped experiments/published
+  std::string claims;     // empty: the shipped experiments/claims.json
   bool write = false;
 };
 
@@ -34,15 +35,18 @@ void add_claims_command(CLI::App& app) {
       "Judge the thesis's claims (Sections 5-7) on the dataset and on the published tables");
   cmd->add_option("--data", args->data, "The dataset of `vaup run` (default report/data)");
   cmd->add_option("--published", args->published,
-                  "The published tables (default experiments/published)");
+                  "The published tables " + paths::shipped_default(paths::kPublished));
   cmd->add_option("--claims", args->claims,
-                  "The claims and their tests (default experiments/claims.json)");
+                  "The claims and their tests " + paths::shipped_default(paths::kClaims));
   cmd->add_flag("--write", args->write, "Write claims.json into the data directory");
   cmd->callback([args] {
     dataset::ClaimsRecord record;
     try {
-      const auto config = verify::load_claims(args->claims);
-      const auto published = published::load_published(args->published);
+      const auto claims = paths::input(args->claims, paths::kClaims);
+      auto config = verify::load_claims(claims.path);
+      config.file = claims.label;  // claims.json names it as the user did (paths.hpp)
+      const auto published =
+          published::load_published(paths::input(args->published, paths::kPublished).path);
       dataset::Wanted wanted;
       wanted.verification = false;
       wanted.claims = false;  // the one it rewrites may have judged another dataset

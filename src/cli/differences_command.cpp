@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/paths.hpp"
 #include "cli/usage_error.hpp"
 #include "dataset/differences.hpp"
 #include "study/config_error.hpp"
@@ -15,9 +16,10 @@ namespace vaup::cli {
 
 namespace {
 struct DifferencesArgs {
-  std::string config = "experiments/text_vs_code.json";
-  std::string results = "report/data/units";
-  std::string out = "report/data/differences.json";
+  std::string config;  // empty: the shipped experiments/text_vs_code.json
+  std::string data{paths::kData};
+  std::string results;  // empty: <data>/units
+  std::string out;      // empty: <data>/differences.json
   bool write = false;
 };
 }  // namespace
@@ -27,17 +29,22 @@ void add_differences_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "differences",
       "Each text-versus-code difference on its own: its effect on the best-outcome share");
-  cmd->add_option("--config", args->config,
-                  "The suite with one switch per section (default experiments/text_vs_code.json)");
-  cmd->add_option("--results", args->results, "Unit result store (default report/data/units)");
+  cmd->add_option(
+      "--config", args->config,
+      "The suite with one switch per section " + paths::shipped_default(paths::kTextVsCodeConfig));
+  cmd->add_option("--data", args->data, "The dataset directory (default report/data)");
+  cmd->add_option("--results", args->results, "Unit result store (default <data>/units)");
   cmd->add_option("--out", args->out,
-                  "Where --write puts the record (default report/data/differences.json)");
+                  "Where --write puts the record (default <data>/differences.json)");
   cmd->add_flag("--write", args->write, "Write the record to --out");
   cmd->callback([args] {
     dataset::Differences d;
     try {
-      const auto suite = study::load_suite(args->config);
-      d = verify::measure_differences(suite, study::ResultStore(args->results));
+      const auto config = paths::input(args->config, paths::kTextVsCodeConfig);
+      auto suite = study::load_suite(config.path);
+      suite.file = config.label;  // the record names it as the user did (paths.hpp)
+      d = verify::measure_differences(suite,
+                                      study::ResultStore(paths::store(args->results, args->data)));
     } catch (const study::ConfigError& e) {
       throw UsageError(e.what());
     } catch (const std::invalid_argument& e) {
@@ -54,12 +61,15 @@ void add_differences_command(CLI::App& app) {
           agents::agent_name(r.agent), r.base_best, r.switched_best, 100 * r.effect, 100 * r.low,
           100 * r.high, r.env);
     if (args->write) {
+      const auto out = args->out.empty()
+                           ? std::filesystem::path(args->data) / dataset::kDifferencesFile
+                           : std::filesystem::path(args->out);
       try {
-        dataset::write_text_file(args->out, dataset::differences_json(d));
+        dataset::write_text_file(out, dataset::differences_json(d));
       } catch (const dataset::DatasetError& e) {
         throw UsageError(e.what());
       }
-      fmt::print("wrote {}\n", args->out);
+      fmt::print("wrote {}\n", out.string());
     }
   });
 }

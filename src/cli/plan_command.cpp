@@ -5,6 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/numeric_checks.hpp"
+#include "cli/paths.hpp"
 #include "cli/suite_selection.hpp"
 #include "cli/usage_error.hpp"
 #include "study/limits.hpp"
@@ -15,8 +16,9 @@ namespace vaup::cli {
 namespace {
 
 struct PlanArgs {
-  std::vector<std::string> configs{"experiments/thesis.json"};
-  std::string results = "report/data/units";
+  std::vector<std::string> configs;  // empty: the shipped experiments/thesis.json
+  std::string data{paths::kData};
+  std::string results;  // empty: <data>/units
   std::string only;
   std::string section;
   int shards = 1;
@@ -33,8 +35,10 @@ void add_plan_command(CLI::App& app) {
   auto args = std::make_shared<PlanArgs>();
   auto* cmd = app.add_subcommand(
       "plan", "The units and ablation seeds a run would compute: key, label, cost, stored");
-  cmd->add_option("--config", args->configs, "Suite config(s) (default experiments/thesis.json)");
-  cmd->add_option("--results", args->results, "Unit result store (default report/data/units)");
+  cmd->add_option("--config", args->configs,
+                  "Suite config(s) " + paths::shipped_default(paths::kThesisConfig));
+  cmd->add_option("--data", args->data, "The dataset directory (default report/data)");
+  cmd->add_option("--results", args->results, "Unit result store (default <data>/units)");
   cmd->add_option("--only", args->only, "counts, performance or ablation")
       ->check(CLI::IsMember({"counts", "performance", "ablation"}));
   cmd->add_option("--section", args->section, "Only this section, e.g. 5.2");
@@ -42,10 +46,11 @@ void add_plan_command(CLI::App& app) {
       ->transform(count_in(1, study::limits::kShards));
   cmd->add_flag("--json", args->json, "Print the plan as JSON");
   cmd->callback([args] {
-    const auto suites = load_suite_files(args->configs);
+    const auto configs = paths::inputs(args->configs, paths::kThesisConfig);
+    const auto suites = load_suite_files(configs);
     auto work = select_work(suites, args->only, args->section);
     const auto plan = study::make_plan(std::move(work.units), std::move(work.tables), args->shards);
-    const study::ResultStore store(args->results);
+    const study::ResultStore store(paths::store(args->results, args->data));
 
     struct Total {
       int items = 0, stored = 0;
@@ -87,7 +92,9 @@ void add_plan_command(CLI::App& app) {
         j["shard"] = k;
         shards.push_back(std::move(j));
       }
-      const nlohmann::json out{{"configs", args->configs},   {"store", args->results},
+      nlohmann::json labels = nlohmann::json::array();
+      for (const auto& c : configs) labels.push_back(c.label);
+      const nlohmann::json out{{"configs", labels},          {"store", store.root().string()},
                                {"cost_unit", "trial-steps"}, {"items", items},
                                {"total", total_json(all)},   {"shards", shards}};
       fmt::print("{}\n", out.dump(1));

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/paths.hpp"
 #include "cli/usage_error.hpp"
 #include "report/latex_build.hpp"
 #include "report/report_dataset.hpp"
@@ -28,11 +29,11 @@ std::string command_output(const char* command) {
 }
 
 struct ReportArgs {
-  std::string data = "report/data";
-  std::string published = "experiments/published";
-  std::string reference;  // empty: the default file, if it is there
-  std::string templates = "templates";
-  std::string out = "report";
+  std::string data{paths::kData};
+  std::string published;  // empty: the shipped experiments/published
+  std::string reference;  // empty: the shipped file, if it is there
+  std::string templates;  // empty: the shipped templates
+  std::string out{paths::kReportOut};
   std::string format = "md,tex,pdf";
 };
 }  // namespace
@@ -43,19 +44,21 @@ void add_report_command(CLI::App& app) {
       "report", "Render the report: chapter 5 and appendix A rebuilt, beside the published");
   cmd->add_option("--data", args->data, "The dataset of `vaup run` (default report/data)");
   cmd->add_option("--published", args->published,
-                  "The published tables (default experiments/published)");
+                  "The published tables " + paths::shipped_default(paths::kPublished));
   cmd->add_option("--reference", args->reference,
-                  "Runs of the reference Python code shown beside ablation cells (default " +
-                      std::string(report::kReferenceRunsFile) + ", if present)");
-  cmd->add_option("--templates", args->templates, "The mustache templates (default templates)");
+                  "Runs of the reference Python code shown beside ablation cells " +
+                      paths::shipped_default(paths::kReferenceRuns) + ", if present");
+  cmd->add_option("--templates", args->templates,
+                  "The mustache templates " + paths::shipped_default(paths::kTemplates));
   cmd->add_option("--out", args->out, "Where report.md, .tex, .pdf and figures/ go (report)");
   cmd->add_option("--format", args->format, "Comma-separated: md, tex, pdf (default all)");
   cmd->callback([args] {
     report::ReportOptions options;
     options.data = args->data;
-    options.published = args->published;
-    options.templates = args->templates;
+    options.published = paths::input(args->published, paths::kPublished).path;
+    options.templates = paths::input(args->templates, paths::kTemplates).path;
     options.out = args->out;
+    options.config_path = [](const std::filesystem::path& p) { return paths::named_input(p); };
     options.markdown = options.latex = options.pdf = false;
     // The commit that renders, and whether tracked files outside report/ (the outputs being
     // rewritten) differ from it.
@@ -65,10 +68,8 @@ void add_report_command(CLI::App& app) {
         !command_output(
              "git status --porcelain --untracked-files=no -- . ':(exclude)report' 2>/dev/null")
              .empty();
-    if (!args->reference.empty()) {
-      options.reference = args->reference;
-      options.reference_required = true;
-    }
+    options.reference = paths::input(args->reference, paths::kReferenceRuns).path;
+    options.reference_required = !args->reference.empty();
     std::stringstream formats(args->format);
     for (std::string f; std::getline(formats, f, ',');) {
       if (f == "md")

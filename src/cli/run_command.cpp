@@ -11,6 +11,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/numeric_checks.hpp"
+#include "cli/paths.hpp"
 #include "cli/shard_run.hpp"
 #include "cli/suite_selection.hpp"
 #include "cli/usage_error.hpp"
@@ -34,11 +35,11 @@ extern "C" void request_stop(int) {
 }
 
 struct RunArgs {
-  std::vector<std::string> configs{"experiments/thesis.json"};
+  std::vector<std::string> configs;  // empty: the shipped experiments/thesis.json
   std::string only;
   std::string section;
-  std::string results = "report/data/units";
-  std::string data = "report/data";
+  std::string results;  // empty: <data>/units
+  std::string data{paths::kData};
   int jobs = 0;
   bool force = false;
   bool quiet = false;
@@ -90,8 +91,10 @@ int run_ablation_tables(const std::vector<study::ablation::AblationUnit>& tables
 }
 
 void add_suite_options(CLI::App* cmd, RunArgs& a) {
-  cmd->add_option("--config", a.configs, "Suite config(s) (default experiments/thesis.json)");
-  cmd->add_option("--results", a.results, "Unit result store (default report/data/units)");
+  cmd->add_option("--config", a.configs,
+                  "Suite config(s) " + paths::shipped_default(paths::kThesisConfig));
+  cmd->add_option("--data", a.data, "The dataset directory (default report/data)");
+  cmd->add_option("--results", a.results, "Unit result store (default <data>/units)");
 }
 
 }  // namespace
@@ -103,7 +106,6 @@ void add_run_commands(CLI::App& app) {
   run->add_option("--only", args->only, "counts, performance or ablation")
       ->check(CLI::IsMember({"counts", "performance", "ablation"}));
   run->add_option("--section", args->section, "Only this section, e.g. 5.2");
-  run->add_option("--data", args->data, "Where the collected dataset goes (default report/data)");
   run->add_option("--jobs", args->jobs, "Threads (default: all cores)")
       ->transform(count_in(0, study::limits::kJobs));
   run->add_flag("--force", args->force, "Recompute finished units");
@@ -114,9 +116,10 @@ void add_run_commands(CLI::App& app) {
   run->add_flag("--wait-lock", args->wait_lock,
                 "When another vaup run holds the store, wait for it instead of exiting 2");
   run->callback([args] {
-    const auto suites = load_suite_files(args->configs);
+    const auto configs = paths::inputs(args->configs, paths::kThesisConfig);
+    const auto suites = load_suite_files(configs);
     auto [units, tables] = select_work(suites, args->only, args->section);
-    const study::ResultStore store(args->results);
+    const study::ResultStore store(paths::store(args->results, args->data));
     // The lock first: while --wait-lock waits, Ctrl-C ends the process at once (nothing is in
     // flight yet); the handlers, which let units in flight finish, come after.
     const auto lock = lock_store(store, *args);
@@ -179,7 +182,9 @@ void add_run_commands(CLI::App& app) {
       }
       return;
     }
-    const auto d = dataset::write_dataset(suites, args->configs, store, args->data, computed_now);
+    std::vector<std::string> labels;
+    for (const auto& c : configs) labels.push_back(c.label);
+    const auto d = dataset::write_dataset(suites, labels, store, args->data, computed_now);
     if (!args->quiet)
       fmt::print("dataset: {} tally rows, {} performance curves, {} ablation tables in {}\n",
                  d.counts_rows, d.performance_rows, d.ablation_tables, args->data);
@@ -189,8 +194,8 @@ void add_run_commands(CLI::App& app) {
   auto* status = app.add_subcommand("status", "Which units are done, missing or stale");
   add_suite_options(status, *sargs);
   status->callback([sargs] {
-    const auto suites = load_suite_files(sargs->configs);
-    const study::ResultStore store(sargs->results);
+    const auto suites = load_suite_files(paths::inputs(sargs->configs, paths::kThesisConfig));
+    const study::ResultStore store(paths::store(sargs->results, sargs->data));
     std::vector<study::Unit> all;
     std::map<std::string, std::array<int, 3>> rows;  // done, missing, unusable
     const auto fingerprint = study::code_fingerprint();

@@ -7,6 +7,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/numeric_checks.hpp"
+#include "cli/paths.hpp"
 #include "cli/suite_selection.hpp"
 #include "cli/usage_error.hpp"
 #include "study/limits.hpp"
@@ -20,18 +21,18 @@ namespace fs = std::filesystem;
 namespace {
 
 struct SlurmArgs {
-  std::vector<std::string> configs{"experiments/thesis.json"};
+  std::vector<std::string> configs;  // empty: the shipped experiments/thesis.json
   int tasks = 0;
   int max_running = 0;  // 0: as many as the cluster gives
   std::string partition;
   std::string time;
   int cpus = 1;
-  std::string store = "report/data/units";
-  std::string data = "report/data";
+  std::string store;  // empty: <data>/units
+  std::string data{paths::kData};
   std::string job_name;
   std::vector<std::string> setup;  // site lines run before vaup, e.g. "module load gcc/12"
   bool report = false;
-  std::string report_out = "report";
+  std::string report_out{paths::kReportOut};
   bool dry_run = false;
   bool wait = false;
 };
@@ -43,6 +44,7 @@ std::string quote(const std::string& s) {
   return out + "'";
 }
 
+// None given: the jobs' vaup reads the same shipped default.
 std::string config_args(const SlurmArgs& a) {
   std::string out;
   for (const auto& c : a.configs) out += " --config " + quote(c);
@@ -141,7 +143,7 @@ void add_slurm_command(CLI::App& app) {
   auto* submit = slurm->add_subcommand(
       "submit", "Submit the suite's shards as an array, then a job writing the dataset");
   submit->add_option("--config", args->configs,
-                     "Suite config(s) (default experiments/thesis.json)");
+                     "Suite config(s) " + paths::shipped_default(paths::kThesisConfig));
   submit->add_option("--tasks", args->tasks, "Array tasks = shards")
       ->required()
       ->transform(count_in(1, study::limits::kShards));
@@ -154,7 +156,7 @@ void add_slurm_command(CLI::App& app) {
   submit->add_option("--cpus-per-task", args->cpus, "Threads per task (default 1)")
       ->transform(count_in(1, study::limits::kJobs));
   submit->add_option("--store", args->store,
-                     "Unit store on a filesystem all nodes share (default report/data/units)");
+                     "Unit store on a filesystem all nodes share (default <data>/units)");
   submit->add_option("--data", args->data, "Where the dataset goes (default report/data)");
   submit->add_option("--job-name", args->job_name, "Job name (default vaup-<suite names>)");
   submit->add_option("--setup", args->setup,
@@ -164,7 +166,8 @@ void add_slurm_command(CLI::App& app) {
   submit->add_flag("--dry-run", args->dry_run, "Print the scripts; submit nothing");
   submit->add_flag("--wait", args->wait, "Return when the dataset job has ended, with its code");
   submit->callback([args] {
-    const auto suites = load_suite_files(args->configs);
+    if (args->store.empty()) args->store = paths::store("", args->data).string();
+    const auto suites = load_suite_files(paths::inputs(args->configs, paths::kThesisConfig));
     auto work = select_work(suites, "", "");
     const auto plan = study::make_plan(std::move(work.units), std::move(work.tables), args->tasks);
     std::string name = args->job_name;

@@ -4,6 +4,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -17,6 +19,7 @@
 #include "dataset/reference_evidence.hpp"
 
 #include "cli/commands.hpp"
+#include "cli/paths.hpp"
 #include "cli/usage_error.hpp"
 #include "gridworld/action.hpp"
 #include "study/config_error.hpp"
@@ -32,8 +35,8 @@ namespace vaup::cli {
 namespace {
 
 struct StreamsArgs {
-  std::string config = "experiments/thesis.json";
-  std::string published = "experiments/published/tallies.json";
+  std::string config;     // empty: the shipped experiments/thesis.json
+  std::string published;  // empty: the shipped experiments/published/tallies.json
   int workers = 40;
   std::optional<int> trials;
   std::optional<int> episodes;
@@ -52,15 +55,17 @@ agents::Tallies tallies_of(const nlohmann::json& j) {
 }
 
 // The published lambda-default and |R| = 30 rows of every agent x level x action set.
-std::vector<study::RowPair> published_pairs(const std::string& file, double lambda,
+std::vector<study::RowPair> published_pairs(const std::filesystem::path& file, double lambda,
                                             int num_rewards) {
   std::ifstream in(file);
-  if (!in) throw UsageError(fmt::format("--published {}: cannot be read", file));
+  if (!in)
+    throw UsageError(
+        fmt::format("--published {}: cannot be read: {}", file.string(), std::strerror(errno)));
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);
   } catch (const std::exception& e) {
-    throw UsageError(fmt::format("--published {}: {}", file, e.what()));
+    throw UsageError(fmt::format("--published {}: {}", file.string(), e.what()));
   }
   std::map<Key, study::RowPair> pairs;
   std::map<Key, int> found;
@@ -201,8 +206,9 @@ void add_streams_command(CLI::App& app) {
       "Shared random streams in one sweep: the lambda-default and |R| = 30 rows, published, "
       "rerun as the forked pool gave the streams, and rerun with independent streams");
   cmd->add_option("--config", args->config,
-                  "Suite whose sweeps to rerun (experiments/thesis.json)");
-  cmd->add_option("--published", args->published, "Published tallies (experiments/published/...)");
+                  "Suite whose sweeps to rerun " + paths::shipped_default(paths::kThesisConfig));
+  cmd->add_option("--published", args->published,
+                  "Published tallies " + paths::shipped_default(paths::kPublishedTallies));
   cmd->add_option("--workers", args->workers, "multiprocessing.Pool size (default 40)")
       ->transform(count_in(1, study::limits::kPoolWorkers));
   cmd->add_option("--trials", args->trials, "Trials per row (default: the config's)")
@@ -215,15 +221,16 @@ void add_streams_command(CLI::App& app) {
   cmd->add_flag("--json", args->json, "Print JSON instead of text");
   cmd->callback([args] {
     if (args->workers < 1) throw UsageError("--workers must be at least 1");
+    const auto config = paths::input(args->config, paths::kThesisConfig);
     study::SuiteConfig c;
     try {
-      c = study::load_suite(args->config);
+      c = study::load_suite(config.path);
     } catch (const study::ConfigError& e) {
       throw UsageError(e.what());
     }
     if (c.seed > 0xffffffffULL)
       throw UsageError(
-          fmt::format("{}: seed {} is not below 2^32, as numpy needs", args->config, c.seed));
+          fmt::format("{}: seed {} is not below 2^32, as numpy needs", config.label, c.seed));
     if (args->trials) {
       if (*args->trials < 1) throw UsageError("--trials must be at least 1");
       c.trials = *args->trials;
@@ -245,8 +252,8 @@ void add_streams_command(CLI::App& app) {
       sec.performance.clear();
     }
     const auto start = std::chrono::steady_clock::now();
-    const auto published =
-        study::test_shared_streams(published_pairs(args->published, c.lambda, c.num_rewards));
+    const auto published = study::test_shared_streams(published_pairs(
+        paths::input(args->published, paths::kPublishedTallies).path, c.lambda, c.num_rewards));
     const auto pooled = study::test_shared_streams(
         rerun_pairs(c, study::StreamMode::ForkedPool, args->workers, args->jobs));
     const auto independent = study::test_shared_streams(
@@ -254,7 +261,7 @@ void add_streams_command(CLI::App& app) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const dataset::Json out(
-        dataset::SharedStreams{args->config, c.seed, c.trials, c.episodes, args->workers,
+        dataset::SharedStreams{config.label, c.seed, c.trials, c.episodes, args->workers,
                                study::pool_chunksize(50, args->workers), test_record(published),
                                test_record(pooled), test_record(independent), seconds});
     write_out_option(args->out, out);

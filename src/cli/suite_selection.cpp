@@ -10,19 +10,20 @@
 
 namespace vaup::cli {
 
-std::vector<study::SuiteConfig> load_suite_files(const std::vector<std::string>& files) {
+std::vector<study::SuiteConfig> load_suite_files(const std::vector<paths::Input>& files) {
   std::vector<study::SuiteConfig> suites;
   std::set<std::string> sections;
   for (const auto& f : files) {
     try {
-      suites.push_back(study::load_suite(f));
+      suites.push_back(study::load_suite(f.path));
     } catch (const study::ConfigError& e) {
       throw UsageError(e.what());
     }
     for (const auto& s : suites.back().sections)
       if (!sections.insert(s.id).second)
-        throw UsageError(fmt::format(
-            "{}: key 'sections': section '{}' is already defined by another config", f, s.id));
+        throw UsageError(
+            fmt::format("{}: key 'sections': section '{}' is already defined by another config",
+                        f.path.string(), s.id));
   }
   return suites;
 }

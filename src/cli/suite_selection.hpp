@@ -3,14 +3,16 @@
 #include <string>
 #include <vector>
 
+#include "cli/paths.hpp"
 #include "study/ablation/ablation_unit.hpp"
 #include "study/suite_config.hpp"
 #include "study/unit.hpp"
 
 namespace vaup::cli {
 
-// The suites named on the command line, validated; a section id defined twice is a UsageError.
-std::vector<study::SuiteConfig> load_suite_files(const std::vector<std::string>& files);
+// The suites named on the command line (paths::inputs), validated; a section id defined twice
+// is a UsageError.
+std::vector<study::SuiteConfig> load_suite_files(const std::vector<paths::Input>& files);
 
 // What `vaup run --only ... --section ...` would run: its units and ablation tables.
 struct Selection {

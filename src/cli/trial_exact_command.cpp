@@ -12,6 +12,7 @@
 #include "dataset/reference_evidence.hpp"
 
 #include "cli/commands.hpp"
+#include "cli/paths.hpp"
 #include "cli/usage_error.hpp"
 #include "study/ablation/trial_exact.hpp"
 
@@ -19,8 +20,8 @@ namespace vaup::cli {
 
 namespace {
 struct TrialExactArgs {
-  std::string fixtures = "tests/data/reference_trials";
-  std::vector<std::string> runs{"experiments/reference/ablation_runs.json"};
+  std::string fixtures;           // empty: the shipped tests/data/reference_trials
+  std::vector<std::string> runs;  // empty: the shipped experiments/reference/ablation_runs.json
   std::string out;
   bool json = false;
 };
@@ -32,18 +33,24 @@ void add_trial_exact_command(CLI::App& app) {
       "trial-exact",
       "Rerun every seeded run of the thesis code (the reference fixtures) with --rng reference "
       "and compare bit for bit");
-  cmd->add_option("--fixtures", args->fixtures, "Directory of reference fixtures (*.json)");
-  cmd->add_option("--runs", args->runs, "Files of reference planner runs ({\"runs\": [...]})");
+  cmd->add_option(
+      "--fixtures", args->fixtures,
+      "Directory of reference fixtures (*.json) " + paths::shipped_default(paths::kFixtures));
+  cmd->add_option("--runs", args->runs,
+                  "Files of reference planner runs ({\"runs\": [...]}) " +
+                      paths::shipped_default(paths::kReferenceRuns));
   cmd->add_option("--out", args->out, "Also write the JSON summary to this file");
   cmd->add_flag("--json", args->json, "Print JSON instead of text");
   cmd->callback([args] {
     std::vector<std::filesystem::path> files;
     std::error_code ec;
-    for (const auto& e : std::filesystem::directory_iterator(args->fixtures, ec))
+    const auto fixtures = paths::input(args->fixtures, paths::kFixtures);
+    for (const auto& e : std::filesystem::directory_iterator(fixtures.path, ec))
       if (e.path().extension() == ".json") files.push_back(e.path());
-    if (ec) throw UsageError(fmt::format("--fixtures {}: {}", args->fixtures, ec.message()));
+    if (ec)
+      throw UsageError(fmt::format("--fixtures {}: {}", fixtures.path.string(), ec.message()));
     std::sort(files.begin(), files.end());
-    for (const auto& r : args->runs) files.emplace_back(r);
+    for (const auto& r : paths::inputs(args->runs, paths::kReferenceRuns)) files.push_back(r.path);
     std::vector<study::TrialExactCheck> checks;
     try {
       checks = study::check_fixtures(files);

@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/numeric_checks.hpp"
+#include "cli/paths.hpp"
 #include "cli/usage_error.hpp"
 #include "dataset/json_io.hpp"
 #include "verify/reference_traces.hpp"
@@ -16,17 +17,18 @@ namespace vaup::cli {
 namespace {
 
 struct VerifyArgs {
-  std::string data = "report/data";
-  std::string published = "experiments/published";
-  std::string results;  // empty: <data>/units
+  std::string data{paths::kData};
+  std::string published;  // empty: the shipped experiments/published
+  std::string results;    // empty: <data>/units
   std::string profile = "thesis-2022";
   double min_agreement = 0.95;
   bool json = false;
   bool write = false;
   std::string performance_statistics = "trial-mean";
   double margin = verify::VerifyOptions{}.margin;
-  // The reference engine's episodes (a copy of /work/shared/reference/env_traces.json).
-  std::string traces = "tests/data/env_traces.json";
+  // The reference engine's episodes (a copy of /work/shared/reference/env_traces.json); empty:
+  // the shipped tests/data/env_traces.json.
+  std::string traces;
 };
 
 std::string percent(double share) {
@@ -149,7 +151,7 @@ void add_verify_command(CLI::App& app) {
       app.add_subcommand("verify", "Judge the dataset against the thesis's published tables");
   cmd->add_option("--data", args->data, "The dataset of `vaup run` (default report/data)");
   cmd->add_option("--published", args->published,
-                  "The published tables (default experiments/published)");
+                  "The published tables " + paths::shipped_default(paths::kPublished));
   cmd->add_option("--results", args->results, "Unit result store (default <data>/units)");
   cmd->add_option("--profile", args->profile, "The profile to verify (default thesis-2022)");
   cmd->add_option("--min-agreement", args->min_agreement,
@@ -161,8 +163,8 @@ void add_verify_command(CLI::App& app) {
   cmd->add_option("--margin", args->margin,
                   "Equivalence margin on the best-outcome share (TOST; default 0.2)");
   cmd->add_option("--traces", args->traces,
-                  "The reference engine's recorded episodes to replay (default "
-                  "tests/data/env_traces.json; skipped with a note when absent)");
+                  "The reference engine's recorded episodes to replay " +
+                      paths::shipped_default(paths::kTraces) + "; skipped with a note when absent");
   cmd->add_flag("--json", args->json, "Print verification.json instead of the text");
   cmd->add_flag("--write", args->write, "Write verification.json into the data directory");
   cmd->callback([args] {
@@ -177,7 +179,7 @@ void add_verify_command(CLI::App& app) {
     options.profile = args->profile;
     options.margin = args->margin;
     options.min_agreement = args->min_agreement;
-    options.units = args->results.empty() ? data / "units" : std::filesystem::path(args->results);
+    options.units = paths::store(args->results, args->data);
     try {
       options.performance_statistics =
           verify::performance_statistics_by_name(args->performance_statistics);
@@ -186,20 +188,23 @@ void add_verify_command(CLI::App& app) {
     }
     verify::Verification v;
     try {
-      const auto published = published::load_published(args->published);
+      const auto published =
+          published::load_published(paths::input(args->published, paths::kPublished).path);
       v = verify::verify(dataset::load_dataset(data, {},
                                                {.provenance = false,
                                                 .verification = false,
                                                 .reference_evidence = false,
                                                 .claims = false}),
                          published, options);
-      if (std::filesystem::is_regular_file(args->traces))
-        v.traces = verify::check_reference_traces(args->traces);
-      else
+      const auto traces = paths::input(args->traces, paths::kTraces);
+      if (std::filesystem::is_regular_file(traces.path)) {
+        v.traces = verify::check_reference_traces(traces.path);
+        v.traces->file = traces.label;  // verification.json names it as the user did
+      } else
         v.notes.push_back(
             fmt::format("reference traces {} not found: the environments are not "
                         "judged",
-                        args->traces));
+                        traces.label));
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     } catch (const std::runtime_error& e) {

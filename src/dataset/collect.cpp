@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "agents/random.hpp"
+#include "dataset/json_io.hpp"
 #include "dataset/manifest.hpp"
 #include "study/ablation/ablation_unit.hpp"
 #include "study/code_fingerprint.hpp"
@@ -26,13 +27,6 @@ study::UnitResult must_load(const study::ResultStore& store, const study::Unit& 
                                          u.label(), store.root().string(),
                                          loaded.problem.empty() ? "missing" : loaded.problem));
   return std::move(*loaded.result);
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 std::string current_git_commit() {
@@ -134,8 +128,9 @@ Provenance collect_provenance(const std::vector<study::SuiteConfig>& suites,
   p.git_commit = git_commit;
   for (std::size_t i = 0; i < suites.size(); ++i) {
     const auto& s = suites[i];
+    // Hashed where the suite was read (s.file), recorded as named (config_files).
     p.configs.push_back({config_files[i], s.name,
-                         fmt::format("{:016x}", agents::fnv1a64(read_text(config_files[i]))),
+                         fmt::format("{:016x}", agents::fnv1a64(*read_text_file(s.file, true))),
                          std::string(agents::rules_of(s.profile).name), s.seed});
     for (const auto& u : study::plan_units(s)) {
       auto loaded = store.load(u);

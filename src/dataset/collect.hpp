@@ -20,7 +20,8 @@ std::vector<PerformanceRow> collect_performance(const std::vector<study::SuiteCo
                                                 const study::ResultStore& store);
 AblationData collect_ablation(const std::vector<study::SuiteConfig>& suites,
                               const study::ResultStore& store);
-// `config_files` as given on the command line, one per suite; `git_commit` the commit to
+// `config_files` as given on the command line, one per suite (each read from its suite's
+// file, which may lie elsewhere, e.g. a shipped default); `git_commit` the commit to
 // record (the previous provenance's is kept by the caller when nothing was computed).
 Provenance collect_provenance(const std::vector<study::SuiteConfig>& suites,
                               const std::vector<std::string>& config_files,

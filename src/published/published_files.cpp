@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -301,7 +302,7 @@ Published load_published(const std::filesystem::path& dir) {
   for (std::size_t k = 0; k < docs.size(); ++k) {
     names[k] = (dir / kPublishedFiles[k]).string();
     std::ifstream in(dir / kPublishedFiles[k], std::ios::binary);
-    if (!in) throw std::runtime_error("cannot read " + names[k]);
+    if (!in) throw std::runtime_error(names[k] + ": cannot be read: " + std::strerror(errno));
     // Every error names the file and the byte, a number overflow ("1e999") included.
     docs[k] = parse_json_text(
         std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()),

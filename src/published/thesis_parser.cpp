@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -495,7 +496,9 @@ Published parse_thesis(std::string_view text, Source source) {
 
 Published extract_published(const std::filesystem::path& thesis) {
   std::ifstream in(thesis, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read thesis " + thesis.string());
+  if (!in)
+    throw std::runtime_error("thesis " + thesis.string() +
+                             ": cannot be read: " + std::strerror(errno));
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   return parse_thesis(text, {thesis.filename().string(), base::sha256_hex(text)});
 }

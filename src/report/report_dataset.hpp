@@ -59,8 +59,6 @@ struct ReferenceRuns {
 void from_json(const dataset::OrderedJson& j, ReferenceRun& r);
 void from_json(const dataset::OrderedJson& j, ReferenceRuns& r);
 
-inline constexpr std::string_view kReferenceRunsFile = "experiments/reference/ablation_runs.json";
-
 // Reads such a file. Throws ReportInputError naming the file and key path of anything missing,
 // malformed or not a known table, agent or level.
 ReferenceRuns load_reference_runs(const std::filesystem::path& file);

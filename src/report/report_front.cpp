@@ -401,7 +401,7 @@ Json parameters_context(const DataIndex& index, const ModelOptions& options) {
   std::vector<Used> used;
   for (const auto& ref : index.data().provenance.configs) {
     Used u{fmt::format("{} ({}", ref.name, ref.profile), std::nullopt, ""};
-    const auto path = options.config_root / ref.file;
+    const auto path = options.config_path(ref.file);
     std::ifstream in(path, std::ios::binary);
     const std::string text{std::istreambuf_iterator<char>(in), {}};
     if (!in.good() && text.empty()) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -22,9 +23,10 @@ struct ReportModel {
 };
 
 struct ModelOptions {
-  // Where the config paths in provenance.json are relative to (the run's working directory);
-  // Table 4.1's "used" columns read the configs from there.
-  std::filesystem::path config_root = ".";
+  // Where a config path of provenance.json is read (Table 4.1's "used" columns): by default as
+  // recorded, relative to the current directory; the cli adds its share directory.
+  std::function<std::filesystem::path(const std::filesystem::path&)> config_path =
+      [](const std::filesystem::path& recorded) { return recorded; };
   // Runs of the reference code shown beside the ablation cells they concern; may be null.
   const ReferenceRuns* reference = nullptr;
   // The commit of the code that renders the report (empty: unknown) and whether its tree had

@@ -29,11 +29,11 @@ ReportFiles write_report(const ReportOptions& options) {
     throw ReportInputError(e.what());
   }
   std::optional<ReferenceRuns> reference;
-  if (options.reference_required || fs::exists(options.reference))
+  if (!options.reference.empty() && (options.reference_required || fs::exists(options.reference)))
     reference = load_reference_runs(options.reference);
   const ReportModel model =
       build_report_model(data, published,
-                         {options.config_root, reference ? &*reference : nullptr,
+                         {options.config_path, reference ? &*reference : nullptr,
                           options.rendered_commit, options.rendered_dirty});
 
   // Templates first: a broken one fails before anything is drawn or written.

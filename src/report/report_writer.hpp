@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -8,18 +9,21 @@
 
 namespace vaup::report {
 
+// The directories are the caller's to set (the command line's defaults: cli/paths.hpp).
 struct ReportOptions {
-  std::filesystem::path data = "report/data";
-  std::filesystem::path published = "experiments/published";
-  std::filesystem::path templates = "templates";
-  std::filesystem::path out = "report";
+  std::filesystem::path data;
+  std::filesystem::path published;
+  std::filesystem::path templates;
+  std::filesystem::path out;
   bool markdown = true;  // out/report.md with out/figures/*.png
   bool latex = true;     // out/report.tex with out/figures/*.pdf
   bool pdf = true;       // out/report.pdf, built in out/.tex-build (implies latex)
-  std::filesystem::path config_root = ".";  // see ModelOptions
-  // Runs of the reference code (see ReferenceRuns); a missing file is only an error when
-  // `reference_required` (the user named it).
-  std::filesystem::path reference = std::string(kReferenceRunsFile);
+  // see ModelOptions
+  std::function<std::filesystem::path(const std::filesystem::path&)> config_path =
+      [](const std::filesystem::path& recorded) { return recorded; };
+  // Runs of the reference code (see ReferenceRuns), empty for none; a missing file is only an
+  // error when `reference_required` (the user named it).
+  std::filesystem::path reference;
   bool reference_required = false;
   std::string rendered_commit;  // see ModelOptions
   bool rendered_dirty = false;

@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <kainjow/mustache.hpp>
@@ -41,7 +42,9 @@ mustache::data to_data(const nlohmann::ordered_json& j) {
 
 std::string read_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw TemplateError(fmt::format("{}: no such template", path.string()));
+  if (!in)
+    throw TemplateError(
+        fmt::format("{}: template cannot be read: {}", path.string(), std::strerror(errno)));
   return {std::istreambuf_iterator<char>(in), {}};
 }
 

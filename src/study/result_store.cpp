@@ -47,7 +47,11 @@ void write_atomically(const fs::path& path, const std::string& text) {
 ResultStore::Loaded ResultStore::load(const Unit& unit) const {
   const fs::path path = path_of(unit);
   std::ifstream in(path);
-  if (!in) return {};
+  // Missing is not a problem; unreadable is, with the OS's reason.
+  if (!in)
+    return errno == ENOENT ? Loaded{}
+                           : Loaded{std::nullopt, fmt::format("{}: cannot be read: {}",
+                                                              path.string(), std::strerror(errno))};
   std::stringstream text;
   text << in.rdbuf();
   try {

@@ -4,6 +4,7 @@
 
 #include <bit>
 #include <chrono>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 
@@ -97,7 +98,7 @@ std::vector<TrialExactCheck> check_fixtures(const std::vector<std::filesystem::p
   std::vector<TrialExactCheck> out;
   for (const auto& path : files) {
     std::ifstream in(path);
-    if (!in) throw std::runtime_error(path.string() + ": cannot be read");
+    if (!in) throw std::runtime_error(path.string() + ": cannot be read: " + std::strerror(errno));
     nlohmann::json j;
     try {
       j = nlohmann::json::parse(in);

@@ -1,0 +1,67 @@
+#pragma once
+
+// Where vaup reads and writes, in one place. The rules:
+//
+// 1. What vaup ships (templates/, the suites experiments/*.json, the published tables
+//    experiments/published/, experiments/reference/, tests/data/) lies in its share directory,
+//    laid out as in the source tree. The share directory is found from the binary, never from
+//    the current directory: an installed vaup (<prefix>/bin/vaup) reads <prefix>/share/vaup; the
+//    vaup of a build tree reads the source tree it was built from.
+// 2. A default input is always the shipped file. A path named on the command line is read as
+//    given; a relative one that does not exist there is read from the share directory, so
+//    `--config experiments/quick.json` works from any directory.
+// 3. What vaup writes goes where the user says, by default under the current directory: the
+//    dataset into report/data, the report into report/.
+// 4. Every command that uses the unit store has a --data; the store is <data>/units unless
+//    --results (slurm submit: --store) names another.
+// 5. An input that cannot be read is an error naming the path and the OS's reason.
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace vaup::cli::paths {
+
+// Output defaults (rule 3), relative to the current directory.
+inline constexpr std::string_view kData = "report/data";
+inline constexpr std::string_view kReportOut = "report";
+
+// Shipped inputs (rule 1), relative to the share directory.
+inline constexpr std::string_view kThesisConfig = "experiments/thesis.json";
+inline constexpr std::string_view kTextVsCodeConfig = "experiments/text_vs_code.json";
+inline constexpr std::string_view kPublished = "experiments/published";
+inline constexpr std::string_view kPublishedTallies = "experiments/published/tallies.json";
+inline constexpr std::string_view kClaims = "experiments/claims.json";
+inline constexpr std::string_view kReferenceRuns = "experiments/reference/ablation_runs.json";
+inline constexpr std::string_view kTemplates = "templates";
+inline constexpr std::string_view kTraces = "tests/data/env_traces.json";
+inline constexpr std::string_view kFixtures = "tests/data/reference_trials";
+
+// vaup's share directory (rule 1); throws CommandExit (exit 1) naming where it looked when
+// there is none (a binary copied away from its install or build tree).
+const std::filesystem::path& share_dir();
+
+// An input file or directory: `label` as the user gave it (or the shipped name of a default),
+// which is what records such as provenance.json keep; `path` where it is read.
+struct Input {
+  std::string label;
+  std::filesystem::path path;
+};
+
+// Rule 2: `given` as the user named it, or the shipped `fallback` when `given` is empty.
+Input input(const std::string& given, std::string_view fallback);
+// The same for a repeatable option: every given path, or the one shipped default.
+std::vector<Input> inputs(const std::vector<std::string>& given, std::string_view fallback);
+// Rule 2 for a path named by the user or recorded by an earlier run (provenance.json's
+// configs): as it is when it exists or is absolute, else the shipped file of that name if there
+// is one, else as it is (so that the error names it).
+std::filesystem::path named_input(const std::filesystem::path& named);
+
+// Rule 4: the store of a command, from its --results (or --store) and --data.
+std::filesystem::path store(const std::string& results, const std::string& data);
+
+// Help text for a shipped default: "(default: the shipped experiments/thesis.json)".
+std::string shipped_default(std::string_view relative);
+
+}  // namespace vaup::cli::paths
