@@ -44,6 +44,27 @@ pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
 include(GNUInstallDirs)
 add_subdirectory(src)
 
+# `cmake --install build --prefix P`: the binary, and what it reads (cli/paths.hpp) in
+# P/share/vaup laid out as in this tree, the man page, the bash completion and the docs. The
+# install test (tests/install_test.sh) runs the installed vaup from an unrelated directory.
+if(NOT VAUP_FUZZ)
+  set(VAUP_SHARE_DEST ${CMAKE_INSTALL_DATADIR}/vaup)
+  install(TARGETS vaup RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(DIRECTORY templates/ DESTINATION ${VAUP_SHARE_DEST}/templates
+          FILES_MATCHING PATTERN "*.mustache")
+  # The suites, the published tables and the reference runs; not the Python harnesses.
+  install(DIRECTORY experiments/ DESTINATION ${VAUP_SHARE_DEST}/experiments
+          FILES_MATCHING PATTERN "*.json")
+  install(FILES tests/data/env_traces.json DESTINATION ${VAUP_SHARE_DEST}/tests/data)
+  install(DIRECTORY tests/data/reference_trials DESTINATION ${VAUP_SHARE_DEST}/tests/data
+          FILES_MATCHING PATTERN "*.json")
+  install(FILES ${PROJECT_BINARY_DIR}/share/man/man1/vaup.1
+          DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  install(FILES ${PROJECT_BINARY_DIR}/share/bash-completion/completions/vaup
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
+  install(FILES README.md CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
+endif()
+
 enable_testing()
 if(VAUP_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -5,7 +5,10 @@ JOBS ?= $(shell nproc)
 BUILD_PACKAGES := g++ cmake ninja-build pkg-config libfmt-dev nlohmann-json3-dev \
   libboost-test-dev libboost-math-dev libcairo2-dev libpango1.0-dev libkainjow-mustache-dev libcli11-dev libtbb-dev \
   nettle-dev \
-  fonts-dejavu-core
+  fonts-dejavu-core \
+  help2man man-db python3-yaml
+# help2man makes the man page at build time; man-db (man -l) and python3-yaml are for the install
+# and CITATION.cff tests.
 # Only `make report` needs TeX (report.pdf); `make test` stays light.
 REPORT_PACKAGES := latexmk texlive-latex-base texlive-latex-recommended texlive-fonts-recommended \
   texlive-latex-extra

@@ -67,5 +67,16 @@ else()
   message(STATUS "reference_harness: no /usr/bin/python3, so no test of the reference harnesses")
 endif()
 
+# The README's install section: `cmake --install` into a clean temporary prefix, the installed
+# vaup run from an unrelated directory (shipped files, man page, bash completion).
+add_test(NAME install_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install_test PROPERTIES PROCESSORS 2)
+# CITATION.cff against the CFF 1.2.0 rules it uses, and the build's version.
+if(VAUP_SYSTEM_PYTHON3)
+  add_test(NAME citation_test
+           COMMAND ${VAUP_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/citation_test.py
+                   ${PROJECT_SOURCE_DIR}/CITATION.cff ${PROJECT_VERSION})
+endif()
+
 # The fuzz targets' regressions and seeds, replayed once in this build (tests/fuzz).
 add_subdirectory(fuzz)

@@ -13,3 +13,35 @@ set_source_files_properties(
   ${CMAKE_CURRENT_SOURCE_DIR}/paths.cpp
   PROPERTIES COMPILE_DEFINITIONS
              "VAUP_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";VAUP_BUILD_BIN_DIR=\"${PROJECT_BINARY_DIR}/src\";VAUP_SHARE_FROM_BIN=\"${VAUP_SHARE_FROM_BIN}\"")
+
+# Made by the build from the binary itself, installed by the top-level install rules: the bash
+# completion (`vaup completion bash`) and the man page (help2man over every command's --help,
+# cmake/vaup_manpage.cmake). help2man is given the version, as vaup has no --version yet.
+# Not in the fuzz build (which only needs the libraries).
+if(NOT VAUP_FUZZ)
+  find_program(VAUP_HELP2MAN help2man)
+  if(NOT VAUP_HELP2MAN)
+    message(FATAL_ERROR "help2man not found (the man page is made with it): apt-get install help2man, "
+                        "or `make deps`")
+  endif()
+  set(VAUP_COMPLETION ${PROJECT_BINARY_DIR}/share/bash-completion/completions/vaup)
+  set(VAUP_MANPAGE ${PROJECT_BINARY_DIR}/share/man/man1/vaup.1)
+  add_custom_command(
+    OUTPUT ${VAUP_COMPLETION}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/share/bash-completion/completions
+    COMMAND sh -c "\"$0\" completion bash > \"$1\"" $<TARGET_FILE:vaup> ${VAUP_COMPLETION}
+    DEPENDS vaup
+    COMMENT "bash completion of vaup"
+    VERBATIM)
+  add_custom_command(
+    OUTPUT ${VAUP_MANPAGE}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/share/man/man1
+    COMMAND ${CMAKE_COMMAND} -DVAUP=$<TARGET_FILE:vaup> -DVERSION=${PROJECT_VERSION}
+            -DINCLUDE=${PROJECT_BINARY_DIR}/share/man/vaup.h2m -DOUT=${VAUP_MANPAGE}
+            -P ${PROJECT_SOURCE_DIR}/cmake/vaup_manpage.cmake
+    DEPENDS vaup ${PROJECT_SOURCE_DIR}/cmake/vaup_manpage.cmake
+            ${PROJECT_SOURCE_DIR}/cmake/vaup.h2m.in
+    COMMENT "man page of vaup (help2man)"
+    VERBATIM)
+  add_custom_target(vaup_docs ALL DEPENDS ${VAUP_COMPLETION} ${VAUP_MANPAGE})
+endif()

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   vaup::cli::add_trial_exact_command(app);
   vaup::cli::add_claims_command(app);
   vaup::cli::add_differences_command(app);
+  vaup::cli::add_completion_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
