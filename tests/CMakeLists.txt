@@ -40,6 +40,12 @@ vaup_test(figures_tests figures_test.cpp)
 set(VAUP_TEST_LIBS vaup_dataset)
 vaup_test(cli_tests cli_test.cpp store_cli_test.cpp)
 add_dependencies(cli_tests vaup)
+target_compile_definitions(cli_tests PRIVATE VAUP_VERSION="${PROJECT_VERSION}"
+                                             VAUP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The build info script on its own: a git tree clean, dirty and after a commit; a tree outside git.
+add_test(NAME build_info_test
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build_info_test.sh ${CMAKE_COMMAND}
+                 ${PROJECT_SOURCE_DIR}/src/study/build_info.cmake)
 add_test(NAME layers_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh)
 vaup_test(plan_cli_tests plan_cli_test.cpp)
 add_dependencies(plan_cli_tests vaup)

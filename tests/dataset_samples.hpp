@@ -79,7 +79,9 @@ inline dataset::Dataset sample_dataset() {
       29,
       1450,
       3725.5,
-      "2026-01-02T03:04:05Z"};
+      "2026-01-02T03:04:05Z",
+      true,
+      "9.8.7"};
 
   dataset::AblationTableRow table{
       "5.2", "s5.2", ActionSet::Noop,          "thesis-2022",         4242,

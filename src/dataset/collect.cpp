@@ -5,12 +5,14 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
 #include "agents/random.hpp"
 #include "dataset/manifest.hpp"
 #include "study/ablation/ablation_unit.hpp"
+#include "study/build_info.hpp"
 #include "study/code_fingerprint.hpp"
 #include "study/curve_statistics.hpp"
 #include "study/unit.hpp"
@@ -35,26 +37,18 @@ std::string read_text(const std::string& path) {
   return s.str();
 }
 
-std::string current_git_commit() {
-  std::string out;
-  if (FILE* p = popen("git rev-parse --short=12 HEAD 2>/dev/null", "r")) {
-    char buf[64];
-    while (std::fgets(buf, sizeof buf, p)) out += buf;
-    pclose(p);
-  }
-  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  return out.empty() ? "unknown" : out;
-}
-
-// The commit of the previous provenance.json, "unknown" when there is none to be read.
-std::string previous_git_commit(const std::filesystem::path& path) {
+// The build of the previous provenance.json; none when there is none to be read, it is of a
+// build outside git or it predates the build fields.
+std::optional<study::BuildInfo> previous_build(const std::filesystem::path& path) {
   try {
-    if (auto doc = read_json_file(path, false))
-      if (doc->is_object() && doc->contains("git_commit") && doc->at("git_commit").is_string())
-        return doc->at("git_commit").get<std::string>();
+    if (auto doc = read_json_file(path, false)) {
+      const auto p = load_record<Provenance>(*doc, path);
+      if (p.git_commit != "unknown" && !p.vaup_version.empty())
+        return study::BuildInfo{p.vaup_version, p.git_commit, p.git_dirty};
+    }
   } catch (const DatasetError&) {
   }
-  return "unknown";
+  return std::nullopt;
 }
 
 }  // namespace
@@ -127,11 +121,13 @@ AblationData collect_ablation(const std::vector<study::SuiteConfig>& suites,
 
 Provenance collect_provenance(const std::vector<study::SuiteConfig>& suites,
                               const std::vector<std::string>& config_files,
-                              const study::ResultStore& store, const std::string& git_commit) {
+                              const study::ResultStore& store, const study::BuildInfo& build) {
   Provenance p;
   p.engine = study::kEngineVersion;
   p.code_fingerprint = study::code_fingerprint();
-  p.git_commit = git_commit;
+  p.git_commit = study::commit_text(study::BuildInfo{build.version, build.git_commit, false});
+  p.git_dirty = build.git_dirty;
+  p.vaup_version = build.version;
   for (std::size_t i = 0; i < suites.size(); ++i) {
     const auto& s = suites[i];
     p.configs.push_back({config_files[i], s.name,
@@ -156,9 +152,11 @@ WrittenDataset write_dataset(const std::vector<study::SuiteConfig>& suites,
   const auto counts = collect_counts(suites, store);
   const auto performance = collect_performance(suites, store);
   const auto ablation = collect_ablation(suites, store);
-  std::string commit = previous_git_commit(data_dir / kProvenanceFile);
-  if (computed_now || commit == "unknown") commit = current_git_commit();
-  const auto provenance = collect_provenance(suites, config_files, store, commit);
+  // The build that computed: this one when it computed anything now, else the one the previous
+  // provenance.json names (so a cached rerun writes the same bytes).
+  auto build = previous_build(data_dir / kProvenanceFile);
+  if (computed_now || !build) build = study::this_build();
+  const auto provenance = collect_provenance(suites, config_files, store, *build);
   write_dataset_set(data_dir,
                     {{std::string(kCountsFile), counts_json(counts)},
                      {std::string(kCountsCsvFile), counts_csv(counts)},

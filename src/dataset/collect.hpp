@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "dataset/dataset.hpp"
+#include "study/build_info.hpp"
 #include "study/result_store.hpp"
 #include "study/suite_config.hpp"
 
@@ -20,11 +21,11 @@ std::vector<PerformanceRow> collect_performance(const std::vector<study::SuiteCo
                                                 const study::ResultStore& store);
 AblationData collect_ablation(const std::vector<study::SuiteConfig>& suites,
                               const study::ResultStore& store);
-// `config_files` as given on the command line, one per suite; `git_commit` the commit to
+// `config_files` as given on the command line, one per suite; `build` the build to
 // record (the previous provenance's is kept by the caller when nothing was computed).
 Provenance collect_provenance(const std::vector<study::SuiteConfig>& suites,
                               const std::vector<std::string>& config_files,
-                              const study::ResultStore& store, const std::string& git_commit);
+                              const study::ResultStore& store, const study::BuildInfo& build);
 
 struct WrittenDataset {
   int counts_rows = 0;

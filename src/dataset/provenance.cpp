@@ -25,6 +25,8 @@ void to_json(Json& j, const Provenance& p) {
            {"engine", p.engine},
            {"code_fingerprint", p.code_fingerprint},
            {"git_commit", p.git_commit},
+           {"git_dirty", p.git_dirty},
+           {"vaup_version", p.vaup_version},
            {"units", p.units},
            {"trials", p.trials},
            {"compute_seconds", p.compute_seconds},
@@ -36,6 +38,8 @@ void from_json(const OrderedJson& j, Provenance& p) {
   field(j, "engine", p.engine);
   field(j, "code_fingerprint", p.code_fingerprint);
   field(j, "git_commit", p.git_commit);
+  optional_field(j, "git_dirty", p.git_dirty);
+  optional_field(j, "vaup_version", p.vaup_version);
   field(j, "units", p.units);
   field(j, "trials", p.trials);
   field(j, "compute_seconds", p.compute_seconds);

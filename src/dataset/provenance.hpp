@@ -25,11 +25,15 @@ struct Provenance {
   std::vector<ConfigRef> configs;
   std::string engine;
   std::string code_fingerprint;  // of the code that computed (or re-checked) every unit
-  std::string git_commit;
+  std::string git_commit;        // of the build that computed the units; "unknown" outside git
   int units = 0;
   long trials = 0;
   double compute_seconds = 0;
   std::string last_finished;  // ISO 8601, UTC; empty when nothing ran
+  // The rest of that build (study/build_info.hpp): whether its tracked files differed from
+  // git_commit, and its version. Absent from files written before they were recorded.
+  bool git_dirty = false;
+  std::string vaup_version;
   friend bool operator==(const Provenance&, const Provenance&) = default;
 };
 

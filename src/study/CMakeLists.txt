@@ -44,6 +44,18 @@ add_custom_command(
   COMMENT "Fingerprinting the code that determines results"
   VERBATIM)
 
+# The build info (build_info.hpp): regenerated before every build, rewritten only when the
+# version, the commit or the dirty state changed. Not among the fingerprinted sources.
+find_package(Git QUIET)
+set(VAUP_BUILD_INFO_CPP ${CMAKE_CURRENT_BINARY_DIR}/build_info_value.cpp)
+add_custom_target(vaup_build_info
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DOUT=${VAUP_BUILD_INFO_CPP}
+          -DVERSION=${PROJECT_VERSION} -DGIT=${GIT_EXECUTABLE}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/build_info.cmake
+  BYPRODUCTS ${VAUP_BUILD_INFO_CPP}
+  COMMENT "Recording the version and git commit of the build"
+  VERBATIM)
+
 add_library(vaup_study STATIC
   trial_batch.cpp
   suite_config.cpp
@@ -59,7 +71,10 @@ add_library(vaup_study STATIC
   stored_curves.cpp
   forked_pool.cpp
   shared_streams.cpp
+  build_info.cpp
+  ${VAUP_BUILD_INFO_CPP}
   ${VAUP_FINGERPRINT_CPP})
+add_dependencies(vaup_study vaup_build_info)
 target_link_libraries(vaup_study PUBLIC vaup_agents TBB::tbb nlohmann_json::nlohmann_json)
 add_subdirectory(ablation)
 add_subdirectory(plan)

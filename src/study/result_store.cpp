@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "base/atomic_file.hpp"
+#include "study/build_info.hpp"
 #include "study/code_fingerprint.hpp"
 #include "study/staleness.hpp"
 
@@ -67,7 +68,10 @@ ResultStore::Loaded ResultStore::load(const Unit& unit) const {
 }
 
 void ResultStore::save(const Unit& unit, const UnitResult& result) const {
-  write_atomically(path_of(unit), to_json(unit, result).dump() + "\n");
+  auto j = to_json(unit, result);
+  // Which build wrote it (build_info.hpp); not read back, so files without it load the same.
+  j["build"] = this_build();
+  write_atomically(path_of(unit), j.dump() + "\n");
 }
 
 void ResultStore::restamp(const Unit& unit, std::string_view code_fingerprint) const {
@@ -82,6 +86,8 @@ void ResultStore::restamp(const Unit& unit, std::string_view code_fingerprint) c
     fingerprints.push_back(trial_fingerprint(r.final[t], r.curves[t]));
   j["trial_fingerprints"] = fingerprints;
   j["code_fingerprint"] = code_fingerprint;
+  // "build" stays that of the build that computed the trials; this one only re-checked them.
+  j["restamped_by"] = this_build();
   write_atomically(path, j.dump() + "\n");
 }
 
