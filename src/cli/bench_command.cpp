@@ -23,6 +23,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/numeric_checks.hpp"
+#include "cli/option_given.hpp"
 #include "cli/usage_error.hpp"
 #include "gridworld/registry.hpp"
 #include "study/ablation/ablation.hpp"
@@ -93,8 +94,9 @@ SuiteTiming time_suite(const std::string& file, int jobs) {
     study::ablation::AblationOptions options;
     options.rng = table.rng;
     options.episodes = table.episodes;
-    study::ablation::run_ablation(table.table, table.seed, table.seeds, jobs, table.profile,
-                                  options);
+    const auto done = study::ablation::run_ablation(table.table, table.seed, table.seeds, jobs,
+                                                    table.profile, options);
+    fmt::print(stderr, "{} done in {:.1f} s\n", table.label(), done.seconds);
   }
   t.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   t.cpu_seconds = process_cpu_seconds() - cpu0;
@@ -238,23 +240,37 @@ void add_bench_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("bench", "Time default trials of every agent on every level");
   cmd->add_option("--trials", args->trials, "Trials per unit on one core (default 4)")
       ->transform(count_in(1, study::limits::kTrials));
-  cmd->add_option("--parallel-trials", args->parallel_trials,
-                  "Trials of Options/mf-aup on all cores (default 40)")
-      ->transform(count_in(1, study::limits::kTrials));
+  auto* parallel_trials = cmd->add_option("--parallel-trials", args->parallel_trials,
+                                          "Trials of Options/mf-aup on all cores (default 40)")
+                              ->transform(count_in(1, study::limits::kTrials));
   cmd->add_flag("--json", args->json, "Print JSON");
-  cmd->add_option("--suite", args->suite,
-                  "Also time this whole config (e.g. experiments/thesis.json) from an empty "
-                  "temporary store");
-  cmd->add_option("--jobs", args->jobs, "Threads for --suite (default: all cores)")
-      ->transform(count_in(0, study::limits::kJobs));
+  auto* suite_option =
+      cmd->add_option("--suite", args->suite,
+                      "Also time this whole config (e.g. experiments/thesis.json) from an empty "
+                      "temporary store");
+  auto* jobs = cmd->add_option("-j,--jobs", args->jobs, "Threads for --suite (default: all cores)")
+                   ->transform(count_in(0, study::limits::kJobs));
   cmd->add_option("--baseline", args->baseline,
                   "Only compare: run the same trials with this binary and another vaup binary, "
                   "alternating, and print the CPU-time ratios (--trials a run, default 4)");
-  cmd->add_option("--rounds", args->rounds, "Runs of each binary per case for --baseline (5)")
-      ->transform(count_in(1, 1000));
-  cmd->callback([args] {
+  auto* rounds =
+      cmd->add_option("--rounds", args->rounds, "Runs of each binary per case for --baseline (5)")
+          ->transform(count_in(1, 1000));
+  cmd->callback([args, parallel_trials, suite_option, jobs, rounds] {
     if (args->trials < 1 || args->parallel_trials < 1 || args->rounds < 1)
       throw UsageError("--trials, --parallel-trials and --rounds must be at least 1");
+    // Options of the other mode are refused, not ignored.
+    if (!args->baseline.empty()) {
+      for (const auto* o : {parallel_trials, suite_option, jobs})
+        if (given(o))
+          throw UsageError(
+              fmt::format("{}: --baseline only compares the two binaries on one core; drop {}",
+                          o->get_name(), o->get_name()));
+    } else if (given(rounds)) {
+      throw UsageError("--rounds applies only to --baseline");
+    }
+    if (given(jobs) && args->suite.empty())
+      throw UsageError("--jobs applies only to --suite (the rest runs on one core or all)");
     if (!args->baseline.empty()) {
       if (access(args->baseline.c_str(), X_OK) != 0)
         throw UsageError(fmt::format("--baseline {}: {}", args->baseline, std::strerror(errno)));

@@ -57,19 +57,22 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--trials", args->trials, "Independent trials (default 50)")
       ->transform(count_in(1, study::limits::kTrials));
   cmd->add_option("--seed", args->seed, "Master seed (default 20220602)")->transform(unsigned64());
-  cmd->add_option("--jobs", args->jobs, "Threads (default: all cores)")
-      ->transform(count_in(0, study::limits::kJobs));
+  auto* jobs = cmd->add_option("-j,--jobs", args->jobs, "Threads (default: all cores)")
+                   ->transform(count_in(0, study::limits::kJobs));
   cmd->add_flag("--json", args->json, "Print JSON instead of text");
   cmd->add_option("--rng", args->rng,
                   "vaup (default: a stream per trial) or reference (the thesis code's numpy and "
                   "Python streams after seeding both with --seed; trials in turn, one thread)");
-  cmd->callback([args] {
+  cmd->callback([args, jobs] {
     if (args->trials < 1)
       throw UsageError(fmt::format("--trials {} must be at least 1", args->trials));
     if (args->jobs < 0) throw UsageError(fmt::format("--jobs {} is negative", args->jobs));
     const auto spec = args->unit.spec();
     check_curve_points(spec, args->trials);
     const auto rng = reference_rng_option(args->rng, spec, args->seed);
+    if (rng == agents::RngKind::Reference && given(jobs))
+      throw UsageError(
+          "--jobs: --rng reference runs the trials in turn on one thread; drop --jobs");
     const auto model = study::compile_for(spec);
     std::optional<agents::ReferenceStreams> streams;
     if (rng == agents::RngKind::Reference) streams.emplace(args->seed);

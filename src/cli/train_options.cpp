@@ -18,16 +18,20 @@ void TrainOptions::add_to(CLI::App* cmd) {
   cmd->add_flag("--action-driven", action_driven, "Use the 4 actions without NOTHING");
   cmd->add_option("--profile", profile, "thesis-2022 (default), paper-2023 or as-written");
   cmd->add_option("--gamma", gamma, "Discount factor (default 0.996)")->transform(finite());
-  cmd->add_option("--lambda", lambda, "Penalty weight (default: the profile's, 1/1.501 in code)")
-      ->transform(finite());
-  cmd->add_option("--num-rewards", num_rewards, "|R|, auxiliary reward functions (default 30)")
-      ->transform(count_in(0, study::limits::kNumRewards));
+  lambda_option_ = cmd->add_option("--lambda", lambda,
+                                   "Penalty weight (default: the profile's, 1/1.501 in code)")
+                       ->transform(finite());
+  num_rewards_option_ =
+      cmd->add_option("--num-rewards", num_rewards, "|R|, auxiliary reward functions (default 30)")
+          ->transform(count_in(0, study::limits::kNumRewards));
   cmd->add_option("--episodes", episodes, "Episodes per trial (default 6000)")
       ->transform(count_in(1, study::limits::kEpisodes));
-  cmd->add_option("--randn-k", randn_k, "vaup-randn: size of the random action subset")
-      ->transform(count_in(1, gridworld::action_count(gridworld::ActionSet::Noop)));
-  cmd->add_flag("--randn-include-chosen", randn_include_chosen,
-                "vaup-randn: the subset may contain the chosen action");
+  randn_k_option_ =
+      cmd->add_option("--randn-k", randn_k, "vaup-randn: size of the random action subset")
+          ->transform(count_in(1, gridworld::action_count(gridworld::ActionSet::Noop)));
+  randn_include_chosen_option_ =
+      cmd->add_flag("--randn-include-chosen", randn_include_chosen,
+                    "vaup-randn: the subset may contain the chosen action");
 }
 
 agents::TrainSpec TrainOptions::spec() const {
@@ -47,6 +51,19 @@ agents::TrainSpec TrainOptions::spec() const {
     prof = agents::profile_by_name(profile);
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--profile: ") + e.what());
+  }
+  // Options of other agents: refused rather than ignored, since each would still enter the
+  // identity (and so the seeds and the results) of this agent's unit.
+  if (id != agents::AgentId::VaupRandn)
+    for (const auto* option : {randn_k_option_, randn_include_chosen_option_})
+      if (given(option))
+        throw UsageError(fmt::format("{} applies only to --agent vaup-randn, not {}",
+                                     option->get_name(), agent));
+  if (id == agents::AgentId::QLearning) {
+    if (given(lambda_option_))
+      throw UsageError("--lambda: q-learning has no penalty to weigh; drop --lambda");
+    if (given(num_rewards_option_))
+      throw UsageError("--num-rewards: q-learning has no auxiliary rewards (|R| = 0); drop it");
   }
   const auto set = action_driven ? gridworld::ActionSet::ActionDriven : gridworld::ActionSet::Noop;
   if (agents::needs_noop(id) && action_driven)
@@ -71,8 +88,6 @@ agents::TrainSpec TrainOptions::spec() const {
   if (num_rewards) {
     if (*num_rewards < 0)
       throw UsageError(fmt::format("--num-rewards {} is negative", *num_rewards));
-    if (id == agents::AgentId::QLearning && *num_rewards != 0)
-      throw UsageError("--num-rewards: q-learning has no auxiliary rewards (|R| = 0)");
     spec.config.num_rewards = *num_rewards;
   }
   if (episodes) {

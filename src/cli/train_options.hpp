@@ -7,6 +7,7 @@
 
 #include "agents/reference_random.hpp"
 #include "agents/train_spec.hpp"
+#include "cli/option_given.hpp"
 
 namespace vaup::cli {
 
@@ -24,8 +25,16 @@ struct TrainOptions {
   bool randn_include_chosen = false;
 
   void add_to(CLI::App* cmd);
-  // Resolves the options into a spec; throws UsageError naming the bad option.
+  // Resolves the options into a spec; throws UsageError naming the bad option, and one given
+  // for an agent it does not apply to (--randn-k but for vaup-randn, --lambda or --num-rewards
+  // for q-learning), so such an option never enters an identity.
   agents::TrainSpec spec() const;
+
+ private:
+  CLI::Option* lambda_option_ = nullptr;
+  CLI::Option* num_rewards_option_ = nullptr;
+  CLI::Option* randn_k_option_ = nullptr;
+  CLI::Option* randn_include_chosen_option_ = nullptr;
 };
 
 // The --rng option resolved for a spec and seed; throws UsageError for a bad name, an agent
