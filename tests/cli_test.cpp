@@ -13,41 +13,14 @@
 #include <utility>
 #include <vector>
 
+#include "cli_run.hpp"
 #include "dataset/counts.hpp"
 #include "dataset/manifest.hpp"
 #include "dataset_samples.hpp"
 #include "test_support.hpp"
 
-namespace {
-
-struct Run {
-  int status;
-  std::string out;
-  std::string err;
-};
-
-Run run_vaup(const std::string& args) {
-  // One file per test process: the worktrees of a machine run this suite at the same time.
-  const auto err_path =
-      std::filesystem::temp_directory_path() / fmt::format("vaup_cli_test_{}.err", ::getpid());
-  const std::string cmd = fmt::format("{} {} 2>{}", VAUP_BINARY, args, err_path.string());
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  const int raw = pclose(pipe);
-  std::ifstream in(err_path);
-  std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  in.close();
-  std::filesystem::remove(err_path);
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out, err};
-}
-
-int lines(const std::string& s) {
-  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
-}
-
-}  // namespace
+using vaup::test::lines;
+using vaup::test::run_vaup;
 
 BOOST_AUTO_TEST_SUITE(cli)
 

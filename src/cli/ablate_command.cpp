@@ -112,7 +112,7 @@ void add_ablate_command(CLI::App& app) {
       ->transform(unsigned64());
   cmd->add_option("--seeds", args->seeds, "Seeds seed, seed+1, ... for the shares (default 20)")
       ->transform(count_in(1, study::limits::kAblationSeeds));
-  cmd->add_option("--jobs", args->jobs, "Threads (default: all cores)")
+  cmd->add_option("-j,--jobs", args->jobs, "Threads (default: all cores)")
       ->transform(count_in(0, study::limits::kJobs));
   cmd->add_option("--profile", args->profile, "thesis-2022 (default), paper-2023 or as-written");
   cmd->add_option("--episodes", args->episodes, "Episodes per trial (default 6000)")

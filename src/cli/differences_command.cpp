@@ -27,10 +27,10 @@ void add_differences_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "differences",
       "Each text-versus-code difference on its own: its effect on the best-outcome share");
-  cmd->add_option("--config", args->config,
+  cmd->add_option("-c,--config", args->config,
                   "The suite with one switch per section (default experiments/text_vs_code.json)");
   cmd->add_option("--results", args->results, "Unit result store (default report/data/units)");
-  cmd->add_option("--out", args->out,
+  cmd->add_option("-o,--out", args->out,
                   "Where --write puts the record (default report/data/differences.json)");
   cmd->add_flag("--write", args->write, "Write the record to --out");
   cmd->callback([args] {

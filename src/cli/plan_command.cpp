@@ -33,7 +33,8 @@ void add_plan_command(CLI::App& app) {
   auto args = std::make_shared<PlanArgs>();
   auto* cmd = app.add_subcommand(
       "plan", "The units and ablation seeds a run would compute: key, label, cost, stored");
-  cmd->add_option("--config", args->configs, "Suite config(s) (default experiments/thesis.json)");
+  cmd->add_option("-c,--config", args->configs,
+                  "Suite config(s) (default experiments/thesis.json)");
   cmd->add_option("--results", args->results, "Unit result store (default report/data/units)");
   cmd->add_option("--only", args->only, "counts, performance or ablation")
       ->check(CLI::IsMember({"counts", "performance", "ablation"}));

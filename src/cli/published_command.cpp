@@ -24,7 +24,8 @@ void add_published_command(CLI::App& app) {
   auto* cmd = group->add_subcommand(
       "extract", "Parse Tables 4.1, 5.1-5.3 and A.1-A.144 from the thesis text into JSON");
   cmd->add_option("--thesis", args->thesis, "The thesis text (tab-separated tables)")->required();
-  cmd->add_option("--out", args->out, "Directory of the four JSON files (experiments/published)");
+  cmd->add_option("-o,--out", args->out,
+                  "Directory of the four JSON files (experiments/published)");
   cmd->callback([args] {
     if (!std::filesystem::is_regular_file(args->thesis))
       throw UsageError(fmt::format("--thesis {}: no such file", args->thesis));

@@ -64,7 +64,7 @@ void add_replay_commands(CLI::App& app) {
   auto* pcmd =
       app.add_subcommand("render", "Play actions from reset and write the last frame as PNG");
   add_episode_options(pcmd, *render);
-  pcmd->add_option("--out", *out, "PNG file to write")->required();
+  pcmd->add_option("-o,--out", *out, "PNG file to write")->required();
   pcmd->add_option("--cell", *cell, "Pixels per cell")->transform(count_in(4, 512));
   pcmd->callback([render, out, cell] {
     const gridworld::Level* level = nullptr;

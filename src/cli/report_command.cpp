@@ -48,7 +48,7 @@ void add_report_command(CLI::App& app) {
                   "Runs of the reference Python code shown beside ablation cells (default " +
                       std::string(report::kReferenceRunsFile) + ", if present)");
   cmd->add_option("--templates", args->templates, "The mustache templates (default templates)");
-  cmd->add_option("--out", args->out, "Where report.md, .tex, .pdf and figures/ go (report)");
+  cmd->add_option("-o,--out", args->out, "Where report.md, .tex, .pdf and figures/ go (report)");
   cmd->add_option("--format", args->format, "Comma-separated: md, tex, pdf (default all)");
   cmd->callback([args] {
     report::ReportOptions options;

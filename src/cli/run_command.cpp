@@ -6,11 +6,13 @@
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include "cli/commands.hpp"
 #include "cli/numeric_checks.hpp"
+#include "cli/option_given.hpp"
 #include "cli/shard_run.hpp"
 #include "cli/suite_selection.hpp"
 #include "cli/usage_error.hpp"
@@ -19,6 +21,7 @@
 #include "study/ablation/ablation_unit.hpp"
 #include "study/code_fingerprint.hpp"
 #include "study/config_error.hpp"
+#include "study/force_marker.hpp"
 #include "study/limits.hpp"
 #include "study/scheduler.hpp"
 #include "study/staleness.hpp"
@@ -61,36 +64,55 @@ std::unique_ptr<study::StoreLock> lock_store(const study::ResultStore& store, co
 }
 
 // Ablation tables run one after another, each on all cores; a stop request is honoured between
-// tables (one takes seconds).
+// tables (one takes seconds). With --force, `force` says which tables this forced run redid.
 int run_ablation_tables(const std::vector<study::ablation::AblationUnit>& tables,
-                        const study::ResultStore& store, const RunArgs& args) {
+                        const study::ResultStore& store, const RunArgs& args,
+                        const study::ForceMarker* force) {
   int run = 0;
+  std::vector<const study::ablation::AblationUnit*> todo;
   for (const auto& t : tables) {
     std::string problem;
-    if (!args.force && study::ablation::load_ablation(store, t, problem)) continue;
+    const bool keep = !args.force || (force && force->redone(store.root() / t.relative_path()));
+    if (keep && study::ablation::load_ablation(store, t, problem)) continue;
     // Seeds computed by the shards of an array: the missing ones, then the table from them.
     if (!args.force && study::ablation::complete_from_pieces(store, t, args.jobs)) {
       ++run;
       continue;
     }
     if (!problem.empty()) fmt::print(stderr, "vaup: recomputed {}\n", problem);
+    todo.push_back(&t);
+  }
+  for (std::size_t k = 0; k < todo.size(); ++k) {
+    const auto& t = *todo[k];
     if (g_stop.load())
-      throw CommandExit(130, "interrupted before " + t.label() + "; run again to resume");
-    if (!args.quiet) fmt::print(stderr, "{} ...\n", t.label());
+      throw CommandExit(130, fmt::format("interrupted before {} ({} of {} ablation tables done); "
+                                         "run the same command again to resume",
+                                         t.label(), k, todo.size()));
+    if (!args.quiet) fmt::print(stderr, "{} ({}/{}) ...\n", t.label(), k + 1, todo.size());
     study::ablation::AblationOptions options;
     options.rng = t.rng;
     options.episodes = t.episodes;
     const auto table =
         study::ablation::run_ablation(t.table, t.seed, t.seeds, args.jobs, t.profile, options);
     study::ablation::save_ablation(store, t, table);
+    if (!args.quiet)
+      fmt::print(stderr, "{} ({}/{}) done in {:.1f} s\n", t.label(), k + 1, todo.size(),
+                 table.seconds);
     ++run;
   }
   if (g_stop.load()) throw CommandExit(130, "interrupted; run the same command again to resume");
   return run;
 }
 
+// What a forced run redoes, for its marker (force_marker.hpp): the same selection resumes it.
+std::string selection_of(const RunArgs& a) {
+  std::string out;
+  for (const auto& c : a.configs) out += "config=" + c + ";";
+  return out + "only=" + a.only + ";section=" + a.section;
+}
+
 void add_suite_options(CLI::App* cmd, RunArgs& a) {
-  cmd->add_option("--config", a.configs, "Suite config(s) (default experiments/thesis.json)");
+  cmd->add_option("-c,--config", a.configs, "Suite config(s) (default experiments/thesis.json)");
   cmd->add_option("--results", a.results, "Unit result store (default report/data/units)");
 }
 
@@ -103,17 +125,21 @@ void add_run_commands(CLI::App& app) {
   run->add_option("--only", args->only, "counts, performance or ablation")
       ->check(CLI::IsMember({"counts", "performance", "ablation"}));
   run->add_option("--section", args->section, "Only this section, e.g. 5.2");
-  run->add_option("--data", args->data, "Where the collected dataset goes (default report/data)");
-  run->add_option("--jobs", args->jobs, "Threads (default: all cores)")
+  auto* data = run->add_option("--data", args->data,
+                               "Where the collected dataset goes (default report/data)");
+  run->add_option("-j,--jobs", args->jobs, "Threads (default: all cores)")
       ->transform(count_in(0, study::limits::kJobs));
-  run->add_flag("--force", args->force, "Recompute finished units");
-  run->add_flag("--quiet", args->quiet, "No progress lines");
+  run->add_flag("-f,--force", args->force, "Recompute finished units");
+  run->add_flag("-q,--quiet", args->quiet, "No progress lines");
   run->add_option("--shard", args->shard,
                   "K/N: only shard K (0-based) of N, cost-balanced; writes units, no dataset");
   run->add_flag("--no-dataset", args->no_dataset, "Run units only; do not write the dataset");
   run->add_flag("--wait-lock", args->wait_lock,
                 "When another vaup run holds the store, wait for it instead of exiting 2");
-  run->callback([args] {
+  run->callback([args, data] {
+    if (given(data) && (args->no_dataset || !args->shard.empty()))
+      throw UsageError(fmt::format("--data: {} writes no dataset; drop --data",
+                                   args->no_dataset ? "--no-dataset" : "--shard"));
     const auto suites = load_suite_files(args->configs);
     auto [units, tables] = select_work(suites, args->only, args->section);
     const study::ResultStore store(args->results);
@@ -125,8 +151,25 @@ void add_run_commands(CLI::App& app) {
     if (!args->shard.empty())
       return run_shard(args->shard, units, tables, store,
                        {args->jobs, args->force, args->quiet, &g_stop});
-    const auto summary =
-        study::run_units(units, store, {args->jobs, args->force, args->quiet, &g_stop});
+    // A forced run marks its start in the store, so that run again after an interrupt it redoes
+    // only what it had not redone yet.
+    std::optional<study::ForceMarker> force;
+    if (args->force) {
+      try {
+        force.emplace(store, selection_of(*args));
+      } catch (const std::exception& e) {
+        throw CommandExit(1, e.what());
+      }
+      if (force->resumed() && !args->quiet)
+        fmt::print(stderr, "vaup: resuming the forced run started {}: what it recomputed is kept\n",
+                   force->since());
+    }
+    const auto summary = study::run_units(units, store,
+                                          {.jobs = args->jobs,
+                                           .force = args->force,
+                                           .quiet = args->quiet,
+                                           .stop = &g_stop,
+                                           .force_since = force ? force->since() : ""});
     for (const auto& p : summary.problems) fmt::print(stderr, "vaup: recomputed {}\n", p);
     for (const auto& k : summary.stale_kinds) fmt::print(stderr, "vaup: stale: {}\n", k);
     if (summary.interrupted)
@@ -144,7 +187,8 @@ void add_run_commands(CLI::App& app) {
             "stale and recomputed\n",
             study::code_fingerprint(), summary.sampled, summary.restamped, summary.stale);
     }
-    const int tables_run = run_ablation_tables(tables, store, *args);
+    const int tables_run = run_ablation_tables(tables, store, *args, force ? &*force : nullptr);
+    if (force) force->complete();
     const bool computed_now = summary.computed > 0 || tables_run > 0;
     if (args->no_dataset) return;
     // The dataset covers whole suites, so it is written only when every unit is there.

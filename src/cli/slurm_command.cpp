@@ -140,7 +140,7 @@ void add_slurm_command(CLI::App& app) {
   auto args = std::make_shared<SlurmArgs>();
   auto* submit = slurm->add_subcommand(
       "submit", "Submit the suite's shards as an array, then a job writing the dataset");
-  submit->add_option("--config", args->configs,
+  submit->add_option("-c,--config", args->configs,
                      "Suite config(s) (default experiments/thesis.json)");
   submit->add_option("--tasks", args->tasks, "Array tasks = shards")
       ->required()
@@ -161,7 +161,7 @@ void add_slurm_command(CLI::App& app) {
                      "A line each script runs before vaup, e.g. 'module load gcc' (repeatable)");
   submit->add_flag("--report", args->report, "The dependent job also renders the report");
   submit->add_option("--report-out", args->report_out, "With --report: its --out (report)");
-  submit->add_flag("--dry-run", args->dry_run, "Print the scripts; submit nothing");
+  submit->add_flag("-n,--dry-run", args->dry_run, "Print the scripts; submit nothing");
   submit->add_flag("--wait", args->wait, "Return when the dataset job has ended, with its code");
   submit->callback([args] {
     const auto suites = load_suite_files(args->configs);

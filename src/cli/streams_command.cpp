@@ -200,7 +200,7 @@ void add_streams_command(CLI::App& app) {
       "streams",
       "Shared random streams in one sweep: the lambda-default and |R| = 30 rows, published, "
       "rerun as the forked pool gave the streams, and rerun with independent streams");
-  cmd->add_option("--config", args->config,
+  cmd->add_option("-c,--config", args->config,
                   "Suite whose sweeps to rerun (experiments/thesis.json)");
   cmd->add_option("--published", args->published, "Published tallies (experiments/published/...)");
   cmd->add_option("--workers", args->workers, "multiprocessing.Pool size (default 40)")
@@ -209,9 +209,9 @@ void add_streams_command(CLI::App& app) {
       ->transform(count_in(1, study::limits::kTrials));
   cmd->add_option("--episodes", args->episodes, "Episodes per trial (default: the config's)")
       ->transform(count_in(1, study::limits::kEpisodes));
-  cmd->add_option("--jobs", args->jobs, "Threads (default: all cores)")
+  cmd->add_option("-j,--jobs", args->jobs, "Threads (default: all cores)")
       ->transform(count_in(0, study::limits::kJobs));
-  cmd->add_option("--out", args->out, "Also write the JSON to this file");
+  cmd->add_option("-o,--out", args->out, "Also write the JSON to this file");
   cmd->add_flag("--json", args->json, "Print JSON instead of text");
   cmd->callback([args] {
     if (args->workers < 1) throw UsageError("--workers must be at least 1");

@@ -34,7 +34,7 @@ void add_trial_exact_command(CLI::App& app) {
       "and compare bit for bit");
   cmd->add_option("--fixtures", args->fixtures, "Directory of reference fixtures (*.json)");
   cmd->add_option("--runs", args->runs, "Files of reference planner runs ({\"runs\": [...]})");
-  cmd->add_option("--out", args->out, "Also write the JSON summary to this file");
+  cmd->add_option("-o,--out", args->out, "Also write the JSON summary to this file");
   cmd->add_flag("--json", args->json, "Print JSON instead of text");
   cmd->callback([args] {
     std::vector<std::filesystem::path> files;

@@ -72,6 +72,7 @@ add_library(vaup_study STATIC
   forked_pool.cpp
   shared_streams.cpp
   build_info.cpp
+  force_marker.cpp
   ${VAUP_BUILD_INFO_CPP}
   ${VAUP_FINGERPRINT_CPP})
 add_dependencies(vaup_study vaup_build_info)

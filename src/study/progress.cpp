@@ -1,6 +1,7 @@
 #include "study/progress.hpp"
 
 #include <fmt/core.h>
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 namespace vaup::study {
@@ -41,15 +42,30 @@ void Progress::print(bool final) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const long trials = trials_.load();
   const double rate = elapsed > 0 ? trials / elapsed : 0;
-  const std::string eta =
-      rate > 0 ? clock_text((trials_total_ - trials) / rate) : std::string("--:--");
-  const auto line = fmt::format("units {}/{}  trials {}/{}  {:.0f} trials/s  elapsed {}  eta {}",
-                                units_.load(), units_total_, trials, trials_total_, rate,
-                                clock_text(elapsed), final ? "0:00" : eta);
-  if (tty_)
+  // Whole percents, rounded down: 100% only when every trial is done.
+  const long percent = trials_total_ > 0 ? 100 * trials / trials_total_ : 100;
+  // What matters first, so that a line cut to a narrow terminal keeps it.
+  std::string state;
+  if (!final)
+    state =
+        "eta " + (rate > 0 ? clock_text((trials_total_ - trials) / rate) : std::string("--:--"));
+  else if (trials >= trials_total_)
+    state = "done";
+  else  // interrupted (or failed): no eta, but what was left
+    state = fmt::format("stopped, {} trials not run", trials_total_ - trials);
+  auto line = fmt::format("{:3}% {}  units {}/{}  trials {}/{}  elapsed {}  {:.0f} trials/s",
+                          percent, state, units_.load(), units_total_, trials, trials_total_,
+                          clock_text(elapsed), rate);
+  if (tty_) {
+    // One line, never wrapped: cut to the terminal's width as it is now (it may be resized).
+    winsize size{};
+    if (::ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 1 &&
+        line.size() >= size.ws_col)
+      line.resize(size.ws_col - 1u);
     fmt::print(stderr, "\r\033[K{}{}", line, final ? "\n" : "");
-  else
+  } else {
     fmt::print(stderr, "{}\n", line);
+  }
   std::fflush(stderr);
 }
 

@@ -9,8 +9,11 @@
 
 namespace vaup::study {
 
-// Reports a run's progress on stderr: on a terminal a live line rewritten in place, otherwise
-// (CI, logs) one line every few seconds. Counters are atomics the workers bump.
+// Reports a run's progress on stderr: on a terminal a live line rewritten in place and cut to
+// the terminal's width, otherwise (CI, logs) one line every few seconds. Each line gives the
+// share of trials done (rounded down), units and trials, the rate, the time elapsed and an
+// eta; the last says "done", or how many trials were not run when the run was stopped.
+// Counters are atomics the workers bump.
 class Progress {
  public:
   Progress(int units_total, long trials_total, bool quiet);
@@ -20,7 +23,7 @@ class Progress {
 
   std::atomic<long>& trials() { return trials_; }
   void unit_done() { units_.fetch_add(1, std::memory_order_relaxed); }
-  // Prints the final line and stops the reporter.
+  // Prints the final line and stops the reporter (the destructor does, if not called).
   void finish();
 
  private:

@@ -25,6 +25,10 @@ struct RunOptions {
   // for, as a change to the code would.
   std::function<bool(const Unit&)> test_perturb_unit{};
   std::function<void(agents::TrialResult&)> test_perturbation{};
+  // With `force`: units finished after this time (ISO 8601, UTC, as their finished_at) are kept,
+  // not recomputed; they are those an interrupted forced run already redid (force_marker.hpp).
+  // Empty: every unit is recomputed.
+  std::string force_since{};
 };
 
 struct RunSummary {

@@ -1,0 +1,260 @@
+// Issue 16, items 1, 4 and 8: the version and build of the binary, options refused where they do
+// not apply, and the command line's manners (bare vaup, suggestions, usage, short options, type
+// names, exit codes, a forced run that resumes).
+#include <boost/test/unit_test.hpp>
+
+#include <fmt/core.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "cli_run.hpp"
+#include "study/force_marker.hpp"
+#include "study/result_store.hpp"
+
+namespace fs = std::filesystem;
+using vaup::test::lines;
+using vaup::test::run_vaup;
+
+namespace {
+
+std::string text_of(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The first line a command prints.
+std::string first_line(const std::string& s) {
+  return s.substr(0, s.find('\n'));
+}
+
+const char* kSuite = R"({
+  "name": "tiny", "profile": "thesis-2022", "seed": 7, "trials": 2,
+  "defaults": {"gamma": 0.996, "num_rewards": 4, "episodes": 40},
+  "sweeps": {"gamma": [0.9], "lambda": [0.5], "num_rewards": [4]},
+  "sections": [{"id": "t", "action_set": "noop", "envs": ["offset"],
+                "counts": ["mf-aup"], "performance": ["q-learning"]}]
+})";
+
+// The 12 hex digits after "git commit " in `vaup --version`.
+std::string commit_in(const std::string& version) {
+  const auto at = version.find("git commit ");
+  return at == std::string::npos ? std::string() : version.substr(at + 11, 12);
+}
+
+// "N units: C cached, K computed ..." of a run: K.
+int computed_of(const std::string& out) {
+  const auto at = out.find(" cached, ");
+  BOOST_TEST_REQUIRE(at != std::string::npos, out);
+  return std::stoi(out.substr(at + 9));
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(cli_polish)
+
+// Item 4: each of these would have entered the identity (or been silently ignored).
+BOOST_AUTO_TEST_CASE(options_that_do_not_apply_are_refused_in_one_line) {
+  const std::string train = "train --env damage --trials 1 --episodes 10 ";
+  for (const auto& [args, expect] : std::vector<std::pair<std::string, std::string>>{
+           {train + "--agent vaup-mean --randn-k 3",
+            "--randn-k applies only to --agent vaup-randn, not vaup-mean"},
+           {train + "--agent mf-aup --randn-include-chosen",
+            "--randn-include-chosen applies only to --agent vaup-randn, not mf-aup"},
+           {train + "--agent q-learning --lambda 0.5",
+            "--lambda: q-learning has no penalty to weigh; drop --lambda"},
+           {train + "--agent q-learning --num-rewards 0",
+            "--num-rewards: q-learning has no auxiliary rewards (|R| = 0); drop it"},
+           {train + "--agent mf-aup --rng reference --jobs 2",
+            "--jobs: --rng reference runs the trials in turn on one thread; drop --jobs"},
+           {"bench --rounds 3", "--rounds applies only to --baseline"},
+           {"bench --jobs 2", "--jobs applies only to --suite (the rest runs on one core or all)"},
+           {"bench --baseline /bin/true --parallel-trials 3",
+            "--parallel-trials: --baseline only compares the two binaries on one core; drop "
+            "--parallel-trials"},
+           {"bench --baseline /bin/true --suite experiments/quick.json",
+            "--suite: --baseline only compares the two binaries on one core; drop --suite"},
+           {"run --no-dataset --data /nonexistent",
+            "--data: --no-dataset writes no dataset; "
+            "drop --data"},
+           {"run --shard 0/2 --data /nonexistent",
+            "--data: --shard writes no dataset; drop --data"}}) {
+    BOOST_TEST_CONTEXT(args) {
+      const auto r = run_vaup(args);
+      BOOST_TEST(r.status == 2);
+      BOOST_TEST(r.err == "vaup: error: " + expect + "\n");
+      BOOST_TEST(r.out.empty());
+    }
+  }
+  // Where they apply they are taken, and enter the identity.
+  const auto randn = run_vaup(train + "--agent vaup-randn --randn-k 3 --json");
+  BOOST_TEST_REQUIRE(randn.status == 0, randn.err);
+  BOOST_TEST(nlohmann::json::parse(randn.out)["identity"].get<std::string>().find("randn=3") !=
+             std::string::npos);
+  const auto mean = run_vaup(train + "--agent vaup-mean --json");
+  BOOST_TEST_REQUIRE(mean.status == 0, mean.err);
+  BOOST_TEST(nlohmann::json::parse(mean.out)["identity"].get<std::string>().ends_with(
+      "randn=2"));  // the default, as before
+  BOOST_TEST(run_vaup(train + "--agent mf-aup --rng reference --json").status == 0);
+}
+
+// Item 8: like git, bare `vaup` (and a command group without its command) prints the help on
+// stdout and exits 1.
+BOOST_AUTO_TEST_CASE(bare_vaup_prints_the_help_and_exits_1) {
+  for (const char* args : {"", "slurm", "published"}) {
+    BOOST_TEST_CONTEXT("vaup " << args) {
+      const auto r = run_vaup(args);
+      BOOST_TEST(r.status == 1);
+      BOOST_TEST(r.err.empty());
+      BOOST_TEST(r.out.find("Usage: vaup") != std::string::npos, r.out);
+      BOOST_TEST(r.out.find("Exit status: 0 success") != std::string::npos);
+    }
+  }
+  BOOST_TEST(run_vaup("").out.find("Subcommands:") != std::string::npos);
+  BOOST_TEST(run_vaup("slurm").out.find("Usage: vaup slurm") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(unknown_commands_and_options_are_named_with_a_suggestion) {
+  for (const auto& [args, expect] : std::vector<std::pair<std::string, std::string>>{
+           {"runn", "vaup: 'runn' is not a command; did you mean 'run'?"},
+           {"verfy", "vaup: 'verfy' is not a command; did you mean 'verify'?"},
+           {"frobnicate", "vaup: 'frobnicate' is not a command; see 'vaup --help'"},
+           {"slurm sumbit",
+            "vaup: 'sumbit' is not a command of 'vaup slurm'; did you mean "
+            "'submit'?"},
+           {"--bogus", "vaup: '--bogus' is not an option; see 'vaup --help'"},
+           {"--verison", "vaup: '--verison' is not an option; did you mean '--version'?"},
+           {"run --forc",
+            "vaup: '--forc' is not an option of 'vaup run'; did you mean "
+            "'--force'?"},
+           {"train --env=offset --agnet mf-aup",
+            "vaup: '--agnet' is not an option of 'vaup train'; did you mean '--agent'?"},
+           {"run --jobs=2 --bogus",
+            "vaup: '--bogus' is not an option of 'vaup run'; see 'vaup "
+            "run --help'"}}) {
+    BOOST_TEST_CONTEXT(args) {
+      const auto r = run_vaup(args);
+      BOOST_TEST(r.status == 2);
+      BOOST_TEST(r.err == expect + "\n");
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(help_names_vaup_file_and_dir_and_the_exit_codes) {
+  const auto run = run_vaup("run --help");
+  BOOST_TEST_REQUIRE(run.status == 0);
+  BOOST_TEST(run.out.find("Usage: vaup run [OPTIONS]") != std::string::npos, run.out);
+  BOOST_TEST(run.out.find(VAUP_BINARY) == std::string::npos);  // not the binary's path
+  for (const char* s : {"-c,--config FILE", "--results DIR", "--data DIR", "--section ID",
+                        "--shard K/N", "-j,--jobs", "-f,--force", "-q,--quiet", "130 interrupted"})
+    BOOST_TEST(run.out.find(s) != std::string::npos, s);
+  BOOST_TEST(run_vaup("report --help").out.find("-o,--out DIR") != std::string::npos);
+  BOOST_TEST(run_vaup("render --help").out.find("-o,--out FILE") != std::string::npos);
+  BOOST_TEST(run_vaup("slurm submit --help").out.find("-n,--dry-run") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(short_options_are_the_long_ones) {
+  const std::string train = "train --env offset --agent vaup-mean --trials 2 --episodes 20 --json";
+  const auto a = run_vaup(train + " --jobs 1");
+  const auto b = run_vaup(train + " -j 2");
+  BOOST_TEST_REQUIRE(a.status == 0, a.err);
+  BOOST_TEST_REQUIRE(b.status == 0, b.err);
+  BOOST_TEST(nlohmann::json::parse(a.out)["final"] == nlohmann::json::parse(b.out)["final"]);
+  BOOST_TEST(run_vaup("run -c /nonexistent.json").err.find("/nonexistent.json") !=
+             std::string::npos);
+}
+
+// Item 1: the version and the commit come from the build, not from the current directory.
+BOOST_AUTO_TEST_CASE(version_names_the_build) {
+  for (const char* flag : {"--version", "-V"}) {
+    const auto r = run_vaup(flag);
+    BOOST_TEST_REQUIRE(r.status == 0);
+    BOOST_TEST(first_line(r.out) == "vaup " VAUP_VERSION);
+    BOOST_TEST(lines(r.out) == 2);
+  }
+  const auto r = run_vaup("--version");
+  const auto second = r.out.substr(r.out.find('\n') + 1);
+  // This source tree's HEAD when it is a git work tree (the binary was built from it).
+  FILE* git = popen("git -C " VAUP_SOURCE_DIR " rev-parse --show-toplevel 2>/dev/null", "r");
+  std::array<char, 4096> buf{};
+  std::string top;
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), git)) top.append(buf.data(), n);
+  pclose(git);
+  if (top.empty() ||
+      fs::weakly_canonical(first_line(top)) != fs::weakly_canonical(VAUP_SOURCE_DIR)) {
+    BOOST_TEST(second.starts_with("built outside a git work tree"), second);
+    return;
+  }
+  git = popen("git -C " VAUP_SOURCE_DIR " rev-parse --short=12 HEAD", "r");
+  std::string head;
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), git)) head.append(buf.data(), n);
+  pclose(git);
+  BOOST_TEST(second.starts_with("git commit " + first_line(head)), second);
+}
+
+// Items 1 and 8: a run's unit files and provenance carry the build; an interrupted forced run
+// resumes (it keeps what it redid) and a completed one clears its marker.
+BOOST_AUTO_TEST_CASE(units_carry_the_build_and_an_interrupted_force_resumes) {
+  const auto dir = fs::temp_directory_path() / fmt::format("vaup_cli_force_{}", ::getpid());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto config = dir / "tiny.json";
+  std::ofstream(config) << kSuite;
+  const auto units = dir / "units";
+  const std::string run = fmt::format("run -c {} --results {} --data {}", config.string(),
+                                      units.string(), (dir / "data").string());
+  const auto version = run_vaup("--version").out;
+  const bool outside_git = version.find("outside a git") != std::string::npos;
+
+  // A forced run that had started (its marker), then redid every unit before it was stopped.
+  const vaup::study::ResultStore store(units);
+  const vaup::study::ForceMarker marker(store, "config=" + config.string() + ";only=;section=");
+  BOOST_TEST_REQUIRE(fs::exists(marker.path()));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // finished_at is in seconds
+  const auto first = run_vaup(run);
+  BOOST_TEST_REQUIRE(first.status == 0, first.err);
+  const int all = computed_of(first.out);
+  BOOST_TEST(all > 0);
+
+  int files = 0;
+  for (const auto& e : fs::recursive_directory_iterator(units)) {
+    if (!e.is_regular_file() || e.path().extension() != ".json") continue;
+    const auto j = nlohmann::json::parse(text_of(e.path()));
+    if (!j.contains("identity")) continue;  // not a unit
+    ++files;
+    BOOST_TEST(j.at("build").at("version") == VAUP_VERSION);
+    BOOST_TEST(j.at("build").at("git_commit").is_null() == outside_git);
+    if (!outside_git)
+      BOOST_TEST(version.find(j.at("build").at("git_commit").get<std::string>()) !=
+                 std::string::npos);
+  }
+  BOOST_TEST(files == all);
+  const auto provenance = nlohmann::json::parse(text_of(dir / "data" / "provenance.json"));
+  BOOST_TEST(provenance.at("vaup_version") == VAUP_VERSION);
+  BOOST_TEST(provenance.at("git_commit") ==
+             (outside_git ? std::string("unknown") : commit_in(version)));
+
+  // Run again with --force: it resumes, recomputes nothing and clears the marker.
+  const auto resumed = run_vaup(run + " --force");
+  BOOST_TEST_REQUIRE(resumed.status == 0, resumed.err);
+  BOOST_TEST(
+      resumed.err.find("resuming the forced run started " + marker.since()) != std::string::npos,
+      resumed.err);
+  BOOST_TEST(computed_of(resumed.out) == 0);
+  BOOST_TEST(!fs::exists(marker.path()));
+  // A new forced run recomputes every unit.
+  const auto again = run_vaup(run + " --force");
+  BOOST_TEST(computed_of(again.out) == all);
+  BOOST_TEST(again.err.find("resuming") == std::string::npos);
+  fs::remove_all(dir);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
