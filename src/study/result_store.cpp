@@ -86,8 +86,7 @@ void ResultStore::restamp(const Unit& unit, std::string_view code_fingerprint) c
     fingerprints.push_back(trial_fingerprint(r.final[t], r.curves[t]));
   j["trial_fingerprints"] = fingerprints;
   j["code_fingerprint"] = code_fingerprint;
-  // "build" stays that of the build that computed the trials; this one only re-checked them.
-  j["restamped_by"] = this_build();
+  // "build" stays that of the build that computed the trials (this one only re-checked them).
   write_atomically(path, j.dump() + "\n");
 }
 
