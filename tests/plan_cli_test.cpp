@@ -90,8 +90,9 @@ BOOST_AUTO_TEST_CASE(shards_then_one_run_give_the_local_runs_dataset) {
   BOOST_TEST(shards.size() == 3u);
 
   for (int k = 0; k < 3; ++k) {
-    const auto r = run_vaup(fmt::format("run {} --results {} --data {} --shard {}/3 --jobs 1",
-                                        d.suite(), store, (d.root / "data").string(), k));
+    // No --data: a shard writes no dataset, so `run` refuses one.
+    const auto r =
+        run_vaup(fmt::format("run {} --results {} --shard {}/3 --jobs 1", d.suite(), store, k));
     BOOST_TEST_REQUIRE(r.status == 0);
     BOOST_TEST(r.out.find(fmt::format("shard {}/3: ", k)) != std::string::npos);
   }
@@ -122,10 +123,13 @@ BOOST_AUTO_TEST_CASE(shards_then_one_run_give_the_local_runs_dataset) {
     BOOST_TEST(r.out.find(" 0 computed, 0 trials)") != std::string::npos);
     BOOST_TEST(r.out.find("seeds (0 computed)") != std::string::npos);
   }
-  // --no-dataset on a whole run: units only.
-  const auto nodata = run_vaup(fmt::format("run {} --results {} --data {} --no-dataset --quiet",
-                                           d.suite(), store, (d.root / "nodata").string()));
+  // --no-dataset on a whole run: units only; a --data beside it does not apply and is refused.
+  const auto nodata =
+      run_vaup(fmt::format("run {} --results {} --no-dataset --quiet", d.suite(), store));
   BOOST_TEST(nodata.status == 0);
+  const auto refused = run_vaup(fmt::format("run {} --results {} --data {} --no-dataset --quiet",
+                                            d.suite(), store, (d.root / "nodata").string()));
+  BOOST_TEST(refused.status == 2);
   BOOST_TEST(!fs::exists(d.root / "nodata"));
 }
 
