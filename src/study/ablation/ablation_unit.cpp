@@ -110,12 +110,9 @@ void save_ablation(const ResultStore& store, const AblationUnit& unit, const Abl
 
 void save_ablation(const ResultStore& store, const AblationUnit& unit,
                    const nlohmann::json& table_result) {
-  const nlohmann::json j{{"format", kFormat},
-                         {"key", unit.key()},
-                         {"code_fingerprint", code_fingerprint()},
-                         {"build", this_build()},
-                         {"unit", unit.label()},
-                         {"table_result", table_result}};
+  const nlohmann::json j{
+      {"format", kFormat},     {"key", unit.key()},    {"code_fingerprint", code_fingerprint()},
+      {"build", this_build()}, {"unit", unit.label()}, {"table_result", table_result}};
   write_atomically(store.root() / unit.relative_path(), j.dump() + "\n");
 }
 
