@@ -9,11 +9,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <boost/test/unit_test.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 namespace vaup::test {
@@ -73,6 +75,10 @@ inline Run run_vaup(const std::string& args) {
   }
   BOOST_TEST(left.empty(), "`vaup " << args << "` wrote into its working directory:" << left);
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out, err};
+}
+
+inline int lines(const std::string& s) {
+  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
 }
 
 }  // namespace vaup::test

@@ -21,16 +21,9 @@
 #include "dataset_samples.hpp"
 #include "test_support.hpp"
 
-namespace {
-
+using vaup::test::lines;
 using vaup::test::Run;
 using vaup::test::run_vaup;
-
-int lines(const std::string& s) {
-  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
-}
-
-}  // namespace
 
 BOOST_AUTO_TEST_SUITE(cli)
 

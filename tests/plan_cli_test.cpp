@@ -71,8 +71,9 @@ BOOST_AUTO_TEST_CASE(shards_then_one_run_give_the_local_runs_dataset) {
   BOOST_TEST(shards.size() == 3u);
 
   for (int k = 0; k < 3; ++k) {
-    const auto r = run_vaup(fmt::format("run {} --results {} --data {} --shard {}/3 --jobs 1",
-                                        d.suite(), store, (d.root / "data").string(), k));
+    // No --data: a shard writes no dataset.
+    const auto r =
+        run_vaup(fmt::format("run {} --results {} --shard {}/3 --jobs 1", d.suite(), store, k));
     BOOST_TEST_REQUIRE(r.status == 0);
     BOOST_TEST(r.out.find(fmt::format("shard {}/3: ", k)) != std::string::npos);
   }
@@ -104,9 +105,13 @@ BOOST_AUTO_TEST_CASE(shards_then_one_run_give_the_local_runs_dataset) {
     BOOST_TEST(r.out.find("seeds (0 computed)") != std::string::npos);
   }
   // --no-dataset on a whole run: units only.
-  const auto nodata = run_vaup(fmt::format("run {} --results {} --data {} --no-dataset --quiet",
-                                           d.suite(), store, (d.root / "nodata").string()));
+  const auto nodata =
+      run_vaup(fmt::format("run {} --results {} --no-dataset --quiet", d.suite(), store));
   BOOST_TEST(nodata.status == 0);
+  // A --data beside it names only where the store would default to (<data>/units): no dataset.
+  const auto nodata2 = run_vaup(fmt::format("run {} --results {} --data {} --no-dataset --quiet",
+                                            d.suite(), store, (d.root / "nodata").string()));
+  BOOST_TEST(nodata2.status == 0);
   BOOST_TEST(!fs::exists(d.root / "nodata"));
 }
 

@@ -30,11 +30,11 @@ void add_differences_command(CLI::App& app) {
       "differences",
       "Each text-versus-code difference on its own: its effect on the best-outcome share");
   cmd->add_option(
-      "--config", args->config,
+      "-c,--config", args->config,
       "The suite with one switch per section " + paths::shipped_default(paths::kTextVsCodeConfig));
   cmd->add_option("--data", args->data, "The dataset directory (default report/data)");
   cmd->add_option("--results", args->results, "Unit result store (default <data>/units)");
-  cmd->add_option("--out", args->out,
+  cmd->add_option("-o,--out", args->out,
                   "Where --write puts the record (default <data>/differences.json)");
   cmd->add_flag("--write", args->write, "Write the record to --out");
   cmd->callback([args] {

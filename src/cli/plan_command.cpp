@@ -35,7 +35,7 @@ void add_plan_command(CLI::App& app) {
   auto args = std::make_shared<PlanArgs>();
   auto* cmd = app.add_subcommand(
       "plan", "The units and ablation seeds a run would compute: key, label, cost, stored");
-  cmd->add_option("--config", args->configs,
+  cmd->add_option("-c,--config", args->configs,
                   "Suite config(s) " + paths::shipped_default(paths::kThesisConfig));
   cmd->add_option("--data", args->data, "The dataset directory (default report/data)");
   cmd->add_option("--results", args->results, "Unit result store (default <data>/units)");

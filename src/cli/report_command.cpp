@@ -50,7 +50,7 @@ void add_report_command(CLI::App& app) {
                       paths::shipped_default(paths::kReferenceRuns) + ", if present");
   cmd->add_option("--templates", args->templates,
                   "The mustache templates " + paths::shipped_default(paths::kTemplates));
-  cmd->add_option("--out", args->out, "Where report.md, .tex, .pdf and figures/ go (report)");
+  cmd->add_option("-o,--out", args->out, "Where report.md, .tex, .pdf and figures/ go (report)");
   cmd->add_option("--format", args->format, "Comma-separated: md, tex, pdf (default all)");
   cmd->callback([args] {
     report::ReportOptions options;

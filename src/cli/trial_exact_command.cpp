@@ -39,7 +39,7 @@ void add_trial_exact_command(CLI::App& app) {
   cmd->add_option("--runs", args->runs,
                   "Files of reference planner runs ({\"runs\": [...]}) " +
                       paths::shipped_default(paths::kReferenceRuns));
-  cmd->add_option("--out", args->out, "Also write the JSON summary to this file");
+  cmd->add_option("-o,--out", args->out, "Also write the JSON summary to this file");
   cmd->add_flag("--json", args->json, "Print JSON instead of text");
   cmd->callback([args] {
     std::vector<std::filesystem::path> files;
