@@ -47,6 +47,7 @@ add_custom_command(
 add_library(vaup_study STATIC
   trial_batch.cpp
   suite_config.cpp
+  config_override.cpp
   unit.cpp
   unit_result.cpp
   shard.cpp

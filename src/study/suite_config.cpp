@@ -359,14 +359,10 @@ void check_sizes(const Reader& root, const SuiteConfig& c) {
 
 }  // namespace
 
-SuiteConfig parse_suite(const std::string& text, const std::filesystem::path& file) {
+namespace {
+
+SuiteConfig read_suite(const json& j, const std::filesystem::path& file) {
   const std::string name = file.string();
-  json j;
-  try {
-    j = parse_json_text(text, name);
-  } catch (const JsonTextError& e) {
-    throw ConfigError(e.what());
-  }
   const Reader root(j, name, "");
   root.allow({"name", "description", "profile", "seed", "trials", "defaults", "exploration",
               "evaluation", "sweeps", "sections", "ablation", "rng", "streams", "pool_workers"});
@@ -439,17 +435,45 @@ SuiteConfig parse_suite(const std::string& text, const std::filesystem::path& fi
   return c;
 }
 
+}  // namespace
+
+SuiteConfig parse_suite(const std::string& text, const std::filesystem::path& file,
+                        const std::vector<ConfigOverride>& overrides) {
+  json j;
+  try {
+    j = parse_json_text(text, file.string());
+  } catch (const JsonTextError& e) {
+    throw ConfigError(e.what());
+  }
+  if (overrides.empty()) return read_suite(j, file);
+  std::string with;
+  for (const auto& o : overrides) with += " " + o.text();
+  try {
+    apply_overrides(j, overrides);
+  } catch (const ConfigOverrideError& e) {
+    throw ConfigError(file.string(), "", e.what());
+  }
+  try {
+    auto c = read_suite(j, file);
+    c.overrides = overrides;
+    return c;
+  } catch (const ConfigError& e) {
+    throw ConfigError(std::string(e.what()) + " (with --set" + with + ")");
+  }
+}
+
 std::string_view stream_mode_name(StreamMode m) {
   return m == StreamMode::ForkedPool ? "forked-pool" : "independent";
 }
 
-SuiteConfig load_suite(const std::filesystem::path& file) {
+SuiteConfig load_suite(const std::filesystem::path& file,
+                       const std::vector<ConfigOverride>& overrides) {
   std::ifstream in(file);
   if (!in)
     throw ConfigError(file.string(), "", std::string("cannot be read: ") + std::strerror(errno));
   std::stringstream text;
   text << in.rdbuf();
-  return parse_suite(text.str(), file);
+  return parse_suite(text.str(), file, overrides);
 }
 
 }  // namespace vaup::study

@@ -12,6 +12,7 @@
 #include "agents/text_code_switch.hpp"
 #include "agents/train_spec.hpp"
 #include "gridworld/action.hpp"
+#include "study/config_override.hpp"
 #include "study/sweep_param.hpp"
 
 namespace vaup::study {
@@ -63,6 +64,8 @@ struct SuiteConfig {
   agents::RngKind rng = agents::RngKind::Vaup;   // "rng"
   StreamMode streams = StreamMode::Independent;  // "streams" (with "rng": "reference")
   int pool_workers = 40;                         // "pool_workers": the Pool's size
+  // The command line's `--set`s applied to the file before it was read (config_override.hpp).
+  std::vector<ConfigOverride> overrides;
 
   // The sweep's values as doubles (|R| converted), in config order.
   std::vector<double> sweep(SweepParam p) const;
@@ -70,7 +73,10 @@ struct SuiteConfig {
 
 // Reads and validates a suite; throws ConfigError naming the file and key on any problem:
 // unknown key, level, agent or profile, a wrong type, a negative count, a value out of range.
-SuiteConfig load_suite(const std::filesystem::path& file);
-SuiteConfig parse_suite(const std::string& text, const std::filesystem::path& file);
+// `overrides` are applied to the file's JSON first; an error they cause names them.
+SuiteConfig load_suite(const std::filesystem::path& file,
+                       const std::vector<ConfigOverride>& overrides = {});
+SuiteConfig parse_suite(const std::string& text, const std::filesystem::path& file,
+                        const std::vector<ConfigOverride>& overrides = {});
 
 }  // namespace vaup::study
