@@ -134,9 +134,14 @@ Provenance collect_provenance(const std::vector<study::SuiteConfig>& suites,
   p.git_commit = git_commit;
   for (std::size_t i = 0; i < suites.size(); ++i) {
     const auto& s = suites[i];
-    p.configs.push_back({config_files[i], s.name,
-                         fmt::format("{:016x}", agents::fnv1a64(read_text(config_files[i]))),
-                         std::string(agents::rules_of(s.profile).name), s.seed});
+    ConfigRef ref{config_files[i],
+                  s.name,
+                  fmt::format("{:016x}", agents::fnv1a64(read_text(config_files[i]))),
+                  std::string(agents::rules_of(s.profile).name),
+                  s.seed,
+                  {}};
+    for (const auto& o : s.overrides) ref.overrides.push_back(o.text());
+    p.configs.push_back(std::move(ref));
     for (const auto& u : study::plan_units(s)) {
       auto loaded = store.load(u);
       if (!loaded.result) continue;

@@ -10,6 +10,7 @@ void to_json(Json& j, const ConfigRef& c) {
            {"hash", c.hash},
            {"profile", c.profile},
            {"seed", c.seed}};
+  if (!c.overrides.empty()) j["overrides"] = c.overrides;
 }
 
 void from_json(const OrderedJson& j, ConfigRef& c) {
@@ -18,6 +19,7 @@ void from_json(const OrderedJson& j, ConfigRef& c) {
   field(j, "hash", c.hash);
   read_profile(j, "profile", c.profile);
   field(j, "seed", c.seed);
+  optional_field(j, "overrides", c.overrides);
 }
 
 void to_json(Json& j, const Provenance& p) {

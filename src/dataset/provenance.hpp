@@ -18,6 +18,9 @@ struct ConfigRef {
   std::string hash;  // FNV-1a of the config's bytes, 16 hex digits
   std::string profile;
   std::uint64_t seed = 0;
+  // The `--set key=value` overrides applied on top of the file ("defaults.gamma=0.9", the value
+  // as JSON); written only when there are any, so a run without them writes the same bytes.
+  std::vector<std::string> overrides;
   friend bool operator==(const ConfigRef&, const ConfigRef&) = default;
 };
 

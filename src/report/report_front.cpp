@@ -408,10 +408,13 @@ Json parameters_context(const DataIndex& index, const ModelOptions& options) {
       u.problem = "config not found";
     } else {
       try {
-        u.config = study::parse_suite(text, ref.file);
+        // With the run's `--set`s, so the table shows the values the units ran with.
+        u.config = study::parse_suite(text, ref.file, study::parse_overrides(ref.overrides));
         if (fmt::format("{:016x}", agents::fnv1a64(text)) != ref.hash)
           u.header += ", config changed since the run";
       } catch (const study::ConfigError&) {
+        u.problem = "config unreadable";
+      } catch (const study::ConfigOverrideError&) {
         u.problem = "config unreadable";
       }
     }
