@@ -11,7 +11,10 @@ void add_train_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_published_command(CLI::App& app);  // published extract
 void add_ablate_command(CLI::App& app);
-void add_run_commands(CLI::App& app);  // run, status
+void add_run_commands(CLI::App& app);    // run, status
+void add_status_command(CLI::App& app);  // status (added by add_run_commands)
+void add_gc_command(CLI::App& app);      // gc: stray files of the store
+void add_list_command(CLI::App& app);    // list levels|agents|profiles|tables|sections
 void add_report_command(CLI::App& app);
 void add_verify_command(CLI::App& app);
 void add_plan_command(CLI::App& app);         // plan

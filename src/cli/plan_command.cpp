@@ -21,6 +21,7 @@ struct PlanArgs {
   std::string section;
   int shards = 1;
   bool json = false;
+  std::vector<std::string> sets;  // --set key=value
 };
 
 std::string_view kind_name(study::WorkItem::Kind k) {
@@ -35,6 +36,7 @@ void add_plan_command(CLI::App& app) {
       "plan", "The units and ablation seeds a run would compute: key, label, cost, stored");
   cmd->add_option("--config", args->configs, "Suite config(s) (default experiments/thesis.json)");
   cmd->add_option("--results", args->results, "Unit result store (default report/data/units)");
+  add_set_option(cmd, args->sets);
   cmd->add_option("--only", args->only, "counts, performance or ablation")
       ->check(CLI::IsMember({"counts", "performance", "ablation"}));
   cmd->add_option("--section", args->section, "Only this section, e.g. 5.2");
@@ -42,7 +44,7 @@ void add_plan_command(CLI::App& app) {
       ->transform(count_in(1, study::limits::kShards));
   cmd->add_flag("--json", args->json, "Print the plan as JSON");
   cmd->callback([args] {
-    const auto suites = load_suite_files(args->configs);
+    const auto suites = load_suite_files(args->configs, args->sets);
     auto work = select_work(suites, args->only, args->section);
     const auto plan = study::make_plan(std::move(work.units), std::move(work.tables), args->shards);
     const study::ResultStore store(args->results);

@@ -12,6 +12,7 @@
 #include "cli/commands.hpp"
 #include "cli/numeric_checks.hpp"
 #include "cli/shard_run.hpp"
+#include "cli/store_survey.hpp"
 #include "cli/suite_selection.hpp"
 #include "cli/usage_error.hpp"
 #include "dataset/collect.hpp"
@@ -45,7 +46,73 @@ struct RunArgs {
   std::string shard;  // "K/N": run only shard K of N (implies no dataset)
   bool no_dataset = false;
   bool wait_lock = false;
+  std::vector<std::string> sets;  // --set key=value
+  bool dry_run = false;
+  bool json = false;
 };
+
+nlohmann::json survey_summary(const Survey& survey) {
+  int units = 0, tables = 0;
+  for (const auto& i : survey.items) (i.kind == "unit" ? units : tables) += 1;
+  nlohmann::json j{{"units", units},
+                   {"ablation_tables", tables},
+                   {"cached", survey.count(ItemState::Current)},
+                   {"to_run", survey.to_run()}};
+  for (auto s : {ItemState::Missing, ItemState::Corrupt, ItemState::Stale, ItemState::Unchecked,
+                 ItemState::Forced})
+    j[std::string(state_name(s))] = survey.count(s);
+  return j;
+}
+
+// "30 units and 1 ablation table: 4 cached, 27 to run (20 missing, 2 corrupt, ...)".
+std::string survey_line(const Survey& survey) {
+  const auto j = survey_summary(survey);
+  std::string why;
+  for (auto s : {ItemState::Missing, ItemState::Corrupt, ItemState::Stale, ItemState::Unchecked,
+                 ItemState::Forced})
+    if (const int n = survey.count(s); n > 0)
+      why += fmt::format("{}{} {}", why.empty() ? "" : ", ", n, state_name(s));
+  return fmt::format("{} units and {} ablation table(s): {} cached, {} to run{}",
+                     j.at("units").get<int>(), j.at("ablation_tables").get<int>(),
+                     j.at("cached").get<int>(), j.at("to_run").get<int>(),
+                     why.empty() ? "" : " (" + why + ")");
+}
+
+// `vaup run --dry-run`: what the run would compute and why, from the store as it is now; no
+// lock (a run under way may change it), nothing computed, nothing written.
+void dry_run(const std::vector<study::SuiteConfig>& suites, const Selection& work,
+             const RunArgs& a) {
+  const study::ResultStore store(a.results);
+  const auto survey = survey_store(work.units, work.tables, store, {.force = a.force});
+  // The dataset is written when every unit of the suites is there after the run: those of the
+  // selection will be; the others must be already.
+  std::string no_dataset;  // why the run would write no dataset
+  if (a.no_dataset)
+    no_dataset = "--no-dataset";
+  else if (!a.only.empty() || !a.section.empty()) {
+    const auto whole = select_work(suites, "", "");
+    if (survey_store(whole.units, whole.tables, store).to_run() > survey.to_run())
+      no_dataset = "units outside --section/--only are still to run";
+  }
+  if (a.json) {
+    nlohmann::json items = nlohmann::json::array();
+    for (const auto& i : survey.items)
+      if (i.state != ItemState::Current) items.push_back(item_json(i));
+    const nlohmann::json out{{"dry_run", true},
+                             {"configs", a.configs},
+                             {"overrides", override_texts(suites)},
+                             {"store", a.results},
+                             {"items", items},
+                             {"summary", survey_summary(survey)},
+                             {"writes_dataset", no_dataset.empty()}};
+    fmt::print("{}\n", out.dump(1));
+    return;
+  }
+  for (const auto& i : survey.items)
+    if (i.state != ItemState::Current) fmt::print("{}\n", item_line(i));
+  fmt::print("dry run: {}; then {}; nothing computed or written now\n", survey_line(survey),
+             no_dataset.empty() ? "the dataset in " + a.data : "no dataset (" + no_dataset + ")");
+}
 
 // The store's lock for this run (store_lock.hpp): shared for a shard, else exclusive; a busy
 // store is exit 2 unless --wait-lock.
@@ -92,6 +159,7 @@ int run_ablation_tables(const std::vector<study::ablation::AblationUnit>& tables
 void add_suite_options(CLI::App* cmd, RunArgs& a) {
   cmd->add_option("--config", a.configs, "Suite config(s) (default experiments/thesis.json)");
   cmd->add_option("--results", a.results, "Unit result store (default report/data/units)");
+  add_set_option(cmd, a.sets);
 }
 
 }  // namespace
@@ -113,8 +181,18 @@ void add_run_commands(CLI::App& app) {
   run->add_flag("--no-dataset", args->no_dataset, "Run units only; do not write the dataset");
   run->add_flag("--wait-lock", args->wait_lock,
                 "When another vaup run holds the store, wait for it instead of exiting 2");
+  run->add_flag("-n,--dry-run", args->dry_run,
+                "List what would run and why (missing, corrupt, stale, unchecked, forced); "
+                "compute and write nothing");
+  run->add_flag("--json", args->json, "With --dry-run: print the list as JSON");
   run->callback([args] {
-    const auto suites = load_suite_files(args->configs);
+    if (args->json && !args->dry_run) throw UsageError("--json: only with --dry-run");
+    if (args->dry_run && !args->shard.empty())
+      throw UsageError(
+          "--dry-run with --shard: `vaup plan --shards N --json` lists each shard's items");
+    const auto suites = load_suite_files(args->configs, args->sets);
+    if (args->dry_run)
+      return dry_run(suites, select_work(suites, args->only, args->section), *args);
     auto [units, tables] = select_work(suites, args->only, args->section);
     const study::ResultStore store(args->results);
     // The lock first: while --wait-lock waits, Ctrl-C ends the process at once (nothing is in
@@ -185,82 +263,7 @@ void add_run_commands(CLI::App& app) {
                  d.counts_rows, d.performance_rows, d.ablation_tables, args->data);
   });
 
-  auto sargs = std::make_shared<RunArgs>();
-  auto* status = app.add_subcommand("status", "Which units are done, missing or stale");
-  add_suite_options(status, *sargs);
-  status->callback([sargs] {
-    const auto suites = load_suite_files(sargs->configs);
-    const study::ResultStore store(sargs->results);
-    std::vector<study::Unit> all;
-    std::map<std::string, std::array<int, 3>> rows;  // done, missing, unusable
-    const auto fingerprint = study::code_fingerprint();
-    const auto record = study::load_stale_record(store);
-    // Stored units of another code fingerprint, by kind and why: to be sampled or recomputed.
-    std::map<std::string, std::map<study::Freshness, int>> stale;
-    for (const auto& s : suites) {
-      for (auto& u : study::plan_units(s)) {
-        auto loaded = store.load(u);
-        auto& r = rows[fmt::format("{} {} {}", u.section, study::study_name(u.study),
-                                   gridworld::action_set_name(u.spec.action_set))];
-        if (loaded.result) {
-          ++r[0];
-          const auto f = study::freshness_of(u, *loaded.result, fingerprint, record);
-          if (f != study::Freshness::Current) ++stale[study::stale_kind(u)][f];
-        } else if (loaded.problem.empty())
-          ++r[1];
-        else {
-          ++r[2];
-          fmt::print("unusable: {}\n", loaded.problem);
-        }
-        all.push_back(std::move(u));
-      }
-    }
-    fmt::print("{:<32} {:>6} {:>8} {:>9}\n", "section study action-set", "done", "missing",
-               "unusable");
-    std::array<int, 3> total{};
-    for (const auto& [k, r] : rows) {
-      fmt::print("{:<32} {:>6} {:>8} {:>9}\n", k, r[0], r[1], r[2]);
-      for (int i = 0; i < 3; ++i)
-        total[static_cast<std::size_t>(i)] += r[static_cast<std::size_t>(i)];
-    }
-    fmt::print("{:<32} {:>6} {:>8} {:>9}\n", "all", total[0], total[1], total[2]);
-    for (const auto& [kind, by] : stale)
-      for (const auto& [f, n] : by) {
-        std::string why;
-        if (f == study::Freshness::FoundStale)
-          why = "stale: a sample found a mismatch (" + record.kinds.at(kind) +
-                "); `vaup run` recomputes them";
-        else if (f == study::Freshness::Unstamped)
-          why = "no code fingerprint (written before fingerprints); not yet sampled";
-        else
-          why = fmt::format("code fingerprint differs from this binary's {}; not yet sampled",
-                            fingerprint);
-        fmt::print("{} done unit(s) of {}: {}\n", n, kind, why);
-      }
-    std::set<std::filesystem::path> known;
-    for (const auto& u : all) known.insert(u.relative_path());
-    for (const auto& s : suites)
-      for (const auto& t : study::ablation::plan_ablation_units(s)) {
-        known.insert(t.relative_path());
-        for (const auto& p : study::ablation::seed_pieces(t)) known.insert(p.relative_path());
-        std::string problem;
-        const bool done = study::ablation::load_ablation(store, t, problem).has_value();
-        fmt::print("{:<32} {:>6} {:>8} {:>9}\n", t.section + " ablation " + t.table, done ? 1 : 0,
-                   done || !problem.empty() ? 0 : 1, problem.empty() ? 0 : 1);
-        if (const int seeds = done ? 0 : study::ablation::stored_pieces(store, t); seeds > 0)
-          fmt::print("{:<32} {} of {} seeds done by shards\n", "", seeds, t.seeds);
-        if (!problem.empty()) fmt::print("unusable: {}\n", problem);
-      }
-    auto strays = store.strays(known);
-    // `vaup slurm submit` keeps its scripts and logs in the store's slurm/ directory.
-    std::erase_if(strays, [&](const std::filesystem::path& p) {
-      return *std::filesystem::relative(p, store.root()).begin() == "slurm";
-    });
-    if (!strays.empty())
-      fmt::print(
-          "{} stale file(s) in {} from other configs or engine versions (not used), e.g. {}\n",
-          strays.size(), store.root().string(), strays.front().string());
-  });
+  add_status_command(app);
 }
 
 }  // namespace vaup::cli

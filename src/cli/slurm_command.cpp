@@ -34,6 +34,7 @@ struct SlurmArgs {
   std::string report_out = "report";
   bool dry_run = false;
   bool wait = false;
+  std::vector<std::string> sets;  // --set key=value, passed on to every vaup the scripts run
 };
 
 // A word for the shell, whatever it holds.
@@ -46,6 +47,7 @@ std::string quote(const std::string& s) {
 std::string config_args(const SlurmArgs& a) {
   std::string out;
   for (const auto& c : a.configs) out += " --config " + quote(c);
+  for (const auto& v : a.sets) out += " --set " + quote(v);
   return out;
 }
 
@@ -142,6 +144,7 @@ void add_slurm_command(CLI::App& app) {
       "submit", "Submit the suite's shards as an array, then a job writing the dataset");
   submit->add_option("--config", args->configs,
                      "Suite config(s) (default experiments/thesis.json)");
+  add_set_option(submit, args->sets);
   submit->add_option("--tasks", args->tasks, "Array tasks = shards")
       ->required()
       ->transform(count_in(1, study::limits::kShards));
@@ -164,7 +167,7 @@ void add_slurm_command(CLI::App& app) {
   submit->add_flag("--dry-run", args->dry_run, "Print the scripts; submit nothing");
   submit->add_flag("--wait", args->wait, "Return when the dataset job has ended, with its code");
   submit->callback([args] {
-    const auto suites = load_suite_files(args->configs);
+    const auto suites = load_suite_files(args->configs, args->sets);
     auto work = select_work(suites, "", "");
     const auto plan = study::make_plan(std::move(work.units), std::move(work.tables), args->tasks);
     std::string name = args->job_name;

@@ -10,12 +10,19 @@
 
 namespace vaup::cli {
 
-std::vector<study::SuiteConfig> load_suite_files(const std::vector<std::string>& files) {
+std::vector<study::SuiteConfig> load_suite_files(const std::vector<std::string>& files,
+                                                 const std::vector<std::string>& sets) {
+  std::vector<study::ConfigOverride> overrides;
+  try {
+    overrides = study::parse_overrides(sets);
+  } catch (const study::ConfigOverrideError& e) {
+    throw UsageError(e.what());
+  }
   std::vector<study::SuiteConfig> suites;
   std::set<std::string> sections;
   for (const auto& f : files) {
     try {
-      suites.push_back(study::load_suite(f));
+      suites.push_back(study::load_suite(f, overrides));
     } catch (const study::ConfigError& e) {
       throw UsageError(e.what());
     }
@@ -25,6 +32,22 @@ std::vector<study::SuiteConfig> load_suite_files(const std::vector<std::string>&
             "{}: key 'sections': section '{}' is already defined by another config", f, s.id));
   }
   return suites;
+}
+
+std::vector<std::string> override_texts(const std::vector<study::SuiteConfig>& suites) {
+  std::vector<std::string> out;
+  if (!suites.empty())
+    for (const auto& o : suites.front().overrides) out.push_back(o.text());
+  return out;
+}
+
+void add_set_option(CLI::App* cmd, std::vector<std::string>& sets) {
+  cmd->add_option("--set", sets,
+                  "KEY=VALUE: override a config key by dotted path with a JSON value, e.g. "
+                  "trials=10, defaults.gamma=0.9, 'sections[5.2].envs=[\"options\"]' "
+                  "(repeatable; a bare word is a string)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
 }
 
 Selection select_work(const std::vector<study::SuiteConfig>& suites, const std::string& only,

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
 
@@ -9,8 +10,16 @@
 
 namespace vaup::cli {
 
-// The suites named on the command line, validated; a section id defined twice is a UsageError.
-std::vector<study::SuiteConfig> load_suite_files(const std::vector<std::string>& files);
+// The suites named on the command line, each with the `--set key=value` overrides applied
+// (study/config_override.hpp), validated; a section id defined twice is a UsageError.
+std::vector<study::SuiteConfig> load_suite_files(const std::vector<std::string>& files,
+                                                 const std::vector<std::string>& sets = {});
+
+// The overrides the suites were read with, as provenance.json records them ("key=<json>").
+std::vector<std::string> override_texts(const std::vector<study::SuiteConfig>& suites);
+
+// Adds the repeatable `--set key=value` option to a command that reads suite configs.
+void add_set_option(CLI::App* cmd, std::vector<std::string>& sets);
 
 // What `vaup run --only ... --section ...` would run: its units and ablation tables.
 struct Selection {

@@ -110,7 +110,11 @@ log "cancelled array job $job: $((total - left)) of $total items stored, $left m
   "$killed task(s) stopped while running"
 [ "$left" -gt 0 ] || fail "the array finished before it was cancelled: nothing to resubmit"
 [ ! -e kill/data/counts.json ] || fail "a cancelled array must not write the dataset"
-"$vaup" status --config "$config" --results kill/units | tail -n 4
+# With items missing, status exits 1 (0 only when nothing is left to run).
+status_rc=0
+"$vaup" status --config "$config" --results kill/units >"$work/status.txt" || status_rc=$?
+[ "$status_rc" -eq 1 ] || fail "vaup status exited $status_rc with $left items missing, not 1"
+tail -n 4 "$work/status.txt"
 (cd kill/units && find . -name '*.json' ! -path './slurm/*' -print0 | xargs -0 md5sum) >"$work/before.md5"
 timeout 300 "$vaup" slurm submit --config "$config" --tasks "$tasks" --store kill/units \
   --data kill/data --wait </dev/null | tee "$work/resubmit.txt" ||

@@ -1,0 +1,182 @@
+// `vaup status`: which units and ablation tables of the configs are done, missing or stale;
+// exit 1 while a `vaup run` would still compute anything, 0 when the store is complete.
+#include <fmt/core.h>
+
+#include <array>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "cli/commands.hpp"
+#include "cli/store_survey.hpp"
+#include "cli/suite_selection.hpp"
+#include "cli/usage_error.hpp"
+#include "study/ablation/ablation_seeds.hpp"
+#include "study/code_fingerprint.hpp"
+#include "study/staleness.hpp"
+
+namespace vaup::cli {
+
+namespace {
+
+struct StatusArgs {
+  std::vector<std::string> configs{"experiments/thesis.json"};
+  std::string results = "report/data/units";
+  std::vector<std::string> sets;
+  std::string only;
+  std::string section;
+  bool json = false;
+};
+
+// Files of the store no config here plans (other configs, engines, killed writers), but for
+// the store's own and `vaup slurm submit`'s scripts and logs (its slurm/ directory).
+std::vector<std::filesystem::path> stray_files(const std::vector<study::SuiteConfig>& suites,
+                                               const study::ResultStore& store) {
+  std::set<std::filesystem::path> known;
+  for (const auto& s : suites) {
+    for (const auto& u : study::plan_units(s)) known.insert(u.relative_path());
+    for (const auto& t : study::ablation::plan_ablation_units(s)) {
+      known.insert(t.relative_path());
+      for (const auto& p : study::ablation::seed_pieces(t)) known.insert(p.relative_path());
+    }
+  }
+  auto strays = store.strays(known);
+  std::erase_if(strays, [&](const std::filesystem::path& p) {
+    return *std::filesystem::relative(p, store.root()).begin() == "slurm";
+  });
+  return strays;
+}
+
+void status(const StatusArgs& a) {
+  const auto suites = load_suite_files(a.configs, a.sets);
+  const auto work = select_work(suites, a.only, a.section);
+  const study::ResultStore store(a.results);
+  const auto survey = survey_store(work.units, work.tables, store);
+  const auto& items = survey.items;  // units first, in work.units' order
+
+  // Rows of the table: done, missing, unusable per section, study and action set (units), and
+  // one per ablation table.
+  struct Row {
+    std::string name;
+    std::array<int, 3> n{};
+  };
+  std::map<std::string, Row> unit_rows;
+  std::vector<Row> table_rows;
+  // Units of other code, by kind and state: what `vaup run` will sample or recompute.
+  std::map<std::string, std::map<ItemState, int>> stale;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const auto& item = items[i];
+    Row* row = nullptr;
+    if (i < work.units.size()) {
+      const auto& u = work.units[i];
+      const auto name = fmt::format("{} {} {}", u.section, study::study_name(u.study),
+                                    gridworld::action_set_name(u.spec.action_set));
+      row = &unit_rows.try_emplace(name, Row{name, {}}).first->second;
+      if (item.state == ItemState::Stale || item.state == ItemState::Unchecked)
+        ++stale[study::stale_kind(u)][item.state];
+    } else {
+      table_rows.push_back({work.tables[i - work.units.size()].section + " ablation " +
+                                work.tables[i - work.units.size()].table,
+                            {}});
+      row = &table_rows.back();
+    }
+    const int column = item.state == ItemState::Missing   ? 1
+                       : item.state == ItemState::Corrupt ? 2
+                                                          : 0;
+    ++row->n[static_cast<std::size_t>(column)];
+    // Diagnostics go to stderr, so stdout stays the listing (or pure JSON).
+    if (item.state == ItemState::Corrupt) fmt::print(stderr, "unusable: {}\n", item.detail);
+  }
+  const auto strays = stray_files(suites, store);
+  if (!strays.empty())
+    fmt::print(stderr,
+               "{} file(s) in {} no config here plans (other configs, engines or killed "
+               "writers; not used), e.g. {}; `vaup gc --dry-run` lists what it would remove\n",
+               strays.size(), store.root().string(), strays.front().string());
+
+  const bool complete = survey.to_run() == 0;
+  if (a.json) {
+    nlohmann::json rows = nlohmann::json::array();
+    const auto add_row = [&](const Row& r) {
+      rows.push_back(
+          {{"name", r.name}, {"done", r.n[0]}, {"missing", r.n[1]}, {"unusable", r.n[2]}});
+    };
+    for (const auto& [k, r] : unit_rows) add_row(r);
+    for (const auto& r : table_rows) add_row(r);
+    nlohmann::json listed = nlohmann::json::array();
+    for (const auto& i : items)
+      if (i.state != ItemState::Current) listed.push_back(item_json(i));
+    int done = 0;
+    for (const auto& i : items) done += i.state == ItemState::Current ? 1 : 0;
+    const nlohmann::json out{{"configs", a.configs},
+                             {"overrides", override_texts(suites)},
+                             {"store", a.results},
+                             {"code_fingerprint", study::code_fingerprint()},
+                             {"complete", complete},
+                             {"items_total", items.size()},
+                             {"current", done},
+                             {"missing", survey.count(ItemState::Missing)},
+                             {"unusable", survey.count(ItemState::Corrupt)},
+                             {"stale", survey.count(ItemState::Stale)},
+                             {"unchecked", survey.count(ItemState::Unchecked)},
+                             {"rows", rows},
+                             {"items", listed},
+                             {"stray_files", strays.size()}};
+    fmt::print("{}\n", out.dump(1));
+  } else {
+    // The units a run would still compute (or sample), each by state, key and label.
+    for (const auto& i : items)
+      if (i.state != ItemState::Current)
+        fmt::print("{:<9} {} {}\n", state_name(i.state), i.key, i.label);
+    fmt::print("{:<32} {:>6} {:>8} {:>9}\n", "section study action-set", "done", "missing",
+               "unusable");
+    std::array<int, 3> total{};
+    const auto print_row = [&](const Row& r) {
+      fmt::print("{:<32} {:>6} {:>8} {:>9}\n", r.name, r.n[0], r.n[1], r.n[2]);
+      for (std::size_t c = 0; c < 3; ++c) total[c] += r.n[c];
+    };
+    for (const auto& [k, r] : unit_rows) print_row(r);
+    for (std::size_t t = 0; t < table_rows.size(); ++t) {
+      print_row(table_rows[t]);
+      const auto& item = items[work.units.size() + t];
+      if (!item.detail.empty() && item.state == ItemState::Missing)
+        fmt::print("{:<32} {}\n", "", item.detail);  // "2 of 3 seeds stored by shards"
+    }
+    fmt::print("{:<32} {:>6} {:>8} {:>9}\n", "all", total[0], total[1], total[2]);
+    for (const auto& [kind, by] : stale)
+      for (const auto& [state, n] : by)
+        fmt::print("{} done unit(s) of {}: {}\n", n, kind,
+                   state == ItemState::Stale
+                       ? "stale (a sample found a mismatch, or not sampled); `vaup run` "
+                         "recomputes them"
+                       : fmt::format("of other code than this binary's {} (or of none); `vaup "
+                                     "run` reruns their first trials and re-stamps them if "
+                                     "they agree",
+                                     study::code_fingerprint()));
+    fmt::print("{}\n", complete ? "complete: nothing to run"
+                                : fmt::format("incomplete: {} of {} to run (`vaup run --dry-run` "
+                                              "says why)",
+                                              survey.to_run(), items.size()));
+  }
+  if (!complete) throw CommandExit(1, "");
+}
+
+}  // namespace
+
+void add_status_command(CLI::App& app) {
+  auto a = std::make_shared<StatusArgs>();
+  auto* cmd = app.add_subcommand(
+      "status", "Which units are done, missing or stale (exit 1 while any is still to run)");
+  cmd->add_option("--config", a->configs, "Suite config(s) (default experiments/thesis.json)");
+  cmd->add_option("--results", a->results, "Unit result store (default report/data/units)");
+  add_set_option(cmd, a->sets);
+  cmd->add_option("--only", a->only, "counts, performance or ablation")
+      ->check(CLI::IsMember({"counts", "performance", "ablation"}));
+  cmd->add_option("--section", a->section, "Only this section, e.g. 5.2");
+  cmd->add_flag("--json", a->json, "Print the status as JSON (diagnostics stay on stderr)");
+  cmd->callback([a] { status(*a); });
+}
+
+}  // namespace vaup::cli

@@ -1,0 +1,116 @@
+#include "cli/store_survey.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "study/ablation/ablation_seeds.hpp"
+#include "study/code_fingerprint.hpp"
+#include "study/staleness.hpp"
+
+namespace vaup::cli {
+
+std::string_view state_name(ItemState s) {
+  switch (s) {
+    case ItemState::Current:
+      return "current";
+    case ItemState::Missing:
+      return "missing";
+    case ItemState::Corrupt:
+      return "corrupt";
+    case ItemState::Stale:
+      return "stale";
+    case ItemState::Unchecked:
+      return "unchecked";
+    case ItemState::Forced:
+      return "forced";
+  }
+  return "?";
+}
+
+int Survey::count(ItemState s) const {
+  return static_cast<int>(
+      std::count_if(items.begin(), items.end(), [s](const SurveyItem& i) { return i.state == s; }));
+}
+
+int Survey::to_run() const {
+  return static_cast<int>(items.size()) - count(ItemState::Current);
+}
+
+Survey survey_store(const std::vector<study::Unit>& units,
+                    const std::vector<study::ablation::AblationUnit>& tables,
+                    const study::ResultStore& store, const SurveyOptions& options) {
+  Survey out;
+  const std::string fingerprint(study::code_fingerprint());
+  study::StaleRecord record = study::load_stale_record(store);
+  if (record.code_fingerprint != fingerprint) record = {fingerprint, {}};
+  for (const auto& u : units) {
+    SurveyItem item{"unit", u.key(), u.label(), u.relative_path().string(), u.section, {}, {}};
+    // As study::run_units decides (scheduler.cpp), without running anything.
+    auto loaded = store.load(u);
+    if (loaded.result) {
+      const auto f = study::freshness_of(u, *loaded.result, fingerprint, record);
+      const bool can_sample =
+          !options.shared_store &&
+          !(u.rng == agents::RngKind::Reference && u.streams == study::StreamMode::ForkedPool);
+      if (options.force) {
+        item.state = ItemState::Forced;
+      } else if (f == study::Freshness::Current) {
+        item.state = ItemState::Current;
+      } else if (f == study::Freshness::FoundStale) {
+        item.state = ItemState::Stale;
+        item.detail = "a sample of " + study::stale_kind(u) +
+                      " found a mismatch: " + record.kinds.at(study::stale_kind(u));
+      } else {
+        const std::string whose =
+            f == study::Freshness::Unstamped
+                ? std::string("no code fingerprint (written before fingerprints)")
+                : fmt::format("code fingerprint {}, this binary's {}",
+                              loaded.result->code_fingerprint, fingerprint);
+        item.state = can_sample ? ItemState::Unchecked : ItemState::Stale;
+        item.detail = whose + (can_sample ? "; its first trial is rerun to compare"
+                                          : "; recomputed (not sampled here)");
+      }
+    } else if (!loaded.problem.empty()) {
+      item.state = ItemState::Corrupt;
+      item.detail = loaded.problem;
+    } else {
+      item.state = ItemState::Missing;
+    }
+    out.items.push_back(std::move(item));
+  }
+  for (const auto& t : tables) {
+    SurveyItem item{"ablation", t.key(), t.label(), t.relative_path().string(), t.section, {}, {}};
+    std::string problem;
+    const bool stored = study::ablation::load_ablation(store, t, problem).has_value();
+    if (stored) {
+      item.state = options.force ? ItemState::Forced : ItemState::Current;
+    } else if (!problem.empty()) {
+      // load_ablation's words for a table of other code: recomputed whole, never sampled.
+      item.state =
+          problem.find(": stale: ") != std::string::npos ? ItemState::Stale : ItemState::Corrupt;
+      item.detail = problem;
+    } else {
+      item.state = ItemState::Missing;
+      if (const int seeds = study::ablation::stored_pieces(store, t); seeds > 0)
+        item.detail = fmt::format("{} of {} seeds stored by shards", seeds, t.seeds);
+    }
+    out.items.push_back(std::move(item));
+  }
+  return out;
+}
+
+nlohmann::json item_json(const SurveyItem& item) {
+  nlohmann::json j{{"kind", item.kind},       {"key", item.key},
+                   {"label", item.label},     {"path", item.path},
+                   {"section", item.section}, {"state", state_name(item.state)}};
+  if (!item.detail.empty()) j["detail"] = item.detail;
+  return j;
+}
+
+std::string item_line(const SurveyItem& item) {
+  return fmt::format("{:<9} {} {}{}", state_name(item.state), item.key, item.label,
+                     item.detail.empty() ? "" : " (" + item.detail + ")");
+}
+
+}  // namespace vaup::cli

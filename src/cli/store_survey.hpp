@@ -1,0 +1,56 @@
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "study/ablation/ablation_unit.hpp"
+#include "study/result_store.hpp"
+#include "study/unit.hpp"
+
+namespace vaup::cli {
+
+// What the store holds of each unit and ablation table a run would take up, read only (no lock,
+// nothing written): what `vaup run --dry-run` lists and `vaup status` counts. A state other than
+// Current is work a `vaup run` would do.
+enum class ItemState {
+  Current,    // stored, of this code: cached
+  Missing,    // no file
+  Corrupt,    // a file that cannot be used (not JSON, another unit's, inconsistent): recomputed
+  Stale,      // of other code, and its kind was found changed (or it cannot be sampled): recomputed
+  Unchecked,  // of other code (or none): its first trial is rerun; re-stamped if it agrees
+  Forced,     // stored, but --force recomputes it
+};
+std::string_view state_name(ItemState s);  // "current", "missing", "corrupt", ...
+
+struct SurveyItem {
+  std::string kind;  // "unit" or "ablation"
+  std::string key;
+  std::string label;
+  std::string path;  // relative to the store
+  std::string section;
+  ItemState state = ItemState::Current;
+  std::string detail;  // why (a corrupt file's problem, a stale kind's finding, shards' seeds)
+};
+
+struct Survey {
+  std::vector<SurveyItem> items;  // units in plan order, then the tables
+  int count(ItemState s) const;
+  int to_run() const;  // items not Current
+};
+
+struct SurveyOptions {
+  bool force = false;         // every item Forced (or Missing when absent)
+  bool shared_store = false;  // as a shard sees it: units of other code are recomputed, unsampled
+};
+
+Survey survey_store(const std::vector<study::Unit>& units,
+                    const std::vector<study::ablation::AblationUnit>& tables,
+                    const study::ResultStore& store, const SurveyOptions& options = {});
+
+nlohmann::json item_json(const SurveyItem& item);
+// "missing  3f2a… 5.2 counts noop mf-aup options lambda[5]=0.6662" (and the detail after " — ").
+std::string item_line(const SurveyItem& item);
+
+}  // namespace vaup::cli
