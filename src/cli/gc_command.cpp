@@ -1,0 +1,206 @@
+// `vaup gc`: removes what no run will read from a store. By default only files that are of no
+// use to anyone: temporaries whose writer is gone (base/atomic_file.hpp) and .json files that
+// are not JSON (a killed copy, a full disk). Results of configs not named here are never removed
+// silently: only `--unreferenced`, with the configs whose units to keep named by --config, removes
+// the files none of them plans. Nothing is removed while a run holds the store (its lock, taken
+// exclusively here); --dry-run lists and takes no lock.
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "base/atomic_file.hpp"
+#include "cli/commands.hpp"
+#include "cli/suite_selection.hpp"
+#include "cli/usage_error.hpp"
+#include "study/ablation/ablation_seeds.hpp"
+#include "study/store_lock.hpp"
+
+namespace vaup::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct GcArgs {
+  std::vector<std::string> configs;
+  std::string results = "report/data/units";
+  std::vector<std::string> sets;
+  bool unreferenced = false;
+  bool dry_run = false;
+  bool json = false;
+  bool wait_lock = false;
+};
+
+struct Doomed {
+  fs::path path;       // relative to the store
+  std::string reason;  // "temporary", "unreadable", "unreferenced"
+  std::string detail;
+  std::uintmax_t bytes = 0;
+};
+
+// Whether a .json file of the store reads as JSON; `why` is the OS's reason when it cannot be
+// opened (then it is kept: unreadable by us is not unreadable).
+bool is_json(const fs::path& p, std::string& why) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) {
+    why = std::strerror(errno);
+    return true;
+  }
+  return nlohmann::json::accept(in);
+}
+
+void gc(const GcArgs& a, bool configs_given) {
+  if (a.unreferenced && !configs_given)
+    throw UsageError(
+        "--unreferenced: name with --config every config whose units to keep (the default "
+        "config alone would remove every other config's units)");
+  const fs::path root(a.results);
+  std::error_code ec;
+  if (!fs::is_directory(root, ec))
+    throw UsageError(fmt::format("--results {}: {}", a.results,
+                                 ec ? ec.message() : std::string("no such directory")));
+  std::set<fs::path> known;
+  if (configs_given) {
+    for (const auto& s : load_suite_files(a.configs, a.sets)) {
+      for (const auto& u : study::plan_units(s)) known.insert(u.relative_path());
+      for (const auto& t : study::ablation::plan_ablation_units(s)) {
+        known.insert(t.relative_path());
+        for (const auto& p : study::ablation::seed_pieces(t)) known.insert(p.relative_path());
+      }
+    }
+  }
+  // The lock before looking: what is listed is then what is removed, and no run starts (or is
+  // under way, shards included) meanwhile.
+  std::unique_ptr<study::StoreLock> lock;
+  if (!a.dry_run) {
+    try {
+      lock = std::make_unique<study::StoreLock>(root, study::StoreLock::Mode::Exclusive,
+                                                a.wait_lock, a.json);
+    } catch (const study::StoreBusy& e) {
+      throw CommandExit(2, std::string(e.what()) + "; gc removes nothing while a run holds it");
+    }
+  }
+  std::vector<Doomed> doomed;
+  int kept_unreferenced = 0, kept_live = 0;
+  std::vector<std::string> unreadable_by_us;
+  for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
+       ++it) {
+    const auto rel = fs::relative(it->path(), root);
+    // `vaup slurm submit`'s scripts and logs.
+    if (it->is_directory() && rel == "slurm") {
+      it.disable_recursion_pending();
+      continue;
+    }
+    if (!it->is_regular_file()) continue;
+    const auto name = rel.filename().string();
+    const auto bytes = it->file_size(ec);
+    if (const auto owner = base::temp_owner(name)) {
+      if (base::temp_owner_gone(it->path(), *owner)) {
+        doomed.push_back({rel, "temporary",
+                          owner->pid < 0
+                              ? "names no writer"
+                              : fmt::format("writer pid {} on {} is gone", owner->pid, owner->host),
+                          bytes});
+      } else {
+        ++kept_live;
+      }
+      continue;
+    }
+    if (rel.parent_path().empty() && name.starts_with(".vaup-")) continue;  // lock, stale record
+    if (rel.extension() == ".json") {
+      std::string why;
+      if (!is_json(it->path(), why)) {
+        doomed.push_back({rel, "unreadable", "not valid JSON", bytes});
+        continue;
+      }
+      if (!why.empty()) unreadable_by_us.push_back(rel.string() + ": " + why);
+    }
+    if (configs_given) {
+      if (known.count(rel)) continue;
+      if (a.unreferenced)
+        doomed.push_back({rel, "unreferenced", "no config given plans it", bytes});
+      else
+        ++kept_unreferenced;
+    }
+  }
+  for (const auto& w : unreadable_by_us) fmt::print(stderr, "vaup: gc: kept {}\n", w);
+  int removed = 0;
+  std::uintmax_t freed = 0;
+  if (!a.dry_run) {
+    for (const auto& d : doomed) {
+      if (!fs::remove(root / d.path, ec) && ec)
+        throw std::runtime_error(
+            fmt::format("cannot remove {}: {}", (root / d.path).string(), ec.message()));
+      ++removed;
+      freed += d.bytes;
+    }
+    // Directories left empty (but for the root and slurm/), deepest first.
+    std::vector<fs::path> dirs;
+    for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
+         ++it)
+      if (it->is_directory()) dirs.push_back(it->path());
+    std::sort(dirs.rbegin(), dirs.rend());
+    for (const auto& d : dirs)
+      if (fs::relative(d, root) != "slurm" && fs::is_empty(d, ec)) fs::remove(d, ec);
+  }
+  std::uintmax_t listed_bytes = 0;
+  for (const auto& d : doomed) listed_bytes += d.bytes;
+  if (a.json) {
+    nlohmann::json files = nlohmann::json::array();
+    for (const auto& d : doomed)
+      files.push_back({{"path", d.path.string()},
+                       {"reason", d.reason},
+                       {"detail", d.detail},
+                       {"bytes", d.bytes}});
+    fmt::print("{}\n", nlohmann::json{{"store", a.results},
+                                      {"dry_run", a.dry_run},
+                                      {"files", files},
+                                      {"bytes", listed_bytes},
+                                      {"removed", removed},
+                                      {"kept_unreferenced", kept_unreferenced},
+                                      {"kept_live_temporaries", kept_live}}
+                           .dump(1));
+    return;
+  }
+  for (const auto& d : doomed)
+    fmt::print("{} {:<12} {} ({})\n", a.dry_run ? "would remove" : "removed", d.reason,
+               d.path.string(), d.detail);
+  fmt::print("gc: {} {} file(s), {} bytes, from {}", a.dry_run ? "would remove" : "removed",
+             a.dry_run ? doomed.size() : static_cast<std::size_t>(removed),
+             a.dry_run ? listed_bytes : freed, a.results);
+  if (kept_live > 0) fmt::print("; kept {} temporaries of live writers", kept_live);
+  if (kept_unreferenced > 0)
+    fmt::print("; kept {} file(s) no config given plans (`--unreferenced` removes them)",
+               kept_unreferenced);
+  fmt::print("\n");
+}
+
+}  // namespace
+
+void add_gc_command(CLI::App& app) {
+  auto a = std::make_shared<GcArgs>();
+  auto* cmd = app.add_subcommand(
+      "gc",
+      "Remove stray files from a store: temporaries of gone writers, .json files that are not "
+      "JSON; with --unreferenced, files no config given plans");
+  auto* config = cmd->add_option("--config", a->configs,
+                                 "Suite config(s) whose units to keep (needed by --unreferenced)");
+  cmd->add_option("--results", a->results, "Unit result store (default report/data/units)");
+  add_set_option(cmd, a->sets);
+  cmd->add_flag("--unreferenced", a->unreferenced,
+                "Also remove the files none of the configs given plans (other configs, engines)");
+  cmd->add_flag("-n,--dry-run", a->dry_run, "List what would be removed; remove nothing");
+  cmd->add_flag("--json", a->json, "Print the list as JSON");
+  cmd->add_flag("--wait-lock", a->wait_lock,
+                "When a run holds the store, wait for it instead of exiting 2");
+  cmd->callback([a, config] { gc(*a, config->count() > 0); });
+}
+
+}  // namespace vaup::cli
