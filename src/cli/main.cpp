@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   vaup::cli::add_ablate_command(app);
   vaup::cli::add_run_commands(app);
   vaup::cli::add_gc_command(app);
+  vaup::cli::add_list_command(app);
   vaup::cli::add_report_command(app);
   vaup::cli::add_verify_command(app);
   vaup::cli::add_plan_command(app);
