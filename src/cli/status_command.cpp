@@ -142,7 +142,7 @@ void status(const StatusArgs& a) {
       print_row(table_rows[t]);
       const auto& item = items[work.units.size() + t];
       if (!item.detail.empty() && item.state == ItemState::Missing)
-        fmt::print("{:<32} {}\n", "", item.detail);  // "2 of 3 seeds stored by shards"
+        fmt::print("{:<32} {}\n", "", item.detail);  // "2 of 3 seeds done by shards"
     }
     fmt::print("{:<32} {:>6} {:>8} {:>9}\n", "all", total[0], total[1], total[2]);
     for (const auto& [kind, by] : stale)

@@ -93,7 +93,7 @@ Survey survey_store(const std::vector<study::Unit>& units,
     } else {
       item.state = ItemState::Missing;
       if (const int seeds = study::ablation::stored_pieces(store, t); seeds > 0)
-        item.detail = fmt::format("{} of {} seeds stored by shards", seeds, t.seeds);
+        item.detail = fmt::format("{} of {} seeds done by shards", seeds, t.seeds);
     }
     out.items.push_back(std::move(item));
   }
