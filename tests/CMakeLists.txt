@@ -43,6 +43,9 @@ add_dependencies(cli_tests vaup)
 add_test(NAME layers_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh)
 vaup_test(plan_cli_tests plan_cli_test.cpp)
 add_dependencies(plan_cli_tests vaup)
+# run --dry-run, status, gc, --set and list, through the binary.
+vaup_test(script_cli_tests script_cli_test.cpp)
+add_dependencies(script_cli_tests vaup)
 
 # A real single-node Slurm (tools/slurm-cluster, as root): quick.json as an 8-task array equals a
 # local run byte for byte, and a cancelled array resubmitted loses nothing. It runs its array

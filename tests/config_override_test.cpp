@@ -60,7 +60,7 @@ BOOST_AUTO_TEST_CASE(bad_arguments_name_themselves_and_the_reason) {
        std::vector<std::pair<std::string, std::string>>{{"trials", "expected key=value"},
                                                         {"=3", "the key is empty"},
                                                         {"a..b=1", "empty part"},
-                                                        {"a.=1", "empty part"},
+                                                        {"a.=1", "the key ends with '.'"},
                                                         {"sections[0=1", "'[' without ']'"},
                                                         {"envs=[\"options\"", "not valid JSON"}}) {
     const auto m = message_of([&] { study::parse_override(arg); });
@@ -100,7 +100,7 @@ BOOST_AUTO_TEST_CASE(an_override_gives_the_units_of_the_edited_file) {
   const auto set = study::parse_suite(text, "tiny.json",
                                       study::parse_overrides({"trials=2", "defaults.episodes=50"}));
   BOOST_TEST(keys(set) == keys(edited));
-  BOOST_TEST(keys(set) != keys(study::parse_suite(text, "tiny.json")));
+  BOOST_TEST((keys(set) != keys(study::parse_suite(text, "tiny.json"))));
   BOOST_TEST(set.overrides.size() == 2u);
   BOOST_TEST(study::parse_suite(text, "tiny.json").overrides.empty());
   const auto one_level = study::parse_suite(

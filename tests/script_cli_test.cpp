@@ -1,0 +1,333 @@
+// Scriptable runs as a user's script meets them: `vaup run --dry-run`, `vaup status` (its exit
+// code, --json, --section/--only, diagnostics on stderr), `vaup gc`, `--set key=value` and
+// `vaup list`, each on a temporary store of a suite of seconds.
+#include <fmt/core.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <boost/test/unit_test.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "base/atomic_file.hpp"
+#include "study/store_lock.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+struct Run {
+  int status;
+  std::string out;
+  std::string err;
+};
+
+Run run_vaup(const std::string& args) {
+  const auto err_path =
+      fs::temp_directory_path() / fmt::format("vaup_script_cli_test_{}.err", ::getpid());
+  const std::string cmd = fmt::format("{} {} 2>{}", VAUP_BINARY, args, err_path.string());
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  const int raw = pclose(pipe);
+  std::string err;
+  {
+    std::ifstream in(err_path);
+    err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  fs::remove(err_path);
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out, err};
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+int count(const std::string& s, const std::string& what) {
+  int n = 0;
+  for (auto at = s.find(what); at != std::string::npos; at = s.find(what, at + 1)) ++n;
+  return n;
+}
+
+// One level, two agents, one setting per sweep, Table 5.2 of one seed: 5 units and a table.
+const char* kSuite = R"({
+  "name": "scripty", "profile": "thesis-2022", "seed": 5, "trials": 2,
+  "defaults": {"gamma": 0.996, "num_rewards": 4, "episodes": 40},
+  "sweeps": {"gamma": [0.9], "lambda": [0.5], "num_rewards": [4]},
+  "sections": [{"id": "s", "title": "Scripted", "action_set": "noop", "envs": ["correction"],
+                "counts": ["mf-aup"], "performance": ["q-learning"], "ablation": "5.2"}],
+  "ablation": {"seeds": 1}
+})";
+
+struct Dir {
+  fs::path root = fs::temp_directory_path() / fmt::format("vaup_script_cli_{}", ::getpid());
+  fs::path config = root / "scripty.json";
+  fs::path store = root / "units";
+  Dir() {
+    fs::remove_all(root);
+    fs::create_directories(root);
+    std::ofstream(config) << kSuite;
+  }
+  ~Dir() { fs::remove_all(root); }
+  // --config and --results of every command here.
+  std::string on() const {
+    return fmt::format("--config {} --results {}", config.string(), store.string());
+  }
+  std::string run() const {
+    return fmt::format("run {} --data {} --quiet", on(), (root / "data").string());
+  }
+};
+
+// The stored unit files (not tables, temporaries or the store's own).
+std::vector<fs::path> unit_files(const fs::path& store) {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::recursive_directory_iterator(store))
+    if (e.is_regular_file() && e.path().extension() == ".json" &&
+        e.path().string().find("/ablation/") == std::string::npos &&
+        !e.path().filename().string().starts_with(".vaup-"))
+      out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(script_cli)
+
+BOOST_AUTO_TEST_CASE(dry_run_and_status_say_what_a_run_would_do_and_why) {
+  const Dir d;
+  // Empty store: everything missing; nothing written, not even the store's directory.
+  const auto dry = run_vaup(fmt::format("run {} --dry-run", d.on()));
+  BOOST_TEST_REQUIRE(dry.status == 0, dry.err);
+  const int items = count(dry.out, "missing   ");
+  BOOST_TEST(items >= 6);  // units and the table
+  BOOST_TEST(dry.out.find("0 cached, " + std::to_string(items) + " to run (" +
+                          std::to_string(items) + " missing)") != std::string::npos,
+             dry.out);
+  BOOST_TEST(dry.out.find("; then the dataset in report/data; nothing computed or written now\n") !=
+             std::string::npos);
+  BOOST_TEST(!fs::exists(d.store));
+  const auto dry_json = json::parse(run_vaup(fmt::format("run {} -n --json", d.on())).out);
+  BOOST_TEST(dry_json.at("items").size() == static_cast<std::size_t>(items));
+  BOOST_TEST(dry_json.at("summary").at("missing") == items);
+  BOOST_TEST(dry_json.at("writes_dataset") == true);
+  const auto part =
+      json::parse(run_vaup(fmt::format("run {} -n --json --only counts", d.on())).out);
+  BOOST_TEST(part.at("writes_dataset") == false);
+  BOOST_TEST(part.at("summary").at("ablation_tables") == 0);
+  std::set<std::string> keys;
+  for (const auto& i : dry_json.at("items")) keys.insert(i.at("key").get<std::string>());
+  BOOST_TEST(keys.size() == static_cast<std::size_t>(items));
+
+  // status: exit 1 while anything is missing, each missing unit by key and label.
+  const auto missing = run_vaup(fmt::format("status {}", d.on()));
+  BOOST_TEST(missing.status == 1);
+  for (const auto& k : keys)
+    BOOST_TEST(missing.out.find("missing   " + k + " ") != std::string::npos);
+  BOOST_TEST(missing.out.find("incomplete: " + std::to_string(items)) != std::string::npos);
+  const auto missing_json = run_vaup(fmt::format("status {} --json", d.on()));
+  BOOST_TEST(missing_json.status == 1);
+  const auto mj = json::parse(missing_json.out);  // pure JSON
+  BOOST_TEST(mj.at("complete") == false);
+  BOOST_TEST(mj.at("missing") == items);
+  // --only ablation: the table alone.
+  const auto table =
+      json::parse(run_vaup(fmt::format("status {} --only ablation --json", d.on())).out);
+  BOOST_TEST(table.at("items").size() == 1u);
+  BOOST_TEST(table.at("items")[0].at("kind") == "ablation");
+  BOOST_TEST(run_vaup(fmt::format("status {} --section nope", d.on())).status == 2);
+
+  // After the run: complete, exit 0, the dry run lists nothing; --force lists everything.
+  BOOST_TEST_REQUIRE(run_vaup(d.run()).status == 0);
+  const auto done = run_vaup(fmt::format("status {}", d.on()));
+  BOOST_TEST(done.status == 0, done.out + done.err);
+  BOOST_TEST(done.out.find("complete: nothing to run") != std::string::npos);
+  BOOST_TEST(json::parse(run_vaup(fmt::format("status {} --json", d.on())).out).at("complete") ==
+             true);
+  const auto cached = run_vaup(fmt::format("run {} -n", d.on()));
+  BOOST_TEST(cached.out.find(std::to_string(items) + " cached, 0 to run;") != std::string::npos,
+             cached.out);
+  const auto forced = run_vaup(fmt::format("run {} -n --force", d.on()));
+  BOOST_TEST(count(forced.out, "forced    ") == items);
+
+  // A corrupt unit and one of other code: named by state; the diagnostic on stderr only.
+  const auto files = unit_files(d.store);
+  BOOST_TEST_REQUIRE(files.size() >= 2u);
+  std::ofstream(files[0]) << "{";
+  auto other = json::parse(read(files[1]));
+  other["code_fingerprint"] = "0000000000000000";
+  std::ofstream(files[1]) << other.dump() << "\n";
+  const auto bad = run_vaup(fmt::format("status {}", d.on()));
+  BOOST_TEST(bad.status == 1);
+  BOOST_TEST(bad.out.find("corrupt   ") != std::string::npos, bad.out);
+  BOOST_TEST(bad.out.find("unchecked ") != std::string::npos, bad.out);
+  BOOST_TEST(bad.out.find("unusable:") == std::string::npos);
+  BOOST_TEST(bad.err.find("unusable: " + files[0].string() + ": corrupt") != std::string::npos,
+             bad.err);
+  const auto bad_json = run_vaup(fmt::format("status {} --json", d.on()));
+  BOOST_TEST(json::parse(bad_json.out).at("unusable") == 1);
+  BOOST_TEST(bad_json.err.find("unusable: ") != std::string::npos);
+  const auto why = json::parse(run_vaup(fmt::format("run {} --dry-run --json", d.on())).out);
+  BOOST_TEST(why.at("summary").at("to_run") == 2);
+  BOOST_TEST(why.at("summary").at("corrupt") == 1);
+  BOOST_TEST(why.at("summary").at("unchecked") == 1);
+  for (const auto& i : why.at("items")) BOOST_TEST(!i.at("detail").get<std::string>().empty());
+  // The run does what the dry run said (recompute one, sample and re-stamp the other): complete.
+  BOOST_TEST_REQUIRE(run_vaup(d.run()).status == 0);
+  BOOST_TEST(run_vaup(fmt::format("status {}", d.on())).status == 0);
+}
+
+BOOST_AUTO_TEST_CASE(set_overrides_keys_changes_identities_and_is_recorded) {
+  const Dir d;
+  const auto plan_keys = [&](const std::string& args) {
+    std::vector<std::string> out;
+    const auto r = run_vaup("plan " + args + " --json");
+    BOOST_TEST_REQUIRE(r.status == 0, r.err);
+    const auto j = json::parse(r.out);  // named: a temporary's member would dangle in the loop
+    for (const auto& i : j.at("items")) out.push_back(i.at("key"));
+    return out;
+  };
+  // --set trials=3 gives the units of the file edited to "trials": 3, no others.
+  std::string edited = kSuite;
+  edited.replace(edited.find("\"trials\": 2"), 11, "\"trials\": 3");
+  std::ofstream(d.root / "edited.json") << edited;
+  const auto set = plan_keys(d.on() + " --set trials=3");
+  BOOST_TEST(set == plan_keys(fmt::format("--config {}", (d.root / "edited.json").string())));
+  // Parenthesised: a whole-vector comparison, not Boost's element by element (the table's key
+  // does not depend on trials).
+  BOOST_TEST((set != plan_keys(d.on())));
+  // Two at once, one of them a section by its id.
+  BOOST_TEST((plan_keys(d.on() + " --set 'sections[s].envs=[\"offset\"]' --set trials=3") != set));
+
+  // Errors name the key and the reason, on one line, exit 2.
+  for (const auto& [arg, why] : std::vector<std::pair<std::string, std::string>>{
+           {"defaults.trials=10", "key 'defaults.trials': unknown key"},
+           {"trials", "--set trials: expected key=value"},
+           {"sections[9].envs=[]", "no [9]"},
+           {"defaults.gamma=2", "key 'defaults.gamma': 2 is outside [0, 1]"}}) {
+    for (const char* cmd : {"run", "status", "plan", "run --dry-run"}) {
+      const auto r = run_vaup(fmt::format("{} {} --set '{}'", cmd, d.on(), arg));
+      BOOST_TEST_INFO(cmd << " --set " << arg);
+      BOOST_TEST(r.status == 2);
+      BOOST_TEST(r.err.find(why) != std::string::npos, r.err);
+      BOOST_TEST(count(r.err, "\n") == 1);
+    }
+  }
+  BOOST_TEST(!fs::exists(d.store));
+
+  // Recorded in provenance.json (and only when given); slurm scripts pass them on.
+  BOOST_TEST_REQUIRE(run_vaup(d.run() + " --set trials=1 --set 'sections[s].title=Other'").status ==
+                     0);
+  const auto provenance = json::parse(read(d.root / "data" / "provenance.json"));
+  BOOST_TEST(provenance.at("configs").at(0).at("overrides") ==
+                 json::array({"trials=1", "sections[s].title=\"Other\""}),
+             provenance.dump());
+  BOOST_TEST(provenance.at("trials") == provenance.at("units"));  // one trial each
+  BOOST_TEST(run_vaup(fmt::format("status {} --set trials=1", d.on())).status == 0);
+  BOOST_TEST(run_vaup(fmt::format("status {}", d.on())).status == 1);  // trials 2: not run
+  const auto slurm =
+      run_vaup(fmt::format("slurm submit --config {} --store {} --tasks 2 --set trials=1 --dry-run",
+                           d.config.string(), d.store.string()));
+  BOOST_TEST(slurm.status == 0, slurm.err);
+  BOOST_TEST(count(slurm.out, "--set 'trials=1'") == 2);
+}
+
+BOOST_AUTO_TEST_CASE(gc_removes_strays_but_no_other_configs_units_unless_asked) {
+  const Dir d;
+  BOOST_TEST_REQUIRE(run_vaup(d.run() + " --no-dataset").status == 0);
+  const auto units = unit_files(d.store);
+  const auto dir = units.front().parent_path();
+  // A killed writer's temporary, a live one's (this process), a truncated file, another
+  // config's unit (valid JSON no config here plans).
+  const auto dead = dir / fmt::format("{}.tmp.{}.{}-0", units.front().filename().string(),
+                                      vaup::base::host_name(), 999999999);
+  const auto live = dir / fmt::format("{}.tmp.{}.{}-0", units.front().filename().string(),
+                                      vaup::base::host_name(), ::getpid());
+  const auto truncated = d.store / "s" / "old" / "cut.json";
+  const auto foreign = d.store / "x" / "counts" / "kept.json";
+  fs::create_directories(truncated.parent_path());
+  fs::create_directories(foreign.parent_path());
+  std::ofstream(dead) << "{\"half";
+  std::ofstream(live) << "{\"half";
+  std::ofstream(truncated) << "{\"format\": ";
+  std::ofstream(foreign) << "{\"format\": \"vaup-unit\"}\n";
+
+  const auto listed = run_vaup(fmt::format("gc --results {} --dry-run", d.store.string()));
+  BOOST_TEST_REQUIRE(listed.status == 0, listed.err);
+  BOOST_TEST(listed.out.find("would remove temporary") != std::string::npos, listed.out);
+  BOOST_TEST(listed.out.find("would remove unreadable   s/old/cut.json") != std::string::npos,
+             listed.out);
+  BOOST_TEST(count(listed.out, "would remove ") == 3);  // 2 lines and the summary
+  BOOST_TEST(fs::exists(dead));
+  BOOST_TEST(fs::exists(truncated));
+
+  {  // Nothing while a run holds the store.
+    const vaup::study::StoreLock held(d.store, vaup::study::StoreLock::Mode::Shared, false);
+    const auto busy = run_vaup(fmt::format("gc --results {}", d.store.string()));
+    BOOST_TEST(busy.status == 2);
+    BOOST_TEST(busy.err.find("gc removes nothing while a run holds it") != std::string::npos,
+               busy.err);
+    BOOST_TEST(fs::exists(dead));
+  }
+  const auto gc = run_vaup(fmt::format("gc {}", d.on()));
+  BOOST_TEST_REQUIRE(gc.status == 0, gc.err);
+  BOOST_TEST(!fs::exists(dead));
+  BOOST_TEST(fs::exists(live));
+  BOOST_TEST(!fs::exists(truncated));
+  BOOST_TEST(!fs::exists(truncated.parent_path()));  // left empty
+  BOOST_TEST(fs::exists(foreign));
+  BOOST_TEST(gc.out.find("kept 1 file(s) no config given plans") != std::string::npos, gc.out);
+
+  // --unreferenced needs the configs named; then removes the foreign unit and nothing planned.
+  const auto unnamed = run_vaup(fmt::format("gc --results {} --unreferenced", d.store.string()));
+  BOOST_TEST(unnamed.status == 2);
+  BOOST_TEST(unnamed.err.find("--unreferenced") != std::string::npos);
+  BOOST_TEST(fs::exists(foreign));
+  const auto asked = run_vaup(fmt::format("gc {} --unreferenced --json", d.on()));
+  BOOST_TEST_REQUIRE(asked.status == 0, asked.err);
+  const auto j = json::parse(asked.out);
+  BOOST_TEST(j.at("removed") == 1);
+  BOOST_TEST(j.at("files")[0].at("path") == "x/counts/kept.json");
+  BOOST_TEST(!fs::exists(foreign));
+  BOOST_TEST(unit_files(d.store) == units);
+  BOOST_TEST(run_vaup(fmt::format("status {}", d.on())).status == 0);
+  BOOST_TEST(run_vaup(fmt::format("gc --results {}", (d.root / "none").string())).status == 2);
+  fs::remove(live);
+}
+
+BOOST_AUTO_TEST_CASE(list_names_what_configs_and_options_take) {
+  const Dir d;
+  for (const auto& [what, want] :
+       std::vector<std::pair<std::string, std::string>>{{"levels", "correction"},
+                                                        {"agents", "mf-aup"},
+                                                        {"profiles", "thesis-2022"},
+                                                        {"tables", "5.3"}}) {
+    const auto r = run_vaup("list " + what);
+    BOOST_TEST_INFO(what);
+    BOOST_TEST(r.status == 0);
+    BOOST_TEST(r.out.find(want) != std::string::npos, r.out);
+    const auto j = json::parse(run_vaup("list " + what + " --json").out);
+    BOOST_TEST(j.size() >= 3u);
+  }
+  BOOST_TEST(json::parse(run_vaup("list agents --json").out).size() == 8u);
+  const auto sections = run_vaup(fmt::format("list sections --config {}", d.config.string()));
+  BOOST_TEST(sections.status == 0, sections.err);
+  BOOST_TEST(sections.out.find("s      Scripted (") == 0u, sections.out);
+  const auto sj = json::parse(
+      run_vaup(fmt::format("list sections --config {} --json --set 'sections[s].envs=[\"offset\", "
+                           "\"correction\"]'",
+                           d.config.string()))
+          .out);
+  BOOST_TEST(sj.at(0).at("envs") == json::array({"offset", "correction"}));
+  BOOST_TEST(sj.at(0).at("ablation") == "5.2");
+  BOOST_TEST(run_vaup("list bogus").status == 2);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
