@@ -16,7 +16,7 @@ vaup_test(gridworld_tests gridworld_traces_test.cpp gridworld_rules_test.cpp gri
 vaup_test(mdp_tests mdp_model_test.cpp)
 set(VAUP_TEST_LIBS vaup_study)
 vaup_test(agents_tests agents_penalty_test.cpp agents_training_test.cpp)
-vaup_test(study_tests study_test.cpp store_test.cpp)
+vaup_test(study_tests study_test.cpp store_test.cpp config_override_test.cpp)
 target_compile_definitions(
   study_tests PRIVATE
   VAUP_CODE_FINGERPRINT_INPUTS="${PROJECT_BINARY_DIR}/src/study/code_fingerprint_inputs.txt")
@@ -49,6 +49,9 @@ add_test(NAME build_info_test
 add_test(NAME layers_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh)
 vaup_test(plan_cli_tests plan_cli_test.cpp)
 add_dependencies(plan_cli_tests vaup)
+# run --dry-run, status, gc, --set and list, through the binary.
+vaup_test(script_cli_tests script_cli_test.cpp)
+add_dependencies(script_cli_tests vaup)
 
 # A real single-node Slurm (tools/slurm-cluster, as root): quick.json as an 8-task array equals a
 # local run byte for byte, and a cancelled array resubmitted loses nothing. It runs its array

@@ -23,6 +23,7 @@ struct PlanArgs {
   std::string section;
   int shards = 1;
   bool json = false;
+  std::vector<std::string> sets;  // --set key=value
 };
 
 std::string_view kind_name(study::WorkItem::Kind k) {
@@ -39,6 +40,7 @@ void add_plan_command(CLI::App& app) {
                   "Suite config(s) " + paths::shipped_default(paths::kThesisConfig));
   cmd->add_option("--data", args->data, "The dataset directory (default report/data)");
   cmd->add_option("--results", args->results, "Unit result store (default <data>/units)");
+  add_set_option(cmd, args->sets);
   cmd->add_option("--only", args->only, "counts, performance or ablation")
       ->check(CLI::IsMember({"counts", "performance", "ablation"}));
   cmd->add_option("--section", args->section, "Only this section, e.g. 5.2");
@@ -47,7 +49,7 @@ void add_plan_command(CLI::App& app) {
   cmd->add_flag("--json", args->json, "Print the plan as JSON");
   cmd->callback([args] {
     const auto configs = paths::inputs(args->configs, paths::kThesisConfig);
-    const auto suites = load_suite_files(configs);
+    const auto suites = load_suite_files(configs, args->sets);
     auto work = select_work(suites, args->only, args->section);
     const auto plan = study::make_plan(std::move(work.units), std::move(work.tables), args->shards);
     const study::ResultStore store(paths::store(args->results, args->data));

@@ -125,9 +125,14 @@ Provenance collect_provenance(const std::vector<study::SuiteConfig>& suites,
   for (std::size_t i = 0; i < suites.size(); ++i) {
     const auto& s = suites[i];
     // Hashed where the suite was read (s.file), recorded as named (config_files).
-    p.configs.push_back({config_files[i], s.name,
-                         fmt::format("{:016x}", agents::fnv1a64(*read_text_file(s.file, true))),
-                         std::string(agents::rules_of(s.profile).name), s.seed});
+    ConfigRef ref{config_files[i],
+                  s.name,
+                  fmt::format("{:016x}", agents::fnv1a64(*read_text_file(s.file, true))),
+                  std::string(agents::rules_of(s.profile).name),
+                  s.seed,
+                  {}};
+    for (const auto& o : s.overrides) ref.overrides.push_back(o.text());
+    p.configs.push_back(std::move(ref));
     for (const auto& u : study::plan_units(s)) {
       auto loaded = store.load(u);
       if (!loaded.result) continue;

@@ -59,6 +59,7 @@ add_custom_target(vaup_build_info
 add_library(vaup_study STATIC
   trial_batch.cpp
   suite_config.cpp
+  config_override.cpp
   unit.cpp
   unit_result.cpp
   shard.cpp
