@@ -19,6 +19,10 @@ std::string UnitAddress::stem() const {
   return param ? fmt::format("{}-{:02}", param_name(*param), index) : std::string("defaults");
 }
 
+std::filesystem::path UnitAddress::file(std::string_view key) const {
+  return directory() / fmt::format("{}-{}.json", stem(), key);
+}
+
 std::string UnitAddress::label(double value) const {
   const std::string setting =
       param ? fmt::format("{}[{}]={:.4g}", param_name(*param), index, value) : "defaults";
@@ -80,8 +84,7 @@ std::string Unit::key() const {
 }
 
 std::filesystem::path Unit::relative_path() const {
-  const auto a = address();
-  return a.directory() / fmt::format("{}-{}.json", a.stem(), key());
+  return address().file(key());
 }
 
 std::string Unit::label() const {

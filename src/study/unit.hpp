@@ -44,6 +44,8 @@ struct UnitAddress {
   std::filesystem::path directory() const;
   // The file name's start: "lambda-05" or "defaults"; the key and ".json" follow.
   std::string stem() const;
+  // The unit's file in a store, given its key: directory()/<stem>-<key>.json.
+  std::filesystem::path file(std::string_view key) const;
   // "5.2 counts noop mf-aup options lambda[5]=0.6662" (the value with 4 significant digits).
   std::string label(double value) const;
   friend bool operator==(const UnitAddress&, const UnitAddress&) = default;
