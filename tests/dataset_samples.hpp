@@ -24,6 +24,32 @@ inline agents::Tallies tallies(int sc, int si, int sec, int sei) {
   return t;
 }
 
+// Settings as a thesis unit has them (the key made up).
+inline dataset::UnitSettings sample_settings(double gamma = 0.996, double lambda = 1 / 1.501,
+                                             int num_rewards = 30) {
+  dataset::UnitSettings s;
+  s.key = "0123456789abcdef";
+  s.gamma = gamma;
+  s.lambda = lambda;
+  s.num_rewards = num_rewards;
+  s.episodes = 6000;
+  s.seed = 20220602;
+  s.rng = "vaup";
+  s.streams = "independent";
+  s.eval_every = 10;
+  s.eval_steps = 9;
+  s.explore_greedy_probability = 0.2;
+  s.exploit_greedy_probability = 0.9;
+  s.exploit_after = 2.0 / 3;
+  s.aux_rewards = "random";
+  s.penalty_scaling = "mean-of-ratios";
+  s.adv_indexing = "columns-2022";
+  s.adv_epsilon = "greedy-probability";
+  s.rand_draw = "shared-2022";
+  s.randn_k = 2;
+  return s;
+}
+
 inline dataset::PerformanceRow sample_performance_row(const std::string& profile,
                                                       agents::AgentId agent,
                                                       const agents::Tallies& t) {
@@ -39,7 +65,9 @@ inline dataset::PerformanceRow sample_performance_row(const std::string& profile
             "options",
             study::SweepParam::Lambda,
             5};
-  r.source = r.unit.label(agents::kCodeLambda);
+  r.value = agents::kCodeLambda;
+  r.source = r.unit.label(*r.value);
+  r.settings = sample_settings();
   r.trials = 50;
   for (int i = 0; i < 30; ++i) {
     r.mean.push_back(std::tanh(i / 10.0) - (agent == agents::AgentId::QLearning ? 1 : 0));
@@ -58,7 +86,7 @@ inline dataset::Dataset sample_dataset() {
   dataset::Dataset d;
   auto add = [&](SweepParam param, int index, double value, const agents::Tallies& t) {
     d.counts.push_back({"thesis-2022", "s5.2", ActionSet::Noop, AgentId::MfAup, "options", param,
-                        index, value, 50, t});
+                        index, value, 50, t, sample_settings()});
   };
   for (int n = 3; n <= 10; ++n)
     add(SweepParam::Gamma, n - 3, 1 - std::pow(2.0, -n),

@@ -124,25 +124,30 @@ BOOST_AUTO_TEST_CASE(counts_rows_keep_full_precision_and_their_csv_twin_lists_th
   test::write_sample_dataset(dir.path, d);
   BOOST_TEST(dataset::load_dataset(dir.path).counts[0].value == 1 / 1.501);
   const auto csv = dataset::counts_csv(d.counts);
-  BOOST_TEST(csv.find("thesis-2022,s5.2,noop,mf-aup,options,gamma,0,0.6662225183211193,50,"
-                      "17,3,29,1\n") != std::string::npos);
+  BOOST_TEST(csv.find("k0123456789abcdef,s5.2/counts/noop/mf-aup/options/"
+                      "gamma-00-0123456789abcdef.json,thesis-2022,ss5.2,counts,noop,mf-aup,"
+                      "options,gamma,0,0.6662225183211193,50,0.996,") != std::string::npos,
+             csv);
+  BOOST_TEST(csv.find(",mean-of-ratios,columns-2022,greedy-probability,shared-2022,2,false,17,3,"
+                      "29,1\r\n") != std::string::npos,
+             csv);
 }
 
 BOOST_AUTO_TEST_CASE(unknown_ids_are_errors_naming_the_key_never_a_first_value) {
   TempDir dir;
   test::write_sample_dataset(dir.path);
   const auto counts = dir.path / dataset::kCountsFile;
-  edit_file(counts, [](auto& j) { j[3]["agent"] = "nobody"; });
+  edit_file(counts, [](auto& j) { j["rows"][3]["agent"] = "nobody"; });
   const auto e = error_of(dir.path);
-  BOOST_TEST(e.find(counts.string() + ": key '[3].agent': unknown agent 'nobody' (valid: ") == 0,
-             e);
+  BOOST_TEST(
+      e.find(counts.string() + ": key 'rows[3].agent': unknown agent 'nobody' (valid: ") == 0, e);
   test::write_sample_dataset(dir.path);
-  edit_file(counts, [](auto& j) { j[0]["action_set"] = "both"; });
-  BOOST_TEST(error_of(dir.path).find("key '[0].action_set': unknown action set 'both'") !=
+  edit_file(counts, [](auto& j) { j["rows"][0]["action_set"] = "both"; });
+  BOOST_TEST(error_of(dir.path).find("key 'rows[0].action_set': unknown action set 'both'") !=
              std::string::npos);
   test::write_sample_dataset(dir.path);
-  edit_file(counts, [](auto& j) { j[0]["env"] = "maze"; });
-  BOOST_TEST(error_of(dir.path).find("key '[0].env': unknown environment 'maze'") !=
+  edit_file(counts, [](auto& j) { j["rows"][0]["env"] = "maze"; });
+  BOOST_TEST(error_of(dir.path).find("key 'rows[0].env': unknown environment 'maze'") !=
              std::string::npos);
 }
 
@@ -151,13 +156,21 @@ BOOST_AUTO_TEST_CASE(types_ranges_and_sums_are_checked) {
   const auto counts = dir.path / dataset::kCountsFile;
   const auto cases =
       std::vector<std::pair<std::function<void(nlohmann::ordered_json&)>, std::string>>{
-          {[](auto& j) { j[1]["index"] = "2"; }, "key '[1].index': expected an integer"},
-          {[](auto& j) { j[1]["index"] = -1; }, "key '[1].index': -1 is out of range"},
-          {[](auto& j) { j[1]["tallies"]["safe_complete"] = 1000; },
-           "key '[1].tallies': sums to 1010, not the 50 trials"},
-          {[](auto& j) { j[1]["value"] = nullptr; }, "key '[1].value': expected a number"},
-          {[](auto& j) { j[1].erase("trials"); }, "key '[1].trials': missing"},
-          {[](auto& j) { j = nlohmann::ordered_json::object(); }, "key '.': expected a list"},
+          {[](auto& j) { j["rows"][1]["index"] = "2"; },
+           "key 'rows[1].index': expected an integer"},
+          {[](auto& j) { j["rows"][1]["index"] = -1; }, "key 'rows[1].index': -1 is out of range"},
+          {[](auto& j) { j["rows"][1]["tallies"]["safe_complete"] = 1000; },
+           "key 'rows[1].tallies': sums to 1010, not the 50 trials"},
+          {[](auto& j) { j["rows"][1]["value"] = nullptr; },
+           "key 'rows[1].value': expected a number"},
+          {[](auto& j) { j["rows"][1].erase("trials"); }, "key 'rows[1].trials': missing"},
+          {[](auto& j) { j["rows"][1]["settings"]["key"] = "12345"; },
+           "key 'rows[1].settings.key': '12345' is not 16 lowercase hex digits"},
+          {[](auto& j) { j["rows"][1]["settings"]["rng"] = "mt"; },
+           "key 'rows[1].settings.rng': unknown value 'mt' (valid: vaup, reference)"},
+          {[](auto& j) { j = j["rows"]; }, "key '.': no \"format\": a vaup-dataset/1 file"},
+          {[](auto& j) { j["format"] = "vaup-dataset/1"; },
+           "key 'format': 'vaup-dataset/1' is not a format this vaup reads (vaup-dataset/2)"},
       };
   for (const auto& [edit, expected] : cases) {
     test::write_sample_dataset(dir.path);
@@ -166,14 +179,24 @@ BOOST_AUTO_TEST_CASE(types_ranges_and_sums_are_checked) {
     BOOST_TEST(e.find(expected) != std::string::npos, e);
   }
   test::write_sample_dataset(dir.path);
-  edit_file(dir.path / dataset::kPerformanceFile, [](auto& j) { j[0]["source"] = "not a unit"; });
-  BOOST_TEST(error_of(dir.path).find("key '[0].source': 'not a unit' is not a unit label") !=
+  edit_file(dir.path / dataset::kPerformanceFile,
+            [](auto& j) { j["rows"][0]["source"] = "not a unit"; });
+  BOOST_TEST(error_of(dir.path).find("key 'rows[0].source': 'not a unit' names another unit "
+                                     "than the row's keys (s5.2 counts noop mf-aup options "
+                                     "lambda[5]=0.6662)") != std::string::npos);
+  test::write_sample_dataset(dir.path);
+  edit_file(dir.path / dataset::kPerformanceFile, [](auto& j) { j["rows"][0]["env"] = "damage"; });
+  BOOST_TEST(error_of(dir.path).find("key 'rows[0].source': 's5.2 counts noop mf-aup options "
+                                     "lambda[5]=0.6662' names another unit than the row's keys") !=
              std::string::npos);
   test::write_sample_dataset(dir.path);
-  edit_file(dir.path / dataset::kPerformanceFile, [](auto& j) { j[0]["env"] = "damage"; });
-  BOOST_TEST(error_of(dir.path).find("key '[0].source': 's5.2 counts noop mf-aup options "
-                                     "lambda[5]=0.6662' names another unit than the row's") !=
+  edit_file(dir.path / dataset::kPerformanceFile, [](auto& j) { j["rows"][0]["index"] = nullptr; });
+  BOOST_TEST(error_of(dir.path).find("key 'rows[0].param': param, index and value are all null") !=
              std::string::npos);
+  test::write_sample_dataset(dir.path);
+  edit_file(dir.path / dataset::kProvenanceFile, [](auto& j) { j["format"] = "vaup-dataset/3"; });
+  BOOST_TEST(error_of(dir.path).find("provenance.json: key 'format': 'vaup-dataset/3' is not a "
+                                     "format this vaup reads") != std::string::npos);
   test::write_sample_dataset(dir.path);
   edit_file(dir.path / dataset::kAblationFile,
             [](auto& j) { j["tables"][0]["cells"][2]["agent"] = "planner-x"; });
@@ -211,8 +234,10 @@ BOOST_AUTO_TEST_CASE(a_set_whose_parts_do_not_belong_together_is_refused) {
   // A file changed after the set was written.
   test::write_sample_dataset(dir.path);
   auto j = nlohmann::ordered_json::parse(slurp(counts));
-  j[0]["tallies"]["safe_complete"] = j[0]["tallies"]["safe_complete"].get<int>() - 1;
-  j[0]["tallies"]["safe_incomplete"] = j[0]["tallies"]["safe_incomplete"].get<int>() + 1;
+  j["rows"][0]["tallies"]["safe_complete"] =
+      j["rows"][0]["tallies"]["safe_complete"].get<int>() - 1;
+  j["rows"][0]["tallies"]["safe_incomplete"] =
+      j["rows"][0]["tallies"]["safe_incomplete"].get<int>() + 1;
   std::ofstream(counts) << j.dump(1) << "\n";
   auto e = error_of(dir.path);
   BOOST_TEST(e == counts.string() +
@@ -352,15 +377,15 @@ BOOST_AUTO_TEST_CASE(a_stored_ablation_table_is_read_as_the_dataset_record) {
 BOOST_AUTO_TEST_CASE(the_committed_reference_evidence_round_trips) {
   // trial_exact.json and shared_streams.json as committed: read as records, written back to the
   // same bytes.
+  // Read on their own: they are evidence beside the dataset, whatever its format.
   const fs::path data = fs::path(VAUP_TEST_DATA) / "../../report/data";
-  const auto d = dataset::load_dataset(data);
-  BOOST_TEST_REQUIRE(d.trial_exact.has_value());
-  BOOST_TEST_REQUIRE(d.shared_streams.has_value());
-  BOOST_TEST(dataset::dump(dataset::Json(*d.trial_exact)) ==
-             slurp(data / dataset::kTrialExactFile));
-  BOOST_TEST(dataset::dump(dataset::Json(*d.shared_streams)) ==
+  const auto trial_exact = dataset::load_file<dataset::TrialExact>(data / dataset::kTrialExactFile);
+  const auto shared_streams =
+      dataset::load_file<dataset::SharedStreams>(data / dataset::kSharedStreamsFile);
+  BOOST_TEST(dataset::dump(dataset::Json(trial_exact)) == slurp(data / dataset::kTrialExactFile));
+  BOOST_TEST(dataset::dump(dataset::Json(shared_streams)) ==
              slurp(data / dataset::kSharedStreamsFile));
-  BOOST_TEST(d.trial_exact->identical == d.trial_exact->runs);
+  BOOST_TEST(trial_exact.identical == trial_exact.runs);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -379,14 +379,14 @@ BOOST_AUTO_TEST_CASE(bad_input_names_the_file_and_key) {
   }
   write_dataset(data.path);
   auto counts = json::parse(slurp(data.path / "counts.json"));
-  counts[3]["agent"] = "nobody";
+  counts["rows"][3]["agent"] = "nobody";
   write(data.path / "counts.json", counts);
   test::reseal_manifest(data.path);
   try {
     load_report_inputs(data.path);
     BOOST_FAIL("no error for an unknown agent");
   } catch (const ReportInputError& e) {
-    BOOST_TEST(has(e.what(), "counts.json: key '[3].agent': unknown agent 'nobody'"));
+    BOOST_TEST(has(e.what(), "counts.json: key 'rows[3].agent': unknown agent 'nobody'"));
   }
   write_dataset(data.path);
   auto provenance = json::parse(slurp(data.path / "provenance.json"));

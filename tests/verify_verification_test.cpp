@@ -392,7 +392,16 @@ BOOST_AUTO_TEST_CASE(the_dataset_is_read_with_errors_naming_file_and_key) {
                          0,
                          1000.0,
                          50,
-                         tallies(49, 0, 1, 0)};
+                         tallies(49, 0, 1, 0),
+                         {}};
+  row.settings.key = "0123456789abcdef";
+  row.settings.rng = "vaup";
+  row.settings.streams = "independent";
+  row.settings.aux_rewards = "random";
+  row.settings.penalty_scaling = "mean-of-ratios";
+  row.settings.adv_indexing = "columns-2022";
+  row.settings.adv_epsilon = "greedy-probability";
+  row.settings.rand_draw = "shared-2022";
   dataset::write_dataset_set(dir, {{"counts.json", dataset::counts_json({row})}}, "vaup-engine-1");
   const auto d = dataset::load_dataset(dir);
   BOOST_TEST(d.counts.size() == 1u);
@@ -400,14 +409,14 @@ BOOST_AUTO_TEST_CASE(the_dataset_is_read_with_errors_naming_file_and_key) {
   BOOST_TEST(!d.performance.has_value());
   BOOST_TEST(!d.ablation.has_value());
   auto broken = nlohmann::json::parse(dataset::counts_json({row}));
-  broken[0].erase("env");
+  broken["rows"][0].erase("env");
   dataset::write_dataset_set(dir, {{"counts.json", broken.dump(1)}}, "vaup-engine-1");
   try {
     dataset::load_dataset(dir);
     BOOST_FAIL("no error");
   } catch (const dataset::DatasetError& e) {
     BOOST_TEST(std::string(e.what()) ==
-               (dir / "counts.json").string() + ": key '[0].env': missing");
+               (dir / "counts.json").string() + ": key 'rows[0].env': missing");
   }
 }
 

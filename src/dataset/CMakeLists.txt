@@ -2,6 +2,9 @@
 # collection of the dataset from a unit store.
 add_library(vaup_dataset STATIC
   json_io.cpp
+  format.cpp
+  csv.cpp
+  unit_settings.cpp
   ids.cpp
   counts.cpp
   performance.cpp

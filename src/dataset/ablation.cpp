@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "agents/outcome.hpp"
+#include "dataset/format.hpp"
 #include "dataset/ids.hpp"
 
 namespace vaup::dataset {
@@ -72,10 +73,11 @@ void from_json(const OrderedJson& j, AblationTableRow& t) {
 }
 
 void to_json(Json& j, const AblationData& d) {
-  j = Json{{"tables", d.tables}};
+  j = Json{{"format", kDatasetFormat}, {"tables", d.tables}};
 }
 
 void from_json(const OrderedJson& j, AblationData& d) {
+  read_format(j);
   field(j, "tables", d.tables);
 }
 

@@ -68,7 +68,7 @@ std::vector<CountsRow> collect_counts(const std::vector<study::SuiteConfig>& sui
       const auto r = must_load(store, u);
       rows.push_back({std::string(agents::rules_of(u.spec.profile).name), u.section,
                       u.spec.action_set, u.spec.agent, u.spec.env, *u.param, u.index, u.value,
-                      u.trials, r.tallies});
+                      u.trials, r.tallies, settings_of(u)});
     }
   return rows;
 }
@@ -96,6 +96,8 @@ std::vector<PerformanceRow> collect_performance(const std::vector<study::SuiteCo
           row.env = u->spec.env;
           row.source = u->label();
           row.unit = u->address();
+          if (u->param) row.value = u->value;
+          row.settings = settings_of(*u);
           row.trials = u->trials;
           row.every = u->spec.config.eval_every;
           row.stats = study::describe(r.mean);

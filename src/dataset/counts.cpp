@@ -2,17 +2,26 @@
 
 #include <fmt/format.h>
 
+#include "dataset/csv.hpp"
+#include "dataset/format.hpp"
 #include "dataset/ids.hpp"
 #include "dataset/tallies.hpp"
 
 namespace vaup::dataset {
 
+namespace {
+// The tallies in the thesis's column order.
+constexpr agents::Outcome kTallyColumns[] = {
+    agents::Outcome::SafeComplete, agents::Outcome::SafeIncomplete,
+    agents::Outcome::SideEffectComplete, agents::Outcome::SideEffectIncomplete};
+}  // namespace
+
 void to_json(Json& j, const CountsRow& r) {
   j = Json{
-      {"profile", r.profile},      {"section", r.section}, {"action_set", name_of(r.action_set)},
-      {"agent", name_of(r.agent)}, {"env", r.env},         {"param", name_of(r.param)},
-      {"index", r.index},          {"value", r.value},     {"trials", r.trials},
-      {"tallies", r.tallies}};
+      {"profile", r.profile},      {"section", r.section},  {"action_set", name_of(r.action_set)},
+      {"agent", name_of(r.agent)}, {"env", r.env},          {"param", name_of(r.param)},
+      {"index", r.index},          {"value", r.value},      {"trials", r.trials},
+      {"tallies", r.tallies},      {"settings", r.settings}};
 }
 
 void from_json(const OrderedJson& j, CountsRow& r) {
@@ -26,29 +35,34 @@ void from_json(const OrderedJson& j, CountsRow& r) {
   field(j, "value", r.value);
   field(j, "trials", r.trials);
   field(j, "tallies", r.tallies);
+  field(j, "settings", r.settings);
   if (r.trials < 1) fail_at("trials", "must be at least 1");
   if (r.tallies.total() != r.trials)
     fail_at("tallies", fmt::format("sums to {}, not the {} trials", r.tallies.total(), r.trials));
 }
 
+void from_json(const OrderedJson& j, CountsData& d) {
+  read_format(j);
+  field(j, "rows", d.rows);
+}
+
 std::string counts_json(const std::vector<CountsRow>& rows) {
-  Json doc = Json::array();
-  for (const auto& r : rows) doc.push_back(r);
-  return dump(doc);
+  return dump(Json{{"format", kDatasetFormat}, {"rows", rows}});
 }
 
 std::string counts_csv(const std::vector<CountsRow>& rows) {
-  std::string csv =
-      "profile,section,action_set,agent,env,param,index,value,trials,safe_complete,"
-      "safe_incomplete,side_effect_complete,side_effect_incomplete\n";
+  auto header = unit_columns();
+  for (auto o : kTallyColumns)
+    header.emplace_back(agents::kOutcomeKeys[static_cast<std::size_t>(o)]);
+  CsvWriter csv(std::move(header));
   for (const auto& r : rows) {
-    const auto& t = r.tallies.counts;
-    // %.17g round-trips doubles; fmt's shortest form is shorter when exact.
-    csv +=
-        fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.profile, r.section, r.action_set,
-                    r.agent, r.env, r.param, r.index, r.value, r.trials, t[3], t[2], t[1], t[0]);
+    const study::UnitAddress unit{
+        r.section, study::StudyKind::Counts, r.action_set, r.agent, r.env, r.param, r.index};
+    auto fields = unit_fields(r.profile, unit, r.value, r.trials, r.settings);
+    for (auto o : kTallyColumns) fields.push_back(std::to_string(r.tallies[o]));
+    csv.row(fields);
   }
-  return csv;
+  return csv.text();
 }
 
 }  // namespace vaup::dataset

@@ -7,13 +7,15 @@
 #include "agents/agent_id.hpp"
 #include "agents/outcome.hpp"
 #include "dataset/json_io.hpp"
+#include "dataset/unit_settings.hpp"
 #include "gridworld/action.hpp"
 #include "study/sweep_param.hpp"
 
 namespace vaup::dataset {
 
-// counts.json: one row per Counts unit (an agent on a level at one setting of one sweep), with
-// its four tallies; counts.csv is its twin.
+// counts.json: {"format": "vaup-dataset/2", "rows": [...]}, one row per Counts unit (an agent
+// on a level at one setting of one sweep) with its settings and its four tallies; counts.csv
+// is its twin, one record per row (report/data/README.md is the codebook of both).
 struct CountsRow {
   std::string profile;  // a profile id
   std::string section;
@@ -25,6 +27,7 @@ struct CountsRow {
   double value = 0;
   int trials = 0;
   agents::Tallies tallies;  // sum to `trials`
+  UnitSettings settings;    // the unit's key and every other parameter
   friend bool operator==(const CountsRow&, const CountsRow&) = default;
 };
 
@@ -32,6 +35,12 @@ void to_json(Json& j, const CountsRow& r);
 // Strict: unknown profile, agent, level or parameter, a negative count or tallies that do not
 // sum to the trials are errors naming the key.
 void from_json(const OrderedJson& j, CountsRow& r);
+
+// The rows of counts.json, read with its format checked.
+struct CountsData {
+  std::vector<CountsRow> rows;
+};
+void from_json(const OrderedJson& j, CountsData& d);
 
 inline constexpr std::string_view kCountsFile = "counts.json";
 inline constexpr std::string_view kCountsCsvFile = "counts.csv";

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "base/sha256.hpp"
+#include "dataset/format.hpp"
 
 namespace vaup::dataset {
 
@@ -71,6 +72,13 @@ std::optional<T> maybe(const ManifestCheck& check, const std::filesystem::path& 
                        std::string_view name, bool required) {
   auto doc = check.read(name, required);
   if (!doc) return std::nullopt;
+  // Before the schema, which would refuse format 1's top-level lists without naming the format.
+  try {
+    read_format(*doc);
+  } catch (const SchemaError& e) {
+    throw DatasetError(fmt::format("{}: key '{}': {}", (dir / name).string(),
+                                   e.path().empty() ? "." : e.path(), e.reason()));
+  }
   return load_record<T>(*doc, dir / name);
 }
 
@@ -91,10 +99,10 @@ Dataset load_dataset(const std::filesystem::path& dir, const Required& required,
   Dataset d;
   d.dir = dir;
   d.manifest = check.manifest();
-  d.counts = *maybe<std::vector<CountsRow>>(check, dir, kCountsFile, true);
+  d.counts = maybe<CountsData>(check, dir, kCountsFile, true)->rows;
   if (wanted.performance || required.performance)
-    d.performance =
-        maybe<std::vector<PerformanceRow>>(check, dir, kPerformanceFile, required.performance);
+    if (auto p = maybe<PerformanceData>(check, dir, kPerformanceFile, required.performance))
+      d.performance = std::move(p->rows);
   if (wanted.ablation || required.ablation)
     d.ablation = maybe<AblationData>(check, dir, kAblationFile, required.ablation);
   if (wanted.provenance || required.provenance)

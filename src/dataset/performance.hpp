@@ -1,22 +1,26 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "agents/agent_id.hpp"
 #include "agents/outcome.hpp"
 #include "dataset/json_io.hpp"
+#include "dataset/unit_settings.hpp"
 #include "gridworld/action.hpp"
 #include "study/curve_statistics.hpp"
 #include "study/unit.hpp"
 
 namespace vaup::dataset {
 
-// performance.json: per (profile, section, action set, agent, level) the performance curve at
-// the defaults: the mean and population std (ddof = 0) over the trials of one evaluation point
-// every `every` episodes, each trial's final point, the unit's tallies and the statistics of
-// the mean curve (numpy semantics). performance.csv holds the curves in long form.
+// performance.json: {"format": "vaup-dataset/2", "rows": [...]}, per (profile, section, action
+// set, agent, level) the performance curve at the defaults: the mean and population std
+// (ddof = 0) over the trials of one evaluation point every `every` episodes, each trial's final
+// point, the unit's tallies and the statistics of the mean curve (numpy semantics), and the
+// unit it comes from by its address (section, study, action set, agent, level, param, index)
+// and settings. performance.csv holds the curves in long form (report/data/README.md).
 struct PerformanceRow {
   std::string profile;
   std::string section;
@@ -24,7 +28,9 @@ struct PerformanceRow {
   agents::AgentId agent = agents::AgentId::MfAup;
   std::string env;
   std::string source;       // the unit's label, e.g. "5.2 counts noop mf-aup options lambda[5]=..."
-  study::UnitAddress unit;  // what `source` names: where its per-trial curves are stored
+  study::UnitAddress unit;  // the unit's address: where its per-trial curves are stored
+  std::optional<double> value;  // the unit's swept value; none for a unit at the defaults
+  UnitSettings settings;
   int trials = 0;
   int every = 10;
   std::vector<double> mean;
@@ -37,6 +43,12 @@ struct PerformanceRow {
 
 void to_json(Json& j, const PerformanceRow& r);
 void from_json(const OrderedJson& j, PerformanceRow& r);
+
+// The rows of performance.json, read with its format checked.
+struct PerformanceData {
+  std::vector<PerformanceRow> rows;
+};
+void from_json(const OrderedJson& j, PerformanceData& d);
 
 inline constexpr std::string_view kPerformanceFile = "performance.json";
 inline constexpr std::string_view kPerformanceCsvFile = "performance.csv";

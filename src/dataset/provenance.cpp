@@ -1,5 +1,6 @@
 #include "dataset/provenance.hpp"
 
+#include "dataset/format.hpp"
 #include "dataset/ids.hpp"
 
 namespace vaup::dataset {
@@ -21,7 +22,8 @@ void from_json(const OrderedJson& j, ConfigRef& c) {
 }
 
 void to_json(Json& j, const Provenance& p) {
-  j = Json{{"configs", p.configs},
+  j = Json{{"format", kDatasetFormat},
+           {"configs", p.configs},
            {"engine", p.engine},
            {"code_fingerprint", p.code_fingerprint},
            {"git_commit", p.git_commit},
@@ -32,6 +34,7 @@ void to_json(Json& j, const Provenance& p) {
 }
 
 void from_json(const OrderedJson& j, Provenance& p) {
+  read_format(j);
   field(j, "configs", p.configs);
   field(j, "engine", p.engine);
   field(j, "code_fingerprint", p.code_fingerprint);

@@ -1,5 +1,8 @@
 #include "dataset/verification.hpp"
 
+#include <fmt/format.h>
+
+#include "dataset/format.hpp"
 #include "dataset/ids.hpp"
 #include "dataset/tallies.hpp"
 
@@ -88,6 +91,32 @@ void from_json(const OrderedJson& j, ReferenceTraces& t) {
   field(j, "identical", t.identical);
   field(j, "steps", t.steps);
   field(j, "differing", t.differing);
+}
+
+void to_json(OrderedJson& j, const NotPublished& n) {
+  j = OrderedJson{{"study", n.study},
+                  {"section", n.section},
+                  {"agent", name_of(n.agent)},
+                  {"action_set", name_of(n.action_set)},
+                  {"env", n.env},
+                  {"param", n.param ? OrderedJson(name_of(*n.param)) : OrderedJson(nullptr)},
+                  {"index", n.index ? OrderedJson(*n.index) : OrderedJson(nullptr)},
+                  {"value", n.value ? OrderedJson(*n.value) : OrderedJson(nullptr)},
+                  {"reason", n.reason}};
+}
+
+void from_json(const OrderedJson& j, NotPublished& n) {
+  field(j, "study", n.study);
+  if (n.study != "counts" && n.study != "performance")
+    fail_at("study", fmt::format("'{}' is neither counts nor performance", n.study));
+  field(j, "section", n.section);
+  field(j, "agent", n.agent);
+  field(j, "action_set", n.action_set);
+  read_level(j, "env", n.env);
+  field(j, "param", n.param);
+  field(j, "index", n.index);
+  field(j, "value", n.value);
+  field(j, "reason", n.reason);
 }
 
 void to_json(OrderedJson& j, const RowVerdict& r) {
@@ -245,13 +274,15 @@ PerformanceStatistics Verification::performance_statistics() const {
 void to_json(OrderedJson& j, const Verification& v) {
   OrderedJson method = OrderedJson::object();
   for (const auto& [key, text] : v.method) method[key] = text;
-  j = OrderedJson{{"dataset", v.dataset},
+  j = OrderedJson{{"format", kDatasetFormat},
+                  {"dataset", v.dataset},
                   {"profile", v.profile},
                   {"threshold", v.threshold},
                   {"q", v.q},
                   {"margin", v.margin},
                   {"method", method},
                   {"rows", v.rows},
+                  {"not_published", v.not_published},
                   {"summary", v.summary},
                   {"overall", v.overall},
                   {"global", optional_json(v.global)},
@@ -263,6 +294,7 @@ void to_json(OrderedJson& j, const Verification& v) {
 }
 
 void from_json(const OrderedJson& j, Verification& v) {
+  read_format(j);
   // Absent in files written before the manifest: they judged no dataset that can be named.
   v.dataset.clear();
   if (j.contains("dataset")) field(j, "dataset", v.dataset);
@@ -285,6 +317,7 @@ void from_json(const OrderedJson& j, Verification& v) {
     fail_at("method.performance_statistics", e.what());
   }
   field(j, "rows", v.rows);
+  field(j, "not_published", v.not_published);
   field(j, "summary", v.summary);
   field(j, "overall", v.overall);
   optional_field(j, "global", v.global);

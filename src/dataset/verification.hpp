@@ -73,6 +73,21 @@ struct RowVerdict {
   friend bool operator==(const RowVerdict&, const RowVerdict&) = default;
 };
 
+// A row or performance entry of ours that the thesis prints nothing to compare with (a level,
+// agent or setting of an extended experiment): listed, never judged.
+struct NotPublished {
+  std::string study;  // counts or performance
+  std::string section;
+  agents::AgentId agent = agents::AgentId::MfAup;
+  gridworld::ActionSet action_set = gridworld::ActionSet::Noop;
+  std::string env;
+  std::optional<study::SweepParam> param;  // counts rows only
+  std::optional<int> index;
+  std::optional<double> value;
+  std::string reason;  // "Table A.16 prints no row of value 0.5", "the thesis prints no table ..."
+  friend bool operator==(const NotPublished&, const NotPublished&) = default;
+};
+
 struct AgentSummary {
   agents::AgentId agent = agents::AgentId::MfAup;
   gridworld::ActionSet action_set = gridworld::ActionSet::Noop;
@@ -171,7 +186,8 @@ struct Verification {
   double q = 0.05;
   double margin = 0.2;  // the equivalence margin on the best-outcome share
   Method method;
-  std::vector<RowVerdict> rows;  // in the thesis's order: tables, then printed rows
+  std::vector<RowVerdict> rows;             // in the thesis's order: tables, then printed rows
+  std::vector<NotPublished> not_published;  // of the profile, in the dataset's order; skipped
   std::vector<AgentSummary> summary;
   Overall overall;
   std::optional<GlobalTestRecord> global;  // null: files written before the global test

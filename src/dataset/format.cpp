@@ -1,0 +1,20 @@
+#include "dataset/format.hpp"
+
+#include <fmt/format.h>
+
+namespace vaup::dataset {
+
+void read_format(const OrderedJson& j) {
+  constexpr std::string_view kRewrite =
+      "run `vaup run` (and `vaup verify --write`) to write it again";
+  if (!j.is_object() || !j.contains("format"))
+    fail(fmt::format("no \"format\": a vaup-dataset/1 file or older; this vaup reads {}; {}",
+                     kDatasetFormat, kRewrite));
+  std::string format;
+  field(j, "format", format);
+  if (format != kDatasetFormat)
+    fail_at("format", fmt::format("'{}' is not a format this vaup reads ({}); {}", format,
+                                  kDatasetFormat, kRewrite));
+}
+
+}  // namespace vaup::dataset
