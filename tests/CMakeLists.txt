@@ -67,5 +67,13 @@ else()
   message(STATUS "reference_harness: no /usr/bin/python3, so no test of the reference harnesses")
 endif()
 
+# The dataset as pandas/R users load it: a tiny seeded run read with Python's csv module, its
+# columns, string ids and codebook (report/data/README.md), and verify on its custom sweep.
+if(VAUP_SYSTEM_PYTHON3)
+  add_test(NAME dataset_csv
+           COMMAND ${VAUP_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/dataset_csv_test.py
+                   $<TARGET_FILE:vaup> ${PROJECT_SOURCE_DIR})
+endif()
+
 # The fuzz targets' regressions and seeds, replayed once in this build (tests/fuzz).
 add_subdirectory(fuzz)

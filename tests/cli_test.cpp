@@ -237,10 +237,18 @@ BOOST_AUTO_TEST_CASE(verify_exits_1_below_the_agreement_threshold) {
   row.value = 0.5;  // no such row in Table A.1
   vaup::dataset::write_dataset_set(dir, {{"counts.json", vaup::dataset::counts_json({row})}},
                                    "vaup-engine-1");
-  const auto unmatched = run_vaup(args);
-  BOOST_TEST(unmatched.status == 2);
+  // Not published (a custom sweep): listed and skipped; with nothing left to judge, exit 1.
+  const auto unmatched = run_vaup(args + " --json");
+  BOOST_TEST(unmatched.status == 1);
   BOOST_TEST(lines(unmatched.err) == 1);
-  BOOST_TEST(unmatched.err.find("gamma[0]=0.5") != std::string::npos);
+  BOOST_TEST(
+      unmatched.err.find("no row of profile thesis-2022 has a published row") != std::string::npos,
+      unmatched.err);
+  const auto skipped = nlohmann::json::parse(unmatched.out)["not_published"];
+  BOOST_TEST(skipped.size() == 1);
+  BOOST_TEST(skipped[0]["value"] == 0.5);
+  BOOST_TEST(skipped[0]["reason"].get<std::string>().find("Table A.1 prints no row of gamma = "
+                                                          "0.5") == 0);
 }
 
 BOOST_AUTO_TEST_CASE(report_and_verify_refuse_a_dataset_whose_parts_do_not_belong_together) {

@@ -178,16 +178,29 @@ BOOST_AUTO_TEST_CASE(lambda_rows_are_matched_by_value_in_printed_order) {
   }
 }
 
-BOOST_AUTO_TEST_CASE(an_unmatched_row_is_an_error_naming_it) {
+BOOST_AUTO_TEST_CASE(a_row_of_a_value_the_table_does_not_print_is_not_published) {
+  // A custom sweep: lambda 2.5 is in no printed row of Table A.2; listed and skipped, the other
+  // nine rows judged as before.
   auto d = matching_dataset();
   d.counts[3].value = 2.5;
+  const auto v = verify::verify(d, lambda_table(), {});
+  BOOST_TEST(v.rows.size() == d.counts.size() - 1);
+  BOOST_TEST_REQUIRE(v.not_published.size() == 1u);
+  BOOST_TEST(v.not_published[0].study == "counts");
+  BOOST_TEST(*v.not_published[0].value == 2.5);
+  BOOST_TEST(*v.not_published[0].index == 3);
+  BOOST_TEST(v.not_published[0].reason.find("Table A.2 prints no row of lambda = 2.5") == 0,
+             v.not_published[0].reason);
+  BOOST_TEST(v.overall.rows == static_cast<int>(d.counts.size()) - 1);
+  // Two values of one printed row stay an error naming the row.
+  d.counts[3].value = d.counts[4].value;
   try {
     verify::verify(d, lambda_table(), {});
     BOOST_FAIL("no error");
   } catch (const std::runtime_error& e) {
     const std::string what = e.what();
-    BOOST_TEST(what.find("mf-aup options lambda[3]=2.5") != std::string::npos);
-    BOOST_TEST(what.find("Table A.2") != std::string::npos);
+    BOOST_TEST(what.find("repeats row") != std::string::npos, what);
+    BOOST_TEST(what.find("Table A.2") != std::string::npos, what);
   }
   VerifyOptions o;
   o.profile = "paper-2023";

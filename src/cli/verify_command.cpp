@@ -133,6 +133,15 @@ void print_text(const verify::Verification& v) {
   }
   if (v.ablation.empty()) fmt::print("  none compared\n");
 
+  fmt::print("\nnot published (the thesis prints nothing to compare with; skipped): {}\n",
+             v.not_published.size());
+  for (const auto& n : v.not_published) {
+    const std::string setting =
+        n.param ? fmt::format(" {}[{}]={}", study::param_name(*n.param), *n.index, *n.value) : "";
+    fmt::print("  {} {} {} {} {}{}: {}\n", n.study, n.section, agents::agent_name(n.agent),
+               gridworld::action_set_name(n.action_set), n.env, setting, n.reason);
+  }
+
   fmt::print("\nprofiles of counts.json:\n");
   for (const auto& p : v.profiles)
     fmt::print("  {:<12} {} {:>9}\n", p.profile, agent_set(p.agent, p.action_set),
@@ -212,6 +221,10 @@ void add_verify_command(CLI::App& app) {
       fmt::print("{}", doc);
     else
       print_text(v);
+    if (!v.passes() && v.overall.rows == 0)
+      throw CommandExit(1, fmt::format("no row of profile {} has a published row to be judged by "
+                                       "({} not published)",
+                                       v.profile, v.not_published.size()));
     if (!v.passes())
       throw CommandExit(
           1, fmt::format("{}/{} rows agree ({}), below --min-agreement {}", v.overall.agreeing,

@@ -277,10 +277,23 @@ void verify_performance(const Dataset& data, const Published& published, const V
   }
   int without_curves = 0;
   std::set<std::string> unpublished;
-  for (const auto& e : *data.performance)
-    if (e.profile == o.profile && !find_performance(published, e.agent, e.action_set))
+  for (const auto& e : *data.performance) {
+    if (e.profile != o.profile) continue;
+    const auto* table = find_performance(published, e.agent, e.action_set);
+    std::string reason;
+    if (!table) {
       unpublished.insert(fmt::format("{} {}", agents::agent_name(e.agent),
                                      gridworld::action_set_name(e.action_set)));
+      reason = fmt::format("the thesis prints no performance table of {} {}",
+                           agents::agent_name(e.agent), gridworld::action_set_name(e.action_set));
+    } else if (std::none_of(table->rows.begin(), table->rows.end(),
+                            [&](const published::PerformanceRow& r) { return r.env == e.env; })) {
+      reason = fmt::format("Table {} prints no row of {}", table->table, e.env);
+    }
+    if (!reason.empty())
+      v.not_published.push_back({"performance", e.section, e.agent, e.action_set, e.env,
+                                 std::nullopt, std::nullopt, std::nullopt, std::move(reason)});
+  }
   for (const auto& table : published.performance) {
     for (const auto& row : table.rows) {
       bool found = false;
@@ -372,15 +385,26 @@ struct Placed {
   RowVerdict verdict;
 };
 
-// The printed row of our row, by value; throws naming the row when there is none or several.
-std::size_t matching_row(const dataset::CountsRow& r, const TallyTable& t) {
-  const auto hits = published::printed_rows(t, r.value);
-  if (hits.size() == 1) return hits[0];
+std::string printed_labels(const TallyTable& t) {
   std::string labels;
   for (const auto& pr : t.rows) labels += (labels.empty() ? "" : ", ") + pr.label;
+  return labels;
+}
+
+// The printed row of our row, by value; nullopt when there is none; throws naming the row
+// when there are several.
+std::optional<std::size_t> matching_row(const dataset::CountsRow& r, const TallyTable& t) {
+  const auto hits = published::printed_rows(t, r.value);
+  if (hits.size() == 1) return hits[0];
+  if (hits.empty()) return std::nullopt;
   throw std::runtime_error(
-      fmt::format("counts.json row {} matches {} rows of Table {} by value (printed: {})",
-                  row_name(r), hits.empty() ? "no" : "several", t.table, labels));
+      fmt::format("counts.json row {} matches several rows of Table {} by value (printed: {})",
+                  row_name(r), t.table, printed_labels(t)));
+}
+
+NotPublished not_published(const dataset::CountsRow& r, std::string reason) {
+  return {"counts", r.section, r.agent, r.action_set,     r.env,
+          r.param,  r.index,   r.value, std::move(reason)};
 }
 
 // Our row against the printed one: the exact test and the effect.
@@ -473,9 +497,20 @@ TallyComparison compare_tallies(const std::vector<dataset::CountsRow>& rows,
     const TallyTable* t = find_tallies(published, r.agent, r.action_set, r.env, r.param);
     if (!t) {
       out.unpublished.push_back(row_name(r));
+      out.not_published.push_back(not_published(
+          r, fmt::format("the thesis prints no table of {} {} {} {}", agents::agent_name(r.agent),
+                         gridworld::action_set_name(r.action_set), r.env,
+                         study::param_name(r.param))));
       continue;
     }
-    const auto row = matching_row(r, *t);
+    const auto found = matching_row(r, *t);
+    if (!found) {
+      out.not_published.push_back(
+          not_published(r, fmt::format("Table {} prints no row of {} = {} (printed: {})", t->table,
+                                       study::param_name(r.param), r.value, printed_labels(*t))));
+      continue;
+    }
+    const auto row = *found;
     const auto table_index = static_cast<std::size_t>(t - published.tallies.data());
     if (!seen.emplace(r.section, table_index, row).second)
       throw std::runtime_error(fmt::format("counts.json row {} repeats row {} of Table {}",
@@ -503,6 +538,7 @@ Verification verify(const Dataset& data, const Published& published, const Verif
   v.margin = o.margin;
   auto main = compare_tallies(data.counts, published, o.profile, o.q, o.margin);
   v.rows = std::move(main.rows);
+  v.not_published = std::move(main.not_published);
   v.summary = summarise(v.rows);
   v.overall.rows = static_cast<int>(v.rows.size());
   for (const auto& r : v.rows) v.overall.agreeing += r.differs ? 0 : 1;
@@ -513,6 +549,11 @@ Verification verify(const Dataset& data, const Published& published, const Verif
   if (!main.unpublished.empty())
     v.notes.push_back(fmt::format("{} rows of profile {} have no published table (first: {})",
                                   main.unpublished.size(), o.profile, main.unpublished.front()));
+  if (v.not_published.size() > main.unpublished.size())
+    v.notes.push_back(fmt::format(
+        "{} rows of profile {} have a published table without a row of their value (a custom "
+        "sweep): not published, skipped",
+        v.not_published.size() - main.unpublished.size(), o.profile));
 
   if (!v.rows.empty()) v.global = global_test(v.rows, o);
 

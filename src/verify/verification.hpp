@@ -34,6 +34,7 @@ using dataset::AgentSummary;
 using dataset::Dataset;
 using dataset::EquivalenceRecord;
 using dataset::GlobalTestRecord;
+using dataset::NotPublished;
 using dataset::Overall;
 using dataset::PerformanceStatistics;
 using dataset::PerformanceVerdict;
@@ -73,13 +74,18 @@ struct VerifyOptions {
 struct TallyComparison {
   std::vector<RowVerdict> rows;          // in the thesis's order: tables, then printed rows
   std::vector<std::string> unpublished;  // our rows of agents the thesis prints no table for
+  // Every row of ours the thesis prints nothing for: no table of its agent, action set, level
+  // and parameter, or a table without a row of its value (a custom sweep). Not judged.
+  std::vector<dataset::NotPublished> not_published;
 };
 
 // Compares one profile's rows with Tables A.1-A.135, matching a row to its table by agent,
 // action set, level and parameter and to the printed row by value (published::printed_row),
 // so the lambda sweep's config order (1000 first) does not matter; Benjamini-Hochberg runs
-// across the rows compared. Throws std::runtime_error naming the row when its table exists but
-// holds no row of its value, and std::invalid_argument when the profile has no rows at all.
+// across the rows compared. A row without a table or without a printed row of its value is
+// not published: listed and skipped. Throws std::runtime_error naming the row when its value
+// matches several printed rows or repeats a row already compared, and std::invalid_argument
+// when the profile has no rows at all.
 TallyComparison compare_tallies(const std::vector<dataset::CountsRow>& rows,
                                 const Published& published, const std::string& profile, double q,
                                 double margin = 0.2);
