@@ -101,7 +101,7 @@ inline dataset::Dataset sample_dataset() {
                    sample_performance_row("as-written", AgentId::MfAup, tallies(7, 1, 40, 2))};
 
   d.provenance = dataset::Provenance{
-      {{"experiments/my_suite&co.json", "suite_50%", "00000000000000ab", "thesis-2022", 4242}},
+      {{"experiments/my_suite&co.json", "suite_50%", "00000000000000ab", "thesis-2022", 4242, {}}},
       "vaup-engine-test",
       "0123456789abcdef",
       "c0ffee123456",

@@ -176,7 +176,8 @@ void add_completion_command(CLI::App& app) {
       "completion", "Print the shell completion script (bash), as installed with vaup");
   cmd->add_option("shell", *shell, "The shell: bash")->required()->check(CLI::IsMember({"bash"}));
   // The tree is walked when the command runs, so it holds every command, however late added.
-  cmd->callback([&app] { fmt::print("{}", bash_script(app)); });
+  // The callback owns `shell`: CLI11 writes the parsed word through the reference it was given.
+  cmd->callback([&app, shell] { fmt::print("{}", bash_script(app)); });
 }
 
 }  // namespace vaup::cli
