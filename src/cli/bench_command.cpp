@@ -23,8 +23,8 @@
 
 #include "cli/commands.hpp"
 #include "cli/numeric_checks.hpp"
-#include "cli/paths.hpp"
 #include "cli/option_given.hpp"
+#include "cli/paths.hpp"
 #include "cli/usage_error.hpp"
 #include "gridworld/registry.hpp"
 #include "study/ablation/ablation.hpp"

@@ -16,8 +16,8 @@
 #include <set>
 
 #include "base/atomic_file.hpp"
-#include "cli/paths.hpp"
 #include "cli/commands.hpp"
+#include "cli/paths.hpp"
 #include "cli/suite_selection.hpp"
 #include "cli/usage_error.hpp"
 #include "study/ablation/ablation_seeds.hpp"

@@ -8,8 +8,8 @@
 
 #include "agents/agent_id.hpp"
 #include "agents/profile.hpp"
-#include "cli/paths.hpp"
 #include "cli/commands.hpp"
+#include "cli/paths.hpp"
 #include "cli/suite_selection.hpp"
 #include "gridworld/registry.hpp"
 #include "study/ablation/ablation_unit.hpp"
@@ -116,9 +116,9 @@ void add_list_command(CLI::App& app) {
   cmd->add_option("what", a->what, "levels, agents, profiles, tables or sections")
       ->required()
       ->check(CLI::IsMember({"levels", "agents", "profiles", "tables", "sections"}));
-  cmd->add_option("-c,--config", a->configs,
-                  "With sections: the suite config(s) " +
-                      paths::shipped_default(paths::kThesisConfig));
+  cmd->add_option(
+      "-c,--config", a->configs,
+      "With sections: the suite config(s) " + paths::shipped_default(paths::kThesisConfig));
   add_set_option(cmd, a->sets);
   cmd->add_flag("--json", a->json, "Print the list as JSON");
   cmd->callback([a] {

@@ -12,8 +12,8 @@
 
 #include "cli/commands.hpp"
 #include "cli/numeric_checks.hpp"
-#include "cli/paths.hpp"
 #include "cli/option_given.hpp"
+#include "cli/paths.hpp"
 #include "cli/shard_run.hpp"
 #include "cli/store_survey.hpp"
 #include "cli/suite_selection.hpp"

@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "cli/paths.hpp"
 #include "cli/commands.hpp"
+#include "cli/paths.hpp"
 #include "cli/store_survey.hpp"
 #include "cli/suite_selection.hpp"
 #include "cli/usage_error.hpp"
@@ -24,7 +24,7 @@ namespace {
 
 struct StatusArgs {
   std::vector<std::string> configs;  // empty: the shipped experiments/thesis.json
-  std::string results;                // empty: <data>/units
+  std::string results;               // empty: <data>/units
   std::string data{paths::kData};
   std::vector<std::string> sets;
   std::string only;

@@ -11,8 +11,8 @@
 
 namespace vaup::cli {
 
-// The suites named on the command line (paths::inputs), each with the `--set key=value` overrides applied
-// (study/config_override.hpp), validated; a section id defined twice is a UsageError.
+// The suites named on the command line (paths::inputs), each with the `--set key=value` overrides
+// applied (study/config_override.hpp), validated; a section id defined twice is a UsageError.
 std::vector<study::SuiteConfig> load_suite_files(const std::vector<paths::Input>& files,
                                                  const std::vector<std::string>& sets = {});
 
