@@ -300,6 +300,49 @@ BOOST_AUTO_TEST_CASE(gc_removes_strays_but_no_other_configs_units_unless_asked) 
   BOOST_TEST(run_vaup(fmt::format("status {}", d.on())).status == 0);
   BOOST_TEST(run_vaup(fmt::format("gc --results {}", (d.root / "none").string())).status == 2);
   fs::remove(live);
+
+  // slurm/ (its empty logs/ is where submitted jobs write), hidden directories and files that
+  // are not .json are never touched, even by --unreferenced.
+  fs::create_directories(d.store / "slurm" / "logs");
+  fs::create_directories(d.store / ".git");
+  std::ofstream(d.store / ".git" / "HEAD.json") << "{";
+  std::ofstream(d.store / "s" / "notes.txt") << "mine";
+  BOOST_TEST_REQUIRE(run_vaup(fmt::format("gc {} --unreferenced", d.on())).status == 0);
+  BOOST_TEST(fs::exists(d.store / "slurm" / "logs"));
+  BOOST_TEST(fs::exists(d.store / ".git" / "HEAD.json"));
+  BOOST_TEST(fs::exists(d.store / "s" / "notes.txt"));
+  for (const auto& u : units) BOOST_TEST(fs::exists(u));
+
+  // A directory no vaup run has used (a dataset, a repository, a typo) is refused whole.
+  const auto other = d.root / "not-a-store";
+  fs::create_directories(other);
+  std::ofstream(other / "counts.json") << "{";
+  const auto refused = run_vaup(
+      fmt::format("gc --results {} --unreferenced --config {}", other.string(), d.config.string()));
+  BOOST_TEST(refused.status == 2);
+  BOOST_TEST(refused.err.find("not a vaup store") != std::string::npos, refused.err);
+  BOOST_TEST(fs::exists(other / "counts.json"));
+}
+
+BOOST_AUTO_TEST_CASE(set_by_section_id_applies_to_the_config_that_defines_it) {
+  const Dir d;
+  const auto second = d.root / "second.json";
+  {
+    std::string text = kSuite;
+    text.replace(text.find(R"("id": "s")"), 9, R"("id": "t")");
+    std::ofstream(second) << text;
+  }
+  const auto both = fmt::format("status --config {} --config {} --results {} --json",
+                                d.config.string(), second.string(), d.store.string());
+  const auto r = run_vaup(both + R"( --set 'sections[t].envs=["options"]')");
+  BOOST_TEST(r.status == 1, r.err);  // nothing run yet: missing, but read
+  BOOST_TEST(r.err.find("no element with id") == std::string::npos, r.err);
+  const auto j = json::parse(r.out);
+  BOOST_TEST(j.at("store") == d.store.string());
+  BOOST_TEST(j.at("configs").size() == 2u);
+  const auto none = run_vaup(both + R"( --set 'sections[u].envs=["options"]')");
+  BOOST_TEST(none.status == 2);
+  BOOST_TEST(none.err.find("no config given defines section 'u'") != std::string::npos, none.err);
 }
 
 BOOST_AUTO_TEST_CASE(list_names_what_configs_and_options_take) {

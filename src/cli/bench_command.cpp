@@ -15,6 +15,7 @@
 #include <iterator>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -66,13 +67,16 @@ double process_cpu_seconds() {
 
 // Runs every unit and ablation table of the config into a fresh temporary store, removed
 // afterwards, so the time is that of a first run and nothing is cached or left behind.
-SuiteTiming time_suite(const std::string& file, int jobs) {
-  study::SuiteConfig suite;
+// The suite --suite names, read before any timing so that a bad file costs nothing.
+study::SuiteConfig load_bench_suite(const std::string& file) {
   try {
-    suite = study::load_suite(paths::named_input(file));
+    return study::load_suite(paths::named_input(file));
   } catch (const study::ConfigError& e) {
     throw UsageError(e.what());
   }
+}
+
+SuiteTiming time_suite(const study::SuiteConfig& suite, int jobs) {
   const auto units = study::plan_units(suite);
   const auto tables = study::ablation::plan_ablation_units(suite);
   const auto dir = std::filesystem::temp_directory_path() /
@@ -279,6 +283,8 @@ void add_bench_command(CLI::App& app) {
       if (args->json) fmt::print("{}\n", out.dump());
       return;
     }
+    std::optional<study::SuiteConfig> bench_suite;
+    if (!args->suite.empty()) bench_suite = load_bench_suite(args->suite);
     nlohmann::json rows = nlohmann::json::array();
     if (!args->json)
       fmt::print(
@@ -337,7 +343,7 @@ void add_bench_command(CLI::App& app) {
                  per_second, args->parallel_trials, r.seconds);
     nlohmann::json suite;
     if (!args->suite.empty()) {
-      const auto t = time_suite(args->suite, args->jobs);
+      const auto t = time_suite(*bench_suite, args->jobs);
       suite = {{"config", args->suite},
                {"units", t.units},
                {"trials", t.trials},

@@ -66,8 +66,16 @@ void gc(const GcArgs& a, bool configs_given) {
   const fs::path root = paths::store(a.results, a.data);
   std::error_code ec;
   if (!fs::is_directory(root, ec))
-    throw UsageError(fmt::format("--results {}: {}", root.string(),
+    throw UsageError(fmt::format("{} {}: {}", a.results.empty() ? "--data" : "--results",
+                                 root.string(),
                                  ec ? ec.message() : std::string("no such directory")));
+  // Only a store: every `vaup run` and shard leaves its lock file there. A directory without one
+  // (a dataset, a repository, a typo) is refused before anything in it is looked at.
+  if (!fs::exists(study::StoreLock::file_of(root), ec))
+    throw UsageError(fmt::format(
+        "{} {}: not a vaup store (no {} there: no vaup run has used it); gc removes nothing",
+        a.results.empty() ? "--data" : "--results", root.string(),
+        study::StoreLock::file_of(root).filename().string()));
   std::set<fs::path> known;
   if (configs_given) {
     for (const auto& s : load_suite_files(paths::inputs(a.configs, paths::kThesisConfig), a.sets)) {
@@ -95,8 +103,9 @@ void gc(const GcArgs& a, bool configs_given) {
   for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
        ++it) {
     const auto rel = fs::relative(it->path(), root);
-    // `vaup slurm submit`'s scripts and logs.
-    if (it->is_directory() && rel == "slurm") {
+    // `vaup slurm submit`'s scripts and logs, and anything hidden (a .git, an editor's files),
+    // are never looked into.
+    if (it->is_directory() && (rel == "slurm" || rel.filename().string().starts_with("."))) {
       it.disable_recursion_pending();
       continue;
     }
@@ -116,6 +125,9 @@ void gc(const GcArgs& a, bool configs_given) {
       continue;
     }
     if (rel.parent_path().empty() && name.starts_with(".vaup-")) continue;  // lock, stale record
+    // What a store holds is .json (units, ablation tables, seed pieces): no other file is
+    // removed, whatever --unreferenced says.
+    if (rel.extension() != ".json" || name.starts_with(".")) continue;
     if (rel.extension() == ".json") {
       std::string why;
       if (!is_json(it->path(), why)) {
@@ -144,13 +156,22 @@ void gc(const GcArgs& a, bool configs_given) {
       freed += d.bytes;
     }
     // Directories left empty (but for the root and slurm/), deepest first.
+    // Never slurm/ or what it holds (its empty logs/ is where submitted jobs write), nor a
+    // hidden directory.
     std::vector<fs::path> dirs;
     for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
-         ++it)
-      if (it->is_directory()) dirs.push_back(it->path());
+         ++it) {
+      if (!it->is_directory()) continue;
+      const auto rel = fs::relative(it->path(), root);
+      if (rel == "slurm" || rel.filename().string().starts_with(".")) {
+        it.disable_recursion_pending();
+        continue;
+      }
+      dirs.push_back(it->path());
+    }
     std::sort(dirs.rbegin(), dirs.rend());
     for (const auto& d : dirs)
-      if (fs::relative(d, root) != "slurm" && fs::is_empty(d, ec)) fs::remove(d, ec);
+      if (fs::is_empty(d, ec)) fs::remove(d, ec);
   }
   std::uintmax_t listed_bytes = 0;
   for (const auto& d : doomed) listed_bytes += d.bytes;

@@ -12,22 +12,11 @@
 #include "report/report_dataset.hpp"
 #include "report/report_writer.hpp"
 #include "report/template_renderer.hpp"
+#include "study/build_info.hpp"
 
 namespace vaup::cli {
 
 namespace {
-// The output of a shell command, its trailing newline removed; empty when it fails.
-std::string command_output(const char* command) {
-  std::string out;
-  if (FILE* p = popen(command, "r")) {
-    char buf[256];
-    while (std::fgets(buf, sizeof buf, p)) out += buf;
-    if (pclose(p) != 0) return {};
-  }
-  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  return out;
-}
-
 struct ReportArgs {
   std::string data{paths::kData};
   std::string published;  // empty: the shipped experiments/published
@@ -60,14 +49,11 @@ void add_report_command(CLI::App& app) {
     options.out = args->out;
     options.config_path = [](const std::filesystem::path& p) { return paths::named_input(p); };
     options.markdown = options.latex = options.pdf = false;
-    // The commit that renders, and whether tracked files outside report/ (the outputs being
-    // rewritten) differ from it.
-    options.rendered_commit = command_output("git rev-parse --short=12 HEAD 2>/dev/null");
-    options.rendered_dirty =
-        !options.rendered_commit.empty() &&
-        !command_output(
-             "git status --porcelain --untracked-files=no -- . ':(exclude)report' 2>/dev/null")
-             .empty();
+    // The build that renders (embedded at build time, whatever the current directory), and
+    // whether its tracked files outside report/ differed from its commit.
+    const auto build = study::this_build();
+    options.rendered_commit = build.git_commit;
+    options.rendered_dirty = build.git_dirty;
     options.reference = paths::input(args->reference, paths::kReferenceRuns).path;
     options.reference_required = !args->reference.empty();
     std::stringstream formats(args->format);

@@ -103,9 +103,9 @@ void dry_run(const std::vector<study::SuiteConfig>& suites, const Selection& wor
     for (const auto& i : survey.items)
       if (i.state != ItemState::Current) items.push_back(item_json(i));
     const nlohmann::json out{{"dry_run", true},
-                             {"configs", a.configs},
+                             {"configs", config_labels(suites)},
                              {"overrides", override_texts(suites)},
-                             {"store", a.results},
+                             {"store", store.root().string()},
                              {"items", items},
                              {"summary", survey_summary(survey)},
                              {"writes_dataset", no_dataset.empty()}};

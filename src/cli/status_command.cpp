@@ -95,7 +95,8 @@ void status(const StatusArgs& a) {
   if (!strays.empty())
     fmt::print(stderr,
                "{} file(s) in {} no config here plans (other configs, engines or killed "
-               "writers; not used), e.g. {}; `vaup gc --dry-run` lists what it would remove\n",
+               "writers; not used), e.g. {}; `vaup gc --unreferenced --config ... --dry-run` "
+               "(naming every config whose units to keep) lists them\n",
                strays.size(), store.root().string(), strays.front().string());
 
   const bool complete = survey.to_run() == 0;
@@ -112,9 +113,9 @@ void status(const StatusArgs& a) {
       if (i.state != ItemState::Current) listed.push_back(item_json(i));
     int done = 0;
     for (const auto& i : items) done += i.state == ItemState::Current ? 1 : 0;
-    const nlohmann::json out{{"configs", a.configs},
+    const nlohmann::json out{{"configs", config_labels(suites)},
                              {"overrides", override_texts(suites)},
-                             {"store", a.results},
+                             {"store", store.root().string()},
                              {"code_fingerprint", study::code_fingerprint()},
                              {"complete", complete},
                              {"items_total", items.size()},

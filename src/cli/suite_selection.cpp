@@ -2,7 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <regex>
 #include <set>
 
 #include "cli/usage_error.hpp"
@@ -18,11 +23,41 @@ std::vector<study::SuiteConfig> load_suite_files(const std::vector<paths::Input>
   } catch (const study::ConfigOverrideError& e) {
     throw UsageError(e.what());
   }
+  // An override that picks a section by id (`sections[5.2].envs=...`) applies to the config
+  // that defines that section: ids are unique across the configs of one command.
+  std::vector<std::set<std::string>> ids_of(files.size());
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    std::ifstream in(files[i].path);
+    const auto doc = nlohmann::json::parse(in, nullptr, false);  // errors: load_suite names them
+    if (doc.is_object() && doc.contains("sections") && doc["sections"].is_array())
+      for (const auto& sec : doc["sections"])
+        if (sec.is_object() && sec.contains("id") && sec["id"].is_string())
+          ids_of[i].insert(sec["id"].get<std::string>());
+  }
+  const auto selected_id = [](const study::ConfigOverride& o) -> std::optional<std::string> {
+    static const std::regex by_id(R"(^sections\[([^\]]*[^0-9\]][^\]]*)\].*)");
+    std::smatch m;
+    if (std::regex_match(o.key, m, by_id)) return m[1].str();
+    return std::nullopt;
+  };
+  if (files.size() > 1)
+    for (const auto& o : overrides)
+      if (const auto id = selected_id(o);
+          id && std::none_of(ids_of.begin(), ids_of.end(),
+                             [&](const std::set<std::string>& ids) { return ids.count(*id); }))
+        throw UsageError(
+            fmt::format("--set {}: no config given defines section '{}'", o.text(), *id));
   std::vector<study::SuiteConfig> suites;
   std::set<std::string> sections;
-  for (const auto& f : files) {
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const auto& f = files[i];
+    std::vector<study::ConfigOverride> mine;
+    for (const auto& o : overrides) {
+      const auto id = selected_id(o);
+      if (files.size() == 1 || !id || ids_of[i].count(*id)) mine.push_back(o);
+    }
     try {
-      suites.push_back(study::load_suite(f.path, overrides));
+      suites.push_back(study::load_suite(f.path, mine));
     } catch (const study::ConfigError& e) {
       throw UsageError(e.what());
     }
@@ -36,9 +71,17 @@ std::vector<study::SuiteConfig> load_suite_files(const std::vector<paths::Input>
 }
 
 std::vector<std::string> override_texts(const std::vector<study::SuiteConfig>& suites) {
+  // Every suite's, in order, once each (an override of one section is only in its suite's).
   std::vector<std::string> out;
-  if (!suites.empty())
-    for (const auto& o : suites.front().overrides) out.push_back(o.text());
+  for (const auto& s : suites)
+    for (const auto& o : s.overrides)
+      if (std::find(out.begin(), out.end(), o.text()) == out.end()) out.push_back(o.text());
+  return out;
+}
+
+std::vector<std::string> config_labels(const std::vector<study::SuiteConfig>& suites) {
+  std::vector<std::string> out;
+  for (const auto& s : suites) out.push_back(s.file.string());
   return out;
 }
 

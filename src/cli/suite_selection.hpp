@@ -19,6 +19,9 @@ std::vector<study::SuiteConfig> load_suite_files(const std::vector<paths::Input>
 // The overrides the suites were read with, as provenance.json records them ("key=<json>").
 std::vector<std::string> override_texts(const std::vector<study::SuiteConfig>& suites);
 
+// The config files the suites were read from, as paths (what --json outputs name).
+std::vector<std::string> config_labels(const std::vector<study::SuiteConfig>& suites);
+
 // Adds the repeatable `--set key=value` option to a command that reads suite configs.
 void add_set_option(CLI::App* cmd, std::vector<std::string>& sets);
 

@@ -209,6 +209,15 @@ void add_verify_command(CLI::App& app) {
       if (std::filesystem::is_regular_file(traces.path)) {
         v.traces = verify::check_reference_traces(traces.path);
         v.traces->file = traces.label;  // verification.json names it as the user did
+      } else if (!args->traces.empty()) {
+        // A file the user named must be there; only the shipped default may be absent.
+        std::error_code ec;
+        const bool there = std::filesystem::exists(traces.path, ec);
+        throw UsageError(fmt::format(
+            "--traces {}: cannot be read: {}", traces.label,
+            ec ? ec.message()
+               : (there ? std::string("not a regular file")
+                        : std::make_error_code(std::errc::no_such_file_or_directory).message())));
       } else
         v.notes.push_back(
             fmt::format("reference traces {} not found: the environments are not "

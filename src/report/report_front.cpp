@@ -192,7 +192,7 @@ Json provenance_context(const DataIndex& index) {
       {"configs", configs},
       {"seeds", join({seeds.begin(), seeds.end()})},
       {"engine", p.engine},
-      {"git_commit", p.git_commit},
+      {"git_commit", p.git_commit + (p.git_dirty ? " (with uncommitted changes)" : "")},
       {"date", p.last_finished.empty() ? std::string(kNone) : p.last_finished},
       {"compute", duration(p.compute_seconds)},
       {"trials", grouped(p.trials)},

@@ -162,10 +162,11 @@ figures::CurveSummary curve_summary(const DataIndex& index,
   return out;
 }
 
-// The comparison figures are the report's own series, R.2 on (R.1 is the heat map): the number
-// of the first one of block `k`, counting the figures the blocks before it drew.
+// The comparison figures are the report's own series, R.2 on (R.1 is the heat map, drawn when
+// there is a verification; else from R.1): the number of the first one of block `k`, counting
+// the figures the blocks before it drew.
 int first_comparison_number(const DataIndex& index, std::size_t k) {
-  int n = 2;
+  int n = index.data().verification ? 2 : 1;
   const auto combos = thesis_combos();
   for (std::size_t j = 0; j < k && j < combos.size(); ++j) {
     const std::string id(agents::agent_name(combos[j].agent));

@@ -21,10 +21,11 @@ if(GIT)
                     ERROR_QUIET)
     if(rc EQUAL 0)
       set(commit "${head}")
-      # Tracked files only, as `git describe --dirty`; no index lock is taken, so a build never
-      # gets in the way of a git command running at the same time.
+      # Tracked files only, as `git describe --dirty`, but for report/ (what `make report`
+      # rewrites: outputs, not code); no index lock is taken, so a build never gets in the way
+      # of a git command running at the same time.
       execute_process(COMMAND "${GIT}" --no-optional-locks -C "${ROOT}" status --porcelain
-                              --untracked-files=no
+                              --untracked-files=no -- . ":(exclude)report"
                       OUTPUT_VARIABLE changes RESULT_VARIABLE rc ERROR_QUIET)
       if(NOT rc EQUAL 0 OR NOT changes STREQUAL "")
         set(dirty "true")
