@@ -16,7 +16,8 @@ set_source_files_properties(
 
 # Made by the build from the binary itself, installed by the top-level install rules: the bash
 # completion (`vaup completion bash`) and the man page (help2man over every command's --help,
-# cmake/vaup_manpage.cmake). help2man is given the version, as vaup has no --version yet.
+# cmake/vaup_manpage.cmake). help2man is given the project version (the same `vaup --version`
+# prints first), so the man page does not change with each commit.
 # Not in the fuzz build (which only needs the libraries).
 if(NOT VAUP_FUZZ)
   find_program(VAUP_HELP2MAN help2man)
