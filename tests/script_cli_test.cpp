@@ -14,6 +14,7 @@
 #include <set>
 
 #include "base/atomic_file.hpp"
+#include "cli_run.hpp"
 #include "study/store_lock.hpp"
 
 namespace fs = std::filesystem;
@@ -21,29 +22,7 @@ using nlohmann::json;
 
 namespace {
 
-struct Run {
-  int status;
-  std::string out;
-  std::string err;
-};
-
-Run run_vaup(const std::string& args) {
-  const auto err_path =
-      fs::temp_directory_path() / fmt::format("vaup_script_cli_test_{}.err", ::getpid());
-  const std::string cmd = fmt::format("{} {} 2>{}", VAUP_BINARY, args, err_path.string());
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  const int raw = pclose(pipe);
-  std::string err;
-  {
-    std::ifstream in(err_path);
-    err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
-  fs::remove(err_path);
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out, err};
-}
+using vaup::test::run_vaup;
 
 std::string read(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
