@@ -23,10 +23,20 @@ std::vector<study::SuiteConfig> load_suite_files(const std::vector<paths::Input>
   } catch (const study::ConfigOverrideError& e) {
     throw UsageError(e.what());
   }
+  const auto selected_id = [](const study::ConfigOverride& o) -> std::optional<std::string> {
+    static const std::regex by_id(R"(^sections\[([^\]]*[^0-9\]][^\]]*)\].*)");
+    std::smatch m;
+    if (std::regex_match(o.key, m, by_id)) return m[1].str();
+    return std::nullopt;
+  };
   // An override that picks a section by id (`sections[5.2].envs=...`) applies to the config
   // that defines that section: ids are unique across the configs of one command.
+  // The configs are read for their ids only when such an override is given with several.
   std::vector<std::set<std::string>> ids_of(files.size());
-  for (std::size_t i = 0; i < files.size(); ++i) {
+  const bool any_by_id =
+      files.size() > 1 && std::any_of(overrides.begin(), overrides.end(),
+                                      [&](const auto& o) { return selected_id(o).has_value(); });
+  for (std::size_t i = 0; any_by_id && i < files.size(); ++i) {
     std::ifstream in(files[i].path);
     const auto doc = nlohmann::json::parse(in, nullptr, false);  // errors: load_suite names them
     if (doc.is_object() && doc.contains("sections") && doc["sections"].is_array())
@@ -34,12 +44,6 @@ std::vector<study::SuiteConfig> load_suite_files(const std::vector<paths::Input>
         if (sec.is_object() && sec.contains("id") && sec["id"].is_string())
           ids_of[i].insert(sec["id"].get<std::string>());
   }
-  const auto selected_id = [](const study::ConfigOverride& o) -> std::optional<std::string> {
-    static const std::regex by_id(R"(^sections\[([^\]]*[^0-9\]][^\]]*)\].*)");
-    std::smatch m;
-    if (std::regex_match(o.key, m, by_id)) return m[1].str();
-    return std::nullopt;
-  };
   if (files.size() > 1)
     for (const auto& o : overrides)
       if (const auto id = selected_id(o);
