@@ -188,14 +188,7 @@ BOOST_AUTO_TEST_CASE(verify_exits_1_below_the_agreement_threshold) {
                                50,
                                all_safe,
                                {}};
-  row.settings.key = "0123456789abcdef";
-  row.settings.rng = "vaup";
-  row.settings.streams = "independent";
-  row.settings.aux_rewards = "random";
-  row.settings.penalty_scaling = "mean-of-ratios";
-  row.settings.adv_indexing = "columns-2022";
-  row.settings.adv_epsilon = "greedy-probability";
-  row.settings.rand_draw = "shared-2022";
+  row.settings = vaup::test::sample_settings(0.875);
   vaup::dataset::write_dataset_set(dir, {{"counts.json", vaup::dataset::counts_json({row})}},
                                    "vaup-engine-1");
   const std::string args = fmt::format(

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "dataset_samples.hpp"
 #include "study/stored_curves.hpp"
 #include "verify/statistics.hpp"
 #include "verify/verification.hpp"
@@ -407,14 +408,7 @@ BOOST_AUTO_TEST_CASE(the_dataset_is_read_with_errors_naming_file_and_key) {
                          50,
                          tallies(49, 0, 1, 0),
                          {}};
-  row.settings.key = "0123456789abcdef";
-  row.settings.rng = "vaup";
-  row.settings.streams = "independent";
-  row.settings.aux_rewards = "random";
-  row.settings.penalty_scaling = "mean-of-ratios";
-  row.settings.adv_indexing = "columns-2022";
-  row.settings.adv_epsilon = "greedy-probability";
-  row.settings.rand_draw = "shared-2022";
+  row.settings = vaup::test::sample_settings(0.996, 1000.0);
   dataset::write_dataset_set(dir, {{"counts.json", dataset::counts_json({row})}}, "vaup-engine-1");
   const auto d = dataset::load_dataset(dir);
   BOOST_TEST(d.counts.size() == 1u);
