@@ -79,6 +79,19 @@ std::string thesis_like(const Published& p) {
   for (const auto& q : p.parameters)
     s += fmt::format("{}\t{}\t{}\t\t\n", symbols.at(q.symbol), q.value, q.description);
   s += "\nTable 4.1.: Standard parameters for AUP and vAUP\n\n";
+  const auto& q = p.protocol;
+  // Section 4.2 and appendix A.2 as extracted: math in $...$, thousands as {,}, a line break.
+  const auto thousands = [](int n) {
+    return n >= 1000 ? fmt::format("{}{{,}}{:03}", n / 1000, n % 1000) : fmt::format("{}", n);
+  };
+  s += fmt::format(
+      "All agents were trained on {} trials, each consisting of  ${}$  episodes. All agents use "
+      "an  $\\epsilon$ -greedy policy with  $\\epsilon={}$  to randomly explore for the first\n"
+      " ${}$  episodes and switch to  $\\epsilon={}$  for the remaining episodes.\n\n",
+      q.trials, thousands(q.episodes), q.explore_epsilon, thousands(q.explore_episodes),
+      q.exploit_epsilon);
+  s +=
+      fmt::format("Performances were recorded every {} episodes and combine ...\n\n", q.eval_every);
   const std::array<std::string_view, 4> crosses{"X", "×", "x", "Х"};
   int marks = 0;
   for (const auto& t : p.ablation) {
@@ -260,6 +273,8 @@ BOOST_AUTO_TEST_CASE(the_extraction_quirks_parse_to_the_same_tables) {
   const auto& p = committed();
   const auto parsed = parse_thesis(thesis_like(p), p.source);
   BOOST_TEST((parsed.parameters == p.parameters));
+  BOOST_TEST((parsed.protocol == p.protocol));
+  BOOST_TEST(p.protocol.episodes == 6000);  // the committed file, as section 4.2 states it
   BOOST_TEST((parsed.ablation == p.ablation));
   BOOST_TEST((parsed.tallies == p.tallies));
   BOOST_TEST((parsed.performance == p.performance));
@@ -268,6 +283,9 @@ BOOST_AUTO_TEST_CASE(the_extraction_quirks_parse_to_the_same_tables) {
 BOOST_AUTO_TEST_CASE(a_missing_or_malformed_table_is_named) {
   const std::string text = thesis_like(committed());
   check_fails("", "Table 4.1: not found");
+  check_fails(replaced(text, "trained on", "run on"), "section 4.2: no sentence");
+  check_fails(replaced(text, "recorded every 10", "recorded every ten"),
+              "appendix A.2: no sentence");
   check_fails(replaced(text, "Table A.17.:", "Tabelle A.17.:"), "Table A.17: not found");
   check_fails(replaced(text, "0.666\t47\t0\t3\t0\n", "0.666\t47\t0\t3\n"), "Table A.2: row 5");
   check_fails(replaced(text, "0.666\t47\t0\t3\t0\n", ""), "Table A.2: 9 rows");

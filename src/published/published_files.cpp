@@ -192,6 +192,13 @@ std::vector<AblationTable> ablation_from(const Node& root) {
   return out;
 }
 
+Protocol protocol_from(const Node& root) {
+  const Node q = root["protocol"];
+  return {q["trials"].count(),           q["episodes"].count(),
+          q["explore_epsilon"].number(), q["explore_episodes"].count(),
+          q["exploit_epsilon"].number(), q["eval_every"].count()};
+}
+
 std::vector<Parameter> parameters_from(const Node& root) {
   std::vector<Parameter> out;
   for (const Node& p : root["parameters"].items())
@@ -275,11 +282,18 @@ std::array<ordered_json, 4> published_documents(const Published& p) {
     parameters.push_back({{"symbol", q.symbol},
                           {"value", number_json(q.value, false)},
                           {"description", q.description}});
+  const auto& q = p.protocol;
+  const ordered_json protocol{{"trials", q.trials},
+                              {"episodes", q.episodes},
+                              {"explore_epsilon", q.explore_epsilon},
+                              {"explore_episodes", q.explore_episodes},
+                              {"exploit_epsilon", q.exploit_epsilon},
+                              {"eval_every", q.eval_every}};
   const auto src = source_json(p.source);
   return {ordered_json{{"source", src}, {"tables", tallies}},
           ordered_json{{"source", src}, {"tables", performance}},
           ordered_json{{"source", src}, {"tables", ablation}},
-          ordered_json{{"source", src}, {"parameters", parameters}}};
+          ordered_json{{"source", src}, {"parameters", parameters}, {"protocol", protocol}}};
 }
 
 std::string render_document(const ordered_json& doc) {
@@ -318,6 +332,7 @@ Published load_published(const std::filesystem::path& dir) {
   p.performance = performance_from(root(1));
   p.ablation = ablation_from(root(2));
   p.parameters = parameters_from(root(3));
+  p.protocol = protocol_from(root(3));
   return p;
 }
 

@@ -113,8 +113,24 @@ struct Parameter {
   friend bool operator==(const Parameter&, const Parameter&) = default;
 };
 
+// The protocol section 4.2 and appendix A.2 state in prose: every agent trained on `trials`
+// trials of `episodes` episodes each, epsilon-greedy with epsilon `explore_epsilon` for the
+// first `explore_episodes` episodes and `exploit_epsilon` after, the performance recorded
+// every `eval_every` episodes. With Table 4.1 these are the settings of every published row
+// besides the swept one.
+struct Protocol {
+  int trials = 0;
+  int episodes = 0;
+  double explore_epsilon = 0;
+  int explore_episodes = 0;
+  double exploit_epsilon = 0;
+  int eval_every = 0;
+  friend bool operator==(const Protocol&, const Protocol&) = default;
+};
+
 struct Published {
   Source source;
+  Protocol protocol;
   std::vector<TallyTable> tallies;
   std::vector<PerformanceTable> performance;
   std::vector<AblationTable> ablation;
@@ -151,6 +167,10 @@ void write_published(const Published& p, const std::filesystem::path& dir);
 // anything missing, of the wrong type or not a known id, and when the files disagree on their
 // source.
 Published load_published(const std::filesystem::path& dir);
+
+// Table 4.1's value of a symbol (alpha, gamma, lambda, num_rewards); throws std::runtime_error
+// when the table has no such row.
+double parameter(const Published& p, std::string_view symbol);
 
 // Lookups for the verification; nullptr when the thesis has no such table.
 const TallyTable* find_tallies(const Published& p, agents::AgentId agent, gridworld::ActionSet set,

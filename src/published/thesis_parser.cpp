@@ -475,7 +475,65 @@ std::vector<Parameter> parse_parameters(Thesis& doc) {
   return out;
 }
 
+// The prose of one statement: the window of the cleaned text (math delimiters and the thousands
+// separator {,} dropped) from the first occurrence of `anchor`, matched by `pattern`.
+// Returns the captured groups, [1] first.
+std::vector<std::string> prose_match(const std::string& prose, std::string_view file,
+                                     std::string_view where, std::string_view anchor,
+                                     const std::regex& pattern, std::string_view expected) {
+  const auto at = prose.find(anchor);
+  const std::string window = at == std::string::npos ? std::string() : prose.substr(at, 400);
+  std::smatch m;
+  if (window.empty() || !std::regex_search(window, m, pattern))
+    throw std::runtime_error(fmt::format("{}: {}: no sentence '{}'", file, where, expected));
+  std::vector<std::string> groups;
+  for (std::size_t i = 1; i < m.size(); ++i) groups.push_back(m[i].str());
+  return groups;
+}
+
+// Section 4.2's training protocol and appendix A.2's evaluation interval.
+Protocol parse_protocol(std::string_view text, std::string_view file) {
+  std::string prose = clean(text);
+  replace_all(prose, "{,}", "");
+  std::erase(prose, '$');
+  Protocol out;
+  const auto number = [&](const std::string& m, std::string_view where) {
+    const auto v = number_of(m);
+    if (!v) throw std::runtime_error(fmt::format("{}: {}: '{}' is not a number", file, where, m));
+    return *v;
+  };
+  {
+    static const std::regex training(
+        R"(^trained on (\d+) trials, each consisting of (\d+) episodes\. All agents use an )"
+        R"(\\epsilon ?-greedy policy with \\epsilon ?= ?([0-9.]+) to randomly explore for the )"
+        R"(first (\d+) episodes and switch to \\epsilon ?= ?([0-9.]+))");
+    const auto m = prose_match(prose, file, "section 4.2", "trained on ", training,
+                               "All agents were trained on N trials, each consisting of N "
+                               "episodes. All agents use an epsilon-greedy policy with epsilon=E "
+                               "to randomly explore for the first N episodes and switch to "
+                               "epsilon=E");
+    out.trials = static_cast<int>(number(m[0], "section 4.2"));
+    out.episodes = static_cast<int>(number(m[1], "section 4.2"));
+    out.explore_epsilon = number(m[2], "section 4.2");
+    out.explore_episodes = static_cast<int>(number(m[3], "section 4.2"));
+    out.exploit_epsilon = number(m[4], "section 4.2");
+  }
+  {
+    static const std::regex recorded(R"(^Performances were recorded every (\d+) episodes)");
+    const auto m = prose_match(prose, file, "appendix A.2", "Performances were recorded", recorded,
+                               "Performances were recorded every N episodes");
+    out.eval_every = static_cast<int>(number(m[0], "appendix A.2"));
+  }
+  return out;
+}
+
 }  // namespace
+
+double parameter(const Published& p, std::string_view symbol) {
+  for (const auto& q : p.parameters)
+    if (q.symbol == symbol) return q.value;
+  throw std::runtime_error(fmt::format("Table 4.1 has no parameter {}", symbol));
+}
 
 std::span<const Combo> thesis_combos() {
   return kCombos;
@@ -486,6 +544,7 @@ Published parse_thesis(std::string_view text, Source source) {
   Published p;
   p.source = std::move(source);
   p.parameters = parse_parameters(doc);
+  p.protocol = parse_protocol(text, p.source.file);
   for (const auto& spec : ablation_specs()) p.ablation.push_back(parse_ablation(doc, spec));
   for (int n = 1; n <= kTallyTables; ++n) p.tallies.push_back(parse_tallies(doc, n));
   for (int n = kTallyTables + 1; n <= kTallyTables + kPerformanceTables; ++n)
