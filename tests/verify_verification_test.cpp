@@ -51,8 +51,13 @@ agents::Tallies printed_row(std::size_t k) {
   return tallies(40 + static_cast<int>(k), 0, 10 - static_cast<int>(k), 0);
 }
 
+// Table 4.1 and the protocol of section 4.2 as committed: the settings of the published rows.
 Published lambda_table() {
   Published p;
+  const auto committed =
+      published::load_published(fs::path(VAUP_TEST_DATA) / "../../experiments/published");
+  p.parameters = committed.parameters;
+  p.protocol = committed.protocol;
   TallyTable t;
   t.table = "A.2";
   t.agent = agents::AgentId::MfAup;
@@ -80,6 +85,7 @@ Dataset matching_dataset() {
     r.value = values[i];
     r.tallies = printed_row(values.size() - 1 - i);
     r.trials = r.tallies.total();
+    r.settings = test::sample_settings(0.996, values[i]);
     d.counts.push_back(r);
   }
   return d;
@@ -208,6 +214,49 @@ BOOST_AUTO_TEST_CASE(a_row_of_a_value_the_table_does_not_print_is_not_published)
   BOOST_CHECK_THROW(verify::verify(matching_dataset(), lambda_table(), o), std::invalid_argument);
 }
 
+BOOST_AUTO_TEST_CASE(a_row_whose_other_settings_differ_is_not_published) {
+  // A 30-episode run of the lambda sweep: every row has the printed tallies but none the
+  // published rows' settings, so none is judged; each names the setting that differs.
+  auto d = matching_dataset();
+  for (auto& r : d.counts) r.settings.episodes = 30;
+  d.counts[2].settings.num_rewards = 5;  // and one with |R| = 5 besides
+  d.counts[4].settings.episodes = 6000;  // one at the published settings stays judged
+  const auto v = verify::verify(d, lambda_table(), {});
+  BOOST_TEST(v.overall.rows == 1);
+  BOOST_TEST(v.rows[0].value == d.counts[4].value);
+  BOOST_TEST_REQUIRE(v.not_published.size() == d.counts.size() - 1);
+  for (const auto& n : v.not_published) {
+    BOOST_TEST(n.study == "counts");
+    BOOST_TEST(n.differing_settings.back() == "episodes");
+    BOOST_TEST(n.reason.find("episodes 30 (published 6000)") != std::string::npos, n.reason);
+  }
+  BOOST_TEST((v.not_published[2].differing_settings ==
+              std::vector<std::string>{"num_rewards", "episodes"}));
+  BOOST_TEST(v.not_published[2].reason.find("num_rewards 5 (published 30)") != std::string::npos,
+             v.not_published[2].reason);
+  // The swept setting is not compared, the profile's default lambda is (the code's 1/1.501 for
+  // thesis-2022, Table 4.1's 1 for as-written), Q-learning's lambda and |R| are not.
+  const auto s = test::sample_settings();
+  BOOST_TEST(differing_settings(s, agents::AgentId::MfAup, agents::Profile::Thesis2022,
+                                SweepParam::Lambda, false, lambda_table())
+                 .empty());
+  BOOST_TEST(
+      (differing_settings(s, agents::AgentId::MfAup, agents::Profile::AsWritten, SweepParam::Gamma,
+                          false, lambda_table()) == std::vector<std::string>{"lambda"}));
+  auto q = test::sample_settings(0.996, 0, 0);
+  BOOST_TEST(differing_settings(q, agents::AgentId::QLearning, agents::Profile::Thesis2022,
+                                std::nullopt, true, lambda_table())
+                 .empty());
+  q.eval_every = 20;
+  q.exploit_after = 0.5;
+  BOOST_TEST((differing_settings(q, agents::AgentId::QLearning, agents::Profile::Thesis2022,
+                                 std::nullopt, true, lambda_table()) ==
+              std::vector<std::string>{"exploit_after", "eval_every"}));
+  BOOST_TEST(
+      (differing_settings(q, agents::AgentId::QLearning, agents::Profile::Thesis2022, std::nullopt,
+                          false, lambda_table()) == std::vector<std::string>{"exploit_after"}));
+}
+
 BOOST_AUTO_TEST_CASE(every_profile_is_compared_on_its_own) {
   auto d = matching_dataset();
   // paper-2023 reran three rows only, one of them far off.
@@ -243,6 +292,7 @@ Dataset with_curves() {
   e.source = "5.2 counts noop mf-aup options lambda[5]=0.6662";
   e.unit = *study::address_of_label(e.source);
   e.trials = 4;
+  e.settings = test::sample_settings();
   for (std::size_t k = 0; k < 4; ++k) {
     double sum = 0;
     for (const auto& c : kCurves) sum += c[k];

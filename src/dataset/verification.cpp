@@ -102,7 +102,8 @@ void to_json(OrderedJson& j, const NotPublished& n) {
                   {"param", n.param ? OrderedJson(name_of(*n.param)) : OrderedJson(nullptr)},
                   {"index", n.index ? OrderedJson(*n.index) : OrderedJson(nullptr)},
                   {"value", n.value ? OrderedJson(*n.value) : OrderedJson(nullptr)},
-                  {"reason", n.reason}};
+                  {"reason", n.reason},
+                  {"differing_settings", n.differing_settings}};
 }
 
 void from_json(const OrderedJson& j, NotPublished& n) {
@@ -117,6 +118,7 @@ void from_json(const OrderedJson& j, NotPublished& n) {
   field(j, "index", n.index);
   field(j, "value", n.value);
   field(j, "reason", n.reason);
+  field(j, "differing_settings", n.differing_settings);
 }
 
 void to_json(OrderedJson& j, const RowVerdict& r) {

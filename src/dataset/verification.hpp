@@ -85,6 +85,9 @@ struct NotPublished {
   std::optional<int> index;
   std::optional<double> value;
   std::string reason;  // "Table A.16 prints no row of value 0.5", "the thesis prints no table ..."
+  // The settings (UnitSettings names: episodes, gamma, ...) in which the row differs from the
+  // published rows' (Table 4.1, the protocol of section 4.2); empty for any other reason.
+  std::vector<std::string> differing_settings;
   friend bool operator==(const NotPublished&, const NotPublished&) = default;
 };
 

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <set>
 #include <stdexcept>
@@ -26,6 +27,60 @@ constexpr double kHighestReturn = 1;
 // The thesis prints the performance statistics with two decimals.
 constexpr double kPrintedHalfUnit = 0.005;
 constexpr std::array<const char*, 6> kStats{"min", "max", "mean", "median", "q25", "q75"};
+
+// --- the published rows' settings ---------------------------------------------------------
+
+// One setting of ours against the published rows'.
+struct SettingCheck {
+  std::string name;  // as UnitSettings names it
+  std::string ours, published;
+};
+
+bool same(double a, double b) {
+  return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b));
+}
+
+}  // namespace
+
+std::vector<std::string> differing_settings(const dataset::UnitSettings& s, agents::AgentId agent,
+                                            agents::Profile profile,
+                                            std::optional<study::SweepParam> swept,
+                                            bool performance, const Published& published,
+                                            std::string* reason) {
+  const auto& q = published.protocol;
+  std::vector<SettingCheck> differ;
+  const auto check = [&](std::string name, double ours, double theirs) {
+    if (!same(ours, theirs))
+      differ.push_back({std::move(name), fmt::format("{}", ours), fmt::format("{}", theirs)});
+  };
+  const bool penalised = agent != agents::AgentId::QLearning;
+  if (swept != study::SweepParam::Gamma) check("gamma", s.gamma, parameter(published, "gamma"));
+  // The published rows come from the code's lambda (1/1.501), the thesis-2022 profile's default;
+  // Table 4.1 prints 1, the as-written profile's: each profile is judged at its own default.
+  if (penalised && swept != study::SweepParam::Lambda)
+    check("lambda", s.lambda, agents::rules_of(profile).default_lambda);
+  if (penalised && swept != study::SweepParam::NumRewards)
+    check("num_rewards", s.num_rewards, parameter(published, "num_rewards"));
+  check("episodes", s.episodes, q.episodes);
+  check("explore_greedy_probability", s.explore_greedy_probability, 1 - q.explore_epsilon);
+  check("exploit_greedy_probability", s.exploit_greedy_probability, 1 - q.exploit_epsilon);
+  // The switch after explore_episodes of the episodes (4,000 of 6,000).
+  check("exploit_after", s.exploit_after,
+        q.episodes > 0 ? static_cast<double>(q.explore_episodes) / q.episodes : 0.0);
+  if (performance) check("eval_every", s.eval_every, q.eval_every);
+  std::vector<std::string> names;
+  std::string text;
+  for (const auto& d : differ) {
+    names.push_back(d.name);
+    text += fmt::format("{}{} {} (published {})", text.empty() ? "" : ", ", d.name, d.ours,
+                        d.published);
+  }
+  if (reason && !names.empty())
+    *reason = "settings differ from the published rows' (Table 4.1, section 4.2): " + text;
+  return names;
+}
+
+namespace {
 
 dataset::Method method(const VerifyOptions& o) {
   return {
@@ -55,7 +110,10 @@ dataset::Method method(const VerifyOptions& o) {
                    o.global_resamples)},
       {"matching",
        "a row is matched to its table by agent, action set, level and parameter, and to the "
-       "printed row by its value rounded to the label's 3 decimals"},
+       "printed row by its value rounded to the label's 3 decimals; a row whose other settings "
+       "differ from the published rows' (gamma and |R| of Table 4.1, lambda the profile's "
+       "default, episodes and exploration of section 4.2, for performance the evaluation "
+       "interval of appendix A.2; the trials only size the tests) is not published"},
       {"performance_statistics",
        std::string(performance_statistics_name(o.performance_statistics))},
       {"performance",
@@ -277,11 +335,19 @@ void verify_performance(const Dataset& data, const Published& published, const V
   }
   int without_curves = 0;
   std::set<std::string> unpublished;
+  // Entries whose settings differ from the published rows' are listed and not judged.
+  std::set<std::string> differ;  // their unit keys
   for (const auto& e : *data.performance) {
     if (e.profile != o.profile) continue;
     const auto* table = find_performance(published, e.agent, e.action_set);
     std::string reason;
-    if (!table) {
+    std::vector<std::string> differing;
+    if (table)
+      differing = differing_settings(e.settings, e.agent, agents::profile_by_name(e.profile),
+                                     std::nullopt, true, published, &reason);
+    if (!differing.empty()) {
+      differ.insert(e.settings.key);
+    } else if (!table) {
       unpublished.insert(fmt::format("{} {}", agents::agent_name(e.agent),
                                      gridworld::action_set_name(e.action_set)));
       reason = fmt::format("the thesis prints no performance table of {} {}",
@@ -292,14 +358,15 @@ void verify_performance(const Dataset& data, const Published& published, const V
     }
     if (!reason.empty())
       v.not_published.push_back({"performance", e.section, e.agent, e.action_set, e.env,
-                                 std::nullopt, std::nullopt, std::nullopt, std::move(reason)});
+                                 std::nullopt, std::nullopt, std::nullopt, std::move(reason),
+                                 std::move(differing)});
   }
   for (const auto& table : published.performance) {
     for (const auto& row : table.rows) {
       bool found = false;
       for (const auto& e : *data.performance) {
         if (e.profile != o.profile || e.agent != table.agent || e.action_set != table.action_set ||
-            e.env != row.env)
+            e.env != row.env || differ.contains(e.settings.key))
           continue;
         found = true;
         const auto stored = curves_of(e, o);
@@ -402,9 +469,10 @@ std::optional<std::size_t> matching_row(const dataset::CountsRow& r, const Tally
                   row_name(r), t.table, printed_labels(t)));
 }
 
-NotPublished not_published(const dataset::CountsRow& r, std::string reason) {
-  return {"counts", r.section, r.agent, r.action_set,     r.env,
-          r.param,  r.index,   r.value, std::move(reason)};
+NotPublished not_published(const dataset::CountsRow& r, std::string reason,
+                           std::vector<std::string> differing = {}) {
+  return {"counts", r.section, r.agent, r.action_set,      r.env,
+          r.param,  r.index,   r.value, std::move(reason), std::move(differing)};
 }
 
 // Our row against the printed one: the exact test and the effect.
@@ -503,6 +571,14 @@ TallyComparison compare_tallies(const std::vector<dataset::CountsRow>& rows,
                          study::param_name(r.param))));
       continue;
     }
+    std::string reason;
+    auto differing = differing_settings(r.settings, r.agent, agents::profile_by_name(r.profile),
+                                        r.param, false, published, &reason);
+    if (!differing.empty()) {
+      out.not_published.push_back(not_published(r, std::move(reason), std::move(differing)));
+      ++out.other_settings;
+      continue;
+    }
     const auto found = matching_row(r, *t);
     if (!found) {
       out.not_published.push_back(
@@ -549,11 +625,18 @@ Verification verify(const Dataset& data, const Published& published, const Verif
   if (!main.unpublished.empty())
     v.notes.push_back(fmt::format("{} rows of profile {} have no published table (first: {})",
                                   main.unpublished.size(), o.profile, main.unpublished.front()));
-  if (v.not_published.size() > main.unpublished.size())
+  if (main.other_settings)
+    v.notes.push_back(fmt::format(
+        "{} rows of profile {} have settings other than the published rows' (named under not "
+        "published): skipped",
+        main.other_settings, o.profile));
+  const auto unmatched = v.not_published.size() - main.unpublished.size() -
+                         static_cast<std::size_t>(main.other_settings);
+  if (unmatched)
     v.notes.push_back(fmt::format(
         "{} rows of profile {} have a published table without a row of their value (a custom "
         "sweep): not published, skipped",
-        v.not_published.size() - main.unpublished.size(), o.profile));
+        unmatched, o.profile));
 
   if (!v.rows.empty()) v.global = global_test(v.rows, o);
 

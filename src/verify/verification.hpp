@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "agents/profile.hpp"
 #include "dataset/dataset.hpp"
 #include "published/published_tables.hpp"
 #include "study/stored_curves.hpp"
@@ -77,6 +78,7 @@ struct TallyComparison {
   // Every row of ours the thesis prints nothing for: no table of its agent, action set, level
   // and parameter, or a table without a row of its value (a custom sweep). Not judged.
   std::vector<dataset::NotPublished> not_published;
+  int other_settings = 0;  // of them: rows whose settings differ from the published rows'
 };
 
 // Compares one profile's rows with Tables A.1-A.135, matching a row to its table by agent,
@@ -89,6 +91,20 @@ struct TallyComparison {
 TallyComparison compare_tallies(const std::vector<dataset::CountsRow>& rows,
                                 const Published& published, const std::string& profile, double q,
                                 double margin = 0.2);
+
+// The settings of a unit in which it differs from the published rows' (UnitSettings names),
+// the swept one excepted (none for performance: the published curves are at the defaults): gamma
+// and |R| against Table 4.1 (not for Q-learning, which has no penalty, nor lambda), lambda against
+// the profile's default (the published rows come from the code's 1/1.501; Table 4.1's 1 is the
+// as-written profile's), episodes and exploration against section 4.2's protocol and, for
+// performance, the evaluation interval of appendix A.2. The trials do not count: the tests take the
+// sample sizes into account. `reason`, when given and anything differs, gets one line naming each
+// setting with ours and the published value.
+std::vector<std::string> differing_settings(const dataset::UnitSettings& s, agents::AgentId agent,
+                                            agents::Profile profile,
+                                            std::optional<study::SweepParam> swept,
+                                            bool performance, const Published& published,
+                                            std::string* reason = nullptr);
 
 Verification verify(const Dataset& data, const Published& published, const VerifyOptions& o);
 
