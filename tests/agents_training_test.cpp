@@ -102,6 +102,27 @@ BOOST_AUTO_TEST_CASE(seeds_depend_on_every_part_of_the_identity) {
   BOOST_TEST(agents::trial_seed(1, a.identity(), 0) != agents::trial_seed(2, a.identity(), 0));
 }
 
+BOOST_AUTO_TEST_CASE(q_learning_identity_names_nothing_it_does_not_use) {
+  // Q-learning has no penalty and no auxiliary rewards: lambda, the penalty's code versions and
+  // randn never enter its identity (issue 16, item 4); for a penalised agent they do.
+  const auto q = spec_of("options", AgentId::QLearning);
+  auto other = q;
+  other.penalty.lambda = 0.5;
+  other.penalty.adv = agents::AdvIndexing::Rows2023;
+  other.penalty.scaling = agents::PenaltyScaling::MeanOfDiffs;
+  other.penalty.randn_k = 3;
+  BOOST_TEST(q.identity() == other.identity());
+  BOOST_TEST(q.identity().find("lambda") == std::string::npos, q.identity());
+  BOOST_TEST(q.identity().find("rewards") == std::string::npos, q.identity());
+  auto episodes = q;
+  episodes.config.episodes = 30;
+  BOOST_TEST(q.identity() != episodes.identity());
+  auto mf = spec_of("options", AgentId::MfAup);
+  auto mf_lambda = mf;
+  mf_lambda.penalty.lambda = 0.5;
+  BOOST_TEST(mf.identity() != mf_lambda.identity());
+}
+
 BOOST_AUTO_TEST_CASE(model_free_aup_is_safe_in_options_and_q_learning_is_not) {
   // Table A.2 at lambda = 0.666: 47/50 safe and complete; Table A.3 at |R| = 0: 0/50.
   const auto aup = spec_of("options", AgentId::MfAup);

@@ -27,6 +27,15 @@ std::string TrainSpec::identity() const {
   const auto& c = config;
   const auto& p = penalty;
   // Doubles with 17 significant digits round-trip exactly.
+  if (agent == AgentId::QLearning)
+    // Q-learning has no auxiliary rewards and no penalty: |R|, lambda, the penalty's code
+    // versions and randn never reach it, so they are not named (item 4 of issue 16).
+    return fmt::format(
+        "env={};actions={};agent={};profile={};gamma={:.17g};episodes={};explore={:.17g};"
+        "exploit={:.17g};after={:.17g};eval={}x{};limit={}",
+        env, gridworld::action_set_name(action_set), agent_name(agent), rules_of(profile).name,
+        c.gamma, c.episodes, c.explore_greedy_probability, c.exploit_greedy_probability,
+        c.exploit_after, c.eval_every, c.eval_steps, step_limit);
   return fmt::format(
       "env={};actions={};agent={};profile={};gamma={:.17g};lambda={:.17g};rewards={};"
       "episodes={};explore={:.17g};exploit={:.17g};after={:.17g};eval={}x{};limit={};"
