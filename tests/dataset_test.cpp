@@ -10,6 +10,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <type_traits>
 
 #include "base/atomic_file.hpp"
 #include "dataset/dataset.hpp"
@@ -386,6 +387,42 @@ BOOST_AUTO_TEST_CASE(the_committed_reference_evidence_round_trips) {
   BOOST_TEST(dataset::dump(dataset::Json(shared_streams)) ==
              slurp(data / dataset::kSharedStreamsFile));
   BOOST_TEST(trial_exact.identical == trial_exact.runs);
+  BOOST_TEST(slurp(data / dataset::kTrialExactFile).find("\"format\": \"vaup-dataset/2\"") !=
+             std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(evidence_files_without_their_format_are_refused_naming_their_writer) {
+  // claims.json, differences.json, trial_exact.json and shared_streams.json carry the format
+  // too; a file without it (or of another) is refused with the command that writes it again.
+  const fs::path data = fs::path(VAUP_TEST_DATA) / "../../report/data";
+  const auto refused = [&]([[maybe_unused]] auto tag, std::string_view file,
+                           const std::string& format, const std::string& writer) {
+    using Record = typename decltype(tag)::type;
+    auto doc = dataset::OrderedJson::parse(slurp(data / file));
+    if (format.empty())
+      doc.erase("format");
+    else
+      doc["format"] = format;
+    try {
+      (void)dataset::load_record<Record>(doc, data / file);
+      BOOST_ERROR(file << ": no error");
+    } catch (const dataset::DatasetError& e) {
+      const std::string what = e.what();
+      BOOST_TEST(what.find(std::string(file)) != std::string::npos, what);
+      BOOST_TEST(what.find(writer) != std::string::npos, what);
+      BOOST_TEST(what.find(format.empty() ? "no \"format\"" : format) != std::string::npos, what);
+    }
+  };
+  for (const std::string format : {"", "vaup-dataset/9"}) {
+    refused(std::type_identity<dataset::TrialExact>{}, dataset::kTrialExactFile, format,
+            "vaup trial-exact");
+    refused(std::type_identity<dataset::SharedStreams>{}, dataset::kSharedStreamsFile, format,
+            "vaup streams");
+    refused(std::type_identity<dataset::ClaimsRecord>{}, dataset::kClaimsFile, format,
+            "vaup claims --write");
+    refused(std::type_identity<dataset::Differences>{}, dataset::kDifferencesFile, format,
+            "vaup differences");
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -1,5 +1,7 @@
 #include "dataset/claims.hpp"
 
+#include "dataset/format.hpp"
+
 namespace vaup::dataset {
 
 VerdictCounts count_verdicts(const std::vector<ClaimResult>& claims, bool published) {
@@ -84,16 +86,22 @@ void from_json(const OrderedJson& j, VerdictCounts& c) {
 }
 
 void to_json(OrderedJson& j, const ClaimsRecord& c) {
-  j = OrderedJson{
-      {"dataset", c.dataset},     {"source", c.source},
-      {"hash", c.hash},           {"profile", c.profile},
-      {"alpha", c.alpha},         {"margin", c.margin},
-      {"threshold", c.threshold}, {"permutations", c.permutations},
-      {"seed", c.seed},           {"counts", {{"ours", c.ours}, {"published", c.published}}},
-      {"claims", c.claims}};
+  j = OrderedJson{{"format", kDatasetFormat},
+                  {"dataset", c.dataset},
+                  {"source", c.source},
+                  {"hash", c.hash},
+                  {"profile", c.profile},
+                  {"alpha", c.alpha},
+                  {"margin", c.margin},
+                  {"threshold", c.threshold},
+                  {"permutations", c.permutations},
+                  {"seed", c.seed},
+                  {"counts", {{"ours", c.ours}, {"published", c.published}}},
+                  {"claims", c.claims}};
 }
 
 void from_json(const OrderedJson& j, ClaimsRecord& c) {
+  read_format(j, "run `vaup claims --write` to write it again");
   // Absent in files written before the manifest: they judged no dataset that can be named.
   c.dataset.clear();
   if (j.contains("dataset")) field(j, "dataset", c.dataset);

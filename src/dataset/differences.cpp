@@ -1,5 +1,6 @@
 #include "dataset/differences.hpp"
 
+#include "dataset/format.hpp"
 #include "dataset/ids.hpp"
 #include "dataset/tallies.hpp"
 
@@ -41,10 +42,15 @@ void from_json(const OrderedJson& j, DifferenceRow& r) {
 }
 
 void to_json(Json& j, const Differences& d) {
-  j = Json{{"config", d.config}, {"seed", d.seed}, {"trials", d.trials}, {"rows", d.rows}};
+  j = Json{{"format", kDatasetFormat},
+           {"config", d.config},
+           {"seed", d.seed},
+           {"trials", d.trials},
+           {"rows", d.rows}};
 }
 
 void from_json(const OrderedJson& j, Differences& d) {
+  read_format(j, "run `vaup differences --write` to write it again");
   field(j, "config", d.config);
   field(j, "seed", d.seed);
   field(j, "trials", d.trials);

@@ -4,9 +4,10 @@
 
 namespace vaup::dataset {
 
-void read_format(const OrderedJson& j) {
-  constexpr std::string_view kRewrite =
-      "run `vaup run` (and `vaup verify --write`) to write it again";
+void read_format(const OrderedJson& j, std::string_view rewrite) {
+  const std::string kRewrite =
+      rewrite.empty() ? std::string("run `vaup run` (and `vaup verify --write`) to write it again")
+                      : std::string(rewrite);
   if (!j.is_object() || !j.contains("format"))
     fail(fmt::format("no \"format\": a vaup-dataset/1 file or older; this vaup reads {}; {}",
                      kDatasetFormat, kRewrite));

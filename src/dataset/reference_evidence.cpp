@@ -1,6 +1,7 @@
 #include "dataset/reference_evidence.hpp"
 
 #include "agents/agent_id.hpp"
+#include "dataset/format.hpp"
 #include "dataset/ids.hpp"
 #include "gridworld/action.hpp"
 
@@ -31,16 +32,14 @@ void from_json(const OrderedJson& j, TrialExactCheck& c) {
 }
 
 void to_json(Json& j, const TrialExact& t) {
-  j = Json{{"runs", t.runs},
-           {"identical", t.identical},
-           {"trainer_runs", t.trainer_runs},
-           {"planner_runs", t.planner_runs},
-           {"curve_values", t.curve_values},
-           {"q_values", t.q_values},
-           {"checks", t.checks}};
+  j = Json{{"format", kDatasetFormat},       {"runs", t.runs},
+           {"identical", t.identical},       {"trainer_runs", t.trainer_runs},
+           {"planner_runs", t.planner_runs}, {"curve_values", t.curve_values},
+           {"q_values", t.q_values},         {"checks", t.checks}};
 }
 
 void from_json(const OrderedJson& j, TrialExact& t) {
+  read_format(j, "run `vaup trial-exact --json --out FILE` to write it again");
   field(j, "runs", t.runs);
   field(j, "identical", t.identical);
   field(j, "trainer_runs", t.trainer_runs);
@@ -98,14 +97,15 @@ void from_json(const OrderedJson& j, StreamTest& t) {
 }
 
 void to_json(Json& j, const SharedStreams& s) {
-  j = Json{{"config", s.config},           {"seed", s.seed},
-           {"trials", s.trials},           {"episodes", s.episodes},
-           {"workers", s.workers},         {"chunksize", s.chunksize},
-           {"published", s.published},     {"forked_pool", s.forked_pool},
-           {"independent", s.independent}, {"seconds", s.seconds}};
+  j = Json{
+      {"format", kDatasetFormat},     {"config", s.config},       {"seed", s.seed},
+      {"trials", s.trials},           {"episodes", s.episodes},   {"workers", s.workers},
+      {"chunksize", s.chunksize},     {"published", s.published}, {"forked_pool", s.forked_pool},
+      {"independent", s.independent}, {"seconds", s.seconds}};
 }
 
 void from_json(const OrderedJson& j, SharedStreams& s) {
+  read_format(j, "run `vaup streams --out FILE` to write it again");
   field(j, "config", s.config);
   field(j, "seed", s.seed);
   field(j, "trials", s.trials);
