@@ -65,6 +65,8 @@ if(NOT VAUP_FUZZ)
   install(FILES ${PROJECT_BINARY_DIR}/share/bash-completion/completions/vaup
           DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
   install(FILES README.md CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
+  # The dataset's codebook beside the docs, as report/data/README.md in this tree.
+  install(FILES report/data/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR}/data)
 endif()
 
 enable_testing()

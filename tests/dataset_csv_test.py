@@ -2,7 +2,8 @@
 """The dataset as a user loads it: a tiny seeded run of the binary, its CSVs read with Python's
 csv module (RFC 4180), their columns and ids checked, the codebook (report/data/README.md)
 checked to name every column of every CSV and every top-level key of every JSON file, and
-`vaup verify` on the custom sweep listing the rows the thesis has no row for as not published.
+`vaup verify` on the custom sweep (30 episodes, |R| = 4) listing every row as not published with
+the settings that differ, and the codebook written beside the dataset.
 
 Usage: dataset_csv_test.py VAUP SOURCE_DIR
 """
@@ -150,10 +151,21 @@ def main():
         verify = subprocess.run([vaup, "verify", "--data", data, "--results",
                                  os.path.join(tmp, "units"), "--published",
                                  os.path.join(source, "experiments", "published"),
-                                 "--min-agreement", "0", "--write"],
+                                 "--write"],
                                 capture_output=True, text=True, cwd=source)
-        check(verify.returncode == 0, f"verify judges a custom sweep: {verify.stderr}")
-        check("not published" in verify.stdout, "verify lists the rows not published")
+        # 30 episodes and |R| = 4 are not the published rows' settings: nothing is judged.
+        check(verify.returncode == 1 and "has a published row to be judged" in verify.stderr,
+              f"verify judges nothing of a 30-episode sweep: {verify.returncode} {verify.stderr}")
+        check("not published" in verify.stdout and "episodes 30 (published 6000)" in verify.stdout,
+              "verify lists the rows not published, naming the episodes")
+        check("6 rows of profile thesis-2022 have settings other than" in verify.stdout,
+              "verify's note counts the rows of other settings")
+
+        # The codebook travels with the dataset.
+        readme = os.path.join(data, "README.md")
+        check(os.path.isfile(readme) and open(readme, "rb").read() ==
+              open(os.path.join(source, "report", "data", "README.md"), "rb").read(),
+              "the codebook is written beside the dataset")
 
         for name in ["counts.json", "performance.json", "ablation.json", "provenance.json",
                      "manifest.json", "verification.json"]:
@@ -180,14 +192,19 @@ def main():
                           f"{name}: the codebook names setting {key}")
 
         v = json.load(open(os.path.join(data, "verification.json")))
-        skipped = {(n["param"], n["value"]) for n in v["not_published"] if n["study"] == "counts"}
-        check(skipped == {("gamma", 0.9), ("num_rewards", 4)},
-              f"verification.json: not published are gamma 0.9 and |R| 4 ({skipped})")
-        check(all("prints no row" in n["reason"] for n in v["not_published"]
-                  if n["study"] == "counts"), "verification.json: the reason names the table")
-        judged = {(r["param"], r["value"]) for r in v["rows"]}
-        check(judged == {("gamma", 0.875), ("lambda", 1000), ("lambda", 0.6662225183211193),
-                         ("num_rewards", 0)}, f"verification.json: the rest judged ({judged})")
+        skipped = {(n["param"], n["value"]): n for n in v["not_published"]
+                   if n["study"] == "counts"}
+        check(set(skipped) == {("gamma", 0.875), ("gamma", 0.9), ("lambda", 1000),
+                               ("lambda", 0.6662225183211193), ("num_rewards", 0),
+                               ("num_rewards", 4)},
+              f"verification.json: every counts row is not published ({sorted(skipped)})")
+        for (param, _), n in skipped.items():
+            want = ["episodes"] if param == "num_rewards" else ["num_rewards", "episodes"]
+            check(n["differing_settings"] == want,
+                  f"verification.json: {param} row differs in {want} ({n['differing_settings']})")
+            check("episodes 30 (published 6000)" in n["reason"],
+                  f"verification.json: the reason names the episodes ({n['reason']})")
+        check(v["rows"] == [], "verification.json: no row judged")
 
         # An unknown format is refused naming the file.
         counts = os.path.join(data, "counts.json")

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "agents/random.hpp"
+#include "dataset/codebook.hpp"
 #include "dataset/json_io.hpp"
 #include "dataset/manifest.hpp"
 #include "study/ablation/ablation_unit.hpp"
@@ -167,6 +168,8 @@ WrittenDataset write_dataset(const std::vector<study::SuiteConfig>& suites,
                      {std::string(kAblationFile), ablation_json(ablation)},
                      {std::string(kProvenanceFile), provenance_json(provenance)}},
                     std::string(study::code_fingerprint()));
+  // Outside the manifest: documentation, not data; a dataset never travels without it.
+  write_codebook(data_dir);
   return {static_cast<int>(counts.size()), static_cast<int>(performance.size()),
           static_cast<int>(ablation.tables.size())};
 }
