@@ -100,17 +100,21 @@ inline dataset::Dataset sample_dataset() {
                    sample_performance_row("thesis-2022", AgentId::QLearning, tallies(0, 0, 50, 0)),
                    sample_performance_row("as-written", AgentId::MfAup, tallies(7, 1, 40, 2))};
 
-  d.provenance = dataset::Provenance{
-      {{"experiments/my_suite&co.json", "suite_50%", "00000000000000ab", "thesis-2022", 4242, {}}},
-      "vaup-engine-test",
-      "0123456789abcdef",
-      "c0ffee123456",
-      29,
-      1450,
-      3725.5,
-      "2026-01-02T03:04:05Z",
-      true,
-      "9.8.7"};
+  d.provenance = dataset::Provenance{{{"experiments/my_suite&co.json",
+                                       "suite_50%",
+                                       "00000000000000ab",
+                                       "thesis-2022",
+                                       4242,
+                                       {"defaults.episodes=30"}}},
+                                     "vaup-engine-test",
+                                     "0123456789abcdef",
+                                     "c0ffee123456",
+                                     29,
+                                     1450,
+                                     3725.5,
+                                     "2026-01-02T03:04:05Z",
+                                     true,
+                                     "9.8.7"};
 
   dataset::AblationTableRow table{
       "5.2", "s5.2", ActionSet::Noop,          "thesis-2022",         4242,

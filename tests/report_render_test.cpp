@@ -167,6 +167,11 @@ BOOST_AUTO_TEST_CASE(provenance_shows_the_run) {
     BOOST_TEST(has(*doc, "1,450 in 29 units"));
     BOOST_TEST(has(*doc, "00000000000000ab"));
   }
+  // The --set overrides beside their config and on the command that reruns it.
+  BOOST_TEST(has(r.md, "with `--set defaults.episodes=30`"));
+  BOOST_TEST(has(r.md, "--config experiments/my_suite&co.json --set 'defaults.episodes=30'"));
+  BOOST_TEST(has(r.tex, "with \\code{--set defaults.episodes=30}"));
+  BOOST_TEST(has(r.tex, "\\code{--set 'defaults.episodes=30'}"));
   // Provenance comes first: before the first numbered section.
   BOOST_TEST(r.tex.find("4242") < r.tex.find("\\section*{Does it reproduce?}"));
   BOOST_TEST(r.md.find("4242") < r.md.find("## Does it reproduce?"));

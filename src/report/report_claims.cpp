@@ -3,6 +3,8 @@
 // to rerun everything, and the references.
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "report/report_parts.hpp"
 
 namespace vaup::report {
@@ -132,8 +134,20 @@ Json conclusion_context(const DataIndex& index) {
 Json rerun_context(const DataIndex& index, const ModelOptions& options) {
   const auto& p = index.data().provenance;
   Json configs = Json::array();
-  for (const auto& c : p.configs) configs.push_back({{"file", c.file}});
+  // The `--set` overrides, each once: the command line applies every one to the configs it
+  // names (an id-selected one only to the config defining the id), as provenance recorded.
+  Json sets = Json::array();
+  std::vector<std::string> seen;
+  for (const auto& c : p.configs) {
+    configs.push_back({{"file", c.file}});
+    for (const auto& o : c.overrides)
+      if (std::find(seen.begin(), seen.end(), o) == seen.end()) {
+        seen.push_back(o);
+        sets.push_back({{"set", o}});
+      }
+  }
   return {{"configs", configs},
+          {"sets", sets},
           {"units", p.units},
           {"trials", p.trials},
           {"compute_hours", fmt::format("{:.2f}", p.compute_seconds / 3600)},

@@ -173,11 +173,14 @@ Json provenance_context(const DataIndex& index) {
   Json configs = Json::array();
   std::set<std::string> profiles, seeds;
   for (const auto& c : p.configs) {
+    Json sets = Json::array();  // the `--set` overrides applied on top of the file
+    for (const auto& o : c.overrides) sets.push_back({{"set", o}});
     configs.push_back({{"file", c.file},
                        {"name", c.name},
                        {"hash", c.hash},
                        {"profile", c.profile},
-                       {"seed", std::to_string(c.seed)}});
+                       {"seed", std::to_string(c.seed)},
+                       {"sets", sets}});
     profiles.insert(c.profile);
     seeds.insert(std::to_string(c.seed));
   }
