@@ -101,6 +101,98 @@ BOOST_AUTO_TEST_CASE(options_that_do_not_apply_are_refused_in_one_line) {
   BOOST_TEST(run_vaup(train + "--agent mf-aup --rng reference --json").status == 0);
 }
 
+// Stores that are files, outputs that cannot be written and options that change nothing: one
+// line naming the path (or option) and the reason, exit 2, before anything is computed.
+// Root writes through permission bits, so the unwritable places are under a regular file
+// (ENOTDIR) and in /proc (no new files there).
+BOOST_AUTO_TEST_CASE(unusable_stores_and_unwritable_outputs_are_one_line_before_computing) {
+  const auto dir = fs::temp_directory_path() / fmt::format("vaup_cli_unusable_{}", ::getpid());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto config = dir / "tiny.json";
+  std::ofstream(config) << kSuite;
+  const auto file = (dir / "a-file").string();
+  std::ofstream(file) << "not a store\n";
+  const auto store = (dir / "units").string();
+  const std::string c = "-c " + config.string();
+  for (const auto& [args, expect] : std::vector<std::pair<std::string, std::string>>{
+           {"status --results " + file,
+            "--results " + file + ": the store " + file + " cannot be used: Not a directory"},
+           {"status --data " + file,
+            "--data " + file + ": the store " + file + "/units cannot be used: Not a directory"},
+           {"run -n " + c + " --results " + file,
+            "--results " + file + ": the store " + file + " cannot be used: Not a directory"},
+           {"plan " + c + " --results " + file + "/units",
+            "--results " + file + "/units: the store " + file +
+                "/units cannot be used: Not a directory"},
+           {"run -q " + c + " --results " + store + " --data " + file + "/data",
+            "--data " + file + "/data: cannot write in " + file + "/data: Not a directory"},
+           {"run -q " + c + " --results /proc/vaup-none --no-dataset",
+            "--results /proc/vaup-none: cannot write in /proc/vaup-none: cannot create it in "
+            "/proc: No such file or directory"},
+           {"report -o " + file + "/report",
+            "--out " + file + "/report: cannot write in " + file + "/report: Not a directory"},
+           {"ablate --table 5.2 --seeds 1 --episodes 5 --frames " + file + "/frames",
+            "--frames " + file + "/frames: cannot write in " + file + "/frames: Not a directory"},
+           {"differences --write --out " + file + "/d.json",
+            "--out " + file + "/d.json: cannot write in " + file + ": Not a directory (" + file +
+                " is not a directory)"},
+           {"claims --write --data " + file, "--data " + file + ": cannot write in " + file +
+                                                 ": Not a directory (" + file +
+                                                 " is not a directory)"},
+           {"list levels --set trials=3",
+            "--set: only with `vaup list sections` (it overrides config keys; the levels do not "
+            "come from a config)"},
+           {"list agents " + c,
+            "--config: only with `vaup list sections` (the agents do not come from a config)"},
+           {"gc --results " + store + " --set trials=3",
+            "--set: only with --config (it overrides keys of the configs whose units to keep)"},
+           {"gc -n --wait-lock --results " + store,
+            "--wait-lock: not with --dry-run (a dry run takes no lock, so waits for none)"},
+           {"status " + c + " --results " + store + " --only counts --section nope",
+            "--section nope: no section of that id in the config(s) (they define t)"},
+           {"status " + c + " --results " + store + " --only ablation --section t",
+            "--section t --only ablation: the section has no ablation work (it has counts, "
+            "performance)"}}) {
+    BOOST_TEST_CONTEXT(args) {
+      const auto r = run_vaup(args);
+      BOOST_TEST(r.status == 2);
+      BOOST_TEST(r.err == "vaup: error: " + expect + "\n");
+      BOOST_TEST(r.out.empty());
+    }
+  }
+  BOOST_TEST(!fs::exists(store));  // nothing computed, nothing stored
+  fs::remove_all(dir);
+}
+
+// Item 7: the completion script offers the words a command's argument can be
+// (`vaup list levels|agents|profiles|tables|sections`), after options too.
+BOOST_AUTO_TEST_CASE(completion_offers_the_argument_of_list) {
+  const auto dir = fs::temp_directory_path() / fmt::format("vaup_cli_completion_{}", ::getpid());
+  fs::create_directories(dir);
+  const auto script = dir / "vaup.bash";
+  const auto r = run_vaup("completion bash");
+  BOOST_TEST_REQUIRE(r.status == 0, r.err);
+  std::ofstream(script) << r.out;
+  const auto offered = [&](const std::string& words) {
+    const std::string cmd = fmt::format(
+        "bash --norc --noprofile -c 'source \"$1\"; shift; COMP_WORDS=(\"$@\"); "
+        "COMP_CWORD=$(($# - 1)); _vaup; printf \"%s \" \"${{COMPREPLY[@]}}\"' _ {} {}",
+        script.string(), words);
+    FILE* pipe = popen(cmd.c_str(), "r");
+    std::string out;
+    std::array<char, 512> buf{};
+    while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+    pclose(pipe);
+    return out;
+  };
+  BOOST_TEST(offered("vaup list ''") == "levels agents profiles tables sections ");
+  BOOST_TEST(offered("vaup list se") == "sections ");
+  BOOST_TEST(offered("vaup list --json p") == "profiles ");
+  BOOST_TEST(offered("vaup ru") == "run ");  // commands still complete as before
+  fs::remove_all(dir);
+}
+
 // Item 8: like git, bare `vaup` (and a command group without its command) prints the help on
 // stdout and exits 1.
 BOOST_AUTO_TEST_CASE(bare_vaup_prints_the_help_and_exits_1) {
@@ -211,9 +303,11 @@ BOOST_AUTO_TEST_CASE(units_carry_the_build_and_an_interrupted_force_resumes) {
 
   // A forced run that had started (its marker), then redid every unit before it was stopped.
   const vaup::study::ResultStore store(units);
-  const vaup::study::ForceMarker marker(store, "config=" + config.string() + ";only=;section=");
+  const auto marker = vaup::study::ForceMarker::begin(
+      store, vaup::study::ForceMarker::selection_text({config.string()}, {}, "", ""));
   BOOST_TEST_REQUIRE(fs::exists(marker.path()));
-  std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // finished_at is in seconds
+  // File times lag the clock by up to a tick: what is written within it counts as not redone.
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
   const auto first = run_vaup(run);
   BOOST_TEST_REQUIRE(first.status == 0, first.err);
   const int all = computed_of(first.out);
@@ -249,6 +343,76 @@ BOOST_AUTO_TEST_CASE(units_carry_the_build_and_an_interrupted_force_resumes) {
   const auto again = run_vaup(run + " --force");
   BOOST_TEST(computed_of(again.out) == all);
   BOOST_TEST(again.err.find("resuming") == std::string::npos);
+  fs::remove_all(dir);
+}
+
+// The forced-run marker, exactly: a unit redone after the marker's start, in the same second,
+// is kept; one finished before it (the same second too) is "forced" in status and the dry run;
+// the marker holds the --set overrides, and one of another selection is ignored (saying so)
+// and replaced by a forced run of this one.
+BOOST_AUTO_TEST_CASE(the_force_marker_is_read_by_status_and_the_dry_run_and_compared_exactly) {
+  const auto dir = fs::temp_directory_path() / fmt::format("vaup_cli_marker_{}", ::getpid());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto config = dir / "tiny.json";
+  std::ofstream(config) << kSuite;
+  const auto units = dir / "units";
+  const std::string on = fmt::format("-c {} --results {} --data {} --set trials=3", config.string(),
+                                     units.string(), (dir / "data").string());
+  const auto first = run_vaup("run " + on);
+  BOOST_TEST_REQUIRE(first.status == 0, first.err);
+  const int all = computed_of(first.out);
+  BOOST_TEST_REQUIRE(all >= 2);
+
+  // A forced run of this selection starts (within the second the units finished, mostly), and
+  // redoes one unit: its file rewritten after the start, finished_at the start's second.
+  const vaup::study::ResultStore store(units);
+  const auto marker = vaup::study::ForceMarker::begin(
+      store, vaup::study::ForceMarker::selection_text({config.string()}, {"trials=3"}, "", ""));
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  fs::path redone;
+  for (const auto& e : fs::recursive_directory_iterator(units))
+    if (e.is_regular_file() && e.path().extension() == ".json" &&
+        !e.path().filename().string().starts_with(".")) {
+      redone = e.path();
+      break;
+    }
+  auto unit = nlohmann::json::parse(text_of(redone));
+  unit["finished_at"] = marker.since();
+  std::ofstream(redone) << unit.dump();
+  BOOST_TEST(marker.redone(redone, marker.since()));
+
+  const auto status = run_vaup("status " + on);
+  BOOST_TEST(status.status == 1);
+  BOOST_TEST(status.out.find("forced") != std::string::npos, status.out);
+  BOOST_TEST(
+      status.err.find(fmt::format("{} item(s) it has not redone", all - 1)) != std::string::npos,
+      status.err);
+  const auto dry = run_vaup("run -n --force " + on);
+  BOOST_TEST(dry.out.find(fmt::format("1 cached, {} to run ({} forced)", all - 1, all - 1)) !=
+                 std::string::npos,
+             dry.out);
+  // Another selection (without the override): the marker is not its, so nothing is forced.
+  const std::string plain = fmt::format("-c {} --results {} --data {}", config.string(),
+                                        units.string(), (dir / "data").string());
+  const auto other = run_vaup("status " + plain + " --set trials=3 --only counts");
+  BOOST_TEST(other.err.find("of another selection") != std::string::npos, other.err);
+  BOOST_TEST(other.out.find("forced") == std::string::npos, other.out);
+
+  // The forced run resumes: it redoes all but the unit redone already, and the marker goes.
+  const auto resumed = run_vaup("run --force " + on);
+  BOOST_TEST_REQUIRE(resumed.status == 0, resumed.err);
+  BOOST_TEST(computed_of(resumed.out) == all - 1);
+  BOOST_TEST(!fs::exists(marker.path()));
+
+  // A marker of another selection is replaced by a forced run, saying so; it resumes nothing.
+  vaup::study::ForceMarker::begin(store, "config=elsewhere;only=;section=");
+  const auto replaced = run_vaup("run --force " + on);
+  BOOST_TEST(replaced.err.find("replaced the marker of an interrupted forced run of another "
+                               "selection (config=elsewhere;") != std::string::npos,
+             replaced.err);
+  BOOST_TEST(computed_of(replaced.out) == all);
+  BOOST_TEST(!fs::exists(marker.path()));
   fs::remove_all(dir);
 }
 

@@ -9,6 +9,7 @@
 #include "agents/planning/planner_id.hpp"
 #include "cli/commands.hpp"
 #include "cli/numeric_checks.hpp"
+#include "cli/paths.hpp"
 #include "cli/train_options.hpp"
 #include "cli/usage_error.hpp"
 #include "gridworld/frame.hpp"
@@ -155,6 +156,8 @@ void add_ablate_command(CLI::App& app) {
       throw UsageError(fmt::format(
           "--seed {}: --rng reference seeds numpy's RandomState, which needs seeds below 2^32",
           args->seed));
+    // Where the frames go, checked before the table is computed.
+    if (!args->frames.empty()) paths::check_writable_dir(args->frames, "--frames " + args->frames);
     const auto t = study::ablation::run_ablation(args->table, args->seed, args->seeds, args->jobs,
                                                  profile, options);
     if (!args->frames.empty()) write_frames(t, args->frames);

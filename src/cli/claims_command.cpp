@@ -40,6 +40,9 @@ void add_claims_command(CLI::App& app) {
                   "The claims and their tests " + paths::shipped_default(paths::kClaims));
   cmd->add_flag("--write", args->write, "Write claims.json into the data directory");
   cmd->callback([args] {
+    if (args->write)
+      paths::check_writable_file(std::filesystem::path(args->data) / dataset::kClaimsFile,
+                                 "--data " + args->data);
     dataset::ClaimsRecord record;
     try {
       const auto claims = paths::input(args->claims, paths::kClaims);

@@ -5,6 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/paths.hpp"
+#include "cli/suite_options.hpp"
 #include "cli/usage_error.hpp"
 #include "dataset/differences.hpp"
 #include "study/config_error.hpp"
@@ -16,10 +17,8 @@ namespace vaup::cli {
 
 namespace {
 struct DifferencesArgs {
-  std::string config;  // empty: the shipped experiments/text_vs_code.json
-  std::string data{paths::kData};
-  std::string results;  // empty: <data>/units
-  std::string out;      // empty: <data>/differences.json
+  SuiteOptions suite;  // one --config (default the shipped text_vs_code.json), --data, --results
+  std::string out;     // empty: <data>/differences.json
   bool write = false;
 };
 }  // namespace
@@ -29,22 +28,29 @@ void add_differences_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "differences",
       "Each text-versus-code difference on its own: its effect on the best-outcome share");
-  cmd->add_option(
-      "-c,--config", args->config,
-      "The suite with one switch per section " + paths::shipped_default(paths::kTextVsCodeConfig));
-  cmd->add_option("--data", args->data, "The dataset directory (default report/data)");
-  cmd->add_option("--results", args->results, "Unit result store (default <data>/units)");
+  add_suite_options(cmd, args->suite,
+                    {.config_help = "The suite with one switch per section " +
+                                    paths::shipped_default(paths::kTextVsCodeConfig),
+                     .fallback = paths::kTextVsCodeConfig,
+                     .one_config = true,
+                     .sets = false});
   cmd->add_option("-o,--out", args->out,
                   "Where --write puts the record (default <data>/differences.json)");
   cmd->add_flag("--write", args->write, "Write the record to --out");
   cmd->callback([args] {
+    // Where --write puts the record, checked before anything is measured.
+    const auto out = args->out.empty()
+                         ? std::filesystem::path(args->suite.data) / dataset::kDifferencesFile
+                         : std::filesystem::path(args->out);
+    if (args->write)
+      paths::check_writable_file(
+          out, args->out.empty() ? "--data " + args->suite.data : "--out " + args->out);
     dataset::Differences d;
     try {
-      const auto config = paths::input(args->config, paths::kTextVsCodeConfig);
+      const auto config = args->suite.config_files().front();
       auto suite = study::load_suite(config.path);
       suite.file = config.label;  // the record names it as the user did (paths.hpp)
-      d = verify::measure_differences(suite,
-                                      study::ResultStore(paths::store(args->results, args->data)));
+      d = verify::measure_differences(suite, study::ResultStore(args->suite.store()));
     } catch (const study::ConfigError& e) {
       throw UsageError(e.what());
     } catch (const std::invalid_argument& e) {
@@ -61,9 +67,6 @@ void add_differences_command(CLI::App& app) {
           agents::agent_name(r.agent), r.base_best, r.switched_best, 100 * r.effect, 100 * r.low,
           100 * r.high, r.env);
     if (args->write) {
-      const auto out = args->out.empty()
-                           ? std::filesystem::path(args->data) / dataset::kDifferencesFile
-                           : std::filesystem::path(args->out);
       try {
         dataset::write_text_file(out, dataset::differences_json(d));
       } catch (const dataset::DatasetError& e) {

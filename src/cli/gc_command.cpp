@@ -18,6 +18,7 @@
 #include "base/atomic_file.hpp"
 #include "cli/commands.hpp"
 #include "cli/paths.hpp"
+#include "cli/suite_options.hpp"
 #include "cli/suite_selection.hpp"
 #include "cli/usage_error.hpp"
 #include "study/ablation/ablation_seeds.hpp"
@@ -30,10 +31,7 @@ namespace fs = std::filesystem;
 namespace {
 
 struct GcArgs {
-  std::vector<std::string> configs;
-  std::string results;  // empty: <data>/units
-  std::string data{paths::kData};
-  std::vector<std::string> sets;
+  SuiteOptions suite;  // --config (the units to keep), --data, --results, --set
   bool unreferenced = false;
   bool dry_run = false;
   bool json = false;
@@ -58,27 +56,35 @@ bool is_json(const fs::path& p, std::string& why) {
   return nlohmann::json::accept(in);
 }
 
-void gc(const GcArgs& a, bool configs_given) {
+void gc(const GcArgs& a) {
+  const bool configs_given = a.suite.configs_given();
   if (a.unreferenced && !configs_given)
     throw UsageError(
         "--unreferenced: name with --config every config whose units to keep (the default "
         "config alone would remove every other config's units)");
-  const fs::path root = paths::store(a.results, a.data);
+  // --set changes the units of the configs given; without them it would change nothing.
+  if (!a.suite.sets.empty() && !configs_given)
+    throw UsageError(
+        "--set: only with --config (it overrides keys of the configs whose units to keep)");
+  if (a.dry_run && a.wait_lock)
+    throw UsageError(
+        "--wait-lock: not with --dry-run (a dry run takes no lock, so waits for none)");
+  const fs::path root = a.suite.store();
+  const std::string option =
+      a.suite.results.empty() ? "--data " + a.suite.data : "--results " + a.suite.results;
   std::error_code ec;
   if (!fs::is_directory(root, ec))
-    throw UsageError(fmt::format("{} {}: {}", a.results.empty() ? "--data" : "--results",
-                                 root.string(),
+    throw UsageError(fmt::format("{}: {}: {}", option, root.string(),
                                  ec ? ec.message() : std::string("no such directory")));
   // Only a store: every `vaup run` and shard leaves its lock file there. A directory without one
   // (a dataset, a repository, a typo) is refused before anything in it is looked at.
   if (!fs::exists(study::StoreLock::file_of(root), ec))
     throw UsageError(fmt::format(
-        "{} {}: not a vaup store (no {} there: no vaup run has used it); gc removes nothing",
-        a.results.empty() ? "--data" : "--results", root.string(),
-        study::StoreLock::file_of(root).filename().string()));
+        "{}: {}: not a vaup store (no {} there: no vaup run has used it); gc removes nothing",
+        option, root.string(), study::StoreLock::file_of(root).filename().string()));
   std::set<fs::path> known;
   if (configs_given) {
-    for (const auto& s : load_suite_files(paths::inputs(a.configs, paths::kThesisConfig), a.sets)) {
+    for (const auto& s : a.suite.suites()) {
       for (const auto& u : study::plan_units(s)) known.insert(u.relative_path());
       for (const auto& t : study::ablation::plan_ablation_units(s)) {
         known.insert(t.relative_path());
@@ -213,18 +219,16 @@ void add_gc_command(CLI::App& app) {
       "gc",
       "Remove stray files from a store: temporaries of gone writers, .json files that are not "
       "JSON; with --unreferenced, files no config given plans");
-  auto* config = cmd->add_option("-c,--config", a->configs,
-                                 "Suite config(s) whose units to keep (needed by --unreferenced)");
-  cmd->add_option("--data", a->data, "The dataset directory (default report/data)");
-  cmd->add_option("--results", a->results, "Unit result store (default <data>/units)");
-  add_set_option(cmd, a->sets);
+  add_suite_options(
+      cmd, a->suite,
+      {.config_help = "Suite config(s) whose units to keep (needed by --unreferenced)"});
   cmd->add_flag("--unreferenced", a->unreferenced,
                 "Also remove the files none of the configs given plans (other configs, engines)");
   cmd->add_flag("-n,--dry-run", a->dry_run, "List what would be removed; remove nothing");
   cmd->add_flag("--json", a->json, "Print the list as JSON");
   cmd->add_flag("--wait-lock", a->wait_lock,
                 "When a run holds the store, wait for it instead of exiting 2");
-  cmd->callback([a, config] { gc(*a, config->count() > 0); });
+  cmd->callback([a] { gc(*a); });
 }
 
 }  // namespace vaup::cli

@@ -11,6 +11,7 @@
 #include "cli/commands.hpp"
 #include "cli/paths.hpp"
 #include "cli/suite_selection.hpp"
+#include "cli/usage_error.hpp"
 #include "gridworld/registry.hpp"
 #include "study/ablation/ablation_unit.hpp"
 #include "study/ablation_table.hpp"
@@ -122,6 +123,15 @@ void add_list_command(CLI::App& app) {
   add_set_option(cmd, a->sets);
   cmd->add_flag("--json", a->json, "Print the list as JSON");
   cmd->callback([a] {
+    // Only `list sections` reads configs: elsewhere --config and --set would change nothing.
+    if (a->what != "sections" && !a->configs.empty())
+      throw UsageError(fmt::format(
+          "--config: only with `vaup list sections` (the {} do not come from a config)", a->what));
+    if (a->what != "sections" && !a->sets.empty())
+      throw UsageError(fmt::format(
+          "--set: only with `vaup list sections` (it overrides config keys; the {} do not come "
+          "from a config)",
+          a->what));
     const auto rows = listing(*a);
     if (a->json) {
       fmt::print("{}\n", rows.dump(1));

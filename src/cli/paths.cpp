@@ -2,6 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <system_error>
 
 #include "cli/usage_error.hpp"
@@ -74,8 +79,57 @@ fs::path named_input(const fs::path& named) {
   return named;
 }
 
-fs::path store(const std::string& results, const std::string& data) {
-  return results.empty() ? fs::path(data) / "units" : fs::path(results);
+fs::path store(const std::string& results, const std::string& data,
+               std::string_view results_option) {
+  const fs::path root = results.empty() ? fs::path(data) / "units" : fs::path(results);
+  const std::string option =
+      results.empty() ? "--data " + data : fmt::format("{} {}", results_option, results);
+  std::error_code ec;
+  const auto st = fs::status(root, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    throw UsageError(
+        fmt::format("{}: the store {} cannot be used: {}", option, root.string(), ec.message()));
+  if (!ec && !fs::is_directory(st))
+    throw UsageError(fmt::format("{}: the store {} cannot be used: {}", option, root.string(),
+                                 std::make_error_code(std::errc::not_a_directory).message()));
+  return root;
+}
+
+void check_writable_dir(const fs::path& dir, const std::string& option) {
+  const auto fail = [&](const std::string& why) {
+    throw UsageError(fmt::format("{}: cannot write in {}: {}", option, dir.string(), why));
+  };
+  // The nearest ancestor that is there: what creating `dir` needs to be a writable directory.
+  fs::path at = dir.empty() ? fs::path(".") : dir;
+  std::error_code ec;
+  for (;;) {
+    const auto st = fs::status(at, ec);
+    if (!ec) {
+      if (!fs::is_directory(st))
+        fail(std::make_error_code(std::errc::not_a_directory).message() + " (" + at.string() +
+             " is not a directory)");
+      break;
+    }
+    if (ec != std::errc::no_such_file_or_directory) fail(ec.message());
+    at = at.has_relative_path() && at.has_parent_path() && at.parent_path() != at ? at.parent_path()
+                                                                                  : fs::path(".");
+  }
+  const fs::path probe = at / fmt::format(".vaup-write-check-{}", ::getpid());
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  if (fd < 0) {
+    const std::string why = std::strerror(errno);
+    fail(at == dir ? why : fmt::format("cannot create it in {}: {}", at.string(), why));
+  }
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
+void check_writable_file(const fs::path& file, const std::string& option) {
+  std::error_code ec;
+  if (fs::is_directory(file, ec))
+    throw UsageError(fmt::format("{}: cannot write {}: {}", option, file.string(),
+                                 std::make_error_code(std::errc::is_a_directory).message()));
+  check_writable_dir(file.has_parent_path() ? file.parent_path() : fs::path("."), option);
 }
 
 std::string shipped_default(std::string_view relative) {

@@ -58,8 +58,20 @@ std::vector<Input> inputs(const std::vector<std::string>& given, std::string_vie
 // is one, else as it is (so that the error names it).
 std::filesystem::path named_input(const std::filesystem::path& named);
 
-// Rule 4: the store of a command, from its --results (or --store) and --data.
-std::filesystem::path store(const std::string& results, const std::string& data);
+// Rule 4: the store of a command, from its --results (or --store) and --data. A path that is
+// there but no directory, or lies under a file, is a UsageError naming the option, the path and
+// the OS's reason (one line, instead of one "unusable" line per unit); one not there is an
+// empty store.
+std::filesystem::path store(const std::string& results, const std::string& data,
+                            std::string_view results_option = "--results");
+
+// Outputs checked before anything is computed (rule 5 for what vaup writes): `dir` can be
+// created (its nearest existing ancestor is a directory) and written in (a file is created and
+// removed there), else a UsageError "OPTION: cannot write in DIR: <the OS's reason>". Root's
+// writes pass permission bits, so only the real attempt tells.
+void check_writable_dir(const std::filesystem::path& dir, const std::string& option);
+// The same for a file to write: not a directory, and its directory writable.
+void check_writable_file(const std::filesystem::path& file, const std::string& option);
 
 // Help text for a shipped default: "(default: the shipped experiments/thesis.json)".
 std::string shipped_default(std::string_view relative);

@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "cli/numeric_checks.hpp"
 #include "cli/paths.hpp"
+#include "cli/suite_options.hpp"
 #include "cli/suite_selection.hpp"
 #include "cli/usage_error.hpp"
 #include "study/limits.hpp"
@@ -16,14 +17,11 @@ namespace vaup::cli {
 namespace {
 
 struct PlanArgs {
-  std::vector<std::string> configs;  // empty: the shipped experiments/thesis.json
-  std::string data{paths::kData};
-  std::string results;  // empty: <data>/units
+  SuiteOptions suite;  // --config, --data, --results, --set
   std::string only;
   std::string section;
   int shards = 1;
   bool json = false;
-  std::vector<std::string> sets;  // --set key=value
 };
 
 std::string_view kind_name(study::WorkItem::Kind k) {
@@ -36,11 +34,7 @@ void add_plan_command(CLI::App& app) {
   auto args = std::make_shared<PlanArgs>();
   auto* cmd = app.add_subcommand(
       "plan", "The units and ablation seeds a run would compute: key, label, cost, stored");
-  cmd->add_option("-c,--config", args->configs,
-                  "Suite config(s) " + paths::shipped_default(paths::kThesisConfig));
-  cmd->add_option("--data", args->data, "The dataset directory (default report/data)");
-  cmd->add_option("--results", args->results, "Unit result store (default <data>/units)");
-  add_set_option(cmd, args->sets);
+  add_suite_options(cmd, args->suite);
   cmd->add_option("--only", args->only, "counts, performance or ablation")
       ->check(CLI::IsMember({"counts", "performance", "ablation"}));
   cmd->add_option("--section", args->section, "Only this section, e.g. 5.2");
@@ -48,11 +42,10 @@ void add_plan_command(CLI::App& app) {
       ->transform(count_in(1, study::limits::kShards));
   cmd->add_flag("--json", args->json, "Print the plan as JSON");
   cmd->callback([args] {
-    const auto configs = paths::inputs(args->configs, paths::kThesisConfig);
-    const auto suites = load_suite_files(configs, args->sets);
+    const auto suites = args->suite.suites();
     auto work = select_work(suites, args->only, args->section);
     const auto plan = study::make_plan(std::move(work.units), std::move(work.tables), args->shards);
-    const study::ResultStore store(paths::store(args->results, args->data));
+    const study::ResultStore store(args->suite.store());
 
     struct Total {
       int items = 0, stored = 0;
@@ -95,7 +88,7 @@ void add_plan_command(CLI::App& app) {
         shards.push_back(std::move(j));
       }
       nlohmann::json labels = nlohmann::json::array();
-      for (const auto& c : configs) labels.push_back(c.label);
+      for (const auto& c : args->suite.config_files()) labels.push_back(c.label);
       const nlohmann::json out{{"configs", labels},          {"store", store.root().string()},
                                {"cost_unit", "trial-steps"}, {"items", items},
                                {"total", total_json(all)},   {"shards", shards}};

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/paths.hpp"
 #include "cli/usage_error.hpp"
 #include "published/published_tables.hpp"
 
@@ -29,6 +30,7 @@ void add_published_command(CLI::App& app) {
   cmd->callback([args] {
     if (!std::filesystem::is_regular_file(args->thesis))
       throw UsageError(fmt::format("--thesis {}: no such file", args->thesis));
+    paths::check_writable_dir(args->out, "--out " + args->out);
     published::Published p;
     try {
       p = published::extract_published(args->thesis);

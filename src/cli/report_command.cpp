@@ -69,6 +69,8 @@ void add_report_command(CLI::App& app) {
     }
     if (!options.markdown && !options.latex && !options.pdf)
       throw UsageError("--format: name at least one of md, tex, pdf");
+    // Where it writes, checked before anything is rendered.
+    paths::check_writable_dir(args->out, "--out " + args->out);
     report::ReportFiles files;
     try {
       files = report::write_report(options);

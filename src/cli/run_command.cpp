@@ -16,6 +16,7 @@
 #include "cli/paths.hpp"
 #include "cli/shard_run.hpp"
 #include "cli/store_survey.hpp"
+#include "cli/suite_options.hpp"
 #include "cli/suite_selection.hpp"
 #include "cli/usage_error.hpp"
 #include "dataset/collect.hpp"
@@ -39,18 +40,15 @@ extern "C" void request_stop(int) {
 }
 
 struct RunArgs {
-  std::vector<std::string> configs;  // empty: the shipped experiments/thesis.json
+  SuiteOptions suite;  // --config, --data, --results, --set
   std::string only;
   std::string section;
-  std::string results;  // empty: <data>/units
-  std::string data{paths::kData};
   int jobs = 0;
   bool force = false;
   bool quiet = false;
   std::string shard;  // "K/N": run only shard K of N (implies no dataset)
   bool no_dataset = false;
   bool wait_lock = false;
-  std::vector<std::string> sets;  // --set key=value
   bool dry_run = false;
   bool json = false;
 };
@@ -86,8 +84,20 @@ std::string survey_line(const Survey& survey) {
 // lock (a run under way may change it), nothing computed, nothing written.
 void dry_run(const std::vector<study::SuiteConfig>& suites, const Selection& work,
              const RunArgs& a) {
-  const study::ResultStore store(paths::store(a.results, a.data));
-  const auto survey = survey_store(work.units, work.tables, store, {.force = a.force});
+  const study::ResultStore store(a.suite.store());
+  // An interrupted forced run of this selection: with --force it resumes (what it redid is
+  // kept); without, this run keeps what it has not redone either.
+  const auto marker = marker_of(store, force_selection(a.suite.configs, suites, a.only, a.section),
+                                a.force ? "; this forced run would replace it" : "");
+  if (marker && !a.force)
+    fmt::print(stderr,
+               "vaup: a forced run of this selection started {} was interrupted; without "
+               "--force this run keeps what it has not redone; `vaup run --force` with the same "
+               "options resumes it\n",
+               marker->since());
+  const auto survey =
+      survey_store(work.units, work.tables, store,
+                   {.force = a.force, .marker = a.force && marker ? &*marker : nullptr});
   // The dataset is written when every unit of the suites is there after the run: those of the
   // selection will be; the others must be already.
   std::string no_dataset;  // why the run would write no dataset
@@ -102,20 +112,23 @@ void dry_run(const std::vector<study::SuiteConfig>& suites, const Selection& wor
     nlohmann::json items = nlohmann::json::array();
     for (const auto& i : survey.items)
       if (i.state != ItemState::Current) items.push_back(item_json(i));
-    const nlohmann::json out{{"dry_run", true},
-                             {"configs", config_labels(suites)},
-                             {"overrides", override_texts(suites)},
-                             {"store", store.root().string()},
-                             {"items", items},
-                             {"summary", survey_summary(survey)},
-                             {"writes_dataset", no_dataset.empty()}};
+    const nlohmann::json out{
+        {"dry_run", true},
+        {"configs", config_labels(suites)},
+        {"overrides", override_texts(suites)},
+        {"store", store.root().string()},
+        {"resumes_forced_run_of", a.force && marker ? nlohmann::json(marker->since()) : nullptr},
+        {"items", items},
+        {"summary", survey_summary(survey)},
+        {"writes_dataset", no_dataset.empty()}};
     fmt::print("{}\n", out.dump(1));
     return;
   }
   for (const auto& i : survey.items)
     if (i.state != ItemState::Current) fmt::print("{}\n", item_line(i));
-  fmt::print("dry run: {}; then {}; nothing computed or written now\n", survey_line(survey),
-             no_dataset.empty() ? "the dataset in " + a.data : "no dataset (" + no_dataset + ")");
+  fmt::print(
+      "dry run: {}; then {}; nothing computed or written now\n", survey_line(survey),
+      no_dataset.empty() ? "the dataset in " + a.suite.data : "no dataset (" + no_dataset + ")");
 }
 
 // The store's lock for this run (store_lock.hpp): shared for a shard, else exclusive; a busy
@@ -172,27 +185,12 @@ int run_ablation_tables(const std::vector<study::ablation::AblationUnit>& tables
   return run;
 }
 
-// What a forced run redoes, for its marker (force_marker.hpp): the same selection resumes it.
-std::string selection_of(const RunArgs& a) {
-  std::string out;
-  for (const auto& c : a.configs) out += "config=" + c + ";";
-  return out + "only=" + a.only + ";section=" + a.section;
-}
-
-void add_suite_options(CLI::App* cmd, RunArgs& a) {
-  cmd->add_option("-c,--config", a.configs,
-                  "Suite config(s) " + paths::shipped_default(paths::kThesisConfig));
-  cmd->add_option("--data", a.data, "The dataset directory (default report/data)");
-  cmd->add_option("--results", a.results, "Unit result store (default <data>/units)");
-  add_set_option(cmd, a.sets);
-}
-
 }  // namespace
 
 void add_run_commands(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   auto* run = app.add_subcommand("run", "Run a suite's units (cached, parallel, resumable)");
-  add_suite_options(run, *args);
+  add_suite_options(run, args->suite);
   run->add_option("--only", args->only, "counts, performance or ablation")
       ->check(CLI::IsMember({"counts", "performance", "ablation"}));
   run->add_option("--section", args->section, "Only this section, e.g. 5.2");
@@ -214,12 +212,17 @@ void add_run_commands(CLI::App& app) {
     if (args->dry_run && !args->shard.empty())
       throw UsageError(
           "--dry-run with --shard: `vaup plan --shards N --json` lists each shard's items");
-    const auto configs = paths::inputs(args->configs, paths::kThesisConfig);
-    const auto suites = load_suite_files(configs, args->sets);
+    const auto configs = args->suite.config_files();
+    const auto suites = load_suite_files(configs, args->suite.sets);
     if (args->dry_run)
       return dry_run(suites, select_work(suites, args->only, args->section), *args);
     auto [units, tables] = select_work(suites, args->only, args->section);
-    const study::ResultStore store(paths::store(args->results, args->data));
+    const study::ResultStore store(args->suite.store());
+    // What it writes, checked before anything is computed: the store, and the dataset's
+    // directory when the run may write one.
+    paths::check_writable_dir(store.root(), args->suite.store_option());
+    if (!args->no_dataset && args->shard.empty())
+      paths::check_writable_dir(args->suite.data, "--data " + args->suite.data);
     // The lock first: while --wait-lock waits, Ctrl-C ends the process at once (nothing is in
     // flight yet); the handlers, which let units in flight finish, come after.
     const auto lock = lock_store(store, *args);
@@ -231,22 +234,35 @@ void add_run_commands(CLI::App& app) {
     // A forced run marks its start in the store, so that run again after an interrupt it redoes
     // only what it had not redone yet.
     std::optional<study::ForceMarker> force;
+    const auto selection = force_selection(args->suite.configs, suites, args->only, args->section);
     if (args->force) {
       try {
-        force.emplace(store, selection_of(*args));
+        force = study::ForceMarker::begin(store, selection);
       } catch (const std::exception& e) {
         throw CommandExit(1, e.what());
       }
+      if (!force->replaced().empty())
+        fmt::print(stderr,
+                   "vaup: replaced the marker of an interrupted forced run of another selection "
+                   "({}): it is not resumed\n",
+                   force->replaced());
       if (force->resumed() && !args->quiet)
         fmt::print(stderr, "vaup: resuming the forced run started {}: what it recomputed is kept\n",
                    force->since());
+    } else if (const auto marker = marker_of(store, selection, ""); marker && !args->quiet) {
+      fmt::print(stderr,
+                 "vaup: a forced run of this selection started {} was interrupted; this run "
+                 "(without --force) keeps what it has not redone; `vaup run --force` with the "
+                 "same options resumes it\n",
+                 marker->since());
     }
-    const auto summary = study::run_units(units, store,
-                                          {.jobs = args->jobs,
-                                           .force = args->force,
-                                           .quiet = args->quiet,
-                                           .stop = &g_stop,
-                                           .force_since = force ? force->since() : ""});
+    study::RunOptions options{
+        .jobs = args->jobs, .force = args->force, .quiet = args->quiet, .stop = &g_stop};
+    if (force)
+      options.force_redone = [&](const study::Unit& u, const study::UnitResult& r) {
+        return force->redone(store.root() / u.relative_path(), r.finished_at);
+      };
+    const auto summary = study::run_units(units, store, options);
     for (const auto& p : summary.problems) fmt::print(stderr, "vaup: recomputed {}\n", p);
     for (const auto& k : summary.stale_kinds) fmt::print(stderr, "vaup: stale: {}\n", k);
     if (summary.interrupted)
@@ -302,10 +318,10 @@ void add_run_commands(CLI::App& app) {
     }
     std::vector<std::string> labels;
     for (const auto& c : configs) labels.push_back(c.label);
-    const auto d = dataset::write_dataset(suites, labels, store, args->data, computed_now);
+    const auto d = dataset::write_dataset(suites, labels, store, args->suite.data, computed_now);
     if (!args->quiet)
       fmt::print("dataset: {} tally rows, {} performance curves, {} ablation tables in {}\n",
-                 d.counts_rows, d.performance_rows, d.ablation_tables, args->data);
+                 d.counts_rows, d.performance_rows, d.ablation_tables, args->suite.data);
   });
 
   add_status_command(app);

@@ -8,6 +8,7 @@
 #include "cli/commands.hpp"
 #include "cli/numeric_checks.hpp"
 #include "cli/paths.hpp"
+#include "cli/suite_options.hpp"
 #include "cli/suite_selection.hpp"
 #include "cli/usage_error.hpp"
 #include "study/limits.hpp"
@@ -21,21 +22,20 @@ namespace fs = std::filesystem;
 namespace {
 
 struct SlurmArgs {
-  std::vector<std::string> configs;  // empty: the shipped experiments/thesis.json
+  // --config, --data, --store (as results: empty, <data>/units) and --set, passed on to every
+  // vaup the scripts run.
+  SuiteOptions suite;
   int tasks = 0;
   int max_running = 0;  // 0: as many as the cluster gives
   std::string partition;
   std::string time;
   int cpus = 1;
-  std::string store;  // empty: <data>/units
-  std::string data{paths::kData};
   std::string job_name;
   std::vector<std::string> setup;  // site lines run before vaup, e.g. "module load gcc/12"
   bool report = false;
   std::string report_out{paths::kReportOut};
   bool dry_run = false;
   bool wait = false;
-  std::vector<std::string> sets;  // --set key=value, passed on to every vaup the scripts run
 };
 
 // A word for the shell, whatever it holds.
@@ -48,8 +48,8 @@ std::string quote(const std::string& s) {
 // None given: the jobs' vaup reads the same shipped default.
 std::string config_args(const SlurmArgs& a) {
   std::string out;
-  for (const auto& c : a.configs) out += " --config " + quote(c);
-  for (const auto& v : a.sets) out += " --set " + quote(v);
+  for (const auto& c : a.suite.configs) out += " --config " + quote(c);
+  for (const auto& v : a.suite.sets) out += " --set " + quote(v);
   return out;
 }
 
@@ -88,7 +88,7 @@ std::string array_script(const SlurmArgs& a, const std::string& vaup, const fs::
   s += fmt::format(
       "exec {} run{} --results {} --shard \"${{SLURM_ARRAY_TASK_ID}}/{}\" --no-dataset "
       "--jobs \"${{SLURM_CPUS_PER_TASK:-{}}}\"\n",
-      quote(vaup), config_args(a), quote(a.store), a.tasks, a.cpus);
+      quote(vaup), config_args(a), quote(a.suite.results), a.tasks, a.cpus);
   return s;
 }
 
@@ -101,11 +101,11 @@ std::string dataset_script(const SlurmArgs& a, const std::string& vaup, const fs
   // --wait-lock: a task of a cancelled array may still hold the store (shared) as it exits.
   s += fmt::format(
       "{} run{} --results {} --data {} --wait-lock --jobs \"${{SLURM_CPUS_PER_TASK:-{}}}\"\n",
-      quote(vaup), config_args(a), quote(a.store), quote(a.data), a.cpus);
+      quote(vaup), config_args(a), quote(a.suite.results), quote(a.suite.data), a.cpus);
   if (a.report) {
     s += fmt::format("{} verify --data {} --results {} --write --min-agreement 0\n", quote(vaup),
-                     quote(a.data), quote(a.store));
-    s += fmt::format("{} report --data {} --out {}\n", quote(vaup), quote(a.data),
+                     quote(a.suite.data), quote(a.suite.results));
+    s += fmt::format("{} report --data {} --out {}\n", quote(vaup), quote(a.suite.data),
                      quote(a.report_out));
   }
   return s;
@@ -144,9 +144,11 @@ void add_slurm_command(CLI::App& app) {
   auto args = std::make_shared<SlurmArgs>();
   auto* submit = slurm->add_subcommand(
       "submit", "Submit the suite's shards as an array, then a job writing the dataset");
-  submit->add_option("-c,--config", args->configs,
-                     "Suite config(s) " + paths::shipped_default(paths::kThesisConfig));
-  add_set_option(submit, args->sets);
+  add_suite_options(
+      submit, args->suite,
+      {.data_help = "Where the dataset goes (default report/data)",
+       .results_name = "--store",
+       .results_help = "Unit store on a filesystem all nodes share (default <data>/units)"});
   submit->add_option("--tasks", args->tasks, "Array tasks = shards")
       ->required()
       ->transform(count_in(1, study::limits::kShards));
@@ -158,9 +160,6 @@ void add_slurm_command(CLI::App& app) {
   submit->add_option("--time", args->time, "Time limit per task, e.g. 00:30:00");
   submit->add_option("--cpus-per-task", args->cpus, "Threads per task (default 1)")
       ->transform(count_in(1, study::limits::kJobs));
-  submit->add_option("--store", args->store,
-                     "Unit store on a filesystem all nodes share (default <data>/units)");
-  submit->add_option("--data", args->data, "Where the dataset goes (default report/data)");
   submit->add_option("--job-name", args->job_name, "Job name (default vaup-<suite names>)");
   submit->add_option("--setup", args->setup,
                      "A line each script runs before vaup, e.g. 'module load gcc' (repeatable)");
@@ -169,9 +168,8 @@ void add_slurm_command(CLI::App& app) {
   submit->add_flag("-n,--dry-run", args->dry_run, "Print the scripts; submit nothing");
   submit->add_flag("--wait", args->wait, "Return when the dataset job has ended, with its code");
   submit->callback([args] {
-    if (args->store.empty()) args->store = paths::store("", args->data).string();
-    const auto suites =
-        load_suite_files(paths::inputs(args->configs, paths::kThesisConfig), args->sets);
+    args->suite.results = args->suite.store().string();  // the scripts name it
+    const auto suites = args->suite.suites();
     auto work = select_work(suites, "", "");
     const auto plan = study::make_plan(std::move(work.units), std::move(work.tables), args->tasks);
     std::string name = args->job_name;
@@ -186,7 +184,7 @@ void add_slurm_command(CLI::App& app) {
     const fs::path vaup = fs::read_symlink("/proc/self/exe", ec);
     if (ec) throw std::runtime_error("cannot find the vaup binary: " + ec.message());
     const fs::path cwd = fs::current_path();
-    const fs::path dir = fs::absolute(args->store) / "slurm";
+    const fs::path dir = fs::absolute(args->suite.results) / "slurm";
     const fs::path logs = dir / "logs";
     const auto array = array_script(*args, vaup.string(), cwd, name, logs);
     const auto dataset = dataset_script(*args, vaup.string(), cwd, name, logs);
@@ -218,7 +216,7 @@ void add_slurm_command(CLI::App& app) {
                         "--dry-run to see the scripts");
     fs::create_directories(logs, ec);
     if (ec)
-      throw CommandExit(1, fmt::format("--store {}: cannot create {}: {}", args->store,
+      throw CommandExit(1, fmt::format("--store {}: cannot create {}: {}", args->suite.results,
                                        logs.string(), ec.message()));
     study::write_atomically(array_file, array);
     study::write_atomically(dataset_file, dataset);
@@ -257,7 +255,7 @@ void add_slurm_command(CLI::App& app) {
       throw CommandExit(code, fmt::format("the dataset job did not succeed (sbatch --wait exit "
                                           "{}); logs in {}; `vaup status` shows what is done",
                                           code, logs.string()));
-    fmt::print("dataset written to {}\n", args->data);
+    fmt::print("dataset written to {}\n", args->suite.data);
   });
 }
 

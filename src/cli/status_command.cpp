@@ -12,6 +12,7 @@
 #include "cli/commands.hpp"
 #include "cli/paths.hpp"
 #include "cli/store_survey.hpp"
+#include "cli/suite_options.hpp"
 #include "cli/suite_selection.hpp"
 #include "cli/usage_error.hpp"
 #include "study/ablation/ablation_seeds.hpp"
@@ -23,10 +24,7 @@ namespace vaup::cli {
 namespace {
 
 struct StatusArgs {
-  std::vector<std::string> configs;  // empty: the shipped experiments/thesis.json
-  std::string results;               // empty: <data>/units
-  std::string data{paths::kData};
-  std::vector<std::string> sets;
+  SuiteOptions suite;  // --config, --data, --results, --set
   std::string only;
   std::string section;
   bool json = false;
@@ -52,10 +50,20 @@ std::vector<std::filesystem::path> stray_files(const std::vector<study::SuiteCon
 }
 
 void status(const StatusArgs& a) {
-  const auto suites = load_suite_files(paths::inputs(a.configs, paths::kThesisConfig), a.sets);
+  const auto suites = a.suite.suites();
   const auto work = select_work(suites, a.only, a.section);
-  const study::ResultStore store(paths::store(a.results, a.data));
-  const auto survey = survey_store(work.units, work.tables, store);
+  const study::ResultStore store(a.suite.store());
+  // An interrupted forced run of this selection: what it has not redone is still to run.
+  const auto marker =
+      marker_of(store, force_selection(a.suite.configs, suites, a.only, a.section), "");
+  const auto survey =
+      survey_store(work.units, work.tables, store, {.marker = marker ? &*marker : nullptr});
+  if (marker)
+    fmt::print(stderr,
+               "vaup: a forced run of this selection started {} was interrupted: {} item(s) it "
+               "has not redone are listed as forced; `vaup run --force` with the same options "
+               "resumes it\n",
+               marker->since(), survey.count(ItemState::Forced));
   const auto& items = survey.items;  // units first, in work.units' order
 
   // Rows of the table: done, missing, unusable per section, study and action set (units), and
@@ -113,20 +121,23 @@ void status(const StatusArgs& a) {
       if (i.state != ItemState::Current) listed.push_back(item_json(i));
     int done = 0;
     for (const auto& i : items) done += i.state == ItemState::Current ? 1 : 0;
-    const nlohmann::json out{{"configs", config_labels(suites)},
-                             {"overrides", override_texts(suites)},
-                             {"store", store.root().string()},
-                             {"code_fingerprint", study::code_fingerprint()},
-                             {"complete", complete},
-                             {"items_total", items.size()},
-                             {"current", done},
-                             {"missing", survey.count(ItemState::Missing)},
-                             {"unusable", survey.count(ItemState::Corrupt)},
-                             {"stale", survey.count(ItemState::Stale)},
-                             {"unchecked", survey.count(ItemState::Unchecked)},
-                             {"rows", rows},
-                             {"items", listed},
-                             {"stray_files", strays.size()}};
+    const nlohmann::json out{
+        {"configs", config_labels(suites)},
+        {"overrides", override_texts(suites)},
+        {"store", store.root().string()},
+        {"code_fingerprint", study::code_fingerprint()},
+        {"complete", complete},
+        {"items_total", items.size()},
+        {"current", done},
+        {"missing", survey.count(ItemState::Missing)},
+        {"unusable", survey.count(ItemState::Corrupt)},
+        {"stale", survey.count(ItemState::Stale)},
+        {"unchecked", survey.count(ItemState::Unchecked)},
+        {"forced", survey.count(ItemState::Forced)},
+        {"forced_run_since", marker ? nlohmann::json(marker->since()) : nullptr},
+        {"rows", rows},
+        {"items", listed},
+        {"stray_files", strays.size()}};
     fmt::print("{}\n", out.dump(1));
   } else {
     // The units a run would still compute (or sample), each by state, key and label.
@@ -172,11 +183,7 @@ void add_status_command(CLI::App& app) {
   auto a = std::make_shared<StatusArgs>();
   auto* cmd = app.add_subcommand(
       "status", "Which units are done, missing or stale (exit 1 while any is still to run)");
-  cmd->add_option("-c,--config", a->configs,
-                  "Suite config(s) " + paths::shipped_default(paths::kThesisConfig));
-  cmd->add_option("--data", a->data, "The dataset directory (default report/data)");
-  cmd->add_option("--results", a->results, "Unit result store (default <data>/units)");
-  add_set_option(cmd, a->sets);
+  add_suite_options(cmd, a->suite);
   cmd->add_option("--only", a->only, "counts, performance or ablation")
       ->check(CLI::IsMember({"counts", "performance", "ablation"}));
   cmd->add_option("--section", a->section, "Only this section, e.g. 5.2");

@@ -44,17 +44,23 @@ Survey survey_store(const std::vector<study::Unit>& units,
   const std::string fingerprint(study::code_fingerprint());
   study::StaleRecord record = study::load_stale_record(store);
   if (record.code_fingerprint != fingerprint) record = {fingerprint, {}};
+  const bool forcing = options.force || options.marker != nullptr;
   for (const auto& u : units) {
     SurveyItem item{"unit", u.key(), u.label(), u.relative_path().string(), u.section, {}, {}};
     // As study::run_units decides (scheduler.cpp), without running anything.
     auto loaded = store.load(u);
     if (loaded.result) {
+      const bool redone =
+          options.marker != nullptr &&
+          options.marker->redone(store.root() / u.relative_path(), loaded.result->finished_at);
       const auto f = study::freshness_of(u, *loaded.result, fingerprint, record);
       const bool can_sample =
           !options.shared_store &&
           !(u.rng == agents::RngKind::Reference && u.streams == study::StreamMode::ForkedPool);
-      if (options.force) {
+      if (forcing && !redone) {
         item.state = ItemState::Forced;
+        if (options.marker)
+          item.detail = "finished before the forced run started " + options.marker->since();
       } else if (f == study::Freshness::Current) {
         item.state = ItemState::Current;
       } else if (f == study::Freshness::FoundStale) {
@@ -84,7 +90,11 @@ Survey survey_store(const std::vector<study::Unit>& units,
     std::string problem;
     const bool stored = study::ablation::load_ablation(store, t, problem).has_value();
     if (stored) {
-      item.state = options.force ? ItemState::Forced : ItemState::Current;
+      const bool redone =
+          options.marker != nullptr && options.marker->redone(store.root() / t.relative_path());
+      item.state = forcing && !redone ? ItemState::Forced : ItemState::Current;
+      if (item.state == ItemState::Forced && options.marker)
+        item.detail = "finished before the forced run started " + options.marker->since();
     } else if (!problem.empty()) {
       // load_ablation's words for a table of other code: recomputed whole, never sampled.
       item.state =
@@ -98,6 +108,17 @@ Survey survey_store(const std::vector<study::Unit>& units,
     out.items.push_back(std::move(item));
   }
   return out;
+}
+
+std::optional<study::ForceMarker> marker_of(const study::ResultStore& store,
+                                            const std::string& selection, std::string_view then) {
+  auto marker = study::ForceMarker::read(store);
+  if (!marker || marker->selection() == selection) return marker;
+  fmt::print(stderr,
+             "vaup: {} marks an interrupted forced run (started {}) of another selection ({}); "
+             "ignored here{}\n",
+             marker->path().string(), marker->since(), marker->selection(), then);
+  return std::nullopt;
 }
 
 nlohmann::json item_json(const SurveyItem& item) {

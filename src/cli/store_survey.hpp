@@ -1,11 +1,13 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "study/ablation/ablation_unit.hpp"
+#include "study/force_marker.hpp"
 #include "study/result_store.hpp"
 #include "study/unit.hpp"
 
@@ -41,13 +43,21 @@ struct Survey {
 };
 
 struct SurveyOptions {
-  bool force = false;         // every item Forced (or Missing when absent)
+  bool force = false;  // every stored item Forced (but those `marker` says were redone)
+  // An interrupted forced run of this selection (force_marker.hpp): with or without `force`,
+  // the stored items it has not redone yet are Forced, the others judged as without force.
+  const study::ForceMarker* marker = nullptr;
   bool shared_store = false;  // as a shard sees it: units of other code are recomputed, unsampled
 };
 
 Survey survey_store(const std::vector<study::Unit>& units,
                     const std::vector<study::ablation::AblationUnit>& tables,
                     const study::ResultStore& store, const SurveyOptions& options = {});
+
+// The store's forced-run marker (force_marker.hpp) when it is of `selection`. One of another
+// selection is ignored, and a line on stderr says so and what `then` happens to it.
+std::optional<study::ForceMarker> marker_of(const study::ResultStore& store,
+                                            const std::string& selection, std::string_view then);
 
 nlohmann::json item_json(const SurveyItem& item);
 // "missing  3f2a… 5.2 counts noop mf-aup options lambda[5]=0.6662" (and the detail after " — ").

@@ -220,6 +220,7 @@ void add_streams_command(CLI::App& app) {
   cmd->add_option("-o,--out", args->out, "Also write the JSON to this file");
   cmd->add_flag("--json", args->json, "Print JSON instead of text");
   cmd->callback([args] {
+    check_out_option(args->out);
     if (args->workers < 1) throw UsageError("--workers must be at least 1");
     const auto config = paths::input(args->config, paths::kThesisConfig);
     study::SuiteConfig c;

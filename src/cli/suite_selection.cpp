@@ -12,6 +12,7 @@
 
 #include "cli/usage_error.hpp"
 #include "study/config_error.hpp"
+#include "study/force_marker.hpp"
 
 namespace vaup::cli {
 
@@ -98,6 +99,12 @@ void add_set_option(CLI::App* cmd, std::vector<std::string>& sets) {
       ->allow_extra_args(false);
 }
 
+std::string force_selection(const std::vector<std::string>& configs_named,
+                            const std::vector<study::SuiteConfig>& suites, const std::string& only,
+                            const std::string& section) {
+  return study::ForceMarker::selection_text(configs_named, override_texts(suites), only, section);
+}
+
 Selection select_work(const std::vector<study::SuiteConfig>& suites, const std::string& only,
                       const std::string& section) {
   study::UnitFilter filter;
@@ -115,9 +122,33 @@ Selection select_work(const std::vector<study::SuiteConfig>& suites, const std::
       for (auto& t : study::ablation::plan_ablation_units(s, filter.section))
         out.tables.push_back(t);
   }
-  if (out.units.empty() && out.tables.empty() && filter.section)
+  if (out.units.empty() && out.tables.empty() && filter.section) {
+    // Name what is wrong: no section of that id, or one without work of the kind asked for.
+    std::vector<std::string> ids;
+    for (const auto& s : suites)
+      for (const auto& sec : s.sections) {
+        if (sec.id != *filter.section) {
+          ids.push_back(sec.id);
+          continue;
+        }
+        std::vector<std::string> has;
+        if (!sec.counts.empty()) has.push_back("counts");
+        if (!sec.performance.empty()) has.push_back("performance");
+        if (sec.ablation) has.push_back("ablation (Table " + *sec.ablation + ")");
+        std::string kinds;
+        for (const auto& h : has) kinds += (kinds.empty() ? "" : ", ") + h;
+        throw UsageError(fmt::format("--section {}{}: the section has no {} work{}",
+                                     *filter.section, only.empty() ? "" : " --only " + only,
+                                     only.empty() ? "planned" : only,
+                                     kinds.empty() ? "" : " (it has " + kinds + ")"));
+      }
+    std::string known;
+    for (const auto& id : ids) known += (known.empty() ? "" : ", ") + id;
     throw UsageError(
-        fmt::format("--section {}: no such section with units in the config(s)", *filter.section));
+        fmt::format("--section {}: no section of that id in the config(s) (they "
+                    "define {})",
+                    *filter.section, known.empty() ? "none" : known));
+  }
   return out;
 }
 

@@ -42,6 +42,7 @@ void add_trial_exact_command(CLI::App& app) {
   cmd->add_option("-o,--out", args->out, "Also write the JSON summary to this file");
   cmd->add_flag("--json", args->json, "Print JSON instead of text");
   cmd->callback([args] {
+    check_out_option(args->out);
     std::vector<std::filesystem::path> files;
     std::error_code ec;
     const auto fixtures = paths::input(args->fixtures, paths::kFixtures);

@@ -103,11 +103,9 @@ RunSummary run_units(const std::vector<Unit>& units, const ResultStore& store,
     pending_set.insert(&u);
   };
   for (const auto& u : units) {
-    auto loaded =
-        options.force && options.force_since.empty() ? ResultStore::Loaded{} : store.load(u);
+    auto loaded = options.force && !options.force_redone ? ResultStore::Loaded{} : store.load(u);
     // A forced run recomputes what finished before it started; what it redid already is kept.
-    const bool redone =
-        options.force && loaded.result && loaded.result->finished_at > options.force_since;
+    const bool redone = options.force && loaded.result && options.force_redone(u, *loaded.result);
     if (!options.force || redone) {
       if (loaded.result) {
         const auto f = freshness_of(u, *loaded.result, fingerprint, record);

@@ -7,6 +7,7 @@
 
 #include "study/result_store.hpp"
 #include "study/unit.hpp"
+#include "study/unit_result.hpp"
 
 namespace vaup::study {
 
@@ -25,10 +26,9 @@ struct RunOptions {
   // for, as a change to the code would.
   std::function<bool(const Unit&)> test_perturb_unit{};
   std::function<void(agents::TrialResult&)> test_perturbation{};
-  // With `force`: units finished after this time (ISO 8601, UTC, as their finished_at) are kept,
-  // not recomputed; they are those an interrupted forced run already redid (force_marker.hpp).
-  // Empty: every unit is recomputed.
-  std::string force_since{};
+  // With `force`: whether a stored unit is kept, not recomputed: one an interrupted forced run
+  // already redid (ForceMarker::redone, force_marker.hpp). Empty: every unit is recomputed.
+  std::function<bool(const Unit&, const UnitResult&)> force_redone{};
 };
 
 struct RunSummary {
