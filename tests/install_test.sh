@@ -94,6 +94,13 @@ if command -v man >/dev/null; then
   for want in 'vaup run' 'vaup slurm submit' '--config' 'EXIT STATUS' 'share/vaup'; do
     grep -qF -- "$want" "$tmp/man" || fail "the man page lacks '$want'"
   done
+  # EXIT STATUS names every code and what gives it (lines joined: man justifies them).
+  exit_status=$(sed -n '/^EXIT STATUS/,/^[A-Z]/p' "$tmp/man" | tr -s ' \n' '  ')
+  for want in ' 0 success' 'status with units still to run' 'claims not agreeing' \
+    'a command group without its command' 'a store path that is not a directory' \
+    'an output that cannot be written' ' 130 interrupted'; do
+    grep -qF -- "$want" <<<"$exit_status" || fail "the man page's EXIT STATUS lacks '$want': $exit_status"
+  done
 else
   fail "man is not installed (Debian package man-db)"
 fi
@@ -122,6 +129,8 @@ expect_completion vaup-mean vaup train --env offset --agent vaup-m
 expect_completion submit vaup slurm su
 expect_completion --tasks vaup slurm submit --ta
 expect_completion extract vaup published ex
+expect_completion sections vaup list sec
+expect_completion levels vaup list --json l
 bash --norc --noprofile -c 'source "$1" && complete -p vaup' _ \
   "$prefix/share/bash-completion/completions/vaup" >/dev/null || fail "the completion registers nothing for vaup"
 

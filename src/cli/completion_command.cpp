@@ -23,6 +23,7 @@ struct CommandWords {
   std::vector<std::string> subcommands;
   std::vector<std::string> options;                        // --long and -s names
   std::map<std::string, std::vector<std::string>> values;  // option -> its words, or none: files
+  std::vector<std::string> arguments;  // the words its positional arguments can be (list: WHAT)
 };
 
 std::string joined(const std::vector<std::string>& words) {
@@ -68,13 +69,17 @@ void collect(const CLI::App& app, const std::string& path,
              std::map<std::string, CommandWords>& out) {
   auto& words = out[path];
   for (const CLI::Option* o : app.get_options()) {
-    if (o->get_lnames().empty() && o->get_snames().empty()) continue;  // positional
+    if (o->get_lnames().empty() && o->get_snames().empty()) {  // positional
+      for (auto& w : value_words(*o)) words.arguments.push_back(std::move(w));
+      continue;
+    }
     std::vector<std::string> names;
     for (const auto& l : o->get_lnames()) names.push_back("--" + l);
     for (const auto& s : o->get_snames()) names.push_back("-" + s);
     for (const auto& n : names) {
       words.options.push_back(n);
-      if (o->get_type_size() != 0) words.values[n] = value_words(*o);
+      // Flags (expected 0) take none; CLI11 leaves their type size at 1.
+      if (o->get_items_expected_min() != 0) words.values[n] = value_words(*o);
     }
   }
   for (const CLI::App* sub : app.get_subcommands({})) {
@@ -87,10 +92,12 @@ void collect(const CLI::App& app, const std::string& path,
 std::string bash_script(const CLI::App& app) {
   std::map<std::string, CommandWords> tree;
   collect(app, "", tree);
-  std::string subcommands, options, takes_value, choices;
+  std::string subcommands, options, takes_value, choices, arguments;
   for (const auto& [path, w] : tree) {
     if (!w.subcommands.empty())
       subcommands += fmt::format("  \"{}\") echo \"{}\" ;;\n", path, joined(w.subcommands));
+    if (!w.arguments.empty())
+      arguments += fmt::format("  \"{}\") echo \"{}\" ;;\n", path, joined(w.arguments));
     options += fmt::format("  \"{}\") echo \"{}\" ;;\n", path, joined(w.options));
     for (const auto& [option, values] : w.values) {
       const auto key = path.empty() ? option : path + " " + option;
@@ -126,6 +133,12 @@ _vaup_choices() {{
 {}  esac
 }}
 
+# The words the arguments of command $1 can be (`vaup list levels`).
+_vaup_arguments() {{
+  case "$1" in
+{}  esac
+}}
+
 _vaup() {{
   local cur="${{COMP_WORDS[COMP_CWORD]}}" path="" i w sub
   COMPREPLY=()
@@ -158,14 +171,17 @@ _vaup() {{
   if [[ $cur == -* ]]; then
     mapfile -t COMPREPLY < <(compgen -W "$(_vaup_options "$path")" -- "$cur")
   else
-    mapfile -t COMPREPLY < <(compgen -W "$(_vaup_subcommands "$path")" -- "$cur")
+    local words
+    words="$(_vaup_subcommands "$path")"
+    [[ -z $words ]] && words="$(_vaup_arguments "$path")"
+    mapfile -t COMPREPLY < <(compgen -W "$words" -- "$cur")
   fi
   return 0
 }}
 
 complete -F _vaup vaup
 )bash",
-      subcommands, options, takes_value, choices);
+      subcommands, options, takes_value, choices, arguments);
 }
 
 }  // namespace
