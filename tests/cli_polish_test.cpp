@@ -115,6 +115,10 @@ BOOST_AUTO_TEST_CASE(unusable_stores_and_unwritable_outputs_are_one_line_before_
   std::ofstream(file) << "not a store\n";
   const auto store = (dir / "units").string();
   const std::string c = "-c " + config.string();
+  // A dataset whose verification.json is a directory: `verify --write` could not replace it.
+  const auto vdata = (dir / "vdata").string();
+  fs::create_directories(dir / "vdata" / "verification.json");
+  std::ofstream(dir / "vdata" / "counts.json") << "{}\n";
   for (const auto& [args, expect] : std::vector<std::pair<std::string, std::string>>{
            {"status --results " + file,
             "--results " + file + ": the store " + file + " cannot be used: Not a directory"},
@@ -140,6 +144,8 @@ BOOST_AUTO_TEST_CASE(unusable_stores_and_unwritable_outputs_are_one_line_before_
            {"claims --write --data " + file, "--data " + file + ": cannot write in " + file +
                                                  ": Not a directory (" + file +
                                                  " is not a directory)"},
+           {"verify --write --results " + store + " --data " + vdata,
+            "--data " + vdata + ": cannot write " + vdata + "/verification.json: Is a directory"},
            {"list levels --set trials=3",
             "--set: only with `vaup list sections` (it overrides config keys; the levels do not "
             "come from a config)"},

@@ -189,6 +189,9 @@ void add_verify_command(CLI::App& app) {
     options.margin = args->margin;
     options.min_agreement = args->min_agreement;
     options.units = paths::store(args->results, args->data);
+    if (args->write)
+      paths::check_writable_file(std::filesystem::path(args->data) / dataset::kVerificationFile,
+                                 "--data " + args->data);
     try {
       options.performance_statistics =
           verify::performance_statistics_by_name(args->performance_statistics);
