@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "agents/penalty.hpp"
+#include "agents/train_spec.hpp"
 
 using namespace vaup::agents;
 namespace tt = boost::test_tools;
@@ -65,6 +66,42 @@ BOOST_AUTO_TEST_CASE(adv_2022_weights_every_argmax_column_in_every_row) {
   BOOST_TEST(pen.last_baselines()[0] == 4.42, tt::tolerance(1e-12));
   BOOST_TEST(pen.last_baselines()[1] == 5.16, tt::tolerance(1e-12));
   BOOST_TEST(v == (2.42 / 4.42 + 5.16 / 5.16) / 2, tt::tolerance(1e-12));
+}
+
+BOOST_AUTO_TEST_CASE(regularised_adv_scales_the_baseline_down_and_the_penalty_up) {
+  // The same state as above: b = (4.42, 5.16) scaled by 0.5 is (2.21, 2.58); action 1 has
+  // Q = (2, 0): (|2 - 2.21| / 2.21 + |0 - 2.58| / 2.58) / 2.
+  PenaltySpec spec;
+  spec.baseline = Baseline::Adv;
+  spec.lambda = 1;
+  spec.adv_scale = 0.5;
+  Penalty pen(spec, 5, 2);
+  Rng rng(1);
+  const double v = pen(kAux, 1, 0.2, rng);
+  BOOST_TEST(pen.last_baselines()[0] == 2.21, tt::tolerance(1e-12));
+  BOOST_TEST(pen.last_baselines()[1] == 2.58, tt::tolerance(1e-12));
+  BOOST_TEST(v == (0.21 / 2.21 + 1.0) / 2, tt::tolerance(1e-12));
+  // At the chosen action's own argmax the unregularised penalty nearly vanishes (the thesis's
+  // "diminishing penalties"); scaling the baseline down raises it.
+  PenaltySpec plain = spec;
+  plain.adv_scale = 1;
+  Penalty unscaled(plain, 5, 2);
+  for (const int action : {0, 3}) {
+    Rng r1(1), r2(1);
+    BOOST_TEST(pen(kAux, action, 0.9, r1) > unscaled(kAux, action, 0.9, r2));
+  }
+  // 1 is the plain adv bit for bit (no multiplication at all), and the unit identity names
+  // the scale only when it is not 1.
+  PenaltySpec one = spec;
+  one.adv_scale = 1;
+  Penalty a(one, 5, 2), b(plain, 5, 2);
+  Rng r1(1), r2(1);
+  BOOST_TEST(a(kAux, 2, 0.2, r1) == b(kAux, 2, 0.2, r2));
+  TrainSpec t;
+  const auto base = t.identity();
+  BOOST_TEST(base.find("advscale") == std::string::npos);
+  t.penalty.adv_scale = 0.25;
+  BOOST_TEST(t.identity() == base + ";advscale=0.25");
 }
 
 BOOST_AUTO_TEST_CASE(adv_2023_is_epsilon_greedy_per_function) {
@@ -225,6 +262,11 @@ BOOST_AUTO_TEST_CASE(bad_specs_are_refused) {
   PenaltySpec adv;
   adv.baseline = Baseline::Adv;
   BOOST_CHECK_THROW(Penalty(adv, 6, 30), std::invalid_argument);  // at most the 5 actions
+  for (const double scale : {-0.5, 1.5}) {
+    PenaltySpec scaled = adv;
+    scaled.adv_scale = scale;
+    BOOST_CHECK_THROW(Penalty(scaled, 5, 30), std::invalid_argument);
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -26,6 +26,9 @@ Penalty::Penalty(const PenaltySpec& spec, int num_actions, int num_rewards)
       throw std::invalid_argument("randn subset size k = " + std::to_string(spec.randn_k) +
                                   " must be in 1.." + std::to_string(pool));
   }
+  if (!(spec.adv_scale >= 0 && spec.adv_scale <= 1))
+    throw std::invalid_argument("adv scale " + std::to_string(spec.adv_scale) +
+                                " must be in [0, 1]");
   if (num_actions < 2) throw std::invalid_argument("the penalties need at least two actions");
   if (num_actions > 5)
     throw std::invalid_argument("the penalties take at most the 5 gridworld actions, not " +

@@ -18,6 +18,11 @@ struct PenaltySpec {
   PenaltyScaling scaling = PenaltyScaling::MeanOfRatios;
   int randn_k = 2;                    // size of randn's random subset A'
   bool randn_include_chosen = false;  // whether A' may contain the chosen action
+  // vAUP (adv)'s regularisation (thesis section 6: "artificially lowering the advantage value
+  // to raise the penalty"): the baseline b_i = sum_a pi(a|s) Q_i(s, a) is multiplied by this
+  // factor in [0, 1] before the deviation |Q_i(s, a) - b_i| is taken. 1 is the thesis's adv,
+  // computed without the multiplication, so its bits are those of the unregularised code.
+  double adv_scale = 1;
 };
 
 // The AUP/vAUP penalty of taking `action` where the auxiliary Q-values are `aux` (get_penalty in

@@ -146,6 +146,12 @@ double Penalty::evaluate_w(const double* aux, int action, double greedy_probabil
       with_action_count(nA, [&](auto n) {
         penalty_lanes::adv_baseline<W, n.value>(aux, nR, low, high, columns, b);
       });
+      if (spec_.adv_scale != 1) {  // the regularised adv; 1 leaves the baseline untouched
+        const auto scale = broadcast_w<W>(spec_.adv_scale);
+        for_lanes<W>(nR, [&](int i, auto valid) {
+          store_lanes<W>(b + i, load_lanes<W>(b + i, valid) * scale, valid);
+        });
+      }
       break;
     }
     case Baseline::Rand: {

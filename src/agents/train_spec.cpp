@@ -30,14 +30,15 @@ std::string TrainSpec::identity() const {
   return fmt::format(
       "env={};actions={};agent={};profile={};gamma={:.17g};lambda={:.17g};rewards={};"
       "episodes={};explore={:.17g};exploit={:.17g};after={:.17g};eval={}x{};limit={};"
-      "adv={};adveps={};rand={};scaling={};randn={}{}{}",
+      "adv={};adveps={};rand={};scaling={};randn={}{}{}{}",
       env, gridworld::action_set_name(action_set), agent_name(agent), rules_of(profile).name,
       c.gamma, p.lambda, c.num_rewards, c.episodes, c.explore_greedy_probability,
       c.exploit_greedy_probability, c.exploit_after, c.eval_every, c.eval_steps, step_limit,
       static_cast<int>(p.adv), static_cast<int>(p.adv_epsilon), static_cast<int>(p.rand),
       static_cast<int>(p.scaling), p.randn_k, p.randn_include_chosen ? "+a" : "",
       // Named only when set, so the default identities (and their seeds) stay as they were.
-      c.aux_rewards == AuxRewards::StateIndicators ? ";aux=indicators" : "");
+      c.aux_rewards == AuxRewards::StateIndicators ? ";aux=indicators" : "",
+      p.adv_scale != 1 ? fmt::format(";advscale={:.17g}", p.adv_scale) : std::string());
 }
 
 }  // namespace vaup::agents
