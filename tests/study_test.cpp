@@ -67,7 +67,7 @@ std::string stored_results(const study::ResultStore& store, const std::vector<st
 BOOST_AUTO_TEST_SUITE(suite_config)
 
 BOOST_AUTO_TEST_CASE(the_shipped_configs_load) {
-  for (const char* f : {"thesis.json", "quick.json"}) {
+  for (const char* f : {"thesis.json", "quick.json", "extensions.json", "extensions-full.json"}) {
     const auto c = study::load_suite(fs::path(VAUP_TEST_DATA) / "../../experiments" / f);
     BOOST_TEST(c.gamma_sweep.size() == 8u);
     BOOST_TEST(c.lambda_sweep.size() == 10u);
@@ -333,6 +333,49 @@ BOOST_AUTO_TEST_CASE(plan_and_keys) {
   BOOST_TEST(study::plan_units(c)[0].key() != units[0].key());
   const auto only_perf = study::plan_units(tiny(), {study::StudyKind::Performance, std::nullopt});
   BOOST_TEST(only_perf.size() == 2u + 4u);  // q-learning units + the lambda-default sources
+}
+
+BOOST_AUTO_TEST_CASE(section_seeds_trials_randn_subsets_and_adv_scales) {
+  // A section of its own seed and trials gets units of its own keys; the tiny suite's units
+  // keep theirs (the new keys are named only when set).
+  const auto plain = study::plan_units(tiny());
+  const auto reseeded = study::plan_units(study::parse_suite(
+      with("\"id\": \"t\"", "\"id\": \"t\", \"seed\": 8, \"trials\": 2"), "r.json"));
+  BOOST_REQUIRE(reseeded.size() == plain.size());
+  for (std::size_t i = 0; i < plain.size(); ++i) {
+    BOOST_TEST(reseeded[i].seed == 8u);
+    BOOST_TEST(reseeded[i].trials == 2);
+    BOOST_TEST(reseeded[i].key() != plain[i].key());
+    BOOST_TEST(reseeded[i].spec.identity() == plain[i].spec.identity());
+  }
+  // randn's subset and adv's scale reach only the agents they concern.
+  const std::string ext = R"(, {"id": "x", "action_set": "action-driven", "envs": ["offset"],
+      "performance": ["vaup-randn", "vaup-adv", "vaup-mean"], "randn": {"k": 3},
+      "adv_scale": 0.5})";
+  std::string text = kSuite;
+  text.insert(text.rfind(']'), ext);
+  const auto units = study::plan_units(study::parse_suite(text, "x.json"));
+  int seen = 0;
+  for (const auto& u : units) {
+    if (u.section != "x") continue;
+    ++seen;
+    const auto& p = u.spec.penalty;
+    BOOST_TEST(p.randn_k == (u.spec.agent == agents::AgentId::VaupRandn ? 3 : 2));
+    BOOST_TEST(!p.randn_include_chosen);
+    BOOST_TEST(p.adv_scale == (u.spec.agent == agents::AgentId::VaupAdv ? 0.5 : 1.0));
+  }
+  BOOST_TEST(seen == 3);
+  // k must fit the action set: 4 actions leave 3 besides the chosen one.
+  std::string too_big = text;
+  too_big.replace(too_big.find("{\"k\": 3}"), 8, "{\"k\": 4}");
+  BOOST_TEST(error_of(too_big).find("sections[1].randn.k") != std::string::npos);
+  BOOST_TEST(error_of(too_big).find("outside [1, 3]") != std::string::npos);
+  std::string with_chosen = text;
+  with_chosen.replace(with_chosen.find("{\"k\": 3}"), 8, "{\"k\": 4, \"include_chosen\": true}");
+  BOOST_TEST(error_of(with_chosen).empty());
+  std::string scale = text;
+  scale.replace(scale.find("0.5})"), 3, "1.5");
+  BOOST_TEST(error_of(scale).find("sections[1].adv_scale") != std::string::npos);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -232,10 +232,30 @@ void read_sweeps(const Reader& root, SuiteConfig& c) {
   }
 }
 
+// The section's penalty settings: randn's subset and adv's scale. A randn subset must fit the
+// section's action set (k actions out of |A|, or |A| - 1 without the chosen one).
+void read_penalty_settings(const Reader& r, Section& sec) {
+  if (r.has("randn")) {
+    const Reader n = r.object("randn");
+    n.allow({"k", "include_chosen"});
+    if (!sec.action_set) r.fail("randn", "needs the section's action_set");
+    bool include = false;
+    if (n.has("include_chosen")) {
+      if (!n.at("include_chosen").is_boolean()) n.fail("include_chosen", "must be true or false");
+      include = n.at("include_chosen").get<bool>();
+    }
+    const int actions = gridworld::action_count(*sec.action_set);
+    const int pool = include ? actions : actions - 1;
+    sec.randn_k = static_cast<int>(n.integer("k", 1, pool));
+    sec.randn_include_chosen = include;
+  }
+  if (r.has("adv_scale")) sec.adv_scale = r.number("adv_scale", 0, 1);
+}
+
 // One section: its action set, profile, levels (the thesis's five by default), agents and table.
 Section read_section(const Reader& r, const std::string& name) {
   r.allow({"id", "title", "action_set", "profile", "envs", "counts", "performance", "ablation",
-           "switches"});
+           "switches", "seed", "trials", "randn", "adv_scale"});
   Section sec;
   sec.id = r.str("id");
   // Ids name directories of the store and words of unit labels.
@@ -325,6 +345,9 @@ Section read_section(const Reader& r, const std::string& name) {
       sec.switches.emplace_back(*id, v == values[0] ? 0 : 1);
     }
   }
+  if (r.has("seed")) sec.seed = r.unsigned64("seed");
+  if (r.has("trials")) sec.trials = static_cast<int>(r.count("trials", 1, limits::kTrials));
+  read_penalty_settings(r, sec);
   if (r.has("ablation")) {
     const auto table = r.str("ablation");
     try {
@@ -339,11 +362,13 @@ Section read_section(const Reader& r, const std::string& name) {
 
 // The caps on products of sizes: the curve points one unit stores, the units the suite plans.
 void check_sizes(const Reader& root, const SuiteConfig& c) {
-  const long long points = limits::curve_points(c.trials, c.episodes, c.protocol.eval_every);
+  int trials = c.trials;
+  for (const auto& sec : c.sections) trials = std::max(trials, sec.trials.value_or(c.trials));
+  const long long points = limits::curve_points(trials, c.episodes, c.protocol.eval_every);
   if (points > limits::kCurvePoints)
     root.fail("trials", fmt::format("{} trials x {} evaluations are {} curve points a unit, more "
                                     "than the cap of {}",
-                                    c.trials, c.episodes / c.protocol.eval_every + 1, points,
+                                    trials, c.episodes / c.protocol.eval_every + 1, points,
                                     limits::kCurvePoints));
   const auto settings = static_cast<long long>(c.gamma_sweep.size() + c.lambda_sweep.size() +
                                                c.num_rewards_sweep.size());
@@ -420,6 +445,13 @@ SuiteConfig read_suite(const json& j, const std::filesystem::path& file) {
       root.fail("pool_workers", "only meaningful with \"streams\": \"forked-pool\"");
     c.pool_workers = static_cast<int>(root.count("pool_workers", 1, limits::kPoolWorkers));
   }
+  if (c.rng == agents::RngKind::Reference)
+    for (const auto& sec : c.sections)
+      if (sec.seed && *sec.seed > 0xffffffffULL)
+        root.fail("sections",
+                  "section " + sec.id +
+                      "'s seed: the reference streams seed numpy's RandomState, which needs a "
+                      "seed below 2^32");
   if (c.rng == agents::RngKind::Reference)
     for (const auto& sec : c.sections)
       for (const auto& list : {sec.counts, sec.performance})

@@ -29,6 +29,15 @@ struct Section {
   // Single text-versus-code differences applied on top of the profile ("switches": {"name":
   // "value"}), each with the index of its value (agents::SwitchInfo::values), in file order.
   std::vector<std::pair<agents::TextCodeSwitch, int>> switches;
+  // The section's own master seed ("seed"), e.g. a reseeded copy of another section; unset:
+  // the suite's. Its units and ablation tables get keys and streams of their own.
+  std::optional<std::uint64_t> seed;
+  std::optional<int> trials;  // "trials": the section's own trials per unit; unset: the suite's
+  // vAUP (randn)'s subset ("randn": {"k": K, "include_chosen": B}); unset: PenaltySpec's.
+  std::optional<int> randn_k;
+  std::optional<bool> randn_include_chosen;
+  // vAUP (adv)'s regularisation ("adv_scale", agents/penalty.hpp); unset: 1, the thesis's adv.
+  std::optional<double> adv_scale;
 };
 
 // How the units of a suite get their random streams under "rng": "reference".

@@ -105,6 +105,12 @@ agents::TrainSpec base_spec(const SuiteConfig& c, const Section& sec, agents::Ag
   // The suite's lambda unless the section's profile differs and the suite left lambda open.
   spec.penalty.lambda = c.lambda_given || !sec.profile ? c.lambda : spec.penalty.lambda;
   for (const auto& [s, value] : sec.switches) agents::apply_switch(spec, s, value);
+  // Only the agents they concern, so other agents of the section keep their keys.
+  if (agent == agents::AgentId::VaupRandn) {
+    if (sec.randn_k) spec.penalty.randn_k = *sec.randn_k;
+    if (sec.randn_include_chosen) spec.penalty.randn_include_chosen = *sec.randn_include_chosen;
+  }
+  if (agent == agents::AgentId::VaupAdv && sec.adv_scale) spec.penalty.adv_scale = *sec.adv_scale;
   return spec;
 }
 
@@ -124,8 +130,8 @@ std::vector<Unit> plan_units(const SuiteConfig& c, const UnitFilter& filter) {
       u.param = param;
       u.index = index;
       u.value = value;
-      u.trials = c.trials;
-      u.seed = c.seed;
+      u.trials = sec.trials.value_or(c.trials);
+      u.seed = sec.seed.value_or(c.seed);
       u.rng = c.rng;
       u.streams = c.streams;
       u.pool_workers = c.streams == StreamMode::ForkedPool ? c.pool_workers : 0;

@@ -39,8 +39,8 @@ std::vector<AblationUnit> plan_ablation_units(const SuiteConfig& c,
   std::vector<AblationUnit> units;
   for (const auto& s : c.sections) {
     if (!s.ablation || (section && *section != s.id)) continue;
-    units.push_back(AblationUnit{s.id, *s.ablation, s.profile.value_or(c.profile), c.seed,
-                                 c.ablation_seeds, c.episodes, c.rng});
+    units.push_back(AblationUnit{s.id, *s.ablation, s.profile.value_or(c.profile),
+                                 s.seed.value_or(c.seed), c.ablation_seeds, c.episodes, c.rng});
   }
   return units;
 }
