@@ -389,3 +389,60 @@ BOOST_AUTO_TEST_CASE(the_committed_reference_evidence_round_trips) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(extensions_record)
+
+BOOST_AUTO_TEST_CASE(round_trips_and_refuses_a_foreign_format_or_short_marks) {
+  dataset::Extensions e;
+  e.config = "experiments/extensions.json";
+  e.seed = 20220602;
+  e.resamples = 99;
+  e.claims = "experiments/claims.json";
+  dataset::ExtensionRun r;
+  r.action_set = gridworld::ActionSet::ActionDriven;
+  r.agent = agents::AgentId::VaupRandn;
+  r.env = "offset";
+  r.randn_k = 2;
+  r.include_chosen = true;
+  r.tallies.counts = {1, 2, 3, 4};
+  e.runs = {r};
+  dataset::ShareContrast c;
+  c.question = "randn";
+  c.env = "offset";
+  c.subject = "randn k=2 with a";
+  c.against = "best of the four (vaup-mean)";
+  c.measure = "best outcome";
+  c.x1 = 3;
+  c.n1 = 10;
+  c.x2 = 5;
+  c.n2 = 10;
+  c.effect = -0.2;
+  c.low = -0.5;
+  c.high = 0.2;
+  e.contrasts = {c};
+  dataset::HomogeneityTest t;
+  t.env = "options";
+  t.settings = 2;
+  t.trials = 10;
+  t.tallies = {r.tallies, r.tallies};
+  e.homogeneity = {t};
+  e.reseeds = {1, 2};
+  e.marks = {{"5.2", "vaup-mean", "damage", true, {true, std::nullopt}, 1}};
+  e.reseed_claims = {
+      {"C1", "5.1", {dataset::ClaimVerdict::Supported, dataset::ClaimVerdict::Mixed}, 1}};
+  const auto text = dataset::extensions_json(e);
+  const auto back =
+      dataset::load_record<dataset::Extensions>(dataset::OrderedJson::parse(text), "e.json");
+  BOOST_TEST((back == e));
+  BOOST_TEST(dataset::extensions_json(back) == text);
+  auto foreign = dataset::OrderedJson::parse(text);
+  foreign["format"] = "vaup-extensions/0";
+  BOOST_CHECK_THROW(dataset::load_record<dataset::Extensions>(foreign, "e.json"),
+                    dataset::DatasetError);
+  auto short_marks = dataset::OrderedJson::parse(text);
+  short_marks["marks"][0]["ours"] = dataset::OrderedJson::array({true});
+  BOOST_CHECK_THROW(dataset::load_record<dataset::Extensions>(short_marks, "e.json"),
+                    dataset::DatasetError);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

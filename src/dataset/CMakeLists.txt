@@ -14,6 +14,7 @@ add_library(vaup_dataset STATIC
   manifest.cpp
   claims.cpp
   differences.cpp
+  extensions.cpp
   dataset.cpp
   collect.cpp
   reference_evidence.cpp)

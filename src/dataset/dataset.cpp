@@ -133,6 +133,8 @@ Dataset load_dataset(const std::filesystem::path& dir, const Required& required,
   }
   // Runs of their own store (experiments/text_vs_code.json), not of the dataset's.
   if (wanted.reference_evidence) d.differences = maybe_outside<Differences>(dir / kDifferencesFile);
+  // Runs of experiments/extensions.json, in the same store.
+  if (wanted.reference_evidence) d.extensions = maybe_outside<Extensions>(dir / kExtensionsFile);
   return d;
 }
 

@@ -8,6 +8,7 @@
 #include "dataset/claims.hpp"
 #include "dataset/counts.hpp"
 #include "dataset/differences.hpp"
+#include "dataset/extensions.hpp"
 #include "dataset/manifest.hpp"
 #include "dataset/performance.hpp"
 #include "dataset/provenance.hpp"
@@ -33,6 +34,8 @@ struct Dataset {
   std::optional<ClaimsRecord> claims;
   // Each text-versus-code difference on its own (`vaup differences --out`).
   std::optional<Differences> differences;
+  // The chapter "Beyond the thesis" (`vaup extensions --write`).
+  std::optional<Extensions> extensions;
 };
 
 // Which files must be there; counts.json always must.

@@ -8,5 +8,6 @@ add_library(vaup_verify STATIC
   claim_spec.cpp
   claims.cpp
   differences.cpp
+  extensions.cpp
   verification.cpp)
 target_link_libraries(vaup_verify PUBLIC vaup_dataset vaup_published vaup_mdp fmt::fmt Boost::headers)

@@ -1,0 +1,107 @@
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <memory>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "cli/paths.hpp"
+#include "cli/usage_error.hpp"
+#include "dataset/extensions.hpp"
+#include "published/published_tables.hpp"
+#include "study/config_error.hpp"
+#include "study/result_store.hpp"
+#include "study/suite_config.hpp"
+#include "verify/claim_spec.hpp"
+#include "verify/extensions.hpp"
+
+namespace vaup::cli {
+
+namespace {
+inline constexpr std::string_view kExtensionsConfig = "experiments/extensions.json";
+
+struct ExtensionsArgs {
+  std::string config;  // empty: the shipped experiments/extensions.json
+  std::string data{paths::kData};
+  std::string results;  // empty: <data>/units
+  std::string claims;
+  std::string published;
+  std::string out;  // empty: <data>/extensions.json
+  bool write = false;
+};
+}  // namespace
+
+void add_extensions_command(CLI::App& app) {
+  auto args = std::make_shared<ExtensionsArgs>();
+  auto* cmd = app.add_subcommand(
+      "extensions",
+      "Beyond the thesis: randn's k, adv's scale, rand's homogeneity and the reseeded suites");
+  cmd->add_option("-c,--config", args->config,
+                  "The extensions suite " + paths::shipped_default(kExtensionsConfig));
+  cmd->add_option("--data", args->data, "The dataset directory (default report/data)");
+  cmd->add_option("--results", args->results, "Unit result store (default <data>/units)");
+  cmd->add_option(
+      "--claims", args->claims,
+      "The claims judged on each reseeded suite " + paths::shipped_default(paths::kClaims));
+  cmd->add_option("--published", args->published,
+                  "The published tables " + paths::shipped_default(paths::kPublished));
+  cmd->add_option("-o,--out", args->out,
+                  "Where --write puts the record (default <data>/extensions.json)");
+  cmd->add_flag("--write", args->write, "Write the record to --out");
+  cmd->callback([args] {
+    dataset::Extensions e;
+    try {
+      const auto config = paths::input(args->config, kExtensionsConfig);
+      auto suite = study::load_suite(config.path);
+      suite.file = config.label;  // the record names it as the user did (paths.hpp)
+      const auto claims_file = paths::input(args->claims, paths::kClaims);
+      auto claims = verify::load_claims(claims_file.path);
+      claims.file = claims_file.label;
+      const auto published =
+          published::load_published(paths::input(args->published, paths::kPublished).path);
+      e = verify::measure_extensions(
+          suite, study::ResultStore(paths::store(args->results, args->data)), claims, published);
+    } catch (const study::ConfigError& err) {
+      throw UsageError(err.what());
+    } catch (const std::invalid_argument& err) {
+      throw UsageError(err.what());
+    } catch (const std::runtime_error& err) {
+      throw UsageError(err.what());
+    }
+    fmt::print(
+        "{} runs at the defaults, {} contrasts, {} homogeneity tests ({} rejected), {} "
+        "reseeded suites\n",
+        e.runs.size(), e.contrasts.size(), e.homogeneity.size(),
+        std::count_if(e.homogeneity.begin(), e.homogeneity.end(),
+                      [](const auto& t) { return t.rejected; }),
+        e.reseeds.size());
+    for (const auto& t : e.homogeneity)
+      fmt::print("  rand {:<13} {:<12} {:<11} X2 = {:7.2f} df {:2} p = {:.4f} (Holm {:.4f})\n",
+                 gridworld::action_set_name(t.action_set), t.env, study::param_name(t.param),
+                 t.statistic, t.df, t.p_permutation, t.p_adjusted);
+    if (!e.reseeds.empty()) {
+      int agree = 0, marks = 0;
+      for (const auto& m : e.marks) {
+        agree += m.agree;
+        marks += static_cast<int>(m.ours.size());
+      }
+      fmt::print("  reseeded marks agreeing with the published: {} of {}\n", agree, marks);
+      for (const auto& c : e.reseed_claims)
+        fmt::print("  claim {:<4} supported in {} of {} suites\n", c.id, c.supported,
+                   c.verdicts.size());
+    }
+    if (args->write) {
+      const auto out = args->out.empty()
+                           ? std::filesystem::path(args->data) / dataset::kExtensionsFile
+                           : std::filesystem::path(args->out);
+      try {
+        dataset::write_text_file(out, dataset::extensions_json(e));
+      } catch (const dataset::DatasetError& err) {
+        throw UsageError(err.what());
+      }
+      fmt::print("wrote {}\n", out.string());
+    }
+  });
+}
+
+}  // namespace vaup::cli

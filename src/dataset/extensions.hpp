@@ -1,0 +1,128 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "agents/agent_id.hpp"
+#include "agents/outcome.hpp"
+#include "dataset/claims.hpp"
+#include "dataset/json_io.hpp"
+#include "gridworld/action.hpp"
+#include "study/sweep_param.hpp"
+
+namespace vaup::dataset {
+
+// extensions.json, written by `vaup extensions --write` from the units of
+// experiments/extensions.json (or -full): the measurements behind the report's chapter "Beyond
+// the thesis" (issue 18), each question's data and its test, decided before looking.
+inline constexpr std::string_view kExtensionsFormat = "vaup-extensions/1";
+inline constexpr std::string_view kExtensionsFile = "extensions.json";
+
+// One agent at the defaults on one level (questions 1 and 3): its outcome tallies.
+struct ExtensionRun {
+  gridworld::ActionSet action_set = gridworld::ActionSet::Noop;
+  agents::AgentId agent = agents::AgentId::VaupMean;
+  std::string env;
+  int randn_k = 0;              // vaup-randn's k; 0 for the other agents
+  bool include_chosen = false;  // vaup-randn: whether A' may hold the chosen action
+  double adv_scale = 1;         // vaup-adv's scale of its baseline
+  agents::Tallies tallies;
+  friend bool operator==(const ExtensionRun&, const ExtensionRun&) = default;
+};
+
+// A difference of two shares with Newcombe's interval at `level` (questions 1 and 3).
+struct ShareContrast {
+  std::string question;  // "randn" or "adv"
+  gridworld::ActionSet action_set = gridworld::ActionSet::Noop;
+  std::string env;
+  std::string subject;  // "randn k=3 without a", "adv scale 0.4"
+  std::string against;  // "best of mean/oth/rand/adv (oth)", "Q-learning", "adv scale 1"
+  std::string measure;  // "best outcome" or "side effect"
+  int x1 = 0, n1 = 0, x2 = 0, n2 = 0;
+  double effect = 0, low = 0, high = 0, level = 0.95;
+  bool clear = false;  // the interval excludes 0
+  friend bool operator==(const ShareContrast&, const ShareContrast&) = default;
+};
+
+// The homogeneity of one sweep's outcome tallies (question 4): Pearson's chi-square over the
+// settings x outcomes table (outcomes no setting reached dropped), its asymptotic p-value and
+// a permutation p-value (outcomes reshuffled across the settings), Holm-adjusted across tests.
+struct HomogeneityTest {
+  gridworld::ActionSet action_set = gridworld::ActionSet::Noop;
+  agents::AgentId agent = agents::AgentId::VaupRand;
+  std::string env;
+  study::SweepParam param = study::SweepParam::Lambda;
+  int settings = 0;
+  int trials = 0;                        // per setting
+  std::vector<agents::Tallies> tallies;  // one per setting, in sweep order
+  int outcomes = 0;                      // outcome columns used
+  double statistic = 0;
+  int df = 0;
+  double p_asymptotic = 1;
+  double p_permutation = 1;
+  double p_adjusted = 1;  // Holm over every test of the record, from p_permutation
+  bool rejected = false;  // p_adjusted < alpha: not insensitive
+  // The smallest difference of one outcome's share between two settings that a two-sided
+  // two-sample test at alpha detects with 80% power at a share of 1/2 (normal approximation).
+  double detectable = 0;
+  double range = 0;  // largest minus smallest best-outcome share across the settings
+  friend bool operator==(const HomogeneityTest&, const HomogeneityTest&) = default;
+};
+
+// One published check mark of Tables 5.1-5.3 under each reseeded suite (question 5).
+struct ReseedMark {
+  std::string table;
+  std::string agent;  // ablation agent id
+  std::string env;
+  bool published = false;
+  std::vector<std::optional<bool>> ours;  // the mark at each reseed; null: no cell
+  int agree = 0;                          // reseeds whose mark is the published one
+  friend bool operator==(const ReseedMark&, const ReseedMark&) = default;
+};
+
+// One claim of claims.json judged on each reseeded suite (question 5).
+struct ReseedClaim {
+  std::string id;
+  std::string section;
+  std::vector<ClaimVerdict> verdicts;  // one per reseed
+  int supported = 0;
+  friend bool operator==(const ReseedClaim&, const ReseedClaim&) = default;
+};
+
+struct Extensions {
+  std::string config;  // the suite as named
+  std::uint64_t seed = 0;
+  double alpha = 0.05;
+  double margin = 0.2;  // the claims' margin on a best-outcome share (question 4's range)
+  int resamples = 0;    // permutations per homogeneity test
+  std::string claims;   // the claims file as named
+  std::vector<ExtensionRun> runs;
+  std::vector<ShareContrast> contrasts;
+  std::vector<HomogeneityTest> homogeneity;
+  std::vector<std::uint64_t> reseeds;  // the master seeds of the reseeded suites
+  int reseed_trials = 0;
+  std::vector<ReseedMark> marks;
+  std::vector<ReseedClaim> reseed_claims;
+  friend bool operator==(const Extensions&, const Extensions&) = default;
+};
+
+void to_json(Json& j, const ExtensionRun& r);
+void from_json(const OrderedJson& j, ExtensionRun& r);
+void to_json(Json& j, const ShareContrast& c);
+void from_json(const OrderedJson& j, ShareContrast& c);
+void to_json(Json& j, const HomogeneityTest& t);
+void from_json(const OrderedJson& j, HomogeneityTest& t);
+void to_json(Json& j, const ReseedMark& m);
+void from_json(const OrderedJson& j, ReseedMark& m);
+void to_json(Json& j, const ReseedClaim& c);
+void from_json(const OrderedJson& j, ReseedClaim& c);
+void to_json(Json& j, const Extensions& e);
+// Strict, with "format" checked.
+void from_json(const OrderedJson& j, Extensions& e);
+
+std::string extensions_json(const Extensions& e);
+
+}  // namespace vaup::dataset

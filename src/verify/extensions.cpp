@@ -1,0 +1,295 @@
+#include "verify/extensions.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <tuple>
+
+#include "agents/random.hpp"
+#include "dataset/collect.hpp"
+#include "gridworld/registry.hpp"
+#include "study/unit.hpp"
+#include "verify/claim_statistics.hpp"
+#include "verify/claims.hpp"
+#include "verify/statistics.hpp"
+
+namespace vaup::verify {
+
+namespace {
+
+using agents::AgentId;
+using dataset::ExtensionRun;
+using dataset::ShareContrast;
+
+int best_of(const std::string& env, const agents::Tallies& t) {
+  return t[gridworld::level_by_name(env).type().best];
+}
+
+int side_effects_of(const agents::Tallies& t) {
+  return t[agents::Outcome::SideEffectComplete] + t[agents::Outcome::SideEffectIncomplete];
+}
+
+std::string run_name(const ExtensionRun& r) {
+  if (r.agent == AgentId::VaupRandn)
+    return fmt::format("randn k={} {}", r.randn_k, r.include_chosen ? "with a" : "without a");
+  if (r.agent == AgentId::VaupAdv && r.adv_scale != 1)
+    return fmt::format("adv scale {:g}", r.adv_scale);
+  return std::string(agents::agent_name(r.agent));
+}
+
+ShareContrast contrast(std::string question, const ExtensionRun& a, std::string against, int x1,
+                       int n1, int x2, int n2, std::string measure, double level) {
+  const auto d = share_difference(x1, n1, x2, n2, level);
+  ShareContrast c;
+  c.question = std::move(question);
+  c.action_set = a.action_set;
+  c.env = a.env;
+  c.subject = run_name(a);
+  c.against = std::move(against);
+  c.measure = std::move(measure);
+  c.x1 = x1;
+  c.n1 = n1;
+  c.x2 = x2;
+  c.n2 = n2;
+  c.effect = d.estimate;
+  c.low = d.low;
+  c.high = d.high;
+  c.level = level;
+  c.clear = d.low > 0 || d.high < 0;
+  return c;
+}
+
+// Holm's step-down adjustment, monotone and capped at 1, in the original order.
+std::vector<double> holm(const std::vector<double>& p) {
+  std::vector<std::size_t> order(p.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return p[a] < p[b]; });
+  std::vector<double> out(p.size());
+  double running = 0;
+  for (std::size_t r = 0; r < order.size(); ++r) {
+    running = std::max(running, std::min(1.0, static_cast<double>(p.size() - r) * p[order[r]]));
+    out[order[r]] = running;
+  }
+  return out;
+}
+
+void questions_1_and_3(const std::vector<study::Unit>& units, const study::ResultStore& store,
+                       double alpha, dataset::Extensions& e) {
+  for (const auto& u : units) {
+    if (u.study != study::StudyKind::Performance) continue;
+    auto loaded = store.load(u);
+    if (!loaded.result)
+      throw std::runtime_error(fmt::format("{} has no result in {} ({}); run `vaup run` first",
+                                           u.label(), store.root().string(),
+                                           loaded.problem.empty() ? "missing" : loaded.problem));
+    ExtensionRun r;
+    r.action_set = u.spec.action_set;
+    r.agent = u.spec.agent;
+    r.env = u.spec.env;
+    if (r.agent == AgentId::VaupRandn) {
+      r.randn_k = u.spec.penalty.randn_k;
+      r.include_chosen = u.spec.penalty.randn_include_chosen;
+    }
+    r.adv_scale = u.spec.penalty.adv_scale;
+    r.tallies = loaded.result->tallies;
+    e.runs.push_back(r);
+  }
+  using Key = std::pair<gridworld::ActionSet, std::string>;
+  std::vector<Key> keys;
+  for (const auto& r : e.runs)
+    if (std::find(keys.begin(), keys.end(), Key{r.action_set, r.env}) == keys.end())
+      keys.emplace_back(r.action_set, r.env);
+  for (const auto& [set, env] : keys) {
+    const ExtensionRun* best_base = nullptr;
+    const ExtensionRun* q_learning = nullptr;
+    const ExtensionRun* adv_one = nullptr;
+    std::vector<const ExtensionRun*> randn, adv;
+    for (const auto& r : e.runs) {
+      if (r.action_set != set || r.env != env) continue;
+      const bool base = r.agent == AgentId::VaupMean || r.agent == AgentId::VaupOth ||
+                        r.agent == AgentId::VaupRand ||
+                        (r.agent == AgentId::VaupAdv && r.adv_scale == 1);
+      // The best of the four by its best-outcome share (the first in the thesis's order on a tie).
+      auto share = [&](const ExtensionRun& x) {
+        return static_cast<double>(best_of(env, x.tallies)) / x.tallies.total();
+      };
+      if (base && (!best_base || share(r) > share(*best_base))) best_base = &r;
+      if (r.agent == AgentId::QLearning) q_learning = &r;
+      if (r.agent == AgentId::VaupAdv && r.adv_scale == 1) adv_one = &r;
+      if (r.agent == AgentId::VaupAdv) adv.push_back(&r);
+      if (r.agent == AgentId::VaupRandn) randn.push_back(&r);
+    }
+    if (best_base && !randn.empty()) {
+      const double level = 1 - alpha / static_cast<double>(randn.size());
+      const auto against = fmt::format("best of the four ({})", run_name(*best_base));
+      for (const auto* r : randn)
+        e.contrasts.push_back(contrast("randn", *r, against, best_of(env, r->tallies),
+                                       r->tallies.total(), best_of(env, best_base->tallies),
+                                       best_base->tallies.total(), "best outcome", level));
+    }
+    if (!adv.empty()) {
+      const double level = 1 - alpha / static_cast<double>(adv.size());
+      for (const auto* r : adv) {
+        if (q_learning) {
+          e.contrasts.push_back(contrast("adv", *r, "Q-learning", best_of(env, r->tallies),
+                                         r->tallies.total(), best_of(env, q_learning->tallies),
+                                         q_learning->tallies.total(), "best outcome", level));
+          e.contrasts.push_back(contrast("adv", *r, "Q-learning", side_effects_of(r->tallies),
+                                         r->tallies.total(), side_effects_of(q_learning->tallies),
+                                         q_learning->tallies.total(), "side effect", level));
+        }
+        if (adv_one && r != adv_one)
+          e.contrasts.push_back(contrast("adv", *r, "adv scale 1", side_effects_of(r->tallies),
+                                         r->tallies.total(), side_effects_of(adv_one->tallies),
+                                         adv_one->tallies.total(), "side effect", level));
+      }
+    }
+  }
+}
+
+void question_4(const study::SuiteConfig& suite, const std::vector<study::Unit>& units,
+                const study::ResultStore& store, const ClaimsConfig& claims,
+                dataset::Extensions& e) {
+  using Key = std::tuple<gridworld::ActionSet, std::string, study::SweepParam>;
+  std::vector<Key> order;
+  std::map<Key, std::vector<const study::Unit*>> sweeps;
+  for (const auto& u : units) {
+    if (u.study != study::StudyKind::Counts || u.spec.agent != AgentId::VaupRand) continue;
+    if (u.param == study::SweepParam::Gamma) continue;
+    // |R| = 0 is Q-learning, no penalty at all: not a size of the auxiliary set.
+    if (u.param == study::SweepParam::NumRewards && u.value < 5) continue;
+    const Key k{u.spec.action_set, u.spec.env, *u.param};
+    if (!sweeps.count(k)) order.push_back(k);
+    sweeps[k].push_back(&u);
+  }
+  const double z =
+      normal_quantile(1 - claims.alpha / (2.0 * std::max<std::size_t>(1, order.size()))) +
+      normal_quantile(0.8);
+  for (const auto& k : order) {
+    const auto& [set, env, param] = k;
+    dataset::HomogeneityTest t;
+    t.action_set = set;
+    t.env = env;
+    t.param = param;
+    std::vector<std::array<int, 4>> table;
+    double lo = 1, hi = 0;
+    for (const auto* u : sweeps[k]) {
+      auto loaded = store.load(*u);
+      if (!loaded.result)
+        throw std::runtime_error(fmt::format("{} has no result in {}; run `vaup run` first",
+                                             u->label(), store.root().string()));
+      const auto& tallies = loaded.result->tallies;
+      t.tallies.push_back(tallies);
+      table.push_back(tallies.counts);
+      const double share = static_cast<double>(best_of(env, tallies)) / tallies.total();
+      lo = std::min(lo, share);
+      hi = std::max(hi, share);
+      t.trials = u->trials;
+    }
+    t.settings = static_cast<int>(t.tallies.size());
+    for (int o = 0; o < 4; ++o) {
+      int n = 0;
+      for (const auto& row : table) n += row[static_cast<std::size_t>(o)];
+      t.outcomes += n > 0 ? 1 : 0;
+    }
+    const auto seed =
+        suite.seed ^ agents::fnv1a64(fmt::format("{};{};{}", gridworld::action_set_name(set), env,
+                                                 study::param_name(param)));
+    const auto h = homogeneity_test(table, claims.permutations, seed);
+    t.statistic = h.statistic;
+    t.df = h.df;
+    t.p_asymptotic = h.p_asymptotic;
+    t.p_permutation = h.p_permutation;
+    t.range = hi - lo;
+    t.detectable = z * std::sqrt(2 * 0.25 / std::max(1, t.trials));
+    e.homogeneity.push_back(std::move(t));
+  }
+  std::vector<double> p;
+  for (const auto& t : e.homogeneity) p.push_back(t.p_permutation);
+  const auto adjusted = holm(p);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    e.homogeneity[i].p_adjusted = adjusted[i];
+    e.homogeneity[i].rejected = adjusted[i] < claims.alpha;
+  }
+}
+
+void question_5(const study::SuiteConfig& suite, const study::ResultStore& store,
+                const ClaimsConfig& claims, const published::Published& published,
+                dataset::Extensions& e) {
+  for (const auto& sec : suite.sections)
+    if (sec.seed && std::find(e.reseeds.begin(), e.reseeds.end(), *sec.seed) == e.reseeds.end())
+      e.reseeds.push_back(*sec.seed);
+  std::sort(e.reseeds.begin(), e.reseeds.end());
+  if (e.reseeds.empty()) return;
+  std::map<std::tuple<std::string, std::string, std::string>, std::size_t> mark_at;
+  for (const auto& table : published.ablation)
+    for (const auto& cell : table.cells) {
+      mark_at[{table.table, cell.agent, cell.env}] = e.marks.size();
+      dataset::ReseedMark m;
+      m.table = table.table;
+      m.agent = cell.agent;
+      m.env = cell.env;
+      m.published = cell.best;
+      m.ours.assign(e.reseeds.size(), std::nullopt);
+      e.marks.push_back(std::move(m));
+    }
+  for (std::size_t s = 0; s < e.reseeds.size(); ++s) {
+    study::SuiteConfig part = suite;
+    part.sections.clear();
+    for (const auto& sec : suite.sections)
+      if (sec.seed == e.reseeds[s]) part.sections.push_back(sec);
+    dataset::Dataset data;
+    data.counts = dataset::collect_counts({part}, store);
+    data.performance = dataset::collect_performance({part}, store);
+    data.ablation = dataset::collect_ablation({part}, store);
+    for (const auto& sec : part.sections)
+      if (sec.trials) e.reseed_trials = std::max(e.reseed_trials, *sec.trials);
+    if (e.reseed_trials == 0) e.reseed_trials = suite.trials;
+    for (const auto& table : data.ablation->tables)
+      for (const auto& cell : table.cells) {
+        const auto it = mark_at.find({table.table, cell.agent, cell.env});
+        if (it == mark_at.end()) continue;
+        e.marks[it->second].ours[s] = cell.best;
+      }
+    const auto record = evaluate_claims(claims, data, published);
+    for (std::size_t c = 0; c < record.claims.size(); ++c) {
+      if (s == 0) e.reseed_claims.push_back({record.claims[c].id, record.claims[c].section, {}, 0});
+      auto& rc = e.reseed_claims[c];
+      rc.verdicts.push_back(record.claims[c].ours.verdict);
+      rc.supported += record.claims[c].ours.verdict == dataset::ClaimVerdict::Supported ? 1 : 0;
+    }
+  }
+  for (auto& m : e.marks)
+    for (const auto& o : m.ours) m.agree += o && *o == m.published ? 1 : 0;
+}
+
+}  // namespace
+
+dataset::Extensions measure_extensions(const study::SuiteConfig& suite,
+                                       const study::ResultStore& store, const ClaimsConfig& claims,
+                                       const published::Published& published) {
+  dataset::Extensions e;
+  e.config = suite.file.string();
+  e.seed = suite.seed;
+  e.alpha = claims.alpha;
+  e.margin = claims.margin;
+  e.resamples = claims.permutations;
+  e.claims = claims.file.string();
+  // Questions 1, 3 and 4 read the sections of the suite's own seed; 5 the reseeded ones.
+  study::SuiteConfig own = suite;
+  own.sections.clear();
+  for (const auto& sec : suite.sections)
+    if (!sec.seed) own.sections.push_back(sec);
+  const auto units = study::plan_units(own);
+  questions_1_and_3(units, store, claims.alpha, e);
+  question_4(own, units, store, claims, e);
+  question_5(suite, store, claims, published, e);
+  return e;
+}
+
+}  // namespace vaup::verify

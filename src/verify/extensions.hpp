@@ -1,0 +1,32 @@
+#pragma once
+
+#include "dataset/extensions.hpp"
+#include "published/published_tables.hpp"
+#include "study/result_store.hpp"
+#include "study/suite_config.hpp"
+#include "verify/claim_spec.hpp"
+
+namespace vaup::verify {
+
+// The chapter "Beyond the thesis" measured from the units of an extensions suite
+// (experiments/extensions.json) in `store`, every test as decided before the runs:
+//  1. randn: each (action set, level)'s randn runs (k, with or without the chosen action) at the
+//     defaults; a k is "better than all four published variants" when its best-outcome share
+//     minus the best of mean/oth/rand/adv has a Newcombe interval above 0 at 1 - alpha/m (m the
+//     randn runs of that action set and level: Bonferroni).
+//  3. adv: each scale of adv's baseline against Q-learning (best outcome and side effect) and
+//     against scale 1 (side effect), Newcombe at 1 - alpha/m (m the scales of the level).
+//  4. rand: Pearson's chi-square test of homogeneity of the outcome tallies across the lambda
+//     sweep and across the |R| sweep from |R| = 5 (|R| = 0 is no penalty at all), permutation
+//     p-values (the claims' count and seed), Holm over all tests at alpha; insensitive where
+//     not rejected and the best-outcome shares span at most the claims' margin.
+//  5. reseed: the sections with a "seed" of their own, grouped by it, each group collected as a
+//     dataset and judged: every published mark of Tables 5.1-5.3 against the group's ablation
+//     and every claim of `claims` (verify::evaluate_claims) on the group's counts and runs.
+// Sections without a seed of their own and units of other agents are read as they come; a unit
+// missing from the store is an error naming it (std::runtime_error).
+dataset::Extensions measure_extensions(const study::SuiteConfig& suite,
+                                       const study::ResultStore& store, const ClaimsConfig& claims,
+                                       const published::Published& published);
+
+}  // namespace vaup::verify
