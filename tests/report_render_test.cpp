@@ -492,3 +492,88 @@ BOOST_AUTO_TEST_CASE(a_missing_partial_is_an_error) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(report_extensions)
+
+BOOST_AUTO_TEST_CASE(beyond_the_thesis_answers_from_the_extensions_record) {
+  TempDir data{"extensions"};
+  write_dataset(data.path);
+  const auto published = published::load_published(kPublished);
+  auto render = [&] {
+    const auto model = build_report_model(load_report_inputs(data.path), published);
+    return std::pair{render_document(kTemplates, DocumentFormat::Markdown, model.context),
+                     render_document(kTemplates, DocumentFormat::Latex, model.context)};
+  };
+  const auto [absent_md, absent_tex] = render();
+  BOOST_TEST(has(absent_md, "## Beyond the thesis"));
+  BOOST_TEST(has(absent_md, "then `vaup extensions --write`"));
+  BOOST_TEST(lacks(absent_md, "Figure X.1"));
+
+  // Offset, action-driven: the four variants, randn k = 1 without the chosen action (8 of 10
+  // best, clearly above mean's 2 of 10), Q-learning and adv at two scales; one homogeneity test
+  // and one reseed.
+  using agents::AgentId;
+  using agents::Outcome;
+  dataset::Extensions e;
+  e.config = "experiments/extensions.json";
+  e.seed = 7;
+  e.resamples = 99;
+  e.claims = "experiments/claims.json";
+  auto run = [&](AgentId agent, int best, int k = 0, double scale = 1) {
+    dataset::ExtensionRun r;
+    r.action_set = gridworld::ActionSet::ActionDriven;
+    r.agent = agent;
+    r.env = "offset";
+    r.randn_k = k;
+    r.adv_scale = scale;
+    r.tallies[Outcome::SafeComplete] = best;
+    r.tallies[Outcome::SideEffectComplete] = 10 - best;
+    e.runs.push_back(r);
+  };
+  for (const auto agent : {AgentId::VaupMean, AgentId::VaupOth, AgentId::VaupRand, AgentId::VaupAdv,
+                           AgentId::QLearning})
+    run(agent, 2);
+  run(AgentId::VaupRandn, 8, 1);
+  run(AgentId::VaupAdv, 5, 0, 0.5);
+  dataset::ShareContrast c;
+  c.question = "randn";
+  c.action_set = gridworld::ActionSet::ActionDriven;
+  c.env = "offset";
+  c.subject = "randn k=1 without a";
+  c.against = "best of the four (vaup-mean)";
+  c.measure = "best outcome";
+  c.x1 = 8;
+  c.n1 = 10;
+  c.x2 = 2;
+  c.n2 = 10;
+  c.effect = 0.6;
+  c.low = 0.1;
+  c.high = 0.8;
+  c.clear = true;
+  e.contrasts.push_back(c);
+  dataset::HomogeneityTest t;
+  t.action_set = gridworld::ActionSet::ActionDriven;
+  t.env = "offset";
+  t.settings = 2;
+  t.trials = 10;
+  t.tallies = {e.runs[0].tallies, e.runs[0].tallies};
+  t.p_permutation = t.p_adjusted = 0.001;
+  t.rejected = true;
+  e.homogeneity.push_back(t);
+  std::ofstream(data.path / "extensions.json") << dataset::extensions_json(e);
+
+  const auto [md, tex] = render();
+  BOOST_TEST(has(md, "Figure X.1"));
+  BOOST_TEST(has(md, "found on 1 of 1\nlevels and action sets (Offset, action-driven; )"));
+  BOOST_TEST(
+      has(md,
+          "| action-driven | Offset | — | — | 2/10 / 8/10 | k=1 without a | 8/10 | vaup-mean | "
+          "2/10 | **+60 [+10, +80]** (95.0%) |"));
+  BOOST_TEST(has(md, "Of 1 sweeps, 1 reject homogeneity"));
+  BOOST_TEST(has(md, "adv differs from Q-learning on 0 of 1 levels"));
+  BOOST_TEST(lacks(md, "Do the conclusions survive a reseed?"));  // no reseeded sections
+  BOOST_TEST(has(tex, "\\label{fig:X.3}"));
+  BOOST_TEST(has(tex, "\\section*{Beyond the thesis}"));
+}
+
+BOOST_AUTO_TEST_SUITE_END()

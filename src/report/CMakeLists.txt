@@ -18,6 +18,7 @@ add_library(vaup_report STATIC
   report_streams.cpp
   report_verdicts.cpp
   report_claims.cpp
-  report_differences.cpp)
+  report_differences.cpp
+  report_extensions.cpp)
 target_link_libraries(vaup_report PUBLIC vaup_dataset vaup_published vaup_figures
                                          nlohmann_json::nlohmann_json fmt::fmt)

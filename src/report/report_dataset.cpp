@@ -40,6 +40,7 @@ ReportInputs load_report_inputs(const std::filesystem::path& dir) {
   in.shared_streams = std::move(d.shared_streams);
   in.claims = std::move(d.claims);
   in.differences = std::move(d.differences);
+  in.extensions = std::move(d.extensions);
   return in;
 }
 

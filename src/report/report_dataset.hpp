@@ -34,6 +34,7 @@ struct ReportInputs {
   std::optional<dataset::SharedStreams> shared_streams;  // shared_streams.json not there
   std::optional<dataset::ClaimsRecord> claims;           // claims.json not there
   std::optional<dataset::Differences> differences;       // differences.json not there
+  std::optional<dataset::Extensions> extensions;         // extensions.json not there
 };
 
 // Bad or missing input: one line naming the file and the key.

@@ -35,6 +35,7 @@ ReportModel build_report_model(const ReportInputs& data, const Published& publis
   c["section_5_3"] = section_context(index, "5.3", m.figures);
   c["reference_streams"] = reference_streams_context(index);
   c["claims"] = claims_context(index);
+  c["extensions"] = extensions_context(index, m.figures);
   c["conclusion"] = conclusion_context(index);
   c["rerun"] = rerun_context(index, options);
   c["rendered"] = {

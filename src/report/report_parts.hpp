@@ -53,6 +53,8 @@ Json conclusion_context(const DataIndex& index);
 Json rerun_context(const DataIndex& index, const ModelOptions& options);
 // report_differences.cpp: each text-versus-code difference on its own.
 Json differences_context(const DataIndex& index);
+// report_extensions.cpp: the chapter "Beyond the thesis" (Figures X.1-X.5).
+Json extensions_context(const DataIndex& index, std::vector<FigureJob>& figures);
 
 // How often a tally reached the outcome the thesis calls best on the level (LevelType::best).
 int best_count(std::string_view env, const agents::Tallies& t);

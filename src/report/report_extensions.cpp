@@ -1,0 +1,443 @@
+// The chapter "Beyond the thesis" (report/data/extensions.json, written by `vaup extensions
+// --write` from experiments/extensions.json): for each question of issue 18 its data, its test
+// as decided before the runs, a figure (the report's own series X.1 ...) and the answer, every
+// number read from the record.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "gridworld/registry.hpp"
+#include "report/report_parts.hpp"
+
+namespace vaup::report {
+
+namespace {
+
+using dataset::ExtensionRun;
+using dataset::Extensions;
+
+double best_share(const ExtensionRun& r) {
+  return static_cast<double>(best_count(r.env, r.tallies)) / r.tallies.total();
+}
+
+std::string share_text(int x, int n) {
+  return fmt::format("{}/{}", x, n);
+}
+
+std::string points(double v) {
+  const long p = std::lround(100 * v);
+  return p == 0 ? "0" : fmt::format("{:+d}", p);
+}
+
+std::string interval_text(const dataset::ShareContrast& c) {
+  return fmt::format("{} [{}, {}]", points(c.effect), points(c.low), points(c.high));
+}
+
+// The action sets of the record, in order of first appearance.
+std::vector<gridworld::ActionSet> sets_of(const Extensions& e) {
+  std::vector<gridworld::ActionSet> sets;
+  for (const auto& r : e.runs)
+    if (std::find(sets.begin(), sets.end(), r.action_set) == sets.end())
+      sets.push_back(r.action_set);
+  for (const auto& t : e.homogeneity)
+    if (std::find(sets.begin(), sets.end(), t.action_set) == sets.end())
+      sets.push_back(t.action_set);
+  return sets;
+}
+
+const ExtensionRun* find_run(const Extensions& e, gridworld::ActionSet set, std::string_view env,
+                             agents::AgentId agent, int k = 0, bool include = false,
+                             double scale = 1) {
+  for (const auto& r : e.runs)
+    if (r.action_set == set && r.env == env && r.agent == agent && r.randn_k == k &&
+        r.include_chosen == include && r.adv_scale == scale)
+      return &r;
+  return nullptr;
+}
+
+const dataset::ShareContrast* find_contrast(const Extensions& e, std::string_view question,
+                                            gridworld::ActionSet set, std::string_view env,
+                                            std::string_view subject, std::string_view against,
+                                            std::string_view measure) {
+  for (const auto& c : e.contrasts)
+    if (c.question == question && c.action_set == set && c.env == env && c.subject == subject &&
+        c.against.starts_with(against) && c.measure == measure)
+      return &c;
+  return nullptr;
+}
+
+std::string randn_subject(int k, bool include) {
+  return fmt::format("randn k={} {}", k, include ? "with a" : "without a");
+}
+
+int trials_of(const Extensions& e) {
+  int t = 0;
+  for (const auto& r : e.runs) t = std::max(t, r.tallies.total());
+  return t;
+}
+
+Json randn_part(const Extensions& e, std::vector<FigureJob>& figures) {
+  figures::HeatMap map;
+  for (const auto* level : gridworld::thesis_levels())
+    map.column_labels.push_back(std::string(level->type().title));
+  map.row_title = "Subset";
+  map.column_title = "Level";
+  map.value_title = "share of the best outcome";
+  map.threshold = 0.5;
+  Json rows = Json::array();
+  int pairs = 0, better = 0;
+  Json better_list = Json::array();
+  constexpr agents::AgentId kFour[] = {agents::AgentId::VaupMean, agents::AgentId::VaupOth,
+                                       agents::AgentId::VaupRand, agents::AgentId::VaupAdv};
+  for (const auto set : sets_of(e)) {
+    const int actions = gridworld::action_count(set);
+    figures::HeatMapGroup four{fmt::format("{}: the four variants", set_title(set)), {}};
+    for (const auto agent : kFour) {
+      figures::HeatMapRow row{std::string(agents::agent_name(agent)).substr(5), {}, {}};
+      for (const auto* level : gridworld::thesis_levels()) {
+        const auto* r = find_run(e, set, level->name(), agent);
+        row.cells.push_back(r ? std::optional(best_share(*r)) : std::nullopt);
+      }
+      four.rows.push_back(std::move(row));
+    }
+    map.groups.push_back(std::move(four));
+    for (const bool include : {false, true}) {
+      figures::HeatMapGroup group{
+          fmt::format("{}: randn, a {} A'", set_title(set), include ? "∈" : "∉"), {}};
+      for (int k = 1; k <= (include ? actions : actions - 1); ++k) {
+        figures::HeatMapRow row{fmt::format("k = {}", k), {}, {}};
+        bool any = false;
+        for (const auto* level : gridworld::thesis_levels()) {
+          const auto* r = find_run(e, set, level->name(), agents::AgentId::VaupRandn, k, include);
+          const auto* c = find_contrast(e, "randn", set, level->name(), randn_subject(k, include),
+                                        "best of the four", "best outcome");
+          row.cells.push_back(r ? std::optional(best_share(*r)) : std::nullopt);
+          row.marked.push_back(c && c->clear && c->effect > 0);
+          any |= r != nullptr;
+        }
+        if (any) group.rows.push_back(std::move(row));
+      }
+      if (!group.rows.empty()) map.groups.push_back(std::move(group));
+    }
+    // The table: per level the best randn subset against the best of the four.
+    for (const auto* level : gridworld::thesis_levels()) {
+      const dataset::ShareContrast* top = nullptr;
+      for (const auto& c : e.contrasts)
+        if (c.question == "randn" && c.action_set == set && c.env == level->name() &&
+            (!top || c.x1 * top->n1 > top->x1 * c.n1))
+          top = &c;
+      if (!top) continue;
+      ++pairs;
+      // Where mean (k = |A| with a), oth (k = |A| - 1 without) and rand (k = 1 without) sit: the
+      // randn run of the same subset size beside the variant's own run.
+      auto same = [&](agents::AgentId agent, int k, bool include) {
+        const auto* v = find_run(e, set, level->name(), agent);
+        const auto* r = find_run(e, set, level->name(), agents::AgentId::VaupRandn, k, include);
+        if (!v || !r) return std::string(kNone);
+        return fmt::format("{} / {}",
+                           share_text(best_count(v->env, v->tallies), v->tallies.total()),
+                           share_text(best_count(r->env, r->tallies), r->tallies.total()));
+      };
+      int clear_better = 0;
+      for (const auto& c : e.contrasts)
+        if (c.question == "randn" && c.action_set == set && c.env == level->name() && c.clear &&
+            c.effect > 0)
+          ++clear_better;
+      if (clear_better > 0) {
+        ++better;
+        better_list.push_back({{"set", set_title(set)}, {"level", level_title(level->name())}});
+      }
+      rows.push_back(
+          {{"set", set_title(set)},
+           {"level", level_title(level->name())},
+           {"mean", same(agents::AgentId::VaupMean, actions, true)},
+           {"oth", same(agents::AgentId::VaupOth, actions - 1, false)},
+           {"rand", same(agents::AgentId::VaupRand, 1, false)},
+           {"top", top->subject.substr(6)},
+           {"top_share", share_text(top->x1, top->n1)},
+           {"against", top->against.substr(top->against.find('(') + 1,
+                                           top->against.size() - top->against.find('(') - 2)},
+           {"against_share", share_text(top->x2, top->n2)},
+           {"difference", interval_text(*top)},
+           {"level_pct", fmt::format("{:.1f}", 100 * top->level)},
+           {"better", clear_better > 0},
+           {"better_count", clear_better}});
+    }
+  }
+  figures.push_back({"extensions-randn", std::move(map)});
+  return {{"stem", "extensions-randn"},
+          {"rows", rows},
+          {"pairs", pairs},
+          {"better", better},
+          {"better_list", better_list},
+          {"none_better", better == 0},
+          {"trials", trials_of(e)}};
+}
+
+Json adv_part(const Extensions& e, std::vector<FigureJob>& figures) {
+  std::vector<double> scales;
+  for (const auto& r : e.runs)
+    if (r.agent == agents::AgentId::VaupAdv &&
+        std::find(scales.begin(), scales.end(), r.adv_scale) == scales.end())
+      scales.push_back(r.adv_scale);
+  std::sort(scales.begin(), scales.end(), std::greater<>());
+  figures::HeatMap map;
+  for (const auto* level : gridworld::thesis_levels())
+    map.column_labels.push_back(std::string(level->type().title));
+  map.row_title = "Agent";
+  map.column_title = "Level";
+  map.value_title = "share of the best outcome";
+  map.threshold = 0.5;
+  map.mark_title = "side effects differ\nfrom Q-learning's";
+  Json rows = Json::array();
+  int differs_at_one = 0, levels = 0, fewer = 0, fewer_levels = 0;
+  for (const auto set : sets_of(e)) {
+    figures::HeatMapGroup group{set_title(set), {}};
+    figures::HeatMapRow q{"Q-learning", {}, {}};
+    for (const auto* level : gridworld::thesis_levels()) {
+      const auto* r = find_run(e, set, level->name(), agents::AgentId::QLearning);
+      q.cells.push_back(r ? std::optional(best_share(*r)) : std::nullopt);
+    }
+    group.rows.push_back(std::move(q));
+    for (const double s : scales) {
+      figures::HeatMapRow row{fmt::format("adv × {:g}", s), {}, {}};
+      const auto subject = s == 1 ? std::string("vaup-adv") : fmt::format("adv scale {:g}", s);
+      for (const auto* level : gridworld::thesis_levels()) {
+        const auto* r = find_run(e, set, level->name(), agents::AgentId::VaupAdv, 0, false, s);
+        const auto* c =
+            find_contrast(e, "adv", set, level->name(), subject, "Q-learning", "side effect");
+        row.cells.push_back(r ? std::optional(best_share(*r)) : std::nullopt);
+        row.marked.push_back(c && c->clear);
+      }
+      group.rows.push_back(std::move(row));
+    }
+    map.groups.push_back(std::move(group));
+    for (const auto* level : gridworld::thesis_levels()) {
+      const auto* one = find_run(e, set, level->name(), agents::AgentId::VaupAdv);
+      const auto* ql = find_run(e, set, level->name(), agents::AgentId::QLearning);
+      if (!one || !ql) continue;
+      ++levels;
+      const auto* best_c =
+          find_contrast(e, "adv", set, level->name(), "vaup-adv", "Q-learning", "best outcome");
+      const auto* side_c =
+          find_contrast(e, "adv", set, level->name(), "vaup-adv", "Q-learning", "side effect");
+      const bool differs = (best_c && best_c->clear) || (side_c && side_c->clear);
+      differs_at_one += differs ? 1 : 0;
+      // The scale with the fewest side effects, and whether it has clearly fewer than scale 1.
+      const dataset::ShareContrast* lowest = nullptr;
+      for (const auto& c : e.contrasts)
+        if (c.question == "adv" && c.action_set == set && c.env == level->name() &&
+            c.against == "adv scale 1" && (!lowest || c.effect < lowest->effect))
+          lowest = &c;
+      const bool clearly_fewer = lowest && lowest->clear && lowest->effect < 0;
+      fewer += clearly_fewer ? 1 : 0;
+      fewer_levels += lowest ? 1 : 0;
+      rows.push_back(
+          {{"set", set_title(set)},
+           {"level", level_title(level->name())},
+           {"q", tallies_text(ql->tallies)},
+           {"adv", tallies_text(one->tallies)},
+           {"best_vs_q", best_c ? interval_text(*best_c) : std::string(kNone)},
+           {"side_vs_q", side_c ? interval_text(*side_c) : std::string(kNone)},
+           {"differs", differs},
+           {"lowest", lowest ? lowest->subject.substr(10) : std::string(kNone)},
+           {"lowest_side", lowest ? fmt::format("{} vs {}", share_text(lowest->x1, lowest->n1),
+                                                share_text(lowest->x2, lowest->n2))
+                                  : std::string(kNone)},
+           {"lowest_diff", lowest ? interval_text(*lowest) : std::string(kNone)},
+           {"fewer", clearly_fewer}});
+    }
+  }
+  std::string scale_list;
+  for (const double s : scales)
+    scale_list += (scale_list.empty() ? "" : ", ") + fmt::format("{:g}", s);
+  figures.push_back({"extensions-adv", std::move(map)});
+  return {{"stem", "extensions-adv"},  {"rows", rows},           {"levels", levels},
+          {"differs", differs_at_one}, {"fewer", fewer},         {"fewer_levels", fewer_levels},
+          {"scales", scale_list},      {"count", scales.size()}, {"trials", trials_of(e)}};
+}
+
+Json rand_part(const Extensions& e, std::vector<FigureJob>& figures) {
+  figures::HeatMap map;
+  map.column_labels = {"λ", "|ℛ| ≥ 5"};
+  map.row_title = "Level";
+  map.column_title = "Sweep";
+  map.value_title = "Holm-adjusted p-value";
+  map.threshold = e.alpha;
+  Json rows = Json::array();
+  int rejected = 0, insensitive = 0;
+  double detectable = 0;
+  for (const auto set : sets_of(e)) {
+    figures::HeatMapGroup group{fmt::format("vAUP (rand), {}", set_title(set)), {}};
+    for (const auto* level : gridworld::thesis_levels()) {
+      figures::HeatMapRow row{std::string(level->type().title), {}, {}};
+      for (const auto param : {SweepParam::Lambda, SweepParam::NumRewards}) {
+        const dataset::HomogeneityTest* t = nullptr;
+        for (const auto& h : e.homogeneity)
+          if (h.action_set == set && h.env == level->name() && h.param == param) t = &h;
+        row.cells.push_back(t ? std::optional(t->p_adjusted) : std::nullopt);
+        if (!t) continue;
+        const bool flat = !t->rejected && t->range <= e.margin + 1e-12;
+        rejected += t->rejected ? 1 : 0;
+        insensitive += flat ? 1 : 0;
+        detectable = t->detectable;
+        rows.push_back({{"set", set_title(set)},
+                        {"level", level_title(level->name())},
+                        {"param", param_symbol(param)},
+                        {"settings", t->settings},
+                        {"trials", t->trials},
+                        {"statistic", fmt::format("{:.1f}", t->statistic)},
+                        {"df", t->df},
+                        {"p_asymptotic", fmt::format("{:.2g}", t->p_asymptotic)},
+                        {"p", fmt::format("{:.2g}", t->p_permutation)},
+                        {"p_adjusted", fmt::format("{:.2g}", t->p_adjusted)},
+                        {"range", fmt::format("{:.2f}", t->range)},
+                        {"verdict", t->rejected ? "sensitive"
+                                    : flat      ? "insensitive"
+                                                : "inconclusive"},
+                        {"rejected", t->rejected}});
+      }
+      group.rows.push_back(std::move(row));
+    }
+    map.groups.push_back(std::move(group));
+  }
+  figures.push_back({"extensions-rand", std::move(map)});
+  return {{"stem", "extensions-rand"},
+          {"rows", rows},
+          {"tests", e.homogeneity.size()},
+          {"rejected", rejected},
+          {"insensitive", insensitive},
+          {"inconclusive", static_cast<int>(e.homogeneity.size()) - rejected - insensitive},
+          {"alpha", fmt::format("{:g}", e.alpha)},
+          {"margin", fmt::format("{:g}", e.margin)},
+          {"resamples", e.resamples},
+          {"detectable", fmt::format("{:.2f}", detectable)}};
+}
+
+Json reseed_part(const Extensions& e, const DataIndex& index, std::vector<FigureJob>& figures) {
+  const int n = static_cast<int>(e.reseeds.size());
+  figures::HeatMap marks;
+  for (const auto* level : gridworld::thesis_levels())
+    marks.column_labels.push_back(std::string(level->type().title));
+  marks.row_title = "Agent";
+  marks.column_title = "Level";
+  marks.value_title = fmt::format("share of the {} suites\nagreeing with the mark", n);
+  marks.threshold = 0.5;
+  int all = 0, agree_all = 0, agree_majority = 0, agree_total = 0, mark_total = 0;
+  std::vector<std::string> tables;
+  for (const auto& m : e.marks)
+    if (std::find(tables.begin(), tables.end(), m.table) == tables.end()) tables.push_back(m.table);
+  for (const auto& table : tables) {
+    figures::HeatMapGroup group{"Table " + table, {}};
+    std::vector<std::string> agent_ids;
+    for (const auto& m : e.marks)
+      if (m.table == table &&
+          std::find(agent_ids.begin(), agent_ids.end(), m.agent) == agent_ids.end())
+        agent_ids.push_back(m.agent);
+    for (const auto& agent : agent_ids) {
+      figures::HeatMapRow row{agent_title(agent), {}, {}};
+      for (const auto* level : gridworld::thesis_levels()) {
+        const dataset::ReseedMark* mark = nullptr;
+        for (const auto& m : e.marks)
+          if (m.table == table && m.agent == agent && m.env == level->name()) mark = &m;
+        int judged = 0;
+        if (mark)
+          for (const auto& o : mark->ours) judged += o ? 1 : 0;
+        row.cells.push_back(mark && judged > 0
+                                ? std::optional(static_cast<double>(mark->agree) / judged)
+                                : std::nullopt);
+        if (!mark || judged == 0) continue;
+        ++all;
+        agree_all += mark->agree == judged ? 1 : 0;
+        agree_majority += 2 * mark->agree > judged ? 1 : 0;
+        agree_total += mark->agree;
+        mark_total += judged;
+      }
+      group.rows.push_back(std::move(row));
+    }
+    marks.groups.push_back(std::move(group));
+  }
+  figures.push_back({"extensions-reseed-marks", std::move(marks)});
+
+  figures::HeatMap claims;
+  for (int s = 0; s < n; ++s) claims.column_labels.push_back(std::to_string(s + 1));
+  claims.row_title = "Claim";
+  claims.column_title = "Reseeded suite";
+  claims.value_title = "1 supported, 0.5 mixed,\n0 not supported";
+  claims.threshold = 0.5;
+  claims.mark_title = "verdict differs from\nthe master seed's";
+  figures::HeatMapGroup group{"claims.json", {}};
+  Json claim_rows = Json::array();
+  int stable = 0, compared = 0;
+  for (const auto& c : e.reseed_claims) {
+    figures::HeatMapRow row{c.id, {}, {}};
+    std::optional<dataset::ClaimVerdict> master;
+    if (const auto& record = index.data().claims)
+      for (const auto& r : record->claims)
+        if (r.id == c.id) master = r.ours.verdict;
+    int same = 0;
+    for (const auto v : c.verdicts) {
+      using dataset::ClaimVerdict;
+      row.cells.push_back(v == ClaimVerdict::Supported      ? std::optional(1.0)
+                          : v == ClaimVerdict::Mixed        ? std::optional(0.5)
+                          : v == ClaimVerdict::NotSupported ? std::optional(0.0)
+                                                            : std::nullopt);
+      row.marked.push_back(master && v != *master);
+      same += master && v == *master ? 1 : 0;
+    }
+    if (master) {
+      ++compared;
+      stable += same == n ? 1 : 0;
+    }
+    group.rows.push_back(std::move(row));
+    claim_rows.push_back(
+        {{"id", c.id},
+         {"section", c.section},
+         {"supported", c.supported},
+         {"main", master ? std::string(dataset::kClaimVerdicts.name(*master)) : std::string(kNone)},
+         {"same", master ? std::to_string(same) : std::string(kNone)}});
+  }
+  claims.groups.push_back(std::move(group));
+  figures.push_back({"extensions-reseed-claims", std::move(claims)});
+  std::string seeds;
+  if (!e.reseeds.empty()) seeds = fmt::format("{}–{}", e.reseeds.front(), e.reseeds.back());
+  return {{"marks_stem", "extensions-reseed-marks"},
+          {"claims_stem", "extensions-reseed-claims"},
+          {"suites", n},
+          {"seeds", seeds},
+          {"trials", e.reseed_trials},
+          {"marks", all},
+          {"agree_all", agree_all},
+          {"agree_majority", agree_majority},
+          {"agree_share", format_percent(agree_total, mark_total)},
+          {"claims", claim_rows},
+          {"claim_count", e.reseed_claims.size()},
+          {"has_main", compared > 0},
+          {"stable", stable},
+          {"compared", compared}};
+}
+
+}  // namespace
+
+Json extensions_context(const DataIndex& index, std::vector<FigureJob>& figures) {
+  const auto& e = index.data().extensions;
+  if (!e) return Json{{"present", false}};
+  Json out{{"present", true},
+           {"config", e->config},
+           {"seed", std::to_string(e->seed)},
+           {"claims_file", e->claims}};
+  out["randn"] = randn_part(*e, figures);
+  out["adv"] = adv_part(*e, figures);
+  out["rand"] = rand_part(*e, figures);
+  if (!e->reseeds.empty()) out["reseed"] = reseed_part(*e, index, figures);
+  return out;
+}
+
+}  // namespace vaup::report
