@@ -32,6 +32,10 @@ void TrainOptions::add_to(CLI::App* cmd) {
   randn_include_chosen_option_ =
       cmd->add_flag("--randn-include-chosen", randn_include_chosen,
                     "vaup-randn: the subset may contain the chosen action");
+  adv_scale_option_ = cmd->add_option("--adv-scale", adv_scale,
+                                      "vaup-adv: scale its baseline by this factor in [0, 1], "
+                                      "raising the penalty (default 1, the thesis's adv)")
+                          ->transform(finite());
 }
 
 agents::TrainSpec TrainOptions::spec() const {
@@ -59,6 +63,8 @@ agents::TrainSpec TrainOptions::spec() const {
       if (given(option))
         throw UsageError(fmt::format("{} applies only to --agent vaup-randn, not {}",
                                      option->get_name(), agent));
+  if (id != agents::AgentId::VaupAdv && given(adv_scale_option_))
+    throw UsageError(fmt::format("--adv-scale applies only to --agent vaup-adv, not {}", agent));
   if (id == agents::AgentId::QLearning) {
     if (given(lambda_option_))
       throw UsageError("--lambda: q-learning has no penalty to weigh; drop --lambda");
@@ -96,6 +102,11 @@ agents::TrainSpec TrainOptions::spec() const {
   }
   spec.penalty.randn_k = randn_k;
   spec.penalty.randn_include_chosen = randn_include_chosen;
+  if (adv_scale) {
+    if (!(*adv_scale >= 0 && *adv_scale <= 1))
+      throw UsageError(fmt::format("--adv-scale {} is outside [0, 1]", *adv_scale));
+    spec.penalty.adv_scale = *adv_scale;
+  }
   if (id == agents::AgentId::VaupRandn) {
     const int pool = gridworld::action_count(set) - (randn_include_chosen ? 0 : 1);
     if (randn_k < 1 || randn_k > pool)

@@ -23,6 +23,7 @@ struct TrainOptions {
   std::optional<int> episodes;
   int randn_k = 2;
   bool randn_include_chosen = false;
+  std::optional<double> adv_scale;  // vaup-adv's regularisation (agents/penalty.hpp)
 
   void add_to(CLI::App* cmd);
   // Resolves the options into a spec; throws UsageError naming the bad option, and one given
@@ -35,6 +36,7 @@ struct TrainOptions {
   CLI::Option* num_rewards_option_ = nullptr;
   CLI::Option* randn_k_option_ = nullptr;
   CLI::Option* randn_include_chosen_option_ = nullptr;
+  CLI::Option* adv_scale_option_ = nullptr;
 };
 
 // The --rng option resolved for a spec and seed; throws UsageError for a bad name, an agent
