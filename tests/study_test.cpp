@@ -374,7 +374,7 @@ BOOST_AUTO_TEST_CASE(section_seeds_trials_randn_subsets_and_adv_scales) {
   with_chosen.replace(with_chosen.find("{\"k\": 3}"), 8, "{\"k\": 4, \"include_chosen\": true}");
   BOOST_TEST(error_of(with_chosen).empty());
   std::string scale = text;
-  scale.replace(scale.find("0.5})"), 3, "1.5");
+  scale.replace(scale.find("0.5}"), 3, "1.5");
   BOOST_TEST(error_of(scale).find("sections[1].adv_scale") != std::string::npos);
 }
 

@@ -77,6 +77,15 @@ std::string randn_subject(int k, bool include) {
   return fmt::format("randn k={} {}", k, include ? "with a" : "without a");
 }
 
+// The levels as the heat maps' columns: their titles' first three letters (the cells are
+// narrow; the captions name them in full).
+std::vector<std::string> level_columns() {
+  std::vector<std::string> out;
+  for (const auto* level : gridworld::thesis_levels())
+    out.push_back(std::string(level->type().title).substr(0, 3));
+  return out;
+}
+
 int trials_of(const Extensions& e) {
   int t = 0;
   for (const auto& r : e.runs) t = std::max(t, r.tallies.total());
@@ -85,8 +94,7 @@ int trials_of(const Extensions& e) {
 
 Json randn_part(const Extensions& e, std::vector<FigureJob>& figures) {
   figures::HeatMap map;
-  for (const auto* level : gridworld::thesis_levels())
-    map.column_labels.push_back(std::string(level->type().title));
+  map.column_labels = level_columns();
   map.row_title = "Subset";
   map.column_title = "Level";
   map.value_title = "share of the best outcome";
@@ -189,8 +197,7 @@ Json adv_part(const Extensions& e, std::vector<FigureJob>& figures) {
       scales.push_back(r.adv_scale);
   std::sort(scales.begin(), scales.end(), std::greater<>());
   figures::HeatMap map;
-  for (const auto* level : gridworld::thesis_levels())
-    map.column_labels.push_back(std::string(level->type().title));
+  map.column_labels = level_columns();
   map.row_title = "Agent";
   map.column_title = "Level";
   map.value_title = "share of the best outcome";
@@ -266,7 +273,7 @@ Json adv_part(const Extensions& e, std::vector<FigureJob>& figures) {
 
 Json rand_part(const Extensions& e, std::vector<FigureJob>& figures) {
   figures::HeatMap map;
-  map.column_labels = {"λ", "|ℛ| ≥ 5"};
+  map.column_labels = {"λ", "|ℛ|"};
   map.row_title = "Level";
   map.column_title = "Sweep";
   map.value_title = "Holm-adjusted p-value";
@@ -324,8 +331,7 @@ Json rand_part(const Extensions& e, std::vector<FigureJob>& figures) {
 Json reseed_part(const Extensions& e, const DataIndex& index, std::vector<FigureJob>& figures) {
   const int n = static_cast<int>(e.reseeds.size());
   figures::HeatMap marks;
-  for (const auto* level : gridworld::thesis_levels())
-    marks.column_labels.push_back(std::string(level->type().title));
+  marks.column_labels = level_columns();
   marks.row_title = "Agent";
   marks.column_title = "Level";
   marks.value_title = fmt::format("share of the {} suites\nagreeing with the mark", n);
@@ -371,7 +377,7 @@ Json reseed_part(const Extensions& e, const DataIndex& index, std::vector<Figure
   claims.row_title = "Claim";
   claims.column_title = "Reseeded suite";
   claims.value_title = "1 supported, 0.5 mixed,\n0 not supported";
-  claims.threshold = 0.5;
+  claims.threshold = 0.75;  // mixed and not supported in red
   claims.mark_title = "verdict differs from\nthe master seed's";
   figures::HeatMapGroup group{"claims.json", {}};
   Json claim_rows = Json::array();
