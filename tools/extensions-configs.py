@@ -8,7 +8,11 @@ and, with --action-sets, the same questions on the larger action sets
 Every section is one setting of one question; `vaup extensions` reads the units back by their
 specs (agent, action set, randn subset, adv scale, seed), not by the section ids.
 
-Usage: tools/extensions-configs.py [--action-sets | --tiny] [OUT_DIR]   (default experiments/)
+With --with-action-sets, extensions.json and extensions-full.json hold the larger action sets'
+sections as well (the chapter reads one suite).
+
+Usage: tools/extensions-configs.py [--action-sets | --with-action-sets | --tiny] [OUT_DIR]
+       (default experiments/)
 """
 import json
 import os
@@ -127,12 +131,15 @@ def main():
                  "sweeps, and the thesis suite under 10 master seeds with 2 trials per unit (and "
                  "one ablation episode per seed). Its statistics are weak; extensions-full.json "
                  "has 50 trials everywhere.", 20)
-    small["sections"] = question_sections(ACTIONS, 20, 10) + reseed_sections(2)
+    # --with-action-sets: one suite for the chapter with the larger action sets' questions too
+    # (vaup extensions reads one suite; the small one then no longer fits 30 minutes).
+    sets = {**ACTIONS, **NEW_SETS} if "--with-action-sets" in sys.argv else ACTIONS
+    small["sections"] = question_sections(sets, 20, 10) + reseed_sections(2)
     full = head("extensions-full",
                 "Beyond the thesis (report chapter), full version for a cluster: 50 trials per "
                 "unit everywhere, the thesis suite's counts studies, Q-learning runs and ablation "
                 "tables under 10 further master seeds.", 50)
-    full["sections"] = question_sections(ACTIONS, 50, 50) + reseed_sections(50)
+    full["sections"] = question_sections(sets, 50, 50) + reseed_sections(50)
     write(os.path.join(out, "extensions.json"), small)
     write(os.path.join(out, "extensions-full.json"), full)
 
