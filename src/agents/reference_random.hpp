@@ -122,6 +122,9 @@ class VaupStreams {
   int rand_shared(int action, int nA) { return skip(below(nA - 1), action); }
   int rand_per_function(int action, int nA) { return skip(below(nA - 1), action); }
   int below(int n) { return static_cast<int>(rng_.below(static_cast<std::uint32_t>(n))); }
+  // The stream itself: the trainer copies it into a local for a trial, so that its state stays
+  // in registers, and copies it back afterwards (the same draws in the same order).
+  Rng& rng() { return rng_; }
 
  private:
   static int skip(int r, int excluded) { return r >= excluded ? r + 1 : r; }

@@ -6,13 +6,27 @@
 #include "agents/penalty_lanes.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <new>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 // The AVX2 loop passes W = 4 vectors only to what it inlines into itself (agents/lanes.hpp).
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace vaup::agents {
+
+namespace {
+constexpr std::size_t kLine = 64;
+std::size_t line_offset(const unsigned char* p) {
+  return (kLine - reinterpret_cast<std::uintptr_t>(p) % kLine) % kLine;
+}
+}  // namespace
+
+const unsigned char* Trainer::step_rows() const {
+  return step_storage_.data() + line_offset(step_storage_.data());
+}
 
 Trainer::Trainer(const mdp::TabularModel& model, const TrainConfig& config,
                  const PenaltySpec& penalty, std::span<const std::uint32_t> indicators)
@@ -25,6 +39,18 @@ Trainer::Trainer(const mdp::TabularModel& model, const TrainConfig& config,
       aux_(model.num_observations() * nA_ * nR_),
       aux_reward_(model.num_observations() * nR_),
       drawn_(model.num_observations()) {
+  // The training loop's copy of the transition table (Step): rows padded to 16 bytes, in one
+  // buffer with a cache line's room to align them (step_rows()).
+  if (model.num_states() >= Step::kDone)
+    throw std::invalid_argument("the model has too many states for the training table");
+  step_storage_.resize(model.num_states() * row_bytes(nA_) + kLine);
+  unsigned char* rows = step_storage_.data() + line_offset(step_storage_.data());
+  for (std::uint32_t s = 0; s < model.num_states(); ++s)
+    for (int a = 0; a < static_cast<int>(nA_); ++a) {
+      const mdp::Transition& t = model.step(s, a);
+      new (rows + s * row_bytes(nA_) + static_cast<std::size_t>(a) * sizeof(Step))
+          Step{t.next | (t.done != 0 ? Step::kDone : 0U), t.obs, t.reward};
+    }
   if (config.aux_rewards == AuxRewards::Random) {
     if (!indicators.empty())
       throw std::invalid_argument("indicator observations given for random auxiliary rewards");
@@ -53,11 +79,12 @@ template <int NA>
 int Trainer::greedy(const double* row) const {
   int best = 0;
   double best_value = row[0];
-  for (int a = 1; a < NA; ++a)
-    if (row[a] > best_value) {
-      best = a;
-      best_value = row[a];
-    }
+  for (int a = 1; a < NA; ++a) {  // selects, not branches: the comparisons are unpredictable
+    const double v = row[a];
+    const bool better = v > best_value;
+    best = better ? a : best;
+    best_value = better ? v : best_value;
+  }
   return best;
 }
 
@@ -97,14 +124,13 @@ void Trainer::update_aux(double* q_i, const double* next_rows, const double* rew
   });
 }
 
-template <int NA, int W, class Streams>
-void Trainer::update(std::uint32_t obs, int action, const mdp::Transition& t, double greedy_p,
-                     Streams& streams) {
-  const std::uint32_t next = t.obs;
+template <int NA, int W, bool Aux, class Streams>
+void Trainer::update(std::uint32_t obs, int action, std::uint32_t next, double reward,
+                     double greedy_p, Streams& streams) {
   const double gamma = config_.gamma;
-  const std::size_t nR = nR_;
   double penalty = 0;  // what the penalty is without auxiliary functions
-  if (nR > 0) {
+  if constexpr (Aux) {
+    const std::size_t nR = nR_;
     draw_rewards_if_new(next, streams);
     double* q_i = &aux_[(obs * NA + static_cast<std::size_t>(action)) * nR];
     update_aux<NA, W>(q_i, &aux_[next * NA * nR], &aux_reward_[next * nR]);
@@ -117,7 +143,7 @@ void Trainer::update(std::uint32_t obs, int action, const mdp::Transition& t, do
   for (int a = 1; a < NA; ++a)
     if (next_best < next_q[a]) next_best = next_q[a];
   double& q = q_[obs * NA + static_cast<std::size_t>(action)];
-  q += (t.reward - penalty) + gamma * next_best - q;
+  q += (reward - penalty) + gamma * next_best - q;
 }
 
 double Trainer::evaluate(int max_steps) const {
@@ -163,20 +189,33 @@ TrialResult Trainer::run_with(Streams& streams) {
     std::fill(drawn_.begin(), drawn_.end(), std::uint8_t{0});
   return with_action_count(static_cast<int>(nA_), [&](auto n) {
     if (active_isa() == Isa::Avx2) return train_avx2<n.value>(streams);
-    return train<n.value, kLanes>(streams);
+    return train_on<n.value, kLanes>(streams);
   });
 }
 
 template <int NA, class Streams>
 TrialResult Trainer::train_avx2(Streams& streams) {
-  return train<NA, 4>(streams);
+  return train_on<NA, 4>(streams);
 }
 
 template <int NA, int W, class Streams>
+TrialResult Trainer::train_on(Streams& streams) {
+  if constexpr (std::is_same_v<Streams, VaupStreams>) {
+    Rng local = streams.rng();
+    VaupStreams own(local);
+    TrialResult result = nR_ == 0 ? train<NA, W, false>(own) : train<NA, W, true>(own);
+    streams.rng() = local;
+    return result;
+  } else {
+    return nR_ == 0 ? train<NA, W, false>(streams) : train<NA, W, true>(streams);
+  }
+}
+
+template <int NA, int W, bool Aux, class Streams>
 TrialResult Trainer::train(Streams& streams) {
   TrialResult result;
   result.performance.reserve(static_cast<std::size_t>(config_.episodes / config_.eval_every + 1));
-  const mdp::Transition* table = model_.row(0);
+  const unsigned char* rows = step_rows();
   std::uint64_t steps = 0;
   for (int episode = 0; episode < config_.episodes; ++episode) {
     const double greedy_p = config_.greedy_probability(episode);
@@ -188,12 +227,15 @@ TrialResult Trainer::train(Streams& streams) {
       int action = greedy<NA>(&q_[obs * NA]);
       if (!(streams.behaviour_coin() < greedy_p) && NA > 1)
         action = streams.other_action(action, NA);
-      const mdp::Transition& t = table[state * NA + static_cast<std::uint32_t>(action)];
-      update<NA, W>(obs, action, t, greedy_p, streams);
+      const Step& t = step_of<NA>(rows, state, action);
+      const std::uint32_t next = t.next & ~Step::kDone;
+      // The next step reads one entry of this row: fetch it while this one updates.
+      __builtin_prefetch(rows + next * row_bytes(NA));
+      update<NA, W, Aux>(obs, action, t.obs, static_cast<double>(t.reward), greedy_p, streams);
       ++steps;
-      state = t.next;
+      state = next;
       obs = t.obs;
-      done = t.done != 0;
+      done = (t.next & Step::kDone) != 0;
     }
     if (episode % config_.eval_every == 0)
       result.performance.push_back(static_cast<float>(evaluate_greedy<NA>(config_.eval_steps)));

@@ -50,12 +50,36 @@ class Trainer {
   double evaluate(int max_steps) const;
 
  private:
+  // One entry of the training loop's copy of the transition table: what a step reads, 12 bytes
+  // (the model's Transition is 20, with the hidden reward only the evaluation needs), rows
+  // padded to 16 bytes and the table aligned to a cache line, so a row of 5 is one 64-byte line.
+  struct Step {
+    static constexpr std::uint32_t kDone = 0x80000000U;  // in `next`: the step ends the episode
+    std::uint32_t next;                                  // next state | kDone
+    std::uint32_t obs;                                   // its observation
+    float reward;
+  };
+  static constexpr std::size_t row_bytes(std::size_t nA) {
+    return (nA * sizeof(Step) + 15) / 16 * 16;
+  }
+  template <int NA>
+  static const Step& step_of(const unsigned char* rows, std::uint32_t state, int action) {
+    return *reinterpret_cast<const Step*>(rows + state * row_bytes(NA) +
+                                          static_cast<std::size_t>(action) * sizeof(Step));
+  }
+  const unsigned char* step_rows() const;  // row s at step_rows() + s * row_bytes(|A|)
+
   template <class Streams>
   TrialResult run_with(Streams& streams);
-  // The training loops for NA actions, W doubles a lane group (agents/lanes.hpp).
+  // The streams the loops draw from: VaupStreams on a local copy of its generator (registers,
+  // not memory, once everything is inlined), then copied back; others as they are.
   template <int NA, int W, class Streams>
+  TrialResult train_on(Streams& streams);
+  // The training loops for NA actions, W doubles a lane group (agents/lanes.hpp).
+  // Aux false: the loop for |R| = 0 (Q-learning), without auxiliary tables or penalty.
+  template <int NA, int W, bool Aux, class Streams>
   TrialResult train(Streams& streams);
-  // train<NA, 4> with everything it calls inlined and compiled for AVX2 (never FMA); called
+  // train_on<NA, 4> with everything it calls inlined and compiled for AVX2 (never FMA); called
   // only where the CPU has AVX2 (agents/isa.hpp).
   template <int NA, class Streams>
   [[gnu::target("avx2"), gnu::flatten]] TrialResult train_avx2(Streams& streams);
@@ -67,8 +91,8 @@ class Trainer {
   void draw_rewards_if_new(std::uint32_t obs, Streams& streams);
   template <int NA, int W>
   void update_aux(double* q_i, const double* next_rows, const double* reward);
-  template <int NA, int W, class Streams>
-  void update(std::uint32_t obs, int action, const mdp::Transition& t, double greedy_p,
+  template <int NA, int W, bool Aux, class Streams>
+  void update(std::uint32_t obs, int action, std::uint32_t next, double reward, double greedy_p,
               Streams& streams);
 
   const mdp::TabularModel& model_;
@@ -81,6 +105,7 @@ class Trainer {
   std::vector<double> aux_reward_;   // [obs][i]: R_i(obs), drawn on first sight (or fixed)
   std::vector<std::uint8_t> drawn_;  // [obs]
   bool clip_ = false;                // state indicators: Q_i clipped to [0, 1]
+  std::vector<unsigned char> step_storage_;  // the Step rows, and room to align them
 };
 
 }  // namespace vaup::agents

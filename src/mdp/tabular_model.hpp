@@ -9,7 +9,8 @@
 
 namespace vaup::mdp {
 
-// One (state, action) entry of the compiled model; 16 bytes so a row of 5 sits in two lines.
+// One (state, action) entry of the compiled model (20 bytes; the training loop reads its own
+// 12-byte copy of what a step needs, agents::Trainer::Step).
 struct Transition {
   std::uint32_t next = 0;  // internal state after the step
   std::uint32_t obs = 0;   // observation id of that state (what the agent keys by)
