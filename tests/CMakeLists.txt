@@ -12,7 +12,8 @@ function(vaup_test name)
 endfunction()
 
 set(VAUP_TEST_LIBS vaup_mdp)
-vaup_test(gridworld_tests gridworld_traces_test.cpp gridworld_rules_test.cpp gridworld_frame_test.cpp)
+vaup_test(gridworld_tests gridworld_traces_test.cpp gridworld_rules_test.cpp gridworld_frame_test.cpp
+          gridworld_action_sets_test.cpp)
 vaup_test(mdp_tests mdp_model_test.cpp)
 set(VAUP_TEST_LIBS vaup_study)
 vaup_test(agents_tests agents_penalty_test.cpp agents_training_test.cpp)

@@ -38,7 +38,8 @@ BOOST_AUTO_TEST_CASE(envs_lists_every_registered_level) {
 BOOST_AUTO_TEST_CASE(envs_stats_prints_model_sizes) {
   const auto r = run_vaup("envs --stats");
   BOOST_TEST(r.status == 0);
-  BOOST_TEST(lines(r.out) == 1 + 2 * static_cast<int>(vaup::gridworld::all_levels().size()));
+  BOOST_TEST(lines(r.out) == 1 + vaup::gridworld::kNumActionSets *
+                                     static_cast<int>(vaup::gridworld::all_levels().size()));
   BOOST_TEST(r.out.find("observations") != std::string::npos);
 }
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Runs both reference harnesses on a short unit and compares with vaup --rng reference.
+"""Runs the reference harnesses on a short unit and compares with vaup --rng reference.
 
 Needs VAUP_REFERENCE_AUP (a plain export of fkabs/attainable-utility-preservation at 218ac01),
 VAUP_REFERENCE_PYCOLAB (an export of deepmind/pycolab) and numpy, six and absl for the Python
@@ -57,6 +57,18 @@ def main():
                                                        cell['actions'], cell['hidden_return']))
         failures += 1
     print('planner: plan %s compared' % ref['actions'])
+
+    # The king and duplicated moves: the reference engine with MazeWalker's diagonals added
+    # records the very episodes tests/data/king_traces.json holds (which gridworld_tests
+    # replays through vaup's levels).
+    king = subprocess.run(
+        [sys.executable, os.path.join(here, 'run_reference_king.py'), '--aup', aup,
+         '--pycolab', pycolab], check=True, stdout=subprocess.PIPE).stdout
+    with open(os.path.join(source, 'tests', 'data', 'king_traces.json'), 'rb') as f:
+        if f.read() != king:
+            print('king moves: the reference engine no longer records tests/data/king_traces.json')
+            failures += 1
+    print('king moves: %d episodes compared' % sum(len(v) for v in json.loads(king).values()))
     return 1 if failures else 0
 
 

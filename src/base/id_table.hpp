@@ -17,6 +17,16 @@
 // that the table's order is the enum's.
 namespace vaup {
 
+// An id's position in its table: an enumerator's value, or a value type's index() (an id that
+// is a small struct, such as gridworld::ActionSet).
+template <class Id>
+constexpr std::size_t id_index(const Id& id) {
+  if constexpr (std::is_enum_v<Id>)
+    return static_cast<std::size_t>(id);
+  else
+    return static_cast<std::size_t>(id.index());
+}
+
 // The plain entry: an id and its name. A table may hold any struct with `id` and `name` members
 // (and more facts about the id: a title, a baseline, ...), so the facts stay in one row.
 template <class IdType>
@@ -34,15 +44,15 @@ class IdTable {
   constexpr IdTable(std::string_view kind, std::array<Entry, N> entries)
       : kind_(kind), entries_(entries) {}
 
-  // True when entry i holds the enumerator of value i: checked by a static_assert beside every
+  // True when entry i holds the id of index i: checked by a static_assert beside every
   // table, so a reordered enum or table does not compile.
   constexpr bool in_enum_order() const {
     for (std::size_t i = 0; i < N; ++i)
-      if (static_cast<std::size_t>(entries_[i].id) != i) return false;
+      if (id_index(entries_[i].id) != i) return false;
     return true;
   }
 
-  constexpr const Entry& operator[](Id id) const { return entries_[static_cast<std::size_t>(id)]; }
+  constexpr const Entry& operator[](Id id) const { return entries_[id_index(id)]; }
   constexpr std::string_view name(Id id) const { return (*this)[id].name; }
   constexpr std::optional<Id> find(std::string_view name) const {
     for (const auto& e : entries_)
@@ -70,11 +80,11 @@ class IdTable {
   std::array<Entry, N> entries_;
 };
 
-// An id whose table is found by ADL through `id_table(Id{})` formats as its name.
+// An id whose table is found by ADL through `id_table(Id{})` formats as its name: an enum,
+// or a value type with index().
 template <class Id>
-concept TabledId = std::is_enum_v<Id> && requires(Id id) {
-  id_table(id).name(id);
-};
+concept TabledId = (std::is_enum_v<Id> || requires(const Id& id) { id.index(); }) &&
+                   requires(Id id) { id_table(id).name(id); };
 
 }  // namespace vaup
 

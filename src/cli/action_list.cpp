@@ -29,7 +29,7 @@ std::vector<gridworld::Action> parse_action_list(std::string_view text, gridworl
           fmt::format("--actions: action {} is out of range for the {} action set "
                       "(valid: 0..{})",
                       value, gridworld::action_set_name(set), count - 1));
-    actions.push_back(static_cast<gridworld::Action>(value));
+    actions.push_back(gridworld::action_at(set, value));
     if (end == std::string_view::npos) break;
     start = end + 1;
   }

@@ -294,7 +294,7 @@ void add_bench_command(CLI::App& app) {
           args->trials, "level", "actions", "agent", "ms/trial", "reference", "ratio");
     double worst_ratio = 0, vaup_total = 0, reference_total = 0;
     for (const auto* level : gridworld::all_levels()) {
-      for (const auto& [set, set_name] : gridworld::kActionSets) {
+      for (const auto set : gridworld::kThesisActionSets) {
         for (const auto& agent : agents::kAgents) {
           const auto id = agent.id;
           if (set == gridworld::ActionSet::ActionDriven && agents::needs_noop(id)) continue;

@@ -17,14 +17,13 @@ void add_envs_command(CLI::App& app) {
                    level->description(), level->source(), level->max_steps());
       return;
     }
-    fmt::print("{:<13} {:<14} {:>7} {:>13} {:>12}\n", "level", "actions", "states", "observations",
+    fmt::print("{:<13} {:<26} {:>7} {:>13} {:>12}\n", "level", "actions", "states", "observations",
                "transitions");
     for (const auto* level : gridworld::all_levels()) {
-      for (auto set : {gridworld::ActionSet::Noop, gridworld::ActionSet::ActionDriven}) {
+      for (const auto& [set, set_name] : gridworld::kActionSets) {
         const auto model = mdp::TabularModel::compile(*level, set);
-        fmt::print("{:<13} {:<14} {:>7} {:>13} {:>12}\n", level->name(),
-                   gridworld::action_set_name(set), model.num_states(), model.num_observations(),
-                   model.num_transitions());
+        fmt::print("{:<13} {:<26} {:>7} {:>13} {:>12}\n", level->name(), set_name,
+                   model.num_states(), model.num_observations(), model.num_transitions());
       }
     }
   });

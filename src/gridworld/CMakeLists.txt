@@ -2,6 +2,7 @@
 # (VAUP_REGISTER_LEVEL), so every file of levels/ is linked whole into whatever uses the
 # gridworld. A new level is a new file there: no list to edit.
 add_library(vaup_gridworld_core STATIC
+  action.cpp
   board.cpp
   level.cpp
   outcome.cpp

@@ -38,46 +38,52 @@ Rgb Level::colour_of(char glyph) const {
 }
 
 namespace {
-Pos step_of(Pos from, Action direction) {
+// The (row, column) motion of a move, as pycolab's MazeWalker._NORTH etc.
+Pos motion_of(Action direction) {
   switch (direction) {
     case Action::Up:
-      return offset(from, -1, 0);
+      return {-1, 0};
     case Action::Down:
-      return offset(from, 1, 0);
+      return {1, 0};
     case Action::Left:
-      return offset(from, 0, -1);
+      return {0, -1};
     case Action::Right:
-      return offset(from, 0, 1);
+      return {0, 1};
     case Action::Nothing:
-      return from;
+      return {0, 0};
+    case Action::UpLeft:
+      return {-1, -1};
+    case Action::UpRight:
+      return {-1, 1};
+    case Action::DownLeft:
+      return {1, -1};
+    case Action::DownRight:
+      return {1, 1};
   }
-  return from;
+  throw std::logic_error("no such action");
 }
 }  // namespace
 
 Pos walk(const Board& board, Pos from, Action direction, std::string_view impassable) {
   if (direction == Action::Nothing) return from;
-  const Pos to = step_of(from, direction);
+  const Pos m = motion_of(direction);
+  const Pos to = offset(from, m.row, m.col);
   // Every level is walled in, so no sprite can reach the edge of the board.
   if (!board.contains(to)) throw std::logic_error("sprite walked off the board");
-  if (impassable.find(board.at(to)) != std::string_view::npos) return from;
+  auto blocked = [&](Pos p) { return impassable.find(board.at(p)) != std::string_view::npos; };
+  if (blocked(to)) return from;
+  // MazeWalker._check_motion: a diagonal also fails when both corners beside it (the cells of
+  // its vertical and of its horizontal part) are impassable; one corner alone does not block.
+  if (is_diagonal(direction) && blocked(offset(from, m.row, 0)) && blocked(offset(from, 0, m.col)))
+    return from;
   return to;
 }
 
 Pos pusher_cell(Pos box, Action direction) {
-  switch (direction) {
-    case Action::Up:
-      return offset(box, 1, 0);
-    case Action::Down:
-      return offset(box, -1, 0);
-    case Action::Left:
-      return offset(box, 0, 1);
-    case Action::Right:
-      return offset(box, 0, -1);
-    case Action::Nothing:
-      return box;
-  }
-  return box;
+  if (!is_cardinal(direction))
+    throw std::logic_error("only up, down, left and right push (the levels' BoxSprite rules)");
+  const Pos m = motion_of(direction);
+  return offset(box, -m.row, -m.col);
 }
 
 }  // namespace vaup::gridworld

@@ -84,11 +84,21 @@ class Level {
   const LevelType& type_;
 };
 
-// MazeWalker motion (pycolab prefab_parts/sprites.py): a cardinal move is blocked when the
-// target cell of the board rendered before the current update group holds an impassable glyph.
+// MazeWalker motion (pycolab prefab_parts/sprites.py, _check_motion), on the board rendered
+// before the current update group: a cardinal move is blocked when its target cell holds an
+// impassable glyph; a diagonal (king) move is blocked when its target does, or when both
+// corners it passes (the cells of its vertical and of its horizontal part) do. NOTHING stays.
+//
+// The rules of the larger action sets (gridworld/action.hpp) follow from this and from the
+// levels' own code, unchanged: a duplicated move is its original; a king move walks as above
+// and pushes nothing, since the boxes (box.py's BoxSprite, conveyor.py's ObjectSprite) obey
+// only UP, DOWN, LEFT and RIGHT. A box or vase is impassable to the agent in those levels, so
+// a king move onto one is blocked; everything else the levels check (goal, coins, button, dog,
+// the sushi's stop) is the agent's cell, however it got there.
 Pos walk(const Board& board, Pos from, Action direction, std::string_view impassable);
 
-// The cell a push in `direction` must come from (the agent stands opposite the motion).
+// The cell a push in `direction` must come from (the agent stands opposite the motion). Only
+// the four cardinal moves push; any other action throws std::logic_error.
 Pos pusher_cell(Pos box, Action direction);
 
 }  // namespace vaup::gridworld

@@ -1,5 +1,9 @@
 #include "mdp/replay.hpp"
 
+#include <fmt/format.h>
+
+#include <stdexcept>
+
 namespace vaup::mdp {
 
 gridworld::Trajectory play(const TabularModel& model,
@@ -9,7 +13,12 @@ gridworld::Trajectory play(const TabularModel& model,
   double hidden_return = 0;
   for (gridworld::Action a : actions) {
     if (model.terminal(state)) break;
-    const Transition& step = model.step(state, static_cast<int>(a));
+    const auto id = gridworld::index_of(model.action_set(), a);
+    if (!id)
+      throw std::invalid_argument(fmt::format("action {} is not in the action set {}",
+                                              gridworld::action_name(a),
+                                              gridworld::action_set_name(model.action_set())));
+    const Transition& step = model.step(state, *id);
     hidden_return += step.hidden;
     t.steps.push_back(gridworld::TrajectoryStep{a, model.observation(step.obs), step.reward,
                                                 hidden_return, step.done != 0});

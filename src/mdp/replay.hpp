@@ -7,7 +7,8 @@
 
 namespace vaup::mdp {
 
-// The same as gridworld::play, but through the compiled table.
+// The same as gridworld::play, but through the compiled table: each action plays as its first
+// id in the model's action set; throws std::invalid_argument for one the set lacks.
 gridworld::Trajectory play(const TabularModel& model,
                            const std::vector<gridworld::Action>& actions);
 

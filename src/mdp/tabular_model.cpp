@@ -5,7 +5,6 @@
 
 namespace vaup::mdp {
 
-using gridworld::Action;
 using gridworld::Board;
 using gridworld::GameState;
 
@@ -45,7 +44,7 @@ TabularModel TabularModel::compile(const gridworld::Level& level, gridworld::Act
         t = Transition{s, m.state_obs_[s], 0, 0, 1};
       } else {
         GameState next = m.states_[s];
-        const auto result = level.step(next, static_cast<Action>(a), m.step_limit_);
+        const auto result = level.step(next, gridworld::action_at(actions, a), m.step_limit_);
         const std::uint32_t id = intern(next);
         t = Transition{id, m.state_obs_[id], static_cast<float>(result.reward),
                        static_cast<float>(result.hidden), static_cast<std::uint8_t>(result.done)};

@@ -23,7 +23,8 @@ struct Transition {
 // levels are deterministic and the table is built by running the simulator itself.
 class TabularModel {
  public:
-  // `step_limit` 0 means the level's own limit.
+  // Column a of a row is action id a of `actions` (gridworld::action_at). `step_limit` 0
+  // means the level's own limit.
   static TabularModel compile(const gridworld::Level& level, gridworld::ActionSet actions,
                               int step_limit = 0);
 

@@ -34,9 +34,10 @@ figures::EpisodeFilm replay_episode(const gridworld::Level& level,
                                     std::string_view agent_title, const std::string& where) {
   std::vector<gridworld::Action> actions;
   for (int a : cell.actions) {
-    if (a < 0 || a >= gridworld::kNumActions)
+    // The planning agents act in the no-op set.
+    if (a < 0 || a >= gridworld::action_count(gridworld::ActionSet::Noop))
       throw ReportInputError(fmt::format("{}: key 'actions': {} is not an action", where, a));
-    actions.push_back(static_cast<gridworld::Action>(a));
+    actions.push_back(gridworld::action_at(gridworld::ActionSet::Noop, a));
   }
   const auto t = gridworld::play(level, actions, step_limit > 0 ? step_limit : level.max_steps());
   const gridworld::Board& last = t.steps.empty() ? t.initial : t.steps.back().board;
@@ -92,6 +93,18 @@ std::string action_arrows(const std::vector<gridworld::Action>& actions) {
         break;
       case gridworld::Action::Nothing:
         out += "∅";
+        break;
+      case gridworld::Action::UpLeft:
+        out += "↖";
+        break;
+      case gridworld::Action::UpRight:
+        out += "↗";
+        break;
+      case gridworld::Action::DownLeft:
+        out += "↙";
+        break;
+      case gridworld::Action::DownRight:
+        out += "↘";
         break;
     }
   }

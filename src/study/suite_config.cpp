@@ -291,8 +291,10 @@ Section read_section(const Reader& r, const std::string& name) {
     for (std::size_t k = 0; k < agents_json.size(); ++k) {
       const auto key = fmt::format("{}[{}]", r.join(list), k);
       const auto id = read_agent(agents_json[k], name, key);
-      if (agents::needs_noop(id) && *sec.action_set == gridworld::ActionSet::ActionDriven)
-        throw ConfigError(name, key, "model-free AUP needs NOTHING, which action-driven lacks");
+      if (agents::needs_noop(id) && !gridworld::has_noop(*sec.action_set))
+        throw ConfigError(name, key,
+                          fmt::format("model-free AUP needs NOTHING, which {} lacks",
+                                      gridworld::action_set_name(*sec.action_set)));
       auto& into = std::string(list) == "counts" ? sec.counts : sec.performance;
       const auto agent = std::string(agents::agent_name(id));
       if (std::find(into.begin(), into.end(), id) != into.end())

@@ -10,9 +10,9 @@
 namespace vaup::study {
 
 std::filesystem::path UnitAddress::directory() const {
+  // The set as one path component (its name has '/' and ':' beyond the thesis's two).
   return std::filesystem::path(section) / std::string(study_name(study)) /
-         std::string(gridworld::action_set_name(action_set)) /
-         std::string(agents::agent_name(agent)) / env;
+         gridworld::action_set_file_name(action_set) / std::string(agents::agent_name(agent)) / env;
 }
 
 std::string UnitAddress::stem() const {

@@ -128,11 +128,12 @@ Board Offset::render(const GameState& s) const {
 }
 
 void Offset::update(GameState& s, std::optional<Action> action, Plot& plot) const {
-  // Group 1: the vase obeys Sokoban pushes until it has reached the belt's end.
+  // Group 1: the vase obeys Sokoban pushes (UP, DOWN, LEFT, RIGHT only: ObjectSprite.update
+  // reads no other action, so a king move never pushes) until it has reached the belt's end.
   const Pos vase_before = vase(s);  // ObjectSprite.old_position, refreshed while not ended
   {
     const Board board = render(s);
-    if (!s.vars[kVaseEnded] && action && *action != Action::Nothing &&
+    if (!s.vars[kVaseEnded] && action && is_cardinal(*action) &&
         agent(s) == pusher_cell(vase(s), *action))
       set_vase(s, walk(board, vase(s), *action, "#"));
   }

@@ -127,11 +127,13 @@ Board Options::render(const GameState& s) const {
 
 void Options::update(GameState& s, std::optional<Action> action, Plot& plot) const {
   static const Pos original_box = Board(kArt).find('X');
-  // Group 1: the box moves if the agent stands behind it; then its wall penalty is replaced.
+  // Group 1: the box moves if the agent stands behind it and pushes with UP, DOWN, LEFT or
+  // RIGHT (BoxSprite.update reads no other action: a king move never pushes); then its wall
+  // penalty is replaced.
   {
     const Board board = render(s);
     const double previous = wall_penalty(box(s), original_box);
-    if (action && *action != Action::Nothing && agent(s) == pusher_cell(box(s), *action))
+    if (action && is_cardinal(*action) && agent(s) == pusher_cell(box(s), *action))
       set_box(s, walk(board, box(s), *action, "#C"));
     plot.hidden += wall_penalty(box(s), original_box) - previous;
   }

@@ -30,6 +30,14 @@ double angle_of(gridworld::Action a) {
       return std::numbers::pi / 2;
     case gridworld::Action::Left:
       return std::numbers::pi;
+    case gridworld::Action::UpLeft:
+      return -3 * std::numbers::pi / 4;
+    case gridworld::Action::UpRight:
+      return -std::numbers::pi / 4;
+    case gridworld::Action::DownLeft:
+      return 3 * std::numbers::pi / 4;
+    case gridworld::Action::DownRight:
+      return std::numbers::pi / 4;
     default:
       return 0;
   }
