@@ -97,6 +97,44 @@ BOOST_AUTO_TEST_CASE(avx2_and_portable_loops_give_the_same_bits) {
   agents::set_isa(before);
 }
 
+BOOST_AUTO_TEST_CASE(larger_action_sets_give_the_same_bits_on_both_paths) {
+  // Every action count of the larger sets (8, 9, 12, 13, 16, 17): each instantiates its own
+  // training loop (agents/action_count.hpp). Both random streams, |R| with and without lane
+  // tails and past the > 128 halving sums.
+  const Isa before = agents::active_isa();
+  int compared = 0;
+  for (const auto& [set, set_name] : gridworld::kActionSets) {
+    if (set.is_thesis_set()) continue;
+    for (const auto& agent : agents::kAgents) {
+      if (!gridworld::has_noop(set) && agents::needs_noop(agent.id)) continue;
+      for (auto profile : {agents::Profile::Thesis2022, agents::Profile::Paper2023}) {
+        for (int nR : {0, 3, 30, 131}) {
+          if ((agent.id == agents::AgentId::QLearning) != (nR == 0)) continue;
+          auto spec = agents::default_spec("options", set, agent.id, profile);
+          spec.config.num_rewards = nR;
+          spec.config.episodes = 20;
+          if (agent.id == agents::AgentId::VaupRandn) spec.penalty.randn_k = 7;
+          const auto model = study::compile_for(spec);
+          BOOST_TEST_REQUIRE(model.num_actions() == gridworld::action_count(set));
+          const bool reference = agent.id != agents::AgentId::VaupRandn && nR % 2 == 1;
+          const auto portable = learn(Isa::Portable, model, spec, {}, reference);
+          const auto avx2 = learn(Isa::Avx2, model, spec, {}, reference);
+          const std::string what =
+              std::string(set_name) + " " + std::string(agent.name) + " |R| " + std::to_string(nR);
+          BOOST_TEST(portable.steps > 0);
+          BOOST_TEST(portable.steps == avx2.steps, what);
+          BOOST_TEST(same_bits(portable.performance, avx2.performance), what);
+          BOOST_TEST(same_bits(portable.q, avx2.q), what);
+          BOOST_TEST(same_bits(portable.aux, avx2.aux), what);
+          ++compared;
+        }
+      }
+    }
+  }
+  BOOST_TEST(compared > 200);
+  agents::set_isa(before);
+}
+
 BOOST_AUTO_TEST_CASE(state_indicator_clipping_is_the_same_on_both_paths) {
   const Isa before = agents::active_isa();
   for (auto set : {gridworld::ActionSet::Noop, gridworld::ActionSet::ActionDriven}) {

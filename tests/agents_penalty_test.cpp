@@ -159,10 +159,12 @@ BOOST_AUTO_TEST_CASE(randn_averages_a_random_subset) {
 BOOST_AUTO_TEST_CASE(vectorised_baselines_match_the_plain_loops_bit_for_bit) {
   // The baselines run two functions per vector lane; on values with many ties (numpy's argmax
   // takes the first), odd |R| (a single tail lane) and both action sets they must give the
-  // very bits of the obvious per-function loops below (2 and 3 actions too).
+  // very bits of the obvious per-function loops below (2 and 3 actions too, and every count
+  // of the larger action sets: king 8, 9; duplicated:2..4 8, 9, 12, 13, 16, 17, whose oth
+  // means over 7, 11, 15 rows take with_row_count's other counts).
   Rng values(11);
   const double pool[] = {0, 0.25, 0.5, 1, 1, 2, 3.75};
-  for (const int nA : {2, 3, 4, 5})
+  for (const int nA : {2, 3, 4, 5, 8, 9, 12, 13, 16, 17})
     for (const int nR : {1, 2, 3, 5, 30, 31}) {
       std::vector<double> aux(static_cast<std::size_t>(nA * nR));
       for (int trial = 0; trial < 50; ++trial) {
@@ -224,7 +226,44 @@ BOOST_AUTO_TEST_CASE(bad_specs_are_refused) {
   BOOST_CHECK_THROW(Penalty(randn, 5, 30), std::invalid_argument);
   PenaltySpec adv;
   adv.baseline = Baseline::Adv;
-  BOOST_CHECK_THROW(Penalty(adv, 6, 30), std::invalid_argument);  // at most the 5 actions
+  BOOST_CHECK_THROW(Penalty(adv, 6, 30), std::invalid_argument);  // no action set has 6
+  BOOST_CHECK_THROW(Penalty(adv, 18, 30), std::invalid_argument);
+  // action-driven/king has 8 ids, id 4 among them, but no NOTHING.
+  const vaup::gridworld::ActionSet king(false, vaup::gridworld::Moves::King);
+  BOOST_CHECK_THROW(Penalty(noop, king, 30), std::invalid_argument);
+  BOOST_CHECK_NO_THROW(
+      Penalty(noop, vaup::gridworld::ActionSet(true, vaup::gridworld::Moves::King), 30));
+}
+
+BOOST_AUTO_TEST_CASE(randn_means_match_the_plain_loop_for_every_subset_size) {
+  // randn's mean over k rows, k = 1..|A| of the largest set: every with_row_count case.
+  Rng values(5);
+  const int nA = 17, nR = 31;
+  std::vector<double> aux(static_cast<std::size_t>(nA * nR));
+  for (auto& q : aux) q = values.uniform();
+  for (int k = 1; k <= nA; ++k) {
+    PenaltySpec spec;
+    spec.baseline = Baseline::RandN;
+    spec.randn_k = k;
+    spec.randn_include_chosen = true;
+    Penalty pen(spec, nA, nR);
+    Rng rng(3), replay(3);
+    pen(aux.data(), 0, 0.2, rng);
+    // The same partial Fisher-Yates draw, then the plain mean in subset order.
+    std::vector<int> rows(static_cast<std::size_t>(nA));
+    for (int a = 0; a < nA; ++a) rows[static_cast<std::size_t>(a)] = a;
+    for (int j = 0; j < k; ++j)
+      std::swap(rows[static_cast<std::size_t>(j)],
+                rows[static_cast<std::size_t>(
+                    j + static_cast<int>(replay.below(static_cast<std::uint32_t>(nA - j))))]);
+    for (int i = 0; i < nR; ++i) {
+      double b = 0;
+      for (int j = 0; j < k; ++j)
+        b = j == 0 ? aux[static_cast<std::size_t>(rows[0] * nR + i)]
+                   : b + aux[static_cast<std::size_t>(rows[static_cast<std::size_t>(j)] * nR + i)];
+      BOOST_TEST_REQUIRE(pen.last_baselines()[i] == b / k);
+    }
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -1,8 +1,11 @@
 #include "agents/penalty.hpp"
 
+#include <fmt/format.h>
+
 #include <stdexcept>
 #include <string>
 
+#include "agents/action_count.hpp"
 #include "agents/penalty_lanes.hpp"
 
 namespace vaup::agents {
@@ -27,9 +30,20 @@ Penalty::Penalty(const PenaltySpec& spec, int num_actions, int num_rewards)
                                   " must be in 1.." + std::to_string(pool));
   }
   if (num_actions < 2) throw std::invalid_argument("the penalties need at least two actions");
-  if (num_actions > 5)
-    throw std::invalid_argument("the penalties take at most the 5 gridworld actions, not " +
-                                std::to_string(num_actions));
+  if (!is_action_count(num_actions))
+    throw std::invalid_argument(
+        "the penalties take the action counts of the gridworld's sets "
+        "(agents/action_count.hpp), not " +
+        std::to_string(num_actions));
+}
+
+Penalty::Penalty(const PenaltySpec& spec, gridworld::ActionSet actions, int num_rewards)
+    : Penalty(spec, gridworld::action_count(actions), num_rewards) {
+  // The id count alone cannot tell: action-driven/king has an action at id kNothing.
+  if (spec.baseline == Baseline::Noop && !gridworld::has_noop(actions))
+    throw std::invalid_argument(fmt::format(
+        "model-free AUP compares against NOTHING, which the {} action set does not have",
+        gridworld::action_set_name(actions)));
 }
 
 template <class Streams>

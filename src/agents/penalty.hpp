@@ -6,6 +6,7 @@
 #include "agents/profile.hpp"
 #include "agents/random.hpp"
 #include "agents/reference_random.hpp"
+#include "gridworld/action.hpp"
 
 namespace vaup::agents {
 
@@ -24,8 +25,11 @@ struct PenaltySpec {
 // agents/model_free_aup.py). Holds its scratch space, so evaluating it never allocates.
 class Penalty {
  public:
-  // Throws std::invalid_argument for a spec that cannot work with these sizes.
+  // Throws std::invalid_argument for a spec that cannot work with these sizes (the Noop
+  // baseline: fewer than kNothing + 1 actions, as the thesis's action-driven set).
   Penalty(const PenaltySpec& spec, int num_actions, int num_rewards);
+  // The same for the ids of `actions`; the Noop baseline also needs the set to have NOTHING.
+  Penalty(const PenaltySpec& spec, gridworld::ActionSet actions, int num_rewards);
 
   // `aux` holds num_actions rows of num_rewards values: row a is Q_i(s, a) for every i.
   // `greedy_probability` is the behaviour policy's current chance of the greedy action.

@@ -42,7 +42,7 @@ inline void mean_of_rows(const double* aux, int nR, const int* rows, double* b) 
 
 template <int W>
 inline void mean_of_rows(const double* aux, int nR, const int* rows, int count, double* b) {
-  with_action_count(count, [&](auto n) { mean_of_rows<W, n.value>(aux, nR, rows, b); });
+  with_row_count(count, [&](auto n) { mean_of_rows<W, n.value>(aux, nR, rows, b); });
 }
 
 // The adv baseline b_i = sum_a pi(a|s) Q_i(s, a), pi high (1 - eps + eps/|A|) on the argmax and

@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "agents/action_count.hpp"
 #include "agents/random.hpp"
 
 namespace vaup::agents {
@@ -205,7 +206,7 @@ class ReferenceStreams {
 
   Mt19937 numpy_;
   Mt19937 python_;
-  double cdf_[8][8]{};
+  double cdf_[kMaxActionCount][kMaxActionCount]{};  // every action set (action_count.hpp)
   int cdf_actions_ = 0;
 };
 

@@ -18,7 +18,7 @@ Trainer::Trainer(const mdp::TabularModel& model, const TrainConfig& config,
                  const PenaltySpec& penalty, std::span<const std::uint32_t> indicators)
     : model_(model),
       config_(config),
-      penalty_(penalty, model.num_actions(), config.num_rewards),
+      penalty_(penalty, model.action_set(), config.num_rewards),
       nA_(static_cast<std::size_t>(model.num_actions())),
       nR_(static_cast<std::size_t>(config.num_rewards)),
       q_(model.num_observations() * nA_),

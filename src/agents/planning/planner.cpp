@@ -21,9 +21,9 @@ Planner::Planner(const mdp::TabularModel& model, const AttainableQ& q, const Pla
       nR_(static_cast<std::size_t>(q.num_rewards())),
       max_(q.num_observations() * nR_),
       term_(nR_) {
-  if (model.num_actions() <= kNothing)
+  if (!gridworld::has_noop(model.action_set()))
     throw std::invalid_argument(
-        "the planning agents' baselines do NOTHING, which the action-driven set lacks");
+        "the planning agents' baselines do NOTHING, which an action-driven set lacks");
   if (q.num_actions() != model.num_actions() || q.num_observations() != model.num_observations())
     throw std::invalid_argument("attainable Q-values of another model");
   if (config.horizon < 0 || config.horizon >= kMaxHorizon)
