@@ -84,7 +84,9 @@ class IdTable {
 // or a value type with index().
 template <class Id>
 concept TabledId = (std::is_enum_v<Id> || requires(const Id& id) { id.index(); }) &&
-                   requires(Id id) { id_table(id).name(id); };
+                   requires(Id id) {
+  id_table(id).name(id);
+};
 
 }  // namespace vaup
 

@@ -59,8 +59,7 @@ void read(const J& j, std::vector<T>& out);
 template <class J, class T>
 void read(const J& j, std::optional<T>& out);
 template <class J, class T>
-requires(std::is_class_v<T> && !TabledId<T>)
-void read(const J& j, T& out);
+requires(std::is_class_v<T> && !TabledId<T>) void read(const J& j, T& out);
 
 template <class J>
 void read(const J& j, std::string& out) {
@@ -157,8 +156,7 @@ void read(const J& j, std::optional<T>& out) {
 
 // A record: its from_json, found by ADL.
 template <class J, class T>
-requires(std::is_class_v<T> && !TabledId<T>)
-void read(const J& j, T& out) {
+requires(std::is_class_v<T> && !TabledId<T>) void read(const J& j, T& out) {
   if (!j.is_object()) fail("expected an object");
   from_json(j, out);
 }

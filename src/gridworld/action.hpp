@@ -128,7 +128,8 @@ constexpr Action action_at(ActionSet set, int index) {
   if (index < 4) return static_cast<Action>(index);
   if (set.noop() && index == kNothing) return Action::Nothing;
   const int extra = index - (set.noop() ? 5 : 4);
-  if (set.moves() == Moves::King) return static_cast<Action>(static_cast<int>(Action::UpLeft) + extra);
+  if (set.moves() == Moves::King)
+    return static_cast<Action>(static_cast<int>(Action::UpLeft) + extra);
   return static_cast<Action>(extra % 4);
 }
 
