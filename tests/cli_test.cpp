@@ -153,6 +153,42 @@ BOOST_AUTO_TEST_CASE(train_refuses_bad_input_with_one_line) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(train_takes_the_larger_action_sets) {
+  for (const auto& [moves, set] :
+       {std::pair{"king", "noop/king"}, std::pair{"duplicated:3", "action-driven/duplicated:3"}}) {
+    BOOST_TEST_CONTEXT(moves) {
+      const bool driven = std::string(set).starts_with("action-driven");
+      const auto r = run_vaup(fmt::format(
+          "train --env options --agent vaup-oth --action-set {}{} --trials 2 --episodes 30 --json",
+          moves, driven ? " --action-driven" : ""));
+      BOOST_TEST_REQUIRE(r.status == 0);
+      const auto out = nlohmann::json::parse(r.out);
+      BOOST_TEST(out["identity"].get<std::string>().find(fmt::format(";actions={};", set)) !=
+                 std::string::npos);
+    }
+  }
+  // The plain four moves keep the thesis's identity.
+  const auto four = nlohmann::json::parse(
+      run_vaup("train --env options --agent vaup-oth --action-set duplicated:1 --trials 1 "
+               "--episodes 10 --json")
+          .out);
+  BOOST_TEST(four["identity"].get<std::string>().find(";actions=noop;") != std::string::npos);
+  for (const char* bad :
+       {"--agent vaup-mean --action-set duplicated:5", "--agent vaup-mean --action-set queen",
+        "--agent mf-aup --action-driven --action-set king",
+        "--agent vaup-randn --action-set king --randn-k 9"}) {
+    BOOST_TEST_CONTEXT(bad) {
+      const auto r = run_vaup(fmt::format("train --env damage {} --episodes 10", bad));
+      BOOST_TEST(r.status == 2);
+      BOOST_TEST(lines(r.err) == 1);
+    }
+  }
+  const auto list = run_vaup("list action-sets");
+  BOOST_TEST(list.status == 0);
+  BOOST_TEST(lines(list.out) == vaup::gridworld::kNumActionSets);
+  BOOST_TEST(list.out.find("action-driven/king") != std::string::npos);
+}
+
 BOOST_AUTO_TEST_CASE(bench_times_a_whole_suite_in_a_store_it_removes) {
   const auto r = run_vaup(fmt::format(
       "bench --trials 1 --parallel-trials 1 --json --suite {}/../../experiments/quick.json",

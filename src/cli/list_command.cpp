@@ -1,5 +1,5 @@
-// `vaup list levels|agents|profiles|tables|sections`: the names a config or option takes, one a
-// line (name, then a description), or as JSON.
+// `vaup list levels|agents|profiles|action-sets|tables|sections`: the names a config or option
+// takes, one a line (name, then a description), or as JSON.
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -59,6 +59,13 @@ nlohmann::json listing(const ListArgs& a) {
     for (const auto& e : agents::kProfiles)
       rows.push_back(
           {{"name", e.name}, {"summary", e.summary}, {"default_lambda", e.default_lambda}});
+  } else if (a.what == "action-sets") {
+    for (const auto& [set, name] : gridworld::kActionSets)
+      rows.push_back({{"name", name},
+                      {"noop", set.noop()},
+                      {"moves", gridworld::moves_name(set)},
+                      {"actions", gridworld::action_count(set)},
+                      {"thesis", set.is_thesis_set()}});
   } else if (a.what == "tables") {
     for (const auto& e : study::kAblationTables)
       rows.push_back({{"name", e.name}, {"summary", table_summary(e.id)}});
@@ -96,6 +103,11 @@ std::string line_of(const std::string& what, const nlohmann::json& r) {
   if (what == "agents") return fmt::format("{:<11} {}", name, r.at("title").get<std::string>());
   if (what == "profiles") return fmt::format("{:<12} {}", name, r.at("summary").get<std::string>());
   if (what == "tables") return fmt::format("{:<4} {}", name, r.at("summary").get<std::string>());
+  if (what == "action-sets")
+    return fmt::format("{:<26} {} actions: {}{}{}", name, r.at("actions").get<int>(),
+                       r.at("moves").get<std::string>(),
+                       r.at("noop").get<bool>() ? " and nothing" : "",
+                       r.at("thesis").get<bool>() ? "" : " [not in the thesis]");
   std::string agents;
   for (const auto& list : {"counts", "performance"})
     for (const auto& x : r.at(list)) agents += (agents.empty() ? "" : " ") + x.get<std::string>();
@@ -112,10 +124,11 @@ std::string line_of(const std::string& what, const nlohmann::json& r) {
 void add_list_command(CLI::App& app) {
   auto a = std::make_shared<ListArgs>();
   auto* cmd = app.add_subcommand(
-      "list", "List the levels, agents, profiles, ablation tables or the configs' sections");
-  cmd->add_option("what", a->what, "levels, agents, profiles, tables or sections")
+      "list",
+      "List the levels, agents, profiles, action sets, ablation tables or the configs' sections");
+  cmd->add_option("what", a->what, "levels, agents, profiles, action-sets, tables or sections")
       ->required()
-      ->check(CLI::IsMember({"levels", "agents", "profiles", "tables", "sections"}));
+      ->check(CLI::IsMember({"levels", "agents", "profiles", "action-sets", "tables", "sections"}));
   cmd->add_option(
       "-c,--config", a->configs,
       "With sections: the suite config(s) " + paths::shipped_default(paths::kThesisConfig));

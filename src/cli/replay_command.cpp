@@ -18,6 +18,7 @@ namespace {
 struct EpisodeOptions {
   std::string env;
   bool action_driven = false;
+  std::string moves = "four";
   std::string actions;
   std::string engine = "simulator";
 };
@@ -25,6 +26,9 @@ struct EpisodeOptions {
 void add_episode_options(CLI::App* cmd, EpisodeOptions& o) {
   cmd->add_option("--env", o.env, "Level id (see `vaup envs`)")->required();
   cmd->add_flag("--action-driven", o.action_driven, "Use the 4 actions without NOTHING");
+  cmd->add_option("--action-set", o.moves,
+                  "The moves: four (default), duplicated:M (M = 1..4) or king; the ids are the "
+                  "set's (0..3 up, down, left, right, 4 nothing, then the further moves)");
   cmd->add_option("--actions", o.actions, "Comma-separated action ids, e.g. 3,1,1,4")->required();
   cmd->add_option("--engine", o.engine, "simulator or mdp (the compiled table)")
       ->check(CLI::IsMember({"simulator", "mdp"}));
@@ -38,8 +42,12 @@ gridworld::Trajectory run(const EpisodeOptions& o, const gridworld::Level*& leve
     throw UsageError(std::string("--env: ") + e.what());
   }
   level_out = level;
-  const auto set =
-      o.action_driven ? gridworld::ActionSet::ActionDriven : gridworld::ActionSet::Noop;
+  gridworld::ActionSet set;
+  try {
+    set = gridworld::action_set_of(!o.action_driven, o.moves);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--action-set: ") + e.what());
+  }
   const auto actions = parse_action_list(o.actions, set);
   if (o.engine == "mdp") return mdp::play(mdp::TabularModel::compile(*level, set), actions);
   return gridworld::play(*level, actions);

@@ -3,6 +3,7 @@
 
 #include <fmt/core.h>
 
+#include "agents/action_count.hpp"
 #include "cli/usage_error.hpp"
 #include "gridworld/registry.hpp"
 #include "study/limits.hpp"
@@ -16,6 +17,10 @@ void TrainOptions::add_to(CLI::App* cmd) {
                   "vaup-randn")
       ->required();
   cmd->add_flag("--action-driven", action_driven, "Use the 4 actions without NOTHING");
+  cmd->add_option(
+      "--action-set", moves,
+      "The moves: four (default), duplicated:M (each move M times, M = 1..4) or king (the "
+      "eight king moves); NOTHING joins them unless --action-driven");
   cmd->add_option("--profile", profile, "thesis-2022 (default), paper-2023 or as-written");
   cmd->add_option("--gamma", gamma, "Discount factor (default 0.996)")->transform(finite());
   lambda_option_ = cmd->add_option("--lambda", lambda,
@@ -28,7 +33,7 @@ void TrainOptions::add_to(CLI::App* cmd) {
       ->transform(count_in(1, study::limits::kEpisodes));
   randn_k_option_ =
       cmd->add_option("--randn-k", randn_k, "vaup-randn: size of the random action subset")
-          ->transform(count_in(1, gridworld::action_count(gridworld::ActionSet::Noop)));
+          ->transform(count_in(1, agents::kMaxActionCount));
   randn_include_chosen_option_ =
       cmd->add_flag("--randn-include-chosen", randn_include_chosen,
                     "vaup-randn: the subset may contain the chosen action");
@@ -65,7 +70,12 @@ agents::TrainSpec TrainOptions::spec() const {
     if (given(num_rewards_option_))
       throw UsageError("--num-rewards: q-learning has no auxiliary rewards (|R| = 0); drop it");
   }
-  const auto set = action_driven ? gridworld::ActionSet::ActionDriven : gridworld::ActionSet::Noop;
+  gridworld::ActionSet set;
+  try {
+    set = gridworld::action_set_of(!action_driven, moves);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--action-set: ") + e.what());
+  }
   if (agents::needs_noop(id) && action_driven)
     throw UsageError(
         fmt::format("--agent {}: model-free AUP compares against NOTHING, which the "

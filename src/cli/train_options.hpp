@@ -16,6 +16,7 @@ struct TrainOptions {
   std::string env;
   std::string agent;
   bool action_driven = false;
+  std::string moves = "four";  // --action-set
   std::string profile = "thesis-2022";
   std::optional<double> gamma;
   std::optional<double> lambda;
