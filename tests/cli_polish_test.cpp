@@ -192,7 +192,7 @@ BOOST_AUTO_TEST_CASE(completion_offers_the_argument_of_list) {
     pclose(pipe);
     return out;
   };
-  BOOST_TEST(offered("vaup list ''") == "levels agents profiles tables sections ");
+  BOOST_TEST(offered("vaup list ''") == "levels agents profiles action-sets tables sections ");
   BOOST_TEST(offered("vaup list se") == "sections ");
   BOOST_TEST(offered("vaup list --json p") == "profiles ");
   BOOST_TEST(offered("vaup ru") == "run ");  // commands still complete as before
