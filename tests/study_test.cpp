@@ -67,7 +67,8 @@ std::string stored_results(const study::ResultStore& store, const std::vector<st
 BOOST_AUTO_TEST_SUITE(suite_config)
 
 BOOST_AUTO_TEST_CASE(the_shipped_configs_load) {
-  for (const char* f : {"thesis.json", "quick.json", "extensions.json", "extensions-full.json"}) {
+  for (const char* f : {"thesis.json", "quick.json", "extensions.json", "extensions-full.json",
+                        "extensions-actions.json", "extensions-actions-full.json"}) {
     const auto c = study::load_suite(fs::path(VAUP_TEST_DATA) / "../../experiments" / f);
     BOOST_TEST(c.gamma_sweep.size() == 8u);
     BOOST_TEST(c.lambda_sweep.size() == 10u);

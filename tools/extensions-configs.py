@@ -20,9 +20,10 @@ import sys
 
 SEED = 20220602
 ACTIONS = {"noop": 5, "action-driven": 4}
-# Helper D's sets (issue 18): each move duplicated M times, and the king moves.
-NEW_SETS = {**{f"noop/duplicated:{m}": 4 * m + 1 for m in range(1, 5)},
-            **{f"action-driven/duplicated:{m}": 4 * m for m in range(1, 5)},
+# The larger sets (gridworld/action.hpp): each move duplicated M times, and the king moves.
+# M = 1 is the plain set (named "noop" / "action-driven", in ACTIONS), so M runs from 2.
+NEW_SETS = {**{f"noop/duplicated:{m}": 4 * m + 1 for m in range(2, 5)},
+            **{f"action-driven/duplicated:{m}": 4 * m for m in range(2, 5)},
             "noop/king": 9, "action-driven/king": 8}
 ADV_SCALES = [0.95, 0.9, 0.8, 0.6, 0.4, 0.2, 0]
 RESEEDS = 10
