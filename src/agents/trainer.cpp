@@ -71,35 +71,6 @@ Trainer::Trainer(const mdp::TabularModel& model, const TrainConfig& config,
 
 namespace {
 
-// The training loop is compiled for each action count of gridworld's action sets only (4, 5;
-// 8, 9, 12, 13, 16, 17 of the larger sets), not for every count with_action_count takes: each
-// count instantiates it for both lane widths and both streams, and trainer.cpp's compile time
-// grows with them (88 loops took 5 min on one core; these 40 take less than half).
-template <class F>
-decltype(auto) with_trained_count(int n, F&& f) {
-  switch (n) {
-    case 4:
-      return f(std::integral_constant<int, 4>{});
-    case 5:
-      return f(std::integral_constant<int, 5>{});
-    case 8:
-      return f(std::integral_constant<int, 8>{});
-    case 9:
-      return f(std::integral_constant<int, 9>{});
-    case 12:
-      return f(std::integral_constant<int, 12>{});
-    case 13:
-      return f(std::integral_constant<int, 13>{});
-    case 16:
-      return f(std::integral_constant<int, 16>{});
-    case 17:
-      return f(std::integral_constant<int, 17>{});
-    default:
-      throw std::invalid_argument("no training loop for " + std::to_string(n) +
-                                  " actions (agents/trainer.cpp lists the counts)");
-  }
-}
-
 // Q-learning (|R| = 0) gets a loop without the auxiliary code for the thesis's two sets; the
 // larger sets run it through the general loop, whose auxiliary parts then do nothing (the same
 // bits: no draws, no updates, penalty 0).
@@ -226,9 +197,18 @@ TrialResult Trainer::run_with(Streams& streams) {
   std::fill(aux_.begin(), aux_.end(), 0.0);
   if (config_.aux_rewards == AuxRewards::Random)  // redrawn every trial; indicators are fixed
     std::fill(drawn_.begin(), drawn_.end(), std::uint8_t{0});
-  return with_trained_count(static_cast<int>(nA_), [&](auto n) {
-    if (active_isa() == Isa::Avx2) return train_avx2<n.value>(streams);
-    return train_on<n.value, kLanes>(streams);
+  // The training loop is compiled for the action sets' counts only (4, 5 and the larger sets'),
+  // not the small ones with_action_count also takes: each count instantiates it for both lane
+  // widths and both streams, and trainer.cpp's compile time grows with them (88 loops before,
+  // 40 now).
+  return with_action_count(static_cast<int>(nA_), [&](auto n) -> TrialResult {
+    if constexpr (n.value < 4) {
+      throw std::invalid_argument("no training loop for " + std::to_string(n.value) +
+                                  " actions: no action set has so few");
+    } else {
+      if (active_isa() == Isa::Avx2) return train_avx2<n.value>(streams);
+      return train_on<n.value, kLanes>(streams);
+    }
   });
 }
 
