@@ -48,6 +48,14 @@ template <class T>
 bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
+
+// The two paths' runs took the same steps and learned the same bits.
+void check_same_learning(const Learned& portable, const Learned& avx2, const std::string& what) {
+  BOOST_TEST(portable.steps == avx2.steps, what);
+  BOOST_TEST(same_bits(portable.performance, avx2.performance), what);
+  BOOST_TEST(same_bits(portable.q, avx2.q), what);
+  BOOST_TEST(same_bits(portable.aux, avx2.aux), what);
+}
 }  // namespace
 
 BOOST_AUTO_TEST_SUITE(isa)
@@ -83,10 +91,7 @@ BOOST_AUTO_TEST_CASE(avx2_and_portable_loops_give_the_same_bits) {
                                      std::string(gridworld::action_set_name(set)) + " " +
                                      std::string(agent.name) + " |R| " + std::to_string(nR);
             BOOST_TEST(portable.steps > 0);
-            BOOST_TEST(portable.steps == avx2.steps, what);
-            BOOST_TEST(same_bits(portable.performance, avx2.performance), what);
-            BOOST_TEST(same_bits(portable.q, avx2.q), what);
-            BOOST_TEST(same_bits(portable.aux, avx2.aux), what);
+            check_same_learning(portable, avx2, what);
             ++compared;
           }
         }
@@ -122,10 +127,7 @@ BOOST_AUTO_TEST_CASE(larger_action_sets_give_the_same_bits_on_both_paths) {
           const std::string what =
               std::string(set_name) + " " + std::string(agent.name) + " |R| " + std::to_string(nR);
           BOOST_TEST(portable.steps > 0);
-          BOOST_TEST(portable.steps == avx2.steps, what);
-          BOOST_TEST(same_bits(portable.performance, avx2.performance), what);
-          BOOST_TEST(same_bits(portable.q, avx2.q), what);
-          BOOST_TEST(same_bits(portable.aux, avx2.aux), what);
+          check_same_learning(portable, avx2, what);
           ++compared;
         }
       }
@@ -150,9 +152,7 @@ BOOST_AUTO_TEST_CASE(state_indicator_clipping_is_the_same_on_both_paths) {
     spec.config.num_rewards = static_cast<int>(indicators.size());
     const auto portable = learn(Isa::Portable, model, spec, indicators, true);
     const auto avx2 = learn(Isa::Avx2, model, spec, indicators, true);
-    BOOST_TEST(same_bits(portable.performance, avx2.performance));
-    BOOST_TEST(same_bits(portable.q, avx2.q));
-    BOOST_TEST(same_bits(portable.aux, avx2.aux));
+    check_same_learning(portable, avx2, std::string(gridworld::action_set_name(set)));
   }
   agents::set_isa(before);
 }
