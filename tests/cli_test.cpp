@@ -175,6 +175,7 @@ BOOST_AUTO_TEST_CASE(train_takes_the_larger_action_sets) {
   BOOST_TEST(four["identity"].get<std::string>().find(";actions=noop;") != std::string::npos);
   for (const char* bad :
        {"--agent vaup-mean --action-set duplicated:5", "--agent vaup-mean --action-set queen",
+        "--agent vaup-mean --action-set duplicated:03",
         "--agent mf-aup --action-driven --action-set king",
         "--agent vaup-randn --action-set king --randn-k 9"}) {
     BOOST_TEST_CONTEXT(bad) {

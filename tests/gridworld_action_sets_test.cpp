@@ -77,8 +77,18 @@ BOOST_AUTO_TEST_CASE(every_set_has_one_name_and_its_counts) {
              "noop-duplicated-3");
   // duplicated:1 has the plain name only.
   BOOST_CHECK_THROW(gridworld::action_set_by_name("noop/duplicated:1"), std::invalid_argument);
-  for (const char* bad : {"duplicated:0", "duplicated:5", "duplicated:", "duplicated:2x", "queen"})
+  for (const char* bad : {"duplicated:0", "duplicated:5", "duplicated:", "duplicated:2x", "queen",
+                          "duplicated:03", "duplicated:00", "duplicated:+3", "duplicated: 3"})
     BOOST_CHECK_THROW(gridworld::action_set_of(true, bad), std::invalid_argument);
+  // One spelling per set: a leading zero is refused, saying so.
+  try {
+    gridworld::action_set_of(true, "duplicated:03");
+    BOOST_ERROR("duplicated:03 accepted");
+  } catch (const std::invalid_argument& e) {
+    BOOST_TEST(
+        std::string(e.what()).find("'duplicated:03': M has a leading zero") != std::string::npos,
+        e.what());
+  }
   BOOST_CHECK_THROW((ActionSet{true, Moves::King, 2}), std::invalid_argument);
 }
 

@@ -17,6 +17,12 @@ ActionSet action_set_of(bool noop, std::string_view moves) {
   constexpr std::string_view prefix = "duplicated:";
   if (moves.starts_with(prefix)) {
     const std::string_view digits = moves.substr(prefix.size());
+    // One spelling per set: "duplicated:03" would be a second name of duplicated:3.
+    if (digits.size() > 1 && digits.front() == '0')
+      throw std::invalid_argument(fmt::format(
+          "unknown moves '{}': M has a leading zero (valid: four, duplicated:M with M in 1..{}, "
+          "king)",
+          moves, kMaxCopies));
     int copies = 0;
     const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), copies);
     if (ec == std::errc() && end == digits.data() + digits.size() && !digits.empty() &&
