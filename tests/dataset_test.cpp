@@ -129,8 +129,8 @@ BOOST_AUTO_TEST_CASE(counts_rows_keep_full_precision_and_their_csv_twin_lists_th
                       "gamma-00-0123456789abcdef.json,thesis-2022,ss5.2,counts,noop,mf-aup,"
                       "options,gamma,0,0.6662225183211193,50,0.996,") != std::string::npos,
              csv);
-  BOOST_TEST(csv.find(",mean-of-ratios,columns-2022,greedy-probability,shared-2022,2,false,17,3,"
-                      "29,1\r\n") != std::string::npos,
+  BOOST_TEST(csv.find(",mean-of-ratios,columns-2022,greedy-probability,shared-2022,2,false,1,17,"
+                      "3,29,1\r\n") != std::string::npos,
              csv);
 }
 

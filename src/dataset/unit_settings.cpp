@@ -82,9 +82,20 @@ UnitSettings settings_of(const study::Unit& u) {
   s.adv_indexing = name_in(kAdv, p.adv);
   s.adv_epsilon = name_in(kAdvEpsilon, p.adv_epsilon);
   s.rand_draw = name_in(kRand, p.rand);
-  s.randn_k = p.randn_k;
-  s.randn_include_chosen = p.randn_include_chosen;
+  // As the unit ran: only vAUP (randn) draws a subset and only vAUP (adv) scales its baseline
+  // (the other agents' specs hold the defaults, unused; 0/false/1 say so).
+  const bool randn = u.spec.agent == agents::AgentId::VaupRandn;
+  s.randn_k = randn ? p.randn_k : 0;
+  s.randn_include_chosen = randn && p.randn_include_chosen;
+  s.adv_scale = u.spec.agent == agents::AgentId::VaupAdv ? p.adv_scale : 1;
   return s;
+}
+
+UnitSettings profile_defaults(agents::AgentId agent, agents::Profile profile) {
+  study::Unit u;
+  // The level and the set reach none of these settings.
+  u.spec = agents::default_spec("options", gridworld::ActionSet::Noop, agent, profile);
+  return settings_of(u);
 }
 
 void to_json(Json& j, const UnitSettings& s) {
@@ -109,7 +120,8 @@ void to_json(Json& j, const UnitSettings& s) {
            {"adv_epsilon", s.adv_epsilon},
            {"rand_draw", s.rand_draw},
            {"randn_k", s.randn_k},
-           {"randn_include_chosen", s.randn_include_chosen}};
+           {"randn_include_chosen", s.randn_include_chosen},
+           {"adv_scale", s.adv_scale}};
 }
 
 void from_json(const OrderedJson& j, UnitSettings& s) {
@@ -137,6 +149,9 @@ void from_json(const OrderedJson& j, UnitSettings& s) {
   read_name(j, "rand_draw", s.rand_draw, kRand);
   field(j, "randn_k", s.randn_k);
   field(j, "randn_include_chosen", s.randn_include_chosen);
+  field(j, "adv_scale", s.adv_scale);
+  if (!(s.adv_scale >= 0 && s.adv_scale <= 1))
+    fail_at("adv_scale", fmt::format("{} is outside [0, 1]", s.adv_scale));
 }
 
 std::vector<std::string> settings_columns() {
@@ -160,7 +175,8 @@ std::vector<std::string> settings_columns() {
           "adv_epsilon",
           "rand_draw",
           "randn_k",
-          "randn_include_chosen"};
+          "randn_include_chosen",
+          "adv_scale"};
 }
 
 std::vector<std::string> settings_fields(const UnitSettings& s) {
@@ -184,7 +200,8 @@ std::vector<std::string> settings_fields(const UnitSettings& s) {
           s.adv_epsilon,
           s.rand_draw,
           std::to_string(s.randn_k),
-          s.randn_include_chosen ? "true" : "false"};
+          s.randn_include_chosen ? "true" : "false",
+          csv_number(s.adv_scale)};
 }
 
 std::vector<std::string> unit_columns() {

@@ -29,18 +29,24 @@ struct UnitSettings {
   int eval_steps = 0;      // ... of at most this many steps
   double explore_greedy_probability = 0;
   double exploit_greedy_probability = 0;
-  double exploit_after = 0;     // share of the episodes after which the second holds
-  std::string aux_rewards;      // random or state-indicators
-  std::string penalty_scaling;  // mean-of-ratios (code) or mean-of-diffs (text)
-  std::string adv_indexing;     // columns-2022 or rows-2023
-  std::string adv_epsilon;      // greedy-probability (code) or exploration-rate (text)
-  std::string rand_draw;        // shared-2022 or per-function-2023
-  int randn_k = 0;
-  bool randn_include_chosen = false;
+  double exploit_after = 0;           // share of the episodes after which the second holds
+  std::string aux_rewards;            // random or state-indicators
+  std::string penalty_scaling;        // mean-of-ratios (code) or mean-of-diffs (text)
+  std::string adv_indexing;           // columns-2022 or rows-2023
+  std::string adv_epsilon;            // greedy-probability (code) or exploration-rate (text)
+  std::string rand_draw;              // shared-2022 or per-function-2023
+  int randn_k = 0;                    // vAUP (randn)'s subset size ...
+  bool randn_include_chosen = false;  // ... and whether it may hold the chosen action
+  double adv_scale = 1;               // vAUP (adv)'s baseline factor; 1: the thesis's adv
   friend bool operator==(const UnitSettings&, const UnitSettings&) = default;
 };
 
 UnitSettings settings_of(const study::Unit& u);
+// What settings_of gives `agent` at `profile`'s defaults: the code versions (aux_rewards,
+// penalty_scaling, adv_indexing, adv_epsilon, rand_draw), step_limit, randn's subset and adv's
+// scale of the profile's code (the protocol fields are the suite's, not the profile's: left as
+// a default-built unit has them).
+UnitSettings profile_defaults(agents::AgentId agent, agents::Profile profile);
 
 void to_json(Json& j, const UnitSettings& s);
 // Strict: a key that is not 16 hex digits or a name outside its list is an error naming it.
