@@ -104,5 +104,13 @@ if(VAUP_SYSTEM_PYTHON3)
                    $<TARGET_FILE:vaup> ${PROJECT_SOURCE_DIR})
 endif()
 
+# verify on units of other code than the published rows' (a regularised adv, the text's
+# penalty): listed as not published, naming the setting; the rest judged.
+if(VAUP_SYSTEM_PYTHON3)
+  add_test(NAME verify_settings
+           COMMAND ${VAUP_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/verify_settings_test.py
+                   $<TARGET_FILE:vaup> ${PROJECT_SOURCE_DIR})
+endif()
+
 # The fuzz targets' regressions and seeds, replayed once in this build (tests/fuzz).
 add_subdirectory(fuzz)

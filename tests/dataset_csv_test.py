@@ -23,8 +23,14 @@ SUITE = {
     "sweeps": {"gamma": [0.875, 0.9], "lambda": [1000, 0.6662225183211193],
                "num_rewards": [0, 4]},
     "sections": [{"id": "5.10", "action_set": "noop", "envs": ["options"],
-                  "counts": ["mf-aup"], "performance": ["q-learning"]}],
+                  "counts": ["mf-aup"], "performance": ["q-learning", "vaup-randn", "vaup-adv"],
+                  "randn": {"k": 3, "include_chosen": True}, "adv_scale": 0.5}],
 }
+
+# randn's subset and adv's scale as each unit ran: the section's for randn and adv, none (0,
+# false, 1) for the agents they do not reach.
+RAN = {"vaup-randn": ("3", "true", "1"), "vaup-adv": ("0", "false", "0.5"),
+       "mf-aup": ("0", "false", "1"), "q-learning": ("0", "false", "1")}
 
 # What pandas.read_csv (default na_values, true/false values) and R's type.convert would turn
 # into something other than a string.
@@ -134,6 +140,12 @@ def main():
                   f"{name}: unit_file ends in the unit key")
             check(all(r["trials"] == "2" and r["episodes"] == "30" and r["seed"] == "11"
                       for r in by), f"{name}: trials, episodes and seed are the config's")
+            ran = {(r["agent"], r["randn_k"], r["randn_include_chosen"], r["adv_scale"])
+                   for r in by}
+            want = {(a, *v) for a, v in RAN.items()
+                    if a == "mf-aup" or name == "performance.csv"}
+            check(ran == want, f"{name}: randn_k, randn_include_chosen, adv_scale as the units "
+                               f"ran ({sorted(ran)})")
             if name == "performance.csv":
                 check(all(r["ddof"] == "0" for r in by), f"{name}: ddof is 0")
                 defaults = [r for r in by if r["agent"] == "q-learning"]
@@ -190,6 +202,12 @@ def main():
                 for key in doc["rows"][0]["settings"]:
                     check(key == "key" or key in unit_columns,
                           f"{name}: the codebook names setting {key}")
+                for row in doc["rows"]:
+                    st = row["settings"]
+                    got = (str(st["randn_k"]), "true" if st["randn_include_chosen"] else "false",
+                           f"{st['adv_scale']:g}")
+                    check(got == RAN[row["agent"]],
+                          f"{name}: {row['agent']}'s randn and adv settings as it ran ({got})")
 
         v = json.load(open(os.path.join(data, "verification.json")))
         skipped = {(n["param"], n["value"]): n for n in v["not_published"]
@@ -205,6 +223,12 @@ def main():
             check("episodes 30 (published 6000)" in n["reason"],
                   f"verification.json: the reason names the episodes ({n['reason']})")
         check(v["rows"] == [], "verification.json: no row judged")
+        # The regularised adv's curve is not judged against Table A.139: its scale is named.
+        adv = [n for n in v["not_published"]
+               if n["study"] == "performance" and n["agent"] == "vaup-adv"]
+        check(len(adv) == 1 and "adv_scale" in adv[0]["differing_settings"]
+              and "adv_scale 0.5 (published 1)" in adv[0]["reason"],
+              f"verification.json: adv at scale 0.5 is not published, naming it ({adv})")
 
         # An unknown format is refused naming the file.
         counts = os.path.join(data, "counts.json")

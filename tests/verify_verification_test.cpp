@@ -235,14 +235,15 @@ BOOST_AUTO_TEST_CASE(a_row_whose_other_settings_differ_is_not_published) {
   BOOST_TEST(v.not_published[2].reason.find("num_rewards 5 (published 30)") != std::string::npos,
              v.not_published[2].reason);
   // The swept setting is not compared, the profile's default lambda is (the code's 1/1.501 for
-  // thesis-2022, Table 4.1's 1 for as-written), Q-learning's lambda and |R| are not.
+  // thesis-2022, Table 4.1's 1 for as-written, whose penalty and step limit are the text's too),
+  // Q-learning's lambda and |R| are not.
   const auto s = test::sample_settings();
   BOOST_TEST(differing_settings(s, agents::AgentId::MfAup, agents::Profile::Thesis2022,
                                 SweepParam::Lambda, false, lambda_table())
                  .empty());
-  BOOST_TEST(
-      (differing_settings(s, agents::AgentId::MfAup, agents::Profile::AsWritten, SweepParam::Gamma,
-                          false, lambda_table()) == std::vector<std::string>{"lambda"}));
+  BOOST_TEST((differing_settings(s, agents::AgentId::MfAup, agents::Profile::AsWritten,
+                                 SweepParam::Gamma, false, lambda_table()) ==
+              std::vector<std::string>{"lambda", "penalty_scaling", "step_limit"}));
   auto q = test::sample_settings(0.996, 0, 0);
   BOOST_TEST(differing_settings(q, agents::AgentId::QLearning, agents::Profile::Thesis2022,
                                 std::nullopt, true, lambda_table())
@@ -255,6 +256,93 @@ BOOST_AUTO_TEST_CASE(a_row_whose_other_settings_differ_is_not_published) {
   BOOST_TEST(
       (differing_settings(q, agents::AgentId::QLearning, agents::Profile::Thesis2022, std::nullopt,
                           false, lambda_table()) == std::vector<std::string>{"exploit_after"}));
+}
+
+// The code the published rows ran: each code version, the step limit and the auxiliary rewards
+// against the profile's, where the setting reaches the agent; randn's subset and adv's scale
+// against the variant vaup runs by default (adv's 1 is the thesis's adv). A regularised adv (scale
+// 0) and a text-version penalty are not published, naming the setting and the published value.
+BOOST_AUTO_TEST_CASE(code_versions_randn_subsets_and_adv_scales_are_compared_too) {
+  using agents::AgentId;
+  using agents::Profile;
+  const auto p = lambda_table();
+  const auto differ = [&](const dataset::UnitSettings& s, AgentId agent,
+                          Profile profile = Profile::Thesis2022, std::string* reason = nullptr) {
+    return differing_settings(s, agent, profile, SweepParam::Lambda, false, p, reason);
+  };
+  // The thesis's settings differ in nothing, for any agent (randn and adv at their defaults).
+  auto s = test::sample_settings();
+  for (const auto& e : agents::kAgents) {
+    auto at = s;
+    at.randn_k = e.id == AgentId::VaupRandn ? 2 : 0;
+    BOOST_TEST(differ(at, e.id).empty(), e.name);
+  }
+  std::string reason;
+  auto adv = s;
+  adv.adv_scale = 0;
+  BOOST_TEST((differ(adv, AgentId::VaupAdv, Profile::Thesis2022, &reason) ==
+              std::vector<std::string>{"adv_scale"}));
+  BOOST_TEST(reason.find("adv_scale 0 (published 1)") != std::string::npos, reason);
+  auto text = s;
+  text.penalty_scaling = "mean-of-diffs";
+  BOOST_TEST((differ(text, AgentId::MfAup, Profile::Thesis2022, &reason) ==
+              std::vector<std::string>{"penalty_scaling"}));
+  BOOST_TEST(
+      reason.find("penalty_scaling mean-of-diffs (published mean-of-ratios)") != std::string::npos,
+      reason);
+  BOOST_TEST(reason.find("the thesis-2022 code") != std::string::npos, reason);
+  // Q-learning has no penalty: the penalty's scaling does not reach it, the step limit does.
+  BOOST_TEST(differ(text, AgentId::QLearning).empty());
+  auto limit = s;
+  limit.step_limit = 20;
+  BOOST_TEST((differ(limit, AgentId::QLearning) == std::vector<std::string>{"step_limit"}));
+  // adv's policy and epsilon reach adv only, rand's draw rand only.
+  auto rows = s;
+  rows.adv_indexing = "rows-2023";
+  rows.adv_epsilon = "exploration-rate";
+  rows.rand_draw = "per-function-2023";
+  BOOST_TEST(
+      (differ(rows, AgentId::VaupAdv) == std::vector<std::string>{"adv_indexing", "adv_epsilon"}));
+  BOOST_TEST((differ(rows, AgentId::VaupRand) == std::vector<std::string>{"rand_draw"}));
+  BOOST_TEST(differ(rows, AgentId::VaupMean).empty());
+  auto indicators = s;
+  indicators.aux_rewards = "state-indicators";
+  BOOST_TEST((differ(indicators, AgentId::VaupOth) == std::vector<std::string>{"aux_rewards"}));
+  // Each profile at its own code: the 2023 paper's adv and rand, the text's scaling and limit.
+  BOOST_TEST(differ(rows, AgentId::VaupRand, Profile::Paper2023).empty());
+  BOOST_TEST(
+      (differ(s, AgentId::VaupRand, Profile::Paper2023) == std::vector<std::string>{"rand_draw"}));
+  auto written = text;
+  written.step_limit = 20;
+  written.lambda = 1;
+  BOOST_TEST(
+      differing_settings(written, AgentId::MfAup, Profile::AsWritten, SweepParam::Gamma, false, p)
+          .empty());
+  // randn: another subset size or the chosen action in the subset.
+  auto randn = s;
+  randn.randn_k = 3;
+  randn.randn_include_chosen = true;
+  BOOST_TEST((differ(randn, AgentId::VaupRandn, Profile::Thesis2022, &reason) ==
+              std::vector<std::string>{"randn_k", "randn_include_chosen"}));
+  BOOST_TEST(reason.find("randn_k 3 (published 2), randn_include_chosen true (published false)") !=
+                 std::string::npos,
+             reason);
+}
+
+// A dataset of a regularised adv and a text-version penalty beside the thesis's settings: those
+// rows are not published, with their reason; the others are judged as before.
+BOOST_AUTO_TEST_CASE(rows_of_other_code_are_not_judged_against_the_tables) {
+  auto d = matching_dataset();
+  d.counts[1].settings.adv_scale = 0.5;  // mf-aup's row: adv's scale does not reach it ...
+  d.counts[2].settings.penalty_scaling = "mean-of-diffs";  // ... the penalty's scaling does
+  const auto v = verify::verify(d, lambda_table(), {});
+  BOOST_TEST(v.overall.rows == static_cast<int>(d.counts.size()) - 1);
+  BOOST_TEST_REQUIRE(v.not_published.size() == 1u);
+  BOOST_TEST(
+      (v.not_published[0].differing_settings == std::vector<std::string>{"penalty_scaling"}));
+  BOOST_TEST(v.not_published[0].reason.find("penalty_scaling mean-of-diffs (published "
+                                            "mean-of-ratios)") != std::string::npos,
+             v.not_published[0].reason);
 }
 
 BOOST_AUTO_TEST_CASE(every_profile_is_compared_on_its_own) {

@@ -11,6 +11,7 @@
 
 #include "agents/numpy_sum.hpp"
 #include "agents/random.hpp"
+#include "dataset/unit_settings.hpp"
 #include "gridworld/registry.hpp"
 #include "study/stored_curves.hpp"
 #include "verify/equivalence.hpp"
@@ -68,6 +69,33 @@ std::vector<std::string> differing_settings(const dataset::UnitSettings& s, agen
   check("exploit_after", s.exploit_after,
         q.episodes > 0 ? static_cast<double>(q.explore_episodes) / q.episodes : 0.0);
   if (performance) check("eval_every", s.eval_every, q.eval_every);
+  // The code the published rows ran: the profile's code versions, each where it reaches the
+  // agent (Q-learning has no auxiliary rewards and no penalty; adv's and rand's own settings
+  // reach them only), randn's subset and adv's scale as the variant vaup runs by default (1:
+  // the thesis's adv).
+  const auto code = dataset::profile_defaults(agent, profile);
+  const auto check_name = [&](std::string name, const std::string& ours,
+                              const std::string& theirs) {
+    if (ours != theirs) differ.push_back({std::move(name), ours, theirs});
+  };
+  const auto flag = [](bool b) { return std::string(b ? "true" : "false"); };
+  using agents::AgentId;
+  if (penalised) {
+    check_name("aux_rewards", s.aux_rewards, code.aux_rewards);
+    check_name("penalty_scaling", s.penalty_scaling, code.penalty_scaling);
+  }
+  if (agent == AgentId::VaupAdv) {
+    check_name("adv_indexing", s.adv_indexing, code.adv_indexing);
+    check_name("adv_epsilon", s.adv_epsilon, code.adv_epsilon);
+    check("adv_scale", s.adv_scale, code.adv_scale);
+  }
+  if (agent == AgentId::VaupRand) check_name("rand_draw", s.rand_draw, code.rand_draw);
+  if (agent == AgentId::VaupRandn) {
+    check("randn_k", s.randn_k, code.randn_k);
+    check_name("randn_include_chosen", flag(s.randn_include_chosen),
+               flag(code.randn_include_chosen));
+  }
+  check("step_limit", s.step_limit, code.step_limit);
   std::vector<std::string> names;
   std::string text;
   for (const auto& d : differ) {
@@ -76,7 +104,9 @@ std::vector<std::string> differing_settings(const dataset::UnitSettings& s, agen
                         d.published);
   }
   if (reason && !names.empty())
-    *reason = "settings differ from the published rows' (Table 4.1, section 4.2): " + text;
+    *reason = fmt::format(
+        "settings differ from the published rows' (Table 4.1, section 4.2, the {} code): {}",
+        agents::rules_of(profile).name, text);
   return names;
 }
 
@@ -113,7 +143,9 @@ dataset::Method method(const VerifyOptions& o) {
        "printed row by its value rounded to the label's 3 decimals; a row whose other settings "
        "differ from the published rows' (gamma and |R| of Table 4.1, lambda the profile's "
        "default, episodes and exploration of section 4.2, for performance the evaluation "
-       "interval of appendix A.2; the trials only size the tests) is not published"},
+       "interval of appendix A.2, the profile's code versions, step limit and auxiliary "
+       "rewards, randn's subset and adv's scale 1; the trials only size the tests) is not "
+       "published"},
       {"performance_statistics",
        std::string(performance_statistics_name(o.performance_statistics))},
       {"performance",

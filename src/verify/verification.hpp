@@ -97,9 +97,12 @@ TallyComparison compare_tallies(const std::vector<dataset::CountsRow>& rows,
 // and |R| against Table 4.1 (not for Q-learning, which has no penalty, nor lambda), lambda against
 // the profile's default (the published rows come from the code's 1/1.501; Table 4.1's 1 is the
 // as-written profile's), episodes and exploration against section 4.2's protocol and, for
-// performance, the evaluation interval of appendix A.2. The trials do not count: the tests take the
-// sample sizes into account. `reason`, when given and anything differs, gets one line naming each
-// setting with ours and the published value.
+// performance, the evaluation interval of appendix A.2; the code the published rows ran against
+// the profile's (dataset::profile_defaults), each setting where it reaches the agent: step_limit,
+// aux_rewards and penalty_scaling (not Q-learning), adv_indexing, adv_epsilon and adv_scale
+// (vaup-adv), rand_draw (vaup-rand), randn_k and randn_include_chosen (vaup-randn). The trials do
+// not count: the tests take the sample sizes into account. `reason`, when given and anything
+// differs, gets one line naming each setting with ours and the published value.
 std::vector<std::string> differing_settings(const dataset::UnitSettings& s, agents::AgentId agent,
                                             agents::Profile profile,
                                             std::optional<study::SweepParam> swept,
