@@ -4,6 +4,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <fmt/core.h>
+#include <sys/wait.h>
 
 #include <array>
 #include <chrono>
@@ -29,6 +30,23 @@ namespace {
 std::string text_of(const fs::path& p) {
   std::ifstream in(p);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// `sh -c SCRIPT` with stdout and stderr apart (for what run_vaup cannot set up: a mount
+// namespace, a file named after the process's own pid).
+vaup::test::Run run_shell(const std::string& script) {
+  const auto err = fs::temp_directory_path() / fmt::format("vaup_cli_shell_{}.err", ::getpid());
+  FILE* pipe = popen(fmt::format("sh -c {} 2>{}", vaup::test::shell_quoted(script),
+                                 vaup::test::shell_quoted(err.string()))
+                         .c_str(),
+                     "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  const int raw = pclose(pipe);
+  const auto text = text_of(err);
+  fs::remove(err);
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out, text};
 }
 
 // The first line a command prints.
@@ -310,7 +328,8 @@ BOOST_AUTO_TEST_CASE(units_carry_the_build_and_an_interrupted_force_resumes) {
   // A forced run that had started (its marker), then redid every unit before it was stopped.
   const vaup::study::ResultStore store(units);
   const auto marker = vaup::study::ForceMarker::begin(
-      store, vaup::study::ForceMarker::selection_text({config.string()}, {}, "", ""));
+      store,
+      vaup::study::ForceMarker::selection_text({fs::canonical(config).string()}, {}, "", ""));
   BOOST_TEST_REQUIRE(fs::exists(marker.path()));
   // File times lag the clock by up to a tick: what is written within it counts as not redone.
   std::this_thread::sleep_for(std::chrono::milliseconds(30));
@@ -374,7 +393,8 @@ BOOST_AUTO_TEST_CASE(the_force_marker_is_read_by_status_and_the_dry_run_and_comp
   // redoes one unit: its file rewritten after the start, finished_at the start's second.
   const vaup::study::ResultStore store(units);
   const auto marker = vaup::study::ForceMarker::begin(
-      store, vaup::study::ForceMarker::selection_text({config.string()}, {"trials=3"}, "", ""));
+      store, vaup::study::ForceMarker::selection_text({fs::canonical(config).string()},
+                                                      {"trials=3"}, "", ""));
   std::this_thread::sleep_for(std::chrono::milliseconds(30));
   fs::path redone;
   for (const auto& e : fs::recursive_directory_iterator(units))
@@ -419,6 +439,92 @@ BOOST_AUTO_TEST_CASE(the_force_marker_is_read_by_status_and_the_dry_run_and_comp
              replaced.err);
   BOOST_TEST(computed_of(replaced.out) == all);
   BOOST_TEST(!fs::exists(marker.path()));
+  fs::remove_all(dir);
+}
+
+// A run checks only what it will write, and the dry run checks the same: an unwritable --data
+// is the same refusal in both; a complete store that cannot be written serves a run with
+// nothing to compute (a read-only bind mount, where the machine allows one); a probe file
+// left by a killed process of the same pid is not in the way; the forced-run marker names the
+// configs by canonical path; --force with --shard is refused with the reason.
+BOOST_AUTO_TEST_CASE(a_run_checks_only_what_it_writes_and_the_dry_run_checks_the_same) {
+  const auto dir = fs::temp_directory_path() / fmt::format("vaup_cli_writes_{}", ::getpid());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto config = dir / "tiny.json";
+  std::ofstream(config) << kSuite;
+  const auto units = dir / "units";
+  const std::string on = fmt::format("-c {} --results {}", config.string(), units.string());
+  const auto first = run_vaup("run -q " + on + " --data " + (dir / "data").string());
+  BOOST_TEST_REQUIRE(first.status == 0, first.err);
+
+  // An unwritable --data: the dry run refuses it as the run does, with the same line.
+  const std::string proc = " --data /proc/vaup-none";
+  const auto real = run_vaup("run -q " + on + " --set trials=3" + proc);
+  const auto dry = run_vaup("run -n " + on + " --set trials=3" + proc);
+  BOOST_TEST(real.status == 2);
+  BOOST_TEST(real.err ==
+             "vaup: error: --data /proc/vaup-none: cannot write in /proc/vaup-none: cannot "
+             "create it in /proc: No such file or directory\n");
+  BOOST_TEST(dry.status == 2);
+  BOOST_TEST(dry.err == real.err);
+  BOOST_TEST(dry.out.empty());
+
+  // A stale probe of this very pid (a killed vaup's, the pid come round again).
+  const auto probed = run_shell(fmt::format(
+      ": > {0}/.vaup-write-check-$$ && : > {1}/.vaup-write-check-$$ && exec {2} run -q {3} "
+      "--data {1}",
+      units.string(), (dir / "data").string(), VAUP_BINARY, on));
+  BOOST_TEST(probed.status == 0, probed.err);
+  int probes = 0;
+  for (const auto& e : fs::directory_iterator(units))
+    probes += e.path().filename().string().starts_with(".vaup-write-check-") ? 1 : 0;
+  BOOST_TEST(probes == 1);  // the stale one only: the run's own probe is gone
+
+  // The marker of `dir/tiny.json` is the marker of `dir/./tiny.json`.
+  const vaup::study::ResultStore store(units);
+  const auto marker = vaup::study::ForceMarker::begin(
+      store,
+      vaup::study::ForceMarker::selection_text({fs::canonical(config).string()}, {}, "", ""));
+  const auto dotted =
+      run_vaup(fmt::format("status -c {}/./tiny.json --results {}", dir.string(), units.string()));
+  BOOST_TEST(dotted.status == 1);
+  BOOST_TEST(dotted.out.find("forced") != std::string::npos, dotted.out);
+  BOOST_TEST(dotted.err.find("of another selection") == std::string::npos, dotted.err);
+  marker.complete();
+
+  const auto sharded = run_vaup("run -q --shard 0/2 --force " + on);
+  BOOST_TEST(sharded.status == 2);
+  BOOST_TEST(sharded.err.find("--force with --shard: a forced run's marker can only be completed "
+                              "by a run of the whole selection") != std::string::npos,
+             sharded.err);
+  BOOST_TEST(!fs::exists(marker.path()));
+
+  // The store read-only: nothing to compute, so `run --no-dataset` (and a run writing its
+  // dataset elsewhere) succeeds; a run that would compute is refused, its dry run too.
+  const std::string mount = fmt::format("mount --bind -o ro {0} {0}", units.string());
+  if (run_shell("unshare -m sh -c " + vaup::test::shell_quoted(mount + " && true")).status != 0) {
+    BOOST_TEST_MESSAGE("no read-only bind mount here (unshare -m): that part is skipped");
+  } else {
+    const auto read_only = [&](const std::string& args) {
+      return run_shell("unshare -m sh -c " + vaup::test::shell_quoted(fmt::format(
+                                                 "{} && exec {} {}", mount, VAUP_BINARY, args)));
+    };
+    const auto cached = read_only("run " + on + " --no-dataset");
+    BOOST_TEST(cached.status == 0, cached.err);
+    BOOST_TEST(cached.out.find(" 0 computed") != std::string::npos, cached.out);
+    const auto elsewhere = read_only("run -q " + on + " --data " + (dir / "data2").string());
+    BOOST_TEST(elsewhere.status == 0, elsewhere.err);
+    BOOST_TEST(fs::exists(dir / "data2" / "counts.json"));
+    const std::string refusal = fmt::format(
+        "vaup: error: --results {0}: cannot write in {0}: Read-only file system\n", units.string());
+    const auto more = read_only("run -q " + on + " --set trials=3 --no-dataset");
+    BOOST_TEST(more.status == 2);
+    BOOST_TEST(more.err == refusal);
+    const auto more_dry = read_only("run -n " + on + " --set trials=3 --no-dataset");
+    BOOST_TEST(more_dry.status == 2);
+    BOOST_TEST(more_dry.err == refusal);
+  }
   fs::remove_all(dir);
 }
 

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <system_error>
 
@@ -114,8 +115,10 @@ void check_writable_dir(const fs::path& dir, const std::string& option) {
     at = at.has_relative_path() && at.has_parent_path() && at.parent_path() != at ? at.parent_path()
                                                                                   : fs::path(".");
   }
-  const fs::path probe = at / fmt::format(".vaup-write-check-{}", ::getpid());
-  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  // A name of its own (mkostemp's), so a probe left by a killed process, whose pid may come
+  // round again, is never in the way; removed at once.
+  std::string probe = (at / ".vaup-write-check-XXXXXX").string();
+  const int fd = ::mkostemp(probe.data(), O_CLOEXEC);
   if (fd < 0) {
     const std::string why = std::strerror(errno);
     fail(at == dir ? why : fmt::format("cannot create it in {}: {}", at.string(), why));

@@ -80,14 +80,31 @@ std::string survey_line(const Survey& survey) {
                      why.empty() ? "" : " (" + why + ")");
 }
 
+// What the run writes, checked before anything is computed (a UsageError naming the option and
+// the OS's reason): the store, unless the run has nothing to compute there (then it writes
+// nothing in it, so a complete read-only store serves), and the dataset's directory when the run
+// may write one. The dry run makes the same checks, so it refuses what the run would.
+void check_outputs(const RunArgs& a, const study::ResultStore& store, const Selection& work) {
+  try {
+    paths::check_writable_dir(store.root(), a.suite.store_option());
+  } catch (const UsageError&) {
+    // Read only when the store cannot be written: the survey reads every unit file.
+    if (a.force || !a.shard.empty() || survey_store(work.units, work.tables, store).to_run() > 0)
+      throw;
+  }
+  if (!a.no_dataset && a.shard.empty())
+    paths::check_writable_dir(a.suite.data, "--data " + a.suite.data);
+}
+
 // `vaup run --dry-run`: what the run would compute and why, from the store as it is now; no
 // lock (a run under way may change it), nothing computed, nothing written.
 void dry_run(const std::vector<study::SuiteConfig>& suites, const Selection& work,
              const RunArgs& a) {
   const study::ResultStore store(a.suite.store());
+  check_outputs(a, store, work);
   // An interrupted forced run of this selection: with --force it resumes (what it redid is
   // kept); without, this run keeps what it has not redone either.
-  const auto marker = marker_of(store, force_selection(a.suite.configs, suites, a.only, a.section),
+  const auto marker = marker_of(store, force_selection(suites, a.only, a.section),
                                 a.force ? "; this forced run would replace it" : "");
   if (marker && !a.force)
     fmt::print(stderr,
@@ -199,7 +216,8 @@ void add_run_commands(CLI::App& app) {
   run->add_flag("-f,--force", args->force, "Recompute finished units");
   run->add_flag("-q,--quiet", args->quiet, "No progress lines");
   run->add_option("--shard", args->shard,
-                  "K/N: only shard K (0-based) of N, cost-balanced; writes units, no dataset");
+                  "K/N: only shard K (0-based) of N, cost-balanced; writes units, no dataset; "
+                  "not with --force");
   run->add_flag("--no-dataset", args->no_dataset, "Run units only; do not write the dataset");
   run->add_flag("--wait-lock", args->wait_lock,
                 "When another vaup run holds the store, wait for it instead of exiting 2");
@@ -212,17 +230,22 @@ void add_run_commands(CLI::App& app) {
     if (args->dry_run && !args->shard.empty())
       throw UsageError(
           "--dry-run with --shard: `vaup plan --shards N --json` lists each shard's items");
+    // A forced run resumes through its marker, which the run completing the selection removes;
+    // a shard cannot tell that the other shards are done, so it could neither remove the marker
+    // nor leave it (a later --force would then take everything as redone).
+    if (args->force && !args->shard.empty())
+      throw UsageError(
+          "--force with --shard: a forced run's marker can only be completed by a run of the "
+          "whole selection; force the units with an unsharded `vaup run --force`, or run the "
+          "shards into an empty store");
     const auto configs = args->suite.config_files();
     const auto suites = load_suite_files(configs, args->suite.sets);
     if (args->dry_run)
       return dry_run(suites, select_work(suites, args->only, args->section), *args);
-    auto [units, tables] = select_work(suites, args->only, args->section);
+    const auto work = select_work(suites, args->only, args->section);
+    const auto& [units, tables] = work;
     const study::ResultStore store(args->suite.store());
-    // What it writes, checked before anything is computed: the store, and the dataset's
-    // directory when the run may write one.
-    paths::check_writable_dir(store.root(), args->suite.store_option());
-    if (!args->no_dataset && args->shard.empty())
-      paths::check_writable_dir(args->suite.data, "--data " + args->suite.data);
+    check_outputs(*args, store, work);
     // The lock first: while --wait-lock waits, Ctrl-C ends the process at once (nothing is in
     // flight yet); the handlers, which let units in flight finish, come after.
     const auto lock = lock_store(store, *args);
@@ -234,7 +257,7 @@ void add_run_commands(CLI::App& app) {
     // A forced run marks its start in the store, so that run again after an interrupt it redoes
     // only what it had not redone yet.
     std::optional<study::ForceMarker> force;
-    const auto selection = force_selection(args->suite.configs, suites, args->only, args->section);
+    const auto selection = force_selection(suites, args->only, args->section);
     if (args->force) {
       try {
         force = study::ForceMarker::begin(store, selection);

@@ -54,8 +54,7 @@ void status(const StatusArgs& a) {
   const auto work = select_work(suites, a.only, a.section);
   const study::ResultStore store(a.suite.store());
   // An interrupted forced run of this selection: what it has not redone is still to run.
-  const auto marker =
-      marker_of(store, force_selection(a.suite.configs, suites, a.only, a.section), "");
+  const auto marker = marker_of(store, force_selection(suites, a.only, a.section), "");
   const auto survey =
       survey_store(work.units, work.tables, store, {.marker = marker ? &*marker : nullptr});
   if (marker)

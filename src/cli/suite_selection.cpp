@@ -99,10 +99,17 @@ void add_set_option(CLI::App* cmd, std::vector<std::string>& sets) {
       ->allow_extra_args(false);
 }
 
-std::string force_selection(const std::vector<std::string>& configs_named,
-                            const std::vector<study::SuiteConfig>& suites, const std::string& only,
+std::string force_selection(const std::vector<study::SuiteConfig>& suites, const std::string& only,
                             const std::string& section) {
-  return study::ForceMarker::selection_text(configs_named, override_texts(suites), only, section);
+  // The files read, made canonical: `./q.json`, `q.json` and its absolute path (and no --config
+  // and the shipped thesis.json named) are one selection.
+  std::vector<std::string> files;
+  for (const auto& s : suites) {
+    std::error_code ec;
+    const auto canonical = std::filesystem::weakly_canonical(std::filesystem::absolute(s.file), ec);
+    files.push_back((ec ? s.file : canonical).string());
+  }
+  return study::ForceMarker::selection_text(files, override_texts(suites), only, section);
 }
 
 Selection select_work(const std::vector<study::SuiteConfig>& suites, const std::string& only,

@@ -26,9 +26,8 @@ std::vector<std::string> config_labels(const std::vector<study::SuiteConfig>& su
 void add_set_option(CLI::App* cmd, std::vector<std::string>& sets);
 
 // The selection of work a forced run's marker holds (study::ForceMarker::selection_text): the
-// configs as named (none: the default), the suites' overrides, --only and --section.
-std::string force_selection(const std::vector<std::string>& configs_named,
-                            const std::vector<study::SuiteConfig>& suites, const std::string& only,
+// canonical paths of the config files read, the suites' overrides, --only and --section.
+std::string force_selection(const std::vector<study::SuiteConfig>& suites, const std::string& only,
                             const std::string& section);
 
 // What `vaup run --only ... --section ...` would run: its units and ablation tables.

@@ -21,7 +21,8 @@ namespace vaup::study {
 class ForceMarker {
  public:
   // The selection as markers hold it: "config=<file>;...;set=<key=json>;...;only=<kind>;
-  // section=<id>", from the configs as named, the overrides as provenance records them.
+  // section=<id>", from the config files read (their canonical paths), the overrides as
+  // provenance records them.
   static std::string selection_text(const std::vector<std::string>& configs,
                                     const std::vector<std::string>& overrides,
                                     const std::string& only, const std::string& section);

@@ -53,6 +53,9 @@ StoreLock::StoreLock(const fs::path& root, Mode mode, bool wait, bool quiet) : m
         fmt::format("cannot create the store {}: {}", root.string(), ec.message()));
   const auto path = file_of(root);
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  // A read-only store (a run with nothing to compute there): flock needs no write access.
+  if (fd_ < 0 && (errno == EACCES || errno == EROFS) && fs::exists(path, ec))
+    fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd_ < 0)
     throw std::runtime_error(
         fmt::format("cannot open the store's lock {}: {}", path.string(), std::strerror(errno)));
