@@ -218,6 +218,67 @@ BOOST_AUTO_TEST_CASE(set_overrides_keys_changes_identities_and_is_recorded) {
   BOOST_TEST(count(slurm.out, "--set 'trials=1'") == 2);
 }
 
+// Q-learning's identity names neither lambda nor |R| (it has no penalty), so its unit of a sweep
+// keeps its key, and stays cached, when the swept value changes; its stored file still says the
+// old value. The dataset's rows take the value, and the settings, from the suite as it is now.
+BOOST_AUTO_TEST_CASE(a_cached_q_learning_unit_of_a_changed_sweep_has_the_new_value_in_the_data) {
+  const Dir d;
+  const auto config = d.root / "q.json";
+  std::ofstream(config) << R"({
+    "name": "q", "profile": "thesis-2022", "seed": 5, "trials": 2,
+    "defaults": {"gamma": 0.996, "lambda": 0.6, "num_rewards": 4, "episodes": 20},
+    "sweeps": {"gamma": [0.9], "lambda": [0.5, 0.6], "num_rewards": [4]},
+    "sections": [{"id": "q", "action_set": "noop", "envs": ["offset"],
+                  "counts": ["q-learning"]}]})";
+  const auto data = d.root / "qdata";
+  const std::string run = fmt::format("run -c {} --results {} --data {}", config.string(),
+                                      d.store.string(), data.string());
+  BOOST_TEST_REQUIRE(run_vaup(run + " -q").status == 0);
+  // Another default lambda and |R|, the sweeps with them: every unit is cached.
+  const auto again = run_vaup(run +
+                              " --set defaults.lambda=0.7 --set 'sweeps.lambda=[0.5, 0.7]' --set "
+                              "'sweeps.num_rewards=[6]'");
+  BOOST_TEST_REQUIRE(again.status == 0, again.err);
+  BOOST_TEST(again.out.find("4 units: 4 cached, 0 computed") != std::string::npos, again.out);
+  // The stored files keep the values they were computed at ...
+  int stale = 0;
+  for (const auto& f : unit_files(d.store)) {
+    const auto u = json::parse(read(f)).at("unit");
+    stale += u.value("value", -1.0) == 0.6 || u.value("value", -1.0) == 4.0 ? 1 : 0;
+  }
+  BOOST_TEST(stale == 2);
+  // ... the dataset has the suite's: counts rows and their settings, the performance curve (the
+  // lambda sweep's unit at the default lambda, now 0.7) in JSON and CSV.
+  const auto counts = json::parse(read(data / "counts.json")).at("rows");
+  std::set<std::pair<std::string, double>> values;
+  for (const auto& r : counts) {
+    values.emplace(r.at("param").get<std::string>(), r.at("value").get<double>());
+    if (r.at("param") == "lambda") BOOST_TEST(r.at("settings").at("lambda") == r.at("value"));
+    if (r.at("param") == "num_rewards")
+      BOOST_TEST(r.at("settings").at("num_rewards") == r.at("value"));
+  }
+  BOOST_TEST((values == std::set<std::pair<std::string, double>>{
+                            {"gamma", 0.9}, {"lambda", 0.5}, {"lambda", 0.7}, {"num_rewards", 6}}));
+  const auto perf = json::parse(read(data / "performance.json")).at("rows");
+  BOOST_TEST_REQUIRE(perf.size() == 1u);
+  BOOST_TEST(perf[0].at("value") == 0.7);
+  BOOST_TEST(perf[0].at("settings").at("lambda") == 0.7);
+  BOOST_TEST(perf[0].at("source").get<std::string>().ends_with("lambda[1]=0.7"));
+  const auto csv = read(data / "performance.csv");
+  const auto header = csv.substr(0, csv.find("\r\n"));
+  const auto row =
+      csv.substr(header.size() + 2, csv.find("\r\n", header.size() + 2) - header.size() - 2);
+  const auto field = [](const std::string& line, std::size_t k) {
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < k; ++i) at = line.find(',', at) + 1;
+    return line.substr(at, line.find(',', at) - at);
+  };
+  std::size_t value_column = 0;
+  while (field(header, value_column) != "value") ++value_column;
+  BOOST_TEST(field(row, value_column) == "0.7");
+  BOOST_TEST(read(data / "counts.csv").find(",num_rewards,0,6,") != std::string::npos);
+}
+
 BOOST_AUTO_TEST_CASE(gc_removes_strays_but_no_other_configs_units_unless_asked) {
   const Dir d;
   BOOST_TEST_REQUIRE(run_vaup(d.run() + " --no-dataset").status == 0);
