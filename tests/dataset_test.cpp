@@ -169,6 +169,11 @@ BOOST_AUTO_TEST_CASE(types_ranges_and_sums_are_checked) {
            "key 'rows[1].settings.key': '12345' is not 16 lowercase hex digits"},
           {[](auto& j) { j["rows"][1]["settings"]["rng"] = "mt"; },
            "key 'rows[1].settings.rng': unknown value 'mt' (valid: vaup, reference)"},
+          {[](auto& j) { j["rows"][1]["settings"]["adv_scale"] = 1.5; },
+           "key 'rows[1].settings.adv_scale': 1.5 is outside [0, 1]"},
+          {[](auto& j) { j["rows"][1]["settings"].erase("adv_scale"); },
+           "key 'rows[1].settings.adv_scale': missing: the dataset predates this setting; run "
+           "`vaup run` to write it again"},
           {[](auto& j) { j = j["rows"]; }, "key '.': no \"format\": a vaup-dataset/1 file"},
           {[](auto& j) { j["format"] = "vaup-dataset/1"; },
            "key 'format': 'vaup-dataset/1' is not a format this vaup reads (vaup-dataset/2)"},

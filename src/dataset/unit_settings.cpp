@@ -149,6 +149,10 @@ void from_json(const OrderedJson& j, UnitSettings& s) {
   read_name(j, "rand_draw", s.rand_draw, kRand);
   field(j, "randn_k", s.randn_k);
   field(j, "randn_include_chosen", s.randn_include_chosen);
+  if (!j.contains("adv_scale"))  // a dataset of a vaup before the regularised adv was a column
+    fail_at("adv_scale",
+            "missing: the dataset predates this setting; run `vaup run` to write it "
+            "again");
   field(j, "adv_scale", s.adv_scale);
   if (!(s.adv_scale >= 0 && s.adv_scale <= 1))
     fail_at("adv_scale", fmt::format("{} is outside [0, 1]", s.adv_scale));
