@@ -53,12 +53,16 @@ StoreLock::StoreLock(const fs::path& root, Mode mode, bool wait, bool quiet) : m
         fmt::format("cannot create the store {}: {}", root.string(), ec.message()));
   const auto path = file_of(root);
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  int open_error = errno;
   // A read-only store (a run with nothing to compute there): flock needs no write access.
-  if (fd_ < 0 && (errno == EACCES || errno == EROFS) && fs::exists(path, ec))
+  if (fd_ < 0 && (open_error == EACCES || open_error == EROFS)) {
     fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    // No lock file to open: the reason it could not be created stands.
+    if (fd_ < 0 && errno != ENOENT) open_error = errno;
+  }
   if (fd_ < 0)
-    throw std::runtime_error(
-        fmt::format("cannot open the store's lock {}: {}", path.string(), std::strerror(errno)));
+    throw std::runtime_error(fmt::format("cannot open the store's lock {}: {}", path.string(),
+                                         std::strerror(open_error)));
   const int op = mode == Mode::Exclusive ? LOCK_EX : LOCK_SH;
   while (::flock(fd_, op | LOCK_NB) != 0) {
     const int error = errno;
