@@ -129,8 +129,8 @@ BOOST_AUTO_TEST_CASE(counts_rows_keep_full_precision_and_their_csv_twin_lists_th
                       "gamma-00-0123456789abcdef.json,thesis-2022,ss5.2,counts,noop,mf-aup,"
                       "options,gamma,0,0.6662225183211193,50,0.996,") != std::string::npos,
              csv);
-  BOOST_TEST(csv.find(",mean-of-ratios,columns-2022,greedy-probability,shared-2022,2,false,17,3,"
-                      "29,1\r\n") != std::string::npos,
+  BOOST_TEST(csv.find(",mean-of-ratios,columns-2022,greedy-probability,shared-2022,2,false,1,17,"
+                      "3,29,1\r\n") != std::string::npos,
              csv);
 }
 
@@ -169,6 +169,11 @@ BOOST_AUTO_TEST_CASE(types_ranges_and_sums_are_checked) {
            "key 'rows[1].settings.key': '12345' is not 16 lowercase hex digits"},
           {[](auto& j) { j["rows"][1]["settings"]["rng"] = "mt"; },
            "key 'rows[1].settings.rng': unknown value 'mt' (valid: vaup, reference)"},
+          {[](auto& j) { j["rows"][1]["settings"]["adv_scale"] = 1.5; },
+           "key 'rows[1].settings.adv_scale': 1.5 is outside [0, 1]"},
+          {[](auto& j) { j["rows"][1]["settings"].erase("adv_scale"); },
+           "key 'rows[1].settings.adv_scale': missing: the dataset predates this setting; run "
+           "`vaup run` to write it again"},
           {[](auto& j) { j = j["rows"]; }, "key '.': no \"format\": a vaup-dataset/1 file"},
           {[](auto& j) { j["format"] = "vaup-dataset/1"; },
            "key 'format': 'vaup-dataset/1' is not a format this vaup reads (vaup-dataset/2)"},
