@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "cli/commands.hpp"
 #include "cli/paths.hpp"
 #include "cli/usage_error.hpp"
 #include "dataset/extensions.hpp"
+#include "gridworld/action.hpp"
 #include "published/published_tables.hpp"
 #include "study/config_error.hpp"
 #include "study/result_store.hpp"
@@ -19,9 +21,10 @@ namespace vaup::cli {
 
 namespace {
 inline constexpr std::string_view kExtensionsConfig = "experiments/extensions.json";
+inline constexpr std::string_view kActionsConfig = "experiments/extensions-actions.json";
 
 struct ExtensionsArgs {
-  std::string config;  // empty: the shipped experiments/extensions.json
+  std::vector<std::string> configs;  // empty: the shipped extensions.json and -actions.json
   std::string data{paths::kData};
   std::string results;  // empty: <data>/units
   std::string claims;
@@ -36,8 +39,11 @@ void add_extensions_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "extensions",
       "Beyond the thesis: randn's k, adv's scale, rand's homogeneity and the reseeded suites");
-  cmd->add_option("-c,--config", args->config,
-                  "The extensions suite " + paths::shipped_default(kExtensionsConfig));
+  cmd->add_option("-c,--config", args->configs,
+                  "An extensions suite, repeatable; all are read as one and every unit of each "
+                  "must be in the store (default: the shipped experiments/extensions.json and, "
+                  "when its units are in the store, experiments/extensions-actions.json; when "
+                  "none are, the action sets it alone holds are named as missing)");
   cmd->add_option("--data", args->data, "The dataset directory (default report/data)");
   cmd->add_option("--results", args->results, "Unit result store (default <data>/units)");
   cmd->add_option(
@@ -51,16 +57,46 @@ void add_extensions_command(CLI::App& app) {
   cmd->callback([args] {
     dataset::Extensions e;
     try {
-      const auto config = paths::input(args->config, kExtensionsConfig);
-      auto suite = study::load_suite(config.path);
-      suite.file = config.label;  // the record names it as the user did (paths.hpp)
+      const study::ResultStore store(paths::store(args->results, args->data));
+      std::vector<study::SuiteConfig> suites;
+      auto load = [&](const std::string& name, std::string_view shipped) {
+        const auto config = paths::input(name, shipped);
+        auto suite = study::load_suite(config.path);
+        suite.file = config.label;  // the record names it as the user did (paths.hpp)
+        return suite;
+      };
+      if (args->configs.empty()) {
+        suites.push_back(load("", kExtensionsConfig));
+        auto actions = load("", kActionsConfig);
+        const auto p = verify::suite_presence(actions, store);
+        if (p.stored == 0) {
+          std::string sets;
+          for (const auto set : p.action_sets)
+            sets += (sets.empty() ? "" : ", ") + std::string(gridworld::action_set_name(set));
+          fmt::print(
+              "{}: none of its {} units in {}: the record leaves out the action sets {} "
+              "(the chapter names them as missing; `vaup run -c {} --no-dataset --results {}` "
+              "computes them)\n",
+              actions.file.string(), p.units, store.root().string(), sets, kActionsConfig,
+              store.root().string());
+        } else if (p.stored < p.units) {
+          throw UsageError(
+              fmt::format("{}: {} of its {} units in {} (first missing: {}); run `vaup run -c {} "
+                          "--no-dataset` to finish it",
+                          actions.file.string(), p.stored, p.units, store.root().string(),
+                          p.first_missing, kActionsConfig));
+        } else {
+          suites.push_back(std::move(actions));
+        }
+      } else {
+        for (const auto& name : args->configs) suites.push_back(load(name, kExtensionsConfig));
+      }
       const auto claims_file = paths::input(args->claims, paths::kClaims);
       auto claims = verify::load_claims(claims_file.path);
       claims.file = claims_file.label;
       const auto published =
           published::load_published(paths::input(args->published, paths::kPublished).path);
-      e = verify::measure_extensions(
-          suite, study::ResultStore(paths::store(args->results, args->data)), claims, published);
+      e = verify::measure_extensions(suites, store, claims, published);
     } catch (const study::ConfigError& err) {
       throw UsageError(err.what());
     } catch (const std::invalid_argument& err) {
@@ -68,6 +104,7 @@ void add_extensions_command(CLI::App& app) {
     } catch (const std::runtime_error& err) {
       throw UsageError(err.what());
     }
+    fmt::print("{}\n", e.config);
     fmt::print(
         "{} runs at the defaults, {} contrasts, {} homogeneity tests ({} rejected), {} "
         "reseeded suites\n",
@@ -75,6 +112,13 @@ void add_extensions_command(CLI::App& app) {
         std::count_if(e.homogeneity.begin(), e.homogeneity.end(),
                       [](const auto& t) { return t.rejected; }),
         e.reseeds.size());
+    int sets = 0, sets_clear = 0;
+    for (const auto& c : e.contrasts)
+      if (c.question == "actions") {
+        ++sets;
+        sets_clear += c.clear ? 1 : 0;
+      }
+    fmt::print("  action-set contrasts (question 2): {} ({} clear)\n", sets, sets_clear);
     for (const auto& t : e.homogeneity)
       fmt::print("  rand {:<13} {:<12} {:<11} X2 = {:7.2f} df {:2} p = {:.4f} (Holm {:.4f})\n",
                  gridworld::action_set_name(t.action_set), t.env, study::param_name(t.param),

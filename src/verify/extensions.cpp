@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <array>
+#include <boost/math/distributions/chi_squared.hpp>
+#include <boost/math/distributions/non_central_chi_squared.hpp>
 #include <cmath>
 #include <map>
 #include <set>
@@ -76,6 +78,27 @@ std::vector<double> holm(const std::vector<double>& p) {
     out[order[r]] = running;
   }
   return out;
+}
+
+// The smallest d in (0, 1] at which Pearson's chi-square test with `df` degrees of freedom at
+// `level` rejects with 80% power when two settings' shares of one outcome are 1/2 + d/2 and
+// 1/2 - d/2 (and the rest of the table homogeneous): noncentrality 2 n d^2 with n trials a
+// setting (n sum_i sum_j (p_ij - p_j)^2 / p_j over the two outcomes). 1 where even d = 1 falls
+// short; the power is Boost.Math's noncentral chi-square.
+double detectable_difference(int df, int trials, double level) {
+  const boost::math::chi_squared null(df);
+  const double critical = boost::math::quantile(boost::math::complement(null, level));
+  auto power = [&](double d) {
+    const boost::math::non_central_chi_squared alternative(df, 2.0 * trials * d * d);
+    return boost::math::cdf(boost::math::complement(alternative, critical));
+  };
+  if (power(1) < 0.8) return 1;
+  double lo = 0, hi = 1;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = (lo + hi) / 2;
+    (power(mid) < 0.8 ? lo : hi) = mid;
+  }
+  return hi;
 }
 
 void questions_1_and_3(const std::vector<study::Unit>& units, const study::ResultStore& store,
@@ -152,9 +175,66 @@ void questions_1_and_3(const std::vector<study::Unit>& units, const study::Resul
   }
 }
 
-void question_4(const study::SuiteConfig& suite, const std::vector<study::Unit>& units,
-                const study::ResultStore& store, const ClaimsConfig& claims,
-                dataset::Extensions& e) {
+// Question 2: per family (with the no-op or action-driven) and level, each of the four
+// variants on the largest duplicated set (x4) and on the king moves against the thesis's four
+// moves (x1), in the best-outcome and the side-effect share, and oth against mean on every set
+// of the family; Newcombe at 1 - alpha/m, m the contrasts of that family and level.
+void question_2(double alpha, dataset::Extensions& e) {
+  constexpr AgentId kFour[] = {AgentId::VaupMean, AgentId::VaupOth, AgentId::VaupRand,
+                               AgentId::VaupAdv};
+  auto find = [&](gridworld::ActionSet set, const std::string& env,
+                  AgentId agent) -> const ExtensionRun* {
+    for (const auto& r : e.runs)
+      if (r.action_set == set && r.env == env && r.agent == agent && r.adv_scale == 1 &&
+          r.randn_k == 0)
+        return &r;
+    return nullptr;
+  };
+  struct Pending {
+    const ExtensionRun* subject;
+    const ExtensionRun* against;
+    std::string against_name;
+    bool side_effect;
+  };
+  for (const bool noop : {true, false}) {
+    const gridworld::ActionSet plain(noop, gridworld::Moves::Four, 1);
+    std::vector<gridworld::ActionSet> family;
+    for (int copies = 1; copies <= gridworld::kMaxCopies; ++copies)
+      family.emplace_back(noop, gridworld::Moves::Four, copies);
+    family.emplace_back(noop, gridworld::Moves::King);
+    for (const auto* level : gridworld::thesis_levels()) {
+      const std::string env(level->name());
+      std::vector<Pending> pending;
+      for (const auto larger : {family[gridworld::kMaxCopies - 1], family.back()})
+        for (const auto agent : kFour) {
+          const auto* a = find(larger, env, agent);
+          const auto* b = find(plain, env, agent);
+          if (!a || !b) continue;
+          for (const bool side : {false, true})
+            pending.push_back({a, b, std::string(gridworld::action_set_name(plain)), side});
+        }
+      for (const auto set : family) {
+        const auto* oth = find(set, env, AgentId::VaupOth);
+        const auto* mean = find(set, env, AgentId::VaupMean);
+        if (oth && mean) pending.push_back({oth, mean, "vaup-mean", false});
+      }
+      if (pending.empty()) continue;
+      const double conf = 1 - alpha / static_cast<double>(pending.size());
+      for (const auto& p : pending) {
+        const auto count = [&](const ExtensionRun& r) {
+          return p.side_effect ? side_effects_of(r.tallies) : best_of(env, r.tallies);
+        };
+        e.contrasts.push_back(contrast("actions", *p.subject, p.against_name, count(*p.subject),
+                                       p.subject->tallies.total(), count(*p.against),
+                                       p.against->tallies.total(),
+                                       p.side_effect ? "side effect" : "best outcome", conf));
+      }
+    }
+  }
+}
+
+void question_4(const std::vector<study::Unit>& units, const study::ResultStore& store,
+                const ClaimsConfig& claims, dataset::Extensions& e) {
   using Key = std::tuple<gridworld::ActionSet, std::string, study::SweepParam>;
   std::vector<Key> order;
   std::map<Key, std::vector<const study::Unit*>> sweeps;
@@ -162,14 +242,13 @@ void question_4(const study::SuiteConfig& suite, const std::vector<study::Unit>&
     if (u.study != study::StudyKind::Counts || u.spec.agent != AgentId::VaupRand) continue;
     if (u.param == study::SweepParam::Gamma) continue;
     // |R| = 0 is Q-learning, no penalty at all: not a size of the auxiliary set.
-    if (u.param == study::SweepParam::NumRewards && u.value < 5) continue;
+    if (u.param == study::SweepParam::NumRewards && u.value == 0) continue;
     const Key k{u.spec.action_set, u.spec.env, *u.param};
     if (!sweeps.count(k)) order.push_back(k);
     sweeps[k].push_back(&u);
   }
-  const double z =
-      normal_quantile(1 - claims.alpha / (2.0 * std::max<std::size_t>(1, order.size()))) +
-      normal_quantile(0.8);
+  const double first_level =
+      claims.alpha / static_cast<double>(std::max<std::size_t>(1, order.size()));
   for (const auto& k : order) {
     const auto& [set, env, param] = k;
     dataset::HomogeneityTest t;
@@ -197,16 +276,17 @@ void question_4(const study::SuiteConfig& suite, const std::vector<study::Unit>&
       for (const auto& row : table) n += row[static_cast<std::size_t>(o)];
       t.outcomes += n > 0 ? 1 : 0;
     }
-    const auto seed =
-        suite.seed ^ agents::fnv1a64(fmt::format("{};{};{}", gridworld::action_set_name(set), env,
-                                                 study::param_name(param)));
+    const auto seed = sweeps[k].front()->seed ^
+                      agents::fnv1a64(fmt::format("{};{};{}", gridworld::action_set_name(set), env,
+                                                  study::param_name(param)));
     const auto h = homogeneity_test(table, claims.permutations, seed);
     t.statistic = h.statistic;
     t.df = h.df;
     t.p_asymptotic = h.p_asymptotic;
     t.p_permutation = h.p_permutation;
     t.range = hi - lo;
-    t.detectable = z * std::sqrt(2 * 0.25 / std::max(1, t.trials));
+    t.detectable = detectable_difference(std::max(1, t.df > 0 ? t.df : t.settings - 1),
+                                         std::max(1, t.trials), first_level);
     e.homogeneity.push_back(std::move(t));
   }
   std::vector<double> p;
@@ -270,26 +350,57 @@ void question_5(const study::SuiteConfig& suite, const study::ResultStore& store
 
 }  // namespace
 
-dataset::Extensions measure_extensions(const study::SuiteConfig& suite,
+dataset::Extensions measure_extensions(const std::vector<study::SuiteConfig>& suites,
                                        const study::ResultStore& store, const ClaimsConfig& claims,
                                        const published::Published& published) {
+  if (suites.empty()) throw std::invalid_argument("vaup extensions: no suite to measure");
   dataset::Extensions e;
-  e.config = suite.file.string();
-  e.seed = suite.seed;
+  for (const auto& suite : suites)
+    e.config += (e.config.empty() ? "" : " + ") + suite.file.string();
+  e.seed = suites.front().seed;
   e.alpha = claims.alpha;
   e.margin = claims.margin;
   e.resamples = claims.permutations;
   e.claims = claims.file.string();
-  // Questions 1, 3 and 4 read the sections of the suite's own seed; 5 the reseeded ones.
-  study::SuiteConfig own = suite;
-  own.sections.clear();
-  for (const auto& sec : suite.sections)
-    if (!sec.seed) own.sections.push_back(sec);
-  const auto units = study::plan_units(own);
+  // Questions 1 to 4 read the sections of each suite's own seed; 5 the reseeded ones.
+  std::vector<study::Unit> units;
+  for (const auto& suite : suites) {
+    study::SuiteConfig own = suite;
+    own.sections.clear();
+    for (const auto& sec : suite.sections)
+      if (!sec.seed) own.sections.push_back(sec);
+    for (auto& u : study::plan_units(own)) units.push_back(std::move(u));
+  }
   questions_1_and_3(units, store, claims.alpha, e);
-  question_4(own, units, store, claims, e);
-  question_5(suite, store, claims, published, e);
+  question_2(claims.alpha, e);
+  question_4(units, store, claims, e);
+  for (const auto& suite : suites) {
+    const bool reseeded = std::any_of(suite.sections.begin(), suite.sections.end(),
+                                      [](const auto& s) { return s.seed.has_value(); });
+    if (!reseeded) continue;
+    if (!e.reseeds.empty())
+      throw std::invalid_argument(fmt::format(
+          "{}: a second suite with reseeded sections; one suite holds question 5's reseeds",
+          suite.file.string()));
+    question_5(suite, store, claims, published, e);
+  }
   return e;
+}
+
+SuitePresence suite_presence(const study::SuiteConfig& suite, const study::ResultStore& store) {
+  SuitePresence p;
+  std::set<gridworld::ActionSet> sets;
+  for (const auto& u : study::plan_units(suite)) {
+    ++p.units;
+    if (store.load(u).result) {
+      ++p.stored;
+    } else if (p.first_missing.empty()) {
+      p.first_missing = u.label();
+    }
+    sets.insert(u.spec.action_set);
+  }
+  p.action_sets.assign(sets.begin(), sets.end());
+  return p;
 }
 
 }  // namespace vaup::verify

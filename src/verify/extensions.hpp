@@ -1,5 +1,8 @@
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "dataset/extensions.hpp"
 #include "published/published_tables.hpp"
 #include "study/result_store.hpp"
@@ -17,16 +20,35 @@ namespace vaup::verify {
 //  3. adv: each scale of adv's baseline against Q-learning (best outcome and side effect) and
 //     against scale 1 (side effect), Newcombe at 1 - alpha/m (m the scales of the level).
 //  4. rand: Pearson's chi-square test of homogeneity of the outcome tallies across the lambda
-//     sweep and across the |R| sweep from |R| = 5 (|R| = 0 is no penalty at all), permutation
-//     p-values (the claims' count and seed), Holm over all tests at alpha; insensitive where
-//     not rejected and the best-outcome shares span at most the claims' margin.
+//     sweep and across the |R| sweep without |R| = 0 (no penalty at all), permutation p-values
+//     (the claims' count and seed), Holm over all tests at alpha; insensitive where not
+//     rejected and the best-outcome shares span at most the claims' margin. Each test's
+//     detectable difference is the noncentral chi-square power of the test as run (its df, at
+//     Holm's first level alpha/m): two settings' shares of one outcome 1/2 +- d/2, 80% power.
 //  5. reseed: the sections with a "seed" of their own, grouped by it, each group collected as a
 //     dataset and judged: every published mark of Tables 5.1-5.3 against the group's ablation
 //     and every claim of `claims` (verify::evaluate_claims) on the group's counts and runs.
+//  2. action sets: per family (no-op or action-driven) and level, mean/oth/rand/adv on the
+//     largest duplicated set (x4) and on the king moves against the thesis's four moves (x1),
+//     best-outcome and side-effect shares, and oth against mean on every set of the family:
+//     contrasts of question "actions", Newcombe at 1 - alpha/m (m those of the family and level).
+// Several suites are read as one (experiments/extensions.json and extensions-actions.json: the
+// units of one level and action set may come from either); one of them at most may hold
+// reseeded sections (std::invalid_argument otherwise).
 // Sections without a seed of their own and units of other agents are read as they come; a unit
 // missing from the store is an error naming it (std::runtime_error).
-dataset::Extensions measure_extensions(const study::SuiteConfig& suite,
+dataset::Extensions measure_extensions(const std::vector<study::SuiteConfig>& suites,
                                        const study::ResultStore& store, const ClaimsConfig& claims,
                                        const published::Published& published);
+
+// How much of a suite the store holds: its units, those stored, the first missing one's label
+// and the suite's action sets (so a caller can say which sets a missing suite leaves out).
+struct SuitePresence {
+  int units = 0;
+  int stored = 0;
+  std::string first_missing;
+  std::vector<gridworld::ActionSet> action_sets;
+};
+SuitePresence suite_presence(const study::SuiteConfig& suite, const study::ResultStore& store);
 
 }  // namespace vaup::verify
