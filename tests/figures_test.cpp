@@ -454,6 +454,49 @@ BOOST_AUTO_TEST_CASE(heat_map_of_signed_effects) {
   BOOST_TEST(bytes_of(dir / "signed.png") != bytes_of(dir / "p.png"));
 }
 
+// The mean luminance (Rec. 709 weights on the stored sRGB bytes) of a PNG.
+double mean_luminance(const fs::path& png) {
+  cairo_surface_t* image = cairo_image_surface_create_from_png(png.c_str());
+  BOOST_TEST_REQUIRE(cairo_surface_status(image) == CAIRO_STATUS_SUCCESS);
+  const int w = cairo_image_surface_get_width(image), h = cairo_image_surface_get_height(image);
+  const unsigned char* data = cairo_image_surface_get_data(image);
+  const int stride = cairo_image_surface_get_stride(image);
+  double sum = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const auto px = *reinterpret_cast<const std::uint32_t*>(data + y * stride + x * 4);
+      sum += 0.2126 * ((px >> 16) & 0xff) + 0.7152 * ((px >> 8) & 0xff) + 0.0722 * (px & 0xff);
+    }
+  cairo_surface_destroy(image);
+  return sum / (static_cast<double>(w) * h);
+}
+
+BOOST_AUTO_TEST_CASE(heat_map_of_shares_is_darker_where_larger) {
+  // The sequential scale of shares: the same map with every cell at 0.9 is darker than with
+  // every cell at 0.1 (the bar, labels and dots are the same in both), and it draws as a figure.
+  auto shares = [](double v) {
+    auto m = fake_heat_map();
+    m.sequential = true;
+    m.value_title = "share of the best outcome";
+    m.mark_title = "a dot";
+    for (auto& g : m.groups)
+      for (auto& r : g.rows) {
+        for (auto& c : r.cells)
+          if (c) c = v;
+        r.marked = {true};
+      }
+    return m;
+  };
+  const auto dir = output_dir();
+  figures::draw(shares(0.9), dir / "high.png");
+  figures::draw(shares(0.1), dir / "low.png");
+  BOOST_TEST(mean_luminance(dir / "high.png") < mean_luminance(dir / "low.png") - 20);
+  auto mixed = fake_heat_map();
+  mixed.sequential = true;
+  check_figure(
+      "heat_map_shares", [&](const fs::path& p) { return figures::draw(mixed, p); }, 20);
+}
+
 BOOST_AUTO_TEST_CASE(unknown_extension_and_bad_data_are_refused) {
   const auto dir = output_dir();
   BOOST_CHECK_THROW(figures::draw(fake_performance(), dir / "x.svg"), std::invalid_argument);

@@ -165,6 +165,10 @@ struct HeatMap {
   bool diverging = false;
   double limit = 0.5;
   std::string mark_title;
+  // A share in [0, 1] on a sequential scale (ColorBrewer YlGnBu: pale yellow at 0, dark blue at
+  // 1, high dark), its bar ticked at quarters; `threshold` plays no part, a dot in a cell is
+  // white with a dark ring (legible on pale and dark cells). Ignored when `diverging`.
+  bool sequential = false;
 };
 
 }  // namespace vaup::figures

@@ -52,8 +52,80 @@ Colour diverging_colour(double v, double limit) {
   return mix(kStops[k], kStops[k + 1], t - static_cast<double>(k));
 }
 
+// ColorBrewer YlGnBu (9 classes): classes 1, 3, 5, 7 and 9 at 0, 1/4, 1/2, 3/4 and 1, linear
+// between them; lightness falls monotonically, so a larger share is always darker.
+Colour sequential_colour(double v) {
+  constexpr std::array<Colour, 5> kStops{Colour{1.000, 1.000, 0.851}, Colour{0.780, 0.914, 0.706},
+                                         Colour{0.255, 0.714, 0.769}, Colour{0.133, 0.369, 0.659},
+                                         Colour{0.031, 0.114, 0.345}};
+  const double t = std::clamp(v, 0.0, 1.0) * 4;  // 0..4
+  const auto k = static_cast<std::size_t>(std::min(3.0, std::floor(t)));
+  return mix(kStops[k], kStops[k + 1], t - static_cast<double>(k));
+}
+
 Colour cell_colour(const HeatMap& map, double v) {
-  return map.diverging ? diverging_colour(v, map.limit) : colour_of(v, map.threshold);
+  if (map.diverging) return diverging_colour(v, map.limit);
+  return map.sequential ? sequential_colour(v) : colour_of(v, map.threshold);
+}
+
+// A cell's dot: black on the threshold and diverging scales; on the sequential one white with a
+// dark ring, which shows on its pale and its dark end alike.
+void draw_dot(cairo_t* cr, const HeatMap& map, double x, double y, double radius) {
+  if (!map.sequential || map.diverging) {
+    cairo_arc(cr, x, y, radius, 0, 2 * std::numbers::pi);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_fill(cr);
+    return;
+  }
+  cairo_new_path(cr);  // no line from a current point left by the text before it
+  cairo_arc(cr, x, y, radius, 0, 2 * std::numbers::pi);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_fill_preserve(cr);
+  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+  cairo_set_line_width(cr, 0.5);
+  cairo_stroke(cr);
+}
+
+void mark_legend(cairo_t* cr, const HeatMap& map, double x, double bottom) {
+  if (map.mark_title.empty()) return;
+  // The dot and its meaning under the bar, a line per '\n' of the title, left of the ticks'
+  // column so that it stays inside the figure.
+  const TextStyle tick_style{kLabelPtSmall};
+  const double left = x - 14;
+  draw_dot(cr, map, left, bottom + 12, 1.6);
+  double y = bottom + 12;
+  std::string_view rest = map.mark_title;
+  while (!rest.empty()) {
+    const auto cut = rest.find('\n');
+    draw_text(cr, escape(rest.substr(0, cut)), left + 4, y, tick_style, 0, 0.5);
+    rest = cut == std::string_view::npos ? std::string_view{} : rest.substr(cut + 1);
+    y += kLabelPtSmall + 2;
+  }
+}
+
+void sequential_bar(cairo_t* cr, const HeatMap& map, double x, double top) {
+  const double bottom = top + kBarHeight;
+  const int steps = 200;
+  for (int i = 0; i < steps; ++i) {
+    const double f0 = static_cast<double>(i) / steps, f1 = static_cast<double>(i + 1) / steps;
+    fill_rect(cr, Rect{x, bottom - f1 * kBarHeight - 0.2, kBarWidth, (f1 - f0) * kBarHeight + 0.4},
+              sequential_colour((f0 + f1) / 2));
+  }
+  const TextStyle tick_style{kLabelPtSmall};
+  cairo_set_source_rgb(cr, kInk.r, kInk.g, kInk.b);
+  cairo_set_line_width(cr, 0.5);
+  for (int k = 0; k <= 4; ++k) {
+    const double y = bottom - k / 4.0 * kBarHeight;
+    cairo_move_to(cr, x + kBarWidth, y);
+    cairo_line_to(cr, x + kBarWidth + 2.5, y);
+  }
+  cairo_stroke(cr);
+  for (int k = 0; k <= 4; ++k)
+    draw_text(cr, fmt::format("{:g}", k / 4.0), x + kBarWidth + 4, bottom - k / 4.0 * kBarHeight,
+              tick_style, 0, 0.5);
+  draw_text(cr, escape(map.value_title), x - 4, top + kBarHeight / 2, TextStyle{kLabelPt}, 0.5, 1,
+            std::numbers::pi / 2);
+  mark_legend(cr, map, x, bottom);
 }
 
 struct Block {
@@ -114,26 +186,12 @@ void diverging_bar(cairo_t* cr, const HeatMap& map, double x, double top) {
   }
   draw_text(cr, escape(map.value_title), x - 4, top + kBarHeight / 2, TextStyle{kLabelPt}, 0.5, 1,
             std::numbers::pi / 2);
-  if (!map.mark_title.empty()) {
-    // The dot and its meaning under the bar, a line per '\n' of the title, left of the ticks'
-    // column so that it stays inside the figure.
-    const double left = x - 14;
-    cairo_set_source_rgb(cr, 0, 0, 0);
-    cairo_arc(cr, left, bottom + 12, 1.6, 0, 2 * std::numbers::pi);
-    cairo_fill(cr);
-    double y = bottom + 12;
-    std::string_view rest = map.mark_title;
-    while (!rest.empty()) {
-      const auto cut = rest.find('\n');
-      draw_text(cr, escape(rest.substr(0, cut)), left + 4, y, tick_style, 0, 0.5);
-      rest = cut == std::string_view::npos ? std::string_view{} : rest.substr(cut + 1);
-      y += kLabelPtSmall + 2;
-    }
-  }
+  mark_legend(cr, map, x, bottom);
 }
 
 void colour_bar(cairo_t* cr, const HeatMap& map, double x, double top) {
   if (map.diverging) return diverging_bar(cr, map, x, top);
+  if (map.sequential) return sequential_bar(cr, map, x, top);
   const double bottom = top + kBarHeight;
   const int steps = 200;
   for (int i = 0; i < steps; ++i) {
@@ -245,12 +303,8 @@ FigureSize draw(const HeatMap& map, const std::filesystem::path& out) {
           if (row.cells[c]) {
             fill_rect(cr, Rect{cells_x + c * cell_w + 0.3, y + 0.3, cell_w - 0.6, kRowHeight - 0.6},
                       cell_colour(map, *row.cells[c]));
-            if (c < row.marked.size() && row.marked[c]) {
-              cairo_set_source_rgb(cr, 0, 0, 0);
-              cairo_arc(cr, cells_x + (c + 0.5) * cell_w, y + kRowHeight / 2, 1.4, 0,
-                        2 * std::numbers::pi);
-              cairo_fill(cr);
-            }
+            if (c < row.marked.size() && row.marked[c])
+              draw_dot(cr, map, cells_x + (c + 0.5) * cell_w, y + kRowHeight / 2, 1.4);
           }
         y += kRowHeight;
       }
