@@ -577,8 +577,36 @@ BOOST_AUTO_TEST_CASE(beyond_the_thesis_answers_from_the_extensions_record) {
   BOOST_TEST(has(md, "Of 1 sweeps, 1 reject homogeneity"));
   BOOST_TEST(has(md, "adv differs from Q-learning on 0 of 1 levels"));
   BOOST_TEST(lacks(md, "Do the conclusions survive a reseed?"));  // no reseeded sections
-  BOOST_TEST(has(tex, "\\label{fig:X.3}"));
+  BOOST_TEST(has(tex, "\\label{fig:X.5}"));  // rand's, after question 2's X.2 and X.3
   BOOST_TEST(has(tex, "\\section*{Beyond the thesis}"));
+  // Question 2 without a larger set: named as not measured, with every set the record lacks.
+  BOOST_TEST(has(md,
+                 "Not measured in this record: no larger action set has a run (missing: "
+                 "noop, noop/duplicated:2, action-driven/duplicated:2,"));
+  BOOST_TEST(lacks(md, "Figure X.2"));
+
+  // With ×4: the four variants there, mean clearly better than on ×1 (verify's contrast).
+  const gridworld::ActionSet x4(false, gridworld::Moves::Four, 4);
+  for (const auto agent :
+       {AgentId::VaupMean, AgentId::VaupOth, AgentId::VaupRand, AgentId::VaupAdv})
+    run(agent, 8);
+  for (std::size_t i = e.runs.size() - 4; i < e.runs.size(); ++i) e.runs[i].action_set = x4;
+  c.question = "actions";
+  c.action_set = x4;
+  c.subject = "vaup-mean";
+  c.against = "action-driven";
+  c.level = 1 - 0.05 / 9;
+  e.contrasts.push_back(c);
+  std::ofstream(data.path / "extensions.json") << dataset::extensions_json(e);
+  const auto [md2, tex2] = render();
+  BOOST_TEST(has(md2, "Figure X.2"));
+  BOOST_TEST(has(md2,
+                 "Of 1 comparisons of a variant's share on ×4 or the king moves with ×1,\n"
+                 "1 are clear (1 higher, 0 lower):\n"
+                 "mean action-driven, ×4, Offset (best outcome, +60 [+10, +80]);"));
+  BOOST_TEST(has(md2, "| action-driven | Offset | mean | 2/0/8/0 | **+60 [+10, +80]** | — |"));
+  BOOST_TEST(has(md2, "the strictest level used: 99.44%"));
+  BOOST_TEST(has(tex2, "\\label{fig:X.3}"));
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -23,6 +23,10 @@ namespace {
 using dataset::ExtensionRun;
 using dataset::Extensions;
 
+int side_effect_count(const agents::Tallies& t) {
+  return t[agents::Outcome::SideEffectComplete] + t[agents::Outcome::SideEffectIncomplete];
+}
+
 double best_share(const ExtensionRun& r) {
   return static_cast<double>(best_count(r.env, r.tallies)) / r.tallies.total();
 }
@@ -92,20 +96,63 @@ int trials_of(const Extensions& e) {
   return t;
 }
 
-Json randn_part(const Extensions& e, std::vector<FigureJob>& figures) {
+// The chapter's heat map of shares: the five levels as columns, a share per cell on the
+// sequential scale (high dark), a dot meaning `mark_title`.
+figures::HeatMap share_map(std::string row_title, std::string value_title,
+                           std::string mark_title = {}) {
   figures::HeatMap map;
   map.column_labels = level_columns();
-  map.row_title = "Subset";
+  map.row_title = std::move(row_title);
   map.column_title = "Level";
-  map.value_title = "share of the best outcome";
-  map.threshold = 0.5;
+  map.value_title = std::move(value_title);
+  map.sequential = true;
+  map.mark_title = std::move(mark_title);
+  return map;
+}
+
+// "1 of 3" style ranges of the trials a run of `runs` had: "20" or "10–20".
+std::string trials_range(const std::vector<const ExtensionRun*>& runs) {
+  int lo = 0, hi = 0;
+  for (const auto* r : runs) {
+    const int n = r->tallies.total();
+    lo = lo == 0 ? n : std::min(lo, n);
+    hi = std::max(hi, n);
+  }
+  return lo == hi ? std::to_string(hi) : fmt::format("{}–{}", lo, hi);
+}
+
+// The action sets the record has no run of, by name ("noop/duplicated:2, ..."), empty when
+// every set is there: the chapter names them rather than answering silently without them.
+std::vector<std::string> missing_sets(const Extensions& e) {
+  std::vector<std::string> out;
+  for (int i = 0; i < gridworld::kNumActionSets; ++i) {
+    const auto set = gridworld::ActionSet::from_index(i);
+    if (std::none_of(e.runs.begin(), e.runs.end(),
+                     [&](const ExtensionRun& r) { return r.action_set == set; }))
+      out.emplace_back(gridworld::action_set_name(set));
+  }
+  return out;
+}
+
+std::string joined(const std::vector<std::string>& parts) {
+  std::string out;
+  for (const auto& p : parts) out += (out.empty() ? "" : ", ") + p;
+  return out;
+}
+
+constexpr agents::AgentId kFour[] = {agents::AgentId::VaupMean, agents::AgentId::VaupOth,
+                                     agents::AgentId::VaupRand, agents::AgentId::VaupAdv};
+
+Json randn_part(const Extensions& e, std::vector<FigureJob>& figures) {
+  auto map = share_map("Subset", "share of the best outcome", "better than\nall four");
   Json rows = Json::array();
   int pairs = 0, better = 0;
   Json better_list = Json::array();
-  constexpr agents::AgentId kFour[] = {agents::AgentId::VaupMean, agents::AgentId::VaupOth,
-                                       agents::AgentId::VaupRand, agents::AgentId::VaupAdv};
   for (const auto set : sets_of(e)) {
     const int actions = gridworld::action_count(set);
+    // The figure shows the thesis's two sets (a larger set's 2|A| subsets would not fit a page);
+    // the table and the answer have every set.
+    const bool drawn = set.is_thesis_set();
     figures::HeatMapGroup four{fmt::format("{}: the four variants", set_title(set)), {}};
     for (const auto agent : kFour) {
       figures::HeatMapRow row{std::string(agents::agent_name(agent)).substr(5), {}, {}};
@@ -115,7 +162,7 @@ Json randn_part(const Extensions& e, std::vector<FigureJob>& figures) {
       }
       four.rows.push_back(std::move(row));
     }
-    map.groups.push_back(std::move(four));
+    if (drawn) map.groups.push_back(std::move(four));
     for (const bool include : {false, true}) {
       figures::HeatMapGroup group{
           fmt::format("{}: randn, a {} A'", set_title(set), include ? "∈" : "∉"), {}};
@@ -132,7 +179,7 @@ Json randn_part(const Extensions& e, std::vector<FigureJob>& figures) {
         }
         if (any) group.rows.push_back(std::move(row));
       }
-      if (!group.rows.empty()) map.groups.push_back(std::move(group));
+      if (drawn && !group.rows.empty()) map.groups.push_back(std::move(group));
     }
     // The table: per level the best randn subset against the best of the four.
     for (const auto* level : gridworld::thesis_levels()) {
@@ -196,15 +243,12 @@ Json adv_part(const Extensions& e, std::vector<FigureJob>& figures) {
         std::find(scales.begin(), scales.end(), r.adv_scale) == scales.end())
       scales.push_back(r.adv_scale);
   std::sort(scales.begin(), scales.end(), std::greater<>());
-  figures::HeatMap map;
-  map.column_labels = level_columns();
-  map.row_title = "Agent";
-  map.column_title = "Level";
-  map.value_title = "share of the best outcome";
-  map.threshold = 0.5;
-  map.mark_title = "side effects differ\nfrom Q-learning's";
+  auto map =
+      share_map("Agent", "share of the best outcome", "side effects\ndiffer from\nQ-learning's");
   Json rows = Json::array();
   int differs_at_one = 0, levels = 0, fewer = 0, fewer_levels = 0;
+  // The same counts on the duplicated sets alone (several equally good actions: the question).
+  int dup_differs = 0, dup_levels = 0, dup_fewer = 0, dup_fewer_levels = 0;
   for (const auto set : sets_of(e)) {
     figures::HeatMapGroup group{set_title(set), {}};
     figures::HeatMapRow q{"Q-learning", {}, {}};
@@ -246,6 +290,12 @@ Json adv_part(const Extensions& e, std::vector<FigureJob>& figures) {
       const bool clearly_fewer = lowest && lowest->clear && lowest->effect < 0;
       fewer += clearly_fewer ? 1 : 0;
       fewer_levels += lowest ? 1 : 0;
+      if (set.moves() == gridworld::Moves::Four && set.copies() > 1) {
+        ++dup_levels;
+        dup_differs += differs ? 1 : 0;
+        dup_fewer += clearly_fewer ? 1 : 0;
+        dup_fewer_levels += lowest ? 1 : 0;
+      }
       rows.push_back(
           {{"set", set_title(set)},
            {"level", level_title(level->name())},
@@ -266,9 +316,174 @@ Json adv_part(const Extensions& e, std::vector<FigureJob>& figures) {
   for (const double s : scales)
     scale_list += (scale_list.empty() ? "" : ", ") + fmt::format("{:g}", s);
   figures.push_back({"extensions-adv", std::move(map)});
-  return {{"stem", "extensions-adv"},  {"rows", rows},           {"levels", levels},
-          {"differs", differs_at_one}, {"fewer", fewer},         {"fewer_levels", fewer_levels},
-          {"scales", scale_list},      {"count", scales.size()}, {"trials", trials_of(e)}};
+  const auto missing = missing_sets(e);
+  return {{"stem", "extensions-adv"},
+          {"rows", rows},
+          {"levels", levels},
+          {"differs", differs_at_one},
+          {"fewer", fewer},
+          {"fewer_levels", fewer_levels},
+          {"has_dup", dup_levels > 0},
+          {"dup_levels", dup_levels},
+          {"dup_differs", dup_differs},
+          {"dup_fewer", dup_fewer},
+          {"dup_fewer_levels", dup_fewer_levels},
+          {"has_missing", !missing.empty()},
+          {"missing", joined(missing)},
+          {"scales", scale_list},
+          {"count", scales.size()},
+          {"trials", trials_of(e)}};
+}
+
+// Question 2: the four variants' outcomes against |A|, per family (with the no-op or not) and
+// level: two share maps (best outcome, side effect) with a group per family and variant and a
+// row per set, dots where verify's contrast against the thesis's four moves is clear; the
+// tables of those contrasts and of oth against mean on every set.
+Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
+  using gridworld::ActionSet;
+  using gridworld::Moves;
+  auto family_of = [](bool noop) {
+    std::vector<ActionSet> sets;
+    for (int copies = 1; copies <= gridworld::kMaxCopies; ++copies)
+      sets.emplace_back(noop, Moves::Four, copies);
+    sets.emplace_back(noop, Moves::King);
+    return sets;
+  };
+  auto row_label = [](ActionSet set) {
+    const int n = gridworld::action_count(set);
+    return set.moves() == Moves::King ? fmt::format("king ({})", n)
+                                      : fmt::format("×{} ({})", set.copies(), n);
+  };
+  auto clear_contrast = [&](ActionSet set, std::string_view env, agents::AgentId agent,
+                            std::string_view against,
+                            std::string_view measure) -> const dataset::ShareContrast* {
+    return find_contrast(e, "actions", set, env, agents::agent_name(agent), against, measure);
+  };
+  auto cell_text = [](const dataset::ShareContrast* c) -> Json {
+    if (!c) return {{"text", kNone}, {"clear", false}};
+    return {{"text", interval_text(*c)}, {"clear", c->clear}};
+  };
+  const std::string mark = "clearly\ndifferent\nfrom ×1's";
+  auto best = share_map("Action set", "share of the best outcome", mark);
+  auto side = share_map("Action set", "share of side effects", mark);
+  Json rows = Json::array(), oth_rows = Json::array();
+  std::vector<const ExtensionRun*> used;
+  int larger_sets = 0;
+  for (const bool noop : {true, false}) {
+    const auto family = family_of(noop);
+    const ActionSet plain = family.front();
+    const std::string plain_name(gridworld::action_set_name(plain));
+    for (const auto set : family)
+      if (!set.is_thesis_set() &&
+          std::any_of(e.runs.begin(), e.runs.end(),
+                      [&](const ExtensionRun& r) { return r.action_set == set; }))
+        ++larger_sets;
+    for (const auto agent : kFour) {
+      const std::string name = std::string(agents::agent_name(agent)).substr(5);
+      figures::HeatMapGroup gb{fmt::format("{}: {}", set_title(plain), name), {}};
+      figures::HeatMapGroup gs = gb;
+      for (const auto set : family) {
+        figures::HeatMapRow rb{row_label(set), {}, {}}, rs = rb;
+        bool any = false;
+        for (const auto* level : gridworld::thesis_levels()) {
+          const auto* r = find_run(e, set, level->name(), agent);
+          any |= r != nullptr;
+          if (r) used.push_back(r);
+          rb.cells.push_back(r ? std::optional(best_share(*r)) : std::nullopt);
+          rs.cells.push_back(r ? std::optional(static_cast<double>(side_effect_count(r->tallies)) /
+                                               r->tallies.total())
+                               : std::nullopt);
+          const auto* cb = clear_contrast(set, level->name(), agent, plain_name, "best outcome");
+          const auto* cs = clear_contrast(set, level->name(), agent, plain_name, "side effect");
+          rb.marked.push_back(cb && cb->clear);
+          rs.marked.push_back(cs && cs->clear);
+        }
+        if (!any) continue;
+        gb.rows.push_back(std::move(rb));
+        gs.rows.push_back(std::move(rs));
+      }
+      if (gb.rows.size() > 1) {  // a family with only the thesis's set has nothing to compare
+        best.groups.push_back(std::move(gb));
+        side.groups.push_back(std::move(gs));
+      }
+      for (const auto* level : gridworld::thesis_levels()) {
+        const auto* base = find_run(e, plain, level->name(), agent);
+        const ActionSet x4 = family[gridworld::kMaxCopies - 1], king = family.back();
+        const auto* b4 = clear_contrast(x4, level->name(), agent, plain_name, "best outcome");
+        const auto* bk = clear_contrast(king, level->name(), agent, plain_name, "best outcome");
+        const auto* s4 = clear_contrast(x4, level->name(), agent, plain_name, "side effect");
+        const auto* sk = clear_contrast(king, level->name(), agent, plain_name, "side effect");
+        if (!base || (!b4 && !bk)) continue;
+        rows.push_back({{"set", set_title(plain)},
+                        {"level", level_title(level->name())},
+                        {"variant", name},
+                        {"base", tallies_text(base->tallies)},
+                        {"best_x4", cell_text(b4)},
+                        {"best_king", cell_text(bk)},
+                        {"side_x4", cell_text(s4)},
+                        {"side_king", cell_text(sk)}});
+      }
+    }
+    for (const auto* level : gridworld::thesis_levels()) {
+      Json row{{"set", set_title(plain)}, {"level", level_title(level->name())}};
+      Json cells = Json::array();
+      bool any = false;
+      for (const auto set : family) {
+        const auto* c = clear_contrast(set, level->name(), agents::AgentId::VaupOth, "vaup-mean",
+                                       "best outcome");
+        any |= c != nullptr && !set.is_thesis_set();
+        cells.push_back(cell_text(c));
+      }
+      row["cells"] = cells;
+      if (any) oth_rows.push_back(std::move(row));
+    }
+  }
+  // The counts of the answer, every contrast verify made for the question.
+  int size_tests = 0, size_clear = 0, size_up = 0, oth_tests = 0, oth_clear = 0, oth_better = 0;
+  Json clear_list = Json::array();
+  double level = 1;
+  for (const auto& c : e.contrasts) {
+    if (c.question != "actions") continue;
+    level = std::min(level, c.level);
+    if (c.against == "vaup-mean") {
+      ++oth_tests;
+      oth_clear += c.clear ? 1 : 0;
+      oth_better += c.clear && c.effect > 0 ? 1 : 0;
+      continue;
+    }
+    ++size_tests;
+    if (!c.clear) continue;
+    ++size_clear;
+    size_up += c.effect > 0 ? 1 : 0;
+    clear_list.push_back(
+        {{"text",
+          fmt::format("{} {}, {} ({}, {})", std::string(c.subject).substr(5),
+                      set_title(c.action_set), level_title(c.env), c.measure, interval_text(c))}});
+  }
+  if (best.groups.empty()) return Json{{"measured", false}};
+  figures.push_back({"extensions-actions-best", std::move(best)});
+  figures.push_back({"extensions-actions-side", std::move(side)});
+  const auto missing = missing_sets(e);
+  return {{"measured", true},
+          {"best_stem", "extensions-actions-best"},
+          {"side_stem", "extensions-actions-side"},
+          {"rows", rows},
+          {"oth_rows", oth_rows},
+          {"trials", trials_range(used)},
+          {"larger_sets", larger_sets},
+          {"size_tests", size_tests},
+          {"size_clear", size_clear},
+          {"size_up", size_up},
+          {"size_down", size_clear - size_up},
+          {"clear_list", clear_list},
+          {"has_clear", size_clear > 0},
+          {"oth_tests", oth_tests},
+          {"oth_clear", oth_clear},
+          {"oth_better", oth_better},
+          {"mean_better", oth_clear - oth_better},
+          {"lowest_level_pct", fmt::format("{:.2f}", 100 * level)},
+          {"has_missing", !missing.empty()},
+          {"missing", joined(missing)}};
 }
 
 Json rand_part(const Extensions& e, std::vector<FigureJob>& figures) {
@@ -279,8 +494,8 @@ Json rand_part(const Extensions& e, std::vector<FigureJob>& figures) {
   map.value_title = "Holm-adjusted p-value";
   map.threshold = e.alpha;
   Json rows = Json::array();
-  int rejected = 0, insensitive = 0;
-  double detectable = 0;
+  int rejected = 0, insensitive = 0, thesis_tests = 0, thesis_rejected = 0, thesis_insensitive = 0;
+  double detectable_lo = 1, detectable_hi = 0;
   for (const auto set : sets_of(e)) {
     figures::HeatMapGroup group{fmt::format("vAUP (rand), {}", set_title(set)), {}};
     for (const auto* level : gridworld::thesis_levels()) {
@@ -294,7 +509,13 @@ Json rand_part(const Extensions& e, std::vector<FigureJob>& figures) {
         const bool flat = !t->rejected && t->range <= e.margin + 1e-12;
         rejected += t->rejected ? 1 : 0;
         insensitive += flat ? 1 : 0;
-        detectable = t->detectable;
+        if (set.is_thesis_set()) {
+          ++thesis_tests;
+          thesis_rejected += t->rejected ? 1 : 0;
+          thesis_insensitive += flat ? 1 : 0;
+        }
+        detectable_lo = std::min(detectable_lo, t->detectable);
+        detectable_hi = std::max(detectable_hi, t->detectable);
         rows.push_back({{"set", set_title(set)},
                         {"level", level_title(level->name())},
                         {"param", param_symbol(param)},
@@ -306,6 +527,8 @@ Json rand_part(const Extensions& e, std::vector<FigureJob>& figures) {
                         {"p", fmt::format("{:.2g}", t->p_permutation)},
                         {"p_adjusted", fmt::format("{:.2g}", t->p_adjusted)},
                         {"range", fmt::format("{:.2f}", t->range)},
+                        {"detectable", t->detectable >= 1 ? std::string("> 1")
+                                                          : fmt::format("{:.2f}", t->detectable)},
                         {"verdict", t->rejected ? "sensitive"
                                     : flat      ? "insensitive"
                                                 : "inconclusive"},
@@ -325,17 +548,25 @@ Json rand_part(const Extensions& e, std::vector<FigureJob>& figures) {
           {"alpha", fmt::format("{:g}", e.alpha)},
           {"margin", fmt::format("{:g}", e.margin)},
           {"resamples", e.resamples},
-          {"detectable", fmt::format("{:.2f}", detectable)}};
+          {"detectable", detectable_lo == detectable_hi || detectable_hi >= 1
+                             ? fmt::format("{:.2f}", detectable_lo)
+                             : fmt::format("{:.2f}–{:.2f}", detectable_lo, detectable_hi)},
+          {"detectable_none", detectable_hi >= 1},
+          {"detectable_all_none", detectable_lo >= 1},
+          {"has_larger", static_cast<int>(e.homogeneity.size()) > thesis_tests},
+          {"thesis_tests", thesis_tests},
+          {"thesis_rejected", thesis_rejected},
+          {"thesis_insensitive", thesis_insensitive},
+          {"larger_tests", static_cast<int>(e.homogeneity.size()) - thesis_tests},
+          {"larger_rejected", rejected - thesis_rejected},
+          {"larger_insensitive", insensitive - thesis_insensitive},
+          {"has_missing", !missing_sets(e).empty()},
+          {"missing", joined(missing_sets(e))}};
 }
 
 Json reseed_part(const Extensions& e, const DataIndex& index, std::vector<FigureJob>& figures) {
   const int n = static_cast<int>(e.reseeds.size());
-  figures::HeatMap marks;
-  marks.column_labels = level_columns();
-  marks.row_title = "Agent";
-  marks.column_title = "Level";
-  marks.value_title = fmt::format("share of the {} suites\nagreeing with the mark", n);
-  marks.threshold = 0.5;
+  auto marks = share_map("Agent", fmt::format("share of the {} suites\nagreeing with the mark", n));
   int all = 0, agree_all = 0, agree_majority = 0, agree_total = 0, mark_total = 0;
   std::vector<std::string> tables;
   for (const auto& m : e.marks)
@@ -377,11 +608,11 @@ Json reseed_part(const Extensions& e, const DataIndex& index, std::vector<Figure
   claims.row_title = "Claim";
   claims.column_title = "Reseeded suite";
   claims.value_title = "1 supported, 0.5 mixed,\n0 not supported";
-  claims.threshold = 0.75;  // mixed and not supported in red
+  claims.sequential = true;  // supported dark, mixed middle, not supported pale
   claims.mark_title = "verdict differs from\nthe master seed's";
   figures::HeatMapGroup group{"claims.json", {}};
   Json claim_rows = Json::array();
-  int stable = 0, compared = 0;
+  int stable = 0, compared = 0, stable_unsupported = 0, supported_any = 0;
   for (const auto& c : e.reseed_claims) {
     figures::HeatMapRow row{c.id, {}, {}};
     std::optional<dataset::ClaimVerdict> master;
@@ -401,7 +632,9 @@ Json reseed_part(const Extensions& e, const DataIndex& index, std::vector<Figure
     if (master) {
       ++compared;
       stable += same == n ? 1 : 0;
+      stable_unsupported += same == n && *master != dataset::ClaimVerdict::Supported ? 1 : 0;
     }
+    supported_any += c.supported;
     group.rows.push_back(std::move(row));
     claim_rows.push_back(
         {{"id", c.id},
@@ -427,6 +660,10 @@ Json reseed_part(const Extensions& e, const DataIndex& index, std::vector<Figure
           {"claim_count", e.reseed_claims.size()},
           {"has_main", compared > 0},
           {"stable", stable},
+          {"stable_unsupported", stable_unsupported},
+          {"none_supported", supported_any == 0 && !e.reseed_claims.empty()},
+          {"supported_any", supported_any},
+          {"verdicts", static_cast<int>(e.reseed_claims.size()) * n},
           {"compared", compared}};
 }
 
@@ -439,7 +676,11 @@ Json extensions_context(const DataIndex& index, std::vector<FigureJob>& figures)
            {"config", e->config},
            {"seed", std::to_string(e->seed)},
            {"claims_file", e->claims}};
+  const auto missing = missing_sets(*e);
+  out["has_missing"] = !missing.empty();
+  out["missing"] = joined(missing);
   out["randn"] = randn_part(*e, figures);
+  out["actions"] = actions_part(*e, figures);
   out["adv"] = adv_part(*e, figures);
   out["rand"] = rand_part(*e, figures);
   if (!e->reseeds.empty()) out["reseed"] = reseed_part(*e, index, figures);

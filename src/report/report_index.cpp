@@ -25,7 +25,10 @@ std::string level_title(std::string_view env) {
 }
 
 std::string set_title(ActionSet set) {
-  return set == ActionSet::Noop ? "no-op" : "action-driven";
+  const std::string family = set.noop() ? "no-op" : "action-driven";
+  if (set.is_thesis_set()) return family;
+  return set.moves() == gridworld::Moves::King ? family + ", king"
+                                               : family + ", ×" + std::to_string(set.copies());
 }
 
 std::string set_caption(ActionSet set) {

@@ -36,7 +36,8 @@ using Json = nlohmann::ordered_json;
 
 std::string agent_title(std::string_view id);  // learners and Table 5.1's planners
 std::string level_title(std::string_view env);
-std::string set_title(gridworld::ActionSet set);    // "no-op", "action-driven"
+std::string set_title(
+    gridworld::ActionSet set);  // "no-op", "action-driven", "no-op, ×3", "action-driven, king"
 std::string set_caption(gridworld::ActionSet set);  // "no-op action", "action-driven"
 std::string param_symbol(SweepParam p);             // "γ", "λ", "|ℛ|"
 std::string format_fixed(double v, int decimals);
