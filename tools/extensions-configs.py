@@ -9,7 +9,12 @@ Every section is one setting of one question; `vaup extensions` reads the units 
 specs (agent, action set, randn subset, adv scale, seed), not by the section ids.
 
 With --with-action-sets, extensions.json and extensions-full.json hold the larger action sets'
-sections as well (the chapter reads one suite).
+sections as well (one suite for both; `vaup extensions` also reads extensions.json and
+extensions-actions.json together, its default when the latter's units are in the store).
+
+--tiny writes extensions-tiny.json and extensions-actions-tiny.json (3 trials, not shipped):
+a smoke run of every question to render the chapter from while developing it
+(`vaup extensions -c OUT/extensions-tiny.json -c OUT/extensions-actions-tiny.json`).
 
 Usage: tools/extensions-configs.py [--action-sets | --with-action-sets | --tiny] [OUT_DIR]
        (default experiments/)
@@ -110,7 +115,15 @@ def main():
         # the chapter from while developing it.
         tiny = head("extensions-tiny", "Smoke run of the chapter's questions; numbers mean nothing.", 3)
         tiny["sections"] = question_sections(ACTIONS, 3, 3) + reseed_sections(1, 3)
+        tiny["defaults"]["episodes"] = 1000  # smoke: shorter trials than the chapter's
         write(os.path.join(out, "extensions-tiny.json"), tiny)
+        # and the larger sets' questions, to render question 2 from (with -c twice).
+        tiny_actions = head("extensions-actions-tiny",
+                            "Smoke run of the larger action sets' questions; numbers mean nothing.",
+                            3)
+        tiny_actions["sections"] = question_sections(NEW_SETS, 3, 3)
+        tiny_actions["defaults"]["episodes"] = 1000
+        write(os.path.join(out, "extensions-actions-tiny.json"), tiny_actions)
         return
     if "--action-sets" in sys.argv:
         small = head("extensions-actions",
@@ -133,7 +146,7 @@ def main():
                  "one ablation episode per seed). Its statistics are weak; extensions-full.json "
                  "has 50 trials everywhere.", 20)
     # --with-action-sets: one suite for the chapter with the larger action sets' questions too
-    # (vaup extensions reads one suite; the small one then no longer fits 30 minutes).
+    # (the small one then no longer fits 30 minutes).
     sets = {**ACTIONS, **NEW_SETS} if "--with-action-sets" in sys.argv else ACTIONS
     small["sections"] = question_sections(sets, 20, 10) + reseed_sections(2)
     full = head("extensions-full",
