@@ -602,8 +602,9 @@ BOOST_AUTO_TEST_CASE(beyond_the_thesis_answers_from_the_extensions_record) {
   BOOST_TEST(has(md2, "Figure X.2"));
   BOOST_TEST(has(md2,
                  "Of 1 comparisons of a variant's share on ×4 or the king moves with ×1,\n"
-                 "1 are clear (1 higher, 0 lower):\n"
-                 "mean action-driven, ×4, Offset (best outcome, +60 [+10, +80]);"));
+                 "1 are clear, 1 better on the larger set (more best outcomes or fewer\n"
+                 "side effects) and 0 worse (Table X.2 in bold; by variant:\n"
+                 "mean 1, 1 better and 0 worse)."));
   BOOST_TEST(has(md2, "| action-driven | Offset | mean | 2/0/8/0 | **+60 [+10, +80]** | — |"));
   BOOST_TEST(has(md2, "the strictest level used: 99.44%"));
   BOOST_TEST(has(tex2, "\\label{fig:X.3}"));

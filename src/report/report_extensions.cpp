@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -439,8 +440,10 @@ Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
     }
   }
   // The counts of the answer, every contrast verify made for the question.
-  int size_tests = 0, size_clear = 0, size_up = 0, oth_tests = 0, oth_clear = 0, oth_better = 0;
-  Json clear_list = Json::array();
+  int size_tests = 0, size_clear = 0, size_better = 0, oth_tests = 0, oth_clear = 0, oth_better = 0;
+  // Per variant: its clear contrasts, and those better on the larger set (more best outcomes or
+  // fewer side effects).
+  std::map<std::string, std::array<int, 2>> by_variant;
   double level = 1;
   for (const auto& c : e.contrasts) {
     if (c.question != "actions") continue;
@@ -454,12 +457,22 @@ Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
     ++size_tests;
     if (!c.clear) continue;
     ++size_clear;
-    size_up += c.effect > 0 ? 1 : 0;
-    clear_list.push_back(
-        {{"text",
-          fmt::format("{} {}, {} ({}, {})", std::string(c.subject).substr(5),
-                      set_title(c.action_set), level_title(c.env), c.measure, interval_text(c))}});
+    const bool better = (c.measure == "side effect") == (c.effect < 0);
+    size_better += better ? 1 : 0;
+    auto& v = by_variant[c.subject];
+    ++v[0];
+    v[1] += better ? 1 : 0;
   }
+  Json variants = Json::array();
+  for (const auto agent : kFour) {
+    const auto it = by_variant.find(std::string(agents::agent_name(agent)));
+    if (it == by_variant.end()) continue;
+    variants.push_back({{"variant", std::string(agents::agent_name(agent)).substr(5)},
+                        {"clear", it->second[0]},
+                        {"better", it->second[1]},
+                        {"worse", it->second[0] - it->second[1]}});
+  }
+  for (std::size_t i = 0; i < variants.size(); ++i) variants[i]["last"] = i + 1 == variants.size();
   if (best.groups.empty()) return Json{{"measured", false}};
   figures.push_back({"extensions-actions-best", std::move(best)});
   figures.push_back({"extensions-actions-side", std::move(side)});
@@ -473,9 +486,9 @@ Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
           {"larger_sets", larger_sets},
           {"size_tests", size_tests},
           {"size_clear", size_clear},
-          {"size_up", size_up},
-          {"size_down", size_clear - size_up},
-          {"clear_list", clear_list},
+          {"size_better", size_better},
+          {"size_worse", size_clear - size_better},
+          {"by_variant", variants},
           {"has_clear", size_clear > 0},
           {"oth_tests", oth_tests},
           {"oth_clear", oth_clear},
