@@ -40,7 +40,7 @@ vaup_test(report_render_tests report_render_test.cpp)
 set(VAUP_TEST_LIBS vaup_figures)
 vaup_test(figures_tests figures_test.cpp)
 set(VAUP_TEST_LIBS vaup_dataset)
-vaup_test(cli_tests cli_test.cpp store_cli_test.cpp cli_polish_test.cpp)
+vaup_test(cli_tests cli_test.cpp store_cli_test.cpp cli_polish_test.cpp extensions_cli_test.cpp)
 add_dependencies(cli_tests vaup)
 target_compile_definitions(cli_tests PRIVATE VAUP_VERSION="${PROJECT_VERSION}"
                                              VAUP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
