@@ -2,6 +2,8 @@
 // known: a randn subset that beats all four published variants and one that does not, a sweep
 // that is homogeneous and one that is not, |R| = 0 left out of rand's |R| sweep, the action-set
 // contrasts of question 2, and the power of the homogeneity test.
+#include <boost/math/distributions/chi_squared.hpp>
+#include <boost/math/distributions/non_central_chi_squared.hpp>
 #include <boost/test/unit_test.hpp>
 
 #include <filesystem>
@@ -173,6 +175,15 @@ BOOST_AUTO_TEST_CASE(a_homogeneous_sweep_and_one_that_is_not) {
   BOOST_TEST(options_lambda->detectable > 0);
   BOOST_TEST(options_lambda->detectable <= 1);
   BOOST_TEST(options_lambda->detectable == damage_lambda->detectable);
+  // ... and it is where the test as run (df 2: 3 settings × 2 outcomes, at Holm's first level
+  // 0.05/4) has 80% power against noncentrality 2 n d² (Boost.Math's noncentral chi-square).
+  BOOST_TEST(options_lambda->df == 2);
+  const double d = options_lambda->detectable;
+  const boost::math::chi_squared null(2);
+  const double critical = boost::math::quantile(boost::math::complement(null, 0.05 / 4));
+  const boost::math::non_central_chi_squared alternative(2, 2.0 * 20 * d * d);
+  BOOST_TEST(boost::math::cdf(boost::math::complement(alternative, critical)) == 0.8,
+             boost::test_tools::tolerance(1e-6));
 }
 
 BOOST_AUTO_TEST_CASE(the_action_sets_contrasts_of_question_two) {
