@@ -65,8 +65,10 @@ struct HomogeneityTest {
   double p_permutation = 1;
   double p_adjusted = 1;  // Holm over every test of the record, from p_permutation
   bool rejected = false;  // p_adjusted < alpha: not insensitive
-  // The smallest difference of one outcome's share between two settings that a two-sided
-  // two-sample test at alpha detects with 80% power at a share of 1/2 (normal approximation).
+  // The smallest difference of one outcome's share between two settings (shares 1/2 +- d/2,
+  // the rest homogeneous) that this chi-square test at Holm's first level (alpha / tests) detects
+  // with 80% power: the noncentral chi-square's (verify/extensions.cpp); 1 where even 1 falls
+  // short.
   double detectable = 0;
   double range = 0;  // largest minus smallest best-outcome share across the settings
   friend bool operator==(const HomogeneityTest&, const HomogeneityTest&) = default;
