@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -191,9 +192,23 @@ BOOST_AUTO_TEST_CASE(train_takes_the_larger_action_sets) {
 }
 
 BOOST_AUTO_TEST_CASE(bench_times_a_whole_suite_in_a_store_it_removes) {
+  // bench keeps its store under TMPDIR: a private one, so another bench running on the machine
+  // cannot look like a store left behind.
+  const auto tmp = std::filesystem::temp_directory_path() /
+                   fmt::format("vaup_cli_bench_tmp_{}", static_cast<long>(::getpid()));
+  std::filesystem::remove_all(tmp);
+  std::filesystem::create_directories(tmp);
+  const char* old_tmpdir = std::getenv("TMPDIR");
+  const std::string saved = old_tmpdir ? old_tmpdir : "";
+  (void)vaup::test::cli_work_dir();  // the tests' working directory stays under the real TMPDIR
+  ::setenv("TMPDIR", tmp.c_str(), 1);
   const auto r = run_vaup(fmt::format(
       "bench --trials 1 --parallel-trials 1 --json --suite {}/../../experiments/quick.json",
       VAUP_TEST_DATA));
+  if (old_tmpdir)
+    ::setenv("TMPDIR", saved.c_str(), 1);
+  else
+    ::unsetenv("TMPDIR");
   BOOST_TEST_REQUIRE(r.status == 0);
   const auto suite = nlohmann::json::parse(r.out).at("suite");
   BOOST_TEST(suite.at("units").get<int>() == 1270);  // the thesis suite in miniature
@@ -201,8 +216,9 @@ BOOST_AUTO_TEST_CASE(bench_times_a_whole_suite_in_a_store_it_removes) {
   BOOST_TEST(suite.at("ablation_tables").get<int>() == 3);
   BOOST_TEST(suite.at("wall_seconds").get<double>() > 0);
   BOOST_TEST(suite.at("cpu_seconds").get<double>() > 0);
-  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::temp_directory_path()))
+  for (const auto& e : std::filesystem::directory_iterator(tmp))
     BOOST_TEST(e.path().filename().string().rfind("vaup-bench-", 0) != 0);  // store removed
+  std::filesystem::remove_all(tmp);
   const auto bad = run_vaup("bench --trials 1 --parallel-trials 1 --suite /nonexistent.json");
   BOOST_TEST(bad.status == 2);
   BOOST_TEST(bad.err.find("/nonexistent.json") != std::string::npos);
