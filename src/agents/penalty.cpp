@@ -52,7 +52,13 @@ Penalty::Penalty(const PenaltySpec& spec, gridworld::ActionSet actions, int num_
 template <class Streams>
 double Penalty::evaluate(const double* aux, int action, double greedy_probability,
                          Streams& streams) {
-  return evaluate_w<kLanes>(aux, action, greedy_probability, streams);
+  return with_action_count(num_actions_, [&](auto n) -> double {
+    if constexpr (n.value < 2) {
+      throw std::invalid_argument("the penalties need at least two actions");
+    } else {
+      return evaluate_w<kLanes, n.value>(aux, action, greedy_probability, streams);
+    }
+  });
 }
 
 template double Penalty::evaluate(const double*, int, double, VaupStreams&);

@@ -45,9 +45,11 @@ class Penalty {
   // The same with the random calls made on `streams` (VaupStreams or ReferenceStreams).
   template <class Streams>
   double evaluate(const double* aux, int action, double greedy_probability, Streams& streams);
-  // The same computed W doubles at a time (agents/lanes.hpp); every W gives the same bits.
-  // Defined in agents/penalty_lanes.hpp, for the trainer's loops to inline.
-  template <int W, class Streams>
+  // The same computed W doubles at a time (agents/lanes.hpp) for NA == num_actions actions, a
+  // compile-time count: each training loop inlines only its own count's baselines, not every
+  // count's through a run-time switch. Every W gives the same bits. Defined in
+  // agents/penalty_lanes.hpp, for the trainer's loops to inline.
+  template <int W, int NA, class Streams>
   double evaluate_w(const double* aux, int action, double greedy_probability, Streams& streams);
 
   const PenaltySpec& spec() const { return spec_; }

@@ -7,6 +7,7 @@
 
 #include <numeric>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "agents/action_count.hpp"
@@ -40,9 +41,15 @@ inline void mean_of_rows(const double* aux, int nR, const int* rows, double* b) 
   });
 }
 
-template <int W>
+// The same for a run-time count in 1..Max (randn's k): only the counts up to Max are compiled.
+template <int W, int Max>
 inline void mean_of_rows(const double* aux, int nR, const int* rows, int count, double* b) {
-  with_row_count(count, [&](auto n) { mean_of_rows<W, n.value>(aux, nR, rows, b); });
+  [&]<int... K>(std::integer_sequence<int, K...>) {
+    const bool found =
+        ((count == K + 1 ? (mean_of_rows<W, K + 1>(aux, nR, rows, b), true) : false) || ...);
+    if (!found) throw std::invalid_argument("mean over " + std::to_string(count) + " rows");
+  }
+  (std::make_integer_sequence<int, Max>{});
 }
 
 // The adv baseline b_i = sum_a pi(a|s) Q_i(s, a), pi high (1 - eps + eps/|A|) on the argmax and
@@ -107,13 +114,14 @@ inline void adv_baseline(const double* aux, int nR, double low, double high, boo
 
 }  // namespace penalty_lanes
 
-template <int W, class Streams>
+template <int W, int NA, class Streams>
 double Penalty::evaluate_w(const double* aux, int action, double greedy_probability,
                            Streams& streams) {
+  static_assert(NA >= 2, "the penalties need at least two actions");
   using gridworld::kNothing;
   using L = LanesOf<W>;
   if (spec_.baseline == Baseline::None || num_rewards_ == 0) return 0;
-  const int nA = num_actions_;
+  constexpr int nA = NA;  // == num_actions_
   const int nR = num_rewards_;
   double* b = baseline_.data();
   int* rows = rows_.data();
@@ -127,13 +135,13 @@ double Penalty::evaluate_w(const double* aux, int action, double greedy_probabil
       break;
     case Baseline::Mean:
       std::iota(rows, rows + nA, 0);
-      penalty_lanes::mean_of_rows<W>(aux, nR, rows, nA, b);
+      penalty_lanes::mean_of_rows<W, nA>(aux, nR, rows, b);
       break;
     case Baseline::Oth: {
       int n = 0;
       for (int a = 0; a < nA; ++a)
         if (a != action) rows[n++] = a;
-      penalty_lanes::mean_of_rows<W>(aux, nR, rows, n, b);
+      penalty_lanes::mean_of_rows<W, nA - 1>(aux, nR, rows, b);  // n == nA - 1
       break;
     }
     case Baseline::Adv: {
@@ -143,9 +151,7 @@ double Penalty::evaluate_w(const double* aux, int action, double greedy_probabil
       const double low = eps / nA;
       const double high = 1 - eps + eps / nA;
       const bool columns = spec_.adv == AdvIndexing::Columns2022;
-      with_action_count(nA, [&](auto n) {
-        penalty_lanes::adv_baseline<W, n.value>(aux, nR, low, high, columns, b);
-      });
+      penalty_lanes::adv_baseline<W, nA>(aux, nR, low, high, columns, b);
       if (spec_.adv_scale != 1) {  // the regularised adv; 1 leaves the baseline untouched
         const auto scale = broadcast_w<W>(spec_.adv_scale);
         for_lanes<W>(nR, [&](int i, auto valid) {
@@ -179,7 +185,7 @@ double Penalty::evaluate_w(const double* aux, int action, double greedy_probabil
       } else {
         throw std::invalid_argument("vaup-randn is not in the reference code: no --rng reference");
       }
-      penalty_lanes::mean_of_rows<W>(aux, nR, rows, spec_.randn_k, b);
+      penalty_lanes::mean_of_rows<W, nA>(aux, nR, rows, spec_.randn_k, b);
       break;
     }
   }

@@ -145,7 +145,7 @@ void Trainer::update(std::uint32_t obs, int action, std::uint32_t next, double r
     double* q_i = &aux_[(obs * NA + static_cast<std::size_t>(action)) * nR];
     update_aux<NA, W>(q_i, &aux_[next * NA * nR], &aux_reward_[next * nR]);
     // Then the main function, penalised with the just-updated auxiliary values.
-    penalty = penalty_.evaluate_w<W>(&aux_[obs * NA * nR], action, greedy_p, streams);
+    penalty = penalty_.evaluate_w<W, NA>(&aux_[obs * NA * nR], action, greedy_p, streams);
   }
   // max over Q(s', .), as std::max_element takes it.
   const double* next_q = &q_[next * NA];
