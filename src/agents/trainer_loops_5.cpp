@@ -1,0 +1,6 @@
+// The training loops for 5 actions (agents/trainer_loops.hpp).
+#include "agents/trainer_loops.hpp"
+
+namespace vaup::agents {
+VAUP_TRAINER_LOOPS(5);
+}  // namespace vaup::agents
