@@ -1,8 +1,13 @@
 # One Boost.Test executable per layer; ctest runs each test case on its own.
 set(VAUP_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
+# Boost.Test's main (test_main.cpp), compiled once for every test executable instead of once each.
+add_library(vaup_test_main OBJECT test_main.cpp)
+target_link_libraries(vaup_test_main PRIVATE Boost::unit_test_framework)
+target_compile_definitions(vaup_test_main PRIVATE BOOST_TEST_DYN_LINK)
+
 function(vaup_test name)
-  add_executable(${name} test_main.cpp ${ARGN})
+  add_executable(${name} $<TARGET_OBJECTS:vaup_test_main> ${ARGN})
   target_link_libraries(${name} PRIVATE ${VAUP_TEST_LIBS} Boost::unit_test_framework
                                         nlohmann_json::nlohmann_json fmt::fmt)
   target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK
