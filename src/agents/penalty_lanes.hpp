@@ -1,9 +1,9 @@
 #pragma once
 
-// The body of Penalty::evaluate for a lane width W (agents/lanes.hpp). Included by penalty.cpp
-// (the portable width) and trainer.cpp, whose AVX2 training loop inlines it at W = 4. Every
-// W gives the same bits: each b_i and each term is computed per function, and the sum of the
-// terms keeps numpy's order whatever the width.
+// The body of Penalty::evaluate for a lane width W (agents/lanes.hpp) and an action count NA.
+// Included by penalty.cpp (the portable width) and agents/trainer_loops.hpp, whose AVX2
+// training loops inline it at W = 4. Every W gives the same bits: each b_i and each term is
+// computed per function, and the sum of the terms keeps numpy's order whatever the width.
 
 #include <numeric>
 #include <stdexcept>
