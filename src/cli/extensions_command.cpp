@@ -82,9 +82,9 @@ void add_extensions_command(CLI::App& app) {
         } else if (p.stored < p.units) {
           throw UsageError(
               fmt::format("{}: {} of its {} units in {} (first missing: {}); run `vaup run -c {} "
-                          "--no-dataset` to finish it",
+                          "--no-dataset --results {}` to finish it",
                           actions.file.string(), p.stored, p.units, store.root().string(),
-                          p.first_missing, kActionsConfig));
+                          p.first_missing, kActionsConfig, store.root().string()));
         } else {
           suites.push_back(std::move(actions));
         }
