@@ -53,28 +53,31 @@ inline void mean_of_rows(const double* aux, int nR, const int* rows, int count, 
 }
 
 // The adv baseline b_i = sum_a pi(a|s) Q_i(s, a), pi high (1 - eps + eps/|A|) on the argmax and
-// low (eps/|A|) elsewhere. `columns` (2022): pi[:, tuple(argmax per row)] = high, so an action
-// is high in every row as soon as it is the argmax of any one row; otherwise (2023)
+// low (eps/|A|) elsewhere. Columns (2022): pi[:, tuple(argmax per row)] = high, so an action is
+// high in every row as soon as it is the argmax of any one row; otherwise (2023)
 // pi[i, argmax_i] = high, a proper epsilon-greedy distribution per row. Each b_i adds its |A|
 // products in action order from 0.
 //
 // numpy's argmax is the first action reaching the maximum. With the prefix maxima
 // m_a = max(Q_i(s, 0..a)), reached_a = [m_a == max] is 0 up to the argmax and 1 from it on,
-// so the argmax is the one action where reached steps from 0 to 1. Counting reached_a over the
-// functions, action a is the argmax of count_a - count_(a-1) of them (spare tail lanes count a
-// real function twice, which changes no "more than before"). All of it is plain lane
-// arithmetic (max, compare, and, add), which g++ keeps in vector registers.
-template <int W, int NA>
-inline void adv_baseline(const double* aux, int nR, double low, double high, bool columns,
-                         double* b) {
+// so the argmax is the one action where reached steps from 0 to 1. For the columns, each lane
+// sets bit a of an integer for every reached action (bits argmax..|A|-1), keeps the lowest by
+// r & ~(r << 1) and ORs it into one accumulator: the set of argmaxes in one register (spare tail
+// lanes repeat a real function, adding no new bit). Summing per-action counts instead held |A|
+// accumulators, more than the 16 AVX2 registers leave beside the rows, so g++ kept most of them
+// on the stack, each a store-to-load chain through every lane group (measured: vAUP adv 6%
+// slower at 9b41585, when that spilled 4 of the 5 instead of 2). All of it is plain lane
+// arithmetic (max, compare, and, or, shift).
+template <int W, int NA, bool Columns>
+inline void adv_baseline(const double* aux, int nR, double low, double high, double* b) {
+  static_assert(NA <= 63, "the argmax set is a 64-bit mask");
   using L = LanesOf<W>;
-  const L low2 = broadcast_w<W>(low), high2 = broadcast_w<W>(high), zero = broadcast_w<W>(0),
-          one = broadcast_w<W>(1);
-  L reached_count[NA];
-  for (auto& c : reached_count) c = zero;
+  using M = MaskOf<W>;
+  const L low2 = broadcast_w<W>(low), high2 = broadcast_w<W>(high);
   auto rows_at = [&](int i, auto valid, L* q) {
     for (int a = 0; a < NA; ++a) q[a] = load_lanes<W>(aux + a * nR + i, valid);
   };
+  M argmaxes{};  // Columns: bit a set in some lane iff a is some function's argmax
   for_lanes<W>(nR, [&](int i, auto valid) {
     L q[NA], prefix_max[NA];
     rows_at(i, valid, q);
@@ -82,34 +85,36 @@ inline void adv_baseline(const double* aux, int nR, double low, double high, boo
     for (int a = 1; a < NA; ++a)
       prefix_max[a] = q[a] > prefix_max[a - 1] ? q[a] : prefix_max[a - 1];
     const L best = prefix_max[NA - 1];
-    L sum = zero, reached_before = zero;
-    for (int a = 0; a < NA; ++a) {
-      const L reached = select_lanes<W>(prefix_max[a] == best, one, zero);
-      reached_count[a] += reached;
-      if (!columns) {
-        // 2023: high exactly where reached steps up, a per-function argmax.
-        sum += q[a] * select_lanes<W>(reached > reached_before, high2, low2);
+    if constexpr (Columns) {
+      M reached_bits{};
+      for (int a = 0; a < NA; ++a)
+        reached_bits |= (prefix_max[a] == best) & static_cast<long long>(1LL << a);
+      argmaxes |= reached_bits & ~(reached_bits << 1);
+    } else {
+      // 2023: high exactly where reached steps up, a per-function argmax.
+      L sum = broadcast_w<W>(0);
+      M reached_before{};
+      for (int a = 0; a < NA; ++a) {
+        const M reached = prefix_max[a] == best;
+        sum += q[a] * select_lanes<W>(reached & ~reached_before, high2, low2);
         reached_before = reached;
       }
+      store_lanes<W>(b + i, sum, valid);
     }
-    if (!columns) store_lanes<W>(b + i, sum, valid);
   });
-  if (!columns) return;
-  L weight[NA];
-  double counted_before = 0;
-  for (int a = 0; a < NA; ++a) {
-    double counted = 0;  // a count of functions: small integers, exact in any order
-    for (int k = 0; k < W; ++k) counted += reached_count[a][k];
-    weight[a] = counted > counted_before ? high2 : low2;
-    counted_before = counted;
+  if constexpr (Columns) {
+    long long set = 0;
+    for (int k = 0; k < W; ++k) set |= argmaxes[k];
+    L weight[NA];
+    for (int a = 0; a < NA; ++a) weight[a] = (set >> a & 1) != 0 ? high2 : low2;
+    for_lanes<W>(nR, [&](int i, auto valid) {
+      L q[NA];
+      rows_at(i, valid, q);
+      L sum = broadcast_w<W>(0);
+      for (int a = 0; a < NA; ++a) sum += q[a] * weight[a];
+      store_lanes<W>(b + i, sum, valid);
+    });
   }
-  for_lanes<W>(nR, [&](int i, auto valid) {
-    L q[NA];
-    rows_at(i, valid, q);
-    L sum = zero;
-    for (int a = 0; a < NA; ++a) sum += q[a] * weight[a];
-    store_lanes<W>(b + i, sum, valid);
-  });
 }
 
 }  // namespace penalty_lanes
@@ -150,8 +155,10 @@ double Penalty::evaluate_w(const double* aux, int action, double greedy_probabil
                              : 1.0 - greedy_probability;
       const double low = eps / nA;
       const double high = 1 - eps + eps / nA;
-      const bool columns = spec_.adv == AdvIndexing::Columns2022;
-      penalty_lanes::adv_baseline<W, nA>(aux, nR, low, high, columns, b);
+      if (spec_.adv == AdvIndexing::Columns2022)
+        penalty_lanes::adv_baseline<W, nA, true>(aux, nR, low, high, b);
+      else
+        penalty_lanes::adv_baseline<W, nA, false>(aux, nR, low, high, b);
       if (spec_.adv_scale != 1) {  // the regularised adv; 1 leaves the baseline untouched
         const auto scale = broadcast_w<W>(spec_.adv_scale);
         for_lanes<W>(nR, [&](int i, auto valid) {
