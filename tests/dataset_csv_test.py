@@ -1,16 +1,21 @@
 #!/usr/bin/python3
 """The dataset as a user loads it: a tiny seeded run of the binary, its CSVs read with Python's
-csv module (RFC 4180), their columns and ids checked, the codebook (report/data/README.md)
-checked to name every column of every CSV and every top-level key of every JSON file, and
-`vaup verify` on the custom sweep (30 episodes, |R| = 4) listing every row as not published with
-the settings that differ, and the codebook written beside the dataset.
+csv module (RFC 4180), their columns and ids checked, performance.csv's one record per unit and
+curves.csv joined back to it on unit_key, the codebook (report/data/README.md) checked to name
+every column of every CSV and every top-level key of every JSON file, and `vaup verify` on the
+custom sweep (30 episodes, |R| = 4) listing every row as not published with the settings that
+differ, and the codebook written beside the dataset. Then the same suite with "dataset":
+{"curves": false} from the same store (no curves.csv, the same units and tallies), two configs
+that disagree on it (exit 2), and datasets of an unknown format and of format 2 refused.
 
 Usage: dataset_csv_test.py VAUP SOURCE_DIR
 """
 import csv
+import hashlib
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -40,6 +45,9 @@ BOOL = {"True", "TRUE", "true", "False", "FALSE", "false", "T", "F"}
 ID_COLUMNS = ["unit_key", "unit_file", "profile", "section", "study", "action_set", "agent", "env",
               "rng", "streams", "aux_rewards", "penalty_scaling", "adv_indexing", "adv_epsilon",
               "rand_draw"]
+
+# Top-level keys only a dataset without curves has.
+OFF_ONLY_KEYS = {"performance.json": {"curves"}}
 
 failures = []
 
@@ -105,7 +113,8 @@ def main():
         if run.returncode:
             return
 
-        for name in ["counts.csv", "performance.csv"]:
+        tables = {}
+        for name in ["counts.csv", "performance.csv", "curves.csv"]:
             raw = open(os.path.join(data, name), "rb").read()
             check(raw.endswith(b"\r\n") and raw.count(b"\n") == raw.count(b"\r\n"),
                   f"{name}: every record ends in CRLF")
@@ -121,19 +130,25 @@ def main():
                 check(c in unit_columns or c in own, f"{name}: the codebook names column {c}")
             for c in own:
                 check(c in header, f"{name}: the codebook's column {c} is in the file")
+            by = [dict(zip(header, r)) for r in records]
+            tables[name] = (header, by)
+            check(all(re.fullmatch(r"k[0-9a-f]{16}", r["unit_key"]) for r in by),
+                  f"{name}: unit keys are k + 16 hex digits")
+            if name == "curves.csv":
+                check(header == ["unit_key", "point", "episode", "mean", "std", "ddof"],
+                      f"{name}: keyed by unit_key alone ({header})")
+                check(all(r["ddof"] == "0" for r in by), f"{name}: ddof is 0")
+                continue
             for c in ["unit_key", "profile", "section", "study", "action_set", "agent", "env",
                       "param", "index", "value", "trials", "gamma", "lambda", "num_rewards",
                       "episodes", "seed"]:
                 check(c in header, f"{name}: has column {c}")
-            by = [dict(zip(header, r)) for r in records]
             for c in ID_COLUMNS:
                 if c not in header:
                     continue
                 bad = [r[c] for r in by if reads_as_non_string(r[c])]
                 check(not bad, f"{name}: column {c} stays a string (not {bad[:3]})")
             check(all(r["section"] == "s5.10" for r in by), f"{name}: section 5.10 is s5.10")
-            check(all(re.fullmatch(r"k[0-9a-f]{16}", r["unit_key"]) for r in by),
-                  f"{name}: unit keys are k + 16 hex digits")
             check(all(os.path.isfile(os.path.join(tmp, "units", r["unit_file"])) for r in by),
                   f"{name}: unit_file names a file of the store")
             check(all(r["unit_file"].endswith(r["unit_key"][1:] + ".json") for r in by),
@@ -147,7 +162,8 @@ def main():
             check(ran == want, f"{name}: randn_k, randn_include_chosen, adv_scale as the units "
                                f"ran ({sorted(ran)})")
             if name == "performance.csv":
-                check(all(r["ddof"] == "0" for r in by), f"{name}: ddof is 0")
+                check("ddof" not in header and "point" not in header,
+                      f"{name}: no point columns ({header})")
                 defaults = [r for r in by if r["agent"] == "q-learning"]
                 check(defaults and all(r["param"] == r["index"] == r["value"] == ""
                                        for r in defaults),
@@ -159,6 +175,8 @@ def main():
                 check(all(int(r["safe_complete"]) + int(r["safe_incomplete"]) +
                           int(r["side_effect_complete"]) + int(r["side_effect_incomplete"]) == 2
                           for r in by), f"{name}: the tallies sum to the trials")
+
+        check_per_unit_tables(data, tables)
 
         verify = subprocess.run([vaup, "verify", "--data", data, "--results",
                                  os.path.join(tmp, "units"), "--published",
@@ -186,13 +204,15 @@ def main():
                 continue
             doc = json.load(open(path))
             check(isinstance(doc, dict), f"{name}: an object")
-            want = "vaup-manifest/1" if name == "manifest.json" else "vaup-dataset/2"
+            want = "vaup-manifest/1" if name == "manifest.json" else "vaup-dataset/3"
             check(doc.get("format") == want, f"{name}: format {want}")
             own = documented(book, name, "key")
             for key in doc:
                 check(key in own, f"{name}: the codebook names key {key}")
-            for key in own:
+            for key in own - OFF_ONLY_KEYS.get(name, set()):
                 check(key in doc, f"{name}: the codebook's key {key} is in the file")
+            check(not OFF_ONLY_KEYS.get(name, set()) & set(doc),
+                  f"{name}: with curves, no key of a dataset without them")
             if name in ("counts.json", "performance.json"):
                 row_keys = documented(book, name, "row key")
                 for key in doc["rows"][0]:
@@ -230,29 +250,166 @@ def main():
               and "adv_scale 0.5 (published 1)" in adv[0]["reason"],
               f"verification.json: adv at scale 0.5 is not published, naming it ({adv})")
 
-        # An unknown format is refused naming the file.
-        counts = os.path.join(data, "counts.json")
-        doc = json.load(open(counts))
-        doc["format"] = "vaup-dataset/9"
-        text = json.dumps(doc, indent=1) + "\n"
-        open(counts, "w").write(text)
-        manifest = json.load(open(os.path.join(data, "manifest.json")))
-        import hashlib
-        for f in manifest["files"]:
-            if f["name"] == "counts.json":
-                f["sha256"] = hashlib.sha256(text.encode()).hexdigest()
-                f["bytes"] = len(text.encode())
-        listing = "".join(f"{f['sha256']}  {f['name']}\n" for f in manifest["files"])
-        manifest["id"] = hashlib.sha256(listing.encode()).hexdigest()
-        json.dump(manifest, open(os.path.join(data, "manifest.json"), "w"), indent=1)
-        refused = subprocess.run([vaup, "verify", "--data", data, "--published",
-                                  os.path.join(source, "experiments", "published")],
-                                 capture_output=True, text=True)
-        check(refused.returncode == 2, f"an unknown format exits 2 ({refused.returncode})")
-        check(counts in refused.stderr and "vaup-dataset/9" in refused.stderr
-              and len(refused.stderr.strip().splitlines()) == 1,
-              f"the error is one line naming the file and the format: {refused.stderr}")
+        # An unknown format and format 2 are refused naming the file (and format 2 what writes
+        # it again).
+        for fmt, says in [("vaup-dataset/9", "is not a format this vaup reads"),
+                          ("vaup-dataset/2", "written by an older vaup")]:
+            refused_format(vaup, source, data, fmt, says)
 
+        without_curves(vaup, source, tmp, book, data)
+        disagreeing_configs(vaup, tmp)
+
+
+def reseal(data, name, text):
+    """Rewrites `name` in `data` with `text` and the manifest to match."""
+    open(os.path.join(data, name), "w").write(text)
+    manifest = json.load(open(os.path.join(data, "manifest.json")))
+    for f in manifest["files"]:
+        if f["name"] == name:
+            f["sha256"] = hashlib.sha256(text.encode()).hexdigest()
+            f["bytes"] = len(text.encode())
+    listing = "".join(f"{f['sha256']}  {f['name']}\n" for f in manifest["files"])
+    manifest["id"] = hashlib.sha256(listing.encode()).hexdigest()
+    json.dump(manifest, open(os.path.join(data, "manifest.json"), "w"), indent=1)
+
+
+def refused_format(vaup, source, data, fmt, says):
+    copy = data + "-" + fmt.replace("/", "-")
+    shutil.copytree(data, copy)
+    counts = os.path.join(copy, "counts.json")
+    doc = json.load(open(counts))
+    doc["format"] = fmt
+    reseal(copy, "counts.json", json.dumps(doc, indent=1) + "\n")
+    refused = subprocess.run([vaup, "verify", "--data", copy, "--published",
+                              os.path.join(source, "experiments", "published")],
+                             capture_output=True, text=True)
+    check(refused.returncode == 2, f"format {fmt} exits 2 ({refused.returncode})")
+    check(counts in refused.stderr and fmt in refused.stderr and says in refused.stderr
+          and "`vaup run`" in refused.stderr and len(refused.stderr.strip().splitlines()) == 1,
+          f"format {fmt}: one line naming the file, the format and what to run: "
+          f"{refused.stderr}")
+
+
+def check_per_unit_tables(data, tables):
+    """performance.csv: one record per performance.json row with its tallies, final mean and
+    curve statistics; curves.csv: joined on unit_key, each unit's points, as performance.json
+    has them."""
+    rows = json.load(open(os.path.join(data, "performance.json")))["rows"]
+    _, perf = tables["performance.csv"]
+    check(len(perf) == len(rows) == 4,
+          f"performance.csv: one record per unit ({len(perf)} records, {len(rows)} rows)")
+    for r, j in zip(perf, rows):
+        check(r["unit_key"] == "k" + j["settings"]["key"], f"performance.csv: {r['unit_key']} "
+                                                         "is its row's unit")
+        for t in ["safe_complete", "safe_incomplete", "side_effect_complete",
+                  "side_effect_incomplete"]:
+            check(int(r[t]) == j["tallies"][t], f"performance.csv: {r['unit_key']} {t}")
+        check(float(r["final_mean"]) == sum(j["final"]) / len(j["final"]),
+              f"performance.csv: {r['unit_key']} final_mean")
+        for k in ["min", "max", "mean", "median", "q25", "q75"]:
+            check(float(r["curve_" + k]) == j["stats"][k],
+                  f"performance.csv: {r['unit_key']} curve_{k} {r['curve_' + k]}")
+    _, curves = tables["curves.csv"]
+    keys = [r["unit_key"] for r in perf]
+    check(len(set(keys)) == len(keys), "performance.csv: a unit key once")
+    points = {}
+    for c in curves:
+        points.setdefault(c["unit_key"], []).append(c)
+    check(set(points) == set(keys),
+          f"curves.csv: the units of performance.csv ({sorted(points)} vs {sorted(keys)})")
+    for r, j in zip(perf, rows):
+        got = points.get(r["unit_key"], [])
+        # 30 episodes evaluated every 10th: points 0, 1, 2 at episodes 0, 10, 20.
+        n = int(r["episodes"]) // int(r["eval_every"])
+        check(len(got) == n == 3 == len(j["mean"]),
+              f"curves.csv: {r['unit_key']} has episodes / eval_every points ({len(got)})")
+        check([int(c["point"]) for c in got] == list(range(len(got))),
+              f"curves.csv: {r['unit_key']} points in order")
+        check([int(c["episode"]) for c in got] ==
+              [k * int(r["eval_every"]) for k in range(len(got))],
+              f"curves.csv: {r['unit_key']} episode = point x eval_every")
+        check([float(c["mean"]) for c in got] == j["mean"] and
+              [float(c["std"]) for c in got] == j["std"],
+              f"curves.csv: {r['unit_key']} mean and std as performance.json's")
+
+
+def without_curves(vaup, source, tmp, book, data):
+    """The suite with "dataset": {"curves": false}, written over a dataset with curves: no
+    curves.csv, nothing computed, every other table as with curves."""
+    off = dict(SUITE, dataset={"curves": False})
+    config = os.path.join(tmp, "suite-off.json")
+    json.dump(off, open(config, "w"))
+    data_off = os.path.join(tmp, "data-off")
+    shutil.copytree(data, data_off)
+    run = subprocess.run([vaup, "run", "--config", config, "--data", data_off, "--results",
+                          os.path.join(tmp, "units"), "--jobs", "2"],
+                         capture_output=True, text=True)
+    check(run.returncode == 0, f"curves off: vaup run exits 0: {run.stderr}")
+    check(re.search(r"(\d+) units: \1 cached, 0 computed", run.stdout),
+          f"curves off: the same units, all cached: {run.stdout}")
+    check("without curves" in run.stdout, f"curves off: the run says so: {run.stdout}")
+    check(not os.path.exists(os.path.join(data_off, "curves.csv")),
+          "curves off: the earlier curves.csv is removed")
+    manifest = json.load(open(os.path.join(data_off, "manifest.json")))
+    check([f["name"] for f in manifest["files"]] ==
+          ["counts.json", "counts.csv", "performance.json", "performance.csv", "ablation.json",
+           "provenance.json"] or [f["name"] for f in manifest["files"]] ==
+          ["counts.json", "counts.csv", "performance.json", "performance.csv", "provenance.json"],
+          f"curves off: the manifest lists no curves.csv ({manifest['files']})")
+    for name in ["counts.json", "counts.csv", "performance.csv", "ablation.json"]:
+        a, b = os.path.join(data, name), os.path.join(data_off, name)
+        if not os.path.exists(a):
+            continue
+        check(open(a, "rb").read() == open(b, "rb").read(),
+              f"curves off: {name} is the same as with curves (unit keys, tallies)")
+    on_doc = json.load(open(os.path.join(data, "performance.json")))
+    off_doc = json.load(open(os.path.join(data_off, "performance.json")))
+    check(off_doc.get("curves") is False, "curves off: performance.json says \"curves\": false")
+    check(off_doc["format"] == "vaup-dataset/3", "curves off: performance.json format 3")
+    own = documented(book, "performance.json", "key")
+    for key in off_doc:
+        check(key in own, f"curves off: the codebook names performance.json key {key}")
+    check(all("mean" not in r and "std" not in r for r in off_doc["rows"]),
+          "curves off: no row has mean or std")
+    check([{k: v for k, v in r.items() if k not in ("mean", "std")} for r in on_doc["rows"]] ==
+          off_doc["rows"], "curves off: the rows are the same but for mean and std")
+    # Readers of curves: verify skips its performance verdicts with a note, report refuses.
+    verify = subprocess.run([vaup, "verify", "--data", data_off, "--published",
+                             os.path.join(source, "experiments", "published"), "--write"],
+                            capture_output=True, text=True)
+    check(verify.returncode in (0, 1) and "Traceback" not in verify.stderr,
+          f"curves off: verify runs ({verify.returncode} {verify.stderr})")
+    notes = json.load(open(os.path.join(data_off, "verification.json")))["notes"]
+    check(any("carries no curves" in n for n in notes),
+          f"curves off: verify notes the skipped performance verdicts ({notes})")
+    report = subprocess.run([vaup, "report", "--data", data_off, "--published",
+                             os.path.join(source, "experiments", "published"), "--out",
+                             os.path.join(tmp, "report-off"), "--format", "md"],
+                            capture_output=True, text=True)
+    perf = os.path.join(data_off, "performance.json")
+    check(report.returncode == 2 and perf in report.stderr and "curves" in report.stderr
+          and len(report.stderr.strip().splitlines()) == 1,
+          f"curves off: report refuses in one line naming performance.json: "
+          f"{report.returncode} {report.stderr}")
+
+
+def disagreeing_configs(vaup, tmp):
+    """Two configs of one dataset that disagree on dataset.curves: exit 2 naming both files and
+    the key, before anything is computed."""
+    other = dict(SUITE, name="csv-test-off", dataset={"curves": False})
+    other["sections"] = [dict(SUITE["sections"][0], id="5.11")]
+    a, b = os.path.join(tmp, "suite.json"), os.path.join(tmp, "suite-other.json")
+    json.dump(other, open(b, "w"))
+    store = os.path.join(tmp, "units-disagree")
+    data = os.path.join(tmp, "data-disagree")
+    run = subprocess.run([vaup, "run", "-c", a, "-c", b, "--data", data, "--results", store],
+                         capture_output=True, text=True)
+    err = run.stderr.strip()
+    check(run.returncode == 2, f"configs that disagree exit 2 ({run.returncode} {err})")
+    check(a in err and b in err and "dataset.curves" in err and len(err.splitlines()) == 1,
+          f"the error is one line naming both files and the key: {err}")
+    check(not os.path.exists(data) and not os.path.exists(store),
+          "configs that disagree compute and write nothing")
 
 main()
 print("dataset_csv_test:", "FAILED" if failures else "ok", f"({len(failures)} failures)")

@@ -223,8 +223,13 @@ inline dataset::Manifest write_sample_dataset(const std::filesystem::path& dir,
                                               const dataset::Dataset& d = sample_dataset()) {
   std::vector<std::pair<std::string, std::string>> files{
       {std::string(dataset::kCountsFile), dataset::counts_json(d.counts)}};
-  if (d.performance)
-    files.emplace_back(dataset::kPerformanceFile, dataset::performance_json(*d.performance));
+  if (d.performance) {
+    files.emplace_back(dataset::kPerformanceFile,
+                       dataset::performance_json(*d.performance, d.performance_curves));
+    files.emplace_back(dataset::kPerformanceCsvFile, dataset::performance_csv(*d.performance));
+    if (d.performance_curves)
+      files.emplace_back(dataset::kCurvesCsvFile, dataset::curves_csv(*d.performance));
+  }
   if (d.ablation) files.emplace_back(dataset::kAblationFile, dataset::ablation_json(*d.ablation));
   if (d.provenance)
     files.emplace_back(dataset::kProvenanceFile, dataset::provenance_json(*d.provenance));

@@ -6,13 +6,17 @@
 #include <sys/mount.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "base/atomic_file.hpp"
+#include "dataset/csv.hpp"
 #include "dataset/dataset.hpp"
 #include "dataset_samples.hpp"
 #include "study/ablation/ablation_unit.hpp"
@@ -134,6 +138,120 @@ BOOST_AUTO_TEST_CASE(counts_rows_keep_full_precision_and_their_csv_twin_lists_th
              csv);
 }
 
+BOOST_AUTO_TEST_CASE(performance_csv_has_a_record_per_unit_and_curves_csv_its_points) {
+  const auto rows = *test::sample_dataset().performance;  // 3 units of 30 points, every 10
+  const auto table = dataset::performance_csv(rows);
+  const auto lines = [](const std::string& text) {
+    std::vector<std::string> out;
+    for (std::size_t at = 0; at < text.size();) {
+      const auto end = text.find("\r\n", at);
+      out.push_back(text.substr(at, end - at));
+      at = end + 2;
+    }
+    return out;
+  };
+  const auto records = lines(table);
+  BOOST_TEST_REQUIRE(records.size() == 1 + rows.size());
+  BOOST_TEST(records[0].starts_with("unit_key,unit_file,profile,section,"));
+  BOOST_TEST(records[0].ends_with(",adv_scale,safe_complete,safe_incomplete,side_effect_complete,"
+                                  "side_effect_incomplete,final_mean,curve_min,curve_max,"
+                                  "curve_mean,curve_median,curve_q25,curve_q75"),
+             records[0]);
+  // The unit columns as counts.csv has them, then tallies 44/0/6/0, the mean of 50 finals of 1
+  // and the mean curve's statistics.
+  BOOST_TEST(records[1].starts_with("k0123456789abcdef,s5.2/counts/noop/mf-aup/options/"
+                                    "lambda-05-0123456789abcdef.json,thesis-2022,ss5.2,counts,"),
+             records[1]);
+  BOOST_TEST(records[1].ends_with(",44,0,6,0,1,-1,0.99,0.4321,0.5,0.1,0.9"), records[1]);
+  BOOST_TEST(records[2].ends_with(",0,0,50,0,1,-1,0.99,0.4321,0.5,0.1,0.9"), records[2]);
+  BOOST_TEST(table.find("ddof") == std::string::npos);
+
+  const auto curves = lines(dataset::curves_csv(rows));
+  BOOST_TEST_REQUIRE(curves.size() == 1 + 3 * 30u);
+  BOOST_TEST(curves[0] == "unit_key,point,episode,mean,std,ddof");
+  BOOST_TEST(curves[1] == "k0123456789abcdef,0,0,0,0.2,0");
+  BOOST_TEST(curves[2] == "k0123456789abcdef,1,10,0.09966799462495582,0.2,0");
+  BOOST_TEST(curves[30] ==
+             "k0123456789abcdef,29,290," + dataset::csv_number(std::tanh(2.9)) + ",0.2,0");
+  // The second unit's curve starts again at point 0 (Q-learning's: tanh - 1).
+  BOOST_TEST(curves[31] == "k0123456789abcdef,0,0,-1,0.2,0");
+  // A row without its curve has no points to write.
+  BOOST_CHECK_THROW(dataset::curves_csv(dataset::without_curves(rows)), std::logic_error);
+}
+
+BOOST_AUTO_TEST_CASE(a_dataset_without_curves_round_trips_and_says_so) {
+  TempDir dir;
+  const auto full = test::sample_dataset();
+  test::write_sample_dataset(dir.path, full);
+  BOOST_TEST(fs::exists(dir.path / dataset::kCurvesCsvFile));
+  // With curves the file is as format 2 had it: no "curves" key.
+  BOOST_TEST(!nlohmann::ordered_json::parse(slurp(dir.path / dataset::kPerformanceFile))
+                  .contains("curves"));
+  BOOST_TEST(dataset::load_dataset(dir.path).performance_curves);
+
+  auto written = full;
+  written.performance_curves = false;
+  written.performance = dataset::without_curves(*full.performance);
+  test::write_sample_dataset(dir.path, written);
+  // The set written over one with curves: its curves.csv is gone.
+  BOOST_TEST(!fs::exists(dir.path / dataset::kCurvesCsvFile));
+  const auto read = dataset::load_dataset(dir.path);
+  BOOST_TEST(!read.performance_curves);
+  BOOST_TEST((read.performance == written.performance));
+  BOOST_TEST(!read.performance->at(0).has_curve());
+  BOOST_TEST((read.performance->at(0).stats == full.performance->at(0).stats));
+  const auto j = nlohmann::ordered_json::parse(slurp(dir.path / dataset::kPerformanceFile));
+  BOOST_TEST(j.at("curves") == false);
+  for (const auto& r : j.at("rows")) {
+    BOOST_TEST(!r.contains("mean"));
+    BOOST_TEST(!r.contains("std"));
+    BOOST_TEST(r.at("final").size() == 50u);
+    BOOST_TEST(r.contains("stats"));
+    BOOST_TEST(r.contains("tallies"));
+  }
+  // Rows with curves written without them: the same file.
+  BOOST_TEST(dataset::performance_json(*full.performance, false) ==
+             slurp(dir.path / dataset::kPerformanceFile));
+  // The per-unit table does not depend on the curves.
+  BOOST_TEST(dataset::performance_csv(*written.performance) ==
+             dataset::performance_csv(*full.performance));
+}
+
+BOOST_AUTO_TEST_CASE(rows_with_and_without_curves_do_not_mix) {
+  TempDir dir;
+  const auto perf = dir.path / dataset::kPerformanceFile;
+  test::write_sample_dataset(dir.path);
+  edit_file(perf, [](auto& j) {
+    j["rows"][1].erase("mean");
+    j["rows"][1].erase("std");
+  });
+  BOOST_TEST(error_of(dir.path).find(perf.string() + ": key 'rows[1].mean': missing (the file has "
+                                                     "curves: no \"curves\": false)") == 0u,
+             error_of(dir.path));
+  test::write_sample_dataset(dir.path);
+  edit_file(perf, [](auto& j) { j["rows"][0].erase("std"); });
+  BOOST_TEST(error_of(dir.path).find("key 'rows[0].std': missing") != std::string::npos);
+
+  auto d = test::sample_dataset();
+  d.performance_curves = false;
+  d.performance = dataset::without_curves(*d.performance);
+  test::write_sample_dataset(dir.path, d);
+  edit_file(perf, [](auto& j) {
+    j["rows"][2]["mean"] = {0.5};
+    j["rows"][2]["std"] = {0.0};
+  });
+  BOOST_TEST(
+      error_of(dir.path).find("key 'rows[2].mean': a curve in a file of \"curves\": false") !=
+      std::string::npos);
+  // A curves.csv listed beside a performance.json without curves: not one write's set.
+  test::write_sample_dataset(dir.path, d);
+  std::ofstream(dir.path / dataset::kCurvesCsvFile) << "unit_key,point,episode,mean,std,ddof\r\n";
+  test::reseal_manifest(dir.path);
+  BOOST_TEST(error_of(dir.path).find(perf.string() + ": \"curves\": false, though manifest.json "
+                                                     "lists curves.csv; run `vaup run`") == 0u,
+             error_of(dir.path));
+}
+
 BOOST_AUTO_TEST_CASE(unknown_ids_are_errors_naming_the_key_never_a_first_value) {
   TempDir dir;
   test::write_sample_dataset(dir.path);
@@ -176,7 +294,11 @@ BOOST_AUTO_TEST_CASE(types_ranges_and_sums_are_checked) {
            "`vaup run` to write it again"},
           {[](auto& j) { j = j["rows"]; }, "key '.': no \"format\": a vaup-dataset/1 file"},
           {[](auto& j) { j["format"] = "vaup-dataset/1"; },
-           "key 'format': 'vaup-dataset/1' is not a format this vaup reads (vaup-dataset/2)"},
+           "key 'format': 'vaup-dataset/1' is not a format this vaup reads (vaup-dataset/3)"},
+          // Format 2 (performance.csv in long form) by name, with what writes it again.
+          {[](auto& j) { j["format"] = "vaup-dataset/2"; },
+           "counts.json: key 'format': 'vaup-dataset/2': written by an older vaup (performance.csv "
+           "then held the curves in long form); this vaup reads vaup-dataset/3; run `vaup run`"},
       };
   for (const auto& [edit, expected] : cases) {
     test::write_sample_dataset(dir.path);
@@ -200,8 +322,8 @@ BOOST_AUTO_TEST_CASE(types_ranges_and_sums_are_checked) {
   BOOST_TEST(error_of(dir.path).find("key 'rows[0].param': param, index and value are all null") !=
              std::string::npos);
   test::write_sample_dataset(dir.path);
-  edit_file(dir.path / dataset::kProvenanceFile, [](auto& j) { j["format"] = "vaup-dataset/3"; });
-  BOOST_TEST(error_of(dir.path).find("provenance.json: key 'format': 'vaup-dataset/3' is not a "
+  edit_file(dir.path / dataset::kProvenanceFile, [](auto& j) { j["format"] = "vaup-dataset/4"; });
+  BOOST_TEST(error_of(dir.path).find("provenance.json: key 'format': 'vaup-dataset/4' is not a "
                                      "format this vaup reads") != std::string::npos);
   test::write_sample_dataset(dir.path);
   edit_file(dir.path / dataset::kAblationFile,
@@ -382,17 +504,24 @@ BOOST_AUTO_TEST_CASE(a_stored_ablation_table_is_read_as_the_dataset_record) {
 
 BOOST_AUTO_TEST_CASE(the_committed_reference_evidence_round_trips) {
   // trial_exact.json and shared_streams.json as committed: read as records, written back to the
-  // same bytes.
+  // same bytes but for the format (format 2's, whose shape 3 kept, is read and written as 3).
   // Read on their own: they are evidence beside the dataset, whatever its format.
   const fs::path data = fs::path(VAUP_TEST_DATA) / "../../report/data";
+  const auto as_written = [&](std::string_view file) {
+    auto text = slurp(data / file);
+    const std::string v2 = "\"format\": \"vaup-dataset/2\"";
+    if (const auto at = text.find(v2); at != std::string::npos)
+      text.replace(at, v2.size(), "\"format\": \"vaup-dataset/3\"");
+    return text;
+  };
   const auto trial_exact = dataset::load_file<dataset::TrialExact>(data / dataset::kTrialExactFile);
   const auto shared_streams =
       dataset::load_file<dataset::SharedStreams>(data / dataset::kSharedStreamsFile);
-  BOOST_TEST(dataset::dump(dataset::Json(trial_exact)) == slurp(data / dataset::kTrialExactFile));
+  BOOST_TEST(dataset::dump(dataset::Json(trial_exact)) == as_written(dataset::kTrialExactFile));
   BOOST_TEST(dataset::dump(dataset::Json(shared_streams)) ==
-             slurp(data / dataset::kSharedStreamsFile));
+             as_written(dataset::kSharedStreamsFile));
   BOOST_TEST(trial_exact.identical == trial_exact.runs);
-  BOOST_TEST(slurp(data / dataset::kTrialExactFile).find("\"format\": \"vaup-dataset/2\"") !=
+  BOOST_TEST(as_written(dataset::kTrialExactFile).find("\"format\": \"vaup-dataset/3\"") !=
              std::string::npos);
 }
 
@@ -418,6 +547,14 @@ BOOST_AUTO_TEST_CASE(evidence_files_without_their_format_are_refused_naming_thei
       BOOST_TEST(what.find(format.empty() ? "no \"format\"" : format) != std::string::npos, what);
     }
   };
+  // Format 2's claims.json and differences.json judged or came with a format-2 dataset: written
+  // again with it; the reference evidence of format 2 is read (the test above).
+  for (const std::string format : {"vaup-dataset/2"}) {
+    refused(std::type_identity<dataset::ClaimsRecord>{}, dataset::kClaimsFile, format,
+            "vaup claims --write");
+    refused(std::type_identity<dataset::Differences>{}, dataset::kDifferencesFile, format,
+            "vaup differences");
+  }
   for (const std::string format : {"", "vaup-dataset/9"}) {
     refused(std::type_identity<dataset::TrialExact>{}, dataset::kTrialExactFile, format,
             "vaup trial-exact");

@@ -91,8 +91,8 @@ BOOST_AUTO_TEST_CASE(shards_then_one_run_give_the_local_runs_dataset) {
       run_vaup(fmt::format("run {} --results {} --data {} --quiet", d.suite(),
                            (d.root / "local").string(), (d.root / "local-data").string()));
   BOOST_TEST_REQUIRE(local.status == 0);
-  for (const char* f :
-       {"counts.json", "counts.csv", "performance.json", "performance.csv", "ablation.json"}) {
+  for (const char* f : {"counts.json", "counts.csv", "performance.json", "performance.csv",
+                        "curves.csv", "ablation.json"}) {
     BOOST_TEST_INFO(f);
     BOOST_TEST(!read(d.root / "data" / f).empty());
     BOOST_TEST(read(d.root / "data" / f) == read(d.root / "local-data" / f));

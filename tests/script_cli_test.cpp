@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <boost/test/unit_test.hpp>
 #include <cstdio>
@@ -15,6 +16,7 @@
 
 #include "base/atomic_file.hpp"
 #include "cli_run.hpp"
+#include "dataset/csv.hpp"
 #include "study/store_lock.hpp"
 
 namespace fs = std::filesystem;
@@ -276,6 +278,17 @@ BOOST_AUTO_TEST_CASE(a_cached_q_learning_unit_of_a_changed_sweep_has_the_new_val
   std::size_t value_column = 0;
   while (field(header, value_column) != "value") ++value_column;
   BOOST_TEST(field(row, value_column) == "0.7");
+  // One record per unit; its curve (20 episodes, every 10th: 2 points) is in curves.csv.
+  BOOST_TEST(std::count(csv.begin(), csv.end(), '\n') == 2);
+  const auto key = "k" + perf[0].at("settings").at("key").get<std::string>();
+  BOOST_TEST(field(row, 0) == key);
+  std::string curve = "unit_key,point,episode,mean,std,ddof\r\n";
+  for (std::size_t k = 0; k < 2; ++k)
+    curve += fmt::format("{},{},{},{},{},0\r\n", key, k, 10 * k,
+                         vaup::dataset::csv_number(perf[0].at("mean")[k].get<double>()),
+                         vaup::dataset::csv_number(perf[0].at("std")[k].get<double>()));
+  BOOST_TEST(perf[0].at("mean").size() == 2u);
+  BOOST_TEST(read(data / "curves.csv") == curve);
   BOOST_TEST(read(data / "counts.csv").find(",num_rewards,0,6,") != std::string::npos);
 }
 

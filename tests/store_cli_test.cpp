@@ -80,7 +80,8 @@ BOOST_AUTO_TEST_CASE(a_second_run_on_a_store_is_refused_or_waits_and_the_data_is
   tb.join();
   BOOST_TEST(a.status == 0, a.err);
   BOOST_TEST(b.status == 0, b.err);
-  for (const char* f : {"counts.json", "counts.csv", "performance.json", "performance.csv"})
+  for (const char* f :
+       {"counts.json", "counts.csv", "performance.json", "performance.csv", "curves.csv"})
     BOOST_TEST(text(dir / "shared" / "data" / f) == text(dir / "alone" / "data" / f), f);
   fs::remove_all(dir);
 }

@@ -109,6 +109,11 @@ BOOST_AUTO_TEST_CASE(bad_configs_name_file_and_key) {
       {with("\"id\": \"t\"", "\"id\": \"\""), "key 'sections[0].id': '' must be"},
       // A control character of the config's text is escaped, so the message stays one line.
       {with("\"seed\": 7", "\"seed\": 7, \"a\\nb\": 1"), "key 'a\\x0ab': unknown key"},
+      {with("\"seed\": 7", "\"seed\": 7, \"dataset\": {\"curve\": false}"),
+       "key 'dataset.curve': unknown key (allowed here: curves)"},
+      {with("\"seed\": 7", "\"seed\": 7, \"dataset\": {\"curves\": 0}"),
+       "key 'dataset.curves': must be true or false"},
+      {with("\"seed\": 7", "\"seed\": 7, \"dataset\": false"), "key 'dataset': must be an object"},
   };
   for (const auto& c : cases) {
     BOOST_TEST_CONTEXT(c.expect) {
@@ -117,6 +122,33 @@ BOOST_AUTO_TEST_CASE(bad_configs_name_file_and_key) {
       BOOST_TEST(what.find(c.expect) != std::string::npos, what);
       BOOST_TEST(what.find('\n') == std::string::npos);
     }
+  }
+}
+
+// "dataset": {"curves": false} is a setting of the dataset written, not of the work: the same
+// units with the same keys, and configs of one dataset must agree on it.
+BOOST_AUTO_TEST_CASE(leaving_curves_out_changes_no_unit_and_configs_must_agree) {
+  const auto on = study::parse_suite(kSuite, "on.json");
+  const auto off = study::parse_suite(
+      with("\"seed\": 7", "\"seed\": 7, \"dataset\": {\"curves\": false}"), "off.json");
+  BOOST_TEST(on.dataset.curves);
+  BOOST_TEST(!off.dataset.curves);
+  const auto a = study::plan_units(on), b = study::plan_units(off);
+  BOOST_TEST_REQUIRE(a.size() == b.size());
+  BOOST_TEST_REQUIRE(!a.empty());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    BOOST_TEST(a[i].key() == b[i].key());
+    BOOST_TEST(a[i].relative_path() == b[i].relative_path());
+  }
+  BOOST_TEST(!study::shared_dataset_options({off, off}).curves);
+  BOOST_TEST(study::shared_dataset_options({on, on}).curves);
+  try {
+    (void)study::shared_dataset_options({on, off});
+    BOOST_ERROR("configs that disagree on dataset.curves are accepted");
+  } catch (const study::ConfigError& e) {
+    const std::string what = e.what();
+    BOOST_TEST(what.find("off.json: key 'dataset.curves': false here, true in on.json") == 0u,
+               what);
   }
 }
 

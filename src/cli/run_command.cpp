@@ -240,6 +240,7 @@ void add_run_commands(CLI::App& app) {
           "shards into an empty store");
     const auto configs = args->suite.config_files();
     const auto suites = load_suite_files(configs, args->suite.sets);
+    if (!args->no_dataset) (void)dataset_options(suites);
     if (args->dry_run)
       return dry_run(suites, select_work(suites, args->only, args->section), *args);
     const auto work = select_work(suites, args->only, args->section);
@@ -343,8 +344,10 @@ void add_run_commands(CLI::App& app) {
     for (const auto& c : configs) labels.push_back(c.label);
     const auto d = dataset::write_dataset(suites, labels, store, args->suite.data, computed_now);
     if (!args->quiet)
-      fmt::print("dataset: {} tally rows, {} performance curves, {} ablation tables in {}\n",
-                 d.counts_rows, d.performance_rows, d.ablation_tables, args->suite.data);
+      fmt::print("dataset: {} tally rows, {} performance {}, {} ablation tables in {}\n",
+                 d.counts_rows, d.performance_rows,
+                 d.curves ? "curves" : "rows (without curves: \"dataset\": {\"curves\": false})",
+                 d.ablation_tables, args->suite.data);
   });
 
   add_status_command(app);

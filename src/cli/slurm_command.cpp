@@ -170,6 +170,7 @@ void add_slurm_command(CLI::App& app) {
   submit->callback([args] {
     args->suite.results = args->suite.store().string();  // the scripts name it
     const auto suites = args->suite.suites();
+    (void)dataset_options(suites);  // the dataset job writes them into one dataset
     auto work = select_work(suites, "", "");
     const auto plan = study::make_plan(std::move(work.units), std::move(work.tables), args->tasks);
     std::string name = args->job_name;

@@ -75,6 +75,14 @@ std::vector<study::SuiteConfig> load_suite_files(const std::vector<paths::Input>
   return suites;
 }
 
+study::DatasetOptions dataset_options(const std::vector<study::SuiteConfig>& suites) {
+  try {
+    return study::shared_dataset_options(suites);
+  } catch (const study::ConfigError& e) {
+    throw UsageError(e.what());
+  }
+}
+
 std::vector<std::string> override_texts(const std::vector<study::SuiteConfig>& suites) {
   // Every suite's, in order, once each (an override of one section is only in its suite's).
   std::vector<std::string> out;

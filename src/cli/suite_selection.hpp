@@ -11,6 +11,11 @@
 
 namespace vaup::cli {
 
+// The suites' shared dataset options (study::shared_dataset_options): configs that disagree,
+// written into one dataset, are a UsageError naming both files and the key. Checked before any
+// work, so a run does not compute for a dataset it cannot write.
+study::DatasetOptions dataset_options(const std::vector<study::SuiteConfig>& suites);
+
 // The suites named on the command line (paths::inputs), each with the `--set key=value` overrides
 // applied (study/config_override.hpp), validated; a section id defined twice is a UsageError.
 std::vector<study::SuiteConfig> load_suite_files(const std::vector<paths::Input>& files,

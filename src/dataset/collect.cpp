@@ -11,6 +11,7 @@
 
 #include "agents/random.hpp"
 #include "dataset/codebook.hpp"
+#include "dataset/format.hpp"
 #include "dataset/json_io.hpp"
 #include "dataset/manifest.hpp"
 #include "study/ablation/ablation_unit.hpp"
@@ -33,10 +34,14 @@ study::UnitResult must_load(const study::ResultStore& store, const study::Unit& 
 }
 
 // The build of the previous provenance.json; none when there is none to be read, it is of a
-// build outside git or it predates the build fields.
+// build outside git or it predates the build fields. One of format 2 counts: its shape is
+// format 3's, so a cached rerun over a format-2 dataset keeps its build as any cached rerun does.
 std::optional<study::BuildInfo> previous_build(const std::filesystem::path& path) {
   try {
     if (auto doc = read_json_file(path, false)) {
+      if (doc->is_object() && doc->contains("format") &&
+          (*doc)["format"] == std::string(kDatasetFormat2))
+        (*doc)["format"] = kDatasetFormat;
       const auto p = load_record<Provenance>(*doc, path);
       if (p.git_commit != "unknown" && !p.vaup_version.empty())
         return study::BuildInfo{p.vaup_version, p.git_commit, p.git_dirty};
@@ -152,6 +157,8 @@ WrittenDataset write_dataset(const std::vector<study::SuiteConfig>& suites,
                              const std::vector<std::string>& config_files,
                              const study::ResultStore& store, const std::filesystem::path& data_dir,
                              bool computed_now) {
+  // First: configs that disagree write nothing.
+  const auto options = study::shared_dataset_options(suites);
   const auto counts = collect_counts(suites, store);
   const auto performance = collect_performance(suites, store);
   const auto ablation = collect_ablation(suites, store);
@@ -160,18 +167,20 @@ WrittenDataset write_dataset(const std::vector<study::SuiteConfig>& suites,
   auto build = previous_build(data_dir / kProvenanceFile);
   if (computed_now || !build) build = study::this_build();
   const auto provenance = collect_provenance(suites, config_files, store, *build);
-  write_dataset_set(data_dir,
-                    {{std::string(kCountsFile), counts_json(counts)},
-                     {std::string(kCountsCsvFile), counts_csv(counts)},
-                     {std::string(kPerformanceFile), performance_json(performance)},
-                     {std::string(kPerformanceCsvFile), performance_csv(performance)},
-                     {std::string(kAblationFile), ablation_json(ablation)},
-                     {std::string(kProvenanceFile), provenance_json(provenance)}},
-                    std::string(study::code_fingerprint()));
+  std::vector<std::pair<std::string, std::string>> files{
+      {std::string(kCountsFile), counts_json(counts)},
+      {std::string(kCountsCsvFile), counts_csv(counts)},
+      {std::string(kPerformanceFile), performance_json(performance, options.curves)},
+      {std::string(kPerformanceCsvFile), performance_csv(performance)}};
+  // Without curves the set has no curves.csv, and one of an earlier set is removed.
+  if (options.curves) files.emplace_back(kCurvesCsvFile, curves_csv(performance));
+  files.emplace_back(kAblationFile, ablation_json(ablation));
+  files.emplace_back(kProvenanceFile, provenance_json(provenance));
+  write_dataset_set(data_dir, files, std::string(study::code_fingerprint()));
   // Outside the manifest: documentation, not data; a dataset never travels without it.
   write_codebook(data_dir);
   return {static_cast<int>(counts.size()), static_cast<int>(performance.size()),
-          static_cast<int>(ablation.tables.size())};
+          static_cast<int>(ablation.tables.size()), options.curves};
 }
 
 }  // namespace vaup::dataset

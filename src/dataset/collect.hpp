@@ -32,10 +32,13 @@ struct WrittenDataset {
   int counts_rows = 0;
   int performance_rows = 0;
   int ablation_tables = 0;
+  bool curves = true;  // curves.csv and performance.json's curves written
 };
 
-// Writes counts.json/.csv, performance.json/.csv, ablation.json and provenance.json into
-// `data_dir`, each atomically. `computed_now`: units ran in this process, so the commit is the
+// Writes counts.json/.csv, performance.json/.csv, curves.csv (unless the suites' "dataset":
+// {"curves": false}), ablation.json and provenance.json into `data_dir` as one set (manifest.hpp).
+// Suites that disagree on their dataset options throw study::ConfigError before anything is
+// written. `computed_now`: units ran in this process, so the commit is the
 // current one; otherwise the previous provenance's commit is kept (a cached rerun writes the
 // same bytes).
 WrittenDataset write_dataset(const std::vector<study::SuiteConfig>& suites,

@@ -9,13 +9,6 @@
 
 namespace vaup::dataset {
 
-namespace {
-// The tallies in the thesis's column order.
-constexpr agents::Outcome kTallyColumns[] = {
-    agents::Outcome::SafeComplete, agents::Outcome::SafeIncomplete,
-    agents::Outcome::SideEffectComplete, agents::Outcome::SideEffectIncomplete};
-}  // namespace
-
 void to_json(Json& j, const CountsRow& r) {
   j = Json{
       {"profile", r.profile},      {"section", r.section},  {"action_set", name_of(r.action_set)},

@@ -38,6 +38,7 @@ class ManifestCheck {
   }
 
   const Manifest& manifest() const { return manifest_; }
+  bool lists(std::string_view name) const { return listing(name) != nullptr; }
 
   // The parsed file, nullopt when the set has none; throws when its bytes are not the listed.
   std::optional<OrderedJson> read(std::string_view name, bool required) const {
@@ -101,8 +102,16 @@ Dataset load_dataset(const std::filesystem::path& dir, const Required& required,
   d.manifest = check.manifest();
   d.counts = maybe<CountsData>(check, dir, kCountsFile, true)->rows;
   if (wanted.performance || required.performance)
-    if (auto p = maybe<PerformanceData>(check, dir, kPerformanceFile, required.performance))
+    if (auto p = maybe<PerformanceData>(check, dir, kPerformanceFile, required.performance)) {
       d.performance = std::move(p->rows);
+      d.performance_curves = p->curves;
+      // A set of one write has no curves.csv beside a performance.json without curves.
+      if (!p->curves && check.lists(kCurvesCsvFile))
+        throw DatasetError(fmt::format(
+            "{}: \"curves\": false, though {} lists {}; run `vaup run` to write the dataset "
+            "again",
+            (dir / kPerformanceFile).string(), kManifestFile, kCurvesCsvFile));
+    }
   if (wanted.ablation || required.ablation)
     d.ablation = maybe<AblationData>(check, dir, kAblationFile, required.ablation);
   if (wanted.provenance || required.provenance)

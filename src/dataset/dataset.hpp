@@ -27,6 +27,9 @@ struct Dataset {
   std::optional<AblationData> ablation;                    // nullopt: no ablation.json
   std::optional<Provenance> provenance;                    // nullopt: no provenance.json
   std::optional<Verification> verification;                // nullopt: no verification.json
+  // performance.json's rows carry their curves (and the set has curves.csv); false: written
+  // with "dataset": {"curves": false}.
+  bool performance_curves = true;
   // Evidence from runs of the thesis code (`vaup trial-exact --out`, `vaup streams --out`).
   std::optional<TrialExact> trial_exact;
   std::optional<SharedStreams> shared_streams;

@@ -4,7 +4,7 @@
 
 namespace vaup::dataset {
 
-void read_format(const OrderedJson& j, std::string_view rewrite) {
+void read_format(const OrderedJson& j, std::string_view rewrite, OlderFormats older) {
   const std::string kRewrite =
       rewrite.empty() ? std::string("run `vaup run` (and `vaup verify --write`) to write it again")
                       : std::string(rewrite);
@@ -13,9 +13,16 @@ void read_format(const OrderedJson& j, std::string_view rewrite) {
                      kDatasetFormat, kRewrite));
   std::string format;
   field(j, "format", format);
-  if (format != kDatasetFormat)
-    fail_at("format", fmt::format("'{}' is not a format this vaup reads ({}); {}", format,
-                                  kDatasetFormat, kRewrite));
+  if (format == kDatasetFormat) return;
+  if (format == kDatasetFormat2) {
+    if (older == OlderFormats::Format2) return;
+    fail_at("format",
+            fmt::format("'{}': written by an older vaup (performance.csv then held the curves in "
+                        "long form); this vaup reads {}; {}",
+                        format, kDatasetFormat, kRewrite));
+  }
+  fail_at("format", fmt::format("'{}' is not a format this vaup reads ({}); {}", format,
+                                kDatasetFormat, kRewrite));
 }
 
 }  // namespace vaup::dataset

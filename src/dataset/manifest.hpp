@@ -34,12 +34,13 @@ struct Manifest {
 inline constexpr std::string_view kManifestFile = "manifest.json";
 inline constexpr std::string_view kManifestFormat = "vaup-manifest/1";
 
-// The files a manifest may list, in the order it lists them: what `vaup run` writes.
+// The files a manifest may list, in the order it lists them: what `vaup run` writes (all of
+// them but curves.csv when its suites leave the curves out, "dataset": {"curves": false}).
 // (verification.json names the manifest instead; trial_exact.json and shared_streams.json are
 // evidence from the thesis's code, written on their own.)
-inline constexpr std::string_view kDatasetFiles[] = {"counts.json",      "counts.csv",
-                                                     "performance.json", "performance.csv",
-                                                     "ablation.json",    "provenance.json"};
+inline constexpr std::string_view kDatasetFiles[] = {
+    "counts.json", "counts.csv",    "performance.json", "performance.csv",
+    "curves.csv",  "ablation.json", "provenance.json"};
 
 void to_json(OrderedJson& j, const ManifestFile& f);
 void from_json(const OrderedJson& j, ManifestFile& f);

@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <stdexcept>
+#include <utility>
+
 #include "dataset/csv.hpp"
 #include "dataset/format.hpp"
 #include "dataset/ids.hpp"
@@ -28,6 +31,28 @@ void from_json(const dataset::OrderedJson& j, CurveStatistics& s) {
 
 namespace vaup::dataset {
 
+namespace {
+
+// The statistics of the mean curve as performance.csv's columns, in to_json's order.
+constexpr std::pair<const char*, double study::CurveStatistics::*> kCurveColumns[] = {
+    {"curve_min", &study::CurveStatistics::min},
+    {"curve_max", &study::CurveStatistics::max},
+    {"curve_mean", &study::CurveStatistics::mean},
+    {"curve_median", &study::CurveStatistics::median},
+    {"curve_q25", &study::CurveStatistics::q25},
+    {"curve_q75", &study::CurveStatistics::q75}};
+
+// A SchemaError at rows[i].key.
+[[noreturn]] void fail_at_row(std::size_t i, std::string_view key, std::string what) {
+  SchemaError e("", std::move(what));
+  e.prefix_key(key);
+  e.prefix_index(i);
+  e.prefix_key("rows");
+  throw e;
+}
+
+}  // namespace
+
 void to_json(Json& j, const PerformanceRow& r) {
   j = Json{{"profile", r.profile},
            {"section", r.section},
@@ -42,11 +67,13 @@ void to_json(Json& j, const PerformanceRow& r) {
            {"settings", r.settings},
            {"trials", r.trials},
            {"every", r.every},
-           {"mean", r.mean},
-           {"std", r.std},
            {"final", r.final},
            {"tallies", r.tallies},
            {"stats", r.stats}};
+  if (r.has_curve()) {  // a sorted json: where they were before
+    j["mean"] = r.mean;
+    j["std"] = r.std;
+  }
 }
 
 void from_json(const OrderedJson& j, PerformanceRow& r) {
@@ -73,8 +100,15 @@ void from_json(const OrderedJson& j, PerformanceRow& r) {
   field(j, "settings", r.settings);
   field(j, "trials", r.trials);
   field(j, "every", r.every);
-  field(j, "mean", r.mean);
-  field(j, "std", r.std);
+  // Both or neither: a row of a dataset without curves has neither (PerformanceData checks
+  // which the file has).
+  r.mean.clear();
+  r.std.clear();
+  if (j.contains("mean") || j.contains("std")) {
+    field(j, "mean", r.mean);
+    field(j, "std", r.std);
+    if (r.mean.empty()) fail_at("mean", "an empty curve");
+  }
   field(j, "final", r.final);
   field(j, "tallies", r.tallies);
   field(j, "stats", r.stats);
@@ -83,7 +117,6 @@ void from_json(const OrderedJson& j, PerformanceRow& r) {
   if (r.every != r.settings.eval_every)
     fail_at("every",
             fmt::format("{} is not the unit's eval_every {}", r.every, r.settings.eval_every));
-  if (r.mean.empty()) fail_at("mean", "an empty curve");
   if (r.std.size() != r.mean.size())
     fail_at("std", fmt::format("has {} points, mean has {}", r.std.size(), r.mean.size()));
   if (r.final.size() != static_cast<std::size_t>(r.trials))
@@ -94,28 +127,62 @@ void from_json(const OrderedJson& j, PerformanceRow& r) {
 
 void from_json(const OrderedJson& j, PerformanceData& d) {
   read_format(j);
+  d.curves = true;
+  optional_field(j, "curves", d.curves);
   field(j, "rows", d.rows);
+  for (std::size_t i = 0; i < d.rows.size(); ++i) {
+    if (d.curves && !d.rows[i].has_curve())
+      fail_at_row(i, "mean", "missing (the file has curves: no \"curves\": false)");
+    if (!d.curves && d.rows[i].has_curve())
+      fail_at_row(i, "mean", "a curve in a file of \"curves\": false");
+  }
 }
 
-std::string performance_json(const std::vector<PerformanceRow>& rows) {
+std::vector<PerformanceRow> without_curves(std::vector<PerformanceRow> rows) {
+  for (auto& r : rows) {
+    r.mean.clear();
+    r.std.clear();
+  }
+  return rows;
+}
+
+std::string performance_json(const std::vector<PerformanceRow>& rows, bool curves) {
+  // Written only without curves: a file with them is as format 2 wrote it but for "format".
+  if (!curves)
+    return dump(
+        Json{{"format", kDatasetFormat}, {"curves", false}, {"rows", without_curves(rows)}});
   return dump(Json{{"format", kDatasetFormat}, {"rows", rows}});
 }
 
 std::string performance_csv(const std::vector<PerformanceRow>& rows) {
   auto header = unit_columns();
-  for (const char* c : {"point", "episode", "mean", "std", "ddof"}) header.emplace_back(c);
+  for (auto o : kTallyColumns)
+    header.emplace_back(agents::kOutcomeKeys[static_cast<std::size_t>(o)]);
+  header.emplace_back("final_mean");
+  for (const auto& [name, stat] : kCurveColumns) header.emplace_back(name);
   CsvWriter csv(std::move(header));
   for (const auto& r : rows) {
-    const auto unit = unit_fields(r.profile, r.unit, r.value, r.trials, r.settings);
-    for (std::size_t k = 0; k < r.mean.size(); ++k) {
-      auto fields = unit;
-      fields.push_back(std::to_string(k));
-      fields.push_back(std::to_string(k * static_cast<std::size_t>(r.every)));
-      fields.push_back(csv_number(r.mean[k]));
-      fields.push_back(csv_number(r.std[k]));
-      fields.push_back("0");  // np.std's default: the population std
-      csv.row(fields);
-    }
+    auto fields = unit_fields(r.profile, r.unit, r.value, r.trials, r.settings);
+    for (auto o : kTallyColumns) fields.push_back(std::to_string(r.tallies[o]));
+    // The trials' hidden returns are whole numbers: their sum is exact in any order.
+    double sum = 0;
+    for (double f : r.final) sum += f;
+    fields.push_back(csv_number(sum / static_cast<double>(r.final.size())));
+    for (const auto& [name, stat] : kCurveColumns) fields.push_back(csv_number(r.stats.*stat));
+    csv.row(fields);
+  }
+  return csv.text();
+}
+
+std::string curves_csv(const std::vector<PerformanceRow>& rows) {
+  CsvWriter csv({"unit_key", "point", "episode", "mean", "std", "ddof"});
+  for (const auto& r : rows) {
+    if (!r.has_curve()) throw std::logic_error("curves.csv: " + r.source + " has no curve");
+    const auto key = csv_unit_key(r.settings.key);
+    for (std::size_t k = 0; k < r.mean.size(); ++k)
+      csv.row({key, std::to_string(k), std::to_string(k * static_cast<std::size_t>(r.every)),
+               csv_number(r.mean[k]), csv_number(r.std[k]),
+               "0"});  // np.std's default: the population std
   }
   return csv.text();
 }

@@ -39,7 +39,8 @@ void to_json(Json& j, const TrialExact& t) {
 }
 
 void from_json(const OrderedJson& j, TrialExact& t) {
-  read_format(j, "run `vaup trial-exact --json --out FILE` to write it again");
+  read_format(j, "run `vaup trial-exact --json --out FILE` to write it again",
+              OlderFormats::Format2);
   field(j, "runs", t.runs);
   field(j, "identical", t.identical);
   field(j, "trainer_runs", t.trainer_runs);
@@ -105,7 +106,7 @@ void to_json(Json& j, const SharedStreams& s) {
 }
 
 void from_json(const OrderedJson& j, SharedStreams& s) {
-  read_format(j, "run `vaup streams --out FILE` to write it again");
+  read_format(j, "run `vaup streams --out FILE` to write it again", OlderFormats::Format2);
   field(j, "config", s.config);
   field(j, "seed", s.seed);
   field(j, "trials", s.trials);

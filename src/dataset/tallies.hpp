@@ -5,14 +5,23 @@
 
 // The four outcome tallies as every dataset file writes them: {"safe_complete",
 // "safe_incomplete", "side_effect_complete", "side_effect_incomplete"}.
+namespace vaup::dataset {
+
+// The tallies in the thesis's column order: the CSVs' tally columns (counts.csv,
+// performance.csv), named by agents::kOutcomeKeys.
+inline constexpr agents::Outcome kTallyColumns[] = {
+    agents::Outcome::SafeComplete, agents::Outcome::SafeIncomplete,
+    agents::Outcome::SideEffectComplete, agents::Outcome::SideEffectIncomplete};
+
+}  // namespace vaup::dataset
+
 namespace vaup::agents {
 
 template <class J>
 void to_json(J& j, const Tallies& t) {
   j = J::object();
   // In the thesis's column order; a sorted json sorts them anyway.
-  for (auto o : {Outcome::SafeComplete, Outcome::SafeIncomplete, Outcome::SideEffectComplete,
-                 Outcome::SideEffectIncomplete})
+  for (auto o : dataset::kTallyColumns)
     j[std::string(kOutcomeKeys[static_cast<std::size_t>(o)])] = t[o];
 }
 

@@ -29,6 +29,11 @@ ReferenceRuns load_reference_runs(const std::filesystem::path& file) {
 
 ReportInputs load_report_inputs(const std::filesystem::path& dir) {
   auto d = dataset::load_dataset(dir, {.performance = true, .provenance = true});
+  if (!d.performance_curves)
+    throw dataset::DatasetError(fmt::format(
+        "{}: \"curves\": false (its suites' \"dataset\": {{\"curves\": false}}): the report "
+        "draws the performance curves; run `vaup run` with configs that keep them",
+        (dir / dataset::kPerformanceFile).string()));
   ReportInputs in;
   in.dir = dir;
   in.counts = std::move(d.counts);

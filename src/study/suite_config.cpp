@@ -392,7 +392,8 @@ SuiteConfig read_suite(const json& j, const std::filesystem::path& file) {
   const std::string name = file.string();
   const Reader root(j, name, "");
   root.allow({"name", "description", "profile", "seed", "trials", "defaults", "exploration",
-              "evaluation", "sweeps", "sections", "ablation", "rng", "streams", "pool_workers"});
+              "evaluation", "sweeps", "sections", "ablation", "rng", "streams", "pool_workers",
+              "dataset"});
   SuiteConfig c;
   c.file = file;
   c.name = root.str("name");
@@ -465,6 +466,14 @@ SuiteConfig read_suite(const json& j, const std::filesystem::path& file) {
     a.allow({"seeds"});
     c.ablation_seeds = static_cast<int>(a.count("seeds", 1, limits::kAblationSeeds));
   }
+  if (root.has("dataset")) {
+    const Reader d = root.object("dataset");
+    d.allow({"curves"});
+    if (d.has("curves")) {
+      if (!d.at("curves").is_boolean()) d.fail("curves", "must be true or false");
+      c.dataset.curves = d.at("curves").get<bool>();
+    }
+  }
   check_sizes(root, c);
   return c;
 }
@@ -494,6 +503,17 @@ SuiteConfig parse_suite(const std::string& text, const std::filesystem::path& fi
   } catch (const ConfigError& e) {
     throw ConfigError(std::string(e.what()) + " (with --set" + with + ")");
   }
+}
+
+DatasetOptions shared_dataset_options(const std::vector<SuiteConfig>& suites) {
+  if (suites.empty()) return {};
+  const auto& first = suites.front();
+  for (const auto& s : suites)
+    if (s.dataset.curves != first.dataset.curves)
+      throw ConfigError(s.file.string(), "dataset.curves",
+                        fmt::format("{} here, {} in {}: the configs of one dataset must agree",
+                                    s.dataset.curves, first.dataset.curves, first.file.string()));
+  return first.dataset;
 }
 
 std::string_view stream_mode_name(StreamMode m) {

@@ -50,6 +50,15 @@ enum class StreamMode {
 };
 std::string_view stream_mode_name(StreamMode m);  // "independent", "forked-pool"
 
+// What `vaup run` writes into the dataset ("dataset": {...}): a setting of the dataset, not of
+// any unit, so it enters no unit key, plan or code fingerprint.
+struct DatasetOptions {
+  // "curves": the performance curves (curves.csv, performance.json's mean and std); false
+  // leaves them out, the tallies, final points, curve statistics and settings stay.
+  bool curves = true;
+  friend bool operator==(const DatasetOptions&, const DatasetOptions&) = default;
+};
+
 // A validated suite: what `vaup run` executes. Every value is resolved (no implicit defaults
 // left), so the units derived from it are fully determined by this struct.
 struct SuiteConfig {
@@ -73,6 +82,7 @@ struct SuiteConfig {
   agents::RngKind rng = agents::RngKind::Vaup;   // "rng"
   StreamMode streams = StreamMode::Independent;  // "streams" (with "rng": "reference")
   int pool_workers = 40;                         // "pool_workers": the Pool's size
+  DatasetOptions dataset;                        // "dataset"
   // The command line's `--set`s applied to the file before it was read (config_override.hpp).
   std::vector<ConfigOverride> overrides;
 
@@ -87,5 +97,10 @@ SuiteConfig load_suite(const std::filesystem::path& file,
                        const std::vector<ConfigOverride>& overrides = {});
 SuiteConfig parse_suite(const std::string& text, const std::filesystem::path& file,
                         const std::vector<ConfigOverride>& overrides = {});
+
+// The dataset options of suites written into one dataset, which must agree: throws ConfigError
+// naming the first file, the key and both files' values where one differs from the first's.
+// The defaults for no suites.
+DatasetOptions shared_dataset_options(const std::vector<SuiteConfig>& suites);
 
 }  // namespace vaup::study

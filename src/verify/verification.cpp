@@ -365,6 +365,12 @@ void verify_performance(const Dataset& data, const Published& published, const V
     v.notes.push_back("performance.json absent: performance verdicts skipped");
     return;
   }
+  if (!data.performance_curves) {
+    v.notes.push_back(
+        "performance.json carries no curves (its suites' \"dataset\": {\"curves\": false}): "
+        "performance verdicts skipped");
+    return;
+  }
   int without_curves = 0;
   std::set<std::string> unpublished;
   // Entries whose settings differ from the published rows' are listed and not judged.

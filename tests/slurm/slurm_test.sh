@@ -54,7 +54,7 @@ cd "$work"
 # time the compute (they sum the units' wall times).
 same_dataset() {  # DIR_A DIR_B
   local f
-  for f in counts.json counts.csv performance.json performance.csv ablation.json; do
+  for f in counts.json counts.csv performance.json performance.csv curves.csv ablation.json; do
     [ -s "$1/$f" ] || fail "$1/$f is missing"
     cmp "$1/$f" "$2/$f" || fail "$2/$f differs from the local run's $1/$f"
   done
