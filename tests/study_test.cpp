@@ -73,6 +73,9 @@ BOOST_AUTO_TEST_CASE(the_shipped_configs_load) {
     BOOST_TEST(c.gamma_sweep.size() == 8u);
     BOOST_TEST(c.lambda_sweep.size() == 10u);
     BOOST_TEST(c.num_rewards_sweep.size() == 10u);
+    // The full extension suites' dataset is committed, so it leaves the curves out; the
+    // report draws the others'.
+    BOOST_TEST(c.dataset.curves == !std::string_view(f).ends_with("-full.json"), f);
   }
   const auto thesis = study::load_suite(fs::path(VAUP_TEST_DATA) / "../../experiments/thesis.json");
   // 9 agent x action-set combinations x 5 levels x 28 settings, plus Q-learning's curves.
