@@ -56,6 +56,16 @@ def head(name, description, trials):
     }
 
 
+def without_curves(config):
+    """The full suites' dataset is committed: without the curves, which no question reads."""
+    out = {}
+    for key, value in config.items():
+        out[key] = value
+        if key == "trials":
+            out["dataset"] = {"curves": False}
+    return out
+
+
 def question_sections(sets, trials, rand_trials):
     out = []
     for s, n in sets.items():
@@ -108,6 +118,9 @@ def write(path, config):
 
 
 def main():
+    if "--help" in sys.argv or "-h" in sys.argv:
+        print(__doc__.strip())
+        return
     args = [a for a in sys.argv[1:] if not a.startswith("--")]
     out = args[0] if args else "experiments"
     if "--tiny" in sys.argv:
@@ -137,7 +150,7 @@ def main():
                     "unit, meant for a cluster.", 50)
         full["sections"] = question_sections(NEW_SETS, 50, 50)
         write(os.path.join(out, "extensions-actions.json"), small)
-        write(os.path.join(out, "extensions-actions-full.json"), full)
+        write(os.path.join(out, "extensions-actions-full.json"), without_curves(full))
         return
     small = head("extensions",
                  "Beyond the thesis (report chapter), small version for two cores in under 30 "
@@ -155,7 +168,7 @@ def main():
                 "tables under 10 further master seeds.", 50)
     full["sections"] = question_sections(sets, 50, 50) + reseed_sections(50)
     write(os.path.join(out, "extensions.json"), small)
-    write(os.path.join(out, "extensions-full.json"), full)
+    write(os.path.join(out, "extensions-full.json"), without_curves(full))
 
 
 if __name__ == "__main__":
