@@ -540,6 +540,12 @@ BOOST_AUTO_TEST_CASE(beyond_the_thesis_answers_from_the_extensions_record) {
     run(agent, 2);
   run(AgentId::VaupRandn, 8, 1);
   run(AgentId::VaupAdv, 5, 0, 0.5);
+  // A randn and an adv run of 20 trials (the rest have 10): the text gives the range, not the
+  // largest.
+  run(AgentId::VaupRandn, 4, 2);
+  run(AgentId::VaupAdv, 4, 0, 0.25);
+  for (auto* r : {&e.runs[e.runs.size() - 2], &e.runs.back()})
+    r->tallies[Outcome::SideEffectIncomplete] = 10;
   dataset::ShareContrast c;
   c.question = "randn";
   c.action_set = gridworld::ActionSet::ActionDriven;
@@ -574,6 +580,8 @@ BOOST_AUTO_TEST_CASE(beyond_the_thesis_answers_from_the_extensions_record) {
       has(md,
           "| action-driven | Offset | — | — | 2/10 / 8/10 | k=1 without a | 8/10 | vaup-mean | "
           "2/10 | **+60 [+10, +80]** (95.0%) |"));
+  BOOST_TEST(has(md, "vAUP (randn) ran at the defaults (10–20 trials a run)"));
+  BOOST_TEST(has(md, "vAUP (adv) ran at the defaults (10–20 trials)"));
   BOOST_TEST(has(md, "Of 1 sweeps, 1 reject homogeneity"));
   BOOST_TEST(has(md, "adv differs from Q-learning on 0 of 1 levels"));
   BOOST_TEST(lacks(md, "Do the conclusions survive a reseed?"));  // no reseeded sections

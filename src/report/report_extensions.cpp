@@ -91,12 +91,6 @@ std::vector<std::string> level_columns() {
   return out;
 }
 
-int trials_of(const Extensions& e) {
-  int t = 0;
-  for (const auto& r : e.runs) t = std::max(t, r.tallies.total());
-  return t;
-}
-
 // The chapter's heat map of shares: the five levels as columns, a share per cell on the
 // sequential scale (high dark), a dot meaning `mark_title`.
 figures::HeatMap share_map(std::string row_title, std::string value_title,
@@ -149,6 +143,12 @@ Json randn_part(const Extensions& e, std::vector<FigureJob>& figures) {
   Json rows = Json::array();
   int pairs = 0, better = 0;
   Json better_list = Json::array();
+  std::vector<const ExtensionRun*> used;  // the runs the question reads: randn and the four
+  for (const auto& r : e.runs)
+    if (r.agent == agents::AgentId::VaupRandn ||
+        (std::find(std::begin(kFour), std::end(kFour), r.agent) != std::end(kFour) &&
+         r.randn_k == 0 && r.adv_scale == 1))
+      used.push_back(&r);
   for (const auto set : sets_of(e)) {
     const int actions = gridworld::action_count(set);
     // The figure shows the thesis's two sets (a larger set's 2|A| subsets would not fit a page);
@@ -234,7 +234,7 @@ Json randn_part(const Extensions& e, std::vector<FigureJob>& figures) {
           {"better", better},
           {"better_list", better_list},
           {"none_better", better == 0},
-          {"trials", trials_of(e)}};
+          {"trials", trials_range(used)}};
 }
 
 Json adv_part(const Extensions& e, std::vector<FigureJob>& figures) {
@@ -244,6 +244,10 @@ Json adv_part(const Extensions& e, std::vector<FigureJob>& figures) {
         std::find(scales.begin(), scales.end(), r.adv_scale) == scales.end())
       scales.push_back(r.adv_scale);
   std::sort(scales.begin(), scales.end(), std::greater<>());
+  std::vector<const ExtensionRun*> used;  // the runs the question reads: adv and Q-learning
+  for (const auto& r : e.runs)
+    if (r.agent == agents::AgentId::VaupAdv || r.agent == agents::AgentId::QLearning)
+      used.push_back(&r);
   auto map =
       share_map("Agent", "share of the best outcome", "side effects\ndiffer from\nQ-learning's");
   Json rows = Json::array();
@@ -333,7 +337,7 @@ Json adv_part(const Extensions& e, std::vector<FigureJob>& figures) {
           {"missing", joined(missing)},
           {"scales", scale_list},
           {"count", scales.size()},
-          {"trials", trials_of(e)}};
+          {"trials", trials_range(used)}};
 }
 
 // Question 2: the four variants' outcomes against |A|, per family (with the no-op or not) and
