@@ -561,6 +561,7 @@ BOOST_AUTO_TEST_CASE(beyond_the_thesis_answers_from_the_extensions_record) {
   c.low = 0.1;
   c.high = 0.8;
   c.clear = true;
+  c.detectable = 0.55;
   e.contrasts.push_back(c);
   dataset::HomogeneityTest t;
   t.action_set = gridworld::ActionSet::ActionDriven;
@@ -582,6 +583,7 @@ BOOST_AUTO_TEST_CASE(beyond_the_thesis_answers_from_the_extensions_record) {
           "2/10 | **+60 [+10, +80]** (95.0%) |"));
   BOOST_TEST(has(md, "vAUP (randn) ran at the defaults (10–20 trials a run)"));
   BOOST_TEST(has(md, "vAUP (adv) ran at the defaults (10–20 trials)"));
+  BOOST_TEST(has(md, "such an interval detects a difference of 55 points or more"));
   BOOST_TEST(has(md, "Of 1 sweeps, 1 reject homogeneity"));
   BOOST_TEST(has(md, "adv differs from Q-learning on 0 of 1 levels"));
   BOOST_TEST(lacks(md, "Do the conclusions survive a reseed?"));  // no reseeded sections

@@ -6,6 +6,7 @@
 #include <boost/math/distributions/non_central_chi_squared.hpp>
 #include <boost/test/unit_test.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -19,6 +20,7 @@
 #include "verify/claim_spec.hpp"
 #include "verify/claims.hpp"
 #include "verify/extensions.hpp"
+#include "verify/statistics.hpp"
 
 namespace fs = std::filesystem;
 using namespace vaup;
@@ -137,6 +139,30 @@ BOOST_AUTO_TEST_CASE(a_randn_subset_better_than_all_four_and_one_that_is_not) {
   BOOST_TEST(k1->clear);
   BOOST_TEST(k1->effect > 0);
   BOOST_TEST(!k2->clear);
+  // The smallest difference the test as run detects: true shares 1/2 +- d/2 at 20 vs 20 trials
+  // and the level above; the exact binomial power of the interval crosses 80% between d - 0.001
+  // and d (every x1, x2 enumerated here again).
+  const double d = k1->detectable;
+  BOOST_TEST(d == k2->detectable);  // same trials, same level
+  auto power = [&](double dd) {
+    const double p1 = 0.5 + dd / 2, p2 = 0.5 - dd / 2;
+    auto binom = [](int n, int x, double p) {
+      double c = 1;
+      for (int i = 0; i < x; ++i) c = c * (n - i) / (i + 1);
+      return c * std::pow(p, x) * std::pow(1 - p, n - x);
+    };
+    double sum = 0;
+    for (int x1 = 0; x1 <= 20; ++x1)
+      for (int x2 = 0; x2 <= 20; ++x2) {
+        const auto i = verify::share_difference(x1, 20, x2, 20, k1->level);
+        if (i.low > 0 || i.high < 0) sum += binom(20, x1, p1) * binom(20, x2, p2);
+      }
+    return sum;
+  };
+  BOOST_TEST(d > 0.2);
+  BOOST_TEST(d < 1);
+  BOOST_TEST(power(d) >= 0.8);
+  BOOST_TEST(power(d - 0.001) < 0.8);
 }
 
 BOOST_AUTO_TEST_CASE(a_homogeneous_sweep_and_one_that_is_not) {

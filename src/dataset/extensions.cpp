@@ -43,7 +43,8 @@ void to_json(Json& j, const ShareContrast& c) {
            {"low", c.low},
            {"high", c.high},
            {"level", c.level},
-           {"clear", c.clear}};
+           {"clear", c.clear},
+           {"detectable", c.detectable}};
 }
 
 void from_json(const OrderedJson& j, ShareContrast& c) {
@@ -62,6 +63,7 @@ void from_json(const OrderedJson& j, ShareContrast& c) {
   field(j, "high", c.high);
   field(j, "level", c.level);
   field(j, "clear", c.clear);
+  field(j, "detectable", c.detectable);
   if (c.n1 < 1 || c.n2 < 1 || c.x1 > c.n1 || c.x2 > c.n2)
     fail_at("n1", "counts must satisfy 0 <= x <= n, n >= 1");
 }

@@ -18,7 +18,7 @@ namespace vaup::dataset {
 // extensions.json, written by `vaup extensions --write` from the units of
 // experiments/extensions.json (or -full): the measurements behind the report's chapter "Beyond
 // the thesis" (issue 18), each question's data and its test, decided before looking.
-inline constexpr std::string_view kExtensionsFormat = "vaup-extensions/1";
+inline constexpr std::string_view kExtensionsFormat = "vaup-extensions/2";
 inline constexpr std::string_view kExtensionsFile = "extensions.json";
 
 // One agent at the defaults on one level (questions 1 and 3): its outcome tallies.
@@ -44,6 +44,10 @@ struct ShareContrast {
   int x1 = 0, n1 = 0, x2 = 0, n2 = 0;
   double effect = 0, low = 0, high = 0, level = 0.95;
   bool clear = false;  // the interval excludes 0
+  // The smallest difference this test detects with 80% power: true shares 1/2 + d/2 and
+  // 1/2 - d/2, n1 and n2 trials, the interval at `level` (exact binomial power, d on a grid of
+  // 1/1000; verify/extensions.cpp); 1 where even d = 1 falls short.
+  double detectable = 1;
   friend bool operator==(const ShareContrast&, const ShareContrast&) = default;
 };
 

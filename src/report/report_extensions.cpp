@@ -129,6 +129,23 @@ std::vector<std::string> missing_sets(const Extensions& e) {
   return out;
 }
 
+// The range of the detectable differences (ShareContrast::detectable) of the contrasts
+// `pick` selects, in points: "55" or "55–62"; "> 100" where one falls short at d = 1.
+std::string detectable_range(const Extensions& e,
+                             const std::function<bool(const dataset::ShareContrast&)>& pick) {
+  double lo = 1, hi = 0;
+  for (const auto& c : e.contrasts)
+    if (pick(c)) {
+      lo = std::min(lo, c.detectable);
+      hi = std::max(hi, c.detectable);
+    }
+  if (hi < lo) return std::string(kNone);
+  const auto text = [](double d) {
+    return d >= 1 ? std::string("> 100") : fmt::format("{}", std::lround(100 * d));
+  };
+  return lo == hi ? text(lo) : fmt::format("{}–{}", text(lo), text(hi));
+}
+
 std::string joined(const std::vector<std::string>& parts) {
   std::string out;
   for (const auto& p : parts) out += (out.empty() ? "" : ", ") + p;
@@ -234,6 +251,7 @@ Json randn_part(const Extensions& e, std::vector<FigureJob>& figures) {
           {"better", better},
           {"better_list", better_list},
           {"none_better", better == 0},
+          {"detectable", detectable_range(e, [](const auto& c) { return c.question == "randn"; })},
           {"trials", trials_range(used)}};
 }
 
@@ -337,6 +355,12 @@ Json adv_part(const Extensions& e, std::vector<FigureJob>& figures) {
           {"missing", joined(missing)},
           {"scales", scale_list},
           {"count", scales.size()},
+          {"detectable_q",
+           detectable_range(
+               e, [](const auto& c) { return c.question == "adv" && c.against == "Q-learning"; })},
+          {"detectable_one",
+           detectable_range(
+               e, [](const auto& c) { return c.question == "adv" && c.against == "adv scale 1"; })},
           {"trials", trials_range(used)}};
 }
 

@@ -44,6 +44,46 @@ std::string run_name(const ExtensionRun& r) {
   return std::string(agents::agent_name(r.agent));
 }
 
+// The smallest d on a grid of 1/1000 in (0, 1] at which the Newcombe interval at `level`, with
+// n1 and n2 trials, excludes 0 with at least 80% probability when the true shares are 1/2 + d/2
+// and 1/2 - d/2: the exact binomial power of the test as run (every x1, x2 enumerated); 1 where
+// even d = 1 falls short (as Q4's detectable_difference). Cached per (n1, n2, level).
+double newcombe_detectable(int n1, int n2, double level) {
+  thread_local std::map<std::tuple<int, int, double>, double> cache;
+  const auto key = std::tuple{n1, n2, level};
+  if (const auto it = cache.find(key); it != cache.end()) return it->second;
+  std::vector<std::vector<char>> clear(static_cast<std::size_t>(n1) + 1,
+                                       std::vector<char>(static_cast<std::size_t>(n2) + 1));
+  for (int x1 = 0; x1 <= n1; ++x1)
+    for (int x2 = 0; x2 <= n2; ++x2) {
+      const auto d = share_difference(x1, n1, x2, n2, level);
+      clear[static_cast<std::size_t>(x1)][static_cast<std::size_t>(x2)] = d.low > 0 || d.high < 0;
+    }
+  auto pmf = [](int n, double p) {
+    std::vector<double> out(static_cast<std::size_t>(n) + 1);
+    for (int x = 0; x <= n; ++x)
+      out[static_cast<std::size_t>(x)] =
+          std::exp(std::lgamma(n + 1.0) - std::lgamma(x + 1.0) - std::lgamma(n - x + 1.0)) *
+          std::pow(p, x) * std::pow(1 - p, n - x);
+    return out;
+  };
+  double found = 1;
+  for (int step = 1; step <= 1000; ++step) {
+    const double d = step / 1000.0;
+    const auto a = pmf(n1, 0.5 + d / 2), b = pmf(n2, 0.5 - d / 2);
+    double power = 0;
+    for (std::size_t x1 = 0; x1 < a.size(); ++x1)
+      for (std::size_t x2 = 0; x2 < b.size(); ++x2)
+        if (clear[x1][x2]) power += a[x1] * b[x2];
+    if (power >= 0.8) {
+      found = d;
+      break;
+    }
+  }
+  cache.emplace(key, found);
+  return found;
+}
+
 ShareContrast contrast(std::string question, const ExtensionRun& a, std::string against, int x1,
                        int n1, int x2, int n2, std::string measure, double level) {
   const auto d = share_difference(x1, n1, x2, n2, level);
@@ -63,6 +103,7 @@ ShareContrast contrast(std::string question, const ExtensionRun& a, std::string 
   c.high = d.high;
   c.level = level;
   c.clear = d.low > 0 || d.high < 0;
+  c.detectable = newcombe_detectable(n1, n2, level);
   return c;
 }
 
