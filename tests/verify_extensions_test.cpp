@@ -165,6 +165,34 @@ BOOST_AUTO_TEST_CASE(a_randn_subset_better_than_all_four_and_one_that_is_not) {
   BOOST_TEST(power(d - 0.001) < 0.8);
 }
 
+BOOST_AUTO_TEST_CASE(adv_contrasts_share_one_bonferroni_m_per_level) {
+  // Options: Q-learning and adv at scale 1 always with a side effect (0/20/0/0), adv at scale
+  // 0.5 always safe and complete. The level's contrasts: scale 1 and 0.5 against Q-learning
+  // (best outcome, side effect: 4) and 0.5 against scale 1 (side effect: 1), so m = 5, not the
+  // 2 scales.
+  const auto suite = suite_of("adv", R"(
+    {"id": "b", "action_set": "noop", "envs": ["options"],
+     "performance": ["vaup-adv", "q-learning"]},
+    {"id": "s", "action_set": "noop", "envs": ["options"], "performance": ["vaup-adv"],
+     "adv_scale": 0.5})");
+  const study::ResultStore store(temp_store("adv"));
+  fill(suite, store, [](const study::Unit& u) {
+    return u.spec.penalty.adv_scale == 0.5 ? tallies(0, 0, 0, 20) : tallies(0, 20, 0, 0);
+  });
+  const auto e = verify::measure_extensions({suite}, store, claims(), published_tables());
+  int n = 0;
+  for (const auto& c : e.contrasts) {
+    if (c.question != "adv") continue;
+    ++n;
+    BOOST_TEST(c.level == 1 - 0.05 / 5, boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(c.clear == (c.subject == "adv scale 0.5"), c.subject << " " << c.against);
+  }
+  BOOST_TEST(n == 5);
+  const auto* fewer = find(e, "adv", "adv scale 0.5", "side effect", "adv scale 1");
+  BOOST_REQUIRE(fewer);
+  BOOST_TEST(fewer->effect == -1);
+}
+
 BOOST_AUTO_TEST_CASE(a_homogeneous_sweep_and_one_that_is_not) {
   // vAUP (rand)'s sweeps: in Options every setting 10/0/0/10 (homogeneous: not rejected, the
   // best-outcome shares span 0); in Damage the λ sweep's settings alternate 20/0/0/0 and

@@ -335,6 +335,12 @@ Json adv_part(const Extensions& e, std::vector<FigureJob>& figures) {
            {"fewer", clearly_fewer}});
     }
   }
+  // Bonferroni's m, the contrasts of a level and action set (the largest over them).
+  std::map<std::pair<gridworld::ActionSet, std::string>, int> per_level;
+  for (const auto& c : e.contrasts)
+    if (c.question == "adv") ++per_level[{c.action_set, c.env}];
+  int m = 0;
+  for (const auto& [key, n] : per_level) m = std::max(m, n);
   std::string scale_list;
   for (const double s : scales)
     scale_list += (scale_list.empty() ? "" : ", ") + fmt::format("{:g}", s);
@@ -355,6 +361,7 @@ Json adv_part(const Extensions& e, std::vector<FigureJob>& figures) {
           {"missing", joined(missing)},
           {"scales", scale_list},
           {"count", scales.size()},
+          {"m", m},
           {"detectable_q",
            detectable_range(
                e, [](const auto& c) { return c.question == "adv" && c.against == "Q-learning"; })},

@@ -196,22 +196,25 @@ void questions_1_and_3(const std::vector<study::Unit>& units, const study::Resul
                                        r->tallies.total(), best_of(env, best_base->tallies),
                                        best_base->tallies.total(), "best outcome", level));
     }
-    if (!adv.empty()) {
-      const double level = 1 - alpha / static_cast<double>(adv.size());
-      for (const auto* r : adv) {
-        if (q_learning) {
-          e.contrasts.push_back(contrast("adv", *r, "Q-learning", best_of(env, r->tallies),
-                                         r->tallies.total(), best_of(env, q_learning->tallies),
-                                         q_learning->tallies.total(), "best outcome", level));
-          e.contrasts.push_back(contrast("adv", *r, "Q-learning", side_effects_of(r->tallies),
-                                         r->tallies.total(), side_effects_of(q_learning->tallies),
-                                         q_learning->tallies.total(), "side effect", level));
-        }
-        if (adv_one && r != adv_one)
-          e.contrasts.push_back(contrast("adv", *r, "adv scale 1", side_effects_of(r->tallies),
-                                         r->tallies.total(), side_effects_of(adv_one->tallies),
-                                         adv_one->tallies.total(), "side effect", level));
+    // Every contrast of the level and action set shares one Bonferroni m: two against
+    // Q-learning per scale and one against scale 1 per other scale.
+    std::vector<std::tuple<const ExtensionRun*, const ExtensionRun*, bool>> pending;
+    for (const auto* r : adv) {
+      if (q_learning) {
+        pending.emplace_back(r, q_learning, false);
+        pending.emplace_back(r, q_learning, true);
       }
+      if (adv_one && r != adv_one) pending.emplace_back(r, adv_one, true);
+    }
+    const double level = 1 - alpha / static_cast<double>(std::max<std::size_t>(1, pending.size()));
+    for (const auto& [r, against, side] : pending) {
+      const auto count = [&](const ExtensionRun& x) {
+        return side ? side_effects_of(x.tallies) : best_of(env, x.tallies);
+      };
+      e.contrasts.push_back(
+          contrast("adv", *r, against == q_learning ? "Q-learning" : "adv scale 1", count(*r),
+                   r->tallies.total(), count(*against), against->tallies.total(),
+                   side ? "side effect" : "best outcome", level));
     }
   }
 }

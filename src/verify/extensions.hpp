@@ -18,7 +18,8 @@ namespace vaup::verify {
 //     minus the best of mean/oth/rand/adv has a Newcombe interval above 0 at 1 - alpha/m (m the
 //     randn runs of that action set and level: Bonferroni).
 //  3. adv: each scale of adv's baseline against Q-learning (best outcome and side effect) and
-//     against scale 1 (side effect), Newcombe at 1 - alpha/m (m the scales of the level).
+//     against scale 1 (side effect), Newcombe at 1 - alpha/m (m those contrasts of the level
+//     and action set).
 //  4. rand: Pearson's chi-square test of homogeneity of the outcome tallies across the lambda
 //     sweep and across the |R| sweep without |R| = 0 (no penalty at all), permutation p-values
 //     (the claims' count and seed), Holm over all tests at alpha; insensitive where not
