@@ -607,14 +607,22 @@ BOOST_AUTO_TEST_CASE(beyond_the_thesis_answers_from_the_extensions_record) {
   c.against = "action-driven";
   c.level = 1 - 0.05 / 9;
   e.contrasts.push_back(c);
+  // The same cell's side effects, clearly fewer: one cell, two clear measures.
+  c.measure = "side effect";
+  c.x1 = 2;
+  c.x2 = 8;
+  c.effect = -0.6;
+  c.low = -0.8;
+  c.high = -0.1;
+  e.contrasts.push_back(c);
   std::ofstream(data.path / "extensions.json") << dataset::extensions_json(e);
   const auto [md2, tex2] = render();
   BOOST_TEST(has(md2, "Figure X.2"));
   BOOST_TEST(has(md2,
-                 "Of 1 comparisons of a variant's share on ×4 or the king moves with ×1,\n"
-                 "1 are clear, 1 better on the larger set (more best outcomes or fewer\n"
-                 "side effects) and 0 worse (Table X.2 in bold; by variant:\n"
-                 "mean 1, 1 better and 0 worse)."));
+                 "Of 1 cells (a variant on ×4 or the king moves against ×1 on one level, two\n"
+                 "measures each), 1 differ clearly in at least one measure: 1 better\n"));
+  BOOST_TEST(has(md2, "cells by variant: mean 1, 1 better and 0\nworse)"));
+  BOOST_TEST(has(md2, "the best-outcome share\ndiffers clearly in 1 of 1 (1 more, 0\nfewer)"));
   BOOST_TEST(has(md2, "| action-driven | Offset | mean | 2/0/8/0 | **+60 [+10, +80]** | — |"));
   BOOST_TEST(has(md2, "the strictest level used: 99.44%"));
   BOOST_TEST(has(tex2, "\\label{fig:X.3}"));

@@ -474,11 +474,16 @@ Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
       if (any) oth_rows.push_back(std::move(row));
     }
   }
-  // The counts of the answer, every contrast verify made for the question.
-  int size_tests = 0, size_clear = 0, size_better = 0, oth_tests = 0, oth_clear = 0, oth_better = 0;
-  // Per variant: its clear contrasts, and those better on the larger set (more best outcomes or
-  // fewer side effects).
-  std::map<std::string, std::array<int, 2>> by_variant;
+  // The counts of the answer, per cell (variant x set x level: ×4 or king against ×1) and per
+  // measure. A cell is clear where either measure is; better where every clear measure is better
+  // on the larger set (more best outcomes or fewer side effects), worse where every one is worse,
+  // mixed otherwise. oth against mean is counted apart.
+  int oth_tests = 0, oth_clear = 0, oth_better = 0;
+  struct Cell {
+    int clear = 0, better = 0;
+  };
+  std::map<std::tuple<std::string, gridworld::ActionSet, std::string>, Cell> cells;
+  std::map<std::string, std::array<int, 3>> by_measure;  // tests, clear, better
   double level = 1;
   for (const auto& c : e.contrasts) {
     if (c.question != "actions") continue;
@@ -489,14 +494,28 @@ Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
       oth_better += c.clear && c.effect > 0 ? 1 : 0;
       continue;
     }
-    ++size_tests;
-    if (!c.clear) continue;
-    ++size_clear;
-    const bool better = (c.measure == "side effect") == (c.effect < 0);
-    size_better += better ? 1 : 0;
-    auto& v = by_variant[c.subject];
+    const bool better = c.clear && (c.measure == "side effect") == (c.effect < 0);
+    auto& cell = cells[{c.subject, c.action_set, c.env}];
+    cell.clear += c.clear ? 1 : 0;
+    cell.better += better ? 1 : 0;
+    auto& m = by_measure[c.measure];
+    ++m[0];
+    m[1] += c.clear ? 1 : 0;
+    m[2] += better ? 1 : 0;
+  }
+  int cells_clear = 0, cells_better = 0, cells_worse = 0;
+  // Per variant: clear cells, better, worse.
+  std::map<std::string, std::array<int, 3>> by_variant;
+  for (const auto& [key, cell] : cells) {
+    if (cell.clear == 0) continue;
+    const bool better = cell.better == cell.clear, worse = cell.better == 0;
+    ++cells_clear;
+    cells_better += better ? 1 : 0;
+    cells_worse += worse ? 1 : 0;
+    auto& v = by_variant[std::get<0>(key)];
     ++v[0];
     v[1] += better ? 1 : 0;
+    v[2] += worse ? 1 : 0;
   }
   Json variants = Json::array();
   for (const auto agent : kFour) {
@@ -505,9 +524,13 @@ Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
     variants.push_back({{"variant", std::string(agents::agent_name(agent)).substr(5)},
                         {"clear", it->second[0]},
                         {"better", it->second[1]},
-                        {"worse", it->second[0] - it->second[1]}});
+                        {"worse", it->second[2]}});
   }
   for (std::size_t i = 0; i < variants.size(); ++i) variants[i]["last"] = i + 1 == variants.size();
+  auto measure_json = [&](const std::string& measure) {
+    const auto m = by_measure[measure];
+    return Json{{"tests", m[0]}, {"clear", m[1]}, {"better", m[2]}, {"worse", m[1] - m[2]}};
+  };
   if (best.groups.empty()) return Json{{"measured", false}};
   figures.push_back({"extensions-actions-best", std::move(best)});
   figures.push_back({"extensions-actions-side", std::move(side)});
@@ -519,12 +542,16 @@ Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
           {"oth_rows", oth_rows},
           {"trials", trials_range(used)},
           {"larger_sets", larger_sets},
-          {"size_tests", size_tests},
-          {"size_clear", size_clear},
-          {"size_better", size_better},
-          {"size_worse", size_clear - size_better},
+          {"cells", cells.size()},
+          {"cells_clear", cells_clear},
+          {"cells_better", cells_better},
+          {"cells_worse", cells_worse},
+          {"cells_mixed", cells_clear - cells_better - cells_worse},
+          {"has_mixed", cells_clear > cells_better + cells_worse},
+          {"best_measure", measure_json("best outcome")},
+          {"side_measure", measure_json("side effect")},
           {"by_variant", variants},
-          {"has_clear", size_clear > 0},
+          {"has_clear", cells_clear > 0},
           {"oth_tests", oth_tests},
           {"oth_clear", oth_clear},
           {"oth_better", oth_better},
