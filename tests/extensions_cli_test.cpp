@@ -83,5 +83,12 @@ BOOST_AUTO_TEST_CASE(extensions_reads_several_suites_and_names_what_is_missing) 
   // and oth against mean on each set (2).
   BOOST_TEST(has(read.out, "action-set contrasts (question 2): 6 ("));
   BOOST_TEST(fs::exists(dir / "data" / "extensions.json"));
+  // The same suite twice: refused (exit 2) naming the file and the section, never counted twice.
+  const auto twice = run_vaup(fmt::format("extensions -c {} -c {} --results {} --data {}",
+                                          shell_quoted(plain.string()),
+                                          shell_quoted(plain.string()), store, data));
+  BOOST_TEST(twice.status == 2);
+  BOOST_TEST(has(twice.err, "plain.json: section 'b' plans"), twice.err);
+  BOOST_TEST(has(twice.err, "plain.json already plans in section 'b'"), twice.err);
   fs::remove_all(dir);
 }

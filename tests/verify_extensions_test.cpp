@@ -286,6 +286,33 @@ BOOST_AUTO_TEST_CASE(the_action_sets_contrasts_of_question_two) {
       BOOST_TEST(c.level == 1 - 0.05 / 19, boost::test_tools::tolerance(1e-12));
 }
 
+BOOST_AUTO_TEST_CASE(a_unit_planned_twice_is_refused_naming_both_places) {
+  // The same suite twice, and a second suite whose section plans a unit of the first.
+  const auto one = suite_of("one", R"(
+    {"id": "b", "action_set": "noop", "envs": ["options"], "performance": ["vaup-mean"]})");
+  const auto two = suite_of("two", R"(
+    {"id": "c", "action_set": "noop", "envs": ["options", "damage"],
+     "performance": ["vaup-mean"]})");
+  const study::ResultStore store(temp_store("twice"));
+  fill(one, store, [](const study::Unit&) { return tallies(0, 0, 0, 20); });
+  fill(two, store, [](const study::Unit&) { return tallies(0, 0, 0, 20); });
+  auto refused = [&](const std::vector<study::SuiteConfig>& suites, const std::string& part) {
+    try {
+      verify::measure_extensions(suites, store, claims(), published_tables());
+    } catch (const std::invalid_argument& err) {
+      BOOST_TEST_MESSAGE(err.what());
+      return std::string(err.what()).find(part) != std::string::npos;
+    }
+    return false;
+  };
+  BOOST_TEST(refused({one, one}, "one.json: section 'b' plans"));
+  BOOST_TEST(refused({one, one}, "which one.json already plans in section 'b'"));
+  BOOST_TEST(refused({one, two}, "two.json: section 'c' plans"));
+  BOOST_TEST(refused({one, two}, "which one.json already plans in section 'b'"));
+  BOOST_TEST(verify::measure_extensions({two}, store, claims(), published_tables()).runs.size() ==
+             2u);
+}
+
 BOOST_AUTO_TEST_CASE(a_missing_unit_is_named_and_presence_counts_it) {
   const auto suite = suite_of("missing", R"(
     {"id": "b", "action_set": "action-driven/king", "envs": ["offset"],

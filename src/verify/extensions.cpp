@@ -398,6 +398,18 @@ dataset::Extensions measure_extensions(const std::vector<study::SuiteConfig>& su
                                        const study::ResultStore& store, const ClaimsConfig& claims,
                                        const published::Published& published) {
   if (suites.empty()) throw std::invalid_argument("vaup extensions: no suite to measure");
+  // A unit read twice (the same suite given twice, or two sections planning one unit) would
+  // count twice: refused, naming both places.
+  std::map<std::string, std::pair<std::string, std::string>> seen;  // key: file, section
+  for (const auto& suite : suites)
+    for (const auto& u : study::plan_units(suite)) {
+      const auto [it, fresh] = seen.emplace(u.key(), std::pair{suite.file.string(), u.section});
+      if (!fresh)
+        throw std::invalid_argument(fmt::format(
+            "{}: section '{}' plans {}, which {} already plans in section '{}'; a unit is read "
+            "once (give each suite once, with sections that do not overlap)",
+            suite.file.string(), u.section, u.label(), it->second.first, it->second.second));
+    }
   dataset::Extensions e;
   for (const auto& suite : suites)
     e.config += (e.config.empty() ? "" : " + ") + suite.file.string();

@@ -35,7 +35,8 @@ namespace vaup::verify {
 //     contrasts of question "actions", Newcombe at 1 - alpha/m (m those of the family and level).
 // Several suites are read as one (experiments/extensions.json and extensions-actions.json: the
 // units of one level and action set may come from either); one of them at most may hold
-// reseeded sections (std::invalid_argument otherwise).
+// reseeded sections (std::invalid_argument otherwise). A unit planned twice, by two suites or two
+// sections, is refused (std::invalid_argument naming both files and sections).
 // Sections without a seed of their own and units of other agents are read as they come; a unit
 // missing from the store is an error naming it (std::runtime_error).
 dataset::Extensions measure_extensions(const std::vector<study::SuiteConfig>& suites,
