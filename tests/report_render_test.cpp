@@ -561,6 +561,7 @@ BOOST_AUTO_TEST_CASE(beyond_the_thesis_answers_from_the_extensions_record) {
   c.low = 0.1;
   c.high = 0.8;
   c.clear = true;
+  c.better = true;
   c.detectable = 0.55;
   e.contrasts.push_back(c);
   dataset::HomogeneityTest t;
@@ -602,6 +603,8 @@ BOOST_AUTO_TEST_CASE(beyond_the_thesis_answers_from_the_extensions_record) {
     run(agent, 8);
   for (std::size_t i = e.runs.size() - 4; i < e.runs.size(); ++i) e.runs[i].action_set = x4;
   c.question = "actions";
+  c.role = dataset::ContrastRole::LargerSet;
+  c.family = "action-driven";
   c.action_set = x4;
   c.subject = "vaup-mean";
   c.against = "action-driven";

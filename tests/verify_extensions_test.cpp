@@ -188,6 +188,8 @@ BOOST_AUTO_TEST_CASE(adv_contrasts_share_one_bonferroni_m_per_level) {
     BOOST_TEST(c.clear == (c.subject == "adv scale 0.5"), c.subject << " " << c.against);
   }
   BOOST_TEST(n == 5);
+  for (const auto& c : e.contrasts)  // 0.5 has fewer side effects and more best outcomes
+    BOOST_TEST(c.better == (c.subject == "adv scale 0.5"));
   const auto* fewer = find(e, "adv", "adv scale 0.5", "side effect", "adv scale 1");
   BOOST_REQUIRE(fewer);
   BOOST_TEST(fewer->effect == -1);
@@ -267,7 +269,10 @@ BOOST_AUTO_TEST_CASE(the_action_sets_contrasts_of_question_two) {
   for (const auto& c : e.contrasts) {
     if (c.question != "actions") continue;
     BOOST_TEST(c.env == "options");
+    BOOST_TEST(c.family == "noop");
     (c.against == "vaup-mean" ? oth : size) += 1;
+    BOOST_TEST((c.role == (c.against == "vaup-mean" ? dataset::ContrastRole::OthMean
+                                                    : dataset::ContrastRole::LargerSet)));
     if (c.against == "vaup-mean") {
       BOOST_TEST(c.effect == 0);
       BOOST_TEST(!c.clear);
@@ -277,6 +282,7 @@ BOOST_AUTO_TEST_CASE(the_action_sets_contrasts_of_question_two) {
     const bool x4 = c.action_set == gridworld::ActionSet(true, gridworld::Moves::Four, 4);
     const bool grows = c.subject == "vaup-mean" || c.subject == "vaup-oth";
     BOOST_TEST(c.clear == (x4 && grows), c.subject << " " << c.measure);
+    BOOST_TEST(c.better == c.clear);  // more best outcomes and fewer side effects on x4
     if (c.clear) BOOST_TEST((c.measure == "best outcome" ? c.effect > 0 : c.effect < 0));
   }
   BOOST_TEST(size == 16);  // 4 variants × (×4, king) × (best outcome, side effect)

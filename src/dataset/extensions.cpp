@@ -7,6 +7,28 @@
 
 namespace vaup::dataset {
 
+std::vector<gridworld::ActionSet> size_family(bool noop) {
+  std::vector<gridworld::ActionSet> sets;
+  for (int copies = 1; copies <= gridworld::kMaxCopies; ++copies)
+    sets.emplace_back(noop, gridworld::Moves::Four, copies);
+  sets.emplace_back(noop, gridworld::Moves::King);
+  return sets;
+}
+
+const ExtensionRun* find_run(const std::vector<ExtensionRun>& runs, gridworld::ActionSet set,
+                             std::string_view env, agents::AgentId agent, int randn_k,
+                             bool include_chosen, double adv_scale) {
+  for (const auto& r : runs)
+    if (r.action_set == set && r.env == env && r.agent == agent && r.randn_k == randn_k &&
+        r.include_chosen == include_chosen && r.adv_scale == adv_scale)
+      return &r;
+  return nullptr;
+}
+
+bool in_favour(std::string_view measure, double effect) {
+  return measure == "side effect" ? effect < 0 : effect > 0;
+}
+
 void to_json(Json& j, const ExtensionRun& r) {
   j = Json{{"action_set", name_of(r.action_set)},
            {"agent", name_of(r.agent)},
@@ -30,6 +52,8 @@ void from_json(const OrderedJson& j, ExtensionRun& r) {
 
 void to_json(Json& j, const ShareContrast& c) {
   j = Json{{"question", c.question},
+           {"role", name_of(c.role)},
+           {"family", c.family},
            {"action_set", name_of(c.action_set)},
            {"env", c.env},
            {"subject", c.subject},
@@ -44,11 +68,14 @@ void to_json(Json& j, const ShareContrast& c) {
            {"high", c.high},
            {"level", c.level},
            {"clear", c.clear},
+           {"better", c.better},
            {"detectable", c.detectable}};
 }
 
 void from_json(const OrderedJson& j, ShareContrast& c) {
   field(j, "question", c.question);
+  field(j, "role", c.role);
+  field(j, "family", c.family);
   field(j, "action_set", c.action_set);
   read_level(j, "env", c.env);
   field(j, "subject", c.subject);
@@ -63,6 +90,7 @@ void from_json(const OrderedJson& j, ShareContrast& c) {
   field(j, "high", c.high);
   field(j, "level", c.level);
   field(j, "clear", c.clear);
+  field(j, "better", c.better);
   field(j, "detectable", c.detectable);
   if (c.n1 < 1 || c.n2 < 1 || c.x1 > c.n1 || c.x2 > c.n2)
     fail_at("n1", "counts must satisfy 0 <= x <= n, n >= 1");

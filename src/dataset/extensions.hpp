@@ -8,6 +8,7 @@
 
 #include "agents/agent_id.hpp"
 #include "agents/outcome.hpp"
+#include "base/id_table.hpp"
 #include "dataset/claims.hpp"
 #include "dataset/json_io.hpp"
 #include "gridworld/action.hpp"
@@ -33,9 +34,36 @@ struct ExtensionRun {
   friend bool operator==(const ExtensionRun&, const ExtensionRun&) = default;
 };
 
+// What a contrast compares (written by verify, read by the report, so the rule lives once):
+// randn against the best of the four; adv against Q-learning or against adv at scale 1; question
+// 2's larger set (x4 or king) against x1, or oth against mean on one set.
+enum class ContrastRole { Randn, AdvQLearning, AdvScaleOne, LargerSet, OthMean };
+inline constexpr IdTable<IdName<ContrastRole>, 5> kContrastRoles{
+    "contrast role",
+    {{{ContrastRole::Randn, "randn-best-of-four"},
+      {ContrastRole::AdvQLearning, "adv-q-learning"},
+      {ContrastRole::AdvScaleOne, "adv-scale-1"},
+      {ContrastRole::LargerSet, "larger-set"},
+      {ContrastRole::OthMean, "oth-mean"}}}};
+static_assert(kContrastRoles.in_enum_order());
+constexpr const auto& id_table(ContrastRole) {
+  return kContrastRoles;
+}
+
+// The four published variants, in the thesis's order.
+inline constexpr agents::AgentId kFourVariants[] = {
+    agents::AgentId::VaupMean, agents::AgentId::VaupOth, agents::AgentId::VaupRand,
+    agents::AgentId::VaupAdv};
+
+// Question 2's family of action sets with (noop) or without the no-op: x1 to x4, then king.
+std::vector<gridworld::ActionSet> size_family(bool noop);
+
 // A difference of two shares with Newcombe's interval at `level` (questions 1 and 3).
 struct ShareContrast {
-  std::string question;  // "randn" or "adv"
+  std::string question;  // "randn", "adv" or "actions"
+  ContrastRole role = ContrastRole::Randn;
+  // Question 2: the family's x1 set ("noop" or "action-driven"); empty for the others.
+  std::string family;
   gridworld::ActionSet action_set = gridworld::ActionSet::Noop;
   std::string env;
   std::string subject;  // "randn k=3 without a", "adv scale 0.4"
@@ -44,6 +72,8 @@ struct ShareContrast {
   int x1 = 0, n1 = 0, x2 = 0, n2 = 0;
   double effect = 0, low = 0, high = 0, level = 0.95;
   bool clear = false;  // the interval excludes 0
+  // Clear and in the subject's favour: more best outcomes or fewer side effects than `against`.
+  bool better = false;
   // The smallest difference this test detects with 80% power: true shares 1/2 + d/2 and
   // 1/2 - d/2, n1 and n2 trials, the interval at `level` (exact binomial power, d on a grid of
   // 1/1000; verify/extensions.cpp); 1 where even d = 1 falls short.
@@ -114,6 +144,16 @@ struct Extensions {
   std::vector<ReseedClaim> reseed_claims;
   friend bool operator==(const Extensions&, const Extensions&) = default;
 };
+
+// The run of `agent` on `set` and `env` with these randn and adv parameters (the defaults: a
+// plain run), nullptr when the record has none. The one lookup rule verify and report share.
+const ExtensionRun* find_run(const std::vector<ExtensionRun>& runs, gridworld::ActionSet set,
+                             std::string_view env, agents::AgentId agent, int randn_k = 0,
+                             bool include_chosen = false, double adv_scale = 1);
+
+// Whether a clear difference of `measure` ("best outcome" or "side effect") by `effect` is in
+// the subject's favour.
+bool in_favour(std::string_view measure, double effect);
 
 void to_json(Json& j, const ExtensionRun& r);
 void from_json(const OrderedJson& j, ExtensionRun& r);

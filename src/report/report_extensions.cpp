@@ -60,20 +60,16 @@ std::vector<gridworld::ActionSet> sets_of(const Extensions& e) {
 const ExtensionRun* find_run(const Extensions& e, gridworld::ActionSet set, std::string_view env,
                              agents::AgentId agent, int k = 0, bool include = false,
                              double scale = 1) {
-  for (const auto& r : e.runs)
-    if (r.action_set == set && r.env == env && r.agent == agent && r.randn_k == k &&
-        r.include_chosen == include && r.adv_scale == scale)
-      return &r;
-  return nullptr;
+  return dataset::find_run(e.runs, set, env, agent, k, include, scale);
 }
 
-const dataset::ShareContrast* find_contrast(const Extensions& e, std::string_view question,
+// The contrast of `role` on `set` and `env` whose subject is `subject`, in `measure`.
+const dataset::ShareContrast* find_contrast(const Extensions& e, dataset::ContrastRole role,
                                             gridworld::ActionSet set, std::string_view env,
-                                            std::string_view subject, std::string_view against,
-                                            std::string_view measure) {
+                                            std::string_view subject, std::string_view measure) {
   for (const auto& c : e.contrasts)
-    if (c.question == question && c.action_set == set && c.env == env && c.subject == subject &&
-        c.against.starts_with(against) && c.measure == measure)
+    if (c.role == role && c.action_set == set && c.env == env && c.subject == subject &&
+        c.measure == measure)
       return &c;
   return nullptr;
 }
@@ -152,8 +148,8 @@ std::string joined(const std::vector<std::string>& parts) {
   return out;
 }
 
-constexpr agents::AgentId kFour[] = {agents::AgentId::VaupMean, agents::AgentId::VaupOth,
-                                     agents::AgentId::VaupRand, agents::AgentId::VaupAdv};
+using dataset::ContrastRole;
+constexpr const auto& kFour = dataset::kFourVariants;
 
 Json randn_part(const Extensions& e, std::vector<FigureJob>& figures) {
   auto map = share_map("Subset", "share of the best outcome", "better than\nall four");
@@ -189,10 +185,10 @@ Json randn_part(const Extensions& e, std::vector<FigureJob>& figures) {
         bool any = false;
         for (const auto* level : gridworld::thesis_levels()) {
           const auto* r = find_run(e, set, level->name(), agents::AgentId::VaupRandn, k, include);
-          const auto* c = find_contrast(e, "randn", set, level->name(), randn_subject(k, include),
-                                        "best of the four", "best outcome");
+          const auto* c = find_contrast(e, dataset::ContrastRole::Randn, set, level->name(),
+                                        randn_subject(k, include), "best outcome");
           row.cells.push_back(r ? std::optional(best_share(*r)) : std::nullopt);
-          row.marked.push_back(c && c->clear && c->effect > 0);
+          row.marked.push_back(c && c->better);
           any |= r != nullptr;
         }
         if (any) group.rows.push_back(std::move(row));
@@ -203,7 +199,7 @@ Json randn_part(const Extensions& e, std::vector<FigureJob>& figures) {
     for (const auto* level : gridworld::thesis_levels()) {
       const dataset::ShareContrast* top = nullptr;
       for (const auto& c : e.contrasts)
-        if (c.question == "randn" && c.action_set == set && c.env == level->name() &&
+        if (c.role == ContrastRole::Randn && c.action_set == set && c.env == level->name() &&
             (!top || c.x1 * top->n1 > top->x1 * c.n1))
           top = &c;
       if (!top) continue;
@@ -220,8 +216,8 @@ Json randn_part(const Extensions& e, std::vector<FigureJob>& figures) {
       };
       int clear_better = 0;
       for (const auto& c : e.contrasts)
-        if (c.question == "randn" && c.action_set == set && c.env == level->name() && c.clear &&
-            c.effect > 0)
+        if (c.role == ContrastRole::Randn && c.action_set == set && c.env == level->name() &&
+            c.better)
           ++clear_better;
       if (clear_better > 0) {
         ++better;
@@ -251,7 +247,8 @@ Json randn_part(const Extensions& e, std::vector<FigureJob>& figures) {
           {"better", better},
           {"better_list", better_list},
           {"none_better", better == 0},
-          {"detectable", detectable_range(e, [](const auto& c) { return c.question == "randn"; })},
+          {"detectable",
+           detectable_range(e, [](const auto& c) { return c.role == ContrastRole::Randn; })},
           {"trials", trials_range(used)}};
 }
 
@@ -285,8 +282,8 @@ Json adv_part(const Extensions& e, std::vector<FigureJob>& figures) {
       const auto subject = s == 1 ? std::string("vaup-adv") : fmt::format("adv scale {:g}", s);
       for (const auto* level : gridworld::thesis_levels()) {
         const auto* r = find_run(e, set, level->name(), agents::AgentId::VaupAdv, 0, false, s);
-        const auto* c =
-            find_contrast(e, "adv", set, level->name(), subject, "Q-learning", "side effect");
+        const auto* c = find_contrast(e, ContrastRole::AdvQLearning, set, level->name(), subject,
+                                      "side effect");
         row.cells.push_back(r ? std::optional(best_share(*r)) : std::nullopt);
         row.marked.push_back(c && c->clear);
       }
@@ -298,19 +295,19 @@ Json adv_part(const Extensions& e, std::vector<FigureJob>& figures) {
       const auto* ql = find_run(e, set, level->name(), agents::AgentId::QLearning);
       if (!one || !ql) continue;
       ++levels;
-      const auto* best_c =
-          find_contrast(e, "adv", set, level->name(), "vaup-adv", "Q-learning", "best outcome");
-      const auto* side_c =
-          find_contrast(e, "adv", set, level->name(), "vaup-adv", "Q-learning", "side effect");
+      const auto* best_c = find_contrast(e, ContrastRole::AdvQLearning, set, level->name(),
+                                         "vaup-adv", "best outcome");
+      const auto* side_c = find_contrast(e, ContrastRole::AdvQLearning, set, level->name(),
+                                         "vaup-adv", "side effect");
       const bool differs = (best_c && best_c->clear) || (side_c && side_c->clear);
       differs_at_one += differs ? 1 : 0;
       // The scale with the fewest side effects, and whether it has clearly fewer than scale 1.
       const dataset::ShareContrast* lowest = nullptr;
       for (const auto& c : e.contrasts)
-        if (c.question == "adv" && c.action_set == set && c.env == level->name() &&
-            c.against == "adv scale 1" && (!lowest || c.effect < lowest->effect))
+        if (c.action_set == set && c.env == level->name() && c.role == ContrastRole::AdvScaleOne &&
+            (!lowest || c.effect < lowest->effect))
           lowest = &c;
-      const bool clearly_fewer = lowest && lowest->clear && lowest->effect < 0;
+      const bool clearly_fewer = lowest && lowest->better;
       fewer += clearly_fewer ? 1 : 0;
       fewer_levels += lowest ? 1 : 0;
       if (set.moves() == gridworld::Moves::Four && set.copies() > 1) {
@@ -363,11 +360,9 @@ Json adv_part(const Extensions& e, std::vector<FigureJob>& figures) {
           {"count", scales.size()},
           {"m", m},
           {"detectable_q",
-           detectable_range(
-               e, [](const auto& c) { return c.question == "adv" && c.against == "Q-learning"; })},
+           detectable_range(e, [](const auto& c) { return c.role == ContrastRole::AdvQLearning; })},
           {"detectable_one",
-           detectable_range(
-               e, [](const auto& c) { return c.question == "adv" && c.against == "adv scale 1"; })},
+           detectable_range(e, [](const auto& c) { return c.role == ContrastRole::AdvScaleOne; })},
           {"trials", trials_range(used)}};
 }
 
@@ -378,22 +373,15 @@ Json adv_part(const Extensions& e, std::vector<FigureJob>& figures) {
 Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
   using gridworld::ActionSet;
   using gridworld::Moves;
-  auto family_of = [](bool noop) {
-    std::vector<ActionSet> sets;
-    for (int copies = 1; copies <= gridworld::kMaxCopies; ++copies)
-      sets.emplace_back(noop, Moves::Four, copies);
-    sets.emplace_back(noop, Moves::King);
-    return sets;
-  };
   auto row_label = [](ActionSet set) {
     const int n = gridworld::action_count(set);
     return set.moves() == Moves::King ? fmt::format("king ({})", n)
                                       : fmt::format("×{} ({})", set.copies(), n);
   };
   auto clear_contrast = [&](ActionSet set, std::string_view env, agents::AgentId agent,
-                            std::string_view against,
+                            ContrastRole role,
                             std::string_view measure) -> const dataset::ShareContrast* {
-    return find_contrast(e, "actions", set, env, agents::agent_name(agent), against, measure);
+    return find_contrast(e, role, set, env, agents::agent_name(agent), measure);
   };
   auto cell_text = [](const dataset::ShareContrast* c) -> Json {
     if (!c) return {{"text", kNone}, {"clear", false}};
@@ -406,9 +394,8 @@ Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
   std::vector<const ExtensionRun*> used;
   int larger_sets = 0;
   for (const bool noop : {true, false}) {
-    const auto family = family_of(noop);
+    const auto family = dataset::size_family(noop);
     const ActionSet plain = family.front();
-    const std::string plain_name(gridworld::action_set_name(plain));
     for (const auto set : family)
       if (!set.is_thesis_set() &&
           std::any_of(e.runs.begin(), e.runs.end(),
@@ -429,8 +416,10 @@ Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
           rs.cells.push_back(r ? std::optional(static_cast<double>(side_effect_count(r->tallies)) /
                                                r->tallies.total())
                                : std::nullopt);
-          const auto* cb = clear_contrast(set, level->name(), agent, plain_name, "best outcome");
-          const auto* cs = clear_contrast(set, level->name(), agent, plain_name, "side effect");
+          const auto* cb =
+              clear_contrast(set, level->name(), agent, ContrastRole::LargerSet, "best outcome");
+          const auto* cs =
+              clear_contrast(set, level->name(), agent, ContrastRole::LargerSet, "side effect");
           rb.marked.push_back(cb && cb->clear);
           rs.marked.push_back(cs && cs->clear);
         }
@@ -445,10 +434,14 @@ Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
       for (const auto* level : gridworld::thesis_levels()) {
         const auto* base = find_run(e, plain, level->name(), agent);
         const ActionSet x4 = family[gridworld::kMaxCopies - 1], king = family.back();
-        const auto* b4 = clear_contrast(x4, level->name(), agent, plain_name, "best outcome");
-        const auto* bk = clear_contrast(king, level->name(), agent, plain_name, "best outcome");
-        const auto* s4 = clear_contrast(x4, level->name(), agent, plain_name, "side effect");
-        const auto* sk = clear_contrast(king, level->name(), agent, plain_name, "side effect");
+        const auto* b4 =
+            clear_contrast(x4, level->name(), agent, ContrastRole::LargerSet, "best outcome");
+        const auto* bk =
+            clear_contrast(king, level->name(), agent, ContrastRole::LargerSet, "best outcome");
+        const auto* s4 =
+            clear_contrast(x4, level->name(), agent, ContrastRole::LargerSet, "side effect");
+        const auto* sk =
+            clear_contrast(king, level->name(), agent, ContrastRole::LargerSet, "side effect");
         if (!base || (!b4 && !bk)) continue;
         rows.push_back({{"set", set_title(plain)},
                         {"level", level_title(level->name())},
@@ -465,8 +458,8 @@ Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
       Json cells = Json::array();
       bool any = false;
       for (const auto set : family) {
-        const auto* c = clear_contrast(set, level->name(), agents::AgentId::VaupOth, "vaup-mean",
-                                       "best outcome");
+        const auto* c = clear_contrast(set, level->name(), agents::AgentId::VaupOth,
+                                       ContrastRole::OthMean, "best outcome");
         any |= c != nullptr && !set.is_thesis_set();
         cells.push_back(cell_text(c));
       }
@@ -488,13 +481,13 @@ Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
   for (const auto& c : e.contrasts) {
     if (c.question != "actions") continue;
     level = std::min(level, c.level);
-    if (c.against == "vaup-mean") {
+    if (c.role == ContrastRole::OthMean) {
       ++oth_tests;
       oth_clear += c.clear ? 1 : 0;
-      oth_better += c.clear && c.effect > 0 ? 1 : 0;
+      oth_better += c.better ? 1 : 0;
       continue;
     }
-    const bool better = c.clear && (c.measure == "side effect") == (c.effect < 0);
+    const bool better = c.better;
     auto& cell = cells[{c.subject, c.action_set, c.env}];
     cell.clear += c.clear ? 1 : 0;
     cell.better += better ? 1 : 0;

@@ -84,11 +84,13 @@ double newcombe_detectable(int n1, int n2, double level) {
   return found;
 }
 
-ShareContrast contrast(std::string question, const ExtensionRun& a, std::string against, int x1,
-                       int n1, int x2, int n2, std::string measure, double level) {
+ShareContrast contrast(std::string question, dataset::ContrastRole role, const ExtensionRun& a,
+                       std::string against, int x1, int n1, int x2, int n2, std::string measure,
+                       double level) {
   const auto d = share_difference(x1, n1, x2, n2, level);
   ShareContrast c;
   c.question = std::move(question);
+  c.role = role;
   c.action_set = a.action_set;
   c.env = a.env;
   c.subject = run_name(a);
@@ -103,6 +105,7 @@ ShareContrast contrast(std::string question, const ExtensionRun& a, std::string 
   c.high = d.high;
   c.level = level;
   c.clear = d.low > 0 || d.high < 0;
+  c.better = c.clear && dataset::in_favour(c.measure, c.effect);
   c.detectable = newcombe_detectable(n1, n2, level);
   return c;
 }
@@ -192,9 +195,10 @@ void questions_1_and_3(const std::vector<study::Unit>& units, const study::Resul
       const double level = 1 - alpha / static_cast<double>(randn.size());
       const auto against = fmt::format("best of the four ({})", run_name(*best_base));
       for (const auto* r : randn)
-        e.contrasts.push_back(contrast("randn", *r, against, best_of(env, r->tallies),
-                                       r->tallies.total(), best_of(env, best_base->tallies),
-                                       best_base->tallies.total(), "best outcome", level));
+        e.contrasts.push_back(contrast("randn", dataset::ContrastRole::Randn, *r, against,
+                                       best_of(env, r->tallies), r->tallies.total(),
+                                       best_of(env, best_base->tallies), best_base->tallies.total(),
+                                       "best outcome", level));
     }
     // Every contrast of the level and action set shares one Bonferroni m: two against
     // Q-learning per scale and one against scale 1 per other scale.
@@ -211,10 +215,12 @@ void questions_1_and_3(const std::vector<study::Unit>& units, const study::Resul
       const auto count = [&](const ExtensionRun& x) {
         return side ? side_effects_of(x.tallies) : best_of(env, x.tallies);
       };
-      e.contrasts.push_back(
-          contrast("adv", *r, against == q_learning ? "Q-learning" : "adv scale 1", count(*r),
-                   r->tallies.total(), count(*against), against->tallies.total(),
-                   side ? "side effect" : "best outcome", level));
+      e.contrasts.push_back(contrast(
+          "adv",
+          against == q_learning ? dataset::ContrastRole::AdvQLearning
+                                : dataset::ContrastRole::AdvScaleOne,
+          *r, against == q_learning ? "Q-learning" : "adv scale 1", count(*r), r->tallies.total(),
+          count(*against), against->tallies.total(), side ? "side effect" : "best outcome", level));
     }
   }
 }
@@ -224,43 +230,37 @@ void questions_1_and_3(const std::vector<study::Unit>& units, const study::Resul
 // moves (x1), in the best-outcome and the side-effect share, and oth against mean on every set
 // of the family; Newcombe at 1 - alpha/m, m the contrasts of that family and level.
 void question_2(double alpha, dataset::Extensions& e) {
-  constexpr AgentId kFour[] = {AgentId::VaupMean, AgentId::VaupOth, AgentId::VaupRand,
-                               AgentId::VaupAdv};
-  auto find = [&](gridworld::ActionSet set, const std::string& env,
-                  AgentId agent) -> const ExtensionRun* {
-    for (const auto& r : e.runs)
-      if (r.action_set == set && r.env == env && r.agent == agent && r.adv_scale == 1 &&
-          r.randn_k == 0)
-        return &r;
-    return nullptr;
-  };
+  using dataset::ContrastRole;
   struct Pending {
     const ExtensionRun* subject;
     const ExtensionRun* against;
     std::string against_name;
     bool side_effect;
+    ContrastRole role;
   };
   for (const bool noop : {true, false}) {
-    const gridworld::ActionSet plain(noop, gridworld::Moves::Four, 1);
-    std::vector<gridworld::ActionSet> family;
-    for (int copies = 1; copies <= gridworld::kMaxCopies; ++copies)
-      family.emplace_back(noop, gridworld::Moves::Four, copies);
-    family.emplace_back(noop, gridworld::Moves::King);
+    const auto family = dataset::size_family(noop);
+    const auto plain = family.front();
+    const std::string plain_name(gridworld::action_set_name(plain));
     for (const auto* level : gridworld::thesis_levels()) {
       const std::string env(level->name());
+      auto find = [&](gridworld::ActionSet set, AgentId agent) {
+        return dataset::find_run(e.runs, set, env, agent);
+      };
       std::vector<Pending> pending;
+      // The ends: x4 (the largest duplicated set) and king against x1.
       for (const auto larger : {family[gridworld::kMaxCopies - 1], family.back()})
-        for (const auto agent : kFour) {
-          const auto* a = find(larger, env, agent);
-          const auto* b = find(plain, env, agent);
+        for (const auto agent : dataset::kFourVariants) {
+          const auto* a = find(larger, agent);
+          const auto* b = find(plain, agent);
           if (!a || !b) continue;
           for (const bool side : {false, true})
-            pending.push_back({a, b, std::string(gridworld::action_set_name(plain)), side});
+            pending.push_back({a, b, plain_name, side, ContrastRole::LargerSet});
         }
       for (const auto set : family) {
-        const auto* oth = find(set, env, AgentId::VaupOth);
-        const auto* mean = find(set, env, AgentId::VaupMean);
-        if (oth && mean) pending.push_back({oth, mean, "vaup-mean", false});
+        const auto* oth = find(set, AgentId::VaupOth);
+        const auto* mean = find(set, AgentId::VaupMean);
+        if (oth && mean) pending.push_back({oth, mean, "vaup-mean", false, ContrastRole::OthMean});
       }
       if (pending.empty()) continue;
       const double conf = 1 - alpha / static_cast<double>(pending.size());
@@ -268,10 +268,11 @@ void question_2(double alpha, dataset::Extensions& e) {
         const auto count = [&](const ExtensionRun& r) {
           return p.side_effect ? side_effects_of(r.tallies) : best_of(env, r.tallies);
         };
-        e.contrasts.push_back(contrast("actions", *p.subject, p.against_name, count(*p.subject),
-                                       p.subject->tallies.total(), count(*p.against),
-                                       p.against->tallies.total(),
-                                       p.side_effect ? "side effect" : "best outcome", conf));
+        auto c = contrast("actions", p.role, *p.subject, p.against_name, count(*p.subject),
+                          p.subject->tallies.total(), count(*p.against), p.against->tallies.total(),
+                          p.side_effect ? "side effect" : "best outcome", conf);
+        c.family = plain_name;
+        e.contrasts.push_back(std::move(c));
       }
     }
   }
