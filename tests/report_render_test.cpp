@@ -524,6 +524,7 @@ BOOST_AUTO_TEST_CASE(beyond_the_thesis_answers_from_the_extensions_record) {
   e.seed = 7;
   e.resamples = 99;
   e.claims = "experiments/claims.json";
+  e.alpha = 0.01;  // not the default: the text gives the record's
   auto run = [&](AgentId agent, int best, int k = 0, double scale = 1) {
     dataset::ExtensionRun r;
     r.action_set = gridworld::ActionSet::ActionDriven;
@@ -583,6 +584,10 @@ BOOST_AUTO_TEST_CASE(beyond_the_thesis_answers_from_the_extensions_record) {
           "| action-driven | Offset | — | — | 2/10 / 8/10 | k=1 without a | 8/10 | vaup-mean | "
           "2/10 | **+60 [+10, +80]** (95.0%) |"));
   BOOST_TEST(has(md, "vAUP (randn) ran at the defaults (10–20 trials a run)"));
+  BOOST_TEST(has(md, "Bonferroni level 1 − 0.01/m (m the randn runs"));
+  BOOST_TEST(has(md, "side-effect share excludes 0, at the Bonferroni level 1 − 0.01/m"));
+  BOOST_TEST(has(tex, "Bonferroni level $1 - 0.01/m$"));
+  BOOST_TEST(lacks(md, "0.05/m"));
   BOOST_TEST(has(md, "vAUP (adv) ran at the defaults (10–20 trials)"));
   BOOST_TEST(has(md, "such an interval detects a difference of 55 points or more"));
   BOOST_TEST(has(md, "Of 1 sweeps, 1 reject homogeneity"));

@@ -743,7 +743,8 @@ Json extensions_context(const DataIndex& index, std::vector<FigureJob>& figures)
   Json out{{"present", true},
            {"config", e->config},
            {"seed", std::to_string(e->seed)},
-           {"claims_file", e->claims}};
+           {"claims_file", e->claims},
+           {"alpha", fmt::format("{:g}", e->alpha)}};  // the record's, not a literal 0.05
   const auto missing = missing_sets(*e);
   out["has_missing"] = !missing.empty();
   out["missing"] = joined(missing);
