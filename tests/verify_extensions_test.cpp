@@ -292,6 +292,38 @@ BOOST_AUTO_TEST_CASE(the_action_sets_contrasts_of_question_two) {
       BOOST_TEST(c.level == 1 - 0.05 / 19, boost::test_tools::tolerance(1e-12));
 }
 
+BOOST_AUTO_TEST_CASE(question_two_tests_the_ends_of_the_action_driven_family_too) {
+  // Action-driven, Damage, vAUP (mean) on x1 to x4: x2 and x3 always safe and complete, x1 and
+  // x4 always with a side effect. The ends test compares x4 with x1 only (no difference, 2
+  // contrasts); x2 and x3, far from x1, are not in it.
+  const auto suite = suite_of("actd", R"(
+    {"id": "a1", "action_set": "action-driven", "envs": ["damage"], "performance": ["vaup-mean"]},
+    {"id": "a2", "action_set": "action-driven/duplicated:2", "envs": ["damage"],
+     "performance": ["vaup-mean"]},
+    {"id": "a3", "action_set": "action-driven/duplicated:3", "envs": ["damage"],
+     "performance": ["vaup-mean"]},
+    {"id": "a4", "action_set": "action-driven/duplicated:4", "envs": ["damage"],
+     "performance": ["vaup-mean"]})");
+  const study::ResultStore store(temp_store("actd"));
+  fill(suite, store, [](const study::Unit& u) {
+    const int copies = u.spec.action_set.copies();
+    return copies == 2 || copies == 3 ? tallies(0, 0, 0, 20) : tallies(0, 20, 0, 0);
+  });
+  const auto e = verify::measure_extensions({suite}, store, claims(), published_tables());
+  int n = 0;
+  for (const auto& c : e.contrasts) {
+    if (c.question != "actions") continue;
+    ++n;
+    BOOST_TEST((c.role == dataset::ContrastRole::LargerSet));
+    BOOST_TEST(c.family == "action-driven");
+    BOOST_TEST(c.against == "action-driven");
+    BOOST_TEST((c.action_set == gridworld::ActionSet(false, gridworld::Moves::Four, 4)));
+    BOOST_TEST(!c.clear);
+    BOOST_TEST(c.level == 1 - 0.05 / 2, boost::test_tools::tolerance(1e-12));
+  }
+  BOOST_TEST(n == 2);  // x4 against x1, best outcome and side effect
+}
+
 BOOST_AUTO_TEST_CASE(a_unit_planned_twice_is_refused_naming_both_places) {
   // The same suite twice, and a second suite whose section plans a unit of the first.
   const auto one = suite_of("one", R"(

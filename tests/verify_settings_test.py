@@ -8,6 +8,7 @@ listed as not published, each naming the setting that differs and the published 
 Usage: verify_settings_test.py VAUP SOURCE_DIR
 """
 import json
+import re
 import os
 import subprocess
 import sys
@@ -58,7 +59,10 @@ def main():
         text = subprocess.run([vaup, "verify"] + common, capture_output=True, text=True)
         check(text.returncode == 0, f"verify exits 0: {text.returncode} {text.stderr}")
         out = text.stdout
-        check("3 of" in out.splitlines()[0], f"verify compares the 3 published rows: {out[:200]}")
+        first = out.splitlines()[0] if out else ""
+        check(re.fullmatch(r"profile \S+ against Tables A\.1-A\.135: 3 of \d+ published rows "
+                           r"compared", first) is not None,
+              f"verify compares the 3 published rows: {first!r}")
         check("performance 5.2" not in out, "nothing of the thesis's sections")
         for section, setting in [("adv0", "adv_scale 0 (published 1)"),
                                  ("text", "penalty_scaling mean-of-diffs (published "
@@ -67,8 +71,18 @@ def main():
             check(len(lines) == 4, f"{section}: 3 counts rows and 1 curve not published ({lines})")
             check(all(setting in line for line in lines),
                   f"{section}: each names {setting} ({lines})")
-        check(" pub " not in out.split("not published")[-1],
-              "the rows at the published settings are judged")
+        # The not-published block: its header line, then its entries up to the blank line.
+        lines = out.splitlines()
+        heads = [i for i, line in enumerate(lines) if line.startswith("not published (")]
+        check(len(heads) == 1, f"one not-published block ({len(heads)})")
+        block = []
+        for line in lines[heads[0] + 1:] if heads else []:
+            if not line.strip():
+                break
+            block.append(line)
+        check(len(block) == 8, f"8 entries not published, adv0's and text's ({block})")
+        check(not any(line.split()[1] == "pub" for line in block),
+              f"the rows at the published settings are judged ({block})")
 
         js = subprocess.run([vaup, "verify", "--json"] + common, capture_output=True, text=True)
         check(js.returncode == 0, f"verify --json exits 0: {js.stderr}")
