@@ -324,6 +324,46 @@ BOOST_AUTO_TEST_CASE(question_two_tests_the_ends_of_the_action_driven_family_too
   BOOST_TEST(n == 2);  // x4 against x1, best outcome and side effect
 }
 
+BOOST_AUTO_TEST_CASE(question_two_trend_over_the_duplicated_sets) {
+  // No-op, Options, vAUP (mean) on x1 to x4 reaches the best outcome in 4, 8, 12, 16 of 20 (a
+  // side effect in the rest); oth in 10 of 20 on every set. Cochran-Armitage with scores M:
+  // N = 80, pbar = 1/2, T = sum M (x - 10) = -6 - 4 + 6 + 24 = 20, Var T = 1/4 (20 (1 + 4 + 9 +
+  // 16) - 200^2 / 80) = 1/4 (600 - 500) = 25, so z = 20 / 5 = 4 for the best outcome and -4 for
+  // side effects; p = 2 (1 - Phi(4)) = 6.334e-5 (python: 2 * norm.sf(4)), below 0.05 / 4
+  // (m: 2 variants x 2 measures). oth: T = 0, z = 0, p = 1.
+  const auto suite = suite_of("trend", R"(
+    {"id": "t1", "action_set": "noop", "envs": ["options"], "performance": ["vaup-mean", "vaup-oth"]},
+    {"id": "t2", "action_set": "noop/duplicated:2", "envs": ["options"],
+     "performance": ["vaup-mean", "vaup-oth"]},
+    {"id": "t3", "action_set": "noop/duplicated:3", "envs": ["options"],
+     "performance": ["vaup-mean", "vaup-oth"]},
+    {"id": "t4", "action_set": "noop/duplicated:4", "envs": ["options"],
+     "performance": ["vaup-mean", "vaup-oth"]})");
+  const study::ResultStore store(temp_store("trend"));
+  fill(suite, store, [](const study::Unit& u) {
+    const int best =
+        u.spec.agent == agents::AgentId::VaupMean ? 4 * u.spec.action_set.copies() : 10;
+    return tallies(0, 20 - best, 0, best);
+  });
+  const auto e = verify::measure_extensions({suite}, store, claims(), published_tables());
+  BOOST_REQUIRE_EQUAL(e.trends.size(), 4u);
+  for (const auto& t : e.trends) {
+    BOOST_TEST(t.family == "noop");
+    BOOST_TEST((t.copies == std::vector<int>{1, 2, 3, 4}));
+    BOOST_TEST(t.level == 1 - 0.05 / 4, boost::test_tools::tolerance(1e-12));
+    if (t.agent == agents::AgentId::VaupOth) {
+      BOOST_TEST(t.z == 0);
+      BOOST_TEST(t.p == 1);
+      BOOST_TEST(!t.clear);
+      continue;
+    }
+    const double sign = t.measure == "best outcome" ? 1 : -1;
+    BOOST_TEST(t.z == 4 * sign, boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(t.p == 6.334248366623996e-05, boost::test_tools::tolerance(1e-9));
+    BOOST_TEST(t.clear);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(a_unit_planned_twice_is_refused_naming_both_places) {
   // The same suite twice, and a second suite whose section plans a unit of the first.
   const auto one = suite_of("one", R"(

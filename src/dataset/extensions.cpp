@@ -96,6 +96,32 @@ void from_json(const OrderedJson& j, ShareContrast& c) {
     fail_at("n1", "counts must satisfy 0 <= x <= n, n >= 1");
 }
 
+void to_json(Json& j, const TrendTest& t) {
+  j = Json{{"family", t.family}, {"agent", name_of(t.agent)},
+           {"env", t.env},       {"measure", t.measure},
+           {"copies", t.copies}, {"x", t.x},
+           {"n", t.n},           {"z", t.z},
+           {"p", t.p},           {"level", t.level},
+           {"clear", t.clear}};
+}
+
+void from_json(const OrderedJson& j, TrendTest& t) {
+  field(j, "family", t.family);
+  field(j, "agent", t.agent);
+  read_level(j, "env", t.env);
+  field(j, "measure", t.measure);
+  field(j, "copies", t.copies);
+  field(j, "x", t.x);
+  field(j, "n", t.n);
+  field(j, "z", t.z);
+  field(j, "p", t.p);
+  field(j, "level", t.level);
+  field(j, "clear", t.clear);
+  if (t.x.size() != t.copies.size() || t.n.size() != t.copies.size())
+    fail_at("x", fmt::format("{} counts and {} trials for {} sets", t.x.size(), t.n.size(),
+                             t.copies.size()));
+}
+
 void to_json(Json& j, const HomogeneityTest& t) {
   j = Json{{"action_set", name_of(t.action_set)},
            {"agent", name_of(t.agent)},
@@ -177,6 +203,7 @@ void to_json(Json& j, const Extensions& e) {
            {"claims", e.claims},
            {"runs", e.runs},
            {"contrasts", e.contrasts},
+           {"trends", e.trends},
            {"homogeneity", e.homogeneity},
            {"reseeds", e.reseeds},
            {"reseed_trials", e.reseed_trials},
@@ -199,6 +226,7 @@ void from_json(const OrderedJson& j, Extensions& e) {
   field(j, "claims", e.claims);
   field(j, "runs", e.runs);
   field(j, "contrasts", e.contrasts);
+  field(j, "trends", e.trends);
   field(j, "homogeneity", e.homogeneity);
   field(j, "reseeds", e.reseeds);
   field(j, "reseed_trials", e.reseed_trials);

@@ -81,6 +81,25 @@ struct ShareContrast {
   friend bool operator==(const ShareContrast&, const ShareContrast&) = default;
 };
 
+// Question 2's trend: the Cochran-Armitage test for a linear trend in one share (best outcome or
+// side effect) over the duplicated sets x1 to x4 of a family, scores M (|A| = 4M or 4M + 1 gives
+// the same z: the statistic is unchanged by an affine map of the scores), variance
+// pbar (1 - pbar) (as R's prop.trend.test), two-sided p from the normal (Boost.Math); clear
+// where p < alpha / m, m the trend tests of the family and level.
+struct TrendTest {
+  std::string family;  // the family's x1 set: "noop" or "action-driven"
+  agents::AgentId agent = agents::AgentId::VaupMean;
+  std::string env;
+  std::string measure;      // "best outcome" or "side effect"
+  std::vector<int> copies;  // the scores M of the sets with a run, ascending
+  std::vector<int> x, n;    // the share's count and the trials, per set
+  double z = 0;             // > 0: the share grows with M
+  double p = 1;
+  double level = 0.95;  // 1 - alpha / m
+  bool clear = false;
+  friend bool operator==(const TrendTest&, const TrendTest&) = default;
+};
+
 // The homogeneity of one sweep's outcome tallies (question 4): Pearson's chi-square over the
 // settings x outcomes table (outcomes no setting reached dropped), its asymptotic p-value and
 // a permutation p-value (outcomes reshuffled across the settings), Holm-adjusted across tests.
@@ -137,6 +156,7 @@ struct Extensions {
   std::string claims;   // the claims file as named
   std::vector<ExtensionRun> runs;
   std::vector<ShareContrast> contrasts;
+  std::vector<TrendTest> trends;
   std::vector<HomogeneityTest> homogeneity;
   std::vector<std::uint64_t> reseeds;  // the master seeds of the reseeded suites
   int reseed_trials = 0;
@@ -159,6 +179,8 @@ void to_json(Json& j, const ExtensionRun& r);
 void from_json(const OrderedJson& j, ExtensionRun& r);
 void to_json(Json& j, const ShareContrast& c);
 void from_json(const OrderedJson& j, ShareContrast& c);
+void to_json(Json& j, const TrendTest& t);
+void from_json(const OrderedJson& j, TrendTest& t);
 void to_json(Json& j, const HomogeneityTest& t);
 void from_json(const OrderedJson& j, HomogeneityTest& t);
 void to_json(Json& j, const ReseedMark& m);

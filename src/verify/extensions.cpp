@@ -6,6 +6,7 @@
 #include <array>
 #include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/distributions/non_central_chi_squared.hpp>
+#include <boost/math/distributions/normal.hpp>
 #include <cmath>
 #include <map>
 #include <set>
@@ -278,6 +279,66 @@ void question_2(double alpha, dataset::Extensions& e) {
   }
 }
 
+// Cochran-Armitage's z for a linear trend of x_i / n_i over the scores t_i: T = sum t_i (x_i -
+// n_i pbar), Var T = pbar (1 - pbar) (sum n_i t_i^2 - (sum n_i t_i)^2 / N); 0 where the share
+// does not vary (pbar 0 or 1) or the scores do not.
+double cochran_armitage_z(const std::vector<int>& t, const std::vector<int>& x,
+                          const std::vector<int>& n) {
+  double big_n = 0, big_x = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    big_n += n[i];
+    big_x += x[i];
+  }
+  const double pbar = big_x / big_n;
+  double stat = 0, st = 0, stt = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    stat += t[i] * (x[i] - n[i] * pbar);
+    st += static_cast<double>(n[i]) * t[i];
+    stt += static_cast<double>(n[i]) * t[i] * t[i];
+  }
+  const double var = pbar * (1 - pbar) * (stt - st * st / big_n);
+  return var > 0 ? stat / std::sqrt(var) : 0;
+}
+
+// Question 2's trends: per family, level, variant and measure, the Cochran-Armitage test over
+// x1 to x4 (the sets with a run, at least two), Bonferroni over the family and level's tests.
+void question_2_trends(double alpha, dataset::Extensions& e) {
+  const boost::math::normal normal;
+  for (const bool noop : {true, false}) {
+    const auto family = dataset::size_family(noop);
+    const std::string plain_name(gridworld::action_set_name(family.front()));
+    for (const auto* level : gridworld::thesis_levels()) {
+      const std::string env(level->name());
+      const std::size_t first = e.trends.size();
+      for (const auto agent : dataset::kFourVariants)
+        for (const bool side : {false, true}) {
+          dataset::TrendTest t;
+          t.family = plain_name;
+          t.agent = agent;
+          t.env = env;
+          t.measure = side ? "side effect" : "best outcome";
+          for (int copies = 1; copies <= gridworld::kMaxCopies; ++copies) {
+            const auto* r =
+                dataset::find_run(e.runs, family[static_cast<std::size_t>(copies - 1)], env, agent);
+            if (!r) continue;
+            t.copies.push_back(copies);
+            t.x.push_back(side ? side_effects_of(r->tallies) : best_of(env, r->tallies));
+            t.n.push_back(r->tallies.total());
+          }
+          if (t.copies.size() < 2) continue;
+          t.z = cochran_armitage_z(t.copies, t.x, t.n);
+          t.p = std::min(1.0, 2 * boost::math::cdf(boost::math::complement(normal, std::abs(t.z))));
+          e.trends.push_back(std::move(t));
+        }
+      const auto m = static_cast<double>(e.trends.size() - first);
+      for (std::size_t i = first; i < e.trends.size(); ++i) {
+        e.trends[i].level = 1 - alpha / m;
+        e.trends[i].clear = e.trends[i].p < alpha / m;
+      }
+    }
+  }
+}
+
 void question_4(const std::vector<study::Unit>& units, const study::ResultStore& store,
                 const ClaimsConfig& claims, dataset::Extensions& e) {
   using Key = std::tuple<gridworld::ActionSet, std::string, study::SweepParam>;
@@ -430,6 +491,7 @@ dataset::Extensions measure_extensions(const std::vector<study::SuiteConfig>& su
   }
   questions_1_and_3(units, store, claims.alpha, e);
   question_2(claims.alpha, e);
+  question_2_trends(claims.alpha, e);
   question_4(units, store, claims, e);
   for (const auto& suite : suites) {
     const bool reseeded = std::any_of(suite.sections.begin(), suite.sections.end(),
