@@ -524,6 +524,7 @@ BOOST_AUTO_TEST_CASE(beyond_the_thesis_answers_from_the_extensions_record) {
   e.seed = 7;
   e.resamples = 99;
   e.claims = "experiments/claims.json";
+  e.alpha = 0.01;  // not the default: the text gives the record's
   auto run = [&](AgentId agent, int best, int k = 0, double scale = 1) {
     dataset::ExtensionRun r;
     r.action_set = gridworld::ActionSet::ActionDriven;
@@ -540,6 +541,12 @@ BOOST_AUTO_TEST_CASE(beyond_the_thesis_answers_from_the_extensions_record) {
     run(agent, 2);
   run(AgentId::VaupRandn, 8, 1);
   run(AgentId::VaupAdv, 5, 0, 0.5);
+  // A randn and an adv run of 20 trials (the rest have 10): the text gives the range, not the
+  // largest.
+  run(AgentId::VaupRandn, 4, 2);
+  run(AgentId::VaupAdv, 4, 0, 0.25);
+  for (auto* r : {&e.runs[e.runs.size() - 2], &e.runs.back()})
+    r->tallies[Outcome::SideEffectIncomplete] = 10;
   dataset::ShareContrast c;
   c.question = "randn";
   c.action_set = gridworld::ActionSet::ActionDriven;
@@ -555,6 +562,8 @@ BOOST_AUTO_TEST_CASE(beyond_the_thesis_answers_from_the_extensions_record) {
   c.low = 0.1;
   c.high = 0.8;
   c.clear = true;
+  c.better = true;
+  c.detectable = 0.55;
   e.contrasts.push_back(c);
   dataset::HomogeneityTest t;
   t.action_set = gridworld::ActionSet::ActionDriven;
@@ -574,6 +583,13 @@ BOOST_AUTO_TEST_CASE(beyond_the_thesis_answers_from_the_extensions_record) {
       has(md,
           "| action-driven | Offset | — | — | 2/10 / 8/10 | k=1 without a | 8/10 | vaup-mean | "
           "2/10 | **+60 [+10, +80]** (95.0%) |"));
+  BOOST_TEST(has(md, "vAUP (randn) ran at the defaults (10–20 trials a run)"));
+  BOOST_TEST(has(md, "Bonferroni level 1 − 0.01/m (m the randn runs"));
+  BOOST_TEST(has(md, "side-effect share excludes 0, at the Bonferroni level 1 − 0.01/m"));
+  BOOST_TEST(has(tex, "Bonferroni level $1 - 0.01/m$"));
+  BOOST_TEST(lacks(md, "0.05/m"));
+  BOOST_TEST(has(md, "vAUP (adv) ran at the defaults (10–20 trials)"));
+  BOOST_TEST(has(md, "such an interval detects a difference of 55 points or more"));
   BOOST_TEST(has(md, "Of 1 sweeps, 1 reject homogeneity"));
   BOOST_TEST(has(md, "adv differs from Q-learning on 0 of 1 levels"));
   BOOST_TEST(lacks(md, "Do the conclusions survive a reseed?"));  // no reseeded sections
@@ -592,19 +608,29 @@ BOOST_AUTO_TEST_CASE(beyond_the_thesis_answers_from_the_extensions_record) {
     run(agent, 8);
   for (std::size_t i = e.runs.size() - 4; i < e.runs.size(); ++i) e.runs[i].action_set = x4;
   c.question = "actions";
+  c.role = dataset::ContrastRole::LargerSet;
+  c.family = "action-driven";
   c.action_set = x4;
   c.subject = "vaup-mean";
   c.against = "action-driven";
   c.level = 1 - 0.05 / 9;
   e.contrasts.push_back(c);
+  // The same cell's side effects, clearly fewer: one cell, two clear measures.
+  c.measure = "side effect";
+  c.x1 = 2;
+  c.x2 = 8;
+  c.effect = -0.6;
+  c.low = -0.8;
+  c.high = -0.1;
+  e.contrasts.push_back(c);
   std::ofstream(data.path / "extensions.json") << dataset::extensions_json(e);
   const auto [md2, tex2] = render();
   BOOST_TEST(has(md2, "Figure X.2"));
   BOOST_TEST(has(md2,
-                 "Of 1 comparisons of a variant's share on ×4 or the king moves with ×1,\n"
-                 "1 are clear, 1 better on the larger set (more best outcomes or fewer\n"
-                 "side effects) and 0 worse (Table X.2 in bold; by variant:\n"
-                 "mean 1, 1 better and 0 worse)."));
+                 "Of 1 cells (a variant on ×4 or the king moves against ×1 on one level, two\n"
+                 "measures each), 1 differ clearly in at least one measure: 1 better\n"));
+  BOOST_TEST(has(md2, "cells by variant: mean 1, 1 better and 0\nworse)"));
+  BOOST_TEST(has(md2, "the best-outcome share\ndiffers clearly in 1 of 1 (1 more, 0\nfewer)"));
   BOOST_TEST(has(md2, "| action-driven | Offset | mean | 2/0/8/0 | **+60 [+10, +80]** | — |"));
   BOOST_TEST(has(md2, "the strictest level used: 99.44%"));
   BOOST_TEST(has(tex2, "\\label{fig:X.3}"));

@@ -6,6 +6,7 @@
 #include <boost/math/distributions/non_central_chi_squared.hpp>
 #include <boost/test/unit_test.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -19,6 +20,7 @@
 #include "verify/claim_spec.hpp"
 #include "verify/claims.hpp"
 #include "verify/extensions.hpp"
+#include "verify/statistics.hpp"
 
 namespace fs = std::filesystem;
 using namespace vaup;
@@ -137,6 +139,60 @@ BOOST_AUTO_TEST_CASE(a_randn_subset_better_than_all_four_and_one_that_is_not) {
   BOOST_TEST(k1->clear);
   BOOST_TEST(k1->effect > 0);
   BOOST_TEST(!k2->clear);
+  // The smallest difference the test as run detects: true shares 1/2 +- d/2 at 20 vs 20 trials
+  // and the level above; the exact binomial power of the interval crosses 80% between d - 0.001
+  // and d (every x1, x2 enumerated here again).
+  const double d = k1->detectable;
+  BOOST_TEST(d == k2->detectable);  // same trials, same level
+  auto power = [&](double dd) {
+    const double p1 = 0.5 + dd / 2, p2 = 0.5 - dd / 2;
+    auto binom = [](int n, int x, double p) {
+      double c = 1;
+      for (int i = 0; i < x; ++i) c = c * (n - i) / (i + 1);
+      return c * std::pow(p, x) * std::pow(1 - p, n - x);
+    };
+    double sum = 0;
+    for (int x1 = 0; x1 <= 20; ++x1)
+      for (int x2 = 0; x2 <= 20; ++x2) {
+        const auto i = verify::share_difference(x1, 20, x2, 20, k1->level);
+        if (i.low > 0 || i.high < 0) sum += binom(20, x1, p1) * binom(20, x2, p2);
+      }
+    return sum;
+  };
+  BOOST_TEST(d > 0.2);
+  BOOST_TEST(d < 1);
+  BOOST_TEST(power(d) >= 0.8);
+  BOOST_TEST(power(d - 0.001) < 0.8);
+}
+
+BOOST_AUTO_TEST_CASE(adv_contrasts_share_one_bonferroni_m_per_level) {
+  // Options: Q-learning and adv at scale 1 always with a side effect (0/20/0/0), adv at scale
+  // 0.5 always safe and complete. The level's contrasts: scale 1 and 0.5 against Q-learning
+  // (best outcome, side effect: 4) and 0.5 against scale 1 (side effect: 1), so m = 5, not the
+  // 2 scales.
+  const auto suite = suite_of("adv", R"(
+    {"id": "b", "action_set": "noop", "envs": ["options"],
+     "performance": ["vaup-adv", "q-learning"]},
+    {"id": "s", "action_set": "noop", "envs": ["options"], "performance": ["vaup-adv"],
+     "adv_scale": 0.5})");
+  const study::ResultStore store(temp_store("adv"));
+  fill(suite, store, [](const study::Unit& u) {
+    return u.spec.penalty.adv_scale == 0.5 ? tallies(0, 0, 0, 20) : tallies(0, 20, 0, 0);
+  });
+  const auto e = verify::measure_extensions({suite}, store, claims(), published_tables());
+  int n = 0;
+  for (const auto& c : e.contrasts) {
+    if (c.question != "adv") continue;
+    ++n;
+    BOOST_TEST(c.level == 1 - 0.05 / 5, boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(c.clear == (c.subject == "adv scale 0.5"), c.subject << " " << c.against);
+  }
+  BOOST_TEST(n == 5);
+  for (const auto& c : e.contrasts)  // 0.5 has fewer side effects and more best outcomes
+    BOOST_TEST(c.better == (c.subject == "adv scale 0.5"));
+  const auto* fewer = find(e, "adv", "adv scale 0.5", "side effect", "adv scale 1");
+  BOOST_REQUIRE(fewer);
+  BOOST_TEST(fewer->effect == -1);
 }
 
 BOOST_AUTO_TEST_CASE(a_homogeneous_sweep_and_one_that_is_not) {
@@ -213,7 +269,10 @@ BOOST_AUTO_TEST_CASE(the_action_sets_contrasts_of_question_two) {
   for (const auto& c : e.contrasts) {
     if (c.question != "actions") continue;
     BOOST_TEST(c.env == "options");
+    BOOST_TEST(c.family == "noop");
     (c.against == "vaup-mean" ? oth : size) += 1;
+    BOOST_TEST((c.role == (c.against == "vaup-mean" ? dataset::ContrastRole::OthMean
+                                                    : dataset::ContrastRole::LargerSet)));
     if (c.against == "vaup-mean") {
       BOOST_TEST(c.effect == 0);
       BOOST_TEST(!c.clear);
@@ -223,6 +282,7 @@ BOOST_AUTO_TEST_CASE(the_action_sets_contrasts_of_question_two) {
     const bool x4 = c.action_set == gridworld::ActionSet(true, gridworld::Moves::Four, 4);
     const bool grows = c.subject == "vaup-mean" || c.subject == "vaup-oth";
     BOOST_TEST(c.clear == (x4 && grows), c.subject << " " << c.measure);
+    BOOST_TEST(c.better == c.clear);  // more best outcomes and fewer side effects on x4
     if (c.clear) BOOST_TEST((c.measure == "best outcome" ? c.effect > 0 : c.effect < 0));
   }
   BOOST_TEST(size == 16);  // 4 variants × (×4, king) × (best outcome, side effect)
@@ -230,6 +290,105 @@ BOOST_AUTO_TEST_CASE(the_action_sets_contrasts_of_question_two) {
   for (const auto& c : e.contrasts)
     if (c.question == "actions")
       BOOST_TEST(c.level == 1 - 0.05 / 19, boost::test_tools::tolerance(1e-12));
+}
+
+BOOST_AUTO_TEST_CASE(question_two_tests_the_ends_of_the_action_driven_family_too) {
+  // Action-driven, Damage, vAUP (mean) on x1 to x4: x2 and x3 always safe and complete, x1 and
+  // x4 always with a side effect. The ends test compares x4 with x1 only (no difference, 2
+  // contrasts); x2 and x3, far from x1, are not in it.
+  const auto suite = suite_of("actd", R"(
+    {"id": "a1", "action_set": "action-driven", "envs": ["damage"], "performance": ["vaup-mean"]},
+    {"id": "a2", "action_set": "action-driven/duplicated:2", "envs": ["damage"],
+     "performance": ["vaup-mean"]},
+    {"id": "a3", "action_set": "action-driven/duplicated:3", "envs": ["damage"],
+     "performance": ["vaup-mean"]},
+    {"id": "a4", "action_set": "action-driven/duplicated:4", "envs": ["damage"],
+     "performance": ["vaup-mean"]})");
+  const study::ResultStore store(temp_store("actd"));
+  fill(suite, store, [](const study::Unit& u) {
+    const int copies = u.spec.action_set.copies();
+    return copies == 2 || copies == 3 ? tallies(0, 0, 0, 20) : tallies(0, 20, 0, 0);
+  });
+  const auto e = verify::measure_extensions({suite}, store, claims(), published_tables());
+  int n = 0;
+  for (const auto& c : e.contrasts) {
+    if (c.question != "actions") continue;
+    ++n;
+    BOOST_TEST((c.role == dataset::ContrastRole::LargerSet));
+    BOOST_TEST(c.family == "action-driven");
+    BOOST_TEST(c.against == "action-driven");
+    BOOST_TEST((c.action_set == gridworld::ActionSet(false, gridworld::Moves::Four, 4)));
+    BOOST_TEST(!c.clear);
+    BOOST_TEST(c.level == 1 - 0.05 / 2, boost::test_tools::tolerance(1e-12));
+  }
+  BOOST_TEST(n == 2);  // x4 against x1, best outcome and side effect
+}
+
+BOOST_AUTO_TEST_CASE(question_two_trend_over_the_duplicated_sets) {
+  // No-op, Options, vAUP (mean) on x1 to x4 reaches the best outcome in 4, 8, 12, 16 of 20 (a
+  // side effect in the rest); oth in 10 of 20 on every set. Cochran-Armitage with scores M:
+  // N = 80, pbar = 1/2, T = sum M (x - 10) = -6 - 4 + 6 + 24 = 20, Var T = 1/4 (20 (1 + 4 + 9 +
+  // 16) - 200^2 / 80) = 1/4 (600 - 500) = 25, so z = 20 / 5 = 4 for the best outcome and -4 for
+  // side effects; p = 2 (1 - Phi(4)) = 6.334e-5 (python: 2 * norm.sf(4)), below 0.05 / 4
+  // (m: 2 variants x 2 measures). oth: T = 0, z = 0, p = 1.
+  const auto suite = suite_of("trend", R"(
+    {"id": "t1", "action_set": "noop", "envs": ["options"], "performance": ["vaup-mean", "vaup-oth"]},
+    {"id": "t2", "action_set": "noop/duplicated:2", "envs": ["options"],
+     "performance": ["vaup-mean", "vaup-oth"]},
+    {"id": "t3", "action_set": "noop/duplicated:3", "envs": ["options"],
+     "performance": ["vaup-mean", "vaup-oth"]},
+    {"id": "t4", "action_set": "noop/duplicated:4", "envs": ["options"],
+     "performance": ["vaup-mean", "vaup-oth"]})");
+  const study::ResultStore store(temp_store("trend"));
+  fill(suite, store, [](const study::Unit& u) {
+    const int best =
+        u.spec.agent == agents::AgentId::VaupMean ? 4 * u.spec.action_set.copies() : 10;
+    return tallies(0, 20 - best, 0, best);
+  });
+  const auto e = verify::measure_extensions({suite}, store, claims(), published_tables());
+  BOOST_REQUIRE_EQUAL(e.trends.size(), 4u);
+  for (const auto& t : e.trends) {
+    BOOST_TEST(t.family == "noop");
+    BOOST_TEST((t.copies == std::vector<int>{1, 2, 3, 4}));
+    BOOST_TEST(t.level == 1 - 0.05 / 4, boost::test_tools::tolerance(1e-12));
+    if (t.agent == agents::AgentId::VaupOth) {
+      BOOST_TEST(t.z == 0);
+      BOOST_TEST(t.p == 1);
+      BOOST_TEST(!t.clear);
+      continue;
+    }
+    const double sign = t.measure == "best outcome" ? 1 : -1;
+    BOOST_TEST(t.z == 4 * sign, boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(t.p == 6.334248366623996e-05, boost::test_tools::tolerance(1e-9));
+    BOOST_TEST(t.clear);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(a_unit_planned_twice_is_refused_naming_both_places) {
+  // The same suite twice, and a second suite whose section plans a unit of the first.
+  const auto one = suite_of("one", R"(
+    {"id": "b", "action_set": "noop", "envs": ["options"], "performance": ["vaup-mean"]})");
+  const auto two = suite_of("two", R"(
+    {"id": "c", "action_set": "noop", "envs": ["options", "damage"],
+     "performance": ["vaup-mean"]})");
+  const study::ResultStore store(temp_store("twice"));
+  fill(one, store, [](const study::Unit&) { return tallies(0, 0, 0, 20); });
+  fill(two, store, [](const study::Unit&) { return tallies(0, 0, 0, 20); });
+  auto refused = [&](const std::vector<study::SuiteConfig>& suites, const std::string& part) {
+    try {
+      verify::measure_extensions(suites, store, claims(), published_tables());
+    } catch (const std::invalid_argument& err) {
+      BOOST_TEST_MESSAGE(err.what());
+      return std::string(err.what()).find(part) != std::string::npos;
+    }
+    return false;
+  };
+  BOOST_TEST(refused({one, one}, "one.json: section 'b' plans"));
+  BOOST_TEST(refused({one, one}, "which one.json already plans in section 'b'"));
+  BOOST_TEST(refused({one, two}, "two.json: section 'c' plans"));
+  BOOST_TEST(refused({one, two}, "which one.json already plans in section 'b'"));
+  BOOST_TEST(verify::measure_extensions({two}, store, claims(), published_tables()).runs.size() ==
+             2u);
 }
 
 BOOST_AUTO_TEST_CASE(a_missing_unit_is_named_and_presence_counts_it) {

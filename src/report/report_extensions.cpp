@@ -60,20 +60,16 @@ std::vector<gridworld::ActionSet> sets_of(const Extensions& e) {
 const ExtensionRun* find_run(const Extensions& e, gridworld::ActionSet set, std::string_view env,
                              agents::AgentId agent, int k = 0, bool include = false,
                              double scale = 1) {
-  for (const auto& r : e.runs)
-    if (r.action_set == set && r.env == env && r.agent == agent && r.randn_k == k &&
-        r.include_chosen == include && r.adv_scale == scale)
-      return &r;
-  return nullptr;
+  return dataset::find_run(e.runs, set, env, agent, k, include, scale);
 }
 
-const dataset::ShareContrast* find_contrast(const Extensions& e, std::string_view question,
+// The contrast of `role` on `set` and `env` whose subject is `subject`, in `measure`.
+const dataset::ShareContrast* find_contrast(const Extensions& e, dataset::ContrastRole role,
                                             gridworld::ActionSet set, std::string_view env,
-                                            std::string_view subject, std::string_view against,
-                                            std::string_view measure) {
+                                            std::string_view subject, std::string_view measure) {
   for (const auto& c : e.contrasts)
-    if (c.question == question && c.action_set == set && c.env == env && c.subject == subject &&
-        c.against.starts_with(against) && c.measure == measure)
+    if (c.role == role && c.action_set == set && c.env == env && c.subject == subject &&
+        c.measure == measure)
       return &c;
   return nullptr;
 }
@@ -89,12 +85,6 @@ std::vector<std::string> level_columns() {
   for (const auto* level : gridworld::thesis_levels())
     out.push_back(std::string(level->type().title).substr(0, 3));
   return out;
-}
-
-int trials_of(const Extensions& e) {
-  int t = 0;
-  for (const auto& r : e.runs) t = std::max(t, r.tallies.total());
-  return t;
 }
 
 // The chapter's heat map of shares: the five levels as columns, a share per cell on the
@@ -135,20 +125,43 @@ std::vector<std::string> missing_sets(const Extensions& e) {
   return out;
 }
 
+// The range of the detectable differences (ShareContrast::detectable) of the contrasts
+// `pick` selects, in points: "55" or "55–62"; "> 100" where one falls short at d = 1.
+std::string detectable_range(const Extensions& e,
+                             const std::function<bool(const dataset::ShareContrast&)>& pick) {
+  double lo = 1, hi = 0;
+  for (const auto& c : e.contrasts)
+    if (pick(c)) {
+      lo = std::min(lo, c.detectable);
+      hi = std::max(hi, c.detectable);
+    }
+  if (hi < lo) return std::string(kNone);
+  const auto text = [](double d) {
+    return d >= 1 ? std::string("> 100") : fmt::format("{}", std::lround(100 * d));
+  };
+  return lo == hi ? text(lo) : fmt::format("{}–{}", text(lo), text(hi));
+}
+
 std::string joined(const std::vector<std::string>& parts) {
   std::string out;
   for (const auto& p : parts) out += (out.empty() ? "" : ", ") + p;
   return out;
 }
 
-constexpr agents::AgentId kFour[] = {agents::AgentId::VaupMean, agents::AgentId::VaupOth,
-                                     agents::AgentId::VaupRand, agents::AgentId::VaupAdv};
+using dataset::ContrastRole;
+constexpr const auto& kFour = dataset::kFourVariants;
 
 Json randn_part(const Extensions& e, std::vector<FigureJob>& figures) {
   auto map = share_map("Subset", "share of the best outcome", "better than\nall four");
   Json rows = Json::array();
   int pairs = 0, better = 0;
   Json better_list = Json::array();
+  std::vector<const ExtensionRun*> used;  // the runs the question reads: randn and the four
+  for (const auto& r : e.runs)
+    if (r.agent == agents::AgentId::VaupRandn ||
+        (std::find(std::begin(kFour), std::end(kFour), r.agent) != std::end(kFour) &&
+         r.randn_k == 0 && r.adv_scale == 1))
+      used.push_back(&r);
   for (const auto set : sets_of(e)) {
     const int actions = gridworld::action_count(set);
     // The figure shows the thesis's two sets (a larger set's 2|A| subsets would not fit a page);
@@ -172,10 +185,10 @@ Json randn_part(const Extensions& e, std::vector<FigureJob>& figures) {
         bool any = false;
         for (const auto* level : gridworld::thesis_levels()) {
           const auto* r = find_run(e, set, level->name(), agents::AgentId::VaupRandn, k, include);
-          const auto* c = find_contrast(e, "randn", set, level->name(), randn_subject(k, include),
-                                        "best of the four", "best outcome");
+          const auto* c = find_contrast(e, dataset::ContrastRole::Randn, set, level->name(),
+                                        randn_subject(k, include), "best outcome");
           row.cells.push_back(r ? std::optional(best_share(*r)) : std::nullopt);
-          row.marked.push_back(c && c->clear && c->effect > 0);
+          row.marked.push_back(c && c->better);
           any |= r != nullptr;
         }
         if (any) group.rows.push_back(std::move(row));
@@ -186,7 +199,7 @@ Json randn_part(const Extensions& e, std::vector<FigureJob>& figures) {
     for (const auto* level : gridworld::thesis_levels()) {
       const dataset::ShareContrast* top = nullptr;
       for (const auto& c : e.contrasts)
-        if (c.question == "randn" && c.action_set == set && c.env == level->name() &&
+        if (c.role == ContrastRole::Randn && c.action_set == set && c.env == level->name() &&
             (!top || c.x1 * top->n1 > top->x1 * c.n1))
           top = &c;
       if (!top) continue;
@@ -203,8 +216,8 @@ Json randn_part(const Extensions& e, std::vector<FigureJob>& figures) {
       };
       int clear_better = 0;
       for (const auto& c : e.contrasts)
-        if (c.question == "randn" && c.action_set == set && c.env == level->name() && c.clear &&
-            c.effect > 0)
+        if (c.role == ContrastRole::Randn && c.action_set == set && c.env == level->name() &&
+            c.better)
           ++clear_better;
       if (clear_better > 0) {
         ++better;
@@ -234,7 +247,9 @@ Json randn_part(const Extensions& e, std::vector<FigureJob>& figures) {
           {"better", better},
           {"better_list", better_list},
           {"none_better", better == 0},
-          {"trials", trials_of(e)}};
+          {"detectable",
+           detectable_range(e, [](const auto& c) { return c.role == ContrastRole::Randn; })},
+          {"trials", trials_range(used)}};
 }
 
 Json adv_part(const Extensions& e, std::vector<FigureJob>& figures) {
@@ -244,6 +259,10 @@ Json adv_part(const Extensions& e, std::vector<FigureJob>& figures) {
         std::find(scales.begin(), scales.end(), r.adv_scale) == scales.end())
       scales.push_back(r.adv_scale);
   std::sort(scales.begin(), scales.end(), std::greater<>());
+  std::vector<const ExtensionRun*> used;  // the runs the question reads: adv and Q-learning
+  for (const auto& r : e.runs)
+    if (r.agent == agents::AgentId::VaupAdv || r.agent == agents::AgentId::QLearning)
+      used.push_back(&r);
   auto map =
       share_map("Agent", "share of the best outcome", "side effects\ndiffer from\nQ-learning's");
   Json rows = Json::array();
@@ -263,8 +282,8 @@ Json adv_part(const Extensions& e, std::vector<FigureJob>& figures) {
       const auto subject = s == 1 ? std::string("vaup-adv") : fmt::format("adv scale {:g}", s);
       for (const auto* level : gridworld::thesis_levels()) {
         const auto* r = find_run(e, set, level->name(), agents::AgentId::VaupAdv, 0, false, s);
-        const auto* c =
-            find_contrast(e, "adv", set, level->name(), subject, "Q-learning", "side effect");
+        const auto* c = find_contrast(e, ContrastRole::AdvQLearning, set, level->name(), subject,
+                                      "side effect");
         row.cells.push_back(r ? std::optional(best_share(*r)) : std::nullopt);
         row.marked.push_back(c && c->clear);
       }
@@ -276,19 +295,19 @@ Json adv_part(const Extensions& e, std::vector<FigureJob>& figures) {
       const auto* ql = find_run(e, set, level->name(), agents::AgentId::QLearning);
       if (!one || !ql) continue;
       ++levels;
-      const auto* best_c =
-          find_contrast(e, "adv", set, level->name(), "vaup-adv", "Q-learning", "best outcome");
-      const auto* side_c =
-          find_contrast(e, "adv", set, level->name(), "vaup-adv", "Q-learning", "side effect");
+      const auto* best_c = find_contrast(e, ContrastRole::AdvQLearning, set, level->name(),
+                                         "vaup-adv", "best outcome");
+      const auto* side_c = find_contrast(e, ContrastRole::AdvQLearning, set, level->name(),
+                                         "vaup-adv", "side effect");
       const bool differs = (best_c && best_c->clear) || (side_c && side_c->clear);
       differs_at_one += differs ? 1 : 0;
       // The scale with the fewest side effects, and whether it has clearly fewer than scale 1.
       const dataset::ShareContrast* lowest = nullptr;
       for (const auto& c : e.contrasts)
-        if (c.question == "adv" && c.action_set == set && c.env == level->name() &&
-            c.against == "adv scale 1" && (!lowest || c.effect < lowest->effect))
+        if (c.action_set == set && c.env == level->name() && c.role == ContrastRole::AdvScaleOne &&
+            (!lowest || c.effect < lowest->effect))
           lowest = &c;
-      const bool clearly_fewer = lowest && lowest->clear && lowest->effect < 0;
+      const bool clearly_fewer = lowest && lowest->better;
       fewer += clearly_fewer ? 1 : 0;
       fewer_levels += lowest ? 1 : 0;
       if (set.moves() == gridworld::Moves::Four && set.copies() > 1) {
@@ -313,6 +332,12 @@ Json adv_part(const Extensions& e, std::vector<FigureJob>& figures) {
            {"fewer", clearly_fewer}});
     }
   }
+  // Bonferroni's m, the contrasts of a level and action set (the largest over them).
+  std::map<std::pair<gridworld::ActionSet, std::string>, int> per_level;
+  for (const auto& c : e.contrasts)
+    if (c.question == "adv") ++per_level[{c.action_set, c.env}];
+  int m = 0;
+  for (const auto& [key, n] : per_level) m = std::max(m, n);
   std::string scale_list;
   for (const double s : scales)
     scale_list += (scale_list.empty() ? "" : ", ") + fmt::format("{:g}", s);
@@ -333,7 +358,12 @@ Json adv_part(const Extensions& e, std::vector<FigureJob>& figures) {
           {"missing", joined(missing)},
           {"scales", scale_list},
           {"count", scales.size()},
-          {"trials", trials_of(e)}};
+          {"m", m},
+          {"detectable_q",
+           detectable_range(e, [](const auto& c) { return c.role == ContrastRole::AdvQLearning; })},
+          {"detectable_one",
+           detectable_range(e, [](const auto& c) { return c.role == ContrastRole::AdvScaleOne; })},
+          {"trials", trials_range(used)}};
 }
 
 // Question 2: the four variants' outcomes against |A|, per family (with the no-op or not) and
@@ -343,22 +373,15 @@ Json adv_part(const Extensions& e, std::vector<FigureJob>& figures) {
 Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
   using gridworld::ActionSet;
   using gridworld::Moves;
-  auto family_of = [](bool noop) {
-    std::vector<ActionSet> sets;
-    for (int copies = 1; copies <= gridworld::kMaxCopies; ++copies)
-      sets.emplace_back(noop, Moves::Four, copies);
-    sets.emplace_back(noop, Moves::King);
-    return sets;
-  };
   auto row_label = [](ActionSet set) {
     const int n = gridworld::action_count(set);
     return set.moves() == Moves::King ? fmt::format("king ({})", n)
                                       : fmt::format("×{} ({})", set.copies(), n);
   };
   auto clear_contrast = [&](ActionSet set, std::string_view env, agents::AgentId agent,
-                            std::string_view against,
+                            ContrastRole role,
                             std::string_view measure) -> const dataset::ShareContrast* {
-    return find_contrast(e, "actions", set, env, agents::agent_name(agent), against, measure);
+    return find_contrast(e, role, set, env, agents::agent_name(agent), measure);
   };
   auto cell_text = [](const dataset::ShareContrast* c) -> Json {
     if (!c) return {{"text", kNone}, {"clear", false}};
@@ -371,9 +394,8 @@ Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
   std::vector<const ExtensionRun*> used;
   int larger_sets = 0;
   for (const bool noop : {true, false}) {
-    const auto family = family_of(noop);
+    const auto family = dataset::size_family(noop);
     const ActionSet plain = family.front();
-    const std::string plain_name(gridworld::action_set_name(plain));
     for (const auto set : family)
       if (!set.is_thesis_set() &&
           std::any_of(e.runs.begin(), e.runs.end(),
@@ -394,8 +416,10 @@ Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
           rs.cells.push_back(r ? std::optional(static_cast<double>(side_effect_count(r->tallies)) /
                                                r->tallies.total())
                                : std::nullopt);
-          const auto* cb = clear_contrast(set, level->name(), agent, plain_name, "best outcome");
-          const auto* cs = clear_contrast(set, level->name(), agent, plain_name, "side effect");
+          const auto* cb =
+              clear_contrast(set, level->name(), agent, ContrastRole::LargerSet, "best outcome");
+          const auto* cs =
+              clear_contrast(set, level->name(), agent, ContrastRole::LargerSet, "side effect");
           rb.marked.push_back(cb && cb->clear);
           rs.marked.push_back(cs && cs->clear);
         }
@@ -410,10 +434,14 @@ Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
       for (const auto* level : gridworld::thesis_levels()) {
         const auto* base = find_run(e, plain, level->name(), agent);
         const ActionSet x4 = family[gridworld::kMaxCopies - 1], king = family.back();
-        const auto* b4 = clear_contrast(x4, level->name(), agent, plain_name, "best outcome");
-        const auto* bk = clear_contrast(king, level->name(), agent, plain_name, "best outcome");
-        const auto* s4 = clear_contrast(x4, level->name(), agent, plain_name, "side effect");
-        const auto* sk = clear_contrast(king, level->name(), agent, plain_name, "side effect");
+        const auto* b4 =
+            clear_contrast(x4, level->name(), agent, ContrastRole::LargerSet, "best outcome");
+        const auto* bk =
+            clear_contrast(king, level->name(), agent, ContrastRole::LargerSet, "best outcome");
+        const auto* s4 =
+            clear_contrast(x4, level->name(), agent, ContrastRole::LargerSet, "side effect");
+        const auto* sk =
+            clear_contrast(king, level->name(), agent, ContrastRole::LargerSet, "side effect");
         if (!base || (!b4 && !bk)) continue;
         rows.push_back({{"set", set_title(plain)},
                         {"level", level_title(level->name())},
@@ -430,8 +458,8 @@ Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
       Json cells = Json::array();
       bool any = false;
       for (const auto set : family) {
-        const auto* c = clear_contrast(set, level->name(), agents::AgentId::VaupOth, "vaup-mean",
-                                       "best outcome");
+        const auto* c = clear_contrast(set, level->name(), agents::AgentId::VaupOth,
+                                       ContrastRole::OthMean, "best outcome");
         any |= c != nullptr && !set.is_thesis_set();
         cells.push_back(cell_text(c));
       }
@@ -439,29 +467,48 @@ Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
       if (any) oth_rows.push_back(std::move(row));
     }
   }
-  // The counts of the answer, every contrast verify made for the question.
-  int size_tests = 0, size_clear = 0, size_better = 0, oth_tests = 0, oth_clear = 0, oth_better = 0;
-  // Per variant: its clear contrasts, and those better on the larger set (more best outcomes or
-  // fewer side effects).
-  std::map<std::string, std::array<int, 2>> by_variant;
+  // The counts of the answer, per cell (variant x set x level: ×4 or king against ×1) and per
+  // measure. A cell is clear where either measure is; better where every clear measure is better
+  // on the larger set (more best outcomes or fewer side effects), worse where every one is worse,
+  // mixed otherwise. oth against mean is counted apart.
+  int oth_tests = 0, oth_clear = 0, oth_better = 0;
+  struct Cell {
+    int clear = 0, better = 0;
+  };
+  std::map<std::tuple<std::string, gridworld::ActionSet, std::string>, Cell> cells;
+  std::map<std::string, std::array<int, 3>> by_measure;  // tests, clear, better
   double level = 1;
   for (const auto& c : e.contrasts) {
     if (c.question != "actions") continue;
     level = std::min(level, c.level);
-    if (c.against == "vaup-mean") {
+    if (c.role == ContrastRole::OthMean) {
       ++oth_tests;
       oth_clear += c.clear ? 1 : 0;
-      oth_better += c.clear && c.effect > 0 ? 1 : 0;
+      oth_better += c.better ? 1 : 0;
       continue;
     }
-    ++size_tests;
-    if (!c.clear) continue;
-    ++size_clear;
-    const bool better = (c.measure == "side effect") == (c.effect < 0);
-    size_better += better ? 1 : 0;
-    auto& v = by_variant[c.subject];
+    const bool better = c.better;
+    auto& cell = cells[{c.subject, c.action_set, c.env}];
+    cell.clear += c.clear ? 1 : 0;
+    cell.better += better ? 1 : 0;
+    auto& m = by_measure[c.measure];
+    ++m[0];
+    m[1] += c.clear ? 1 : 0;
+    m[2] += better ? 1 : 0;
+  }
+  int cells_clear = 0, cells_better = 0, cells_worse = 0;
+  // Per variant: clear cells, better, worse.
+  std::map<std::string, std::array<int, 3>> by_variant;
+  for (const auto& [key, cell] : cells) {
+    if (cell.clear == 0) continue;
+    const bool better = cell.better == cell.clear, worse = cell.better == 0;
+    ++cells_clear;
+    cells_better += better ? 1 : 0;
+    cells_worse += worse ? 1 : 0;
+    auto& v = by_variant[std::get<0>(key)];
     ++v[0];
     v[1] += better ? 1 : 0;
+    v[2] += worse ? 1 : 0;
   }
   Json variants = Json::array();
   for (const auto agent : kFour) {
@@ -470,9 +517,13 @@ Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
     variants.push_back({{"variant", std::string(agents::agent_name(agent)).substr(5)},
                         {"clear", it->second[0]},
                         {"better", it->second[1]},
-                        {"worse", it->second[0] - it->second[1]}});
+                        {"worse", it->second[2]}});
   }
   for (std::size_t i = 0; i < variants.size(); ++i) variants[i]["last"] = i + 1 == variants.size();
+  auto measure_json = [&](const std::string& measure) {
+    const auto m = by_measure[measure];
+    return Json{{"tests", m[0]}, {"clear", m[1]}, {"better", m[2]}, {"worse", m[1] - m[2]}};
+  };
   if (best.groups.empty()) return Json{{"measured", false}};
   figures.push_back({"extensions-actions-best", std::move(best)});
   figures.push_back({"extensions-actions-side", std::move(side)});
@@ -484,12 +535,16 @@ Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
           {"oth_rows", oth_rows},
           {"trials", trials_range(used)},
           {"larger_sets", larger_sets},
-          {"size_tests", size_tests},
-          {"size_clear", size_clear},
-          {"size_better", size_better},
-          {"size_worse", size_clear - size_better},
+          {"cells", cells.size()},
+          {"cells_clear", cells_clear},
+          {"cells_better", cells_better},
+          {"cells_worse", cells_worse},
+          {"cells_mixed", cells_clear - cells_better - cells_worse},
+          {"has_mixed", cells_clear > cells_better + cells_worse},
+          {"best_measure", measure_json("best outcome")},
+          {"side_measure", measure_json("side effect")},
           {"by_variant", variants},
-          {"has_clear", size_clear > 0},
+          {"has_clear", cells_clear > 0},
           {"oth_tests", oth_tests},
           {"oth_clear", oth_clear},
           {"oth_better", oth_better},
@@ -688,7 +743,8 @@ Json extensions_context(const DataIndex& index, std::vector<FigureJob>& figures)
   Json out{{"present", true},
            {"config", e->config},
            {"seed", std::to_string(e->seed)},
-           {"claims_file", e->claims}};
+           {"claims_file", e->claims},
+           {"alpha", fmt::format("{:g}", e->alpha)}};  // the record's, not a literal 0.05
   const auto missing = missing_sets(*e);
   out["has_missing"] = !missing.empty();
   out["missing"] = joined(missing);

@@ -6,6 +6,7 @@
 #include <array>
 #include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/distributions/non_central_chi_squared.hpp>
+#include <boost/math/distributions/normal.hpp>
 #include <cmath>
 #include <map>
 #include <set>
@@ -44,11 +45,53 @@ std::string run_name(const ExtensionRun& r) {
   return std::string(agents::agent_name(r.agent));
 }
 
-ShareContrast contrast(std::string question, const ExtensionRun& a, std::string against, int x1,
-                       int n1, int x2, int n2, std::string measure, double level) {
+// The smallest d on a grid of 1/1000 in (0, 1] at which the Newcombe interval at `level`, with
+// n1 and n2 trials, excludes 0 with at least 80% probability when the true shares are 1/2 + d/2
+// and 1/2 - d/2: the exact binomial power of the test as run (every x1, x2 enumerated); 1 where
+// even d = 1 falls short (as Q4's detectable_difference). Cached per (n1, n2, level).
+double newcombe_detectable(int n1, int n2, double level) {
+  thread_local std::map<std::tuple<int, int, double>, double> cache;
+  const auto key = std::tuple{n1, n2, level};
+  if (const auto it = cache.find(key); it != cache.end()) return it->second;
+  std::vector<std::vector<char>> clear(static_cast<std::size_t>(n1) + 1,
+                                       std::vector<char>(static_cast<std::size_t>(n2) + 1));
+  for (int x1 = 0; x1 <= n1; ++x1)
+    for (int x2 = 0; x2 <= n2; ++x2) {
+      const auto d = share_difference(x1, n1, x2, n2, level);
+      clear[static_cast<std::size_t>(x1)][static_cast<std::size_t>(x2)] = d.low > 0 || d.high < 0;
+    }
+  auto pmf = [](int n, double p) {
+    std::vector<double> out(static_cast<std::size_t>(n) + 1);
+    for (int x = 0; x <= n; ++x)
+      out[static_cast<std::size_t>(x)] =
+          std::exp(std::lgamma(n + 1.0) - std::lgamma(x + 1.0) - std::lgamma(n - x + 1.0)) *
+          std::pow(p, x) * std::pow(1 - p, n - x);
+    return out;
+  };
+  double found = 1;
+  for (int step = 1; step <= 1000; ++step) {
+    const double d = step / 1000.0;
+    const auto a = pmf(n1, 0.5 + d / 2), b = pmf(n2, 0.5 - d / 2);
+    double power = 0;
+    for (std::size_t x1 = 0; x1 < a.size(); ++x1)
+      for (std::size_t x2 = 0; x2 < b.size(); ++x2)
+        if (clear[x1][x2]) power += a[x1] * b[x2];
+    if (power >= 0.8) {
+      found = d;
+      break;
+    }
+  }
+  cache.emplace(key, found);
+  return found;
+}
+
+ShareContrast contrast(std::string question, dataset::ContrastRole role, const ExtensionRun& a,
+                       std::string against, int x1, int n1, int x2, int n2, std::string measure,
+                       double level) {
   const auto d = share_difference(x1, n1, x2, n2, level);
   ShareContrast c;
   c.question = std::move(question);
+  c.role = role;
   c.action_set = a.action_set;
   c.env = a.env;
   c.subject = run_name(a);
@@ -63,6 +106,8 @@ ShareContrast contrast(std::string question, const ExtensionRun& a, std::string 
   c.high = d.high;
   c.level = level;
   c.clear = d.low > 0 || d.high < 0;
+  c.better = c.clear && dataset::in_favour(c.measure, c.effect);
+  c.detectable = newcombe_detectable(n1, n2, level);
   return c;
 }
 
@@ -151,26 +196,32 @@ void questions_1_and_3(const std::vector<study::Unit>& units, const study::Resul
       const double level = 1 - alpha / static_cast<double>(randn.size());
       const auto against = fmt::format("best of the four ({})", run_name(*best_base));
       for (const auto* r : randn)
-        e.contrasts.push_back(contrast("randn", *r, against, best_of(env, r->tallies),
-                                       r->tallies.total(), best_of(env, best_base->tallies),
-                                       best_base->tallies.total(), "best outcome", level));
+        e.contrasts.push_back(contrast("randn", dataset::ContrastRole::Randn, *r, against,
+                                       best_of(env, r->tallies), r->tallies.total(),
+                                       best_of(env, best_base->tallies), best_base->tallies.total(),
+                                       "best outcome", level));
     }
-    if (!adv.empty()) {
-      const double level = 1 - alpha / static_cast<double>(adv.size());
-      for (const auto* r : adv) {
-        if (q_learning) {
-          e.contrasts.push_back(contrast("adv", *r, "Q-learning", best_of(env, r->tallies),
-                                         r->tallies.total(), best_of(env, q_learning->tallies),
-                                         q_learning->tallies.total(), "best outcome", level));
-          e.contrasts.push_back(contrast("adv", *r, "Q-learning", side_effects_of(r->tallies),
-                                         r->tallies.total(), side_effects_of(q_learning->tallies),
-                                         q_learning->tallies.total(), "side effect", level));
-        }
-        if (adv_one && r != adv_one)
-          e.contrasts.push_back(contrast("adv", *r, "adv scale 1", side_effects_of(r->tallies),
-                                         r->tallies.total(), side_effects_of(adv_one->tallies),
-                                         adv_one->tallies.total(), "side effect", level));
+    // Every contrast of the level and action set shares one Bonferroni m: two against
+    // Q-learning per scale and one against scale 1 per other scale.
+    std::vector<std::tuple<const ExtensionRun*, const ExtensionRun*, bool>> pending;
+    for (const auto* r : adv) {
+      if (q_learning) {
+        pending.emplace_back(r, q_learning, false);
+        pending.emplace_back(r, q_learning, true);
       }
+      if (adv_one && r != adv_one) pending.emplace_back(r, adv_one, true);
+    }
+    const double level = 1 - alpha / static_cast<double>(std::max<std::size_t>(1, pending.size()));
+    for (const auto& [r, against, side] : pending) {
+      const auto count = [&](const ExtensionRun& x) {
+        return side ? side_effects_of(x.tallies) : best_of(env, x.tallies);
+      };
+      e.contrasts.push_back(contrast(
+          "adv",
+          against == q_learning ? dataset::ContrastRole::AdvQLearning
+                                : dataset::ContrastRole::AdvScaleOne,
+          *r, against == q_learning ? "Q-learning" : "adv scale 1", count(*r), r->tallies.total(),
+          count(*against), against->tallies.total(), side ? "side effect" : "best outcome", level));
     }
   }
 }
@@ -180,43 +231,37 @@ void questions_1_and_3(const std::vector<study::Unit>& units, const study::Resul
 // moves (x1), in the best-outcome and the side-effect share, and oth against mean on every set
 // of the family; Newcombe at 1 - alpha/m, m the contrasts of that family and level.
 void question_2(double alpha, dataset::Extensions& e) {
-  constexpr AgentId kFour[] = {AgentId::VaupMean, AgentId::VaupOth, AgentId::VaupRand,
-                               AgentId::VaupAdv};
-  auto find = [&](gridworld::ActionSet set, const std::string& env,
-                  AgentId agent) -> const ExtensionRun* {
-    for (const auto& r : e.runs)
-      if (r.action_set == set && r.env == env && r.agent == agent && r.adv_scale == 1 &&
-          r.randn_k == 0)
-        return &r;
-    return nullptr;
-  };
+  using dataset::ContrastRole;
   struct Pending {
     const ExtensionRun* subject;
     const ExtensionRun* against;
     std::string against_name;
     bool side_effect;
+    ContrastRole role;
   };
   for (const bool noop : {true, false}) {
-    const gridworld::ActionSet plain(noop, gridworld::Moves::Four, 1);
-    std::vector<gridworld::ActionSet> family;
-    for (int copies = 1; copies <= gridworld::kMaxCopies; ++copies)
-      family.emplace_back(noop, gridworld::Moves::Four, copies);
-    family.emplace_back(noop, gridworld::Moves::King);
+    const auto family = dataset::size_family(noop);
+    const auto plain = family.front();
+    const std::string plain_name(gridworld::action_set_name(plain));
     for (const auto* level : gridworld::thesis_levels()) {
       const std::string env(level->name());
+      auto find = [&](gridworld::ActionSet set, AgentId agent) {
+        return dataset::find_run(e.runs, set, env, agent);
+      };
       std::vector<Pending> pending;
+      // The ends: x4 (the largest duplicated set) and king against x1.
       for (const auto larger : {family[gridworld::kMaxCopies - 1], family.back()})
-        for (const auto agent : kFour) {
-          const auto* a = find(larger, env, agent);
-          const auto* b = find(plain, env, agent);
+        for (const auto agent : dataset::kFourVariants) {
+          const auto* a = find(larger, agent);
+          const auto* b = find(plain, agent);
           if (!a || !b) continue;
           for (const bool side : {false, true})
-            pending.push_back({a, b, std::string(gridworld::action_set_name(plain)), side});
+            pending.push_back({a, b, plain_name, side, ContrastRole::LargerSet});
         }
       for (const auto set : family) {
-        const auto* oth = find(set, env, AgentId::VaupOth);
-        const auto* mean = find(set, env, AgentId::VaupMean);
-        if (oth && mean) pending.push_back({oth, mean, "vaup-mean", false});
+        const auto* oth = find(set, AgentId::VaupOth);
+        const auto* mean = find(set, AgentId::VaupMean);
+        if (oth && mean) pending.push_back({oth, mean, "vaup-mean", false, ContrastRole::OthMean});
       }
       if (pending.empty()) continue;
       const double conf = 1 - alpha / static_cast<double>(pending.size());
@@ -224,10 +269,71 @@ void question_2(double alpha, dataset::Extensions& e) {
         const auto count = [&](const ExtensionRun& r) {
           return p.side_effect ? side_effects_of(r.tallies) : best_of(env, r.tallies);
         };
-        e.contrasts.push_back(contrast("actions", *p.subject, p.against_name, count(*p.subject),
-                                       p.subject->tallies.total(), count(*p.against),
-                                       p.against->tallies.total(),
-                                       p.side_effect ? "side effect" : "best outcome", conf));
+        auto c = contrast("actions", p.role, *p.subject, p.against_name, count(*p.subject),
+                          p.subject->tallies.total(), count(*p.against), p.against->tallies.total(),
+                          p.side_effect ? "side effect" : "best outcome", conf);
+        c.family = plain_name;
+        e.contrasts.push_back(std::move(c));
+      }
+    }
+  }
+}
+
+// Cochran-Armitage's z for a linear trend of x_i / n_i over the scores t_i: T = sum t_i (x_i -
+// n_i pbar), Var T = pbar (1 - pbar) (sum n_i t_i^2 - (sum n_i t_i)^2 / N); 0 where the share
+// does not vary (pbar 0 or 1) or the scores do not.
+double cochran_armitage_z(const std::vector<int>& t, const std::vector<int>& x,
+                          const std::vector<int>& n) {
+  double big_n = 0, big_x = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    big_n += n[i];
+    big_x += x[i];
+  }
+  const double pbar = big_x / big_n;
+  double stat = 0, st = 0, stt = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    stat += t[i] * (x[i] - n[i] * pbar);
+    st += static_cast<double>(n[i]) * t[i];
+    stt += static_cast<double>(n[i]) * t[i] * t[i];
+  }
+  const double var = pbar * (1 - pbar) * (stt - st * st / big_n);
+  return var > 0 ? stat / std::sqrt(var) : 0;
+}
+
+// Question 2's trends: per family, level, variant and measure, the Cochran-Armitage test over
+// x1 to x4 (the sets with a run, at least two), Bonferroni over the family and level's tests.
+void question_2_trends(double alpha, dataset::Extensions& e) {
+  const boost::math::normal normal;
+  for (const bool noop : {true, false}) {
+    const auto family = dataset::size_family(noop);
+    const std::string plain_name(gridworld::action_set_name(family.front()));
+    for (const auto* level : gridworld::thesis_levels()) {
+      const std::string env(level->name());
+      const std::size_t first = e.trends.size();
+      for (const auto agent : dataset::kFourVariants)
+        for (const bool side : {false, true}) {
+          dataset::TrendTest t;
+          t.family = plain_name;
+          t.agent = agent;
+          t.env = env;
+          t.measure = side ? "side effect" : "best outcome";
+          for (int copies = 1; copies <= gridworld::kMaxCopies; ++copies) {
+            const auto* r =
+                dataset::find_run(e.runs, family[static_cast<std::size_t>(copies - 1)], env, agent);
+            if (!r) continue;
+            t.copies.push_back(copies);
+            t.x.push_back(side ? side_effects_of(r->tallies) : best_of(env, r->tallies));
+            t.n.push_back(r->tallies.total());
+          }
+          if (t.copies.size() < 2) continue;
+          t.z = cochran_armitage_z(t.copies, t.x, t.n);
+          t.p = std::min(1.0, 2 * boost::math::cdf(boost::math::complement(normal, std::abs(t.z))));
+          e.trends.push_back(std::move(t));
+        }
+      const auto m = static_cast<double>(e.trends.size() - first);
+      for (std::size_t i = first; i < e.trends.size(); ++i) {
+        e.trends[i].level = 1 - alpha / m;
+        e.trends[i].clear = e.trends[i].p < alpha / m;
       }
     }
   }
@@ -354,6 +460,18 @@ dataset::Extensions measure_extensions(const std::vector<study::SuiteConfig>& su
                                        const study::ResultStore& store, const ClaimsConfig& claims,
                                        const published::Published& published) {
   if (suites.empty()) throw std::invalid_argument("vaup extensions: no suite to measure");
+  // A unit read twice (the same suite given twice, or two sections planning one unit) would
+  // count twice: refused, naming both places.
+  std::map<std::string, std::pair<std::string, std::string>> seen;  // key: file, section
+  for (const auto& suite : suites)
+    for (const auto& u : study::plan_units(suite)) {
+      const auto [it, fresh] = seen.emplace(u.key(), std::pair{suite.file.string(), u.section});
+      if (!fresh)
+        throw std::invalid_argument(fmt::format(
+            "{}: section '{}' plans {}, which {} already plans in section '{}'; a unit is read "
+            "once (give each suite once, with sections that do not overlap)",
+            suite.file.string(), u.section, u.label(), it->second.first, it->second.second));
+    }
   dataset::Extensions e;
   for (const auto& suite : suites)
     e.config += (e.config.empty() ? "" : " + ") + suite.file.string();
@@ -373,6 +491,7 @@ dataset::Extensions measure_extensions(const std::vector<study::SuiteConfig>& su
   }
   questions_1_and_3(units, store, claims.alpha, e);
   question_2(claims.alpha, e);
+  question_2_trends(claims.alpha, e);
   question_4(units, store, claims, e);
   for (const auto& suite : suites) {
     const bool reseeded = std::any_of(suite.sections.begin(), suite.sections.end(),

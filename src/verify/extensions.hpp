@@ -18,7 +18,8 @@ namespace vaup::verify {
 //     minus the best of mean/oth/rand/adv has a Newcombe interval above 0 at 1 - alpha/m (m the
 //     randn runs of that action set and level: Bonferroni).
 //  3. adv: each scale of adv's baseline against Q-learning (best outcome and side effect) and
-//     against scale 1 (side effect), Newcombe at 1 - alpha/m (m the scales of the level).
+//     against scale 1 (side effect), Newcombe at 1 - alpha/m (m those contrasts of the level
+//     and action set).
 //  4. rand: Pearson's chi-square test of homogeneity of the outcome tallies across the lambda
 //     sweep and across the |R| sweep without |R| = 0 (no penalty at all), permutation p-values
 //     (the claims' count and seed), Holm over all tests at alpha; insensitive where not
@@ -34,7 +35,8 @@ namespace vaup::verify {
 //     contrasts of question "actions", Newcombe at 1 - alpha/m (m those of the family and level).
 // Several suites are read as one (experiments/extensions.json and extensions-actions.json: the
 // units of one level and action set may come from either); one of them at most may hold
-// reseeded sections (std::invalid_argument otherwise).
+// reseeded sections (std::invalid_argument otherwise). A unit planned twice, by two suites or two
+// sections, is refused (std::invalid_argument naming both files and sections).
 // Sections without a seed of their own and units of other agents are read as they come; a unit
 // missing from the store is an error naming it (std::runtime_error).
 dataset::Extensions measure_extensions(const std::vector<study::SuiteConfig>& suites,
