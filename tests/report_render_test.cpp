@@ -634,6 +634,37 @@ BOOST_AUTO_TEST_CASE(beyond_the_thesis_answers_from_the_extensions_record) {
   BOOST_TEST(has(md2, "| action-driven | Offset | mean | 2/0/8/0 | **+60 [+10, +80]** | — |"));
   BOOST_TEST(has(md2, "the strictest level used: 99.44%"));
   BOOST_TEST(has(tex2, "\\label{fig:X.3}"));
+  BOOST_TEST(lacks(md2, "Table X.4:"));  // no trend in the record: no trend table
+
+  // A clear rising trend of mean's best outcome on Offset and a flat one of its side effects.
+  dataset::TrendTest trend;
+  trend.family = "action-driven";
+  trend.agent = AgentId::VaupMean;
+  trend.env = "offset";
+  trend.measure = "best outcome";
+  trend.copies = {1, 2, 3, 4};
+  trend.x = {4, 8, 12, 16};
+  trend.n = {20, 20, 20, 20};
+  trend.z = 4;
+  trend.p = 6.334e-5;
+  trend.level = 1 - 0.05 / 8;
+  trend.clear = true;
+  e.trends.push_back(trend);
+  trend.measure = "side effect";
+  trend.x = {5, 5, 5, 5};
+  trend.z = 0;
+  trend.p = 1;
+  trend.clear = false;
+  e.trends.push_back(trend);
+  std::ofstream(data.path / "extensions.json") << dataset::extensions_json(e);
+  const auto [md3, tex3] = render();
+  BOOST_TEST(has(md3, "*Table X.4: The trend statistic z"));
+  BOOST_TEST(has(md3, "| action-driven | Offset | **+4.0** / +0.0 | — / — | — / — | — / — |"));
+  BOOST_TEST(
+      has(md3, "Over ×1 to ×4, 1 of 2 trends are\nclear: the best-outcome share rises in 1"));
+  BOOST_TEST(has(md3, "the strictest level used: 99.375%"));
+  BOOST_TEST(has(tex3, "\\label{tab:X.4}"));
+  BOOST_TEST(has(tex3, "\\textbf{+4.0} / +0.0"));
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -524,6 +524,47 @@ Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
     const auto m = by_measure[measure];
     return Json{{"tests", m[0]}, {"clear", m[1]}, {"better", m[2]}, {"worse", m[1] - m[2]}};
   };
+  // The trends over x1 to x4 (Table X.4): per family and level a row, per variant its two z.
+  Json trend_rows = Json::array();
+  int trend_clear = 0, best_up = 0, best_down = 0, side_up = 0, side_down = 0;
+  double trend_level = 1;
+  for (const auto& t : e.trends) {
+    trend_level = std::min(trend_level, t.level);
+    if (!t.clear) continue;
+    ++trend_clear;
+    const bool best_measure = t.measure == "best outcome";
+    (best_measure ? (t.z > 0 ? best_up : best_down) : (t.z > 0 ? side_up : side_down)) += 1;
+  }
+  for (const bool noop : {true, false}) {
+    const ActionSet plain = dataset::size_family(noop).front();
+    const std::string family(gridworld::action_set_name(plain));
+    for (const auto* lv : gridworld::thesis_levels()) {
+      auto find_trend = [&](agents::AgentId agent,
+                            std::string_view measure) -> const dataset::TrendTest* {
+        for (const auto& t : e.trends)
+          if (t.family == family && t.env == lv->name() && t.agent == agent && t.measure == measure)
+            return &t;
+        return nullptr;
+      };
+      Json row_cells = Json::array();
+      bool any = false;
+      for (const auto agent : kFour) {
+        const auto* b = find_trend(agent, "best outcome");
+        const auto* sd = find_trend(agent, "side effect");
+        any |= b != nullptr || sd != nullptr;
+        auto z_text = [](const dataset::TrendTest* t) {
+          return t ? fmt::format("{:+.1f}", t->z) : std::string(kNone);
+        };
+        row_cells.push_back({{"best", z_text(b)},
+                             {"best_clear", b && b->clear},
+                             {"side", z_text(sd)},
+                             {"side_clear", sd && sd->clear}});
+      }
+      if (any)
+        trend_rows.push_back(
+            {{"set", set_title(plain)}, {"level", level_title(lv->name())}, {"cells", row_cells}});
+    }
+  }
   if (best.groups.empty()) return Json{{"measured", false}};
   figures.push_back({"extensions-actions-best", std::move(best)});
   figures.push_back({"extensions-actions-side", std::move(side)});
@@ -550,6 +591,15 @@ Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
           {"oth_better", oth_better},
           {"mean_better", oth_clear - oth_better},
           {"lowest_level_pct", fmt::format("{:.2f}", 100 * level)},
+          {"has_trends", !trend_rows.empty()},
+          {"trend_rows", trend_rows},
+          {"trend_tests", e.trends.size()},
+          {"trend_clear", trend_clear},
+          {"best_up", best_up},
+          {"best_down", best_down},
+          {"side_up", side_up},
+          {"side_down", side_down},
+          {"trend_level_pct", fmt::format("{:.3f}", 100 * trend_level)},
           {"has_missing", !missing.empty()},
           {"missing", joined(missing)}};
 }
