@@ -118,5 +118,13 @@ if(VAUP_SYSTEM_PYTHON3)
                    $<TARGET_FILE:vaup> ${PROJECT_SOURCE_DIR})
 endif()
 
+# The committed chapter "Beyond the thesis" (report/data/extensions.json) against the committed
+# dataset of its runs (report/data/extensions-full/): every run's and sweep's tallies.
+if(VAUP_SYSTEM_PYTHON3)
+  add_test(NAME extensions_dataset
+           COMMAND ${VAUP_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/extensions_dataset_test.py
+                   ${PROJECT_SOURCE_DIR})
+endif()
+
 # The fuzz targets' regressions and seeds, replayed once in this build (tests/fuzz).
 add_subdirectory(fuzz)
