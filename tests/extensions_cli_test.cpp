@@ -51,9 +51,10 @@ BOOST_AUTO_TEST_CASE(extensions_reads_several_suites_and_names_what_is_missing) 
   // extensions.json's first missing unit is the error.
   const auto empty = run_vaup(fmt::format("extensions --results {} --data {}", store, data));
   BOOST_TEST(empty.status == 2);
-  BOOST_TEST(has(empty.out, "experiments/extensions-actions.json: none of its 2480 units"));
-  BOOST_TEST(has(empty.out, "noop/duplicated:2"));
-  BOOST_TEST(has(empty.out, "action-driven/king"));
+  BOOST_TEST(has(empty.err, "vaup: experiments/extensions-actions.json: none of its 2480 units"));
+  BOOST_TEST(has(empty.err, "noop/duplicated:2"));
+  BOOST_TEST(has(empty.err, "action-driven/king"));
+  BOOST_TEST(empty.out.empty());  // a note is not output
   BOOST_TEST(has(empty.err, "has no result"));
 
   const auto plain = dir / "plain.json", king = dir / "king.json";

@@ -73,8 +73,10 @@ void add_extensions_command(CLI::App& app) {
           std::string sets;
           for (const auto set : p.action_sets)
             sets += (sets.empty() ? "" : ", ") + std::string(gridworld::action_set_name(set));
+          // A note, not the command's output: on stderr, as the run commands' notes are.
           fmt::print(
-              "{}: none of its {} units in {}: the record leaves out the action sets {} "
+              stderr,
+              "vaup: {}: none of its {} units in {}: the record leaves out the action sets {} "
               "(the chapter names them as missing; `vaup run -c {} --no-dataset --results {}` "
               "computes them)\n",
               actions.file.string(), p.units, store.root().string(), sets, kActionsConfig,
