@@ -279,31 +279,9 @@ void question_2(double alpha, dataset::Extensions& e) {
   }
 }
 
-// Cochran-Armitage's z for a linear trend of x_i / n_i over the scores t_i: T = sum t_i (x_i -
-// n_i pbar), Var T = pbar (1 - pbar) (sum n_i t_i^2 - (sum n_i t_i)^2 / N); 0 where the share
-// does not vary (pbar 0 or 1) or the scores do not.
-double cochran_armitage_z(const std::vector<int>& t, const std::vector<int>& x,
-                          const std::vector<int>& n) {
-  double big_n = 0, big_x = 0;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    big_n += n[i];
-    big_x += x[i];
-  }
-  const double pbar = big_x / big_n;
-  double stat = 0, st = 0, stt = 0;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    stat += t[i] * (x[i] - n[i] * pbar);
-    st += static_cast<double>(n[i]) * t[i];
-    stt += static_cast<double>(n[i]) * t[i] * t[i];
-  }
-  const double var = pbar * (1 - pbar) * (stt - st * st / big_n);
-  return var > 0 ? stat / std::sqrt(var) : 0;
-}
-
 // Question 2's trends: per family, level, variant and measure, the Cochran-Armitage test over
 // x1 to x4 (the sets with a run, at least two), Bonferroni over the family and level's tests.
 void question_2_trends(double alpha, dataset::Extensions& e) {
-  const boost::math::normal normal;
   for (const bool noop : {true, false}) {
     const auto family = dataset::size_family(noop);
     const std::string plain_name(gridworld::action_set_name(family.front()));
@@ -326,8 +304,12 @@ void question_2_trends(double alpha, dataset::Extensions& e) {
             t.n.push_back(r->tallies.total());
           }
           if (t.copies.size() < 2) continue;
-          t.z = cochran_armitage_z(t.copies, t.x, t.n);
-          t.p = std::min(1.0, 2 * boost::math::cdf(boost::math::complement(normal, std::abs(t.z))));
+          // The claims' own test (claim_statistics.hpp: z 0 and p 1 where the share or the
+          // scores do not vary).
+          const auto trend =
+              cochran_armitage(t.x, t.n, std::vector<double>(t.copies.begin(), t.copies.end()));
+          t.z = trend.z;
+          t.p = trend.p;
           e.trends.push_back(std::move(t));
         }
       const auto m = static_cast<double>(e.trends.size() - first);
