@@ -40,10 +40,27 @@ def main():
         with open(os.path.join(data, name), encoding="utf-8") as f:
             return json.load(f)
 
+    listed = {entry["name"] for entry in manifest["files"]}
+    for name in sorted(os.listdir(data)):
+        if name not in listed and name not in ("manifest.json", "README.md"):
+            fail(f"{os.path.join(data, name)}: in the directory but not in its manifest")
+    with open(os.path.join(data, "README.md"), "rb") as f, \
+            open(os.path.join(root, "report/data/README.md"), "rb") as g:
+        if f.read() != g.read():
+            fail(f"{data}/README.md is not the codebook report/data/README.md (the copy vaup "
+                 "writes beside every dataset: copy it there)")
+
     provenance = load("provenance.json")
     configs = " + ".join(c["file"] for c in provenance["configs"])
     if record["config"] != configs:
         fail(f"the record measured {record['config']!r}, the dataset holds {configs!r}")
+    for c in provenance["configs"]:  # the configs as committed are the ones that ran
+        with open(os.path.join(root, c["file"]), "rb") as f:
+            h = 0xcbf29ce484222325  # FNV-1a, 64 bits, as provenance.json's "hash"
+            for byte in f.read():
+                h = ((h ^ byte) * 0x100000001b3) & 0xFFFFFFFFFFFFFFFF
+        if f"{h:016x}" != c["hash"]:
+            fail(f"{c['file']}: hash {h:016x}, the dataset was written from {c['hash']}")
     seed = record["seed"]
     # Rows of performance units (a counts agent's curve row comes from its lambda sweep's unit
     # at the default lambda: study "counts"; the record reads the performance units).

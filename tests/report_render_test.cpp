@@ -656,12 +656,17 @@ BOOST_AUTO_TEST_CASE(beyond_the_thesis_answers_from_the_extensions_record) {
   trend.p = 1;
   trend.clear = false;
   e.trends.push_back(trend);
+  // oth never reaches the best outcome on any set: nothing to test, shown as such.
+  trend.agent = AgentId::VaupOth;
+  trend.measure = "best outcome";
+  trend.x = {0, 0, 0, 0};
+  e.trends.push_back(trend);
   std::ofstream(data.path / "extensions.json") << dataset::extensions_json(e);
   const auto [md3, tex3] = render();
   BOOST_TEST(has(md3, "*Table X.4: The trend statistic z"));
-  BOOST_TEST(has(md3, "| action-driven | Offset | **+4.0** / +0.0 | — / — | — / — | — / — |"));
-  BOOST_TEST(
-      has(md3, "Over ×1 to ×4, 1 of 2 trends are\nclear: the best-outcome share rises in 1"));
+  BOOST_TEST(has(md3, "| action-driven | Offset | **+4.0** / +0.0 | · / — | — / — | — / — |"));
+  BOOST_TEST(has(md3, "Over ×1 to ×4, 1 of 3 trends are\nclear (1 have a share of 0 or 1"));
+  BOOST_TEST(has(md3, "stay in m): the best-outcome share rises in 1"));
   BOOST_TEST(has(md3, "the strictest level used: 99.375%"));
   BOOST_TEST(has(tex3, "\\label{tab:X.4}"));
   BOOST_TEST(has(tex3, "\\textbf{+4.0} / +0.0"));

@@ -528,8 +528,20 @@ Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
   Json trend_rows = Json::array();
   int trend_clear = 0, best_up = 0, best_down = 0, side_up = 0, side_down = 0;
   double trend_level = 1;
+  // A trend whose share is 0 or 1 on every set has nothing to test (z 0, p 1 by definition):
+  // shown as such and counted apart, though it stays in its family's m (conservative).
+  auto varies = [](const dataset::TrendTest& t) {
+    bool some = false, all = true;
+    for (std::size_t i = 0; i < t.x.size(); ++i) {
+      some |= t.x[i] > 0;
+      all &= t.x[i] == t.n[i];
+    }
+    return some && !all;
+  };
+  int trend_testable = 0;
   for (const auto& t : e.trends) {
     trend_level = std::min(trend_level, t.level);
+    trend_testable += varies(t) ? 1 : 0;
     if (!t.clear) continue;
     ++trend_clear;
     const bool best_measure = t.measure == "best outcome";
@@ -552,8 +564,9 @@ Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
         const auto* b = find_trend(agent, "best outcome");
         const auto* sd = find_trend(agent, "side effect");
         any |= b != nullptr || sd != nullptr;
-        auto z_text = [](const dataset::TrendTest* t) {
-          return t ? fmt::format("{:+.1f}", t->z) : std::string(kNone);
+        auto z_text = [&](const dataset::TrendTest* t) {
+          if (!t) return std::string(kNone);
+          return varies(*t) ? fmt::format("{:+.1f}", t->z) : std::string("·");
         };
         row_cells.push_back({{"best", z_text(b)},
                              {"best_clear", b && b->clear},
@@ -594,6 +607,13 @@ Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
           {"has_trends", !trend_rows.empty()},
           {"trend_rows", trend_rows},
           {"trend_tests", e.trends.size()},
+          {"trend_testable", trend_testable},
+          {"trend_flat", static_cast<int>(e.trends.size()) - trend_testable},
+          {"larger_detectable", detectable_range(e,
+                                                 [](const auto& c) {
+                                                   return c.role == ContrastRole::LargerSet ||
+                                                          c.role == ContrastRole::OthMean;
+                                                 })},
           {"trend_clear", trend_clear},
           {"best_up", best_up},
           {"best_down", best_down},
