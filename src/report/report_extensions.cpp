@@ -14,6 +14,7 @@
 #include <tuple>
 #include <vector>
 
+#include "dataset/tallies.hpp"
 #include "gridworld/registry.hpp"
 #include "report/report_parts.hpp"
 
@@ -23,10 +24,6 @@ namespace {
 
 using dataset::ExtensionRun;
 using dataset::Extensions;
-
-int side_effect_count(const agents::Tallies& t) {
-  return t[agents::Outcome::SideEffectComplete] + t[agents::Outcome::SideEffectIncomplete];
-}
 
 double best_share(const ExtensionRun& r) {
   return static_cast<double>(best_count(r.env, r.tallies)) / r.tallies.total();
@@ -413,9 +410,10 @@ Json actions_part(const Extensions& e, std::vector<FigureJob>& figures) {
           any |= r != nullptr;
           if (r) used.push_back(r);
           rb.cells.push_back(r ? std::optional(best_share(*r)) : std::nullopt);
-          rs.cells.push_back(r ? std::optional(static_cast<double>(side_effect_count(r->tallies)) /
-                                               r->tallies.total())
-                               : std::nullopt);
+          rs.cells.push_back(
+              r ? std::optional(static_cast<double>(dataset::side_effects(r->tallies)) /
+                                r->tallies.total())
+                : std::nullopt);
           const auto* cb =
               clear_contrast(set, level->name(), agent, ContrastRole::LargerSet, "best outcome");
           const auto* cs =

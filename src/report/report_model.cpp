@@ -1,12 +1,12 @@
 #include "report/report_model.hpp"
 
-#include "gridworld/registry.hpp"
+#include "dataset/tallies.hpp"
 #include "report/report_parts.hpp"
 
 namespace vaup::report {
 
 int best_count(std::string_view env, const agents::Tallies& t) {
-  return t[gridworld::level_by_name(env).type().best];
+  return dataset::best_outcomes(env, t);
 }
 
 ReportModel build_report_model(const ReportInputs& data, const Published& published,

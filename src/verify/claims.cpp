@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "agents/random.hpp"
+#include "dataset/tallies.hpp"
 #include "gridworld/registry.hpp"
 #include "verify/claim_statistics.hpp"
 #include "verify/statistics.hpp"
@@ -22,12 +23,6 @@ using dataset::ClaimCheck;
 using dataset::ClaimJudgement;
 using gridworld::ActionSet;
 
-int best_of(std::string_view env, const Tallies& t) {
-  return t[gridworld::level_by_name(env).type().best];
-}
-int side_effects_of(const Tallies& t) {
-  return t[agents::Outcome::SideEffectComplete] + t[agents::Outcome::SideEffectIncomplete];
-}
 std::string title(std::string_view env) {
   return std::string(gridworld::level_by_name(env).type().title);
 }
@@ -173,8 +168,8 @@ std::vector<ClaimCheck> solves(const ClaimTest& t, const ClaimsConfig& c, const 
     for (const auto& env : expect ? t.solved : t.unsolved) {
       const auto tallies = s.defaults(t.agent, t.action_set, env, t.agent);
       if (!tallies || tallies->total() == 0) continue;
-      checks.push_back(share_check(title(env), best_of(env, *tallies), tallies->total(), expect,
-                                   c.threshold, "best outcome"));
+      checks.push_back(share_check(title(env), dataset::best_outcomes(env, *tallies),
+                                   tallies->total(), expect, c.threshold, "best outcome"));
     }
   return checks;
 }
@@ -220,7 +215,8 @@ std::vector<ClaimCheck> insensitive(const ClaimTest& t, const ClaimsConfig& c, c
     double lo = 1, hi = 0;
     for (const auto& r : rows) {
       table.push_back(r.tallies.counts);
-      const double share = static_cast<double>(best_of(env, r.tallies)) / r.tallies.total();
+      const double share =
+          static_cast<double>(dataset::best_outcomes(env, r.tallies)) / r.tallies.total();
       lo = std::min(lo, share);
       hi = std::max(hi, share);
     }
@@ -250,7 +246,8 @@ std::vector<ClaimCheck> same_as(const ClaimTest& t, const ClaimsConfig& c, const
     const auto b = s.defaults(t.other_agent, t.other_action_set, env, t.agent);
     if (!a || !b || a->total() == 0 || b->total() == 0) continue;
     const double p = fisher_freeman_halton(a->counts, b->counts);
-    const auto d = share_difference(best_of(env, *a), a->total(), best_of(env, *b), b->total());
+    const auto d = share_difference(dataset::best_outcomes(env, *a), a->total(),
+                                    dataset::best_outcomes(env, *b), b->total());
     ClaimCheck k;
     k.subject = title(env);
     k.p = p;
@@ -276,7 +273,7 @@ std::vector<ClaimCheck> better_than(const ClaimTest& t, const ClaimsConfig&, con
     for (const auto& env : t.envs) {
       const auto tallies = s.defaults(agent, t.action_set, env, agent);
       if (!tallies) return std::nullopt;
-      best += best_of(env, *tallies);
+      best += dataset::best_outcomes(env, *tallies);
       n += tallies->total();
     }
     return std::pair{best, n};
@@ -311,8 +308,8 @@ std::vector<ClaimCheck> trend(const ClaimTest& t, const ClaimsConfig& c, const S
     std::vector<int> events, trials;
     std::vector<double> scores;
     for (std::size_t i = 0; i < rows.size(); ++i) {
-      events.push_back(t.side_effect ? side_effects_of(rows[i].tallies)
-                                     : best_of(env, rows[i].tallies));
+      events.push_back(t.side_effect ? dataset::side_effects(rows[i].tallies)
+                                     : dataset::best_outcomes(env, rows[i].tallies));
       trials.push_back(rows[i].tallies.total());
       scores.push_back(static_cast<double>(i));  // rank of the value: rows are sorted
     }

@@ -15,6 +15,7 @@
 
 #include "agents/random.hpp"
 #include "dataset/collect.hpp"
+#include "dataset/tallies.hpp"
 #include "gridworld/registry.hpp"
 #include "study/unit.hpp"
 #include "verify/claim_statistics.hpp"
@@ -28,14 +29,6 @@ namespace {
 using agents::AgentId;
 using dataset::ExtensionRun;
 using dataset::ShareContrast;
-
-int best_of(const std::string& env, const agents::Tallies& t) {
-  return t[gridworld::level_by_name(env).type().best];
-}
-
-int side_effects_of(const agents::Tallies& t) {
-  return t[agents::Outcome::SideEffectComplete] + t[agents::Outcome::SideEffectIncomplete];
-}
 
 std::string run_name(const ExtensionRun& r) {
   if (r.agent == AgentId::VaupRandn)
@@ -184,7 +177,7 @@ void questions_1_and_3(const std::vector<study::Unit>& units, const study::Resul
                         (r.agent == AgentId::VaupAdv && r.adv_scale == 1);
       // The best of the four by its best-outcome share (the first in the thesis's order on a tie).
       auto share = [&](const ExtensionRun& x) {
-        return static_cast<double>(best_of(env, x.tallies)) / x.tallies.total();
+        return static_cast<double>(dataset::best_outcomes(env, x.tallies)) / x.tallies.total();
       };
       if (base && (!best_base || share(r) > share(*best_base))) best_base = &r;
       if (r.agent == AgentId::QLearning) q_learning = &r;
@@ -197,9 +190,9 @@ void questions_1_and_3(const std::vector<study::Unit>& units, const study::Resul
       const auto against = fmt::format("best of the four ({})", run_name(*best_base));
       for (const auto* r : randn)
         e.contrasts.push_back(contrast("randn", dataset::ContrastRole::Randn, *r, against,
-                                       best_of(env, r->tallies), r->tallies.total(),
-                                       best_of(env, best_base->tallies), best_base->tallies.total(),
-                                       "best outcome", level));
+                                       dataset::best_outcomes(env, r->tallies), r->tallies.total(),
+                                       dataset::best_outcomes(env, best_base->tallies),
+                                       best_base->tallies.total(), "best outcome", level));
     }
     // Every contrast of the level and action set shares one Bonferroni m: two against
     // Q-learning per scale and one against scale 1 per other scale.
@@ -214,7 +207,7 @@ void questions_1_and_3(const std::vector<study::Unit>& units, const study::Resul
     const double level = 1 - alpha / static_cast<double>(std::max<std::size_t>(1, pending.size()));
     for (const auto& [r, against, side] : pending) {
       const auto count = [&](const ExtensionRun& x) {
-        return side ? side_effects_of(x.tallies) : best_of(env, x.tallies);
+        return side ? dataset::side_effects(x.tallies) : dataset::best_outcomes(env, x.tallies);
       };
       e.contrasts.push_back(contrast(
           "adv",
@@ -267,7 +260,8 @@ void question_2(double alpha, dataset::Extensions& e) {
       const double conf = 1 - alpha / static_cast<double>(pending.size());
       for (const auto& p : pending) {
         const auto count = [&](const ExtensionRun& r) {
-          return p.side_effect ? side_effects_of(r.tallies) : best_of(env, r.tallies);
+          return p.side_effect ? dataset::side_effects(r.tallies)
+                               : dataset::best_outcomes(env, r.tallies);
         };
         auto c = contrast("actions", p.role, *p.subject, p.against_name, count(*p.subject),
                           p.subject->tallies.total(), count(*p.against), p.against->tallies.total(),
@@ -300,7 +294,8 @@ void question_2_trends(double alpha, dataset::Extensions& e) {
                 dataset::find_run(e.runs, family[static_cast<std::size_t>(copies - 1)], env, agent);
             if (!r) continue;
             t.copies.push_back(copies);
-            t.x.push_back(side ? side_effects_of(r->tallies) : best_of(env, r->tallies));
+            t.x.push_back(side ? dataset::side_effects(r->tallies)
+                               : dataset::best_outcomes(env, r->tallies));
             t.n.push_back(r->tallies.total());
           }
           if (t.copies.size() < 2) continue;
@@ -353,7 +348,8 @@ void question_4(const std::vector<study::Unit>& units, const study::ResultStore&
       const auto& tallies = loaded.result->tallies;
       t.tallies.push_back(tallies);
       table.push_back(tallies.counts);
-      const double share = static_cast<double>(best_of(env, tallies)) / tallies.total();
+      const double share =
+          static_cast<double>(dataset::best_outcomes(env, tallies)) / tallies.total();
       lo = std::min(lo, share);
       hi = std::max(hi, share);
       t.trials = u->trials;
