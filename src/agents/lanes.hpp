@@ -74,6 +74,30 @@ VAUP_LANE_INLINE void store_lanes(double* p, LanesOf<W> v, std::integral_constan
   }
 }
 
+// The rows of a padded layout hold padded_count(n) values for n functions, the spare ones
+// copies of the last function (agents/trainer.hpp keeps them so: each is updated from copies of
+// the last function's inputs, so it stays a copy). A tail of `Valid` values there is loaded
+// and stored whole: the spare lanes read and write those copies, which are what load_lanes
+// would have put in them, and no lane is gathered one by one. Its value is still the number
+// of values that count (the sums add only those).
+inline constexpr int kMaxLanes = 4;
+constexpr int padded_count(int n) {
+  return (n + kMaxLanes - 1) / kMaxLanes * kMaxLanes;
+}
+template <int Valid>
+struct PaddedTail : std::integral_constant<int, Valid> {};
+
+template <int W, int Valid>
+VAUP_LANE_INLINE LanesOf<W> load_lanes(const double* p, PaddedTail<Valid>) {
+  LanesOf<W> v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+template <int W, int Valid>
+VAUP_LANE_INLINE void store_lanes(double* p, LanesOf<W> v, PaddedTail<Valid>) {
+  std::memcpy(p, &v, sizeof v);
+}
+
 // |x| per lane: the sign bit cleared, as std::abs does.
 template <int W>
 VAUP_LANE_INLINE LanesOf<W> abs_lanes(LanesOf<W> x) {
@@ -93,18 +117,26 @@ VAUP_LANE_INLINE LanesOf<W> select_lanes(MaskOf<W> mask, LanesOf<W> if_set, Lane
 
 // Calls body(i, valid) for i = 0, W, 2W, ... < n, valid the number of values left (W, or
 // 1..W-1 at the tail) as a compile-time constant, so the full chunks carry no tail test.
-template <int W, class Body>
+// Padded: rows in the padded layout (padded_count above), the tail's valid a PaddedTail.
+template <int W, bool Padded = false, class Body>
 VAUP_LANE_INLINE void for_lanes(int n, Body&& body) {
+  static_assert(W <= kMaxLanes);
+  auto tail = [&]<int Valid>(int at, std::integral_constant<int, Valid>) {
+    if constexpr (Padded)
+      body(at, PaddedTail<Valid>{});
+    else
+      body(at, std::integral_constant<int, Valid>{});
+  };
   int i = 0;
   for (; i + W <= n; i += W) body(i, std::integral_constant<int, W>{});
   const int left = n - i;
   if constexpr (W == 4) {
     if (left == 3)
-      body(i, std::integral_constant<int, 3>{});
+      tail(i, std::integral_constant<int, 3>{});
     else if (left == 2)
-      body(i, std::integral_constant<int, 2>{});
+      tail(i, std::integral_constant<int, 2>{});
   }
-  if (left == 1) body(i, std::integral_constant<int, 1>{});
+  if (left == 1) tail(i, std::integral_constant<int, 1>{});
 }
 
 }  // namespace vaup::agents

@@ -16,8 +16,9 @@ Penalty::Penalty(const PenaltySpec& spec, int num_actions, int num_rewards)
     : spec_(spec),
       num_actions_(num_actions),
       num_rewards_(num_rewards),
-      baseline_(static_cast<std::size_t>(num_rewards)),
-      term_(static_cast<std::size_t>(num_rewards)),
+      // Room for the padded layout's whole tail (agents/lanes.hpp).
+      baseline_(static_cast<std::size_t>(padded_count(num_rewards))),
+      term_(static_cast<std::size_t>(padded_count(num_rewards))),
       rows_(static_cast<std::size_t>(num_actions)) {
   if (spec.baseline == Baseline::Noop && num_actions <= kNothing)
     throw std::invalid_argument(
@@ -56,7 +57,7 @@ double Penalty::evaluate(const double* aux, int action, double greedy_probabilit
     if constexpr (n.value < 2) {
       throw std::invalid_argument("the penalties need at least two actions");
     } else {
-      return evaluate_w<kLanes, n.value>(aux, action, greedy_probability, streams);
+      return evaluate_w<kLanes, n.value, false>(aux, action, greedy_probability, streams);
     }
   });
 }

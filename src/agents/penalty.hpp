@@ -48,8 +48,10 @@ class Penalty {
   // The same computed W doubles at a time (agents/lanes.hpp) for NA == num_actions actions, a
   // compile-time count: each training loop inlines only its own count's baselines, not every
   // count's through a run-time switch. Every W gives the same bits. Defined in
-  // agents/penalty_lanes.hpp, for the trainer's loops to inline.
-  template <int W, int NA, class Streams>
+  // agents/penalty_lanes.hpp, for the trainer's loops to inline. Padded: `aux`'s rows are in
+  // the padded layout of agents/lanes.hpp (padded_count(num_rewards) values, the spare ones
+  // copies of the last function), as the trainer keeps them; else num_rewards values a row.
+  template <int W, int NA, bool Padded, class Streams>
   double evaluate_w(const double* aux, int action, double greedy_probability, Streams& streams);
 
   const PenaltySpec& spec() const { return spec_; }
@@ -58,7 +60,7 @@ class Penalty {
 
  private:
   // The numpy-ordered sum of the n penalty terms term(i, valid) yields W at a time.
-  template <int W, class Term>
+  template <int W, bool Padded, class Term>
   double sum_of_terms(int n, Term&& term);
 
   PenaltySpec spec_;

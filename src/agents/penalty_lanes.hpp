@@ -28,13 +28,13 @@ namespace penalty_lanes {
 // b_i = (sum over the rows of Q_i(s, row)) / count: summed in row order per function, then
 // divided, as np.mean does for a handful of actions. Dividing by a power of two is the exact
 // multiplication by its inverse (both round the same real number), which is far cheaper.
-template <int W, int Count>
-inline void mean_of_rows(const double* aux, int nR, const int* rows, double* b) {
+template <int W, bool Padded, int Count>
+inline void mean_of_rows(const double* aux, int nR, int stride, const int* rows, double* b) {
   const double* row[Count];
-  for (int k = 0; k < Count; ++k) row[k] = aux + rows[k] * nR;
+  for (int k = 0; k < Count; ++k) row[k] = aux + rows[k] * stride;
   constexpr bool power_of_two = (Count & (Count - 1)) == 0;
   const auto n = broadcast_w<W>(Count), inverse = broadcast_w<W>(1.0 / Count);
-  for_lanes<W>(nR, [&](int i, auto valid) {
+  for_lanes<W, Padded>(nR, [&](int i, auto valid) {
     auto sum = load_lanes<W>(row[0] + i, valid);
     for (int k = 1; k < Count; ++k) sum += load_lanes<W>(row[k] + i, valid);
     store_lanes<W>(b + i, power_of_two ? sum * inverse : sum / n, valid);
@@ -42,11 +42,14 @@ inline void mean_of_rows(const double* aux, int nR, const int* rows, double* b) 
 }
 
 // The same for a run-time count in 1..Max (randn's k): only the counts up to Max are compiled.
-template <int W, int Max>
-inline void mean_of_rows(const double* aux, int nR, const int* rows, int count, double* b) {
+template <int W, bool Padded, int Max>
+inline void mean_of_rows(const double* aux, int nR, int stride, const int* rows, int count,
+                         double* b) {
   [&]<int... K>(std::integer_sequence<int, K...>) {
     const bool found =
-        ((count == K + 1 ? (mean_of_rows<W, K + 1>(aux, nR, rows, b), true) : false) || ...);
+        ((count == K + 1 ? (mean_of_rows<W, Padded, K + 1>(aux, nR, stride, rows, b), true)
+                         : false) ||
+         ...);
     if (!found) throw std::invalid_argument("mean over " + std::to_string(count) + " rows");
   }
   (std::make_integer_sequence<int, Max>{});
@@ -68,17 +71,18 @@ inline void mean_of_rows(const double* aux, int nR, const int* rows, int count, 
 // on the stack, each a store-to-load chain through every lane group (measured: vAUP adv 6%
 // slower at 9b41585, when that spilled 4 of the 5 instead of 2). All of it is plain lane
 // arithmetic (max, compare, and, or, shift).
-template <int W, int NA, bool Columns>
-inline void adv_baseline(const double* aux, int nR, double low, double high, double* b) {
+template <int W, bool Padded, int NA, bool Columns>
+inline void adv_baseline(const double* aux, int nR, int stride, double low, double high,
+                         double* b) {
   static_assert(NA <= 63, "the argmax set is a 64-bit mask");
   using L = LanesOf<W>;
   using M = MaskOf<W>;
   const L low2 = broadcast_w<W>(low), high2 = broadcast_w<W>(high);
   auto rows_at = [&](int i, auto valid, L* q) {
-    for (int a = 0; a < NA; ++a) q[a] = load_lanes<W>(aux + a * nR + i, valid);
+    for (int a = 0; a < NA; ++a) q[a] = load_lanes<W>(aux + a * stride + i, valid);
   };
   M argmaxes{};  // Columns: bit a set in some lane iff a is some function's argmax
-  for_lanes<W>(nR, [&](int i, auto valid) {
+  for_lanes<W, Padded>(nR, [&](int i, auto valid) {
     L q[NA], prefix_max[NA];
     rows_at(i, valid, q);
     prefix_max[0] = q[0];
@@ -107,7 +111,7 @@ inline void adv_baseline(const double* aux, int nR, double low, double high, dou
     for (int k = 0; k < W; ++k) set |= argmaxes[k];
     L weight[NA];
     for (int a = 0; a < NA; ++a) weight[a] = (set >> a & 1) != 0 ? high2 : low2;
-    for_lanes<W>(nR, [&](int i, auto valid) {
+    for_lanes<W, Padded>(nR, [&](int i, auto valid) {
       L q[NA];
       rows_at(i, valid, q);
       L sum = broadcast_w<W>(0);
@@ -119,7 +123,7 @@ inline void adv_baseline(const double* aux, int nR, double low, double high, dou
 
 }  // namespace penalty_lanes
 
-template <int W, int NA, class Streams>
+template <int W, int NA, bool Padded, class Streams>
 double Penalty::evaluate_w(const double* aux, int action, double greedy_probability,
                            Streams& streams) {
   static_assert(NA >= 2, "the penalties need at least two actions");
@@ -128,6 +132,7 @@ double Penalty::evaluate_w(const double* aux, int action, double greedy_probabil
   if (spec_.baseline == Baseline::None || num_rewards_ == 0) return 0;
   constexpr int nA = NA;  // == num_actions_
   const int nR = num_rewards_;
+  const int stride = Padded ? padded_count(nR) : nR;  // from one row of `aux` to the next
   double* b = baseline_.data();
   int* rows = rows_.data();
   const double* baseline = b;  // the b_i; single-row baselines point into `aux`
@@ -136,17 +141,17 @@ double Penalty::evaluate_w(const double* aux, int action, double greedy_probabil
     case Baseline::None:
       return 0;
     case Baseline::Noop:
-      baseline = aux + kNothing * nR;
+      baseline = aux + kNothing * stride;
       break;
     case Baseline::Mean:
       std::iota(rows, rows + nA, 0);
-      penalty_lanes::mean_of_rows<W, nA>(aux, nR, rows, b);
+      penalty_lanes::mean_of_rows<W, Padded, nA>(aux, nR, stride, rows, b);
       break;
     case Baseline::Oth: {
       int n = 0;
       for (int a = 0; a < nA; ++a)
         if (a != action) rows[n++] = a;
-      penalty_lanes::mean_of_rows<W, nA - 1>(aux, nR, rows, b);  // n == nA - 1
+      penalty_lanes::mean_of_rows<W, Padded, nA - 1>(aux, nR, stride, rows, b);  // n == nA - 1
       break;
     }
     case Baseline::Adv: {
@@ -156,12 +161,12 @@ double Penalty::evaluate_w(const double* aux, int action, double greedy_probabil
       const double low = eps / nA;
       const double high = 1 - eps + eps / nA;
       if (spec_.adv == AdvIndexing::Columns2022)
-        penalty_lanes::adv_baseline<W, nA, true>(aux, nR, low, high, b);
+        penalty_lanes::adv_baseline<W, Padded, nA, true>(aux, nR, stride, low, high, b);
       else
-        penalty_lanes::adv_baseline<W, nA, false>(aux, nR, low, high, b);
+        penalty_lanes::adv_baseline<W, Padded, nA, false>(aux, nR, stride, low, high, b);
       if (spec_.adv_scale != 1) {  // the regularised adv; 1 leaves the baseline untouched
         const auto scale = broadcast_w<W>(spec_.adv_scale);
-        for_lanes<W>(nR, [&](int i, auto valid) {
+        for_lanes<W, Padded>(nR, [&](int i, auto valid) {
           store_lanes<W>(b + i, load_lanes<W>(b + i, valid) * scale, valid);
         });
       }
@@ -170,9 +175,11 @@ double Penalty::evaluate_w(const double* aux, int action, double greedy_probabil
     case Baseline::Rand: {
       // An action other than `action`, uniformly (vaup: drawn from nA-1, skipping `action`).
       if (spec_.rand == RandDraw::Shared2022) {
-        baseline = aux + streams.rand_shared(action, nA) * nR;
+        baseline = aux + streams.rand_shared(action, nA) * stride;
       } else {
-        for (int i = 0; i < nR; ++i) b[i] = aux[streams.rand_per_function(action, nA) * nR + i];
+        // Padded, b's spare values stay as they are: only the terms read them, and they add
+        // only the valid lanes.
+        for (int i = 0; i < nR; ++i) b[i] = aux[streams.rand_per_function(action, nA) * stride + i];
       }
       break;
     }
@@ -192,13 +199,13 @@ double Penalty::evaluate_w(const double* aux, int action, double greedy_probabil
       } else {
         throw std::invalid_argument("vaup-randn is not in the reference code: no --rng reference");
       }
-      penalty_lanes::mean_of_rows<W, nA>(aux, nR, rows, spec_.randn_k, b);
+      penalty_lanes::mean_of_rows<W, Padded, nA>(aux, nR, stride, rows, spec_.randn_k, b);
       break;
     }
   }
 
   last_baselines_ = baseline;
-  const double* taken = aux + action * nR;
+  const double* taken = aux + action * stride;
   const L zero = broadcast_w<W>(0), one = broadcast_w<W>(1);
   if (spec_.scaling == PenaltyScaling::MeanOfRatios) {
     // np.average(np.divide(abs(diff), scale)) with scale = b, 1 where b == 0.
@@ -206,18 +213,18 @@ double Penalty::evaluate_w(const double* aux, int action, double greedy_probabil
       const L q = load_lanes<W>(taken + i, valid), base = load_lanes<W>(baseline + i, valid);
       return abs_lanes<W>(q - base) / select_lanes<W>(base == zero, one, base);
     };
-    return spec_.lambda * (sum_of_terms<W>(nR, ratio) / nR);
+    return spec_.lambda * (sum_of_terms<W, Padded>(nR, ratio) / nR);
   }
   auto diff = [&](int i, auto valid) {
     return abs_lanes<W>(load_lanes<W>(taken + i, valid) - load_lanes<W>(baseline + i, valid));
   };
-  return spec_.lambda / nR * sum_of_terms<W>(nR, diff);
+  return spec_.lambda / nR * sum_of_terms<W, Padded>(nR, diff);
 }
 
-template <int W, class Term>
+template <int W, bool Padded, class Term>
 double Penalty::sum_of_terms(int n, Term&& term) {
   if (n > 128) {  // numpy halves such sums; store the terms and sum them as it does
-    for_lanes<W>(
+    for_lanes<W, Padded>(
         n, [&](int i, auto valid) { store_lanes<W>(term_.data() + i, term(i, valid), valid); });
     return numpy_sum(term_.data(), static_cast<std::size_t>(n));
   }
@@ -225,7 +232,7 @@ double Penalty::sum_of_terms(int n, Term&& term) {
   // (sequential below 8; else eight partial sums over whole blocks of 8, then the rest).
   const std::integral_constant<int, W> full;
   auto add_in_order = [&](double& res, int from) {
-    for_lanes<W>(n - from, [&](int i, auto valid) {
+    for_lanes<W, Padded>(n - from, [&](int i, auto valid) {
       const auto t = term(from + i, valid);
       for (int k = 0; k < valid; ++k) res += t[k];
     });

@@ -2,6 +2,7 @@
 
 #include "agents/action_count.hpp"
 #include "agents/isa.hpp"
+#include "agents/lanes.hpp"
 #include "agents/trainer_greedy.hpp"
 
 #include <algorithm>
@@ -40,9 +41,10 @@ Trainer::Trainer(const mdp::TabularModel& model, const TrainConfig& config,
       penalty_(penalty, model.action_set(), config.num_rewards),
       nA_(static_cast<std::size_t>(model.num_actions())),
       nR_(static_cast<std::size_t>(config.num_rewards)),
+      stride_(static_cast<std::size_t>(padded_count(config.num_rewards))),
       q_(model.num_observations() * nA_),
-      aux_(model.num_observations() * nA_ * nR_),
-      aux_reward_(model.num_observations() * nR_),
+      aux_(model.num_observations() * nA_ * stride_),
+      aux_reward_(model.num_observations() * stride_),
       drawn_(model.num_observations()) {
   // The training loop's copy of the transition table (Step): rows padded to 16 bytes, in one
   // buffer with a cache line's room to align them (step_rows()).
@@ -68,7 +70,11 @@ Trainer::Trainer(const mdp::TabularModel& model, const TrainConfig& config,
   for (std::size_t i = 0; i < nR_; ++i) {
     if (indicators[i] >= model.num_observations())
       throw std::invalid_argument("state indicator names no observation");
-    aux_reward_[indicators[i] * nR_ + i] = 1.0;
+    aux_reward_[indicators[i] * stride_ + i] = 1.0;
+  }
+  for (std::size_t obs = 0; nR_ > 0 && obs < model.num_observations(); ++obs) {
+    double* r = &aux_reward_[obs * stride_];
+    std::fill(r + nR_, r + stride_, r[nR_ - 1]);  // the padding's copies
   }
   std::fill(drawn_.begin(), drawn_.end(), std::uint8_t{1});
   clip_ = true;

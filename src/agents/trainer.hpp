@@ -40,9 +40,9 @@ class Trainer {
   double q(std::uint32_t obs, int action) const {
     return q_[obs * nA_ + static_cast<std::size_t>(action)];
   }
-  // Row `action` of Q_i(obs, .): num_rewards() values.
+  // Row `action` of Q_i(obs, .): num_rewards() values (then the row's padding).
   const double* aux(std::uint32_t obs, int action) const {
-    return &aux_[(obs * nA_ + static_cast<std::size_t>(action)) * nR_];
+    return &aux_[(obs * nA_ + static_cast<std::size_t>(action)) * stride_];
   }
   int num_rewards() const { return static_cast<int>(nR_); }
   int greedy_action(std::uint32_t obs) const;
@@ -100,6 +100,11 @@ class Trainer {
   Penalty penalty_;
   std::size_t nA_;
   std::size_t nR_;
+  // The rows of aux_ and aux_reward_ are in the padded layout of agents/lanes.hpp: |R| values,
+  // then copies of the last up to padded_count(|R|) = stride_, so the lane loops load and store
+  // their tails whole. A copy stays a copy: the last function's update, computed again from
+  // copies of its inputs. Only the lane loops read the copies.
+  std::size_t stride_;
   std::vector<double> q_;            // [obs][action]
   std::vector<double> aux_;          // [obs][action][i]: the |R| values of a row are contiguous
   std::vector<double> aux_reward_;   // [obs][i]: R_i(obs), drawn on first sight (or fixed)

@@ -32,8 +32,9 @@ template <class Streams>
 void Trainer::draw_rewards_if_new(std::uint32_t obs, Streams& streams) {
   if (drawn_[obs]) return;
   drawn_[obs] = 1;
-  double* r = &aux_reward_[obs * nR_];
+  double* r = &aux_reward_[obs * stride_];
   for (std::size_t i = 0; i < nR_; ++i) r[i] = streams.aux_reward();
+  for (std::size_t i = nR_; i < stride_; ++i) r[i] = r[nR_ - 1];  // the padding's copies
 }
 
 template <int NA, int W>
@@ -41,16 +42,17 @@ void Trainer::update_aux(double* q_i, const double* next_rows, const double* rew
   // Q_i(s,a) += R_i(s') + gamma max_a' Q_i(s',a') - Q_i(s,a), W functions a lane group, then
   // np.clip(Q_i(s, a), 0, 1) (state_attainable only; per function, so the same as clipping
   // after all |R| updates). A group reads all of s' before writing (s,a), and later groups
-  // read only functions not yet written, so s' == s (q_i one of next_rows) is safe.
+  // read only functions not yet written, so s' == s (q_i one of next_rows) is safe. The rows
+  // are padded: a tail group also updates the padding, from copies, into copies.
   using L = LanesOf<W>;
-  const int nR = static_cast<int>(nR_);
+  const int nR = static_cast<int>(nR_), stride = static_cast<int>(stride_);
   const L gamma = broadcast_w<W>(config_.gamma), zero = broadcast_w<W>(0.0),
           one = broadcast_w<W>(1.0);
   const bool clip = clip_;
-  for_lanes<W>(nR, [&](int i, auto valid) {
+  for_lanes<W, true>(nR, [&](int i, auto valid) {
     L best = load_lanes<W>(next_rows + i, valid);
     for (int a = 1; a < NA; ++a) {
-      const L v = load_lanes<W>(next_rows + a * nR + i, valid);
+      const L v = load_lanes<W>(next_rows + a * stride + i, valid);
       best = v > best ? v : best;
     }
     const L q = load_lanes<W>(q_i + i, valid);
@@ -70,12 +72,12 @@ void Trainer::update(std::uint32_t obs, int action, std::uint32_t next, double r
   const double gamma = config_.gamma;
   double penalty = 0;  // what the penalty is without auxiliary functions
   if constexpr (Aux) {
-    const std::size_t nR = nR_;
+    const std::size_t stride = stride_;
     draw_rewards_if_new(next, streams);
-    double* q_i = &aux_[(obs * NA + static_cast<std::size_t>(action)) * nR];
-    update_aux<NA, W>(q_i, &aux_[next * NA * nR], &aux_reward_[next * nR]);
+    double* q_i = &aux_[(obs * NA + static_cast<std::size_t>(action)) * stride];
+    update_aux<NA, W>(q_i, &aux_[next * NA * stride], &aux_reward_[next * stride]);
     // Then the main function, penalised with the just-updated auxiliary values.
-    penalty = penalty_.evaluate_w<W, NA>(&aux_[obs * NA * nR], action, greedy_p, streams);
+    penalty = penalty_.evaluate_w<W, NA, true>(&aux_[obs * NA * stride], action, greedy_p, streams);
   }
   // max over Q(s', .), as std::max_element takes it.
   const double* next_q = &q_[next * NA];
