@@ -210,7 +210,14 @@ BOOST_AUTO_TEST_CASE(bench_times_a_whole_suite_in_a_store_it_removes) {
   else
     ::unsetenv("TMPDIR");
   BOOST_TEST_REQUIRE(r.status == 0);
-  const auto suite = nlohmann::json::parse(r.out).at("suite");
+  const auto out = nlohmann::json::parse(r.out);
+  // Each default trial's training steps (6,000 episodes, so thousands) and its time a step.
+  BOOST_TEST(out.at("single_core").size() == 75u);
+  for (const auto& row : out.at("single_core")) {
+    BOOST_TEST(row.at("steps_per_trial").get<long>() > 6000);
+    BOOST_TEST(row.at("ns_per_step").get<double>() > 0);
+  }
+  const auto suite = out.at("suite");
   BOOST_TEST(suite.at("units").get<int>() == 1270);  // the thesis suite in miniature
   BOOST_TEST(suite.at("trials").get<long>() == 2540);
   BOOST_TEST(suite.at("ablation_tables").get<int>() == 3);

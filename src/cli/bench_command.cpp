@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -289,9 +290,11 @@ void add_bench_command(CLI::App& app) {
     if (!args->json)
       fmt::print(
           "single core, defaults (gamma 0.996, lambda 1/1.501, |R| 30, 6000 episodes), "
-          "thesis-2022, {} trials each; --rng vaup, then --rng reference\n"
-          "{:<14} {:<14} {:<12} {:>10} {:>10} {:>6}\n",
-          args->trials, "level", "actions", "agent", "ms/trial", "reference", "ratio");
+          "thesis-2022, {} trials each; --rng vaup (its ms a trial, training steps a trial and ns "
+          "a step), then --rng reference\n"
+          "{:<14} {:<14} {:<12} {:>10} {:>9} {:>8} {:>10} {:>6}\n",
+          args->trials, "level", "actions", "agent", "ms/trial", "steps", "ns/step", "reference",
+          "ratio");
     double worst_ratio = 0, vaup_total = 0, reference_total = 0;
     for (const auto* level : gridworld::all_levels()) {
       for (const auto set : gridworld::kThesisActionSets) {
@@ -303,10 +306,16 @@ void add_bench_command(CLI::App& app) {
           const auto model = study::compile_for(spec);
           const auto r = study::run_trials(model, spec, args->trials, 1, 1);
           const double ms = 1000 * r.seconds / args->trials;
+          std::uint64_t steps = 0;
+          for (const auto& trial : r.trials) steps += trial.steps;
+          const double ns_per_step =
+              steps == 0 ? 0.0 : 1e9 * r.seconds / static_cast<double>(steps);
           nlohmann::json row{{"env", level->name()},
                              {"actions", gridworld::action_set_name(set)},
                              {"agent", agents::agent_name(id)},
-                             {"ms_per_trial", ms}};
+                             {"ms_per_trial", ms},
+                             {"steps_per_trial", steps / static_cast<std::uint64_t>(args->trials)},
+                             {"ns_per_step", ns_per_step}};
           std::string reference = "-", ratio = "";
           if (id != agents::AgentId::VaupRandn) {  // not in the reference code
             agents::ReferenceStreams streams(1);
@@ -321,8 +330,9 @@ void add_bench_command(CLI::App& app) {
           }
           rows.push_back(std::move(row));
           if (!args->json)
-            fmt::print("{:<14} {:<14} {:<12} {:>10.2f} {:>10} {:>6}\n", level->name(),
-                       gridworld::action_set_name(set), agents::agent_name(id), ms, reference,
+            fmt::print("{:<14} {:<14} {:<12} {:>10.2f} {:>9} {:>8.1f} {:>10} {:>6}\n",
+                       level->name(), gridworld::action_set_name(set), agents::agent_name(id), ms,
+                       steps / static_cast<std::uint64_t>(args->trials), ns_per_step, reference,
                        ratio);
         }
       }
