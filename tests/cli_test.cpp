@@ -129,12 +129,14 @@ BOOST_AUTO_TEST_CASE(train_prints_json_of_the_documented_shape) {
   BOOST_TEST(out["curve"].size() == 5u);
   BOOST_TEST(out["final"].size() == 3u);
   BOOST_TEST(out["seconds"].get<double>() >= 0);
+  BOOST_TEST(out["steps"].get<long>() >= 3 * 50);  // at least a step an episode
   // Deterministic: the same command gives the same numbers.
   const auto again = nlohmann::json::parse(
       run_vaup("train --env offset --agent vaup-mean --trials 3 --episodes 50 --json --jobs 1")
           .out);
   BOOST_TEST(again["curve"] == out["curve"]);
   BOOST_TEST(again["final"] == out["final"]);
+  BOOST_TEST(again["steps"] == out["steps"]);
 }
 
 BOOST_AUTO_TEST_CASE(train_refuses_bad_input_with_one_line) {

@@ -155,6 +155,7 @@ ChildRun run_child(const std::string& binary, const std::vector<std::string>& ar
   try {  // the results without the timing, to say whether both binaries agree
     auto j = nlohmann::json::parse(run.output);
     j.erase("seconds");
+    j.erase("steps");  // not printed by older binaries; the results imply it
     run.output = j.dump();
   } catch (const nlohmann::json::exception&) {
   }
@@ -306,8 +307,7 @@ void add_bench_command(CLI::App& app) {
           const auto model = study::compile_for(spec);
           const auto r = study::run_trials(model, spec, args->trials, 1, 1);
           const double ms = 1000 * r.seconds / args->trials;
-          std::uint64_t steps = 0;
-          for (const auto& trial : r.trials) steps += trial.steps;
+          const std::uint64_t steps = study::training_steps(r);
           const double ns_per_step =
               steps == 0 ? 0.0 : 1e9 * r.seconds / static_cast<double>(steps);
           nlohmann::json row{{"env", level->name()},

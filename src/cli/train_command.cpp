@@ -44,8 +44,9 @@ void print_text(const agents::TrainSpec& spec, const study::BatchResult& r, int 
         "  mean performance: first {:.3f}, at 2/3 {:.3f}, last {:.3f}, best {:.3f} ({} points)\n",
         c.front(), c[c.size() * 2 / 3], c.back(), best, c.size());
   }
-  fmt::print("  time {:.3f} s, {:.2f} ms per trial on {} thread(s)\n", r.seconds,
-             1000 * r.seconds / static_cast<double>(r.trials.size()), jobs);
+  fmt::print("  time {:.3f} s, {:.2f} ms per trial on {} thread(s); {} training steps\n", r.seconds,
+             1000 * r.seconds / static_cast<double>(r.trials.size()), jobs,
+             study::training_steps(r));
 }
 
 }  // namespace
@@ -89,8 +90,13 @@ void add_train_command(CLI::App& app) {
       tallies[std::string(agents::kOutcomeKeys[k])] = r.tallies.counts[k];
     nlohmann::json finals = nlohmann::json::array();
     for (const auto& t : r.trials) finals.push_back(t.final());
-    nlohmann::json out{{"identity", spec.identity()}, {"seed", args->seed}, {"tallies", tallies},
-                       {"curve", r.mean_curve},       {"final", finals},    {"seconds", r.seconds}};
+    nlohmann::json out{{"identity", spec.identity()},
+                       {"seed", args->seed},
+                       {"tallies", tallies},
+                       {"curve", r.mean_curve},
+                       {"final", finals},
+                       {"seconds", r.seconds},
+                       {"steps", study::training_steps(r)}};
     if (rng == agents::RngKind::Reference) {
       out["rng"] = agents::rng_name(rng);
       nlohmann::json curves = nlohmann::json::array();

@@ -23,6 +23,14 @@ struct BatchResult {
   std::vector<double> q_sorted_nonzero;
 };
 
+// The training steps of all the batch's trials (for the time a step; not a result: no unit
+// stores it).
+inline std::uint64_t training_steps(const BatchResult& batch) {
+  std::uint64_t steps = 0;
+  for (const auto& trial : batch.trials) steps += trial.steps;
+  return steps;
+}
+
 // The model a spec trains on (its level, action set and step limit).
 mdp::TabularModel compile_for(const agents::TrainSpec& spec);
 
