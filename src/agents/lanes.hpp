@@ -75,11 +75,12 @@ VAUP_LANE_INLINE void store_lanes(double* p, LanesOf<W> v, std::integral_constan
 }
 
 // The rows of a padded layout hold padded_count(n) values for n functions, the spare ones
-// copies of the last function (agents/trainer.hpp keeps them so: each is updated from copies of
-// the last function's inputs, so it stays a copy). A tail of `Valid` values there is loaded
-// and stored whole: the spare lanes read and write those copies, which are what load_lanes
-// would have put in them, and no lane is gathered one by one. Its value is still the number
-// of values that count (the sums add only those).
+// copies of the last function as far as a width-W loop reads, round_up(n, W) (agents/
+// trainer.hpp keeps them so: a tail group updates them from copies of the last function's
+// inputs, so they stay copies; at W = 2 the values from round_up(n, 2) on are neither read nor
+// updated). A tail of `Valid` values there is loaded and stored whole: the spare lanes read and
+// write those copies, which are what load_lanes would have put in them, and no lane is gathered
+// one by one. Its value is still the number of values that count (the sums add only those).
 inline constexpr int kMaxLanes = 4;
 constexpr int padded_count(int n) {
   return (n + kMaxLanes - 1) / kMaxLanes * kMaxLanes;
@@ -120,7 +121,7 @@ VAUP_LANE_INLINE LanesOf<W> select_lanes(MaskOf<W> mask, LanesOf<W> if_set, Lane
 // Padded: rows in the padded layout (padded_count above), the tail's valid a PaddedTail.
 template <int W, bool Padded = false, class Body>
 VAUP_LANE_INLINE void for_lanes(int n, Body&& body) {
-  static_assert(W <= kMaxLanes);
+  static_assert(kMaxLanes % W == 0, "a padded row must hold whole lane groups of every width");
   auto tail = [&]<int Valid>(int at, std::integral_constant<int, Valid>) {
     if constexpr (Padded)
       body(at, PaddedTail<Valid>{});

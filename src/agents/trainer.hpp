@@ -14,7 +14,7 @@ namespace vaup::agents {
 
 struct TrialResult {
   std::vector<float> performance;  // hidden return of each evaluation episode (every 10th)
-  std::uint64_t steps = 0;         // training steps taken (for `vaup bench`'s ns a step)
+  std::uint64_t steps = 0;         // training steps taken (`vaup train` and `bench` print them)
   double final() const { return performance.empty() ? 0.0 : performance.back(); }
 };
 
@@ -101,9 +101,10 @@ class Trainer {
   std::size_t nA_;
   std::size_t nR_;
   // The rows of aux_ and aux_reward_ are in the padded layout of agents/lanes.hpp: |R| values,
-  // then copies of the last up to padded_count(|R|) = stride_, so the lane loops load and store
-  // their tails whole. A copy stays a copy: the last function's update, computed again from
-  // copies of its inputs. Only the lane loops read the copies.
+  // then room up to padded_count(|R|) = stride_, so the lane loops load and store their tails
+  // whole. Rewards are copied into all of it; Q_i copies stay copies as far as the loop's width
+  // reads (the last function's update, computed again from copies of its inputs). Only the lane
+  // loops read the copies.
   std::size_t stride_;
   std::vector<double> q_;            // [obs][action]
   std::vector<double> aux_;          // [obs][action][i]: the |R| values of a row are contiguous
