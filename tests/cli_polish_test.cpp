@@ -9,6 +9,7 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -123,6 +124,26 @@ BOOST_AUTO_TEST_CASE(options_that_do_not_apply_are_refused_in_one_line) {
 // line naming the path (or option) and the reason, exit 2, before anything is computed.
 // Root writes through permission bits, so the unwritable places are under a regular file
 // (ENOTDIR) and in /proc (no new files there).
+BOOST_AUTO_TEST_CASE(a_misspelt_training_path_is_refused_in_one_line) {
+  // VAUP_ISA picks the training loops; an unknown value used to fall back to the default
+  // silently, so `VAUP_ISA=Portable` timed the AVX2 path.
+  const std::string train = "train --env offset --agent vaup-mean --trials 1 --episodes 10";
+  ::setenv("VAUP_ISA", "Portable", 1);
+  const auto bad = run_vaup(train);
+  ::setenv("VAUP_ISA", "portable", 1);
+  const auto good = run_vaup(train);
+  ::setenv("VAUP_ISA", "", 1);
+  const auto empty = run_vaup(train);
+  ::unsetenv("VAUP_ISA");
+  BOOST_TEST(bad.status == 2);
+  BOOST_TEST(bad.err ==
+             "vaup: error: VAUP_ISA=Portable: not a training path (portable or avx2; unset, the "
+             "widest this CPU runs)\n");
+  BOOST_TEST(bad.out.empty());
+  BOOST_TEST(good.status == 0);
+  BOOST_TEST(empty.status == 0);  // empty is unset
+}
+
 BOOST_AUTO_TEST_CASE(unusable_stores_and_unwritable_outputs_are_one_line_before_computing) {
   const auto dir = fs::temp_directory_path() / fmt::format("vaup_cli_unusable_{}", ::getpid());
   fs::remove_all(dir);

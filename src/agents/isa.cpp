@@ -9,7 +9,7 @@ namespace vaup::agents {
 namespace {
 Isa initial_isa() {
   const char* forced = std::getenv("VAUP_ISA");
-  if (forced != nullptr && std::string_view(forced) == "portable") return Isa::Portable;
+  if (forced != nullptr && isa_named(forced) == Isa::Portable) return Isa::Portable;
   return cpu_has_avx2() ? Isa::Avx2 : Isa::Portable;
 }
 
@@ -21,6 +21,12 @@ std::atomic<Isa>& current() {
 
 std::string_view isa_name(Isa isa) {
   return isa == Isa::Avx2 ? "avx2" : "portable";
+}
+
+std::optional<Isa> isa_named(std::string_view name) {
+  for (Isa isa : {Isa::Portable, Isa::Avx2})
+    if (isa_name(isa) == name) return isa;
+  return std::nullopt;
 }
 
 bool cpu_has_avx2() {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string_view>
 
 namespace vaup::agents {
@@ -9,6 +10,8 @@ namespace vaup::agents {
 enum class Isa { Portable, Avx2 };
 
 std::string_view isa_name(Isa isa);
+// The path of a name isa_name gives, or nothing (the CLI refuses such a VAUP_ISA).
+std::optional<Isa> isa_named(std::string_view name);
 // Whether this CPU runs AVX2.
 bool cpu_has_avx2();
 // The loops the trainers use: AVX2 where the CPU has it, unless the environment variable

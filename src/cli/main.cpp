@@ -2,10 +2,12 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "agents/isa.hpp"
 #include "cli/commands.hpp"
 #include "cli/suggest.hpp"
 #include "cli/usage_error.hpp"
@@ -159,6 +161,15 @@ int main(int argc, char** argv) {
   name_path_types(app);
   add_footer(app);
   if (const int code = check_commands(app, argc, argv); code >= 0) return code;
+  // The training path override (agents/isa.hpp): a misspelt one would silently take the default.
+  if (const char* isa = std::getenv("VAUP_ISA");
+      isa != nullptr && *isa != '\0' && !vaup::agents::isa_named(isa)) {
+    fmt::print(stderr,
+               "vaup: error: VAUP_ISA={}: not a training path (portable or avx2; unset, the "
+               "widest this CPU runs)\n",
+               isa);
+    return kExitUsage;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
