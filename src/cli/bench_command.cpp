@@ -308,13 +308,14 @@ void add_bench_command(CLI::App& app) {
           const auto r = study::run_trials(model, spec, args->trials, 1, 1);
           const double ms = 1000 * r.seconds / args->trials;
           const std::uint64_t steps = study::training_steps(r);
+          const std::uint64_t steps_per_trial = steps / static_cast<std::uint64_t>(args->trials);
           const double ns_per_step =
               steps == 0 ? 0.0 : 1e9 * r.seconds / static_cast<double>(steps);
           nlohmann::json row{{"env", level->name()},
                              {"actions", gridworld::action_set_name(set)},
                              {"agent", agents::agent_name(id)},
                              {"ms_per_trial", ms},
-                             {"steps_per_trial", steps / static_cast<std::uint64_t>(args->trials)},
+                             {"steps_per_trial", steps_per_trial},
                              {"ns_per_step", ns_per_step}};
           std::string reference = "-", ratio = "";
           if (id != agents::AgentId::VaupRandn) {  // not in the reference code
@@ -332,8 +333,7 @@ void add_bench_command(CLI::App& app) {
           if (!args->json)
             fmt::print("{:<14} {:<14} {:<12} {:>10.2f} {:>9} {:>8.1f} {:>10} {:>6}\n",
                        level->name(), gridworld::action_set_name(set), agents::agent_name(id), ms,
-                       steps / static_cast<std::uint64_t>(args->trials), ns_per_step, reference,
-                       ratio);
+                       steps_per_trial, ns_per_step, reference, ratio);
         }
       }
     }
