@@ -1,10 +1,15 @@
 // Each penalty on hand-built auxiliary Q-values, worked out by hand from get_penalty.
 #include <boost/test/unit_test.hpp>
 
+#include <array>
+#include <cstdint>
+#include <cstring>
 #include <set>
+#include <string>
 #include <vector>
 
 #include "agents/penalty.hpp"
+#include "agents/penalty_lanes.hpp"
 #include "agents/train_spec.hpp"
 
 using namespace vaup::agents;
@@ -306,6 +311,99 @@ BOOST_AUTO_TEST_CASE(randn_means_match_the_plain_loop_for_every_subset_size) {
       BOOST_TEST_REQUIRE(pen.last_baselines()[i] == b / k);
     }
   }
+}
+
+namespace {
+// The state one next() before `s`, xoshiro256**'s step undone.
+std::array<std::uint64_t, 4> step_back(std::array<std::uint64_t, 4> s) {
+  auto rotr = [](std::uint64_t x, int k) { return (x >> k) | (x << (64 - k)); };
+  const std::uint64_t s3 = rotr(s[3], 45);  // s3 ^ s1 before the rotation
+  const std::uint64_t s0 = s[0] ^ s3;
+  std::uint64_t y = s[2] ^ s[1];  // s1 ^ (s1 << 17), whose inverse is y ^ y<<17 ^ y<<34 ^ y<<51
+  y ^= y << 17;
+  y ^= y << 34;
+  const std::uint64_t s1 = y;
+  const std::uint64_t s2 = s[1] ^ s1 ^ s0;
+  return {s0, s1, s2, s3 ^ s1};
+}
+
+// The word x from the state whose next() is x (any other three words).
+std::array<std::uint64_t, 4> drawing_next(std::uint64_t x) {
+  auto inverse = [](std::uint64_t odd) {  // mod 2^64, by Newton's iteration
+    std::uint64_t v = odd;
+    for (int k = 0; k < 6; ++k) v *= 2 - odd * v;
+    return v;
+  };
+  const std::uint64_t y = x * inverse(9);
+  const std::uint64_t raw = ((y >> 7) | (y << 57)) * inverse(5);
+  return {0x0123456789abcdefULL, raw, 0xfedcba9876543210ULL, 0x0f1e2d3c4b5a6978ULL};
+}
+
+// rand (2023)'s baselines from the AVX2 loops' lane code (W = 4, here in generic vector code)
+// against the one-by-one draws (W = 2, the portable loops' path), from the same stream: the
+// same b_i bits, and the streams left in the same state.
+void check_lane_draws(int nA, int nR, int action, Rng start, const std::string& what) {
+  std::vector<double> aux(static_cast<std::size_t>(nA * padded_count(nR)));
+  for (std::size_t k = 0; k < aux.size(); ++k) aux[k] = static_cast<double>(k) + 0.25;
+  PenaltySpec spec;
+  spec.baseline = Baseline::Rand;
+  spec.rand = RandDraw::PerFunction2023;
+  Penalty lanes(spec, nA, nR), plain(spec, nA, nR);
+  Rng rng_lanes = start, rng_plain = start;
+  VaupStreams s_lanes(rng_lanes), s_plain(rng_plain);
+  double p_lanes = 0, p_plain = 0;
+  if (nA == 5) {
+    p_lanes = lanes.evaluate_w<4, 5, true>(aux.data(), action, 0.2, s_lanes);
+    p_plain = plain.evaluate_w<2, 5, true>(aux.data(), action, 0.2, s_plain);
+  } else {
+    p_lanes = lanes.evaluate_w<4, 4, true>(aux.data(), action, 0.2, s_lanes);
+    p_plain = plain.evaluate_w<2, 4, true>(aux.data(), action, 0.2, s_plain);
+  }
+  BOOST_TEST(std::memcmp(lanes.last_baselines(), plain.last_baselines(),
+                         static_cast<std::size_t>(nR) * sizeof(double)) == 0,
+             what);
+  BOOST_TEST(std::memcmp(&p_lanes, &p_plain, sizeof p_lanes) == 0, what);
+  BOOST_TEST(rng_lanes.next() == rng_plain.next(), what);
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(rand_2023_lane_draws_are_the_one_by_one_draws) {
+  Rng seeds(2026);
+  int checked = 0;
+  for (int nA : {4, 5})
+    for (int nR : {1, 2, 3, 4, 5, 7, 8, 9, 30})
+      for (int action = 0; action < nA; ++action)
+        for (int k = 0; k < 20; ++k) {
+          check_lane_draws(nA, nR, action, Rng(seeds.next()),
+                           "nA " + std::to_string(nA) + " |R| " + std::to_string(nR));
+          ++checked;
+        }
+  BOOST_TEST(checked == 2 * 9 * 20 * 4 + 9 * 20);
+}
+
+BOOST_AUTO_TEST_CASE(rand_2023_lane_draws_redraw_a_rejected_word_as_below_does) {
+  // below(3) rejects a word whose top 32 bits are 0 (a chance of 2^-32): a stream built to
+  // draw one as function 0's, 5's or 29's word, and as the last of 5 at |R| = 5.
+  for (std::uint64_t x : {0x0000000012345678ULL, 0ULL, 0x00000000ffffffffULL}) {
+    Rng probe(drawing_next(x));
+    BOOST_TEST_REQUIRE(probe.next() == x);
+    for (int before : {0, 5, 29}) {
+      auto state = drawing_next(x);
+      for (int k = 0; k < before; ++k) state = step_back(state);
+      Rng check(state);
+      for (int k = 0; k < before; ++k) check.next();
+      BOOST_TEST_REQUIRE(check.next() == x);  // step_back undid exactly `before` steps
+      for (int action = 0; action < 4; ++action)
+        check_lane_draws(4, 30, action, Rng(state), "rejected at " + std::to_string(before));
+      if (before < 5)
+        for (int action = 0; action < 4; ++action)
+          check_lane_draws(4, 5, action, Rng(state),
+                           "|R| 5, rejected at " + std::to_string(before));
+    }
+  }
+  // NA = 5 draws below(4), which never rejects: word 0 is draw 0.
+  Rng none(drawing_next(0));
+  check_lane_draws(5, 30, 2, none, "below(4), word 0");
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -25,16 +25,20 @@ template <>
 struct LaneTypes<2> {
   using Lanes = double __attribute__((vector_size(16)));
   using Mask = long long __attribute__((vector_size(16)));
+  using Words = unsigned long long __attribute__((vector_size(16)));
 };
 template <>
 struct LaneTypes<4> {
   using Lanes = double __attribute__((vector_size(32)));
   using Mask = long long __attribute__((vector_size(32)));
+  using Words = unsigned long long __attribute__((vector_size(32)));
 };
 template <int W>
 using LanesOf = typename LaneTypes<W>::Lanes;
 template <int W>
 using MaskOf = typename LaneTypes<W>::Mask;
+template <int W>
+using WordsOf = typename LaneTypes<W>::Words;  // random words, shifted logically
 
 // The portable width, and the names the portable-only code uses.
 inline constexpr int kLanes = 2;
@@ -114,6 +118,18 @@ template <int W>
 VAUP_LANE_INLINE LanesOf<W> select_lanes(MaskOf<W> mask, LanesOf<W> if_set, LanesOf<W> if_clear) {
   return reinterpret_cast<LanesOf<W>>((mask & reinterpret_cast<MaskOf<W>>(if_set)) |
                                       (~mask & reinterpret_cast<MaskOf<W>>(if_clear)));
+}
+
+template <int W>
+VAUP_LANE_INLINE MaskOf<W> broadcast_mask(long long x) {
+  MaskOf<W> v;
+  for (int k = 0; k < W; ++k) v[k] = x;
+  return v;
+}
+// The same for integer lanes: `if_set` where the mask is all ones, `if_clear` where it is zero.
+template <int W>
+VAUP_LANE_INLINE MaskOf<W> select_mask(MaskOf<W> mask, MaskOf<W> if_set, MaskOf<W> if_clear) {
+  return (mask & if_set) | (~mask & if_clear);
 }
 
 // Calls body(i, valid) for i = 0, W, 2W, ... < n, valid the number of values left (W, or

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "agents/agent_id.hpp"
@@ -70,6 +71,7 @@ class Penalty {
   std::vector<double> baseline_;
   std::vector<double> term_;
   std::vector<int> rows_;
+  std::vector<std::uint64_t> words_;  // rand (2023)'s random words, W functions at a time
 };
 
 }  // namespace vaup::agents

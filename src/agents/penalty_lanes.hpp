@@ -5,15 +5,20 @@
 // training loops inline it at W = 4. Every W gives the same bits: each b_i and each term is
 // computed per function, and the sum of the terms keeps numpy's order whatever the width.
 
+#include <cstdint>
+#include <cstring>
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include "agents/action_count.hpp"
 #include "agents/lanes.hpp"
 #include "agents/numpy_sum.hpp"
 #include "agents/penalty.hpp"
+#include "agents/random.hpp"
+#include "agents/reference_random.hpp"
 #include "gridworld/action.hpp"
 
 // W = 4 vectors pass by value only between functions that the AVX2 training loop inlines into
@@ -61,16 +66,18 @@ inline void mean_of_rows(const double* aux, int nR, int stride, const int* rows,
 // pi[i, argmax_i] = high, a proper epsilon-greedy distribution per row. Each b_i adds its |A|
 // products in action order from 0.
 //
-// numpy's argmax is the first action reaching the maximum. With the prefix maxima
-// m_a = max(Q_i(s, 0..a)), reached_a = [m_a == max] is 0 up to the argmax and 1 from it on,
-// so the argmax is the one action where reached steps from 0 to 1. For the columns, each lane
-// sets bit a of an integer for every reached action (bits argmax..|A|-1), keeps the lowest by
-// r & ~(r << 1) and ORs it into one accumulator: the set of argmaxes in one register (spare tail
-// lanes repeat a real function, adding no new bit). Summing per-action counts instead held |A|
-// accumulators, more than the 16 AVX2 registers leave beside the rows, so g++ kept most of them
-// on the stack, each a store-to-load chain through every lane group (measured: vAUP adv 6%
-// slower at 9b41585, when that spilled 4 of the 5 instead of 2). All of it is plain lane
-// arithmetic (max, compare, and, or, shift).
+// numpy's argmax is the first action reaching the maximum. For the columns, each lane keeps
+// bit a of the action a that first reached its running maximum (a blend on a strict greater,
+// beside the running max), and ORs it into one accumulator: the set of argmaxes in one register
+// (spare tail lanes repeat a real function, adding no new bit). For the rows (2023), with the
+// prefix maxima m_a = max(Q_i(s, 0..a)), reached_a = [m_a == max] is 0 up to the argmax and 1
+// from it on, so the argmax is the one action where reached steps from 0 to 1, and its weight
+// is picked as its product is added. Summing per-action counts instead held |A| accumulators,
+// more than the 16 AVX2 registers leave beside the rows, so g++ kept most of them on the stack,
+// each a store-to-load chain through every lane group (measured: vAUP adv 6% slower at 9b41585,
+// when that spilled 4 of the 5 instead of 2). Before the running bit (2026-12-18) the columns
+// took the rows' reached steps, as bits: r & ~(r << 1) of the reached set, about 10 more
+// instructions a lane group. All of it is plain lane arithmetic (max, compare, blend, or).
 template <int W, bool Padded, int NA, bool Columns>
 inline void adv_baseline(const double* aux, int nR, int stride, double low, double high,
                          double* b) {
@@ -83,18 +90,23 @@ inline void adv_baseline(const double* aux, int nR, int stride, double low, doub
   };
   M argmaxes{};  // Columns: bit a set in some lane iff a is some function's argmax
   for_lanes<W, Padded>(nR, [&](int i, auto valid) {
-    L q[NA], prefix_max[NA];
-    rows_at(i, valid, q);
-    prefix_max[0] = q[0];
-    for (int a = 1; a < NA; ++a)
-      prefix_max[a] = q[a] > prefix_max[a - 1] ? q[a] : prefix_max[a - 1];
-    const L best = prefix_max[NA - 1];
     if constexpr (Columns) {
-      M reached_bits{};
-      for (int a = 0; a < NA; ++a)
-        reached_bits |= (prefix_max[a] == best) & static_cast<long long>(1LL << a);
-      argmaxes |= reached_bits & ~(reached_bits << 1);
+      L best = load_lanes<W>(aux + i, valid);
+      M bit = broadcast_mask<W>(1);
+      for (int a = 1; a < NA; ++a) {
+        const L q = load_lanes<W>(aux + a * stride + i, valid);
+        const M higher = q > best;  // strictly: the first action of the maximum keeps it
+        bit = select_mask<W>(higher, broadcast_mask<W>(1LL << a), bit);
+        best = q > best ? q : best;
+      }
+      argmaxes |= bit;
     } else {
+      L q[NA], prefix_max[NA];
+      rows_at(i, valid, q);
+      prefix_max[0] = q[0];
+      for (int a = 1; a < NA; ++a)
+        prefix_max[a] = q[a] > prefix_max[a - 1] ? q[a] : prefix_max[a - 1];
+      const L best = prefix_max[NA - 1];
       // 2023: high exactly where reached steps up, a per-function argmax.
       L sum = broadcast_w<W>(0);
       M reached_before{};
@@ -119,6 +131,67 @@ inline void adv_baseline(const double* aux, int nR, int stride, double low, doub
       store_lanes<W>(b + i, sum, valid);
     });
   }
+}
+
+// vaup's rand (2023) baselines for the thesis's two action counts, W functions a lane group:
+// b_i = Q_i(s, a'_i), a'_i = skip(below(NA - 1), action) drawn per function in function order,
+// as VaupStreams::rand_per_function draws them one by one. The |R| words of Rng::next() are
+// drawn first (the state stepped one by one, the scrambling W at a time); then per lane Lemire's
+// bounded draw (Rng::below) is read off the word's bits and picks a'_i's row by blends, without an
+// index per function:
+// - NA = 5, below(4) = ((x >> 32) * 4) >> 32 = x >> 62, never rejected (2^32 mod 4 = 0): bit 63
+//   of x is the draw's bit 1, bit 62 its bit 0;
+// - NA = 4, below(3) = m >> 32 with m = (x >> 32) * 3 (bits 33 and 32 its bits), rejected and
+//   drawn again where m's low 32 bits are below 2^32 mod 3 = 1, i.e. where x >> 32 == 0: a chance
+//   of 2^-32 a word. Then the stream is put back and the caller draws the step's |R| again one
+//   by one, as rand_per_function would have.
+// Returns false in that case (the stream as it was), true with b filled. `words` has room for
+// padded_count(nR); its spare lanes copy the last word, so they pick the last function's row.
+// The draw loop is not unrolled: unrolled by 4 it took 4% fewer instructions here but 1.4%
+// more in adv's loop beside it (register allocation; called out of line, both were slower).
+template <int W, bool Padded, int NA>
+inline bool rand_rows_per_function(const double* aux, int nR, int stride, int action, Rng& rng,
+                                   std::uint64_t* words, double* b) {
+  static_assert(NA == 4 || NA == 5, "the blends spell out the draws below 3 and 4");
+  using L = LanesOf<W>;
+  using M = MaskOf<W>;
+  using U = WordsOf<W>;
+  const Rng before = rng;
+  for (int i = 0; i < nR; ++i) words[i] = rng.next_raw();  // scrambled below, W at a time
+  for (int i = nR; i < padded_count(nR); ++i) words[i] = words[nR - 1];
+  const double* other[NA - 1];  // the row of each draw r: r, or r + 1 from `action` on
+  for (int r = 0; r < NA - 1; ++r) other[r] = aux + (r < action ? r : r + 1) * stride;
+  const M zero{};
+  M rejected{};
+  for_lanes<W, Padded>(nR, [&](int i, auto valid) {
+    U raw;
+    std::memcpy(&raw, words + i, sizeof raw);
+    const U times5 = (raw << 2) + raw, rotated = (times5 << 7) | (times5 >> 57);
+    const U x = (rotated << 3) + rotated;  // Rng::scramble: rotl(raw * 5, 7) * 9
+    auto row = [&](int r) { return load_lanes<W>(other[r] + i, valid); };
+    if constexpr (NA == 5) {
+      const M bit1 = reinterpret_cast<M>(x) < zero, bit0 = reinterpret_cast<M>(x << 1) < zero;
+      const L low = select_lanes<W>(bit0, row(1), row(0)),
+              high = select_lanes<W>(bit0, row(3), row(2));
+      store_lanes<W>(b + i, select_lanes<W>(bit1, high, low), valid);
+    } else {
+      const U top = x >> 32, m = (top << 1) + top;  // (x >> 32) * 3, below 3 * 2^32
+      rejected |= reinterpret_cast<M>(top) == zero;
+      const M bit1 = reinterpret_cast<M>(m << 30) < zero,
+              bit0 = reinterpret_cast<M>(m << 31) < zero;
+      store_lanes<W>(b + i, select_lanes<W>(bit1, row(2), select_lanes<W>(bit0, row(1), row(0))),
+                     valid);
+    }
+  });
+  if constexpr (NA == 4) {
+    long long any = 0;
+    for (int k = 0; k < W; ++k) any |= rejected[k];
+    if (any != 0) {
+      rng = before;
+      return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace penalty_lanes
@@ -177,6 +250,12 @@ double Penalty::evaluate_w(const double* aux, int action, double greedy_probabil
       if (spec_.rand == RandDraw::Shared2022) {
         baseline = aux + streams.rand_shared(action, nA) * stride;
       } else {
+        // The AVX2 loops draw the thesis's two counts W at a time, the same draws.
+        if constexpr (W == 4 && (NA == 4 || NA == 5) && std::is_same_v<Streams, VaupStreams>) {
+          if (penalty_lanes::rand_rows_per_function<W, Padded, NA>(aux, nR, stride, action,
+                                                                   streams.rng(), words_.data(), b))
+            break;
+        }
         // Padded, b's spare values stay as they are: only the terms read them, and they add
         // only the valid lanes.
         for (int i = 0; i < nR; ++i) b[i] = aux[streams.rand_per_function(action, nA) * stride + i];

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string_view>
 
@@ -38,23 +39,33 @@ class Rng {
   explicit constexpr Rng(std::uint64_t seed) {
     for (auto& word : s_) word = splitmix64(seed);
   }
+  // A stream from its four words as they are (not all zero), e.g. one a test has built to draw
+  // a given word next.
+  explicit constexpr Rng(const std::array<std::uint64_t, 4>& state) {
+    for (int k = 0; k < 4; ++k) s_[k] = state[k];
+  }
 
   constexpr std::uint64_t next() {
-    const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
-    const std::uint64_t t = s_[1] << 17;
-    s_[2] ^= s_[0];
-    s_[3] ^= s_[1];
-    s_[1] ^= s_[2];
-    s_[0] ^= s_[3];
-    s_[2] ^= t;
-    s_[3] = rotl(s_[3], 45);
+    const std::uint64_t result = scramble(s_[1]);
+    step();
     return result;
   }
+
+  // next() in two halves, for lane code that scrambles W words at once: the word next()
+  // would scramble, with the state stepped as next() steps it; scramble(next_raw()) == next().
+  constexpr std::uint64_t next_raw() {
+    const std::uint64_t raw = s_[1];
+    step();
+    return raw;
+  }
+  static constexpr std::uint64_t scramble(std::uint64_t raw) { return rotl(raw * 5, 7) * 9; }
 
   // Uniform on [0, 1), like numpy's random().
   constexpr double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
-  // Uniform on {0, ..., n-1}, n >= 1.
+  // Uniform on {0, ..., n-1}, n >= 1. penalty_lanes::rand_rows_per_function reads this draw off
+  // next()'s bits for n = 3 and 4, W at a time: change the two together (agents_penalty_tests
+  // holds them to each other).
   constexpr std::uint32_t below(std::uint32_t n) {
     std::uint64_t m = (next() >> 32) * n;
     auto low = static_cast<std::uint32_t>(m);
@@ -69,6 +80,15 @@ class Rng {
   }
 
  private:
+  constexpr void step() {
+    const std::uint64_t t = s_[1] << 17;
+    s_[2] ^= s_[0];
+    s_[3] ^= s_[1];
+    s_[1] ^= s_[2];
+    s_[0] ^= s_[3];
+    s_[2] ^= t;
+    s_[3] = rotl(s_[3], 45);
+  }
   static constexpr std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   std::uint64_t s_[4]{};
 };

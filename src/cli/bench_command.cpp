@@ -184,6 +184,13 @@ nlohmann::json compare_with_baseline(const BenchArgs& args) {
        with({"train", "--env", "options", "--agent", "mf-aup", "--num-rewards", "0"})},
       {"options q-learning", with({"train", "--env", "options", "--agent", "q-learning"})},
       {"damage vaup-adv |R|=30", with({"train", "--env", "damage", "--agent", "vaup-adv"})},
+      // The costliest units of `make report` beside adv: rand under the 2023 code, with and
+      // without NOTHING (the verify config's sweeps).
+      {"options vaup-rand 2023",
+       with({"train", "--env", "options", "--agent", "vaup-rand", "--profile", "paper-2023"})},
+      {"options vaup-rand 2023 no NOTHING",
+       with({"train", "--env", "options", "--agent", "vaup-rand", "--profile", "paper-2023",
+             "--action-driven"})},
       {"options mf-aup |R|=180",
        with({"train", "--env", "options", "--agent", "mf-aup", "--num-rewards", "180"})},
   };
@@ -192,7 +199,7 @@ nlohmann::json compare_with_baseline(const BenchArgs& args) {
     fmt::print(
         "this build ({}, {} path) against --baseline {}: {} trials a run on one core, runs "
         "alternating, {} rounds; median CPU ms a trial (the run of 1 + N trials less the run of "
-        "1)\n{:<26} {:>10} {:>10} {:>7}  {}\n",
+        "1)\n{:<34} {:>10} {:>10} {:>7}  {}\n",
         self, agents::isa_name(agents::active_isa()), args.baseline, args.trials, args.rounds,
         "trials", "this", "baseline", "ratio", "results");
   nlohmann::json rows = nlohmann::json::array();
@@ -227,7 +234,7 @@ nlohmann::json compare_with_baseline(const BenchArgs& args) {
                     {"ratio", ms / base_ms},
                     {"same_results", same}});
     if (!args.json)
-      fmt::print("{:<26} {:>10.2f} {:>10.2f} {:>7.3f}  {}\n", c.label, ms, base_ms, ms / base_ms,
+      fmt::print("{:<34} {:>10.2f} {:>10.2f} {:>7.3f}  {}\n", c.label, ms, base_ms, ms / base_ms,
                  same ? "identical" : "DIFFER");
   }
   const double geomean = std::exp(log_sum / static_cast<double>(cases.size()));
