@@ -19,8 +19,7 @@ Penalty::Penalty(const PenaltySpec& spec, int num_actions, int num_rewards)
       // Room for the padded layout's whole tail (agents/lanes.hpp).
       baseline_(static_cast<std::size_t>(padded_count(num_rewards))),
       term_(static_cast<std::size_t>(padded_count(num_rewards))),
-      rows_(static_cast<std::size_t>(num_actions)),
-      words_(static_cast<std::size_t>(padded_count(num_rewards))) {
+      rows_(static_cast<std::size_t>(num_actions)) {
   if (spec.baseline == Baseline::Noop && num_actions <= kNothing)
     throw std::invalid_argument(
         "model-free AUP compares against NOTHING, which the action-driven "

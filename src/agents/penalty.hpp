@@ -1,6 +1,5 @@
 #pragma once
 
-#include <cstdint>
 #include <vector>
 
 #include "agents/agent_id.hpp"
@@ -71,7 +70,6 @@ class Penalty {
   std::vector<double> baseline_;
   std::vector<double> term_;
   std::vector<int> rows_;
-  std::vector<std::uint64_t> words_;  // rand (2023)'s random words, W functions at a time
 };
 
 }  // namespace vaup::agents

@@ -5,8 +5,6 @@
 // training loops inline it at W = 4. Every W gives the same bits: each b_i and each term is
 // computed per function, and the sum of the terms keeps numpy's order whatever the width.
 
-#include <cstdint>
-#include <cstring>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -135,37 +133,36 @@ inline void adv_baseline(const double* aux, int nR, int stride, double low, doub
 
 // vaup's rand (2023) baselines for the thesis's two action counts, W functions a lane group:
 // b_i = Q_i(s, a'_i), a'_i = skip(below(NA - 1), action) drawn per function in function order,
-// as VaupStreams::rand_per_function draws them one by one. The |R| words of Rng::next() are
-// drawn first (the state stepped one by one, the scrambling W at a time); then per lane Lemire's
-// bounded draw (Rng::below) is read off the word's bits and picks a'_i's row by blends, without an
-// index per function:
+// as VaupStreams::rand_per_function draws them one by one. Each lane group steps the xoshiro
+// state once for each of its functions, straight into a vector's lanes (through memory, a
+// buffer of words written one by one and read W at once missed store forwarding: 10% fewer
+// instructions, 6% slower), and scrambles the W words at once; then per lane Lemire's bounded
+// draw (Rng::below) is read off the word's bits and picks a'_i's row by blends, without an index
+// per function:
 // - NA = 5, below(4) = ((x >> 32) * 4) >> 32 = x >> 62, never rejected (2^32 mod 4 = 0): bit 63
 //   of x is the draw's bit 1, bit 62 its bit 0;
 // - NA = 4, below(3) = m >> 32 with m = (x >> 32) * 3 (bits 33 and 32 its bits), rejected and
 //   drawn again where m's low 32 bits are below 2^32 mod 3 = 1, i.e. where x >> 32 == 0: a chance
 //   of 2^-32 a word. Then the stream is put back and the caller draws the step's |R| again one
 //   by one, as rand_per_function would have.
-// Returns false in that case (the stream as it was), true with b filled. `words` has room for
-// padded_count(nR); its spare lanes copy the last word, so they pick the last function's row.
-// The draw loop is not unrolled: unrolled by 4 it took 4% fewer instructions here but 1.4%
-// more in adv's loop beside it (register allocation; called out of line, both were slower).
+// Returns false in that case (the stream as it was), true with b filled. A tail group's spare
+// lanes copy its last word, so they pick the last function's row.
 template <int W, bool Padded, int NA>
 inline bool rand_rows_per_function(const double* aux, int nR, int stride, int action, Rng& rng,
-                                   std::uint64_t* words, double* b) {
+                                   double* b) {
   static_assert(NA == 4 || NA == 5, "the blends spell out the draws below 3 and 4");
   using L = LanesOf<W>;
   using M = MaskOf<W>;
   using U = WordsOf<W>;
   const Rng before = rng;
-  for (int i = 0; i < nR; ++i) words[i] = rng.next_raw();  // scrambled below, W at a time
-  for (int i = nR; i < padded_count(nR); ++i) words[i] = words[nR - 1];
   const double* other[NA - 1];  // the row of each draw r: r, or r + 1 from `action` on
   for (int r = 0; r < NA - 1; ++r) other[r] = aux + (r < action ? r : r + 1) * stride;
   const M zero{};
   M rejected{};
   for_lanes<W, Padded>(nR, [&](int i, auto valid) {
+    constexpr int drawn = decltype(valid)::value;  // this group's functions
     U raw;
-    std::memcpy(&raw, words + i, sizeof raw);
+    for (int k = 0; k < W; ++k) raw[k] = k < drawn ? rng.next_raw() : raw[drawn - 1];
     const U times5 = (raw << 2) + raw, rotated = (times5 << 7) | (times5 >> 57);
     const U x = (rotated << 3) + rotated;  // Rng::scramble: rotl(raw * 5, 7) * 9
     auto row = [&](int r) { return load_lanes<W>(other[r] + i, valid); };
@@ -253,7 +250,7 @@ double Penalty::evaluate_w(const double* aux, int action, double greedy_probabil
         // The AVX2 loops draw the thesis's two counts W at a time, the same draws.
         if constexpr (W == 4 && (NA == 4 || NA == 5) && std::is_same_v<Streams, VaupStreams>) {
           if (penalty_lanes::rand_rows_per_function<W, Padded, NA>(aux, nR, stride, action,
-                                                                   streams.rng(), words_.data(), b))
+                                                                   streams.rng(), b))
             break;
         }
         // Padded, b's spare values stay as they are: only the terms read them, and they add
