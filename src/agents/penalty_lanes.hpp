@@ -324,9 +324,20 @@ double Penalty::sum_of_terms(int n, Term&& term) {
   const int blocks_end = n - n % 8;
   for (int i = 8; i < blocks_end; i += 8)
     for (int c = 0; c < kChunks; ++c) partial[c] += term(i + W * c, full);
-  double r[8];
-  for (int j = 0; j < 8; ++j) r[j] = partial[j / W][j % W];
-  res = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]));
+  if constexpr (W == 4) {
+    // partial[0] holds r0..r3, partial[1] r4..r7: the pairs by one unpack each way (within
+    // 128-bit halves) and an add, then the halves added, then the two quads, as below.
+    using Pick = MaskOf<4>;
+    const LanesOf<4> pairs = __builtin_shuffle(partial[0], partial[1], Pick{0, 4, 2, 6}) +
+                             __builtin_shuffle(partial[0], partial[1], Pick{1, 5, 3, 7});
+    // r0+r1, r4+r5, r2+r3, r6+r7
+    const LanesOf<2> quads = LanesOf<2>{pairs[0], pairs[1]} + LanesOf<2>{pairs[2], pairs[3]};
+    res = quads[0] + quads[1];
+  } else {
+    double r[8];
+    for (int j = 0; j < 8; ++j) r[j] = partial[j / W][j % W];
+    res = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]));
+  }
   add_in_order(res, blocks_end);
   return res;
 }
