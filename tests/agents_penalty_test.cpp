@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -327,7 +328,7 @@ std::array<std::uint64_t, 4> step_back(std::array<std::uint64_t, 4> s) {
   return {s0, s1, s2, s3 ^ s1};
 }
 
-// The word x from the state whose next() is x (any other three words).
+// A state whose next() is x (the other three words arbitrary).
 std::array<std::uint64_t, 4> drawing_next(std::uint64_t x) {
   auto inverse = [](std::uint64_t odd) {  // mod 2^64, by Newton's iteration
     std::uint64_t v = odd;
@@ -365,6 +366,20 @@ void check_lane_draws(int nA, int nR, int action, Rng start, const std::string& 
   BOOST_TEST(std::memcmp(&p_lanes, &p_plain, sizeof p_lanes) == 0, what);
   BOOST_TEST(rng_lanes.next() == rng_plain.next(), what);
 }
+
+// Whether the lane draws themselves took the step (true), or found a rejected word and put the
+// stream back for the one-by-one draws (false), which the checks above cannot tell apart.
+bool lanes_took_the_step(int nA, int nR, int action, Rng start) {
+  std::vector<double> aux(static_cast<std::size_t>(nA * padded_count(nR)), 0.5);
+  std::vector<double> b(static_cast<std::size_t>(padded_count(nR)));
+  Rng rng = start;
+  const bool took = nA == 5 ? penalty_lanes::rand_rows_per_function<4, true, 5>(
+                                  aux.data(), nR, padded_count(nR), action, rng, b.data())
+                            : penalty_lanes::rand_rows_per_function<4, true, 4>(
+                                  aux.data(), nR, padded_count(nR), action, rng, b.data());
+  if (!took) BOOST_TEST(rng.next() == start.next());  // the stream as it was
+  return took;
+}
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(rand_2023_lane_draws_are_the_one_by_one_draws) {
@@ -374,36 +389,44 @@ BOOST_AUTO_TEST_CASE(rand_2023_lane_draws_are_the_one_by_one_draws) {
     for (int nR : {1, 2, 3, 4, 5, 7, 8, 9, 30})
       for (int action = 0; action < nA; ++action)
         for (int k = 0; k < 20; ++k) {
-          check_lane_draws(nA, nR, action, Rng(seeds.next()),
-                           "nA " + std::to_string(nA) + " |R| " + std::to_string(nR));
+          const Rng start(seeds.next());
+          const std::string what = "nA " + std::to_string(nA) + " |R| " + std::to_string(nR);
+          check_lane_draws(nA, nR, action, start, what);
+          BOOST_TEST(lanes_took_the_step(nA, nR, action, start), what);
           ++checked;
         }
-  BOOST_TEST(checked == 2 * 9 * 20 * 4 + 9 * 20);
+  BOOST_TEST(checked == 9 * 20 * (4 + 5));
 }
 
 BOOST_AUTO_TEST_CASE(rand_2023_lane_draws_redraw_a_rejected_word_as_below_does) {
   // below(3) rejects a word whose top 32 bits are 0 (a chance of 2^-32): a stream built to
-  // draw one as function 0's, 5's or 29's word, and as the last of 5 at |R| = 5.
+  // draw one as function 0's, 4's, 5's or 29's word at |R| = 30, and as function 0's or the
+  // last (a one-lane tail group) at |R| = 5.
   for (std::uint64_t x : {0x0000000012345678ULL, 0ULL, 0x00000000ffffffffULL}) {
     Rng probe(drawing_next(x));
     BOOST_TEST_REQUIRE(probe.next() == x);
-    for (int before : {0, 5, 29}) {
+    for (int before : {0, 4, 5, 29}) {
       auto state = drawing_next(x);
       for (int k = 0; k < before; ++k) state = step_back(state);
       Rng check(state);
       for (int k = 0; k < before; ++k) check.next();
       BOOST_TEST_REQUIRE(check.next() == x);  // step_back undid exactly `before` steps
-      for (int action = 0; action < 4; ++action)
-        check_lane_draws(4, 30, action, Rng(state), "rejected at " + std::to_string(before));
-      if (before < 5)
-        for (int action = 0; action < 4; ++action)
-          check_lane_draws(4, 5, action, Rng(state),
-                           "|R| 5, rejected at " + std::to_string(before));
+      const std::string what = "rejected at " + std::to_string(before);
+      for (int action = 0; action < 4; ++action) {
+        check_lane_draws(4, 30, action, Rng(state), what);
+        BOOST_TEST(!lanes_took_the_step(4, 30, action, Rng(state)), what);
+        if (before < 5) {
+          check_lane_draws(4, 5, action, Rng(state), "|R| 5, " + what);
+          BOOST_TEST(!lanes_took_the_step(4, 5, action, Rng(state)), "|R| 5, " + what);
+        }
+      }
     }
   }
   // NA = 5 draws below(4), which never rejects: word 0 is draw 0.
-  Rng none(drawing_next(0));
+  const Rng none(drawing_next(0));
   check_lane_draws(5, 30, 2, none, "below(4), word 0");
+  BOOST_TEST(lanes_took_the_step(5, 30, 2, none));
+  BOOST_CHECK_THROW(Rng(std::array<std::uint64_t, 4>{}), std::invalid_argument);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

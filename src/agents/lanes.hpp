@@ -55,6 +55,14 @@ VAUP_LANE_INLINE Lanes broadcast(double x) {
   return broadcast_w<kLanes>(x);
 }
 
+// x in every integer lane.
+template <int W>
+VAUP_LANE_INLINE MaskOf<W> broadcast_mask(long long x) {
+  MaskOf<W> v;
+  for (int k = 0; k < W; ++k) v[k] = x;
+  return v;
+}
+
 // The `valid` (1..W) values at p; the spare lanes repeat the last valid value, so they compute
 // a copy of a real one (harmless to maxima and argmax counts) and the store keeps only the
 // valid lanes. Tails thus need no scalar copy of the code, and nothing past p[valid-1] is read.
@@ -106,10 +114,8 @@ VAUP_LANE_INLINE void store_lanes(double* p, LanesOf<W> v, PaddedTail<Valid>) {
 // |x| per lane: the sign bit cleared, as std::abs does.
 template <int W>
 VAUP_LANE_INLINE LanesOf<W> abs_lanes(LanesOf<W> x) {
-  constexpr long long kNoSign = 0x7fffffffffffffffLL;
-  MaskOf<W> m;
-  for (int k = 0; k < W; ++k) m[k] = kNoSign;
-  return reinterpret_cast<LanesOf<W>>(reinterpret_cast<MaskOf<W>>(x) & m);
+  return reinterpret_cast<LanesOf<W>>(reinterpret_cast<MaskOf<W>>(x) &
+                                      broadcast_mask<W>(0x7fffffffffffffffLL));
 }
 
 // Per lane, `if_set` where the mask is all ones, `if_clear` where it is zero. Spelled with bit
@@ -120,13 +126,8 @@ VAUP_LANE_INLINE LanesOf<W> select_lanes(MaskOf<W> mask, LanesOf<W> if_set, Lane
                                       (~mask & reinterpret_cast<MaskOf<W>>(if_clear)));
 }
 
-template <int W>
-VAUP_LANE_INLINE MaskOf<W> broadcast_mask(long long x) {
-  MaskOf<W> v;
-  for (int k = 0; k < W; ++k) v[k] = x;
-  return v;
-}
-// The same for integer lanes: `if_set` where the mask is all ones, `if_clear` where it is zero.
+// select_lanes for integer lanes: `if_set` where the mask is all ones, `if_clear` where it is
+// zero.
 template <int W>
 VAUP_LANE_INLINE MaskOf<W> select_mask(MaskOf<W> mask, MaskOf<W> if_set, MaskOf<W> if_clear) {
   return (mask & if_set) | (~mask & if_clear);

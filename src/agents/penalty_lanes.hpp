@@ -64,18 +64,19 @@ inline void mean_of_rows(const double* aux, int nR, int stride, const int* rows,
 // pi[i, argmax_i] = high, a proper epsilon-greedy distribution per row. Each b_i adds its |A|
 // products in action order from 0.
 //
-// numpy's argmax is the first action reaching the maximum. For the columns, each lane keeps
-// bit a of the action a that first reached its running maximum (a blend on a strict greater,
-// beside the running max), and ORs it into one accumulator: the set of argmaxes in one register
-// (spare tail lanes repeat a real function, adding no new bit). For the rows (2023), with the
-// prefix maxima m_a = max(Q_i(s, 0..a)), reached_a = [m_a == max] is 0 up to the argmax and 1
-// from it on, so the argmax is the one action where reached steps from 0 to 1, and its weight
-// is picked as its product is added. Summing per-action counts instead held |A| accumulators,
-// more than the 16 AVX2 registers leave beside the rows, so g++ kept most of them on the stack,
-// each a store-to-load chain through every lane group (measured: vAUP adv 6% slower at 9b41585,
-// when that spilled 4 of the 5 instead of 2). Before the running bit (2026-12-18) the columns
-// took the rows' reached steps, as bits: r & ~(r << 1) of the reached set, about 10 more
-// instructions a lane group. All of it is plain lane arithmetic (max, compare, blend, or).
+// numpy's argmax is the first action reaching the maximum (Q values are finite; numpy would
+// take a first NaN). For the columns, each lane keeps bit a of the action a that first reached
+// its running maximum (a blend on a strict greater, beside the running max), and ORs it into
+// one accumulator: the set of argmaxes in one register (spare tail lanes repeat a real function,
+// adding no new bit). Summing per-action counts instead held |A| accumulators, more than the 16
+// AVX2 registers leave beside the rows, so g++ kept most of them on the stack, each a
+// store-to-load chain through every lane group (measured: vAUP adv 6% slower at 9b41585, when
+// that spilled 4 of the 5 instead of 2). Until 66756f4 the columns took the rows' reached steps
+// below, as bits (r & ~(r << 1) of the reached set), about 10 more instructions a lane group.
+// For the rows (2023), with the prefix maxima m_a = max(Q_i(s, 0..a)), reached_a = [m_a == max]
+// is 0 up to the argmax and 1 from it on, so the argmax is the one action where reached steps
+// from 0 to 1, and its weight is picked as its product is added. All of it is plain lane
+// arithmetic (max, compare, blend, or).
 template <int W, bool Padded, int NA, bool Columns>
 inline void adv_baseline(const double* aux, int nR, int stride, double low, double high,
                          double* b) {
@@ -134,9 +135,10 @@ inline void adv_baseline(const double* aux, int nR, int stride, double low, doub
 // vaup's rand (2023) baselines for the thesis's two action counts, W functions a lane group:
 // b_i = Q_i(s, a'_i), a'_i = skip(below(NA - 1), action) drawn per function in function order,
 // as VaupStreams::rand_per_function draws them one by one. Each lane group steps the xoshiro
-// state once for each of its functions, straight into a vector's lanes (through memory, a
-// buffer of words written one by one and read W at once missed store forwarding: 10% fewer
-// instructions, 6% slower), and scrambles the W words at once; then per lane Lemire's bounded
+// state once for each of its functions, straight into a vector's lanes, and scrambles the W
+// words at once (at 66756f4 the words went through a buffer, stored one by one and loaded W at
+// once: against the one-by-one draws, Options rand 2023 took 9.5% fewer instructions and 5.6%
+// more time, likely a failed store-to-load forward); then per lane Lemire's bounded
 // draw (Rng::below) is read off the word's bits and picks a'_i's row by blends, without an index
 // per function:
 // - NA = 5, below(4) = ((x >> 32) * 4) >> 32 = x >> 62, never rejected (2^32 mod 4 = 0): bit 63
@@ -156,15 +158,14 @@ inline bool rand_rows_per_function(const double* aux, int nR, int stride, int ac
   using U = WordsOf<W>;
   const Rng before = rng;
   const double* other[NA - 1];  // the row of each draw r: r, or r + 1 from `action` on
-  for (int r = 0; r < NA - 1; ++r) other[r] = aux + (r < action ? r : r + 1) * stride;
+  for (int r = 0; r < NA - 1; ++r) other[r] = aux + VaupStreams::skip(r, action) * stride;
   const M zero{};
   M rejected{};
   for_lanes<W, Padded>(nR, [&](int i, auto valid) {
     constexpr int drawn = decltype(valid)::value;  // this group's functions
     U raw;
     for (int k = 0; k < W; ++k) raw[k] = k < drawn ? rng.next_raw() : raw[drawn - 1];
-    const U times5 = (raw << 2) + raw, rotated = (times5 << 7) | (times5 >> 57);
-    const U x = (rotated << 3) + rotated;  // Rng::scramble: rotl(raw * 5, 7) * 9
+    const U x = Rng::scramble(raw);
     auto row = [&](int r) { return load_lanes<W>(other[r] + i, valid); };
     if constexpr (NA == 5) {
       const M bit1 = reinterpret_cast<M>(x) < zero, bit0 = reinterpret_cast<M>(x << 1) < zero;
@@ -327,9 +328,9 @@ double Penalty::sum_of_terms(int n, Term&& term) {
   if constexpr (W == 4) {
     // partial[0] holds r0..r3, partial[1] r4..r7: the pairs by one unpack each way (within
     // 128-bit halves) and an add, then the halves added, then the two quads, as below.
-    using Pick = MaskOf<4>;
-    const LanesOf<4> pairs = __builtin_shuffle(partial[0], partial[1], Pick{0, 4, 2, 6}) +
-                             __builtin_shuffle(partial[0], partial[1], Pick{1, 5, 3, 7});
+    // (__builtin_shufflevector, not GCC's __builtin_shuffle: clang compiles this for make fuzz.)
+    const LanesOf<4> pairs = __builtin_shufflevector(partial[0], partial[1], 0, 4, 2, 6) +
+                             __builtin_shufflevector(partial[0], partial[1], 1, 5, 3, 7);
     // r0+r1, r4+r5, r2+r3, r6+r7
     const LanesOf<2> quads = LanesOf<2>{pairs[0], pairs[1]} + LanesOf<2>{pairs[2], pairs[3]};
     res = quads[0] + quads[1];

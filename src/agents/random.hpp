@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <stdexcept>
 #include <string_view>
 
 namespace vaup::agents {
@@ -39,10 +40,12 @@ class Rng {
   explicit constexpr Rng(std::uint64_t seed) {
     for (auto& word : s_) word = splitmix64(seed);
   }
-  // A stream from its four words as they are (not all zero), e.g. one a test has built to draw
-  // a given word next.
+  // A stream from its four words as they are, e.g. one a test has built to draw a given word
+  // next. Throws std::invalid_argument for four zeros, the state xoshiro never leaves.
   explicit constexpr Rng(const std::array<std::uint64_t, 4>& state) {
     for (int k = 0; k < 4; ++k) s_[k] = state[k];
+    if ((s_[0] | s_[1] | s_[2] | s_[3]) == 0)
+      throw std::invalid_argument("an all-zero xoshiro256** state");
   }
 
   constexpr std::uint64_t next() {
@@ -58,10 +61,22 @@ class Rng {
     step();
     return raw;
   }
-  static constexpr std::uint64_t scramble(std::uint64_t raw) { return rotl(raw * 5, 7) * 9; }
+  // next()'s scrambler, rotl(raw * 5, 7) * 9 mod 2^64, spelt in shifts and adds so that lane code
+  // scrambles W words at once with it (T: std::uint64_t, or a vector of them; a vector only
+  // passes into it inside the AVX2 loop that inlines it, so -Wpsabi's ABI note does not apply).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+  template <class T>
+  [[gnu::always_inline]] static constexpr T scramble(T raw) {
+    const T times5 = (raw << 2) + raw, rotated = (times5 << 7) | (times5 >> 57);
+    return (rotated << 3) + rotated;
+  }
+#pragma GCC diagnostic pop
 
   // Uniform on [0, 1), like numpy's random().
-  constexpr double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+  constexpr double uniform() {
+    return static_cast<double>(next() >> 11) * 0x1.0p-53;
+  }
 
   // Uniform on {0, ..., n-1}, n >= 1. penalty_lanes::rand_rows_per_function reads this draw off
   // next()'s bits for n = 3 and 4, W at a time: change the two together (agents_penalty_tests
@@ -89,7 +104,9 @@ class Rng {
     s_[2] ^= t;
     s_[3] = rotl(s_[3], 45);
   }
-  static constexpr std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+  static constexpr std::uint64_t rotl(std::uint64_t x, int k) {
+    return (x << k) | (x >> (64 - k));
+  }
   std::uint64_t s_[4]{};
 };
 

@@ -126,9 +126,10 @@ class VaupStreams {
   // The stream itself: the trainer copies it into a local for a trial, so that its state stays
   // in registers, and copies it back afterwards (the same draws in the same order).
   Rng& rng() { return rng_; }
+  // A draw r below nA - 1 as an action other than `excluded`: r, or r + 1 from it on.
+  static constexpr int skip(int r, int excluded) { return r >= excluded ? r + 1 : r; }
 
  private:
-  static int skip(int r, int excluded) { return r >= excluded ? r + 1 : r; }
   Rng& rng_;
 };
 
