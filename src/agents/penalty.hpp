@@ -1,5 +1,7 @@
 #pragma once
 
+#include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "agents/agent_id.hpp"
@@ -9,6 +11,38 @@
 #include "gridworld/action.hpp"
 
 namespace vaup::agents {
+
+// The baselines a compiled penalty handles: every one (AnyBaseline: the spec's, chosen at run
+// time) or one fixed at compile time (FixedBaseline: the training loops of the thesis's action
+// counts are compiled once for each baseline, so each holds only its own penalty's code and g++
+// allocates its registers for that code alone).
+struct AnyBaseline {};
+template <Baseline B>
+using FixedBaseline = std::integral_constant<Baseline, B>;
+
+// Calls f(FixedBaseline<b>{}).
+template <class F>
+decltype(auto) with_baseline(Baseline b, F&& f) {
+  switch (b) {
+    case Baseline::None:
+      return f(FixedBaseline<Baseline::None>{});
+    case Baseline::Noop:
+      return f(FixedBaseline<Baseline::Noop>{});
+    case Baseline::Mean:
+      return f(FixedBaseline<Baseline::Mean>{});
+    case Baseline::Oth:
+      return f(FixedBaseline<Baseline::Oth>{});
+    case Baseline::Adv:
+      return f(FixedBaseline<Baseline::Adv>{});
+    case Baseline::Rand:
+      return f(FixedBaseline<Baseline::Rand>{});
+    case Baseline::Zero:
+      return f(FixedBaseline<Baseline::Zero>{});
+    case Baseline::RandN:
+      return f(FixedBaseline<Baseline::RandN>{});
+  }
+  throw std::invalid_argument("unknown baseline");
+}
 
 struct PenaltySpec {
   Baseline baseline = Baseline::None;
@@ -51,7 +85,8 @@ class Penalty {
   // agents/penalty_lanes.hpp, for the trainer's loops to inline. Padded: `aux`'s rows are in
   // the padded layout of agents/lanes.hpp (padded_count(num_rewards) values, the spare ones
   // copies of the last function), as the trainer keeps them; else num_rewards values a row.
-  template <int W, int NA, bool Padded, class Streams>
+  // Only: AnyBaseline, or FixedBaseline<B> where the spec's baseline is B.
+  template <int W, int NA, bool Padded, class Only = AnyBaseline, class Streams>
   double evaluate_w(const double* aux, int action, double greedy_probability, Streams& streams);
 
   const PenaltySpec& spec() const { return spec_; }

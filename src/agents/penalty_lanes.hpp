@@ -23,6 +23,9 @@
 // itself (gnu::flatten), never across differently compiled code; see agents/lanes.hpp.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"
+// The lane functors below yield W = 4 vectors: inlined always, as agents/lanes.hpp's helpers,
+// also where the caller is generic code (tests call the W = 4 code outside the AVX2 loops).
+#define VAUP_LANE_FUNCTOR __attribute__((always_inline))
 
 namespace vaup::agents {
 
@@ -31,27 +34,35 @@ namespace penalty_lanes {
 // b_i = (sum over the rows of Q_i(s, row)) / count: summed in row order per function, then
 // divided, as np.mean does for a handful of actions. Dividing by a power of two is the exact
 // multiplication by its inverse (both round the same real number), which is far cheaper.
-template <int W, bool Padded, int Count>
-inline void mean_of_rows(const double* aux, int nR, int stride, const int* rows, double* b) {
-  const double* row[Count];
-  for (int k = 0; k < Count; ++k) row[k] = aux + rows[k] * stride;
-  constexpr bool power_of_two = (Count & (Count - 1)) == 0;
-  const auto n = broadcast_w<W>(Count), inverse = broadcast_w<W>(1.0 / Count);
-  for_lanes<W, Padded>(nR, [&](int i, auto valid) {
-    auto sum = load_lanes<W>(row[0] + i, valid);
-    for (int k = 1; k < Count; ++k) sum += load_lanes<W>(row[k] + i, valid);
-    store_lanes<W>(b + i, power_of_two ? sum * inverse : sum / n, valid);
-  });
+// A lane functor: called with (i, valid) it stores the group's b_i at b + i (last_baselines)
+// and yields them, so the penalty's terms take them as they are made (Penalty::evaluate_w).
+template <int W, int Count>
+inline auto mean_lanes(const double* aux, int stride, const int* rows, double* b) {
+  struct Rows {
+    const double* at[Count];
+  } row;
+  for (int k = 0; k < Count; ++k) row.at[k] = aux + rows[k] * stride;
+  return [row, b](int i, auto valid) VAUP_LANE_FUNCTOR {
+    constexpr bool power_of_two = (Count & (Count - 1)) == 0;
+    auto sum = load_lanes<W>(row.at[0] + i, valid);
+    for (int k = 1; k < Count; ++k) sum += load_lanes<W>(row.at[k] + i, valid);
+    const auto mean =
+        power_of_two ? sum * broadcast_w<W>(1.0 / Count) : sum / broadcast_w<W>(Count);
+    store_lanes<W>(b + i, mean, valid);
+    return mean;
+  };
 }
 
-// The same for a run-time count in 1..Max (randn's k): only the counts up to Max are compiled.
+// All of b at once, for a run-time count in 1..Max (randn's k): only the counts up to Max are
+// compiled.
 template <int W, bool Padded, int Max>
 inline void mean_of_rows(const double* aux, int nR, int stride, const int* rows, int count,
                          double* b) {
   [&]<int... K>(std::integer_sequence<int, K...>) {
     const bool found =
-        ((count == K + 1 ? (mean_of_rows<W, Padded, K + 1>(aux, nR, stride, rows, b), true)
-                         : false) ||
+        ((count == K + 1
+              ? (for_lanes<W, Padded>(nR, mean_lanes<W, K + 1>(aux, stride, rows, b)), true)
+              : false) ||
          ...);
     if (!found) throw std::invalid_argument("mean over " + std::to_string(count) + " rows");
   }
@@ -77,59 +88,65 @@ inline void mean_of_rows(const double* aux, int nR, int stride, const int* rows,
 // is 0 up to the argmax and 1 from it on, so the argmax is the one action where reached steps
 // from 0 to 1, and its weight is picked as its product is added. All of it is plain lane
 // arithmetic (max, compare, blend, or).
-template <int W, bool Padded, int NA, bool Columns>
-inline void adv_baseline(const double* aux, int nR, int stride, double low, double high,
-                         double* b) {
+//
+// Both are lane functors as mean_lanes: b_i of the group at i, stored at b + i and yielded. The
+// columns' first pass over all functions (the argmax set) is made when the functor is made.
+template <int W, bool Padded, int NA>
+inline auto adv_columns_lanes(const double* aux, int nR, int stride, double low, double high,
+                              double* b) {
   static_assert(NA <= 63, "the argmax set is a 64-bit mask");
   using L = LanesOf<W>;
   using M = MaskOf<W>;
-  const L low2 = broadcast_w<W>(low), high2 = broadcast_w<W>(high);
-  auto rows_at = [&](int i, auto valid, L* q) {
-    for (int a = 0; a < NA; ++a) q[a] = load_lanes<W>(aux + a * stride + i, valid);
-  };
-  M argmaxes{};  // Columns: bit a set in some lane iff a is some function's argmax
+  M argmaxes{};  // bit a set in some lane iff a is some function's argmax
   for_lanes<W, Padded>(nR, [&](int i, auto valid) {
-    if constexpr (Columns) {
-      L best = load_lanes<W>(aux + i, valid);
-      M bit = broadcast_mask<W>(1);
-      for (int a = 1; a < NA; ++a) {
-        const L q = load_lanes<W>(aux + a * stride + i, valid);
-        const M higher = q > best;  // strictly: the first action of the maximum keeps it
-        bit = select_mask<W>(higher, broadcast_mask<W>(1LL << a), bit);
-        best = q > best ? q : best;
-      }
-      argmaxes |= bit;
-    } else {
-      L q[NA], prefix_max[NA];
-      rows_at(i, valid, q);
-      prefix_max[0] = q[0];
-      for (int a = 1; a < NA; ++a)
-        prefix_max[a] = q[a] > prefix_max[a - 1] ? q[a] : prefix_max[a - 1];
-      const L best = prefix_max[NA - 1];
-      // 2023: high exactly where reached steps up, a per-function argmax.
-      L sum = broadcast_w<W>(0);
-      M reached_before{};
-      for (int a = 0; a < NA; ++a) {
-        const M reached = prefix_max[a] == best;
-        sum += q[a] * select_lanes<W>(reached & ~reached_before, high2, low2);
-        reached_before = reached;
-      }
-      store_lanes<W>(b + i, sum, valid);
+    L best = load_lanes<W>(aux + i, valid);
+    M bit = broadcast_mask<W>(1);
+    for (int a = 1; a < NA; ++a) {
+      const L q = load_lanes<W>(aux + a * stride + i, valid);
+      const M higher = q > best;  // strictly: the first action of the maximum keeps it
+      bit = select_mask<W>(higher, broadcast_mask<W>(1LL << a), bit);
+      best = q > best ? q : best;
     }
+    argmaxes |= bit;
   });
-  if constexpr (Columns) {
-    long long set = 0;
-    for (int k = 0; k < W; ++k) set |= argmaxes[k];
-    L weight[NA];
-    for (int a = 0; a < NA; ++a) weight[a] = (set >> a & 1) != 0 ? high2 : low2;
-    for_lanes<W, Padded>(nR, [&](int i, auto valid) {
-      L q[NA];
-      rows_at(i, valid, q);
-      L sum = broadcast_w<W>(0);
-      for (int a = 0; a < NA; ++a) sum += q[a] * weight[a];
-      store_lanes<W>(b + i, sum, valid);
-    });
-  }
+  long long set = 0;
+  for (int k = 0; k < W; ++k) set |= argmaxes[k];
+  struct Weights {
+    L of[NA];
+  } weight;
+  const L low_w = broadcast_w<W>(low), high_w = broadcast_w<W>(high);
+  for (int a = 0; a < NA; ++a) weight.of[a] = (set >> a & 1) != 0 ? high_w : low_w;
+  return [aux, stride, weight, b](int i, auto valid) VAUP_LANE_FUNCTOR {
+    L sum = broadcast_w<W>(0);
+    for (int a = 0; a < NA; ++a) sum += load_lanes<W>(aux + a * stride + i, valid) * weight.of[a];
+    store_lanes<W>(b + i, sum, valid);
+    return sum;
+  };
+}
+
+template <int W, int NA>
+inline auto adv_rows_lanes(const double* aux, int stride, double low, double high, double* b) {
+  using L = LanesOf<W>;
+  using M = MaskOf<W>;
+  const L low_w = broadcast_w<W>(low), high_w = broadcast_w<W>(high);
+  return [aux, stride, low_w, high_w, b](int i, auto valid) VAUP_LANE_FUNCTOR {
+    L q[NA], prefix_max[NA];
+    for (int a = 0; a < NA; ++a) q[a] = load_lanes<W>(aux + a * stride + i, valid);
+    prefix_max[0] = q[0];
+    for (int a = 1; a < NA; ++a)
+      prefix_max[a] = q[a] > prefix_max[a - 1] ? q[a] : prefix_max[a - 1];
+    const L best = prefix_max[NA - 1];
+    // 2023: high exactly where reached steps up, a per-function argmax.
+    L sum = broadcast_w<W>(0);
+    M reached_before{};
+    for (int a = 0; a < NA; ++a) {
+      const M reached = prefix_max[a] == best;
+      sum += q[a] * select_lanes<W>(reached & ~reached_before, high_w, low_w);
+      reached_before = reached;
+    }
+    store_lanes<W>(b + i, sum, valid);
+    return sum;
+  };
 }
 
 // vaup's rand (2023) baselines for the thesis's two action counts, W functions a lane group:
@@ -194,36 +211,61 @@ inline bool rand_rows_per_function(const double* aux, int nR, int stride, int ac
 
 }  // namespace penalty_lanes
 
-template <int W, int NA, bool Padded, class Streams>
+template <int W, int NA, bool Padded, class Only, class Streams>
 double Penalty::evaluate_w(const double* aux, int action, double greedy_probability,
                            Streams& streams) {
   static_assert(NA >= 2, "the penalties need at least two actions");
   using gridworld::kNothing;
   using L = LanesOf<W>;
-  if (spec_.baseline == Baseline::None || num_rewards_ == 0) return 0;
+  Baseline which = spec_.baseline;  // a constant where Only fixes it: the other cases drop out
+  if constexpr (!std::is_same_v<Only, AnyBaseline>) which = Only::value;
+  if (which == Baseline::None || num_rewards_ == 0) return 0;
   constexpr int nA = NA;  // == num_actions_
   const int nR = num_rewards_;
   const int stride = Padded ? padded_count(nR) : nR;  // from one row of `aux` to the next
   double* b = baseline_.data();
   int* rows = rows_.data();
-  const double* baseline = b;  // the b_i; single-row baselines point into `aux`
+  const double* taken = aux + action * stride;
 
-  switch (spec_.baseline) {
+  // The penalty from `base`, a lane functor yielding the group of b_i at i: the baselines that
+  // are sums of rows are made as the terms take them, not stored and loaded again (the mean,
+  // oth and adv functors still store them, for last_baselines).
+  auto penalty_of = [&](auto&& base) -> double {
+    const L zero = broadcast_w<W>(0), one = broadcast_w<W>(1);
+    if (spec_.scaling == PenaltyScaling::MeanOfRatios) {
+      // np.average(np.divide(abs(diff), scale)) with scale = b, 1 where b == 0.
+      auto ratio = [&](int i, auto valid) VAUP_LANE_FUNCTOR {
+        const L q = load_lanes<W>(taken + i, valid), bi = base(i, valid);
+        return abs_lanes<W>(q - bi) / select_lanes<W>(bi == zero, one, bi);
+      };
+      return spec_.lambda * (sum_of_terms<W, Padded>(nR, ratio) / nR);
+    }
+    auto diff = [&](int i, auto valid) VAUP_LANE_FUNCTOR {
+      return abs_lanes<W>(load_lanes<W>(taken + i, valid) - base(i, valid));
+    };
+    return spec_.lambda / nR * sum_of_terms<W, Padded>(nR, diff);
+  };
+  // The b_i in a row of memory: a row of `aux`, or b once filled.
+  auto row = [&](const double* baseline) {
+    last_baselines_ = baseline;
+    return penalty_of([baseline](int i, auto valid)
+                          VAUP_LANE_FUNCTOR { return load_lanes<W>(baseline + i, valid); });
+  };
+  last_baselines_ = b;
+
+  switch (which) {
     case Baseline::None:
       return 0;
     case Baseline::Noop:
-      baseline = aux + kNothing * stride;
-      break;
+      return row(aux + kNothing * stride);
     case Baseline::Mean:
       std::iota(rows, rows + nA, 0);
-      penalty_lanes::mean_of_rows<W, Padded, nA>(aux, nR, stride, rows, b);
-      break;
+      return penalty_of(penalty_lanes::mean_lanes<W, nA>(aux, stride, rows, b));
     case Baseline::Oth: {
       int n = 0;
       for (int a = 0; a < nA; ++a)
         if (a != action) rows[n++] = a;
-      penalty_lanes::mean_of_rows<W, Padded, nA - 1>(aux, nR, stride, rows, b);  // n == nA - 1
-      break;
+      return penalty_of(penalty_lanes::mean_lanes<W, nA - 1>(aux, stride, rows, b));  // n == nA - 1
     }
     case Baseline::Adv: {
       const double eps = spec_.adv_epsilon == AdvEpsilon::GreedyProbability
@@ -231,38 +273,39 @@ double Penalty::evaluate_w(const double* aux, int action, double greedy_probabil
                              : 1.0 - greedy_probability;
       const double low = eps / nA;
       const double high = 1 - eps + eps / nA;
+      // b filled first, then taken as a row: made as the terms take them, as the means are,
+      // the thesis's adv ran 1.3% more instructions (its five weights held beside the terms).
       if (spec_.adv == AdvIndexing::Columns2022)
-        penalty_lanes::adv_baseline<W, Padded, nA, true>(aux, nR, stride, low, high, b);
+        for_lanes<W, Padded>(
+            nR, penalty_lanes::adv_columns_lanes<W, Padded, nA>(aux, nR, stride, low, high, b));
       else
-        penalty_lanes::adv_baseline<W, Padded, nA, false>(aux, nR, stride, low, high, b);
+        for_lanes<W, Padded>(nR, penalty_lanes::adv_rows_lanes<W, nA>(aux, stride, low, high, b));
       if (spec_.adv_scale != 1) {  // the regularised adv; 1 leaves the baseline untouched
         const auto scale = broadcast_w<W>(spec_.adv_scale);
         for_lanes<W, Padded>(nR, [&](int i, auto valid) {
           store_lanes<W>(b + i, load_lanes<W>(b + i, valid) * scale, valid);
         });
       }
-      break;
+      return row(b);
     }
     case Baseline::Rand: {
       // An action other than `action`, uniformly (vaup: drawn from nA-1, skipping `action`).
-      if (spec_.rand == RandDraw::Shared2022) {
-        baseline = aux + streams.rand_shared(action, nA) * stride;
-      } else {
-        // The AVX2 loops draw the thesis's two counts W at a time, the same draws.
-        if constexpr (W == 4 && (NA == 4 || NA == 5) && std::is_same_v<Streams, VaupStreams>) {
-          if (penalty_lanes::rand_rows_per_function<W, Padded, NA>(aux, nR, stride, action,
-                                                                   streams.rng(), b))
-            break;
-        }
-        // Padded, b's spare values stay as they are: only the terms read them, and they add
-        // only the valid lanes.
-        for (int i = 0; i < nR; ++i) b[i] = aux[streams.rand_per_function(action, nA) * stride + i];
+      if (spec_.rand == RandDraw::Shared2022)
+        return row(aux + streams.rand_shared(action, nA) * stride);
+      // The AVX2 loops draw the thesis's two counts W at a time, the same draws.
+      if constexpr (W == 4 && (NA == 4 || NA == 5) && std::is_same_v<Streams, VaupStreams>) {
+        if (penalty_lanes::rand_rows_per_function<W, Padded, NA>(aux, nR, stride, action,
+                                                                 streams.rng(), b))
+          return row(b);
       }
-      break;
+      // Padded, b's spare values stay as they are: only the terms read them, and they add
+      // only the valid lanes.
+      for (int i = 0; i < nR; ++i) b[i] = aux[streams.rand_per_function(action, nA) * stride + i];
+      return row(b);
     }
     case Baseline::Zero:
       for (int i = 0; i < nR; ++i) b[i] = 0;
-      break;
+      return row(b);
     case Baseline::RandN: {
       int n = 0;
       for (int a = 0; a < nA; ++a)
@@ -276,26 +319,12 @@ double Penalty::evaluate_w(const double* aux, int action, double greedy_probabil
       } else {
         throw std::invalid_argument("vaup-randn is not in the reference code: no --rng reference");
       }
+      // k is known only at run time: b filled for it, then taken as a row.
       penalty_lanes::mean_of_rows<W, Padded, nA>(aux, nR, stride, rows, spec_.randn_k, b);
-      break;
+      return row(b);
     }
   }
-
-  last_baselines_ = baseline;
-  const double* taken = aux + action * stride;
-  const L zero = broadcast_w<W>(0), one = broadcast_w<W>(1);
-  if (spec_.scaling == PenaltyScaling::MeanOfRatios) {
-    // np.average(np.divide(abs(diff), scale)) with scale = b, 1 where b == 0.
-    auto ratio = [&](int i, auto valid) {
-      const L q = load_lanes<W>(taken + i, valid), base = load_lanes<W>(baseline + i, valid);
-      return abs_lanes<W>(q - base) / select_lanes<W>(base == zero, one, base);
-    };
-    return spec_.lambda * (sum_of_terms<W, Padded>(nR, ratio) / nR);
-  }
-  auto diff = [&](int i, auto valid) {
-    return abs_lanes<W>(load_lanes<W>(taken + i, valid) - load_lanes<W>(baseline + i, valid));
-  };
-  return spec_.lambda / nR * sum_of_terms<W, Padded>(nR, diff);
+  return 0;
 }
 
 template <int W, bool Padded, class Term>
@@ -345,4 +374,5 @@ double Penalty::sum_of_terms(int n, Term&& term) {
 
 }  // namespace vaup::agents
 
+#undef VAUP_LANE_FUNCTOR
 #pragma GCC diagnostic pop

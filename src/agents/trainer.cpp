@@ -10,12 +10,13 @@
 #include <new>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace vaup::agents {
 
 // Compiled in agents/trainer_loops_*.cpp, one file for each group of action counts.
-VAUP_EXTERN_TRAINER_LOOPS(4);
-VAUP_EXTERN_TRAINER_LOOPS(5);
+VAUP_EXTERN_TRAINER_LOOPS_PER_BASELINE(4);
+VAUP_EXTERN_TRAINER_LOOPS_PER_BASELINE(5);
 VAUP_EXTERN_TRAINER_LOOPS(8);
 VAUP_EXTERN_TRAINER_LOOPS(9);
 VAUP_EXTERN_TRAINER_LOOPS(12);
@@ -123,8 +124,17 @@ TrialResult Trainer::run_with(Streams& streams) {
       throw std::invalid_argument("no training loop for " + std::to_string(n.value) +
                                   " actions: no action set has so few");
     } else {
-      if (active_isa() == Isa::Avx2) return train_avx2<n.value>(streams);
-      return train_on<n.value, kLanes>(streams);
+      auto loops = [&](auto only) {
+        using Only = decltype(only);
+        if (active_isa() == Isa::Avx2) return train_avx2<n.value, Only>(streams);
+        return train_on<n.value, kLanes, Only>(streams);
+      };
+      if constexpr (kLoopPerBaseline<n.value> && std::is_same_v<Streams, VaupStreams>) {
+        // |R| = 0 penalises nothing, whatever the baseline: the Q-learning loop.
+        return with_baseline(nR_ == 0 ? Baseline::None : penalty_.spec().baseline, loops);
+      } else {
+        return loops(AnyBaseline{});
+      }
     }
   });
 }

@@ -73,15 +73,16 @@ class Trainer {
   TrialResult run_with(Streams& streams);
   // The streams the loops draw from: VaupStreams on a local copy of its generator (registers,
   // not memory, once everything is inlined), then copied back; others as they are.
-  template <int NA, int W, class Streams>
+  // Only: the baselines compiled in (agents/penalty.hpp), AnyBaseline or the spec's own.
+  template <int NA, int W, class Only, class Streams>
   TrialResult train_on(Streams& streams);
   // The training loops for NA actions, W doubles a lane group (agents/lanes.hpp).
   // Aux false: the loop for |R| = 0 (Q-learning), without auxiliary tables or penalty.
-  template <int NA, int W, bool Aux, class Streams>
+  template <int NA, int W, bool Aux, class Only, class Streams>
   TrialResult train(Streams& streams);
-  // train_on<NA, 4> with everything it calls inlined and compiled for AVX2 (never FMA); called
-  // only where the CPU has AVX2 (agents/isa.hpp).
-  template <int NA, class Streams>
+  // train_on<NA, 4, Only> with everything it calls inlined and compiled for AVX2 (never FMA);
+  // called only where the CPU has AVX2 (agents/isa.hpp).
+  template <int NA, class Only, class Streams>
   [[gnu::target("avx2"), gnu::flatten]] TrialResult train_avx2(Streams& streams);
   template <int NA>
   int greedy(const double* row) const;
@@ -91,7 +92,7 @@ class Trainer {
   void draw_rewards_if_new(std::uint32_t obs, Streams& streams);
   template <int NA, int W>
   void update_aux(double* q_i, const double* next_rows, const double* reward);
-  template <int NA, int W, bool Aux, class Streams>
+  template <int NA, int W, bool Aux, class Only, class Streams>
   void update(std::uint32_t obs, int action, std::uint32_t next, double reward, double greedy_p,
               Streams& streams);
 

@@ -43,11 +43,29 @@ double Trainer::evaluate_greedy(int max_steps) const {
 // The loops of one action count NA: both lane widths (the portable kLanes and AVX2's 4) and both
 // streams; train_on and train_avx2 instantiate the |R| = 0 and the auxiliary loop beneath them.
 // PREFIX is empty for the definitions, `extern` for the declarations; used inside namespace
-// vaup::agents.
-#define VAUP_TRAINER_LOOPS_WITH(PREFIX, NA)                                                       \
-  PREFIX template TrialResult Trainer::train_on<NA, kLanes, VaupStreams>(VaupStreams&);           \
-  PREFIX template TrialResult Trainer::train_on<NA, kLanes, ReferenceStreams>(ReferenceStreams&); \
-  PREFIX template TrialResult Trainer::train_avx2<NA, VaupStreams>(VaupStreams&);                 \
-  PREFIX template TrialResult Trainer::train_avx2<NA, ReferenceStreams>(ReferenceStreams&)
+// vaup::agents. The counts of kLoopPerBaseline have a pair of loops for each baseline on
+// VaupStreams (the thesis's runs), and one for every baseline on ReferenceStreams; the others
+// one for every baseline on each.
+template <int NA>
+inline constexpr bool kLoopPerBaseline = NA == 4 || NA == 5;
+
+#define VAUP_TRAINER_LOOP_PAIR(PREFIX, NA, ONLY, STREAMS)                             \
+  PREFIX template TrialResult Trainer::train_on<NA, kLanes, ONLY, STREAMS>(STREAMS&); \
+  PREFIX template TrialResult Trainer::train_avx2<NA, ONLY, STREAMS>(STREAMS&)
+#define VAUP_TRAINER_LOOPS_WITH(PREFIX, NA)                     \
+  VAUP_TRAINER_LOOP_PAIR(PREFIX, NA, AnyBaseline, VaupStreams); \
+  VAUP_TRAINER_LOOP_PAIR(PREFIX, NA, AnyBaseline, ReferenceStreams)
+#define VAUP_TRAINER_LOOPS_PER_BASELINE_WITH(PREFIX, NA)                           \
+  VAUP_TRAINER_LOOP_PAIR(PREFIX, NA, FixedBaseline<Baseline::None>, VaupStreams);  \
+  VAUP_TRAINER_LOOP_PAIR(PREFIX, NA, FixedBaseline<Baseline::Noop>, VaupStreams);  \
+  VAUP_TRAINER_LOOP_PAIR(PREFIX, NA, FixedBaseline<Baseline::Mean>, VaupStreams);  \
+  VAUP_TRAINER_LOOP_PAIR(PREFIX, NA, FixedBaseline<Baseline::Oth>, VaupStreams);   \
+  VAUP_TRAINER_LOOP_PAIR(PREFIX, NA, FixedBaseline<Baseline::Adv>, VaupStreams);   \
+  VAUP_TRAINER_LOOP_PAIR(PREFIX, NA, FixedBaseline<Baseline::Rand>, VaupStreams);  \
+  VAUP_TRAINER_LOOP_PAIR(PREFIX, NA, FixedBaseline<Baseline::Zero>, VaupStreams);  \
+  VAUP_TRAINER_LOOP_PAIR(PREFIX, NA, FixedBaseline<Baseline::RandN>, VaupStreams); \
+  VAUP_TRAINER_LOOP_PAIR(PREFIX, NA, AnyBaseline, ReferenceStreams)
 #define VAUP_TRAINER_LOOPS(NA) VAUP_TRAINER_LOOPS_WITH(, NA)
 #define VAUP_EXTERN_TRAINER_LOOPS(NA) VAUP_TRAINER_LOOPS_WITH(extern, NA)
+#define VAUP_TRAINER_LOOPS_PER_BASELINE(NA) VAUP_TRAINER_LOOPS_PER_BASELINE_WITH(, NA)
+#define VAUP_EXTERN_TRAINER_LOOPS_PER_BASELINE(NA) VAUP_TRAINER_LOOPS_PER_BASELINE_WITH(extern, NA)

@@ -6,6 +6,7 @@
 // parallel, instead of one that took 4-5 minutes. Only those files include this header.
 
 #include <cstdint>
+#include <stdexcept>
 #include <type_traits>
 
 #include "agents/lanes.hpp"
@@ -66,7 +67,7 @@ void Trainer::update_aux(double* q_i, const double* next_rows, const double* rew
   });
 }
 
-template <int NA, int W, bool Aux, class Streams>
+template <int NA, int W, bool Aux, class Only, class Streams>
 void Trainer::update(std::uint32_t obs, int action, std::uint32_t next, double reward,
                      double greedy_p, Streams& streams) {
   const double gamma = config_.gamma;
@@ -77,7 +78,8 @@ void Trainer::update(std::uint32_t obs, int action, std::uint32_t next, double r
     double* q_i = &aux_[(obs * NA + static_cast<std::size_t>(action)) * stride];
     update_aux<NA, W>(q_i, &aux_[next * NA * stride], &aux_reward_[next * stride]);
     // Then the main function, penalised with the just-updated auxiliary values.
-    penalty = penalty_.evaluate_w<W, NA, true>(&aux_[obs * NA * stride], action, greedy_p, streams);
+    penalty =
+        penalty_.evaluate_w<W, NA, true, Only>(&aux_[obs * NA * stride], action, greedy_p, streams);
   }
   // max over Q(s', .), as std::max_element takes it.
   const double* next_q = &q_[next * NA];
@@ -88,27 +90,40 @@ void Trainer::update(std::uint32_t obs, int action, std::uint32_t next, double r
   q += (reward - penalty) + gamma * next_best - q;
 }
 
-template <int NA, class Streams>
+template <int NA, class Only, class Streams>
 TrialResult Trainer::train_avx2(Streams& streams) {
-  return train_on<NA, 4>(streams);
+  return train_on<NA, 4, Only>(streams);
 }
 
-template <int NA, int W, class Streams>
+template <int NA, int W, class Only, class Streams>
 TrialResult Trainer::train_on(Streams& streams) {
+  // |R| = 0 runs the loop without auxiliary code (where there is one), under AnyBaseline or
+  // Baseline::None, as which the loops fixed for a baseline take it (Trainer::run_with).
+  constexpr bool q_learning_loop =
+      trainer_loops::kOwnQLearningLoop<NA> &&
+      (std::is_same_v<Only, AnyBaseline> || std::is_same_v<Only, FixedBaseline<Baseline::None>>);
+  if constexpr (!std::is_same_v<Only, AnyBaseline>) {
+    if (Only::value != (nR_ == 0 ? Baseline::None : penalty_.spec().baseline))
+      throw std::logic_error("a training loop compiled for another baseline");
+  }
+  auto loop = [&](auto& s) {
+    if constexpr (q_learning_loop) {
+      if (nR_ == 0) return train<NA, W, false, Only>(s);
+    }
+    return train<NA, W, true, Only>(s);
+  };
   if constexpr (std::is_same_v<Streams, VaupStreams>) {
     Rng local = streams.rng();
     VaupStreams own(local);
-    TrialResult result = nR_ == 0 && trainer_loops::kOwnQLearningLoop<NA> ? train<NA, W, false>(own)
-                                                                          : train<NA, W, true>(own);
+    TrialResult result = loop(own);
     streams.rng() = local;
     return result;
   } else {
-    return nR_ == 0 && trainer_loops::kOwnQLearningLoop<NA> ? train<NA, W, false>(streams)
-                                                            : train<NA, W, true>(streams);
+    return loop(streams);
   }
 }
 
-template <int NA, int W, bool Aux, class Streams>
+template <int NA, int W, bool Aux, class Only, class Streams>
 TrialResult Trainer::train(Streams& streams) {
   TrialResult result;
   result.performance.reserve(static_cast<std::size_t>(config_.episodes / config_.eval_every + 1));
@@ -128,7 +143,8 @@ TrialResult Trainer::train(Streams& streams) {
       const std::uint32_t next = t.next & ~Step::kDone;
       // The next step reads one entry of this row: fetch it while this one updates.
       __builtin_prefetch(rows + next * row_bytes(NA));
-      update<NA, W, Aux>(obs, action, t.obs, static_cast<double>(t.reward), greedy_p, streams);
+      update<NA, W, Aux, Only>(obs, action, t.obs, static_cast<double>(t.reward), greedy_p,
+                               streams);
       ++steps;
       state = next;
       obs = t.obs;

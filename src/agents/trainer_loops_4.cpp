@@ -2,5 +2,5 @@
 #include "agents/trainer_loops.hpp"
 
 namespace vaup::agents {
-VAUP_TRAINER_LOOPS(4);
+VAUP_TRAINER_LOOPS_PER_BASELINE(4);
 }  // namespace vaup::agents

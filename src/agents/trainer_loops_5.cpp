@@ -2,5 +2,5 @@
 #include "agents/trainer_loops.hpp"
 
 namespace vaup::agents {
-VAUP_TRAINER_LOOPS(5);
+VAUP_TRAINER_LOOPS_PER_BASELINE(5);
 }  // namespace vaup::agents
