@@ -117,8 +117,8 @@ TrialResult Trainer::run_with(Streams& streams) {
     std::fill(drawn_.begin(), drawn_.end(), std::uint8_t{0});
   // The training loop is compiled for the action sets' counts only (4, 5 and the larger sets'),
   // not the small ones with_action_count also takes: each count instantiates it for both lane
-  // widths and both streams, and trainer.cpp's compile time grows with them (88 loops before,
-  // 40 now).
+  // widths and both streams (and, for four and five actions on vaup's streams, each baseline),
+  // and the compile time grows with them (88 loops at first, 68 now: agents/trainer_loops.hpp).
   return with_action_count(static_cast<int>(nA_), [&](auto n) -> TrialResult {
     if constexpr (n.value < 4) {
       throw std::invalid_argument("no training loop for " + std::to_string(n.value) +
