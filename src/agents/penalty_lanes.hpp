@@ -273,8 +273,9 @@ double Penalty::evaluate_w(const double* aux, int action, double greedy_probabil
                              : 1.0 - greedy_probability;
       const double low = eps / nA;
       const double high = 1 - eps + eps / nA;
-      // b filled first, then taken as a row: made as the terms take them, as the means are,
-      // the thesis's adv ran 1.3% more instructions (its five weights held beside the terms).
+      // b filled first, then taken as a row. Made as the terms take them, as the means are,
+      // adv ran more instructions (the thesis's 1.3%, the 2023 code's 2.9%), its five weights or
+      // rows held beside the terms.
       if (spec_.adv == AdvIndexing::Columns2022)
         for_lanes<W, Padded>(
             nR, penalty_lanes::adv_columns_lanes<W, Padded, nA>(aux, nR, stride, low, high, b));
