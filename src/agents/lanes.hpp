@@ -157,6 +157,19 @@ VAUP_LANE_INLINE void for_lanes(int n, Body&& body) {
   if (left == 1) tail(i, std::integral_constant<int, 1>{});
 }
 
+// for_lanes for a body that does to a padded tail what it does to a whole group (loads and
+// stores it whole, never reads the count of valid values): over padded rows (Padded), every
+// group up to round_up(n, W) is whole, in one loop without a tail's own code and its tests.
+// The same operations on the same values as for_lanes. Else for_lanes.
+template <int W, bool Padded, class Body>
+VAUP_LANE_INLINE void for_whole_lanes(int n, Body&& body) {
+  if constexpr (Padded) {
+    for (int i = 0; i < n; i += W) body(i, std::integral_constant<int, W>{});
+  } else {
+    for_lanes<W, false>(n, body);
+  }
+}
+
 }  // namespace vaup::agents
 
 #undef VAUP_LANE_INLINE

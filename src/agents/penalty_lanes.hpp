@@ -61,7 +61,7 @@ inline void mean_of_rows(const double* aux, int nR, int stride, const int* rows,
   [&]<int... K>(std::integer_sequence<int, K...>) {
     const bool found =
         ((count == K + 1
-              ? (for_lanes<W, Padded>(nR, mean_lanes<W, K + 1>(aux, stride, rows, b)), true)
+              ? (for_whole_lanes<W, Padded>(nR, mean_lanes<W, K + 1>(aux, stride, rows, b)), true)
               : false) ||
          ...);
     if (!found) throw std::invalid_argument("mean over " + std::to_string(count) + " rows");
@@ -98,7 +98,7 @@ inline auto adv_columns_lanes(const double* aux, int nR, int stride, double low,
   using L = LanesOf<W>;
   using M = MaskOf<W>;
   M argmaxes{};  // bit a set in some lane iff a is some function's argmax
-  for_lanes<W, Padded>(nR, [&](int i, auto valid) {
+  for_whole_lanes<W, Padded>(nR, [&](int i, auto valid) {
     L best = load_lanes<W>(aux + i, valid);
     M bit = broadcast_mask<W>(1);
     for (int a = 1; a < NA; ++a) {
@@ -277,13 +277,14 @@ double Penalty::evaluate_w(const double* aux, int action, double greedy_probabil
       // adv ran more instructions (the thesis's 1.3%, the 2023 code's 2.9%), its five weights or
       // rows held beside the terms.
       if (spec_.adv == AdvIndexing::Columns2022)
-        for_lanes<W, Padded>(
+        for_whole_lanes<W, Padded>(
             nR, penalty_lanes::adv_columns_lanes<W, Padded, nA>(aux, nR, stride, low, high, b));
       else
-        for_lanes<W, Padded>(nR, penalty_lanes::adv_rows_lanes<W, nA>(aux, stride, low, high, b));
+        for_whole_lanes<W, Padded>(nR,
+                                   penalty_lanes::adv_rows_lanes<W, nA>(aux, stride, low, high, b));
       if (spec_.adv_scale != 1) {  // the regularised adv; 1 leaves the baseline untouched
         const auto scale = broadcast_w<W>(spec_.adv_scale);
-        for_lanes<W, Padded>(nR, [&](int i, auto valid) {
+        for_whole_lanes<W, Padded>(nR, [&](int i, auto valid) {
           store_lanes<W>(b + i, load_lanes<W>(b + i, valid) * scale, valid);
         });
       }

@@ -51,7 +51,7 @@ void Trainer::update_aux(double* q_i, const double* next_rows, const double* rew
   const L gamma = broadcast_w<W>(config_.gamma), zero = broadcast_w<W>(0.0),
           one = broadcast_w<W>(1.0);
   const bool clip = clip_;
-  for_lanes<W, true>(nR, [&](int i, auto valid) {
+  for_whole_lanes<W, true>(nR, [&](int i, auto valid) {
     L best = load_lanes<W>(next_rows + i, valid);
     for (int a = 1; a < NA; ++a) {
       const L v = load_lanes<W>(next_rows + a * stride + i, valid);
