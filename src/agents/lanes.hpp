@@ -163,6 +163,7 @@ VAUP_LANE_INLINE void for_lanes(int n, Body&& body) {
 // The same operations on the same values as for_lanes. Else for_lanes.
 template <int W, bool Padded, class Body>
 VAUP_LANE_INLINE void for_whole_lanes(int n, Body&& body) {
+  static_assert(kMaxLanes % W == 0, "a padded row must hold whole lane groups of every width");
   if constexpr (Padded) {
     for (int i = 0; i < n; i += W) body(i, std::integral_constant<int, W>{});
   } else {

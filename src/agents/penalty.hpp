@@ -85,7 +85,9 @@ class Penalty {
   // agents/penalty_lanes.hpp, for the trainer's loops to inline. Padded: `aux`'s rows are in
   // the padded layout of agents/lanes.hpp (padded_count(num_rewards) values, the spare ones
   // copies of the last function), as the trainer keeps them; else num_rewards values a row.
-  // Only: AnyBaseline, or FixedBaseline<B> where the spec's baseline is B.
+  // Only: AnyBaseline, or FixedBaseline<B> where the spec's baseline is B (or None where
+  // num_rewards is 0); not checked here: a fixed Only computes B's penalty whatever the spec
+  // says (Trainer::train_on checks it once a trial).
   template <int W, int NA, bool Padded, class Only = AnyBaseline, class Streams>
   double evaluate_w(const double* aux, int action, double greedy_probability, Streams& streams);
 

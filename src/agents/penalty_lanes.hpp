@@ -89,8 +89,9 @@ inline void mean_of_rows(const double* aux, int nR, int stride, const int* rows,
 // from 0 to 1, and its weight is picked as its product is added. All of it is plain lane
 // arithmetic (max, compare, blend, or).
 //
-// Both are lane functors as mean_lanes: b_i of the group at i, stored at b + i and yielded. The
-// columns' first pass over all functions (the argmax set) is made when the functor is made.
+// Both are lane functors as mean_lanes: b_i of the group at i, stored at b + i and yielded (the
+// caller fills b with them and takes it as a row). The columns' first pass over all functions
+// (the argmax set) is made when the functor is made.
 template <int W, bool Padded, int NA>
 inline auto adv_columns_lanes(const double* aux, int nR, int stride, double low, double high,
                               double* b) {
@@ -227,9 +228,9 @@ double Penalty::evaluate_w(const double* aux, int action, double greedy_probabil
   int* rows = rows_.data();
   const double* taken = aux + action * stride;
 
-  // The penalty from `base`, a lane functor yielding the group of b_i at i: the baselines that
-  // are sums of rows are made as the terms take them, not stored and loaded again (the mean,
-  // oth and adv functors still store them, for last_baselines).
+  // The penalty from `base`, a lane functor yielding the group of b_i at i: the mean and oth
+  // baselines are made as the terms take them, not stored and loaded again (their functors still
+  // store them, for last_baselines); the others are rows of memory (row below).
   auto penalty_of = [&](auto&& base) -> double {
     const L zero = broadcast_w<W>(0), one = broadcast_w<W>(1);
     if (spec_.scaling == PenaltyScaling::MeanOfRatios) {
@@ -251,8 +252,6 @@ double Penalty::evaluate_w(const double* aux, int action, double greedy_probabil
     return penalty_of([baseline](int i, auto valid)
                           VAUP_LANE_FUNCTOR { return load_lanes<W>(baseline + i, valid); });
   };
-  last_baselines_ = b;
-
   switch (which) {
     case Baseline::None:
       return 0;
@@ -260,11 +259,13 @@ double Penalty::evaluate_w(const double* aux, int action, double greedy_probabil
       return row(aux + kNothing * stride);
     case Baseline::Mean:
       std::iota(rows, rows + nA, 0);
+      last_baselines_ = b;
       return penalty_of(penalty_lanes::mean_lanes<W, nA>(aux, stride, rows, b));
     case Baseline::Oth: {
       int n = 0;
       for (int a = 0; a < nA; ++a)
         if (a != action) rows[n++] = a;
+      last_baselines_ = b;
       return penalty_of(penalty_lanes::mean_lanes<W, nA - 1>(aux, stride, rows, b));  // n == nA - 1
     }
     case Baseline::Adv: {

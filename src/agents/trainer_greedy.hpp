@@ -2,8 +2,9 @@
 
 // What agents/trainer.cpp needs of the training loops (agents/trainer_loops.hpp): the greedy
 // action and the greedy evaluation for a compile-time action count, and the list of the loops
-// compiled in agents/trainer_loops_*.cpp, which it declares (VAUP_EXTERN_TRAINER_LOOPS) and
-// those files define (VAUP_TRAINER_LOOPS). Only agents/trainer*.cpp include this header.
+// compiled in agents/trainer_loops_*.cpp, which it declares (VAUP_EXTERN_TRAINER_LOOPS and
+// VAUP_EXTERN_TRAINER_LOOPS_PER_BASELINE) and those files define (VAUP_TRAINER_LOOPS and
+// VAUP_TRAINER_LOOPS_PER_BASELINE). Only agents/trainer*.cpp include this header.
 
 #include <cstdint>
 
@@ -41,11 +42,12 @@ double Trainer::evaluate_greedy(int max_steps) const {
 }  // namespace vaup::agents
 
 // The loops of one action count NA: both lane widths (the portable kLanes and AVX2's 4) and both
-// streams; train_on and train_avx2 instantiate the |R| = 0 and the auxiliary loop beneath them.
-// PREFIX is empty for the definitions, `extern` for the declarations; used inside namespace
-// vaup::agents. The counts of kLoopPerBaseline have a pair of loops for each baseline on
-// VaupStreams (the thesis's runs), and one for every baseline on ReferenceStreams; the others
-// one for every baseline on each.
+// streams; train_on and train_avx2 instantiate the auxiliary loop beneath them, and the |R| = 0
+// loop too under AnyBaseline and FixedBaseline<None>. PREFIX is empty for the definitions,
+// `extern` for the declarations; used inside namespace vaup::agents. The counts of
+// kLoopPerBaseline have a pair (train_on, train_avx2) for each baseline on VaupStreams (the
+// thesis's runs) and one pair for every baseline on ReferenceStreams; the others one pair for
+// every baseline on each streams type.
 template <int NA>
 inline constexpr bool kLoopPerBaseline = NA == 4 || NA == 5;
 

@@ -1,10 +1,11 @@
 #pragma once
 
 // The training loops of Trainer (agents/trainer.hpp), for the files that compile them: each
-// agents/trainer_loops_*.cpp instantiates the loops of its action counts (VAUP_TRAINER_LOOPS,
-// agents/trainer_greedy.hpp), so the 68 loops (22 for each of the four and five actions, which
-// have one for each baseline; 4 for each larger count) compile in several small translation
-// units, in parallel, instead of one that took 4-5 minutes. Only those files include this header.
+// agents/trainer_loops_*.cpp instantiates the loops of its action counts (VAUP_TRAINER_LOOPS or
+// VAUP_TRAINER_LOOPS_PER_BASELINE, agents/trainer_greedy.hpp), so the 68 loops (22 for each of the
+// four and five actions, which have one for each baseline; 4 for each larger count) compile in
+// several small translation units, in parallel, instead of one that took 4-5 minutes. Only those
+// files include this header.
 
 #include <cstdint>
 #include <stdexcept>
