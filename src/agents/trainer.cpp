@@ -130,8 +130,7 @@ TrialResult Trainer::run_with(Streams& streams) {
         return train_on<n.value, kLanes, Only>(streams);
       };
       if constexpr (kLoopPerBaseline<n.value> && std::is_same_v<Streams, VaupStreams>) {
-        // |R| = 0 penalises nothing, whatever the baseline: the Q-learning loop.
-        return with_baseline(nR_ == 0 ? Baseline::None : penalty_.spec().baseline, loops);
+        return with_baseline(loop_baseline(), loops);
       } else {
         return loops(AnyBaseline{});
       }

@@ -71,6 +71,9 @@ class Trainer {
 
   template <class Streams>
   TrialResult run_with(Streams& streams);
+  // The baseline a trial's loop runs under: the spec's, or None where |R| = 0 penalises nothing
+  // (the Q-learning loop). run_with picks the loop by it and train_on checks it.
+  Baseline loop_baseline() const { return nR_ == 0 ? Baseline::None : penalty_.spec().baseline; }
   // The streams the loops draw from: VaupStreams on a local copy of its generator (registers,
   // not memory, once everything is inlined), then copied back; others as they are.
   // Only: the baselines compiled in (agents/penalty.hpp), AnyBaseline or the spec's own.

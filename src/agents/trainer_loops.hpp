@@ -105,7 +105,7 @@ TrialResult Trainer::train_on(Streams& streams) {
       trainer_loops::kOwnQLearningLoop<NA> &&
       (std::is_same_v<Only, AnyBaseline> || std::is_same_v<Only, FixedBaseline<Baseline::None>>);
   if constexpr (!std::is_same_v<Only, AnyBaseline>) {
-    if (Only::value != (nR_ == 0 ? Baseline::None : penalty_.spec().baseline))
+    if (Only::value != loop_baseline())
       throw std::logic_error("a training loop compiled for another baseline");
   }
   auto loop = [&](auto& s) {
