@@ -165,6 +165,49 @@ BOOST_AUTO_TEST_CASE(dry_run_and_status_say_what_a_run_would_do_and_why) {
   BOOST_TEST(run_vaup(fmt::format("status {}", d.on())).status == 0);
 }
 
+BOOST_AUTO_TEST_CASE(twins_in_two_sections_are_computed_once_and_the_dry_run_says_so) {
+  const Dir d;
+  // The suite's section again as "t": each of its units has the key of one of s's.
+  auto suite = json::parse(kSuite);
+  auto t = suite.at("sections").at(0);
+  t["id"] = "t";
+  t.erase("ablation");
+  suite["sections"].push_back(t);
+  std::ofstream(d.config) << suite.dump();
+  const auto dry = run_vaup(fmt::format("run {} -n", d.on()));
+  BOOST_TEST_REQUIRE(dry.status == 0, dry.err);
+  const int twins = count(dry.out, "copied    ");
+  BOOST_TEST(twins >= 5, dry.out);
+  BOOST_TEST(count(dry.out, "(computed once, with s ") == twins, dry.out);
+  BOOST_TEST(dry.out.find(fmt::format(", {} copied)", twins)) != std::string::npos, dry.out);
+
+  // Section s alone, then the rest: t's units are copied from s's files, none computed.
+  BOOST_TEST_REQUIRE(run_vaup(fmt::format("run {} --section s --no-dataset -q", d.on())).status ==
+                     0);
+  const auto after = run_vaup(fmt::format("run {} -n --json", d.on()));
+  const auto j = json::parse(after.out);
+  BOOST_TEST(j.at("summary").at("copied") == twins);
+  BOOST_TEST(j.at("summary").at("to_run") == twins);
+  for (const auto& i : j.at("items")) {
+    BOOST_TEST(i.at("state") == "copied");
+    BOOST_TEST(i.at("detail").get<std::string>().starts_with("from s/"), i.dump());
+  }
+  const auto rest = run_vaup(fmt::format("run {} --data {}", d.on(), (d.root / "data").string()));
+  BOOST_TEST_REQUIRE(rest.status == 0, rest.err);
+  BOOST_TEST(rest.out.find(fmt::format("0 computed (0 trials), {} copied from twins", twins)) !=
+                 std::string::npos,
+             rest.out);
+  int copies = 0;
+  for (const auto& f : unit_files(d.store)) {
+    const auto u = json::parse(read(f));
+    if (u.at("unit").at("section") != "t") continue;
+    ++copies;
+    BOOST_TEST(u.at("copied_from").get<std::string>().starts_with("s/"));
+  }
+  BOOST_TEST(copies == twins);
+  BOOST_TEST(run_vaup(fmt::format("status {}", d.on())).status == 0);
+}
+
 BOOST_AUTO_TEST_CASE(set_overrides_keys_changes_identities_and_is_recorded) {
   const Dir d;
   const auto plan_keys = [&](const std::string& args) {

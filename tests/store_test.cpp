@@ -395,3 +395,110 @@ BOOST_AUTO_TEST_CASE(write_errors_carry_the_os_reason) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(twin_units)
+
+// The tiny suite's section twice, as "a" and "b": every unit of b has a twin in a (the same key).
+study::SuiteConfig twin_suite() {
+  auto j = nlohmann::json::parse(test::kTinySuite);
+  auto b = j.at("sections").at(0);
+  b["id"] = "b";
+  j["sections"][0]["id"] = "a";
+  j["sections"].push_back(b);
+  return study::parse_suite(j.dump(), "twins.json");
+}
+
+std::vector<study::Unit> of_section(const std::vector<study::Unit>& units, const char* section) {
+  std::vector<study::Unit> out;
+  for (const auto& u : units)
+    if (u.section == section) out.push_back(u);
+  return out;
+}
+
+// A stored unit's file without what differs between twins: section, timing, copied_from.
+std::string twin_results(const study::ResultStore& store, const std::vector<study::Unit>& units) {
+  std::string all;
+  for (const auto& u : units) {
+    auto j = read_json(store.path_of(u));
+    for (const char* k : {"seconds", "finished_at", "copied_from"}) j.erase(k);
+    j["unit"].erase("section");
+    all += j.dump() + "\n";
+  }
+  return all;
+}
+
+BOOST_AUTO_TEST_CASE(a_run_computes_each_key_once_and_stores_every_twin) {
+  const auto units = study::plan_units(twin_suite());
+  const auto a = of_section(units, "a"), b = of_section(units, "b");
+  BOOST_TEST_REQUIRE(a.size() == 26u);
+  BOOST_TEST_REQUIRE(b.size() == 26u);
+  for (std::size_t i = 0; i < a.size(); ++i) BOOST_TEST_REQUIRE(a[i].key() == b[i].key());
+  const study::ResultStore store(temp_store("twins_one_run"));
+  const auto run = study::run_units(units, store, options("aaaaaaaaaaaaaaaa"));
+  BOOST_TEST(run.computed == 26);
+  BOOST_TEST(run.copied == 26);
+  BOOST_TEST(run.trials == 26L * 3);
+  for (const auto& u : b) BOOST_TEST(read_json(store.path_of(u)).at("unit").at("section") == "b");
+  BOOST_TEST(twin_results(store, a) == twin_results(store, b));
+  // Each section alone, from scratch, stores the same results.
+  const study::ResultStore alone(temp_store("twins_alone"));
+  BOOST_TEST(study::run_units(b, alone, options("aaaaaaaaaaaaaaaa")).computed == 26);
+  BOOST_TEST(twin_results(alone, b) == twin_results(store, b));
+  const auto again = study::run_units(units, store, options("aaaaaaaaaaaaaaaa"));
+  BOOST_TEST(again.cached == 52);
+  BOOST_TEST(again.copied == 0);
+  for (const auto& s : {store, alone}) fs::remove_all(s.root());
+}
+
+BOOST_AUTO_TEST_CASE(a_twin_of_this_code_is_copied_one_of_other_code_or_forced_is_not) {
+  const auto units = study::plan_units(twin_suite());
+  const auto a = of_section(units, "a"), b = of_section(units, "b");
+  const study::ResultStore store(temp_store("twins_copied"));
+  BOOST_TEST(study::run_units(a, store, options("aaaaaaaaaaaaaaaa")).computed == 26);
+  // b later, by the same code: copied from a's files, nothing computed.
+  const auto later = study::run_units(b, store, options("aaaaaaaaaaaaaaaa"));
+  BOOST_TEST(later.copied == 26);
+  BOOST_TEST(later.computed == 0);
+  BOOST_TEST(later.trials == 0);
+  BOOST_TEST(twin_results(store, a) == twin_results(store, b));
+  const auto copy = read_json(store.path_of(b[0]));
+  BOOST_TEST(copy.at("copied_from") ==
+             store.path_of(a[0]).lexically_relative(store.root()).string());
+  BOOST_TEST(copy.at("unit").at("section") == "b");
+  BOOST_TEST(study::run_units(b, store, options("aaaaaaaaaaaaaaaa")).cached == 26);
+
+  // A twin of other code is not copied (it is its section's to sample): b is computed.
+  for (const auto& u : b) fs::remove(store.path_of(u));
+  const auto other = study::run_units(b, store, options("bbbbbbbbbbbbbbbb"));
+  BOOST_TEST(other.copied == 0);
+  BOOST_TEST(other.computed == 26);
+  // Nor a corrupt twin; and --force recomputes whatever twins are stored.
+  for (const auto& u : b) fs::remove(store.path_of(u));
+  write_json(store.path_of(a[0]), {{"format", "nonsense"}});
+  const auto corrupt = study::run_units(b, store, options("aaaaaaaaaaaaaaaa"));
+  BOOST_TEST(corrupt.copied == 25);
+  BOOST_TEST(corrupt.computed == 1);
+  for (const auto& u : b) fs::remove(store.path_of(u));
+  auto force = options("aaaaaaaaaaaaaaaa");
+  force.force = true;
+  const auto forced = study::run_units(b, store, force);
+  BOOST_TEST(forced.copied == 0);
+  BOOST_TEST(forced.computed == 26);
+  fs::remove_all(store.root());
+}
+
+BOOST_AUTO_TEST_CASE(a_perturbed_unit_lends_its_trials_to_no_twin) {
+  const auto units = study::plan_units(twin_suite());
+  const study::ResultStore store(temp_store("twins_perturbed"));
+  auto perturbed = options("aaaaaaaaaaaaaaaa");
+  perturbed.test_perturb_unit = [](const study::Unit& u) { return u.section == "a"; };
+  perturbed.test_perturbation = flip_first_point;
+  const auto run = study::run_units(units, store, perturbed);
+  BOOST_TEST(run.computed == 52);
+  BOOST_TEST(run.copied == 0);
+  BOOST_TEST(twin_results(store, of_section(units, "a")) !=
+             twin_results(store, of_section(units, "b")));
+  fs::remove_all(store.root());
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -61,7 +61,7 @@ nlohmann::json survey_summary(const Survey& survey) {
                    {"cached", survey.count(ItemState::Current)},
                    {"to_run", survey.to_run()}};
   for (auto s : {ItemState::Missing, ItemState::Corrupt, ItemState::Stale, ItemState::Unchecked,
-                 ItemState::Forced})
+                 ItemState::Forced, ItemState::Copied})
     j[std::string(state_name(s))] = survey.count(s);
   return j;
 }
@@ -71,7 +71,7 @@ std::string survey_line(const Survey& survey) {
   const auto j = survey_summary(survey);
   std::string why;
   for (auto s : {ItemState::Missing, ItemState::Corrupt, ItemState::Stale, ItemState::Unchecked,
-                 ItemState::Forced})
+                 ItemState::Forced, ItemState::Copied})
     if (const int n = survey.count(s); n > 0)
       why += fmt::format("{}{} {}", why.empty() ? "" : ", ", n, state_name(s));
   return fmt::format("{} units and {} ablation table(s): {} cached, {} to run{}",
@@ -293,11 +293,16 @@ void add_run_commands(CLI::App& app) {
       throw CommandExit(
           130, fmt::format("interrupted: {} of {} units done ({} stored now); run the "
                            "same command again to resume",
-                           summary.cached + summary.restamped + summary.computed, summary.units,
-                           summary.computed));
+                           summary.cached + summary.restamped + summary.computed + summary.copied,
+                           summary.units, summary.computed));
     if (!args->quiet) {
-      fmt::print("{} units: {} cached, {} computed ({} trials) in {:.1f} s\n", summary.units,
-                 summary.cached, summary.computed, summary.trials, summary.seconds);
+      fmt::print("{} units: {} cached, {} computed ({} trials){} in {:.1f} s\n", summary.units,
+                 summary.cached, summary.computed, summary.trials,
+                 summary.copied > 0
+                     ? fmt::format(", {} copied from twins (the same key in another section)",
+                                   summary.copied)
+                     : "",
+                 summary.seconds);
       if (summary.sampled > 0 || summary.stale > 0)
         fmt::print(
             "code fingerprint {}: {} units of another sampled (first trial), {} re-stamped, {} "
@@ -311,10 +316,12 @@ void add_run_commands(CLI::App& app) {
     // The dataset covers whole suites, so it is written only when every unit is there.
     // and of this code: a unit of other code not sampled yet (outside --section or --only) may
     // hold results this code would not give, and the dataset would carry its fingerprint.
+    // Each unit file read once, for this check and for the dataset.
+    const auto stored = dataset::stored_units(suites, store);
     int missing = 0, unchecked = 0;
     for (const auto& s : suites) {
       for (const auto& u : study::plan_units(s)) {
-        const auto loaded = store.load(u);
+        const auto& loaded = stored.at(u);
         if (!loaded.result)
           ++missing;
         else if (loaded.result->code_fingerprint != study::code_fingerprint())
@@ -342,7 +349,7 @@ void add_run_commands(CLI::App& app) {
     }
     std::vector<std::string> labels;
     for (const auto& c : configs) labels.push_back(c.label);
-    const auto d = dataset::write_dataset(suites, labels, store, args->suite.data, computed_now);
+    const auto d = dataset::write_dataset(suites, labels, stored, args->suite.data, computed_now);
     if (!args->quiet)
       fmt::print("dataset: {} tally rows, {} performance {}, {} ablation tables in {}\n",
                  d.counts_rows, d.performance_rows,

@@ -27,10 +27,11 @@ void run_shard(const std::string& spec, const std::vector<study::Unit>& units,
   const auto summary = study::run_units(mine, store, options);
   for (const auto& p : summary.problems) fmt::print(stderr, "vaup: recomputed {}\n", p);
   if (summary.interrupted)
-    throw CommandExit(130, fmt::format("interrupted: shard {}/{}: {} of {} units done; run it "
-                                       "again to resume",
-                                       shard.index, shard.count, summary.cached + summary.computed,
-                                       summary.units));
+    throw CommandExit(
+        130, fmt::format("interrupted: shard {}/{}: {} of {} units done; run it "
+                         "again to resume",
+                         shard.index, shard.count,
+                         summary.cached + summary.computed + summary.copied, summary.units));
   int seeds_run = 0;
   std::size_t pieces = 0;
   for (const auto& item : plan.items) {
@@ -46,11 +47,11 @@ void run_shard(const std::string& spec, const std::vector<study::Unit>& units,
   }
   if (!options.quiet)
     fmt::print(
-        "shard {}/{}: {} units ({} cached, {} computed, {} trials), {} ablation seeds ({} "
+        "shard {}/{}: {} units ({} cached, {} computed, {} trials{}), {} ablation seeds ({} "
         "computed) in {:.1f} s\n",
         shard.index, shard.count, summary.units, summary.cached, summary.computed, summary.trials,
-        pieces, seeds_run,
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        summary.copied > 0 ? fmt::format("; {} copied from twins", summary.copied) : "", pieces,
+        seeds_run, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
 
 }  // namespace vaup::cli

@@ -91,9 +91,10 @@ void status(const StatusArgs& a) {
                             {}});
       row = &table_rows.back();
     }
-    const int column = item.state == ItemState::Missing   ? 1
-                       : item.state == ItemState::Corrupt ? 2
-                                                          : 0;
+    // A unit to be copied from its twin has no file yet: missing from its own section.
+    const int column = item.state == ItemState::Missing || item.state == ItemState::Copied ? 1
+                       : item.state == ItemState::Corrupt                                  ? 2
+                                                                                           : 0;
     ++row->n[static_cast<std::size_t>(column)];
     // Diagnostics go to stderr, so stdout stays the listing (or pure JSON).
     if (item.state == ItemState::Corrupt) fmt::print(stderr, "unusable: {}\n", item.detail);
@@ -129,6 +130,7 @@ void status(const StatusArgs& a) {
         {"items_total", items.size()},
         {"current", done},
         {"missing", survey.count(ItemState::Missing)},
+        {"copied", survey.count(ItemState::Copied)},
         {"unusable", survey.count(ItemState::Corrupt)},
         {"stale", survey.count(ItemState::Stale)},
         {"unchecked", survey.count(ItemState::Unchecked)},

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <map>
 
 #include "study/ablation/ablation_seeds.hpp"
 #include "study/code_fingerprint.hpp"
@@ -16,6 +18,8 @@ std::string_view state_name(ItemState s) {
       return "current";
     case ItemState::Missing:
       return "missing";
+    case ItemState::Copied:
+      return "copied";
     case ItemState::Corrupt:
       return "corrupt";
     case ItemState::Stale:
@@ -37,6 +41,12 @@ int Survey::to_run() const {
   return static_cast<int>(items.size()) - count(ItemState::Current);
 }
 
+namespace {
+bool forked_pool_task(const study::Unit& u) {
+  return u.rng == agents::RngKind::Reference && u.streams == study::StreamMode::ForkedPool;
+}
+}  // namespace
+
 Survey survey_store(const std::vector<study::Unit>& units,
                     const std::vector<study::ablation::AblationUnit>& tables,
                     const study::ResultStore& store, const SurveyOptions& options) {
@@ -45,6 +55,9 @@ Survey survey_store(const std::vector<study::Unit>& units,
   study::StaleRecord record = study::load_stale_record(store);
   if (record.code_fingerprint != fingerprint) record = {fingerprint, {}};
   const bool forcing = options.force || options.marker != nullptr;
+  // The label of the first unit of each key that the run computes (not a forked-pool task's):
+  // its missing twins after it are stored from its trials.
+  std::map<std::string, std::string> computed_keys;
   for (const auto& u : units) {
     SurveyItem item{"unit", u.key(), u.label(), u.relative_path().string(), u.section, {}, {}};
     // As study::run_units decides (scheduler.cpp), without running anything.
@@ -80,9 +93,21 @@ Survey survey_store(const std::vector<study::Unit>& units,
     } else if (!loaded.problem.empty()) {
       item.state = ItemState::Corrupt;
       item.detail = loaded.problem;
+    } else if (const auto twin = forcing ? std::nullopt : store.load_twin(u);
+               twin && study::freshness_of(u, twin->result, fingerprint, record) ==
+                           study::Freshness::Current) {
+      item.state = ItemState::Copied;
+      item.detail = "from " + std::filesystem::relative(twin->path, store.root()).string();
+    } else if (const auto first = computed_keys.find(item.key);
+               first != computed_keys.end() && !forked_pool_task(u)) {
+      item.state = ItemState::Copied;
+      item.detail = "computed once, with " + first->second;
     } else {
       item.state = ItemState::Missing;
     }
+    const bool computed = item.state != ItemState::Current && item.state != ItemState::Copied &&
+                          item.state != ItemState::Unchecked;
+    if (computed && !forked_pool_task(u)) computed_keys.try_emplace(item.key, item.label);
     out.items.push_back(std::move(item));
   }
   for (const auto& t : tables) {

@@ -23,6 +23,7 @@ enum class ItemState {
   Stale,      // of other code, and its kind was found changed (or it cannot be sampled): recomputed
   Unchecked,  // of other code (or none): its first trial is rerun; re-stamped if it agrees
   Forced,     // stored, but --force recomputes it
+  Copied,     // no file; a twin (ResultStore::Twin) of this code is stored or computed now
 };
 std::string_view state_name(ItemState s);  // "current", "missing", "corrupt", ...
 

@@ -24,13 +24,13 @@ namespace vaup::dataset {
 
 namespace {
 
-study::UnitResult must_load(const study::ResultStore& store, const study::Unit& u) {
-  auto loaded = store.load(u);
+const study::UnitResult& must_load(const study::StoreSnapshot& stored, const study::Unit& u) {
+  const auto& loaded = stored.at(u);
   if (!loaded.result)
     throw std::runtime_error(fmt::format("{} has no result in {} ({}); run `vaup run` first",
-                                         u.label(), store.root().string(),
+                                         u.label(), stored.store().root().string(),
                                          loaded.problem.empty() ? "missing" : loaded.problem));
-  return std::move(*loaded.result);
+  return *loaded.result;
 }
 
 // The build of the previous provenance.json; none when there is none to be read, it is of a
@@ -53,13 +53,24 @@ std::optional<study::BuildInfo> previous_build(const std::filesystem::path& path
 
 }  // namespace
 
+study::StoreSnapshot stored_units(const std::vector<study::SuiteConfig>& suites,
+                                  const study::ResultStore& store) {
+  std::vector<study::Unit> units;
+  for (const auto& suite : suites) {
+    auto planned = study::plan_units(suite);
+    units.insert(units.end(), std::make_move_iterator(planned.begin()),
+                 std::make_move_iterator(planned.end()));
+  }
+  return study::StoreSnapshot(store, units);
+}
+
 std::vector<CountsRow> collect_counts(const std::vector<study::SuiteConfig>& suites,
-                                      const study::ResultStore& store) {
+                                      const study::StoreSnapshot& stored) {
   std::vector<CountsRow> rows;
   for (const auto& suite : suites)
     for (const auto& u : study::plan_units(suite)) {
       if (u.study != study::StudyKind::Counts) continue;
-      const auto r = must_load(store, u);
+      const auto& r = must_load(stored, u);
       rows.push_back({std::string(agents::rules_of(u.spec.profile).name), u.section,
                       u.spec.action_set, u.spec.agent, u.spec.env, *u.param, u.index, u.value,
                       u.trials, r.tallies, settings_of(u)});
@@ -68,7 +79,7 @@ std::vector<CountsRow> collect_counts(const std::vector<study::SuiteConfig>& sui
 }
 
 std::vector<PerformanceRow> collect_performance(const std::vector<study::SuiteConfig>& suites,
-                                                const study::ResultStore& store) {
+                                                const study::StoreSnapshot& stored) {
   std::vector<PerformanceRow> rows;
   for (const auto& suite : suites) {
     const auto units = study::plan_units(suite);
@@ -81,7 +92,7 @@ std::vector<PerformanceRow> collect_performance(const std::vector<study::SuiteCo
           const study::Unit* u =
               study::performance_source(units, sec.id, *sec.action_set, agent, env, suite);
           if (!u) continue;
-          auto r = must_load(store, *u);
+          const auto& r = must_load(stored, *u);
           PerformanceRow row;
           row.profile = agents::rules_of(u->spec.profile).name;
           row.section = u->section;
@@ -95,9 +106,9 @@ std::vector<PerformanceRow> collect_performance(const std::vector<study::SuiteCo
           row.trials = u->trials;
           row.every = u->spec.config.eval_every;
           row.stats = study::describe(r.mean);
-          row.mean = std::move(r.mean);
-          row.std = std::move(r.std);
-          row.final = std::move(r.final);
+          row.mean = r.mean;
+          row.std = r.std;
+          row.final = r.final;
           row.tallies = r.tallies;
           rows.push_back(std::move(row));
         }
@@ -123,7 +134,7 @@ AblationData collect_ablation(const std::vector<study::SuiteConfig>& suites,
 
 Provenance collect_provenance(const std::vector<study::SuiteConfig>& suites,
                               const std::vector<std::string>& config_files,
-                              const study::ResultStore& store, const study::BuildInfo& build) {
+                              const study::StoreSnapshot& stored, const study::BuildInfo& build) {
   Provenance p;
   p.engine = study::kEngineVersion;
   p.code_fingerprint = study::code_fingerprint();
@@ -142,11 +153,12 @@ Provenance collect_provenance(const std::vector<study::SuiteConfig>& suites,
     for (const auto& o : s.overrides) ref.overrides.push_back(o.text());
     p.configs.push_back(std::move(ref));
     for (const auto& u : study::plan_units(s)) {
-      auto loaded = store.load(u);
+      const auto& loaded = stored.at(u);
       if (!loaded.result) continue;
       ++p.units;
       p.trials += u.trials;
-      p.compute_seconds += loaded.result->seconds;
+      // A copy's seconds were spent once, by its twin.
+      if (loaded.result->copied_from.empty()) p.compute_seconds += loaded.result->seconds;
       p.last_finished = std::max(p.last_finished, loaded.result->finished_at);
     }
   }
@@ -155,18 +167,18 @@ Provenance collect_provenance(const std::vector<study::SuiteConfig>& suites,
 
 WrittenDataset write_dataset(const std::vector<study::SuiteConfig>& suites,
                              const std::vector<std::string>& config_files,
-                             const study::ResultStore& store, const std::filesystem::path& data_dir,
-                             bool computed_now) {
+                             const study::StoreSnapshot& stored,
+                             const std::filesystem::path& data_dir, bool computed_now) {
   // First: configs that disagree write nothing.
   const auto options = study::shared_dataset_options(suites);
-  const auto counts = collect_counts(suites, store);
-  const auto performance = collect_performance(suites, store);
-  const auto ablation = collect_ablation(suites, store);
+  const auto counts = collect_counts(suites, stored);
+  const auto performance = collect_performance(suites, stored);
+  const auto ablation = collect_ablation(suites, stored.store());
   // The build that computed: this one when it computed anything now, else the one the previous
   // provenance.json names (so a cached rerun writes the same bytes).
   auto build = previous_build(data_dir / kProvenanceFile);
   if (computed_now || !build) build = study::this_build();
-  const auto provenance = collect_provenance(suites, config_files, store, *build);
+  const auto provenance = collect_provenance(suites, config_files, stored, *build);
   std::vector<std::pair<std::string, std::string>> files{
       {std::string(kCountsFile), counts_json(counts)},
       {std::string(kCountsCsvFile), counts_csv(counts)},

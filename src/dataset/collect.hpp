@@ -7,18 +7,20 @@
 #include "dataset/dataset.hpp"
 #include "study/build_info.hpp"
 #include "study/result_store.hpp"
+#include "study/store_snapshot.hpp"
 #include "study/suite_config.hpp"
 
 namespace vaup::dataset {
 
 // The dataset collected from the store: every row comes from a stored unit or ablation table of
-// the suites; a unit missing from the store is an error naming it.
+// the suites; a unit missing from the store is an error naming it. The units are read from
+// `stored`, which must hold every unit the suites plan (stored_units makes one).
 std::vector<CountsRow> collect_counts(const std::vector<study::SuiteConfig>& suites,
-                                      const study::ResultStore& store);
+                                      const study::StoreSnapshot& stored);
 // Every counts agent (its lambda-sweep unit at the default) and every performance agent (its
 // defaults unit), per section and level.
 std::vector<PerformanceRow> collect_performance(const std::vector<study::SuiteConfig>& suites,
-                                                const study::ResultStore& store);
+                                                const study::StoreSnapshot& stored);
 AblationData collect_ablation(const std::vector<study::SuiteConfig>& suites,
                               const study::ResultStore& store);
 // `config_files` as given on the command line, one per suite (each read from its suite's
@@ -26,7 +28,10 @@ AblationData collect_ablation(const std::vector<study::SuiteConfig>& suites,
 // record (the previous provenance's is kept by the caller when nothing was computed).
 Provenance collect_provenance(const std::vector<study::SuiteConfig>& suites,
                               const std::vector<std::string>& config_files,
-                              const study::ResultStore& store, const study::BuildInfo& build);
+                              const study::StoreSnapshot& stored, const study::BuildInfo& build);
+// Every unit the suites plan, read from `store` (study::StoreSnapshot).
+study::StoreSnapshot stored_units(const std::vector<study::SuiteConfig>& suites,
+                                  const study::ResultStore& store);
 
 struct WrittenDataset {
   int counts_rows = 0;
@@ -43,7 +48,7 @@ struct WrittenDataset {
 // same bytes).
 WrittenDataset write_dataset(const std::vector<study::SuiteConfig>& suites,
                              const std::vector<std::string>& config_files,
-                             const study::ResultStore& store, const std::filesystem::path& data_dir,
-                             bool computed_now);
+                             const study::StoreSnapshot& stored,
+                             const std::filesystem::path& data_dir, bool computed_now);
 
 }  // namespace vaup::dataset

@@ -64,6 +64,7 @@ add_library(vaup_study STATIC
   unit_result.cpp
   shard.cpp
   result_store.cpp
+  store_snapshot.cpp
   store_lock.cpp
   staleness.cpp
   progress.cpp

@@ -45,8 +45,11 @@ void write_atomically(const fs::path& path, const std::string& text) {
   base::write_file_atomically(path, text);
 }
 
-ResultStore::Loaded ResultStore::load(const Unit& unit) const {
-  const fs::path path = path_of(unit);
+namespace {
+
+// `path` read as `unit`'s result (ResultStore::load's rules).
+ResultStore::Loaded load_file(const fs::path& path, const Unit& unit) {
+  using Loaded = ResultStore::Loaded;
   std::ifstream in(path);
   // Missing is not a problem; unreadable is, with the OS's reason.
   if (!in)
@@ -69,6 +72,41 @@ ResultStore::Loaded ResultStore::load(const Unit& unit) const {
   } catch (const std::exception& e) {
     return {std::nullopt, path.string() + ": " + e.what()};
   }
+}
+
+}  // namespace
+
+ResultStore::Loaded ResultStore::load(const Unit& unit) const {
+  return load_file(path_of(unit), unit);
+}
+
+std::optional<ResultStore::Twin> ResultStore::load_twin(const Unit& unit) const {
+  // The unit's path is section/study/action set/agent/level/file: a twin's differs in the
+  // first part only.
+  const fs::path own = unit.relative_path();
+  const fs::path rest = own.lexically_relative(*own.begin());
+  std::error_code ec;
+  std::vector<fs::path> candidates;
+  for (const auto& entry : fs::directory_iterator(root_, ec))
+    if (entry.path().filename() != *own.begin() && fs::is_regular_file(entry.path() / rest, ec))
+      candidates.push_back(entry.path() / rest);
+  std::sort(candidates.begin(), candidates.end());
+  for (const auto& path : candidates)
+    if (auto loaded = load_file(path, unit); loaded.result)
+      return Twin{path, std::move(*loaded.result)};
+  return std::nullopt;
+}
+
+void ResultStore::save_copy(const Unit& unit, const Twin& twin) const {
+  std::ifstream in(twin.path);
+  if (!in) fail("read", twin.path, errno);
+  auto j = nlohmann::json::parse(in);
+  j["unit"]["section"] = unit.section;
+  // Its "build" stays the one that computed the trials.
+  j["copied_from"] = twin.result.copied_from.empty()
+                         ? fs::relative(twin.path, root_).generic_string()
+                         : twin.result.copied_from;  // a copy's copy names the computed file
+  write_atomically(path_of(unit), j.dump() + "\n");
 }
 
 void ResultStore::save(const Unit& unit, const UnitResult& result) const {

@@ -122,6 +122,14 @@ RunSummary run_units(const std::vector<Unit>& units, const ResultStore& store,
         ++summary.stale;
       } else if (!loaded.problem.empty()) {
         summary.problems.push_back(loaded.problem);
+      } else if (!options.force) {
+        // Missing here, but computed by this code under another section: copied, not rerun.
+        if (auto twin = store.load_twin(u);
+            twin && freshness_of(u, twin->result, fingerprint, record) == Freshness::Current) {
+          store.save_copy(u, *twin);
+          ++summary.copied;
+          continue;
+        }
       }
     }
     add_pending(u);
@@ -166,9 +174,12 @@ RunSummary run_units(const std::vector<Unit>& units, const ResultStore& store,
 
   // The jobs: a unit each, but a forked-pool worker's tasks run in turn on one stream, so a
   // chain with any task pending is recomputed whole (its finished tasks come out the same).
+  // A pending unit's twins pending too (the same key in other sections) are stored from its
+  // trials, not computed again.
   struct Job {
     std::vector<const Unit*> units;
     const PoolChain* chain = nullptr;
+    std::vector<const Unit*> twins{};
   };
   const auto chains = forked_pool_chains(units);
   std::set<const Unit*> chained;
@@ -186,15 +197,28 @@ RunSummary run_units(const std::vector<Unit>& units, const ResultStore& store,
       }
     jobs.push_back(Job{c.tasks, &c});
   }
-  for (const Unit* u : pending)
-    if (!chained.count(u)) jobs.push_back(Job{{u}, nullptr});
-
+  // Twins are told apart by what a test perturbs too, so a perturbed unit never lends its
+  // trials to one that is not.
+  std::map<std::pair<std::string, bool>, std::size_t> job_of_key;
   long trials_total = 0;
-  for (const Unit* u : pending) trials_total += u->trials;
+  for (const Unit* u : pending) {
+    if (chained.count(u)) {
+      trials_total += u->trials;
+      continue;
+    }
+    const bool perturbed = options.test_perturb_unit && options.test_perturb_unit(*u);
+    const auto [it, first] = job_of_key.try_emplace({u->key(), perturbed}, jobs.size());
+    if (first) {
+      jobs.push_back(Job{{u}, nullptr});
+      trials_total += u->trials;
+    } else {
+      jobs[it->second].twins.push_back(u);
+    }
+  }
 
   Progress progress(static_cast<int>(pending.size()), trials_total,
                     options.quiet || pending.empty());
-  std::atomic<int> computed{0};
+  std::atomic<int> computed{0}, copied{0};
   try {
     arena.execute([&] {
       tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t i) {
@@ -222,6 +246,13 @@ RunSummary run_units(const std::vector<Unit>& units, const ResultStore& store,
           store.save(u, result);
           computed.fetch_add(1);
           progress.unit_done();
+          for (const Unit* twin : job.twins) {
+            auto copy = result;
+            copy.copied_from = u.relative_path().generic_string();
+            store.save(*twin, copy);
+            copied.fetch_add(1);
+            progress.unit_done();
+          }
         }
       });
     });
@@ -230,6 +261,7 @@ RunSummary run_units(const std::vector<Unit>& units, const ResultStore& store,
   }
   progress.finish();
   summary.computed = computed.load();
+  summary.copied += copied.load();
   summary.trials = progress.trials().load();
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;

@@ -35,6 +35,9 @@ struct RunSummary {
   int units = 0;
   int cached = 0;    // finished before, loaded
   int computed = 0;  // computed and stored now (stale ones included)
+  // Stored now from a twin's trials (the same key in another section: ResultStore::Twin), not
+  // computed: a twin stored current before the run, or one computed in it.
+  int copied = 0;
   // Units of another code fingerprint (or none, from before fingerprints; staleness.hpp):
   int sampled = 0;    // whose first trial was rerun to compare
   int restamped = 0;  // whose kind's samples all agreed: stamped with this fingerprint, kept

@@ -100,6 +100,7 @@ nlohmann::json to_json(const Unit& unit, const UnitResult& r) {
       {"seconds", r.seconds},
       {"finished_at", r.finished_at},
   };
+  if (!r.copied_from.empty()) j["copied_from"] = r.copied_from;
   if (unit.param) {
     j["unit"]["param"] = param_name(*unit.param);
     j["unit"]["index"] = unit.index;
@@ -128,6 +129,7 @@ UnitResult from_json(const nlohmann::json& j, const Unit& unit) {
     r.finished_at = j.at("finished_at").get<std::string>();
     // Absent in units written before fingerprints: such a unit is sampled (staleness.hpp).
     r.code_fingerprint = j.value("code_fingerprint", "");
+    r.copied_from = j.value("copied_from", "");
     if (j.contains("trial_fingerprints"))
       fingerprints = j.at("trial_fingerprints").get<std::vector<std::string>>();
   } catch (const nlohmann::json::exception& e) {

@@ -23,6 +23,9 @@ struct UnitResult {
   // The code fingerprint (code_fingerprint.hpp) of the binary that computed the unit or last
   // re-checked it by a sample; empty for a unit written before fingerprints were recorded.
   std::string code_fingerprint;
+  // The twin (ResultStore::Twin) whose trials these are, its file relative to the store; empty
+  // when the unit was computed itself. A copy's seconds are its twin's, not spent again.
+  std::string copied_from;
 
   static UnitResult from_batch(const BatchResult& batch, std::string finished_at);
 };

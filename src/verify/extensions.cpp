@@ -408,8 +408,9 @@ void question_5(const study::SuiteConfig& suite, const study::ResultStore& store
     for (const auto& sec : suite.sections)
       if (sec.seed == e.reseeds[s]) part.sections.push_back(sec);
     dataset::Dataset data;
-    data.counts = dataset::collect_counts({part}, store);
-    data.performance = dataset::collect_performance({part}, store);
+    const auto stored = dataset::stored_units({part}, store);
+    data.counts = dataset::collect_counts({part}, stored);
+    data.performance = dataset::collect_performance({part}, stored);
     data.ablation = dataset::collect_ablation({part}, store);
     for (const auto& sec : part.sections)
       if (sec.trials) e.reseed_trials = std::max(e.reseed_trials, *sec.trials);

@@ -1,0 +1,33 @@
+#include "study/store_snapshot.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <stdexcept>
+
+namespace vaup::study {
+
+StoreSnapshot::StoreSnapshot(const ResultStore& store, const std::vector<Unit>& units)
+    : store_(&store) {
+  // Every path once (suites may plan a unit twice), then each file on its own task.
+  std::vector<std::pair<const Unit*, ResultStore::Loaded*>> todo;
+  for (const auto& u : units)
+    if (auto [it, fresh] = loaded_.try_emplace(u.relative_path()); fresh)
+      todo.emplace_back(&u, &it->second);
+  tbb::parallel_for(std::size_t{0}, todo.size(), [&](std::size_t i) {
+    auto& [unit, slot] = todo[i];
+    *slot = store.load(*unit);
+    if (slot->result) {
+      slot->result->curves.clear();
+      slot->result->curves.shrink_to_fit();
+    }
+  });
+}
+
+const ResultStore::Loaded& StoreSnapshot::at(const Unit& unit) const {
+  const auto it = loaded_.find(unit.relative_path());
+  if (it == loaded_.end())
+    throw std::logic_error("StoreSnapshot: " + unit.label() + " was not read");
+  return it->second;
+}
+
+}  // namespace vaup::study

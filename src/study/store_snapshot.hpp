@@ -1,0 +1,31 @@
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <vector>
+
+#include "study/result_store.hpp"
+#include "study/unit.hpp"
+
+namespace vaup::study {
+
+// The stored results of a list of units, each file read once and the files read on all cores:
+// what the dataset and a run's check that its suites are complete read, instead of a file read
+// per question (a unit file is parsed whole, trial curves and all, which is most of the time of
+// writing a dataset). Each result is held without its trial curves, which the dataset does not
+// take (the store keeps them).
+class StoreSnapshot {
+ public:
+  StoreSnapshot(const ResultStore& store, const std::vector<Unit>& units);
+
+  const ResultStore& store() const { return *store_; }
+  // What ResultStore::load said of the unit's file, curves dropped. Throws std::logic_error for
+  // a unit that was not in the list.
+  const ResultStore::Loaded& at(const Unit& unit) const;
+
+ private:
+  const ResultStore* store_;
+  std::map<std::filesystem::path, ResultStore::Loaded> loaded_;  // by path in the store
+};
+
+}  // namespace vaup::study
