@@ -1,9 +1,12 @@
 #include "report/report_writer.hpp"
 
 #include <fmt/core.h>
+#include <tbb/parallel_for.h>
 
 #include <optional>
 #include <set>
+#include <utility>
+#include <vector>
 
 #include "published/published_tables.hpp"
 #include "report/latex_build.hpp"
@@ -50,11 +53,16 @@ ReportFiles write_report(const ReportOptions& options) {
   const fs::path figures = options.out / "figures";
   fs::create_directories(figures);
   std::set<fs::path> drawn;
+  std::vector<std::pair<const FigureJob*, fs::path>> draws;
   for (const auto& job : model.figures)
     for (const auto& ext : figure_extensions(job, options.markdown, latex)) {
       drawn.insert(figures / (job.stem + ext));
-      write_figure(job, figures / (job.stem + ext));
+      draws.emplace_back(&job, figures / (job.stem + ext));
     }
+  // Each file on its own surface and task (PNG compression is most of the time); the bytes of
+  // a figure do not depend on which thread draws it.
+  tbb::parallel_for(std::size_t{0}, draws.size(),
+                    [&](std::size_t i) { write_figure(*draws[i].first, draws[i].second); });
   for (const auto& entry : fs::directory_iterator(figures)) {
     const auto ext = entry.path().extension();
     // Only the formats drawn now: a Markdown-only run keeps the PDFs report.tex names.

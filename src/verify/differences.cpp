@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "gridworld/registry.hpp"
+#include "study/store_snapshot.hpp"
 #include "study/unit.hpp"
 #include "verify/statistics.hpp"
 
@@ -17,10 +18,16 @@ dataset::Differences measure_differences(const study::SuiteConfig& suite,
   using Key = std::tuple<std::string, agents::AgentId, std::string>;  // section, agent, level
   std::map<Key, const study::Unit*> runs;
   const auto units = study::plan_units(suite);
+  std::vector<study::Unit> performance;
   for (const auto& u : units)
-    if (u.study == study::StudyKind::Performance) runs[{u.section, u.spec.agent, u.spec.env}] = &u;
+    if (u.study == study::StudyKind::Performance) {
+      runs[{u.section, u.spec.agent, u.spec.env}] = &u;
+      performance.push_back(u);
+    }
+  // Each file once (a base section's runs are the base of every switch of its action set).
+  const study::StoreSnapshot stored(store, performance);
   const auto tallies_of = [&](const study::Unit& u) {
-    auto loaded = store.load(u);
+    const auto& loaded = stored.at(u);
     if (!loaded.result)
       throw std::runtime_error(fmt::format("{} has no result in {} ({}); run `vaup run` first",
                                            u.label(), store.root().string(),
