@@ -1,6 +1,7 @@
 // The forked-pool stream mode: charts.py's task order, Pool.map's chunks, one numpy stream per
 // worker from a shared start, and what that does to the same setting in two sweeps.
 #include <boost/test/unit_test.hpp>
+#include <nlohmann/json.hpp>
 
 #include <unistd.h>
 
@@ -129,6 +130,37 @@ BOOST_AUTO_TEST_CASE(the_same_setting_in_two_sweeps_shares_its_stream_only_in_a_
       fs::remove_all(dir);
     }
   }
+}
+
+BOOST_AUTO_TEST_CASE(a_forked_pools_tasks_have_no_twins) {
+  // Section p again as q: the same keys, but a pool's Python seed derives from its section and
+  // a task's numpy stream continues its chain's, so no task is copied from its namesake.
+  auto j = nlohmann::json::parse(suite(R"(, "streams": "forked-pool", "pool_workers": 4)"));
+  j["sections"][0]["envs"] = {"offset"};
+  auto q = j["sections"][0];
+  q["id"] = "q";
+  j["sections"].push_back(q);
+  const auto units = study::plan_units(study::parse_suite(j.dump(), "p.json"));
+  std::vector<study::Unit> p_units, q_units;
+  for (const auto& u : units) (u.section == "p" ? p_units : q_units).push_back(u);
+  BOOST_TEST_REQUIRE(p_units.size() == q_units.size());
+  BOOST_TEST_REQUIRE(p_units.front().key() == q_units.front().key());
+  const auto dir = fs::temp_directory_path() / fmt::format("vaup_forked_twins_{}", ::getpid());
+  fs::remove_all(dir);
+  const study::ResultStore store(dir);
+  study::RunOptions options;
+  options.quiet = true;
+  const auto n = static_cast<int>(p_units.size());
+  BOOST_TEST(study::run_units(p_units, store, options).computed == n);
+  const auto later = study::run_units(units, store, options);
+  BOOST_TEST(later.copied == 0);
+  BOOST_TEST(later.computed == n);
+  BOOST_TEST(later.cached == n);
+  fs::remove_all(dir);
+  const auto both = study::run_units(units, study::ResultStore(dir), options);
+  BOOST_TEST(both.copied == 0);
+  BOOST_TEST(both.computed == 2 * n);
+  fs::remove_all(dir);
 }
 
 BOOST_AUTO_TEST_CASE(published_sweeps_share_streams) {

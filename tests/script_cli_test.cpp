@@ -206,6 +206,9 @@ BOOST_AUTO_TEST_CASE(twins_in_two_sections_are_computed_once_and_the_dry_run_say
   }
   BOOST_TEST(copies == twins);
   BOOST_TEST(run_vaup(fmt::format("status {}", d.on())).status == 0);
+  // Forced: every unit recomputed, but each key once; the dry run names the twins.
+  const auto forced = run_vaup(fmt::format("run {} -n --force", d.on()));
+  BOOST_TEST(count(forced.out, "stored from the trials of its twin s ") == twins, forced.out);
 }
 
 BOOST_AUTO_TEST_CASE(set_overrides_keys_changes_identities_and_is_recorded) {

@@ -398,13 +398,17 @@ BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(twin_units)
 
-// The tiny suite's section twice, as "a" and "b": every unit of b has a twin in a (the same key).
-study::SuiteConfig twin_suite() {
+// The tiny suite's section under each id ("a" and "b" by default): every unit of one has a twin
+// (the same key) in each other.
+study::SuiteConfig twin_suite(const std::vector<std::string>& ids = {"a", "b"}) {
   auto j = nlohmann::json::parse(test::kTinySuite);
-  auto b = j.at("sections").at(0);
-  b["id"] = "b";
-  j["sections"][0]["id"] = "a";
-  j["sections"].push_back(b);
+  const auto section = j.at("sections").at(0);
+  j["sections"] = nlohmann::json::array();
+  for (const auto& id : ids) {
+    auto s = section;
+    s["id"] = id;
+    j["sections"].push_back(s);
+  }
   return study::parse_suite(j.dump(), "twins.json");
 }
 
@@ -487,6 +491,21 @@ BOOST_AUTO_TEST_CASE(a_twin_of_this_code_is_copied_one_of_other_code_or_forced_i
   fs::remove_all(store.root());
 }
 
+BOOST_AUTO_TEST_CASE(the_twin_copied_is_the_first_of_this_code) {
+  const auto units = study::plan_units(twin_suite({"a", "b", "c"}));
+  const auto a = of_section(units, "a"), b = of_section(units, "b"), c = of_section(units, "c");
+  const study::ResultStore store(temp_store("twins_first_current"));
+  BOOST_TEST(study::run_units(a, store, options("aaaaaaaaaaaaaaaa")).computed == 26);
+  BOOST_TEST(study::run_units(c, store, options("cccccccccccccccc")).computed == 26);
+  // a's files are of other code: b's units are copied from c's, not computed.
+  const auto run = study::run_units(b, store, options("cccccccccccccccc"));
+  BOOST_TEST(run.copied == 26);
+  BOOST_TEST(run.computed == 0);
+  BOOST_TEST(read_json(store.path_of(b[3])).at("copied_from") ==
+             store.path_of(c[3]).lexically_relative(store.root()).string());
+  fs::remove_all(store.root());
+}
+
 BOOST_AUTO_TEST_CASE(a_perturbed_unit_lends_its_trials_to_no_twin) {
   const auto units = study::plan_units(twin_suite());
   const study::ResultStore store(temp_store("twins_perturbed"));
@@ -498,6 +517,11 @@ BOOST_AUTO_TEST_CASE(a_perturbed_unit_lends_its_trials_to_no_twin) {
   BOOST_TEST(run.copied == 0);
   BOOST_TEST(twin_results(store, of_section(units, "a")) !=
              twin_results(store, of_section(units, "b")));
+  // Nor takes a stored twin's.
+  for (const auto& u : of_section(units, "a")) fs::remove(store.path_of(u));
+  const auto again = study::run_units(units, store, perturbed);
+  BOOST_TEST(again.computed == 26);
+  BOOST_TEST(again.copied == 0);
   fs::remove_all(store.root());
 }
 

@@ -294,7 +294,7 @@ void add_run_commands(CLI::App& app) {
           130, fmt::format("interrupted: {} of {} units done ({} stored now); run the "
                            "same command again to resume",
                            summary.cached + summary.restamped + summary.computed + summary.copied,
-                           summary.units, summary.computed));
+                           summary.units, summary.computed + summary.copied));
     if (!args->quiet) {
       fmt::print("{} units: {} cached, {} computed ({} trials){} in {:.1f} s\n", summary.units,
                  summary.cached, summary.computed, summary.trials,
@@ -317,7 +317,7 @@ void add_run_commands(CLI::App& app) {
     // and of this code: a unit of other code not sampled yet (outside --section or --only) may
     // hold results this code would not give, and the dataset would carry its fingerprint.
     // Each unit file read once, for this check and for the dataset.
-    const auto stored = dataset::stored_units(suites, store);
+    const auto stored = dataset::stored_units(suites, store, args->jobs);
     int missing = 0, unchecked = 0;
     for (const auto& s : suites) {
       for (const auto& u : study::plan_units(s)) {

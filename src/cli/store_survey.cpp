@@ -41,12 +41,6 @@ int Survey::to_run() const {
   return static_cast<int>(items.size()) - count(ItemState::Current);
 }
 
-namespace {
-bool forked_pool_task(const study::Unit& u) {
-  return u.rng == agents::RngKind::Reference && u.streams == study::StreamMode::ForkedPool;
-}
-}  // namespace
-
 Survey survey_store(const std::vector<study::Unit>& units,
                     const std::vector<study::ablation::AblationUnit>& tables,
                     const study::ResultStore& store, const SurveyOptions& options) {
@@ -55,8 +49,8 @@ Survey survey_store(const std::vector<study::Unit>& units,
   study::StaleRecord record = study::load_stale_record(store);
   if (record.code_fingerprint != fingerprint) record = {fingerprint, {}};
   const bool forcing = options.force || options.marker != nullptr;
-  // The label of the first unit of each key that the run computes (not a forked-pool task's):
-  // its missing twins after it are stored from its trials.
+  // The label of the first unit of each key that the run computes (of units with twins): the
+  // twins after it to be stored are stored from its trials.
   std::map<std::string, std::string> computed_keys;
   for (const auto& u : units) {
     SurveyItem item{"unit", u.key(), u.label(), u.relative_path().string(), u.section, {}, {}};
@@ -93,21 +87,31 @@ Survey survey_store(const std::vector<study::Unit>& units,
     } else if (!loaded.problem.empty()) {
       item.state = ItemState::Corrupt;
       item.detail = loaded.problem;
-    } else if (const auto twin = forcing ? std::nullopt : store.load_twin(u);
-               twin && study::freshness_of(u, twin->result, fingerprint, record) ==
-                           study::Freshness::Current) {
+    } else if (const auto twin =
+                   options.force ? std::nullopt : store.load_twin(u, [&](const auto& r) {
+                     return study::freshness_of(u, r, fingerprint, record) ==
+                            study::Freshness::Current;
+                   })) {
       item.state = ItemState::Copied;
       item.detail = "from " + std::filesystem::relative(twin->path, store.root()).string();
-    } else if (const auto first = computed_keys.find(item.key);
-               first != computed_keys.end() && !forked_pool_task(u)) {
-      item.state = ItemState::Copied;
-      item.detail = "computed once, with " + first->second;
     } else {
       item.state = ItemState::Missing;
     }
-    const bool computed = item.state != ItemState::Current && item.state != ItemState::Copied &&
-                          item.state != ItemState::Unchecked;
-    if (computed && !forked_pool_task(u)) computed_keys.try_emplace(item.key, item.label);
+    // What the run computes, but once a key (a unit of other code is sampled first: whether
+    // it is recomputed is not known here).
+    const bool computes = item.state == ItemState::Missing || item.state == ItemState::Corrupt ||
+                          item.state == ItemState::Stale || item.state == ItemState::Forced;
+    if (computes && u.has_twins()) {
+      if (const auto first = computed_keys.find(item.key); first == computed_keys.end()) {
+        computed_keys.emplace(item.key, item.label);
+      } else if (item.state == ItemState::Missing) {
+        item.state = ItemState::Copied;
+        item.detail = "computed once, with " + first->second;
+      } else {
+        item.detail += (item.detail.empty() ? "" : "; ") +
+                       ("stored from the trials of its twin " + first->second);
+      }
+    }
     out.items.push_back(std::move(item));
   }
   for (const auto& t : tables) {

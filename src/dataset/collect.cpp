@@ -54,14 +54,14 @@ std::optional<study::BuildInfo> previous_build(const std::filesystem::path& path
 }  // namespace
 
 study::StoreSnapshot stored_units(const std::vector<study::SuiteConfig>& suites,
-                                  const study::ResultStore& store) {
+                                  const study::ResultStore& store, int jobs) {
   std::vector<study::Unit> units;
   for (const auto& suite : suites) {
     auto planned = study::plan_units(suite);
     units.insert(units.end(), std::make_move_iterator(planned.begin()),
                  std::make_move_iterator(planned.end()));
   }
-  return study::StoreSnapshot(store, units);
+  return study::StoreSnapshot(store, units, jobs);
 }
 
 std::vector<CountsRow> collect_counts(const std::vector<study::SuiteConfig>& suites,
@@ -157,8 +157,9 @@ Provenance collect_provenance(const std::vector<study::SuiteConfig>& suites,
       if (!loaded.result) continue;
       ++p.units;
       p.trials += u.trials;
-      // A copy's seconds were spent once, by its twin.
-      if (loaded.result->copied_from.empty()) p.compute_seconds += loaded.result->seconds;
+      // A copy's seconds were spent once, by its source: counted here when that is not.
+      if (const auto& from = loaded.result->copied_from; from.empty() || !stored.holds(from))
+        p.compute_seconds += loaded.result->seconds;
       p.last_finished = std::max(p.last_finished, loaded.result->finished_at);
     }
   }

@@ -29,9 +29,9 @@ AblationData collect_ablation(const std::vector<study::SuiteConfig>& suites,
 Provenance collect_provenance(const std::vector<study::SuiteConfig>& suites,
                               const std::vector<std::string>& config_files,
                               const study::StoreSnapshot& stored, const study::BuildInfo& build);
-// Every unit the suites plan, read from `store` (study::StoreSnapshot).
+// Every unit the suites plan, read from `store` on `jobs` threads (study::StoreSnapshot).
 study::StoreSnapshot stored_units(const std::vector<study::SuiteConfig>& suites,
-                                  const study::ResultStore& store);
+                                  const study::ResultStore& store, int jobs = 0);
 
 struct WrittenDataset {
   int counts_rows = 0;

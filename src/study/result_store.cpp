@@ -47,8 +47,9 @@ void write_atomically(const fs::path& path, const std::string& text) {
 
 namespace {
 
-// `path` read as `unit`'s result (ResultStore::load's rules).
-ResultStore::Loaded load_file(const fs::path& path, const Unit& unit) {
+// `path` read as `unit`'s result (ResultStore::load's rules); its JSON kept in `file` if given.
+ResultStore::Loaded load_file(const fs::path& path, const Unit& unit,
+                              nlohmann::json* file = nullptr) {
   using Loaded = ResultStore::Loaded;
   std::ifstream in(path);
   // Missing is not a problem; unreadable is, with the OS's reason.
@@ -59,13 +60,15 @@ ResultStore::Loaded load_file(const fs::path& path, const Unit& unit) {
   std::stringstream text;
   text << in.rdbuf();
   try {
-    auto result = from_json(nlohmann::json::parse(text.str()), unit);
+    auto j = nlohmann::json::parse(text.str());
+    auto result = from_json(j, unit);
     // A unit of this very code must hold the aggregates this code makes of its trials (one of
     // other code is sampled instead: staleness.hpp).
     if (result.code_fingerprint == code_fingerprint() && !aggregates_agree(result))
       return {std::nullopt, path.string() +
                                 ": inconsistent: its tallies, mean or std are not those of its "
                                 "stored trials"};
+    if (file) *file = std::move(j);
     return {std::move(result), ""};
   } catch (const nlohmann::json::parse_error&) {
     return {std::nullopt, path.string() + ": corrupt (not valid JSON)"};
@@ -80,7 +83,9 @@ ResultStore::Loaded ResultStore::load(const Unit& unit) const {
   return load_file(path_of(unit), unit);
 }
 
-std::optional<ResultStore::Twin> ResultStore::load_twin(const Unit& unit) const {
+std::optional<ResultStore::Twin> ResultStore::load_twin(
+    const Unit& unit, const std::function<bool(const UnitResult&)>& usable) const {
+  if (!unit.has_twins()) return std::nullopt;
   // The unit's path is section/study/action set/agent/level/file: a twin's differs in the
   // first part only.
   const fs::path own = unit.relative_path();
@@ -91,16 +96,18 @@ std::optional<ResultStore::Twin> ResultStore::load_twin(const Unit& unit) const 
     if (entry.path().filename() != *own.begin() && fs::is_regular_file(entry.path() / rest, ec))
       candidates.push_back(entry.path() / rest);
   std::sort(candidates.begin(), candidates.end());
-  for (const auto& path : candidates)
-    if (auto loaded = load_file(path, unit); loaded.result)
-      return Twin{path, std::move(*loaded.result)};
+  for (const auto& path : candidates) {
+    Twin twin{path, {}, {}};
+    if (auto loaded = load_file(path, unit, &twin.file); loaded.result && usable(*loaded.result)) {
+      twin.result = std::move(*loaded.result);
+      return twin;
+    }
+  }
   return std::nullopt;
 }
 
 void ResultStore::save_copy(const Unit& unit, const Twin& twin) const {
-  std::ifstream in(twin.path);
-  if (!in) fail("read", twin.path, errno);
-  auto j = nlohmann::json::parse(in);
+  auto j = twin.file;
   j["unit"]["section"] = unit.section;
   // Its "build" stays the one that computed the trials.
   j["copied_from"] = twin.result.copied_from.empty()

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <string>
@@ -26,19 +28,22 @@ class ResultStore {
     std::string problem;  // why a file that exists could not be used (empty if none)
   };
   Loaded load(const Unit& unit) const;
-  // A unit's twin: the same unit (the same key, so the same trials) stored under another
-  // section. A unit's key holds everything its results depend on, and its section is not among
-  // them, so two sections that ask for the same computation (verify's V.text-noop and
+  // A unit's twin: the same unit (the same key, so the same trials: Unit::has_twins) stored
+  // under another section. A unit's key holds everything its results depend on and not its
+  // section, so two sections that ask for the same computation (verify's V.text-noop and
   // text_vs_code's T.text.noop) share it.
   struct Twin {
     std::filesystem::path path;  // the twin's file
     UnitResult result;
+    nlohmann::json file;  // as read, for save_copy
   };
-  // The first twin of `unit` (sections in name order) whose file loads as `unit`; nullopt if
-  // none. A twin that cannot be used is its own section's problem, not this unit's.
-  std::optional<Twin> load_twin(const Unit& unit) const;
+  // The first twin of `unit` (sections in name order) whose file loads as `unit`'s and that
+  // `usable` accepts; nullopt if none, or if the unit has no twins. A twin that cannot be used
+  // is its own section's problem, not this unit's.
+  std::optional<Twin> load_twin(const Unit& unit,
+                                const std::function<bool(const UnitResult&)>& usable) const;
   // Writes `twin`'s file as `unit`'s own (atomically): its bytes but for the section, which is
-  // `unit`'s, and "copied_from", which names the twin's file.
+  // `unit`'s, and "copied_from", which names the file computed (the twin's, or its source).
   void save_copy(const Unit& unit, const Twin& twin) const;
   void save(const Unit& unit, const UnitResult& result) const;
   // Rewrites a stored unit (atomically) with `code_fingerprint` and its trial fingerprints, its

@@ -41,10 +41,14 @@ const mdp::TabularModel& model_of(Models& models, const Unit& u) {
   return *m;
 }
 
+// Whether a test alters the unit's trials (RunOptions::test_perturbation).
+bool perturbed(const Unit& u, const RunOptions& options) {
+  return options.test_perturbation && options.test_perturb_unit && options.test_perturb_unit(u);
+}
+
 BatchHooks hooks_for(const Unit& u, const RunOptions& options, std::atomic<long>* trials_done) {
   BatchHooks hooks{options.stop, trials_done, {}};
-  if (options.test_perturbation && options.test_perturb_unit && options.test_perturb_unit(u))
-    hooks.test_perturbation = options.test_perturbation;
+  if (perturbed(u, options)) hooks.test_perturbation = options.test_perturbation;
   return hooks;
 }
 
@@ -122,10 +126,11 @@ RunSummary run_units(const std::vector<Unit>& units, const ResultStore& store,
         ++summary.stale;
       } else if (!loaded.problem.empty()) {
         summary.problems.push_back(loaded.problem);
-      } else if (!options.force) {
+      } else if (!options.force && !perturbed(u, options)) {
         // Missing here, but computed by this code under another section: copied, not rerun.
-        if (auto twin = store.load_twin(u);
-            twin && freshness_of(u, twin->result, fingerprint, record) == Freshness::Current) {
+        if (const auto twin = store.load_twin(u, [&](const UnitResult& r) {
+              return freshness_of(u, r, fingerprint, record) == Freshness::Current;
+            })) {
           store.save_copy(u, *twin);
           ++summary.copied;
           continue;
@@ -202,12 +207,13 @@ RunSummary run_units(const std::vector<Unit>& units, const ResultStore& store,
   std::map<std::pair<std::string, bool>, std::size_t> job_of_key;
   long trials_total = 0;
   for (const Unit* u : pending) {
-    if (chained.count(u)) {
+    if (chained.count(u) || !u->has_twins()) {
+      if (!chained.count(u)) jobs.push_back(Job{{u}, nullptr});
       trials_total += u->trials;
       continue;
     }
-    const bool perturbed = options.test_perturb_unit && options.test_perturb_unit(*u);
-    const auto [it, first] = job_of_key.try_emplace({u->key(), perturbed}, jobs.size());
+    const auto [it, first] =
+        job_of_key.try_emplace({u->key(), perturbed(*u, options)}, jobs.size());
     if (first) {
       jobs.push_back(Job{{u}, nullptr});
       trials_total += u->trials;

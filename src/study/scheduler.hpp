@@ -41,12 +41,14 @@ struct RunSummary {
   // Units of another code fingerprint (or none, from before fingerprints; staleness.hpp):
   int sampled = 0;    // whose first trial was rerun to compare
   int restamped = 0;  // whose kind's samples all agreed: stamped with this fingerprint, kept
-  int stale = 0;      // whose kind a sample found changed: recomputed (counted in computed)
+  // Whose kind a sample found changed: recomputed (counted in computed, or in copied when a
+  // twin computed in the run gave its trials).
+  int stale = 0;
   std::vector<std::string> stale_kinds;  // "counts mf-aup: trial 0 of ... gives ..."
   long trials = 0;                       // trials computed now
   double seconds = 0;
   bool interrupted = false;
-  std::vector<std::string> problems;  // corrupt or foreign files, recomputed
+  std::vector<std::string> problems;  // corrupt or foreign files, recomputed (or copied)
 };
 
 // Runs every unit not yet in the store (all of them with `force`), spreading units and their

@@ -1,25 +1,29 @@
 #include "study/store_snapshot.hpp"
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <stdexcept>
 
 namespace vaup::study {
 
-StoreSnapshot::StoreSnapshot(const ResultStore& store, const std::vector<Unit>& units)
+StoreSnapshot::StoreSnapshot(const ResultStore& store, const std::vector<Unit>& units, int jobs)
     : store_(&store) {
   // Every path once (suites may plan a unit twice), then each file on its own task.
   std::vector<std::pair<const Unit*, ResultStore::Loaded*>> todo;
   for (const auto& u : units)
     if (auto [it, fresh] = loaded_.try_emplace(u.relative_path()); fresh)
       todo.emplace_back(&u, &it->second);
-  tbb::parallel_for(std::size_t{0}, todo.size(), [&](std::size_t i) {
-    auto& [unit, slot] = todo[i];
-    *slot = store.load(*unit);
-    if (slot->result) {
-      slot->result->curves.clear();
-      slot->result->curves.shrink_to_fit();
-    }
+  tbb::task_arena arena(jobs > 0 ? jobs : tbb::task_arena::automatic);
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, todo.size(), [&](std::size_t i) {
+      auto& [unit, slot] = todo[i];
+      *slot = store.load(*unit);
+      if (slot->result) {
+        slot->result->curves.clear();
+        slot->result->curves.shrink_to_fit();
+      }
+    });
   });
 }
 

@@ -16,9 +16,15 @@ namespace vaup::study {
 // take (the store keeps them).
 class StoreSnapshot {
  public:
-  StoreSnapshot(const ResultStore& store, const std::vector<Unit>& units);
+  // Read on `jobs` threads (0: all cores). `store` must outlive the snapshot.
+  StoreSnapshot(const ResultStore& store, const std::vector<Unit>& units, int jobs = 0);
+  StoreSnapshot(ResultStore&&, const std::vector<Unit>&, int = 0) = delete;
 
   const ResultStore& store() const { return *store_; }
+  // Whether the unit whose file is `relative_path` (in the store) is one of the snapshot's.
+  bool holds(const std::filesystem::path& relative_path) const {
+    return loaded_.count(relative_path) > 0;
+  }
   // What ResultStore::load said of the unit's file, curves dropped. Throws std::logic_error for
   // a unit that was not in the list.
   const ResultStore::Loaded& at(const Unit& unit) const;

@@ -74,8 +74,15 @@ struct Unit {
   std::string seed_identity() const;
   // rng == Reference, independent streams: the unit's np.random.seed / random.seed value.
   std::uint32_t reference_seed() const;
-  // Hash of everything the results depend on (16 hex digits).
+  // Hash of everything the results depend on (16 hex digits), but for a forked pool's tasks
+  // (has_twins).
   std::string key() const;
+  // Whether every unit of this key computes the same trials, whatever its section: true but for
+  // a forked pool's task (--rng reference, forked-pool streams), whose streams continue its
+  // chain's and whose pool's Python seed derives from the section (forked_pool.hpp).
+  bool has_twins() const {
+    return !(rng == agents::RngKind::Reference && streams == StreamMode::ForkedPool);
+  }
   // Where its results live inside a store; the key is part of the file name.
   std::filesystem::path relative_path() const;
   UnitAddress address() const;
