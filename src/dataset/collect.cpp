@@ -24,15 +24,6 @@ namespace vaup::dataset {
 
 namespace {
 
-const study::UnitResult& must_load(const study::StoreSnapshot& stored, const study::Unit& u) {
-  const auto& loaded = stored.at(u);
-  if (!loaded.result)
-    throw std::runtime_error(fmt::format("{} has no result in {} ({}); run `vaup run` first",
-                                         u.label(), stored.store().root().string(),
-                                         loaded.problem.empty() ? "missing" : loaded.problem));
-  return *loaded.result;
-}
-
 // The build of the previous provenance.json; none when there is none to be read, it is of a
 // build outside git or it predates the build fields. One of format 2 counts: its shape is
 // format 3's, so a cached rerun over a format-2 dataset keeps its build as any cached rerun does.
@@ -70,7 +61,7 @@ std::vector<CountsRow> collect_counts(const std::vector<study::SuiteConfig>& sui
   for (const auto& suite : suites)
     for (const auto& u : study::plan_units(suite)) {
       if (u.study != study::StudyKind::Counts) continue;
-      const auto& r = must_load(stored, u);
+      const auto& r = stored.result(u);
       rows.push_back({std::string(agents::rules_of(u.spec.profile).name), u.section,
                       u.spec.action_set, u.spec.agent, u.spec.env, *u.param, u.index, u.value,
                       u.trials, r.tallies, settings_of(u)});
@@ -92,7 +83,7 @@ std::vector<PerformanceRow> collect_performance(const std::vector<study::SuiteCo
           const study::Unit* u =
               study::performance_source(units, sec.id, *sec.action_set, agent, env, suite);
           if (!u) continue;
-          const auto& r = must_load(stored, *u);
+          const auto& r = stored.result(*u);
           PerformanceRow row;
           row.profile = agents::rules_of(u->spec.profile).name;
           row.section = u->section;

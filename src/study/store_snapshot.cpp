@@ -1,5 +1,6 @@
 #include "study/store_snapshot.hpp"
 
+#include <fmt/format.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -32,6 +33,15 @@ const ResultStore::Loaded& StoreSnapshot::at(const Unit& unit) const {
   if (it == loaded_.end())
     throw std::logic_error("StoreSnapshot: " + unit.label() + " was not read");
   return it->second;
+}
+
+const UnitResult& StoreSnapshot::result(const Unit& unit) const {
+  const auto& loaded = at(unit);
+  if (!loaded.result)
+    throw std::runtime_error(fmt::format("{} has no result in {} ({}); run `vaup run` first",
+                                         unit.label(), store_->root().string(),
+                                         loaded.problem.empty() ? "missing" : loaded.problem));
+  return *loaded.result;
 }
 
 }  // namespace vaup::study

@@ -28,6 +28,9 @@ class StoreSnapshot {
   // What ResultStore::load said of the unit's file, curves dropped. Throws std::logic_error for
   // a unit that was not in the list.
   const ResultStore::Loaded& at(const Unit& unit) const;
+  // The unit's result; throws std::runtime_error naming the unit, the store and why there is
+  // none ("missing", or the file's problem) for a unit without one.
+  const UnitResult& result(const Unit& unit) const;
 
  private:
   const ResultStore* store_;

@@ -26,14 +26,6 @@ dataset::Differences measure_differences(const study::SuiteConfig& suite,
     }
   // Each file once (a base section's runs are the base of every switch of its action set).
   const study::StoreSnapshot stored(store, performance);
-  const auto tallies_of = [&](const study::Unit& u) {
-    const auto& loaded = stored.at(u);
-    if (!loaded.result)
-      throw std::runtime_error(fmt::format("{} has no result in {} ({}); run `vaup run` first",
-                                           u.label(), store.root().string(),
-                                           loaded.problem.empty() ? "missing" : loaded.problem));
-    return loaded.result->tallies;
-  };
 
   dataset::Differences out;
   out.config = suite.file.generic_string();
@@ -72,8 +64,8 @@ dataset::Differences measure_differences(const study::SuiteConfig& suite,
         row.action_set = *sec.action_set;
         row.agent = agent;
         row.env = env;
-        row.base = tallies_of(*b->second);
-        row.switched = tallies_of(*s->second);
+        row.base = stored.result(*b->second).tallies;
+        row.switched = stored.result(*s->second).tallies;
         const auto best = gridworld::level_by_name(env).type().best;
         row.base_best = row.base[best];
         row.switched_best = row.switched[best];
