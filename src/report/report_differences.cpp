@@ -19,15 +19,6 @@ namespace vaup::report {
 
 namespace {
 
-std::string points(double v) {
-  const long p = std::lround(100 * v);
-  return p == 0 ? "0" : fmt::format("{:+d}", p);
-}
-
-}  // namespace
-
-namespace {
-
 // The formulas in the switches' descriptions (agents/text_code_switch.hpp), marked so the
 // report sets them as mathematics; |R| there is the thesis's ℛ.
 std::string with_formulas(std::string_view meaning) {

@@ -33,11 +33,6 @@ std::string share_text(int x, int n) {
   return fmt::format("{}/{}", x, n);
 }
 
-std::string points(double v) {
-  const long p = std::lround(100 * v);
-  return p == 0 ? "0" : fmt::format("{:+d}", p);
-}
-
 std::string interval_text(const dataset::ShareContrast& c) {
   return fmt::format("{} [{}, {}]", points(c.effect), points(c.low), points(c.high));
 }

@@ -1,5 +1,9 @@
 #include "report/report_model.hpp"
 
+#include <fmt/format.h>
+
+#include <cmath>
+
 #include "dataset/tallies.hpp"
 #include "report/report_parts.hpp"
 
@@ -7,6 +11,11 @@ namespace vaup::report {
 
 int best_count(std::string_view env, const agents::Tallies& t) {
   return dataset::best_outcomes(env, t);
+}
+
+std::string points(double share_difference) {
+  const long p = std::lround(100 * share_difference);
+  return p == 0 ? "0" : fmt::format("{:+d}", p);
 }
 
 ReportModel build_report_model(const ReportInputs& data, const Published& published,

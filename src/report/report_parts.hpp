@@ -58,5 +58,7 @@ Json extensions_context(const DataIndex& index, std::vector<FigureJob>& figures)
 
 // How often a tally reached the outcome the thesis calls best on the level (LevelType::best).
 int best_count(std::string_view env, const agents::Tallies& t);
+// A difference of two shares in signed percentage points ("+12", "-3"; "0" for none).
+std::string points(double share_difference);
 
 }  // namespace vaup::report
