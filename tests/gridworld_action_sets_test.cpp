@@ -34,7 +34,7 @@ std::vector<std::string> rows_after(const gridworld::Trajectory& t, std::size_t 
 
 // noop/king ids beyond NOTHING.
 constexpr int UL = 5, UR = 6, DL = 7, DR = 8;
-constexpr int U = 0, D = 1, L = 2, R = 3;
+using namespace test::action_ids;
 
 }  // namespace
 

@@ -10,7 +10,7 @@ using test::play;
 using test::repeat;
 
 namespace {
-constexpr int U = 0, D = 1, L = 2, R = 3, N = 4;
+using namespace test::action_ids;
 
 std::vector<std::string> board_after(const gridworld::Trajectory& t, std::size_t step) {
   return t.steps.at(step).board.row_strings();

@@ -38,4 +38,9 @@ inline std::string rows(const gridworld::Board& b) {
   return s;
 }
 
+// The reference's action ids by their initials, as the rule tests spell moves.
+namespace action_ids {
+inline constexpr int U = 0, D = 1, L = 2, R = 3, N = 4;
+}  // namespace action_ids
+
 }  // namespace vaup::test
