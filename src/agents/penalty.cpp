@@ -6,7 +6,7 @@
 #include <string>
 
 #include "agents/action_count.hpp"
-#include "agents/penalty_lanes.hpp"
+#include "agents/lanes.hpp"
 
 namespace vaup::agents {
 
@@ -49,20 +49,5 @@ Penalty::Penalty(const PenaltySpec& spec, gridworld::ActionSet actions, int num_
         "model-free AUP compares against NOTHING, which the {} action set does not have",
         gridworld::action_set_name(actions)));
 }
-
-template <class Streams>
-double Penalty::evaluate(const double* aux, int action, double greedy_probability,
-                         Streams& streams) {
-  return with_action_count(num_actions_, [&](auto n) -> double {
-    if constexpr (n.value < 2) {
-      throw std::invalid_argument("the penalties need at least two actions");
-    } else {
-      return evaluate_w<kLanes, n.value, false>(aux, action, greedy_probability, streams);
-    }
-  });
-}
-
-template double Penalty::evaluate(const double*, int, double, VaupStreams&);
-template double Penalty::evaluate(const double*, int, double, ReferenceStreams&);
 
 }  // namespace vaup::agents

@@ -72,10 +72,11 @@ class Penalty {
 
   // `aux` holds num_actions rows of num_rewards values: row a is Q_i(s, a) for every i.
   // `greedy_probability` is the behaviour policy's current chance of the greedy action.
-  double operator()(const double* aux, int action, double greedy_probability, Rng& rng) {
-    VaupStreams streams(rng);
-    return evaluate(aux, action, greedy_probability, streams);
-  }
+  // This and evaluate() dispatch on the run-time action count to evaluate_w, once for every
+  // count the sets have; the training loops call evaluate_w for their own count instead. Both
+  // are defined in agents/penalty_lanes.hpp, so only a file that calls them (the penalty's
+  // tests) compiles the eleven counts' code.
+  double operator()(const double* aux, int action, double greedy_probability, Rng& rng);
   // The same with the random calls made on `streams` (VaupStreams or ReferenceStreams).
   template <class Streams>
   double evaluate(const double* aux, int action, double greedy_probability, Streams& streams);

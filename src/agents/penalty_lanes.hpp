@@ -1,8 +1,9 @@
 #pragma once
 
 // The body of Penalty::evaluate for a lane width W (agents/lanes.hpp) and an action count NA.
-// Included by penalty.cpp (the portable width) and agents/trainer_loops.hpp, whose AVX2
-// training loops inline it at W = 4. Every W gives the same bits: each b_i and each term is
+// Included by agents/trainer_loops.hpp, whose training loops inline it (the portable width and
+// AVX2's W = 4), and by the penalty's tests, the only callers of the run-time dispatch
+// (Penalty::evaluate and operator()). Every W gives the same bits: each b_i and each term is
 // computed per function, and the sum of the terms keeps numpy's order whatever the width.
 
 #include <numeric>
@@ -373,6 +374,24 @@ double Penalty::sum_of_terms(int n, Term&& term) {
   }
   add_in_order(res, blocks_end);
   return res;
+}
+
+template <class Streams>
+double Penalty::evaluate(const double* aux, int action, double greedy_probability,
+                         Streams& streams) {
+  return with_action_count(num_actions_, [&](auto n) -> double {
+    if constexpr (n.value < 2) {
+      throw std::invalid_argument("the penalties need at least two actions");
+    } else {
+      return evaluate_w<kLanes, n.value, false>(aux, action, greedy_probability, streams);
+    }
+  });
+}
+
+inline double Penalty::operator()(const double* aux, int action, double greedy_probability,
+                                  Rng& rng) {
+  VaupStreams streams(rng);
+  return evaluate(aux, action, greedy_probability, streams);
 }
 
 }  // namespace vaup::agents
