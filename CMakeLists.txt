@@ -28,6 +28,9 @@ if(VAUP_FUZZ)
                         "${CMAKE_CXX_COMPILER_ID}")
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -g)
+  # A sanitizer build, not a results build: -O1, as libFuzzer's documentation advises, keeps
+  # the stacks readable and compiles the training loops in a fraction of -O3's time.
+  set(CMAKE_CXX_FLAGS_RELEASE "-O1")
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -44,6 +47,7 @@ pkg_check_modules(GIF REQUIRED IMPORTED_TARGET libgif)
 pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
 
 include(GNUInstallDirs)
+include(cmake/vaup_build_speed.cmake)
 add_subdirectory(src)
 
 # `cmake --install build --prefix P`: the binary, and what it reads (cli/paths.hpp) in

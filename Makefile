@@ -22,7 +22,7 @@ FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 300
 FUZZ_PACKAGES := clang libclang-rt-14-dev
 
-.PHONY: all deps slurm-deps report-deps build test report verify bench clean format fuzz
+.PHONY: all deps slurm-deps report-deps build vaup test report verify bench build-cost clean format fuzz
 
 all: build
 
@@ -41,10 +41,14 @@ $(BUILD)/build.ninja: CMakeLists.txt | deps
 build: deps $(BUILD)/build.ninja
 	cmake --build $(BUILD) -j $(JOBS)
 
+# The binary alone (what `make report` and `make verify` need; `make build` adds the tests).
+vaup: deps $(BUILD)/build.ninja
+	cmake --build $(BUILD) -j $(JOBS) --target vaup
+
 test: build slurm-deps report-deps
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-report: build report-deps
+report: vaup report-deps
 	$(BUILD)/src/vaup run --config experiments/thesis.json --config experiments/verify.json
 	@# Each text-versus-code difference on its own: 410 units at the defaults, about 6 CPU-min.
 	$(BUILD)/src/vaup run --config experiments/text_vs_code.json --no-dataset
@@ -54,7 +58,7 @@ report: build report-deps
 	$(BUILD)/src/vaup claims --write
 	$(BUILD)/src/vaup report
 
-verify: build
+verify: vaup
 	$(BUILD)/src/vaup verify --write
 
 # Today's build against the previous release's, trials alternating between the two binaries
@@ -67,6 +71,11 @@ BENCH_BASELINE ?= $(shell git describe --tags --abbrev=0 --match 'v*' HEAD~1 2>/
 bench: build
 	$(BUILD)/src/vaup bench --baseline $$(tools/build-baseline $(BENCH_BASELINE) $(BUILD))
 	$(BUILD)/src/vaup bench --suite $(BENCH_SUITE)
+
+# Where a clean build's time goes: every unit's CPU time and memory, each target's, and the heavy
+# headers (tools/build-cost; docs/performance.md shows the table).
+build-cost: deps
+	tools/build-cost
 
 fuzz: deps
 	@tools/install-packages $(FUZZ_PACKAGES)

@@ -5,6 +5,23 @@ set(VAUP_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_library(vaup_test_main OBJECT test_main.cpp)
 target_link_libraries(vaup_test_main PRIVATE Boost::unit_test_framework)
 target_compile_definitions(vaup_test_main PRIVATE BOOST_TEST_DYN_LINK)
+# The tests' own files are compiled at -O1: they drive the libraries, which keep the results
+# build's -O3, and g++ 12's -O3 inlining of std::string raises false -Wstringop-overflow and
+# -Warray-bounds warnings in them. Their floating-point arithmetic is the same at any level
+# (-ffp-contract=off, no -ffast-math).
+set(VAUP_TEST_OPTIMIZE -O1)
+# The precompiled header every test program shares: Boost.Test with vaup_pch's headers
+# (cmake/vaup_build_speed.cmake). test_main.cpp defines BOOST_TEST_MODULE before it includes
+# Boost.Test, so it is compiled without.
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/vaup_test_pch.cpp CONTENT "")
+add_library(vaup_test_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/vaup_test_pch.cpp)
+target_link_libraries(vaup_test_pch PRIVATE Boost::unit_test_framework fmt::fmt
+                                            nlohmann_json::nlohmann_json)
+target_compile_definitions(vaup_test_pch PRIVATE BOOST_TEST_DYN_LINK)
+target_compile_options(vaup_test_pch PRIVATE -pthread ${VAUP_TEST_OPTIMIZE})
+if(VAUP_PCH)
+  target_precompile_headers(vaup_test_pch PRIVATE ${VAUP_PCH_HEADERS} <boost/test/unit_test.hpp>)
+endif()
 
 function(vaup_test name)
   add_executable(${name} $<TARGET_OBJECTS:vaup_test_main> ${ARGN})
@@ -14,6 +31,9 @@ function(vaup_test name)
                              VAUP_TEST_DATA="${VAUP_TEST_DATA}"
                              VAUP_BINARY="$<TARGET_FILE:vaup>")
   add_test(NAME ${name} COMMAND ${name} --log_level=test_suite --report_level=short)
+  target_compile_options(${name} PRIVATE ${VAUP_TEST_OPTIMIZE})
+  # Test files keep file-local helpers of the same names (temp_store, kSuite): no unity batches.
+  vaup_build_fast(${name} PCH vaup_test_pch NO_UNITY)
 endfunction()
 
 set(VAUP_TEST_LIBS vaup_mdp)

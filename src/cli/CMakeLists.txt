@@ -4,6 +4,11 @@ add_executable(vaup ${VAUP_CLI_SOURCES})
 target_link_libraries(vaup PRIVATE vaup_study vaup_dataset vaup_published vaup_verify vaup_report vaup_ablation vaup_plan CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 # The binary lands in build/src/ where the Makefile, the tests and the README expect it.
 set_target_properties(vaup PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/src)
+# Its own precompiled header, with CLI11, and unity batches (cmake/vaup_build_speed.cmake).
+if(VAUP_PCH)
+  target_precompile_headers(vaup PRIVATE ${VAUP_PCH_HEADERS} <CLI/CLI.hpp>)
+endif()
+vaup_build_fast(vaup)
 
 # Where vaup finds what it ships (paths.hpp): installed, <bindir>/<this>; in the build tree, the
 # source tree. Only paths.cpp sees these, so the other files compile alike in every tree.
@@ -12,7 +17,8 @@ file(RELATIVE_PATH VAUP_SHARE_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR}
 set_source_files_properties(
   ${CMAKE_CURRENT_SOURCE_DIR}/paths.cpp
   PROPERTIES COMPILE_DEFINITIONS
-             "VAUP_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";VAUP_BUILD_BIN_DIR=\"${PROJECT_BINARY_DIR}/src\";VAUP_SHARE_FROM_BIN=\"${VAUP_SHARE_FROM_BIN}\"")
+             "VAUP_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";VAUP_BUILD_BIN_DIR=\"${PROJECT_BINARY_DIR}/src\";VAUP_SHARE_FROM_BIN=\"${VAUP_SHARE_FROM_BIN}\""
+             SKIP_UNITY_BUILD_INCLUSION ON)
 
 # Made by the build from the binary itself, installed by the top-level install rules: the bash
 # completion (`vaup completion bash`) and the man page (help2man over every command's --help,

@@ -22,3 +22,4 @@ add_library(vaup_report STATIC
   report_extensions.cpp)
 target_link_libraries(vaup_report PUBLIC vaup_dataset vaup_published vaup_figures
                                          nlohmann_json::nlohmann_json fmt::fmt)
+vaup_build_fast(vaup_report PCH vaup_pch)
