@@ -104,7 +104,7 @@ BOOST_AUTO_TEST_CASE(seeds_depend_on_every_part_of_the_identity) {
 
 BOOST_AUTO_TEST_CASE(q_learning_identity_names_nothing_it_does_not_use) {
   // Q-learning has no penalty and no auxiliary rewards: lambda, the penalty's code versions and
-  // randn never enter its identity (issue 16, item 4); for a penalised agent they do.
+  // randn never enter its identity; for a penalised agent they do.
   const auto q = spec_of("options", AgentId::QLearning);
   auto other = q;
   other.penalty.lambda = 0.5;

@@ -155,7 +155,7 @@ BOOST_AUTO_TEST_CASE(leaving_curves_out_changes_no_unit_and_configs_must_agree) 
   }
 }
 
-// Issue 12, case 4: a section id is a directory of the store, so only a plain word is one.
+// A section id is a directory of the store, so only a plain word is one.
 BOOST_AUTO_TEST_CASE(section_ids_cannot_name_a_path_outside_the_store) {
   for (const char* id : {"../../x", "../x", "/tmp/x", "/", "a/b", "..", ".", "a\\\\b", "x\\u0000",
                          "5 2", "\\u00e9", "..x", ".vaup-lock", ".hidden"}) {
@@ -182,7 +182,7 @@ BOOST_AUTO_TEST_CASE(section_ids_cannot_name_a_path_outside_the_store) {
   }
 }
 
-// Issue 12, case 5: a list entry that would schedule one unit twice is refused, by name.
+// A list entry that would schedule one unit twice is refused, by name.
 BOOST_AUTO_TEST_CASE(entries_that_would_run_a_unit_twice_are_refused) {
   struct Case {
     std::string text, expect;
@@ -218,7 +218,7 @@ BOOST_AUTO_TEST_CASE(entries_that_would_run_a_unit_twice_are_refused) {
   BOOST_TEST(paths.size() == units);
 }
 
-// Issue 12, case 7: every size has a cap, named in the message, checked before allocating.
+// Every size has a cap, named in the message, checked before allocating.
 BOOST_AUTO_TEST_CASE(sizes_beyond_their_caps_are_refused_naming_the_cap) {
   const std::string arange =
       "{\"reciprocal_arange\": {\"start\": 0.001, \"stop\": 3.001, \"step\": 1.5}}";
@@ -277,7 +277,7 @@ BOOST_AUTO_TEST_CASE(sizes_beyond_their_caps_are_refused_naming_the_cap) {
   }
 }
 
-// Issue 12, case 7: a seed is any of 0 ... 2^64 - 1, read exactly; nothing else is one.
+// A seed is any of 0 ... 2^64 - 1, read exactly; nothing else is one.
 BOOST_AUTO_TEST_CASE(seeds_are_exact_unsigned_64_bit_integers) {
   const auto seeded = [](const std::string& v) { return with("\"seed\": 7", "\"seed\": " + v); };
   BOOST_TEST(study::parse_suite(seeded("18446744073709551615"), "s.json").seed ==
@@ -304,7 +304,7 @@ BOOST_AUTO_TEST_CASE(seeds_are_exact_unsigned_64_bit_integers) {
              std::string::npos);
 }
 
-// Issue 12, case 7: a config that is not JSON names the file and the byte, a number too large
+// A config that is not JSON names the file and the byte, a number too large
 // for a double ("1e999", which nlohmann reports apart from its parse errors) included.
 BOOST_AUTO_TEST_CASE(a_config_that_cannot_be_read_names_the_os_reason) {
   try {

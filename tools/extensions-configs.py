@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Writes the suites of the report's chapter "Beyond the thesis" (issue 18) from one description,
+"""Writes the suites of the report's chapter "Beyond the thesis" from one description,
 so the small and the full version differ only in their sizes:
   experiments/extensions.json       the small version: two cores, under 30 minutes
   experiments/extensions-full.json  the full version (50 trials everywhere), for a cluster

@@ -3,8 +3,8 @@
 #include <cstring>
 #include <type_traits>
 
-// The helpers pass W = 4 vectors by value; they are always inlined into their callers (the AVX2
-// ones into functions compiled for AVX2), so no call between differently compiled code ever
+// The lane functions pass W = 4 vectors by value; they are always inlined into their callers (the
+// AVX2 ones into functions compiled for AVX2), so no call between differently compiled code ever
 // passes one, which is all -Wpsabi warns about.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"

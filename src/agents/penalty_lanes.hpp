@@ -23,7 +23,7 @@
 // itself (gnu::flatten), never across differently compiled code; see agents/lanes.hpp.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"
-// The lane functors below yield W = 4 vectors: inlined always, as agents/lanes.hpp's helpers,
+// The lane functors below yield W = 4 vectors: inlined always, as agents/lanes.hpp's functions,
 // also where the caller is generic code (tests call the W = 4 code outside the AVX2 loops).
 #define VAUP_LANE_FUNCTOR __attribute__((always_inline))
 
@@ -81,9 +81,9 @@ inline void mean_of_rows(const double* aux, int nR, int stride, const int* rows,
 // one accumulator: the set of argmaxes in one register (spare tail lanes repeat a real function,
 // adding no new bit). Summing per-action counts instead held |A| accumulators, more than the 16
 // AVX2 registers leave beside the rows, so g++ kept most of them on the stack, each a
-// store-to-load chain through every lane group (measured: vAUP adv 6% slower at 9b41585, when
-// that spilled 4 of the 5 instead of 2). Until 66756f4 the columns took the rows' reached steps
-// below, as bits (r & ~(r << 1) of the reached set), about 10 more instructions a lane group.
+// store-to-load chain through every lane group (measured: vAUP adv 6% slower where that spilled
+// 4 of the 5 instead of 2). Taking the columns from the rows' reached steps below, as bits
+// (r & ~(r << 1) of the reached set), costs about 10 more instructions a lane group.
 // For the rows (2023), with the prefix maxima m_a = max(Q_i(s, 0..a)), reached_a = [m_a == max]
 // is 0 up to the argmax and 1 from it on, so the argmax is the one action where reached steps
 // from 0 to 1, and its weight is picked as its product is added. All of it is plain lane
@@ -154,8 +154,8 @@ inline auto adv_rows_lanes(const double* aux, int stride, double low, double hig
 // b_i = Q_i(s, a'_i), a'_i = skip(below(NA - 1), action) drawn per function in function order,
 // as VaupStreams::rand_per_function draws them one by one. Each lane group steps the xoshiro
 // state once for each of its functions, straight into a vector's lanes, and scrambles the W
-// words at once (at 66756f4 the words went through a buffer, stored one by one and loaded W at
-// once: against the one-by-one draws, Options rand 2023 took 9.5% fewer instructions and 5.6%
+// words at once (the words sent through a buffer instead, stored one by one and loaded W at
+// once, took 9.5% fewer instructions than the one-by-one draws in Options rand 2023 and 5.6%
 // more time, likely a failed store-to-load forward); then per lane Lemire's bounded
 // draw (Rng::below) is read off the word's bits and picks a'_i's row by blends, without an index
 // per function:

@@ -29,7 +29,8 @@ std::string TrainSpec::identity() const {
   // Doubles with 17 significant digits round-trip exactly.
   if (agent == AgentId::QLearning)
     // Q-learning has no auxiliary rewards and no penalty: |R|, lambda, the penalty's code
-    // versions and randn never reach it, so they are not named (item 4 of issue 16).
+    // versions and randn never reach it, so they are not named: a
+    // Q-learning unit is the same whatever they are set to.
     return fmt::format(
         "env={};actions={};agent={};profile={};gamma={:.17g};episodes={};explore={:.17g};"
         "exploit={:.17g};after={:.17g};eval={}x{};limit={}",

@@ -1,4 +1,4 @@
-# Helpers below every layer: the id tables, files written whole or not at all, SHA-256, JSON
+# What every layer uses: the id tables, files written whole or not at all, SHA-256, JSON
 # text read with its errors placed.
 add_library(vaup_base STATIC atomic_file.cpp sha256.cpp)
 target_include_directories(vaup_base PUBLIC ${PROJECT_SOURCE_DIR}/src)

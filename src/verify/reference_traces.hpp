@@ -6,8 +6,8 @@
 
 namespace vaup::verify {
 
-// Every episode recorded from the reference engine (env_traces.json, see
-// /work/shared/reference/TRACES.md), replayed by our simulator and by the compiled tabular
+// Every episode recorded from the reference engine (env_traces.json, as shipped in
+// tests/data/), replayed by our simulator and by the compiled tabular
 // model: an episode agrees when both give its initial board and, at every step, its board,
 // reward, hidden return and termination exactly. Throws dataset::DatasetError naming the file
 // (with the OS's reason) or the key that is missing or malformed.
