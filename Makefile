@@ -55,7 +55,7 @@ report: build report-deps
 	$(BUILD)/src/vaup report
 
 verify: build
-	$(BUILD)/src/vaup verify --write
+	$(BUILD)/src/vaup verify --write --min-agreement 0.95
 
 # Today's build against the previous release's, trials alternating between the two binaries
 # (CPU-time ratios, and whether their results agree); then the per-unit timings and the whole

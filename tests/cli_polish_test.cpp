@@ -1,4 +1,4 @@
-// Issue 16, items 1, 4 and 8: the version and build of the binary, options refused where they do
+// The version and build of the binary, options refused where they do
 // not apply, and the command line's manners (bare vaup, suggestions, usage, short options, type
 // names, exit codes, a forced run that resumes).
 #include <boost/test/unit_test.hpp>
@@ -93,7 +93,8 @@ BOOST_AUTO_TEST_CASE(options_that_do_not_apply_are_refused_in_one_line) {
            {train + "--agent q-learning --num-rewards 0",
             "--num-rewards: q-learning has no auxiliary rewards (|R| = 0); drop it"},
            {train + "--agent mf-aup --rng reference --jobs 2",
-            "--jobs: --rng reference runs the trials in turn on one thread; drop --jobs"},
+            "--jobs 2: --rng reference runs the trials in turn on one thread; give --jobs 1 or "
+            "drop --jobs"},
            {"bench --rounds 3", "--rounds applies only to --baseline"},
            {"bench --jobs 2", "--jobs applies only to --suite (the rest runs on one core or all)"},
            {"bench --baseline /bin/true --parallel-trials 3",
@@ -117,7 +118,17 @@ BOOST_AUTO_TEST_CASE(options_that_do_not_apply_are_refused_in_one_line) {
   BOOST_TEST_REQUIRE(mean.status == 0, mean.err);
   BOOST_TEST(nlohmann::json::parse(mean.out)["identity"].get<std::string>().ends_with(
       "randn=2"));  // the default, as before
-  BOOST_TEST(run_vaup(train + "--agent mf-aup --rng reference --json").status == 0);
+  const auto reference = run_vaup(train + "--agent mf-aup --rng reference --json");
+  BOOST_TEST_REQUIRE(reference.status == 0, reference.err);
+  // One job is what a reference run uses, so --jobs 1 is taken and changes no result.
+  const auto one_job = run_vaup(train + "--agent mf-aup --rng reference --jobs 1 --json");
+  BOOST_TEST_REQUIRE(one_job.status == 0, one_job.err);
+  auto without_time = [](const std::string& out) {
+    auto j = nlohmann::json::parse(out);
+    j.erase("seconds");
+    return j;
+  };
+  BOOST_TEST(without_time(one_job.out) == without_time(reference.out));
 }
 
 // Stores that are files, outputs that cannot be written and options that change nothing: one

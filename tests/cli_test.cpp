@@ -233,7 +233,7 @@ BOOST_AUTO_TEST_CASE(bench_times_a_whole_suite_in_a_store_it_removes) {
   BOOST_TEST(bad.err.find("/nonexistent.json") != std::string::npos);
 }
 
-BOOST_AUTO_TEST_CASE(verify_exits_1_below_the_agreement_threshold) {
+BOOST_AUTO_TEST_CASE(verify_gates_only_where_asked_and_names_what_it_cannot_judge) {
   // One row of Table A.1 (Options, gamma = 0.875, published 0/0/50/0) turned upside down.
   const auto dir = std::filesystem::temp_directory_path() / "vaup_cli_verify";
   std::filesystem::remove_all(dir);
@@ -256,26 +256,54 @@ BOOST_AUTO_TEST_CASE(verify_exits_1_below_the_agreement_threshold) {
                                    "vaup-engine-1");
   const std::string args = fmt::format(
       "verify --data {} --published {}/../../experiments/published", dir.string(), VAUP_TEST_DATA);
+  // No gate unless asked for: the verdict is written and the command succeeds, so that
+  // `verify --write && report` renders whatever the verdict is.
   const auto low = run_vaup(args + " --write");
-  BOOST_TEST(low.status == 1);
-  BOOST_TEST(lines(low.err) == 1);
-  BOOST_TEST(low.err.find("below --min-agreement 0.95") != std::string::npos);
+  BOOST_TEST(low.status == 0, low.err);
+  BOOST_TEST(low.err.empty(), low.err);
   BOOST_TEST(low.out.find("A.1 mf-aup noop options gamma=0.875") != std::string::npos);
+  BOOST_TEST(low.out.find("overall: 0/1 rows agree (0.0%)\n") != std::string::npos, low.out);
   std::ifstream written(dir / "verification.json");
   BOOST_TEST(nlohmann::json::parse(written)["overall"]["agreeing"] == 0);
+  const auto gated = run_vaup(args + " --min-agreement 0.95");
+  BOOST_TEST(gated.status == 1);
+  BOOST_TEST(lines(gated.err) == 1);
+  BOOST_TEST(gated.err.find("below --min-agreement 0.95") != std::string::npos);
+  BOOST_TEST(gated.out.find("--min-agreement 95.0%: FAIL") != std::string::npos, gated.out);
   const auto lenient = run_vaup(args + " --min-agreement 0 --json");
   BOOST_TEST(lenient.status == 0);
   BOOST_TEST(nlohmann::json::parse(lenient.out)["rows"][0]["differs"] == true);
   row.value = 0.5;  // no such row in Table A.1
   vaup::dataset::write_dataset_set(dir, {{"counts.json", vaup::dataset::counts_json({row})}},
                                    "vaup-engine-1");
-  // Not published (a custom sweep): listed and skipped; with nothing left to judge, exit 1.
+  // Not published (a custom sweep): listed and skipped; with nothing left to judge, one line
+  // naming the suites that can be verified, exit 2 (a usage error: this dataset cannot be).
   const auto unmatched = run_vaup(args + " --json");
-  BOOST_TEST(unmatched.status == 1);
+  BOOST_TEST(unmatched.status == 2);
   BOOST_TEST(lines(unmatched.err) == 1);
-  BOOST_TEST(
-      unmatched.err.find("no row of profile thesis-2022 has a published row") != std::string::npos,
-      unmatched.err);
+  BOOST_TEST(unmatched.err.find("no row of profile thesis-2022 in " + dir.string() +
+                                " has a published row") != std::string::npos,
+             unmatched.err);
+  // The suites it names are shipped, and run the thesis's protocol (6,000 episodes).
+  const auto named = unmatched.err.substr(unmatched.err.find("suites that can be verified: ") + 29);
+  int suites = 0;
+  for (std::size_t at = 0; (at = named.find("experiments/", at)) != std::string::npos; ++suites) {
+    const auto end = named.find_first_of(",\n", at);
+    const auto file = std::filesystem::path(VAUP_SOURCE_DIR) / named.substr(at, end - at);
+    BOOST_TEST_REQUIRE(std::filesystem::is_regular_file(file), file);
+    BOOST_TEST(nlohmann::json::parse(std::ifstream(file))["defaults"]["episodes"] == 6000, file);
+    at = end;
+  }
+  BOOST_TEST(suites == 3, unmatched.err);
+  // The text says only that line; --verbose lists what was not published.
+  const auto quiet = run_vaup(args);
+  BOOST_TEST(quiet.status == 2);
+  BOOST_TEST(quiet.out.empty(), quiet.out);
+  BOOST_TEST(quiet.err.find("; --verbose lists them)") != std::string::npos, quiet.err);
+  const auto verbose = run_vaup(args + " --verbose");
+  BOOST_TEST(verbose.status == 2);
+  BOOST_TEST(verbose.out.find("Table A.1 prints no row of gamma = 0.5") != std::string::npos,
+             verbose.out);
   const auto skipped = nlohmann::json::parse(unmatched.out)["not_published"];
   BOOST_TEST(skipped.size() == 1);
   BOOST_TEST(skipped[0]["value"] == 0.5);
@@ -347,7 +375,7 @@ BOOST_AUTO_TEST_CASE(rng_reference_refuses_what_the_reference_cannot_do) {
   }
 }
 
-// Issue 12, case 7: a seed is any of 0 ... 2^64 - 1, as written. CLI11 alone wrapped -1 to
+// A seed is any of 0 ... 2^64 - 1, as written. CLI11 alone wrapped -1 to
 // 2^64 - 1, clamped larger values to it and read "010" as octal.
 BOOST_AUTO_TEST_CASE(seeds_are_parsed_exactly) {
   const std::string train = "train --env offset --agent vaup-mean --trials 1 --episodes 10 --json";
@@ -376,7 +404,7 @@ BOOST_AUTO_TEST_CASE(seeds_are_parsed_exactly) {
   BOOST_TEST(run_vaup("ablate --table 5.1 --seed -1 --seeds 1").status == 2);
 }
 
-// Issue 12, case 7: NaN and the infinities are refused in their own words, wherever a real
+// NaN and the infinities are refused in their own words, wherever a real
 // number is read ("nan is negative" was the old message).
 BOOST_AUTO_TEST_CASE(non_finite_numbers_are_refused_in_their_own_words) {
   for (const auto& [args, expect] : std::vector<std::pair<std::string, std::string>>{
@@ -398,7 +426,7 @@ BOOST_AUTO_TEST_CASE(non_finite_numbers_are_refused_in_their_own_words) {
   BOOST_TEST(v.err == "vaup: error: --min-agreement: nan is not a number\n");
 }
 
-// Issue 12, case 7: sizes beyond their caps end at once in one line naming the cap, not in
+// Sizes beyond their caps end at once in one line naming the cap, not in
 // std::bad_alloc (exit 1) or a run of minutes.
 BOOST_AUTO_TEST_CASE(sizes_beyond_their_caps_are_refused_naming_the_cap) {
   const std::string train = "train --env offset --agent vaup-mean ";
@@ -436,7 +464,7 @@ BOOST_AUTO_TEST_CASE(sizes_beyond_their_caps_are_refused_naming_the_cap) {
   std::filesystem::remove_all(data);
 }
 
-// Issue 12, cases 5 and 7: a config's JSON error names the file and the byte (exit 2, not 1), and
+// A config's JSON error names the file and the byte (exit 2, not 1), and
 // a section two configs both define is refused, so no unit runs twice.
 BOOST_AUTO_TEST_CASE(config_files_are_checked_at_the_door) {
   const auto dir = std::filesystem::temp_directory_path() / "vaup_cli_config_door";
@@ -460,7 +488,7 @@ BOOST_AUTO_TEST_CASE(config_files_are_checked_at_the_door) {
   std::filesystem::remove_all(dir);
 }
 
-// Issue 16, item 3: one rule for paths (cli/paths.hpp). run_vaup runs every command from an
+// One rule for paths (cli/paths.hpp). run_vaup runs every command from an
 // empty directory of its own: the shipped defaults come from the share directory (here the
 // source tree of this build), and the store is <data>/units for every command.
 BOOST_AUTO_TEST_CASE(shipped_defaults_do_not_depend_on_the_current_directory) {

@@ -181,10 +181,12 @@ def main():
         verify = subprocess.run([vaup, "verify", "--data", data, "--results",
                                  os.path.join(tmp, "units"), "--published",
                                  os.path.join(source, "experiments", "published"),
-                                 "--write"],
+                                 "--write", "--verbose"],
                                 capture_output=True, text=True, cwd=source)
-        # 30 episodes and |R| = 4 are not the published rows' settings: nothing is judged.
-        check(verify.returncode == 1 and "has a published row to be judged" in verify.stderr,
+        # 30 episodes and |R| = 4 are not the published rows' settings: nothing is judged, a
+        # usage error (exit 2) naming the suites that can be.
+        check(verify.returncode == 2 and "has a published row to be judged" in verify.stderr
+              and "suites that can be verified: experiments/thesis.json" in verify.stderr,
               f"verify judges nothing of a 30-episode sweep: {verify.returncode} {verify.stderr}")
         check("not published" in verify.stdout and "episodes 30 (published 6000)" in verify.stdout,
               "verify lists the rows not published, naming the episodes")
@@ -377,7 +379,10 @@ def without_curves(vaup, source, tmp, book, data):
     verify = subprocess.run([vaup, "verify", "--data", data_off, "--published",
                              os.path.join(source, "experiments", "published"), "--write"],
                             capture_output=True, text=True)
-    check(verify.returncode in (0, 1) and "Traceback" not in verify.stderr,
+    # The tiny run has no published row (its settings are not the thesis's): exit 2 with the
+    # one line that says so, after writing the verdict.
+    check(verify.returncode == 2 and "has a published row to be judged" in verify.stderr
+          and len(verify.stderr.strip().splitlines()) == 1,
           f"curves off: verify runs ({verify.returncode} {verify.stderr})")
     notes = json.load(open(os.path.join(data_off, "verification.json")))["notes"]
     check(any("carries no curves" in n for n in notes),

@@ -24,6 +24,7 @@ using nlohmann::json;
 
 namespace {
 
+using vaup::test::lines;
 using vaup::test::run_vaup;
 
 std::string read(const fs::path& p) {
@@ -82,6 +83,29 @@ std::vector<fs::path> unit_files(const fs::path& store) {
 
 BOOST_AUTO_TEST_SUITE(script_cli)
 
+// Bare `vaup run` (no --config) would start the whole thesis suite: it says what that computes
+// and about how long, and asks for --config or --yes, writing nothing.
+BOOST_AUTO_TEST_CASE(bare_run_says_what_the_default_suite_would_compute_and_asks_first) {
+  const Dir d;
+  const auto data = d.root / "data";
+  const auto bare = run_vaup(fmt::format("run --data {}", data.string()));
+  BOOST_TEST(bare.status == 2, bare.out + bare.err);
+  BOOST_TEST(
+      bare.out.find("vaup run without --config runs the shipped experiments/thesis.json") == 0,
+      bare.out);
+  // (5 + 4) counts agents x 5 levels x 28 settings (8 gamma + 10 lambda + 10 |R|) = 1,260, and
+  // 2 x 5 Q-learning performance units: 1,270 units; Tables 5.1-5.3.
+  BOOST_TEST(bare.out.find("1270 units and 3 ablation table(s): 0 cached, 1273 to run") !=
+                 std::string::npos,
+             bare.out);
+  BOOST_TEST(bare.out.find("CPU-minutes") != std::string::npos, bare.out);
+  BOOST_TEST(lines(bare.err) == 1, bare.err);
+  BOOST_TEST(bare.err.find("--config experiments/verify-small.json") != std::string::npos,
+             bare.err);
+  BOOST_TEST(bare.err.find("--yes") != std::string::npos, bare.err);
+  BOOST_TEST(!fs::exists(data));
+}
+
 BOOST_AUTO_TEST_CASE(dry_run_and_status_say_what_a_run_would_do_and_why) {
   const Dir d;
   // Empty store: everything missing; nothing written, not even the store's directory.
@@ -107,12 +131,22 @@ BOOST_AUTO_TEST_CASE(dry_run_and_status_say_what_a_run_would_do_and_why) {
   for (const auto& i : dry_json.at("items")) keys.insert(i.at("key").get<std::string>());
   BOOST_TEST(keys.size() == static_cast<std::size_t>(items));
 
-  // status: exit 1 while anything is missing, each missing unit by key and label.
+  // status: exit 1 while anything is missing; the first five missing units by key and label,
+  // how many more, and the counts by state; --list names every one.
   const auto missing = run_vaup(fmt::format("status {}", d.on()));
   BOOST_TEST(missing.status == 1);
-  for (const auto& k : keys)
-    BOOST_TEST(missing.out.find("missing   " + k + " ") != std::string::npos);
+  BOOST_TEST(count(missing.out, "missing   ") == 5, missing.out);
+  BOOST_TEST(missing.out.find(fmt::format("... and {} more to run (`vaup status --list`",
+                                          items - 5)) != std::string::npos,
+             missing.out);
+  BOOST_TEST(missing.out.find(fmt::format("by state: {} missing\n", items)) != std::string::npos,
+             missing.out);
   BOOST_TEST(missing.out.find("incomplete: " + std::to_string(items)) != std::string::npos);
+  const auto listed = run_vaup(fmt::format("status {} --list", d.on()));
+  BOOST_TEST(listed.status == 1);
+  for (const auto& k : keys)
+    BOOST_TEST(listed.out.find("missing   " + k + " ") != std::string::npos);
+  BOOST_TEST(listed.out.find("more to run") == std::string::npos, listed.out);
   const auto missing_json = run_vaup(fmt::format("status {} --json", d.on()));
   BOOST_TEST(missing_json.status == 1);
   const auto mj = json::parse(missing_json.out);  // pure JSON

@@ -55,7 +55,7 @@ def main():
         if run.returncode:
             return
         common = ["--data", data, "--results", units, "--published", published,
-                  "--min-agreement", "0"]
+                  "--min-agreement", "0", "--verbose"]
         text = subprocess.run([vaup, "verify"] + common, capture_output=True, text=True)
         check(text.returncode == 0, f"verify exits 0: {text.returncode} {text.stderr}")
         out = text.stdout

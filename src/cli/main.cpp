@@ -17,7 +17,7 @@ namespace {
 
 using vaup::cli::kExitUsage;
 
-// Under every --help, and in the README's "Exit status".
+// Under every --help, so in the man page and docs/reference/commands.md too.
 constexpr const char* kExitFooter =
     "Exit status: 0 success; 1 failure, or something missing or not agreeing (status, verify, "
     "claims); 2 bad input (options, configs, files) or a busy store; 130 interrupted (run the "

@@ -24,6 +24,7 @@ struct ReportArgs {
   std::string templates;  // empty: the shipped templates
   std::string out{paths::kReportOut};
   std::string format = "md,tex,pdf";
+  bool quiet = false;
 };
 }  // namespace
 
@@ -41,6 +42,7 @@ void add_report_command(CLI::App& app) {
                   "The mustache templates " + paths::shipped_default(paths::kTemplates));
   cmd->add_option("-o,--out", args->out, "Where report.md, .tex, .pdf and figures/ go (report)");
   cmd->add_option("--format", args->format, "Comma-separated: md, tex, pdf (default all)");
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress lines on stderr");
   cmd->callback([args] {
     report::ReportOptions options;
     options.data = args->data;
@@ -56,6 +58,10 @@ void add_report_command(CLI::App& app) {
     options.rendered_dirty = build.git_dirty;
     options.reference = paths::input(args->reference, paths::kReferenceRuns).path;
     options.reference_required = !args->reference.empty();
+    if (!args->quiet)
+      options.progress = [](const std::string& what) {
+        fmt::print(stderr, "vaup report: {}\n", what);
+      };
     std::stringstream formats(args->format);
     for (std::string f; std::getline(formats, f, ',');) {
       if (f == "md")

@@ -1,5 +1,6 @@
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "cli/commands.hpp"
 #include "cli/numeric_checks.hpp"
@@ -27,6 +29,7 @@
 #include "study/force_marker.hpp"
 #include "study/limits.hpp"
 #include "study/scheduler.hpp"
+#include "study/shard.hpp"
 #include "study/staleness.hpp"
 #include "study/store_lock.hpp"
 
@@ -51,6 +54,7 @@ struct RunArgs {
   bool wait_lock = false;
   bool dry_run = false;
   bool json = false;
+  bool yes = false;  // without --config: run the shipped thesis suite without asking
 };
 
 nlohmann::json survey_summary(const Survey& survey) {
@@ -78,6 +82,34 @@ std::string survey_line(const Survey& survey) {
                      j.at("units").get<int>(), j.at("ablation_tables").get<int>(),
                      j.at("cached").get<int>(), j.at("to_run").get<int>(),
                      why.empty() ? "" : " (" + why + ")");
+}
+
+// CPU-seconds a trial-step takes, for the estimate bare `vaup run` shows: the thesis suite's
+// 631 CPU-s over its 9.17e11 expected trial-steps (docs/performance.md), rounded up.
+constexpr double kCpuSecondsPerTrialStep = 0.7e-9;
+
+// `vaup run` without --config would start the whole shipped thesis suite: say what it would
+// compute and about how long it takes, and ask for a config or --yes first (exit 2). Nothing to
+// compute: nothing to ask.
+void ask_before_the_default_suite(const RunArgs& a, const Selection& work) {
+  const study::ResultStore store(a.suite.store());
+  const auto survey = survey_store(work.units, work.tables, store);
+  if (survey.to_run() == 0) return;
+  double cost = 0;
+  for (std::size_t i = 0; i < work.units.size(); ++i)
+    if (survey.items[i].state != ItemState::Current) cost += study::expected_cost(work.units[i]);
+  const unsigned cores = a.jobs > 0 ? static_cast<unsigned>(a.jobs)
+                                    : std::max(1u, std::thread::hardware_concurrency());
+  const double cpu_minutes = cost * kCpuSecondsPerTrialStep / 60;
+  fmt::print(
+      "vaup run without --config runs the shipped {} into {}:\n  {}\n  about {:.0f} CPU-minutes, "
+      "{:.0f} minutes on {} core(s) (estimated from the units' trial-steps)\n",
+      paths::kThesisConfig, a.suite.data, survey_line(survey), cpu_minutes, cpu_minutes / cores,
+      cores);
+  throw UsageError(
+      "name the suite: --config experiments/verify-small.json verifies a slice of the thesis in "
+      "about two minutes, --config experiments/quick.json runs every code path in seconds; or "
+      "give --yes to run the whole thesis suite");
 }
 
 // What the run writes, checked before anything is computed (a UsageError naming the option and
@@ -225,6 +257,8 @@ void add_run_commands(CLI::App& app) {
                 "List what would run and why (missing, corrupt, stale, unchecked, forced); "
                 "compute and write nothing");
   run->add_flag("--json", args->json, "With --dry-run: print the list as JSON");
+  run->add_flag("-y,--yes", args->yes,
+                "Without --config: run the shipped thesis suite without asking first");
   run->callback([args] {
     if (args->json && !args->dry_run) throw UsageError("--json: only with --dry-run");
     if (args->dry_run && !args->shard.empty())
@@ -244,6 +278,8 @@ void add_run_commands(CLI::App& app) {
     if (args->dry_run)
       return dry_run(suites, select_work(suites, args->only, args->section), *args);
     const auto work = select_work(suites, args->only, args->section);
+    if (!args->suite.configs_given() && !args->yes && args->shard.empty())
+      ask_before_the_default_suite(*args, work);
     const auto& [units, tables] = work;
     const study::ResultStore store(args->suite.store());
     check_outputs(*args, store, work);

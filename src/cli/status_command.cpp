@@ -28,7 +28,12 @@ struct StatusArgs {
   std::string only;
   std::string section;
   bool json = false;
+  bool list = false;  // every unit still to run, not only the first few
 };
+
+// Without --list, the first units still to run that plain `vaup status` names: enough to see
+// what is missing, few enough that the summary of a whole suite stays on one screen.
+constexpr int kFirstToRun = 5;
 
 // Files of the store no config here plans (other configs, engines, killed writers), but for
 // the store's own and `vaup slurm submit`'s scripts and logs (its slurm/ directory).
@@ -141,10 +146,17 @@ void status(const StatusArgs& a) {
         {"stray_files", strays.size()}};
     fmt::print("{}\n", out.dump(1));
   } else {
-    // The units a run would still compute (or sample), each by state, key and label.
+    // The units a run would still compute (or sample), each by state, key and label: the first
+    // few, or all of them with --list.
+    int listed = 0;
     for (const auto& i : items)
-      if (i.state != ItemState::Current)
+      if (i.state != ItemState::Current && (a.list || listed < kFirstToRun)) {
         fmt::print("{:<9} {} {}\n", state_name(i.state), i.key, i.label);
+        ++listed;
+      }
+    if (survey.to_run() > listed)
+      fmt::print("... and {} more to run (`vaup status --list` lists every one)\n",
+                 survey.to_run() - listed);
     fmt::print("{:<32} {:>6} {:>8} {:>9}\n", "section study action-set", "done", "missing",
                "unusable");
     std::array<int, 3> total{};
@@ -170,6 +182,14 @@ void status(const StatusArgs& a) {
                                      "run` reruns their first trials and re-stamps them if "
                                      "they agree",
                                      study::code_fingerprint()));
+    std::string states;
+    for (const auto state :
+         {ItemState::Current, ItemState::Missing, ItemState::Copied, ItemState::Corrupt,
+          ItemState::Stale, ItemState::Unchecked, ItemState::Forced})
+      if (const int n = survey.count(state); n > 0)
+        states += fmt::format("{}{} {}", states.empty() ? "" : ", ", n,
+                              state == ItemState::Current ? "done" : state_name(state));
+    if (!states.empty()) fmt::print("by state: {}\n", states);
     fmt::print("{}\n", complete ? "complete: nothing to run"
                                 : fmt::format("incomplete: {} of {} to run (`vaup run --dry-run` "
                                               "says why)",
@@ -189,6 +209,9 @@ void add_status_command(CLI::App& app) {
       ->check(CLI::IsMember({"counts", "performance", "ablation"}));
   cmd->add_option("--section", a->section, "Only this section, e.g. 5.2");
   cmd->add_flag("--json", a->json, "Print the status as JSON (diagnostics stay on stderr)");
+  cmd->add_flag("--list", a->list,
+                "List every unit still to run (default: the first " + std::to_string(kFirstToRun) +
+                    " and a summary)");
   cmd->callback([a] { status(*a); });
 }
 

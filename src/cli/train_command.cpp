@@ -71,9 +71,12 @@ void add_train_command(CLI::App& app) {
     const auto spec = args->unit.spec();
     check_curve_points(spec, args->trials);
     const auto rng = reference_rng_option(args->rng, spec, args->seed);
-    if (rng == agents::RngKind::Reference && given(jobs))
-      throw UsageError(
-          "--jobs: --rng reference runs the trials in turn on one thread; drop --jobs");
+    // One stream, as the reference's trial loop: one thread is all it can use.
+    if (rng == agents::RngKind::Reference && given(jobs) && args->jobs != 1)
+      throw UsageError(fmt::format(
+          "--jobs {}: --rng reference runs the trials in turn on one thread; give --jobs 1 or "
+          "drop --jobs",
+          args->jobs));
     const auto model = study::compile_for(spec);
     std::optional<agents::ReferenceStreams> streams;
     if (rng == agents::RngKind::Reference) streams.emplace(args->seed);

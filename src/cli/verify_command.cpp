@@ -1,11 +1,13 @@
 #include <fmt/core.h>
 
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <string>
 
 #include "cli/commands.hpp"
 #include "cli/numeric_checks.hpp"
+#include "cli/option_given.hpp"
 #include "cli/paths.hpp"
 #include "cli/usage_error.hpp"
 #include "dataset/json_io.hpp"
@@ -21,15 +23,24 @@ struct VerifyArgs {
   std::string published;  // empty: the shipped experiments/published
   std::string results;    // empty: <data>/units
   std::string profile = "thesis-2022";
-  double min_agreement = 0.95;
+  // The gate: exit 1 below it. Only where asked for (--min-agreement given); otherwise the
+  // verdict is recorded with a threshold of 0 and the command succeeds, so that
+  // `vaup verify --write && vaup report` renders whatever the verdict is.
+  double min_agreement = 0;
   bool json = false;
+  bool verbose = false;
   bool write = false;
   std::string performance_statistics = "trial-mean";
   double margin = verify::VerifyOptions{}.margin;
-  // The reference engine's episodes (a copy of /work/shared/reference/env_traces.json); empty:
-  // the shipped tests/data/env_traces.json.
+  // The reference engine's recorded episodes (env_traces.json); empty: the shipped
+  // tests/data/env_traces.json.
   std::string traces;
 };
+
+// The shipped suites that run the thesis's protocol, so that their rows have published rows to
+// be judged by (cli_tests checks that each is shipped and is judged).
+constexpr std::array kVerifiableSuites{"experiments/thesis.json", "experiments/verify.json",
+                                       "experiments/verify-small.json"};
 
 std::string percent(double share) {
   return fmt::format("{:.1f}%", 100 * share);
@@ -51,7 +62,7 @@ std::string agent_set(agents::AgentId agent, gridworld::ActionSet set) {
   return fmt::format("{:<10} {:<13}", agents::agent_name(agent), gridworld::action_set_name(set));
 }
 
-void print_text(const verify::Verification& v) {
+void print_text(const verify::Verification& v, bool gated, bool verbose) {
   fmt::print(
       "profile {} against Tables A.1-A.135: {} of {} published rows compared\n"
       "(Fisher-Freeman-Halton exact test per row, Benjamini-Hochberg across rows at q = {})\n\n",
@@ -60,9 +71,13 @@ void print_text(const verify::Verification& v) {
   for (const auto& s : v.summary)
     fmt::print("{} {:>9}  {}\n", agent_set(s.agent, s.action_set),
                fmt::format("{}/{}", s.agreeing, s.rows), joined(s.differing_tables));
-  fmt::print("\noverall: {}/{} rows agree ({}), threshold {}: {}\n", v.overall.agreeing,
-             v.overall.rows, percent(v.overall.agreement), percent(v.threshold),
-             v.passes() ? "pass" : "FAIL");
+  if (gated)
+    fmt::print("\noverall: {}/{} rows agree ({}), --min-agreement {}: {}\n", v.overall.agreeing,
+               v.overall.rows, percent(v.overall.agreement), percent(v.threshold),
+               v.passes() ? "pass" : "FAIL");
+  else
+    fmt::print("\noverall: {}/{} rows agree ({})\n", v.overall.agreeing, v.overall.rows,
+               percent(v.overall.agreement));
 
   int differing = 0;
   for (const auto& r : v.rows) differing += r.differs ? 1 : 0;
@@ -135,9 +150,11 @@ void print_text(const verify::Verification& v) {
   }
   if (v.ablation.empty()) fmt::print("  none compared\n");
 
-  fmt::print("\nnot published (the thesis prints nothing to compare with; skipped): {}\n",
-             v.not_published.size());
+  fmt::print("\nnot published (the thesis prints nothing to compare with; skipped): {}{}\n",
+             v.not_published.size(),
+             verbose || v.not_published.empty() ? "" : " (--verbose lists them)");
   for (const auto& n : v.not_published) {
+    if (!verbose) break;
     const std::string setting =
         n.param ? fmt::format(" {}[{}]={}", study::param_name(*n.param), *n.index, *n.value) : "";
     fmt::print("  {} {} {} {} {}{}: {}\n", n.study, n.section, agents::agent_name(n.agent),
@@ -163,9 +180,11 @@ void add_verify_command(CLI::App& app) {
                   "The published tables " + paths::shipped_default(paths::kPublished));
   cmd->add_option("--results", args->results, "Unit result store (default <data>/units)");
   cmd->add_option("--profile", args->profile, "The profile to verify (default thesis-2022)");
-  cmd->add_option("--min-agreement", args->min_agreement,
-                  "Exit 1 when fewer rows agree (default 0.95)")
-      ->transform(finite());
+  auto* gate = cmd->add_option("--min-agreement", args->min_agreement,
+                               "Exit 1 when a smaller share of the rows agrees, e.g. 0.95 (as "
+                               "make verify gives); not given: no gate, exit 0 whatever the "
+                               "verdict")
+                   ->transform(finite());
   cmd->add_option("--performance-stats", args->performance_statistics,
                   "trial-mean (default: each trial's statistic averaged over the trials, what "
                   "the published tables match) or mean-curve (of the mean-over-trials curve)");
@@ -176,7 +195,9 @@ void add_verify_command(CLI::App& app) {
                       paths::shipped_default(paths::kTraces) + "; skipped with a note when absent");
   cmd->add_flag("--json", args->json, "Print verification.json instead of the text");
   cmd->add_flag("--write", args->write, "Write verification.json into the data directory");
-  cmd->callback([args] {
+  cmd->add_flag("--verbose", args->verbose,
+                "List every row not published, each with the reason (default: their count)");
+  cmd->callback([args, gate] {
     if (!(args->min_agreement >= 0 && args->min_agreement <= 1))
       throw UsageError(fmt::format("--min-agreement {}: must lie in [0, 1]", args->min_agreement));
     const std::filesystem::path data(args->data);
@@ -234,15 +255,22 @@ void add_verify_command(CLI::App& app) {
     }
     const auto doc = dataset::verification_json(v);
     if (args->write) dataset::write_text_file(data / dataset::kVerificationFile, doc);
+    const bool nothing_judged = v.overall.rows == 0;
     if (args->json)
       fmt::print("{}", doc);
-    else
-      print_text(v);
-    if (!v.passes() && v.overall.rows == 0)
-      throw CommandExit(1, fmt::format("no row of profile {} has a published row to be judged by "
-                                       "({} not published)",
-                                       v.profile, v.not_published.size()));
-    if (!v.passes())
+    else if (!nothing_judged || args->verbose)
+      print_text(v, given(gate), args->verbose);
+    if (nothing_judged) {
+      std::string suites;
+      for (const auto* s : kVerifiableSuites)
+        suites += (suites.empty() ? "" : ", ") + std::string(s);
+      throw UsageError(fmt::format(
+          "no row of profile {} in {} has a published row to be judged by ({} not published: "
+          "the thesis prints no table of their settings{}); suites that can be verified: {}",
+          v.profile, args->data, v.not_published.size(),
+          args->verbose ? "" : "; --verbose lists them", suites));
+    }
+    if (given(gate) && !v.passes())
       throw CommandExit(
           1, fmt::format("{}/{} rows agree ({}), below --min-agreement {}", v.overall.agreeing,
                          v.overall.rows, percent(v.overall.agreement), args->min_agreement));

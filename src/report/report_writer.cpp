@@ -22,6 +22,9 @@ namespace fs = std::filesystem;
 
 ReportFiles write_report(const ReportOptions& options) {
   const bool latex = options.latex || options.pdf;
+  const auto step = [&](const std::string& what) {
+    if (options.progress) options.progress(what);
+  };
   // Fail before any drawing when the PDF cannot be built.
   if (options.pdf && !latex_available()) build_pdf({}, {}, {}, 0);
 
@@ -59,6 +62,9 @@ ReportFiles write_report(const ReportOptions& options) {
       drawn.insert(figures / (job.stem + ext));
       draws.emplace_back(&job, figures / (job.stem + ext));
     }
+  // Told once the inputs are read and the templates rendered, so bad input stays one line.
+  step(options.data.string() + " read and the text rendered; drawing " +
+       std::to_string(draws.size()) + " figure files into " + figures.string());
   // Each file on its own surface and task (PNG compression is most of the time); the bytes of
   // a figure do not depend on which thread draws it.
   tbb::parallel_for(std::size_t{0}, draws.size(),
@@ -84,6 +90,7 @@ ReportFiles write_report(const ReportOptions& options) {
   }
   if (options.pdf) {
     const auto path = options.out / "report.pdf";
+    step("building " + path.string() + " with LaTeX");
     build_pdf(options.out / "report.tex", options.out / ".tex-build", path,
               source_date_epoch(data.provenance.last_finished));
     files.documents.push_back(path);

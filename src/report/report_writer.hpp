@@ -27,6 +27,10 @@ struct ReportOptions {
   bool reference_required = false;
   std::string rendered_commit;  // see ModelOptions
   bool rendered_dirty = false;
+  // Told each long step as it starts (drawing the figures, building the PDF), once the inputs
+  // are read and the templates rendered, so a render of several seconds is not silent and bad
+  // input is still one line; empty: nothing is told.
+  std::function<void(const std::string&)> progress;
 };
 
 struct ReportFiles {
