@@ -70,6 +70,28 @@ set_tests_properties(slurm_array_test PROPERTIES LABELS slurm PROCESSORS 2 TIMEO
 set(VAUP_TEST_LIBS vaup_ablation)
 # The AVX2 and the portable training loops, bit for bit (state indicators need planning).
 vaup_test(agents_isa_tests agents_isa_test.cpp)
+# The cases that need what not every machine has are disabled in their suites' own runs and run
+# here by name, each skipped (exit 77, shown as skipped) where it cannot run: the AVX2 against
+# the portable loops (without AVX2 both runs would take the portable path), the PDF (TeX Live),
+# and the re-extraction of the published tables from the thesis text (VAUP_THESIS_TEXT names it;
+# the repository ships what was read from it, not the text).
+set(VAUP_SKIP_UNLESS ${CMAKE_CURRENT_SOURCE_DIR}/skip_unless.sh)
+add_test(NAME agents_isa_avx2
+         COMMAND ${VAUP_SKIP_UNLESS} "grep -qw avx2 /proc/cpuinfo" "this CPU has no AVX2"
+                 $<TARGET_FILE:agents_isa_tests> --log_level=test_suite --report_level=short
+                 "--run_test=isa/avx2_and_portable_loops_give_the_same_bits,larger_action_sets_give_the_same_bits_on_both_paths,state_indicator_clipping_is_the_same_on_both_paths")
+add_test(NAME report_pdf
+         COMMAND ${VAUP_SKIP_UNLESS} "command -v latexmk && command -v pdflatex"
+                 "latexmk or pdflatex is not installed (make test and make report install them)"
+                 $<TARGET_FILE:report_render_tests> --log_level=test_suite --report_level=short
+                 --run_test=report_render/the_pdf_builds_and_is_the_same_bytes_twice)
+add_test(NAME published_reextraction
+         COMMAND ${VAUP_SKIP_UNLESS} "test -n \"\$VAUP_THESIS_TEXT\""
+                 "set VAUP_THESIS_TEXT to the thesis text to re-extract experiments/published/ from it"
+                 $<TARGET_FILE:published_tests> --log_level=test_suite --report_level=short
+                 --run_test=published_tables/reextraction_equals_the_committed_files)
+set_tests_properties(agents_isa_avx2 report_pdf published_reextraction
+                     PROPERTIES SKIP_RETURN_CODE 77)
 vaup_test(reference_tests reference_trials_test.cpp forked_pool_test.cpp)
 # The reference harnesses themselves, when a reference export is at hand (skipped otherwise).
 # Debian's python3 (where python3-numpy installs), not whatever python3 comes first on PATH.

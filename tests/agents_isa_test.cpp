@@ -67,9 +67,11 @@ BOOST_AUTO_TEST_CASE(forcing_the_portable_path_is_honoured) {
   BOOST_TEST((avx2 == (agents::cpu_has_avx2() ? Isa::Avx2 : Isa::Portable)));
 }
 
-BOOST_AUTO_TEST_CASE(avx2_and_portable_loops_give_the_same_bits) {
-  if (!agents::cpu_has_avx2())
-    BOOST_TEST_MESSAGE("no AVX2 on this CPU: both runs take the portable path");
+// Needs an AVX2 CPU (without one both runs would take the portable path and compare it with
+// itself): disabled in the suite's own run, and run by name as ctest's agents_isa_avx2, which
+// is skipped on a CPU without AVX2.
+BOOST_AUTO_TEST_CASE(avx2_and_portable_loops_give_the_same_bits, *boost::unit_test::disabled()) {
+  BOOST_TEST_REQUIRE(agents::cpu_has_avx2(), "an AVX2 CPU");
   const Isa before = agents::active_isa();
   int compared = 0;
   for (const char* env : {"options", "damage"}) {
@@ -102,7 +104,10 @@ BOOST_AUTO_TEST_CASE(avx2_and_portable_loops_give_the_same_bits) {
   agents::set_isa(before);
 }
 
-BOOST_AUTO_TEST_CASE(larger_action_sets_give_the_same_bits_on_both_paths) {
+// Needs an AVX2 CPU, as the case above (run by name as ctest's agents_isa_avx2).
+BOOST_AUTO_TEST_CASE(larger_action_sets_give_the_same_bits_on_both_paths,
+                     *boost::unit_test::disabled()) {
+  BOOST_TEST_REQUIRE(agents::cpu_has_avx2(), "an AVX2 CPU");
   // Every action count of the larger sets (8, 9, 12, 13, 16, 17): each instantiates its own
   // training loop (agents/action_count.hpp). Both random streams, |R| with and without lane
   // tails and past the > 128 halving sums.
@@ -137,7 +142,10 @@ BOOST_AUTO_TEST_CASE(larger_action_sets_give_the_same_bits_on_both_paths) {
   agents::set_isa(before);
 }
 
-BOOST_AUTO_TEST_CASE(state_indicator_clipping_is_the_same_on_both_paths) {
+// Needs an AVX2 CPU, as the cases above (run by name as ctest's agents_isa_avx2).
+BOOST_AUTO_TEST_CASE(state_indicator_clipping_is_the_same_on_both_paths,
+                     *boost::unit_test::disabled()) {
+  BOOST_TEST_REQUIRE(agents::cpu_has_avx2(), "an AVX2 CPU");
   const Isa before = agents::active_isa();
   for (auto set : {gridworld::ActionSet::Noop, gridworld::ActionSet::ActionDriven}) {
     auto spec =

@@ -5,6 +5,7 @@
 
 #include <fmt/core.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -25,8 +26,13 @@ namespace fs = std::filesystem;
 namespace {
 
 const fs::path kCommitted = fs::path(VAUP_TEST_DATA) / "../../experiments/published";
-const fs::path kThesis =
-    fs::path(VAUP_TEST_DATA) / "../../../shared/seeds/000_f7b730963960fffc.txt";
+// The thesis text is not part of the repository; experiments/published/ holds what was read from
+// it and its SHA-256. ctest's published_reextraction runs the case that re-reads it, given the
+// text's path in VAUP_THESIS_TEXT, and is skipped (exit 77) without it.
+fs::path thesis_text() {
+  const char* path = std::getenv("VAUP_THESIS_TEXT");
+  return path != nullptr ? fs::path(path) : fs::path();
+}
 
 const Published& committed() {
   static const Published p = load_published(kCommitted);
@@ -251,14 +257,17 @@ BOOST_AUTO_TEST_CASE(spot_checks_against_the_printed_tables) {
   BOOST_TEST(cell("5.3", "vaup-rand", "correction"));
 }
 
-BOOST_AUTO_TEST_CASE(reextraction_equals_the_committed_files) {
-  if (!fs::exists(kThesis)) {
-    BOOST_TEST_MESSAGE("thesis text not at " << kThesis << ": skipped");
-    return;
-  }
+// Disabled in the suite's own run, which has no thesis text: ctest's published_reextraction runs
+// it by name where VAUP_THESIS_TEXT names the text, and is skipped where it does not.
+BOOST_AUTO_TEST_CASE(reextraction_equals_the_committed_files, *boost::unit_test::disabled()) {
+  const auto text = thesis_text();
+  BOOST_TEST_REQUIRE(!text.empty(), "VAUP_THESIS_TEXT names no thesis text");
+  BOOST_TEST_REQUIRE(fs::is_regular_file(text), text);
+  // The text the committed tables were read from, by its hash, before anything is compared.
+  BOOST_TEST_REQUIRE(base::sha256_hex(slurp(text)) == committed().source.sha256, text);
   TempDir dir("published");
-  const auto p = extract_published(kThesis);
-  BOOST_TEST(p.source.sha256 == base::sha256_hex(slurp(kThesis)));
+  const auto p = extract_published(text);
+  BOOST_TEST(p.source.sha256 == base::sha256_hex(slurp(text)));
   BOOST_TEST((p == committed()));
   write_published(p, dir.path);
   for (auto name : kPublishedFiles) {

@@ -409,11 +409,10 @@ BOOST_AUTO_TEST_CASE(two_renders_are_the_same_bytes) {
   for (const auto& [name, bytes] : fa) BOOST_TEST((fb.count(name) && fb.at(name) == bytes), name);
 }
 
-BOOST_AUTO_TEST_CASE(the_pdf_builds_and_is_the_same_bytes_twice) {
-  if (!latex_available()) {
-    BOOST_TEST_MESSAGE("skipped: latexmk or pdflatex not installed (make report installs them)");
-    return;
-  }
+// Needs TeX Live: disabled in the suite's own run, and run by name as ctest's report_pdf, which
+// is skipped where latexmk or pdflatex is missing.
+BOOST_AUTO_TEST_CASE(the_pdf_builds_and_is_the_same_bytes_twice, *boost::unit_test::disabled()) {
+  BOOST_TEST_REQUIRE(latex_available(), "latexmk and pdflatex on PATH");
   TempDir data("pdf_data"), a("pdf_a"), b("pdf_b");
   write_dataset(data.path);
   write_report(options_for(data.path, a.path, true));
