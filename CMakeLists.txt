@@ -64,7 +64,11 @@ if(NOT VAUP_FUZZ)
           DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
   install(FILES ${PROJECT_BINARY_DIR}/share/bash-completion/completions/vaup
           DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
-  install(FILES README.md CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
+  # The front door, the licence and what derives from which upstream work, the history, and the
+  # handbook (docs/, whose links into it are relative, so they hold in the installed copy).
+  install(FILES README.md CITATION.cff LICENSE NOTICE CHANGELOG.md
+          DESTINATION ${CMAKE_INSTALL_DOCDIR})
+  install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs FILES_MATCHING PATTERN "*.md")
   # The dataset's codebook beside the docs, as report/data/README.md in this tree.
   install(FILES report/data/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR}/data)
 endif()

@@ -148,5 +148,16 @@ if(VAUP_SYSTEM_PYTHON3)
                    ${PROJECT_SOURCE_DIR})
 endif()
 
+# The docs cannot drift (tests/docs_check.py): links and anchors of README.md and docs/, the
+# runnable shell blocks and their shown output against this build, the command reference
+# against --help, the config reference against the parser's keys, and no process words in the
+# tree.
+if(VAUP_SYSTEM_PYTHON3)
+  add_test(NAME docs_check
+           COMMAND ${VAUP_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/docs_check.py
+                   $<TARGET_FILE:vaup> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs_check PROPERTIES TIMEOUT 900)
+endif()
+
 # The fuzz targets' regressions and seeds, replayed once in this build (tests/fuzz).
 add_subdirectory(fuzz)

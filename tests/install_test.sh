@@ -27,7 +27,9 @@ for f in bin/vaup share/vaup/templates/report.md.mustache share/vaup/templates/r
   share/vaup/experiments/claims.json share/vaup/experiments/published/tallies.json \
   share/vaup/experiments/published/performance.json share/vaup/experiments/reference/ablation_runs.json \
   share/vaup/tests/data/env_traces.json share/man/man1/vaup.1 \
-  share/bash-completion/completions/vaup share/doc/vaup/README.md share/doc/vaup/CITATION.cff share/doc/vaup/data/README.md; do
+  share/bash-completion/completions/vaup share/doc/vaup/README.md share/doc/vaup/CITATION.cff share/doc/vaup/data/README.md \
+  share/doc/vaup/LICENSE share/doc/vaup/NOTICE share/doc/vaup/CHANGELOG.md \
+  share/doc/vaup/docs/getting-started.md share/doc/vaup/docs/reference/commands.md; do
   [[ -f $prefix/$f ]] || fail "not installed: $f"
 done
 [[ -x $vaup ]] || fail "bin/vaup is not executable"
