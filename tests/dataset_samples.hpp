@@ -114,7 +114,8 @@ inline dataset::Dataset sample_dataset() {
                                      3725.5,
                                      "2026-01-02T03:04:05Z",
                                      true,
-                                     "9.8.7"};
+                                     "9.8.7",
+                                     {}};  // every section: not a partial dataset
 
   dataset::AblationTableRow table{
       "5.2", "s5.2", ActionSet::Noop,          "thesis-2022",         4242,

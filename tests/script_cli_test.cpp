@@ -83,6 +83,50 @@ std::vector<fs::path> unit_files(const fs::path& store) {
 
 BOOST_AUTO_TEST_SUITE(script_cli)
 
+// A --section run of a suite whose other sections are still to run writes that section's
+// dataset, marked partial in provenance.json ("sections") and in the report; the whole run
+// afterwards writes the whole dataset, unmarked.
+BOOST_AUTO_TEST_CASE(a_section_run_writes_a_partial_dataset_that_says_so) {
+  const Dir d;
+  const auto two = d.root / "two.json";
+  std::ofstream(two) << R"({
+  "name": "two", "profile": "thesis-2022", "seed": 5, "trials": 2,
+  "defaults": {"gamma": 0.996, "num_rewards": 4, "episodes": 40},
+  "sweeps": {"gamma": [0.9], "lambda": [0.5], "num_rewards": [4]},
+  "sections": [{"id": "a", "action_set": "noop", "envs": ["correction"], "counts": ["mf-aup"]},
+               {"id": "b", "action_set": "noop", "envs": ["options"], "counts": ["mf-aup"]}]
+})";
+  const auto data = d.root / "data";
+  const auto on = fmt::format("--config {} --results {} --data {}", two.string(), d.store.string(),
+                              data.string());
+  const auto dry = run_vaup("run -n --section a " + on);
+  BOOST_TEST(dry.out.find("then a partial dataset (section a only) in " + data.string()) !=
+                 std::string::npos,
+             dry.out);
+  const auto part = run_vaup("run --section a " + on);
+  BOOST_TEST_REQUIRE(part.status == 0, part.err);
+  // Each section: one agent on one level at 3 settings (one per sweep: 3 tally rows), and its
+  // curves from a unit at the defaults (the lambda sweep misses the default): 4 units.
+  BOOST_TEST(part.out.find("dataset (partial: section a only; the suite has 4 units still to "
+                           "run): 3 tally rows") != std::string::npos,
+             part.out);
+  const auto provenance = json::parse(read(data / "provenance.json"));
+  BOOST_TEST(provenance.at("sections") == json::array({"a"}));
+  BOOST_TEST(provenance.at("units") == 4);
+  for (const auto& row : json::parse(read(data / "counts.json")).at("rows"))
+    BOOST_TEST(row.at("section") == "a");
+  const auto report = run_vaup(fmt::format("report --data {} --out {} --format md -q",
+                                           data.string(), (d.root / "r").string()));
+  BOOST_TEST_REQUIRE(report.status == 0, report.err);
+  BOOST_TEST(read(d.root / "r" / "report.md").find("| Sections | only a: a partial dataset") !=
+             std::string::npos);
+  // The whole suite: the whole dataset, not marked.
+  BOOST_TEST_REQUIRE(run_vaup("run -q " + on).status == 0);
+  const auto whole = json::parse(read(data / "provenance.json"));
+  BOOST_TEST(!whole.contains("sections"));
+  BOOST_TEST(whole.at("units") == 8);
+}
+
 // Bare `vaup run` (no --config) would start the whole thesis suite: it says what that computes
 // and about how long, and asks for --config or --yes, writing nothing.
 BOOST_AUTO_TEST_CASE(bare_run_says_what_the_default_suite_would_compute_and_asks_first) {

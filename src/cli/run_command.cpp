@@ -150,12 +150,17 @@ void dry_run(const std::vector<study::SuiteConfig>& suites, const Selection& wor
   // The dataset is written when every unit of the suites is there after the run: those of the
   // selection will be; the others must be already.
   std::string no_dataset;  // why the run would write no dataset
+  bool partial = false;    // a --section run with the rest still to run: that section's alone
   if (a.no_dataset)
     no_dataset = "--no-dataset";
   else if (!a.only.empty() || !a.section.empty()) {
     const auto whole = select_work(suites, "", "");
-    if (survey_store(whole.units, whole.tables, store).to_run() > survey.to_run())
-      no_dataset = "units outside --section/--only are still to run";
+    if (survey_store(whole.units, whole.tables, store).to_run() > survey.to_run()) {
+      if (a.only.empty())
+        partial = true;
+      else
+        no_dataset = "units outside --only are still to run";
+    }
   }
   if (a.json) {
     nlohmann::json items = nlohmann::json::array();
@@ -169,15 +174,18 @@ void dry_run(const std::vector<study::SuiteConfig>& suites, const Selection& wor
         {"resumes_forced_run_of", a.force && marker ? nlohmann::json(marker->since()) : nullptr},
         {"items", items},
         {"summary", survey_summary(survey)},
-        {"writes_dataset", no_dataset.empty()}};
+        {"writes_dataset", no_dataset.empty()},
+        {"partial_dataset", partial}};
     fmt::print("{}\n", out.dump(1));
     return;
   }
   for (const auto& i : survey.items)
     if (i.state != ItemState::Current) fmt::print("{}\n", item_line(i));
-  fmt::print(
-      "dry run: {}; then {}; nothing computed or written now\n", survey_line(survey),
-      no_dataset.empty() ? "the dataset in " + a.suite.data : "no dataset (" + no_dataset + ")");
+  fmt::print("dry run: {}; then {}; nothing computed or written now\n", survey_line(survey),
+             !no_dataset.empty() ? "no dataset (" + no_dataset + ")"
+             : partial
+                 ? fmt::format("a partial dataset (section {} only) in {}", a.section, a.suite.data)
+                 : "the dataset in " + a.suite.data);
 }
 
 // The store's lock for this run (store_lock.hpp): shared for a shard, else exclusive; a busy
@@ -354,19 +362,43 @@ void add_run_commands(CLI::App& app) {
     // hold results this code would not give, and the dataset would carry its fingerprint.
     // Each unit file read once, for this check and for the dataset.
     const auto stored = dataset::stored_units(suites, store, args->jobs);
-    int missing = 0, unchecked = 0;
+    // Counted for the whole suites and for the --section run's own section: when the section is
+    // whole but the suites are not, the dataset of that section alone is written, marked partial.
+    int missing = 0, unchecked = 0, missing_here = 0, unchecked_here = 0;
+    const auto here = [&](const std::string& section) {
+      return !args->section.empty() && section == args->section;
+    };
     for (const auto& s : suites) {
       for (const auto& u : study::plan_units(s)) {
         const auto& loaded = stored.at(u);
-        if (!loaded.result)
-          ++missing;
-        else if (loaded.result->code_fingerprint != study::code_fingerprint())
-          ++unchecked;
+        const int m = loaded.result ? 0 : 1;
+        const int c =
+            loaded.result && loaded.result->code_fingerprint != study::code_fingerprint() ? 1 : 0;
+        missing += m;
+        unchecked += c;
+        if (here(u.section)) missing_here += m, unchecked_here += c;
       }
       for (const auto& t : study::ablation::plan_ablation_units(s)) {
         std::string problem;
-        missing += study::ablation::load_ablation(store, t, problem).has_value() ? 0 : 1;
+        const int m = study::ablation::load_ablation(store, t, problem).has_value() ? 0 : 1;
+        missing += m;
+        if (here(t.section)) missing_here += m;
       }
+    }
+    std::vector<std::string> labels;
+    for (const auto& c : configs) labels.push_back(c.label);
+    const bool partial = (missing > 0 || unchecked > 0) && !args->section.empty() &&
+                         args->only.empty() && missing_here == 0 && unchecked_here == 0;
+    if (partial) {
+      const auto d = dataset::write_dataset(suites, labels, stored, args->suite.data, computed_now,
+                                            {args->section});
+      if (!args->quiet)
+        fmt::print(
+            "dataset (partial: section {} only; the suite has {} units still to run): {} tally "
+            "rows, {} performance rows, {} ablation tables in {}\n",
+            args->section, missing, d.counts_rows, d.performance_rows, d.ablation_tables,
+            args->suite.data);
+      return;
     }
     if (missing > 0 || unchecked > 0) {
       if (!args->quiet) {
@@ -383,8 +415,6 @@ void add_run_commands(CLI::App& app) {
       }
       return;
     }
-    std::vector<std::string> labels;
-    for (const auto& c : configs) labels.push_back(c.label);
     const auto d = dataset::write_dataset(suites, labels, stored, args->suite.data, computed_now);
     if (!args->quiet)
       fmt::print("dataset: {} tally rows, {} performance {}, {} ablation tables in {}\n",

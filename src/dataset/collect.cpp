@@ -157,12 +157,21 @@ Provenance collect_provenance(const std::vector<study::SuiteConfig>& suites,
   return p;
 }
 
-WrittenDataset write_dataset(const std::vector<study::SuiteConfig>& suites,
+WrittenDataset write_dataset(const std::vector<study::SuiteConfig>& all_suites,
                              const std::vector<std::string>& config_files,
                              const study::StoreSnapshot& stored,
-                             const std::filesystem::path& data_dir, bool computed_now) {
+                             const std::filesystem::path& data_dir, bool computed_now,
+                             const std::vector<std::string>& only_sections) {
   // First: configs that disagree write nothing.
-  const auto options = study::shared_dataset_options(suites);
+  const auto options = study::shared_dataset_options(all_suites);
+  // A partial dataset: the suites with only the sections named, so every file (and the
+  // provenance's units and trials) holds those sections; the configs keep their hashes.
+  std::vector<study::SuiteConfig> suites = all_suites;
+  if (!only_sections.empty())
+    for (auto& s : suites)
+      std::erase_if(s.sections, [&](const study::Section& sec) {
+        return std::find(only_sections.begin(), only_sections.end(), sec.id) == only_sections.end();
+      });
   const auto counts = collect_counts(suites, stored);
   const auto performance = collect_performance(suites, stored);
   const auto ablation = collect_ablation(suites, stored.store());
@@ -170,7 +179,8 @@ WrittenDataset write_dataset(const std::vector<study::SuiteConfig>& suites,
   // provenance.json names (so a cached rerun writes the same bytes).
   auto build = previous_build(data_dir / kProvenanceFile);
   if (computed_now || !build) build = study::this_build();
-  const auto provenance = collect_provenance(suites, config_files, stored, *build);
+  auto provenance = collect_provenance(suites, config_files, stored, *build);
+  provenance.sections = only_sections;
   std::vector<std::pair<std::string, std::string>> files{
       {std::string(kCountsFile), counts_json(counts)},
       {std::string(kCountsCsvFile), counts_csv(counts)},

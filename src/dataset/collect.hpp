@@ -49,6 +49,7 @@ struct WrittenDataset {
 WrittenDataset write_dataset(const std::vector<study::SuiteConfig>& suites,
                              const std::vector<std::string>& config_files,
                              const study::StoreSnapshot& stored,
-                             const std::filesystem::path& data_dir, bool computed_now);
+                             const std::filesystem::path& data_dir, bool computed_now,
+                             const std::vector<std::string>& only_sections = {});
 
 }  // namespace vaup::dataset

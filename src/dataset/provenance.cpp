@@ -35,6 +35,8 @@ void to_json(Json& j, const Provenance& p) {
            {"trials", p.trials},
            {"compute_seconds", p.compute_seconds},
            {"last_finished", p.last_finished}};
+  // Only a partial dataset has the key, so a whole one's bytes are as they always were.
+  if (!p.sections.empty()) j["sections"] = p.sections;
 }
 
 void from_json(const OrderedJson& j, Provenance& p) {
@@ -49,6 +51,7 @@ void from_json(const OrderedJson& j, Provenance& p) {
   field(j, "trials", p.trials);
   field(j, "compute_seconds", p.compute_seconds);
   field(j, "last_finished", p.last_finished);
+  optional_field(j, "sections", p.sections);
 }
 
 std::string provenance_json(const Provenance& p) {

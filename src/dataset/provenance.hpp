@@ -37,6 +37,9 @@ struct Provenance {
   // git_commit, and its version. Absent from files written before they were recorded.
   bool git_dirty = false;
   std::string vaup_version;
+  // A partial dataset's sections (`vaup run --section`): the dataset holds these sections of
+  // the configs only. Empty, and absent from the file: every section, the whole suites.
+  std::vector<std::string> sections;
   friend bool operator==(const Provenance&, const Provenance&) = default;
 };
 

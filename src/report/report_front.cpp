@@ -206,6 +206,9 @@ Json provenance_context(const DataIndex& index) {
                        ? std::string(kNotRun)
                        : fmt::format("{} tables", index.data().ablation.size())},
       {"verification", index.data().verification ? "present" : "not run"},
+      // A partial dataset (`vaup run --section`): which sections it holds.
+      {"partial", !p.sections.empty()},
+      {"partial_sections", join(p.sections)},
       {"published_file", src.file},
       {"published_sha256", src.sha256},
   };
