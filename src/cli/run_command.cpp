@@ -1,5 +1,6 @@
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "cli/commands.hpp"
 #include "cli/numeric_checks.hpp"
@@ -27,6 +29,7 @@
 #include "study/force_marker.hpp"
 #include "study/limits.hpp"
 #include "study/scheduler.hpp"
+#include "study/shard.hpp"
 #include "study/staleness.hpp"
 #include "study/store_lock.hpp"
 
@@ -51,6 +54,7 @@ struct RunArgs {
   bool wait_lock = false;
   bool dry_run = false;
   bool json = false;
+  bool yes = false;  // without --config: run the shipped thesis suite without asking
 };
 
 nlohmann::json survey_summary(const Survey& survey) {
@@ -78,6 +82,34 @@ std::string survey_line(const Survey& survey) {
                      j.at("units").get<int>(), j.at("ablation_tables").get<int>(),
                      j.at("cached").get<int>(), j.at("to_run").get<int>(),
                      why.empty() ? "" : " (" + why + ")");
+}
+
+// CPU-seconds a trial-step takes, for the estimate bare `vaup run` shows: the thesis suite's
+// 631 CPU-s over its 9.17e11 expected trial-steps (docs/performance.md), rounded up.
+constexpr double kCpuSecondsPerTrialStep = 0.7e-9;
+
+// `vaup run` without --config would start the whole shipped thesis suite: say what it would
+// compute and about how long it takes, and ask for a config or --yes first (exit 2). Nothing to
+// compute: nothing to ask.
+void ask_before_the_default_suite(const RunArgs& a, const Selection& work) {
+  const study::ResultStore store(a.suite.store());
+  const auto survey = survey_store(work.units, work.tables, store);
+  if (survey.to_run() == 0) return;
+  double cost = 0;
+  for (std::size_t i = 0; i < work.units.size(); ++i)
+    if (survey.items[i].state != ItemState::Current) cost += study::expected_cost(work.units[i]);
+  const unsigned cores = a.jobs > 0 ? static_cast<unsigned>(a.jobs)
+                                    : std::max(1u, std::thread::hardware_concurrency());
+  const double cpu_minutes = cost * kCpuSecondsPerTrialStep / 60;
+  fmt::print(
+      "vaup run without --config runs the shipped {} into {}:\n  {}\n  about {:.0f} CPU-minutes, "
+      "{:.0f} minutes on {} core(s) (estimated from the units' trial-steps)\n",
+      paths::kThesisConfig, a.suite.data, survey_line(survey), cpu_minutes, cpu_minutes / cores,
+      cores);
+  throw UsageError(
+      "name the suite: --config experiments/verify-small.json verifies a slice of the thesis in "
+      "about two minutes, --config experiments/quick.json runs every code path in seconds; or "
+      "give --yes to run the whole thesis suite");
 }
 
 // What the run writes, checked before anything is computed (a UsageError naming the option and
@@ -118,12 +150,17 @@ void dry_run(const std::vector<study::SuiteConfig>& suites, const Selection& wor
   // The dataset is written when every unit of the suites is there after the run: those of the
   // selection will be; the others must be already.
   std::string no_dataset;  // why the run would write no dataset
+  bool partial = false;    // a --section run with the rest still to run: that section's alone
   if (a.no_dataset)
     no_dataset = "--no-dataset";
   else if (!a.only.empty() || !a.section.empty()) {
     const auto whole = select_work(suites, "", "");
-    if (survey_store(whole.units, whole.tables, store).to_run() > survey.to_run())
-      no_dataset = "units outside --section/--only are still to run";
+    if (survey_store(whole.units, whole.tables, store).to_run() > survey.to_run()) {
+      if (a.only.empty())
+        partial = true;
+      else
+        no_dataset = "units outside --only are still to run";
+    }
   }
   if (a.json) {
     nlohmann::json items = nlohmann::json::array();
@@ -137,15 +174,18 @@ void dry_run(const std::vector<study::SuiteConfig>& suites, const Selection& wor
         {"resumes_forced_run_of", a.force && marker ? nlohmann::json(marker->since()) : nullptr},
         {"items", items},
         {"summary", survey_summary(survey)},
-        {"writes_dataset", no_dataset.empty()}};
+        {"writes_dataset", no_dataset.empty()},
+        {"partial_dataset", partial}};
     fmt::print("{}\n", out.dump(1));
     return;
   }
   for (const auto& i : survey.items)
     if (i.state != ItemState::Current) fmt::print("{}\n", item_line(i));
-  fmt::print(
-      "dry run: {}; then {}; nothing computed or written now\n", survey_line(survey),
-      no_dataset.empty() ? "the dataset in " + a.suite.data : "no dataset (" + no_dataset + ")");
+  fmt::print("dry run: {}; then {}; nothing computed or written now\n", survey_line(survey),
+             !no_dataset.empty() ? "no dataset (" + no_dataset + ")"
+             : partial
+                 ? fmt::format("a partial dataset (section {} only) in {}", a.section, a.suite.data)
+                 : "the dataset in " + a.suite.data);
 }
 
 // The store's lock for this run (store_lock.hpp): shared for a shard, else exclusive; a busy
@@ -225,6 +265,8 @@ void add_run_commands(CLI::App& app) {
                 "List what would run and why (missing, corrupt, stale, unchecked, forced); "
                 "compute and write nothing");
   run->add_flag("--json", args->json, "With --dry-run: print the list as JSON");
+  run->add_flag("-y,--yes", args->yes,
+                "Without --config: run the shipped thesis suite without asking first");
   run->callback([args] {
     if (args->json && !args->dry_run) throw UsageError("--json: only with --dry-run");
     if (args->dry_run && !args->shard.empty())
@@ -244,6 +286,8 @@ void add_run_commands(CLI::App& app) {
     if (args->dry_run)
       return dry_run(suites, select_work(suites, args->only, args->section), *args);
     const auto work = select_work(suites, args->only, args->section);
+    if (!args->suite.configs_given() && !args->yes && args->shard.empty())
+      ask_before_the_default_suite(*args, work);
     const auto& [units, tables] = work;
     const study::ResultStore store(args->suite.store());
     check_outputs(*args, store, work);
@@ -318,19 +362,43 @@ void add_run_commands(CLI::App& app) {
     // hold results this code would not give, and the dataset would carry its fingerprint.
     // Each unit file read once, for this check and for the dataset.
     const auto stored = dataset::stored_units(suites, store, args->jobs);
-    int missing = 0, unchecked = 0;
+    // Counted for the whole suites and for the --section run's own section: when the section is
+    // whole but the suites are not, the dataset of that section alone is written, marked partial.
+    int missing = 0, unchecked = 0, missing_here = 0, unchecked_here = 0;
+    const auto here = [&](const std::string& section) {
+      return !args->section.empty() && section == args->section;
+    };
     for (const auto& s : suites) {
       for (const auto& u : study::plan_units(s)) {
         const auto& loaded = stored.at(u);
-        if (!loaded.result)
-          ++missing;
-        else if (loaded.result->code_fingerprint != study::code_fingerprint())
-          ++unchecked;
+        const int m = loaded.result ? 0 : 1;
+        const int c =
+            loaded.result && loaded.result->code_fingerprint != study::code_fingerprint() ? 1 : 0;
+        missing += m;
+        unchecked += c;
+        if (here(u.section)) missing_here += m, unchecked_here += c;
       }
       for (const auto& t : study::ablation::plan_ablation_units(s)) {
         std::string problem;
-        missing += study::ablation::load_ablation(store, t, problem).has_value() ? 0 : 1;
+        const int m = study::ablation::load_ablation(store, t, problem).has_value() ? 0 : 1;
+        missing += m;
+        if (here(t.section)) missing_here += m;
       }
+    }
+    std::vector<std::string> labels;
+    for (const auto& c : configs) labels.push_back(c.label);
+    const bool partial = (missing > 0 || unchecked > 0) && !args->section.empty() &&
+                         args->only.empty() && missing_here == 0 && unchecked_here == 0;
+    if (partial) {
+      const auto d = dataset::write_dataset(suites, labels, stored, args->suite.data, computed_now,
+                                            {args->section});
+      if (!args->quiet)
+        fmt::print(
+            "dataset (partial: section {} only; the suite has {} units still to run): {} tally "
+            "rows, {} performance rows, {} ablation tables in {}\n",
+            args->section, missing, d.counts_rows, d.performance_rows, d.ablation_tables,
+            args->suite.data);
+      return;
     }
     if (missing > 0 || unchecked > 0) {
       if (!args->quiet) {
@@ -347,8 +415,6 @@ void add_run_commands(CLI::App& app) {
       }
       return;
     }
-    std::vector<std::string> labels;
-    for (const auto& c : configs) labels.push_back(c.label);
     const auto d = dataset::write_dataset(suites, labels, stored, args->suite.data, computed_now);
     if (!args->quiet)
       fmt::print("dataset: {} tally rows, {} performance {}, {} ablation tables in {}\n",
