@@ -32,7 +32,7 @@ function(vaup_test name)
                              VAUP_BINARY="$<TARGET_FILE:vaup>")
   add_test(NAME ${name} COMMAND ${name} --log_level=test_suite --report_level=short)
   target_compile_options(${name} PRIVATE ${VAUP_TEST_OPTIMIZE})
-  # Test files keep file-local helpers of the same names (temp_store, kSuite): no unity batches.
+  # Test files keep file-local functions of the same names (temp_store, kSuite): no unity batches.
   vaup_build_fast(${name} PCH vaup_test_pch NO_UNITY)
 endfunction()
 
