@@ -2,9 +2,11 @@
 // use to anyone: temporaries whose writer is gone (base/atomic_file.hpp) and .json files that
 // are not JSON (a killed copy, a full disk). Results of configs not named here are never removed
 // silently: only `--unreferenced`, with the configs whose units to keep named by --config, removes
-// the files none of them plans. Nothing is removed while a run holds the store (its lock, taken
-// exclusively here); --dry-run lists and takes no lock.
+// the files none of them plans. A symbolic link is never followed nor removed
+// (base/owned_file.hpp): gc removes regular files inside the store only. Nothing is removed while a
+// run holds the store (its lock, taken exclusively here); --dry-run lists and takes no lock.
 #include <fmt/core.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -16,6 +18,7 @@
 #include <set>
 
 #include "base/atomic_file.hpp"
+#include "base/owned_file.hpp"
 #include "cli/commands.hpp"
 #include "cli/paths.hpp"
 #include "cli/suite_options.hpp"
@@ -106,16 +109,26 @@ void gc(const GcArgs& a) {
   std::vector<Doomed> doomed;
   int kept_unreferenced = 0, kept_live = 0;
   std::vector<std::string> unreadable_by_us;
+  std::vector<std::string> links;
+  // Nothing is followed: the iterator does not descend into a linked directory, each entry's
+  // kind is its own (symlink_status), and its path below the store is lexical (fs::relative
+  // would resolve a link to its target, outside the store).
   for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
        ++it) {
-    const auto rel = fs::relative(it->path(), root);
+    const auto rel = it->path().lexically_relative(root);
+    const auto kind = it->symlink_status(ec).type();
+    if (kind == fs::file_type::symlink) {
+      links.push_back(rel.string() + ": " + base::entry_description(it->path()));
+      continue;
+    }
     // `vaup slurm submit`'s scripts and logs, and anything hidden (a .git, an editor's files),
     // are never looked into.
-    if (it->is_directory() && (rel == "slurm" || rel.filename().string().starts_with("."))) {
+    if (kind == fs::file_type::directory &&
+        (rel == "slurm" || rel.filename().string().starts_with("."))) {
       it.disable_recursion_pending();
       continue;
     }
-    if (!it->is_regular_file()) continue;
+    if (kind != fs::file_type::regular) continue;
     const auto name = rel.filename().string();
     const auto bytes = it->file_size(ec);
     if (const auto owner = base::temp_owner(name)) {
@@ -151,13 +164,18 @@ void gc(const GcArgs& a) {
     }
   }
   for (const auto& w : unreadable_by_us) fmt::print(stderr, "vaup: gc: kept {}\n", w);
+  for (const auto& l : links)
+    fmt::print(stderr, "vaup: gc: kept {} (gc never follows a link, nor removes one)\n", l);
   int removed = 0;
   std::uintmax_t freed = 0;
   if (!a.dry_run) {
     for (const auto& d : doomed) {
-      if (!fs::remove(root / d.path, ec) && ec)
+      // Checked again as it is removed: a file only, never a link put there since.
+      const auto path = root / d.path;
+      if (base::entry_kind(path) != base::EntryKind::Regular) continue;
+      if (::unlink(path.c_str()) != 0 && errno != ENOENT)
         throw std::runtime_error(
-            fmt::format("cannot remove {}: {}", (root / d.path).string(), ec.message()));
+            fmt::format("cannot remove {}: {}", path.string(), std::strerror(errno)));
       ++removed;
       freed += d.bytes;
     }
@@ -167,8 +185,8 @@ void gc(const GcArgs& a) {
     std::vector<fs::path> dirs;
     for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
          ++it) {
-      if (!it->is_directory()) continue;
-      const auto rel = fs::relative(it->path(), root);
+      if (it->symlink_status(ec).type() != fs::file_type::directory) continue;
+      const auto rel = it->path().lexically_relative(root);
       if (rel == "slurm" || rel.filename().string().starts_with(".")) {
         it.disable_recursion_pending();
         continue;

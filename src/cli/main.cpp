@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "agents/isa.hpp"
+#include "base/owned_file.hpp"
 #include "cli/commands.hpp"
 #include "cli/suggest.hpp"
 #include "cli/usage_error.hpp"
@@ -187,6 +188,10 @@ int main(int argc, char** argv) {
     if (*e.what()) fmt::print(stderr, "vaup: {}\n", e.what());
     return e.code();
   } catch (const vaup::cli::UsageError& e) {
+    fmt::print(stderr, "vaup: error: {}\n", e.what());
+    return kExitUsage;
+  } catch (const vaup::base::ForeignFile& e) {
+    // A file of the user's where vaup would write: bad input, left as it is.
     fmt::print(stderr, "vaup: error: {}\n", e.what());
     return kExitUsage;
   } catch (const std::exception& e) {

@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "base/owned_file.hpp"
 #include "cli/commands.hpp"
 #include "cli/numeric_checks.hpp"
 #include "cli/option_given.hpp"
@@ -20,6 +21,7 @@
 #include "cli/suite_selection.hpp"
 #include "cli/usage_error.hpp"
 #include "dataset/collect.hpp"
+#include "dataset/manifest.hpp"
 #include "study/ablation/ablation_seeds.hpp"
 #include "study/ablation/ablation_unit.hpp"
 #include "study/code_fingerprint.hpp"
@@ -85,6 +87,7 @@ std::string survey_line(const Survey& survey) {
 // nothing in it, so a complete read-only store serves), and the dataset's directory when the run
 // may write one. The dry run makes the same checks, so it refuses what the run would.
 void check_outputs(const RunArgs& a, const study::ResultStore& store, const Selection& work) {
+  check_store_paths(work.units, work.tables, store);
   try {
     paths::check_writable_dir(store.root(), a.suite.store_option());
   } catch (const UsageError&) {
@@ -92,8 +95,15 @@ void check_outputs(const RunArgs& a, const study::ResultStore& store, const Sele
     if (a.force || !a.shard.empty() || survey_store(work.units, work.tables, store).to_run() > 0)
       throw;
   }
-  if (!a.no_dataset && a.shard.empty())
+  if (!a.no_dataset && a.shard.empty()) {
     paths::check_writable_dir(a.suite.data, "--data " + a.suite.data);
+    // A file of the user's where the dataset goes stops the run before anything is computed.
+    try {
+      dataset::check_dataset_dir(a.suite.data);
+    } catch (const base::ForeignFile& e) {
+      throw UsageError(fmt::format("--data {}: {}", a.suite.data, e.what()));
+    }
+  }
 }
 
 // `vaup run --dry-run`: what the run would compute and why, from the store as it is now; no

@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "base/atomic_file.hpp"
+#include "base/shell_quote.hpp"
 #include "cli/commands.hpp"
 #include "cli/paths.hpp"
 #include "cli/store_survey.hpp"
@@ -53,6 +55,7 @@ void status(const StatusArgs& a) {
   const auto suites = a.suite.suites();
   const auto work = select_work(suites, a.only, a.section);
   const study::ResultStore store(a.suite.store());
+  check_store_paths(work.units, work.tables, store);
   // An interrupted forced run of this selection: what it has not redone is still to run.
   const auto marker = marker_of(store, force_selection(suites, a.only, a.section), "");
   const auto survey =
@@ -99,7 +102,28 @@ void status(const StatusArgs& a) {
     // Diagnostics go to stderr, so stdout stays the listing (or pure JSON).
     if (item.state == ItemState::Corrupt) fmt::print(stderr, "unusable: {}\n", item.detail);
   }
-  const auto strays = stray_files(suites, store);
+  auto strays = stray_files(suites, store);
+  // A temporary is no stray for `gc --unreferenced`: a live writer's is a run under way (gc
+  // keeps it), a gone writer's is removed by a plain `vaup gc`.
+  int live = 0, gone = 0;
+  std::erase_if(strays, [&](const std::filesystem::path& p) {
+    const auto owner = base::temp_owner(p.filename().string());
+    if (!owner) return false;
+    ++(base::temp_owner_gone(p, *owner) ? gone : live);
+    return true;
+  });
+  if (live > 0)
+    fmt::print(stderr,
+               "{} temporary file(s) in {} of a writer still running (a run under way); left "
+               "alone\n",
+               live, store.root().string());
+  if (gone > 0)
+    fmt::print(stderr,
+               "{} temporary file(s) in {} of writers that are gone; `vaup gc {}` removes "
+               "them\n",
+               gone, store.root().string(),
+               a.suite.results.empty() ? "--data " + base::shell_quote(a.suite.data)
+                                       : "--results " + base::shell_quote(a.suite.results));
   if (!strays.empty())
     fmt::print(stderr,
                "{} file(s) in {} no config here plans (other configs, engines or killed "

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <map>
 
+#include "base/owned_file.hpp"
+#include "cli/usage_error.hpp"
 #include "study/ablation/ablation_seeds.hpp"
 #include "study/code_fingerprint.hpp"
 #include "study/staleness.hpp"
@@ -148,6 +150,55 @@ std::optional<study::ForceMarker> marker_of(const study::ResultStore& store,
              "ignored here{}\n",
              marker->path().string(), marker->since(), marker->selection(), then);
   return std::nullopt;
+}
+
+namespace {
+
+// Why a planned path cannot hold a unit vaup wrote, or "" when it can (absent, a file, a link
+// to a file inside the store).
+std::string unusable_path(const std::filesystem::path& root, const std::filesystem::path& rel) {
+  namespace fs = std::filesystem;
+  const auto path = root / rel;
+  switch (base::entry_kind(path)) {
+    case base::EntryKind::Absent:
+    case base::EntryKind::Regular:
+      return "";
+    case base::EntryKind::Directory:
+    case base::EntryKind::Other:
+      return base::entry_description(path);
+    case base::EntryKind::Link: {
+      std::error_code ec;
+      const auto target = fs::weakly_canonical(path, ec);
+      const auto store = fs::weakly_canonical(root, ec);
+      const auto below = target.lexically_relative(store);
+      if (ec || below.empty() || *below.begin() == "..")
+        return base::entry_description(path) + ", out of the store";
+      if (base::entry_kind(target) != base::EntryKind::Regular &&
+          base::entry_kind(target) != base::EntryKind::Absent)
+        return base::entry_description(path) + ", " + base::entry_description(target);
+      return "";
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+void check_store_paths(const std::vector<study::Unit>& units,
+                       const std::vector<study::ablation::AblationUnit>& tables,
+                       const study::ResultStore& store) {
+  std::vector<std::filesystem::path> paths;
+  for (const auto& u : units) paths.push_back(u.relative_path());
+  for (const auto& t : tables) {
+    paths.push_back(t.relative_path());
+    for (const auto& p : study::ablation::seed_pieces(t)) paths.push_back(p.relative_path());
+  }
+  for (const auto& rel : paths)
+    if (const auto why = unusable_path(store.root(), rel); !why.empty())
+      throw UsageError(fmt::format(
+          "{}: {}, not a unit file vaup wrote; vaup neither reads nor replaces it: move it "
+          "away, then run again",
+          (store.root() / rel).string(), why));
 }
 
 nlohmann::json item_json(const SurveyItem& item) {

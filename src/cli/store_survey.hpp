@@ -60,6 +60,14 @@ Survey survey_store(const std::vector<study::Unit>& units,
 std::optional<study::ForceMarker> marker_of(const study::ResultStore& store,
                                             const std::string& selection, std::string_view then);
 
+// Every file of the store the plan reads or writes (units, ablation tables and their seed
+// pieces), refused with a UsageError (exit 2) naming the first that vaup could not have written
+// there: a directory, a device, fifo or socket, or a symbolic link that leads out of the store.
+// Called before anything is computed, so such a path stops a run at the start, not midway.
+void check_store_paths(const std::vector<study::Unit>& units,
+                       const std::vector<study::ablation::AblationUnit>& tables,
+                       const study::ResultStore& store);
+
 nlohmann::json item_json(const SurveyItem& item);
 // "missing  3f2a… 5.2 counts noop mf-aup options lambda[5]=0.6662" (and the detail after " — ").
 std::string item_line(const SurveyItem& item);

@@ -5,10 +5,13 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "base/atomic_file.hpp"
+#include "base/owned_file.hpp"
 #include "base/sha256.hpp"
+#include "dataset/codebook.hpp"
 
 namespace vaup::dataset {
 
@@ -88,6 +91,50 @@ std::string manifest_json(const Manifest& m) {
   return dump(OrderedJson(m));
 }
 
+namespace {
+
+// The codebook's title line, of every format so far ("# The vaup dataset — codebook (format").
+constexpr std::string_view kCodebookTitle = "# The vaup dataset \u2014 codebook";
+// What a file read for its content may hold at most (the thesis suite's largest is 3.3 MB).
+constexpr std::size_t kReadLimit = std::size_t{1} << 30;
+
+bool listed_by_manifest(const std::filesystem::path& path, const std::string& bytes) {
+  const auto text = base::read_head(path.parent_path() / kManifestFile, std::size_t{1} << 20);
+  if (!text) return false;
+  const auto j = nlohmann::json::parse(*text, nullptr, false);
+  if (!j.is_object() || !j.contains("files") || !j["files"].is_array()) return false;
+  const std::string name = path.filename().string();
+  for (const auto& f : j["files"])
+    if (f.is_object() && f.value("name", "") == name &&
+        f.value("sha256", "") == base::sha256_hex(bytes))
+      return true;
+  return false;
+}
+
+}  // namespace
+
+bool written_by_vaup(const std::filesystem::path& path) {
+  const auto bytes = base::read_head(path, kReadLimit);
+  if (!bytes) return false;
+  const std::string name = path.filename().string();
+  if (name == kCodebookFile) return bytes->starts_with(kCodebookTitle);
+  if (name.ends_with(".csv") && bytes->starts_with("unit_key,")) return true;
+  if (name.ends_with(".json")) {
+    const auto j = nlohmann::json::parse(*bytes, nullptr, false);
+    if (j.is_object() && j.contains("format") && j["format"].is_string()) {
+      const auto format = j["format"].get<std::string>();
+      if (format.starts_with("vaup-dataset/") || format.starts_with("vaup-manifest/")) return true;
+    }
+  }
+  return listed_by_manifest(path, *bytes);
+}
+
+void check_dataset_dir(const std::filesystem::path& dir) {
+  std::vector<std::string> names{std::string(kManifestFile), std::string(kCodebookFile)};
+  for (auto n : kDatasetFiles) names.emplace_back(n);
+  for (const auto& n : names) base::check_replaceable(dir / n, written_by_vaup, "vaup run");
+}
+
 Manifest write_dataset_set(const std::filesystem::path& dir,
                            const std::vector<std::pair<std::string, std::string>>& files,
                            std::string code_fingerprint) {
@@ -97,6 +144,7 @@ Manifest write_dataset_set(const std::filesystem::path& dir,
     std::filesystem::create_directories(dir, ec);
     if (ec)
       throw std::runtime_error(fmt::format("cannot create {}: {}", dir.string(), ec.message()));
+    check_dataset_dir(dir);
     // Temporaries of an earlier write killed midway (their writers gone) are litter.
     for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
       const auto name = entry.path().filename().string();
@@ -105,7 +153,9 @@ Manifest write_dataset_set(const std::filesystem::path& dir,
                                     [&](std::string_view f) { return name.starts_with(f); }) ||
                         name.starts_with(kManifestFile);
       std::error_code ignored;
-      if (owner && ours && base::temp_owner_gone(entry.path(), *owner))
+      if (owner && ours &&
+          entry.symlink_status(ignored).type() == std::filesystem::file_type::regular &&
+          base::temp_owner_gone(entry.path(), *owner))
         std::filesystem::remove(entry.path(), ignored);
     }
     std::vector<base::StagedFile> staged;
@@ -119,8 +169,10 @@ Manifest write_dataset_set(const std::filesystem::path& dir,
     for (auto& f : staged) f.commit();
     for (auto name : kDatasetFiles)
       if (std::none_of(files.begin(), files.end(), [&](const auto& f) { return f.first == name; }))
-        std::filesystem::remove(dir / name, ec);
+        base::remove_if_ours(dir / name, written_by_vaup);
     manifest_file.commit();
+  } catch (const base::ForeignFile&) {
+    throw;
   } catch (const std::runtime_error& e) {
     throw DatasetError(e.what());
   }

@@ -54,10 +54,21 @@ Manifest make_manifest(const std::vector<std::pair<std::string, std::string>>& f
 
 std::string manifest_json(const Manifest& m);
 
+// Whether `path`, a file of a dataset directory, is one vaup wrote: listed with its SHA-256 by
+// the directory's manifest.json, or known by its content (every JSON file of a dataset is an
+// object whose "format" is vaup-dataset/N or vaup-manifest/N, every CSV opens with its
+// unit_key column, the codebook with its title). A link, a directory or a device never is.
+bool written_by_vaup(const std::filesystem::path& path);
+
+// Throws base::ForeignFile naming the first file where `vaup run` writes its dataset in `dir`
+// (manifest.json, kDatasetFiles, the codebook README.md) that vaup did not write.
+void check_dataset_dir(const std::filesystem::path& dir);
+
 // Writes `files` (name, bytes) into `dir` as one set: every file staged first (a failure there
 // leaves the old set whole), then the old manifest removed, the files renamed into place, the
 // files of the old set that the new one lacks removed, and the new manifest written last.
-// Throws DatasetError naming the file and the OS's reason.
+// Nothing is written before check_dataset_dir passed. Throws DatasetError naming the file and
+// the OS's reason, base::ForeignFile for a file there that vaup did not write.
 Manifest write_dataset_set(const std::filesystem::path& dir,
                            const std::vector<std::pair<std::string, std::string>>& files,
                            std::string code_fingerprint);

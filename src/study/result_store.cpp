@@ -142,9 +142,11 @@ void ResultStore::restamp(const Unit& unit, std::string_view code_fingerprint) c
 std::vector<fs::path> ResultStore::strays(const std::set<fs::path>& known) const {
   std::vector<fs::path> out;
   if (!fs::exists(root_)) return out;
+  std::error_code ec;
   for (const auto& entry : fs::recursive_directory_iterator(root_)) {
-    if (!entry.is_regular_file()) continue;
-    const auto rel = fs::relative(entry.path(), root_);
+    // A link is no result of this store's, and its path is its own (not its target's).
+    if (entry.symlink_status(ec).type() != fs::file_type::regular) continue;
+    const auto rel = entry.path().lexically_relative(root_);
     // The store's own files (its lock, the staleness record) are not results.
     if (rel.parent_path().empty() && rel.filename().string().starts_with(".vaup-")) continue;
     if (!known.count(rel)) out.push_back(entry.path());
@@ -157,14 +159,15 @@ int ResultStore::remove_temporaries() const {
   int removed = 0;
   if (!fs::exists(root_)) return 0;
   std::vector<fs::path> doomed;
+  std::error_code ec;
   for (const auto& entry : fs::recursive_directory_iterator(root_)) {
-    if (!entry.is_regular_file()) continue;
+    // Only a temporary file itself: never a link, whatever it is named.
+    if (entry.symlink_status(ec).type() != fs::file_type::regular) continue;
     const auto name = entry.path().filename().string();
     if (const auto owner = temporary_owner(name);
         owner && base::temp_owner_gone(entry.path(), *owner))
       doomed.push_back(entry.path());
   }
-  std::error_code ec;
   for (const auto& p : doomed) removed += fs::remove(p, ec) ? 1 : 0;
   return removed;
 }
@@ -178,7 +181,8 @@ int ResultStore::remove_temporaries_of(const Unit& unit) const {
     const auto name = entry.path().filename().string();
     // The unit is this shard's alone: a temporary of it is a leftover unless its writer is a
     // live process here (another shard given the same unit twice).
-    if (name.starts_with(prefix) && !base::alive_here(*temporary_owner(name)))
+    if (name.starts_with(prefix) && entry.symlink_status(ec).type() == fs::file_type::regular &&
+        !base::alive_here(*temporary_owner(name)))
       doomed.push_back(entry.path());
   }
   int removed = 0;
