@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string>
 
+#include "base/text_check.hpp"
 #include "cli/commands.hpp"
 #include "cli/paths.hpp"
 #include "cli/usage_error.hpp"
@@ -78,6 +79,11 @@ void add_report_command(CLI::App& app) {
       throw UsageError(e.what());
     } catch (const report::TemplateError& e) {
       throw UsageError(e.what());
+    } catch (const base::UntypesetText& e) {
+      throw UsageError(fmt::format(
+          "report.tex: the dataset or a template holds {}, which the PDF cannot typeset; "
+          "nothing was written over",
+          e.what()));
     } catch (const report::LatexError& e) {
       // A missing TeX or a failed build is not the user's input: exit 1, one line.
       throw CommandExit(1, std::string("error: ") + e.what());

@@ -35,8 +35,10 @@ struct ReportFiles {
 };
 
 // Renders the report. Every file depends only on the inputs: the same dataset, published
-// tables and templates give the same bytes. Figures no longer named by the report are removed
-// from out/figures. Throws ReportInputError (bad or missing input), TemplateError and LatexError.
+// tables and templates give the same bytes. out/.vaup-report lists every file the report wrote
+// there: figures it no longer names are removed from out/figures when listed, and a file where it
+// writes that is not listed (the user's) is refused before anything is written. Throws
+// ReportInputError (bad or missing input), TemplateError, LatexError and base::ForeignFile.
 ReportFiles write_report(const ReportOptions& options);
 
 }  // namespace vaup::report
