@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "base/shell_quote.hpp"
 #include "cli/commands.hpp"
 #include "cli/numeric_checks.hpp"
 #include "cli/paths.hpp"
@@ -38,11 +39,9 @@ struct SlurmArgs {
   bool wait = false;
 };
 
-// A word for the shell, whatever it holds.
+// A word for the shell, whatever it holds (the one quoting the report's commands use too).
 std::string quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
+  return base::shell_quote(s);
 }
 
 // None given: the jobs' vaup reads the same shipped default.
@@ -181,6 +180,15 @@ void add_slurm_command(CLI::App& app) {
     for (char c : name)
       if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.')
         throw UsageError(fmt::format("--job-name {}: use letters, digits, '-', '_', '.'", name));
+    // #SBATCH lines take their values as they are: a space or a line break there would end
+    // the directive or start another line of the script.
+    for (const auto& [option, value] :
+         {std::pair<std::string, std::string>{"--partition", args->partition},
+          {"--time", args->time}})
+      for (char c : value)
+        if (static_cast<unsigned char>(c) <= ' ' || c == 0x7f)
+          throw UsageError(fmt::format("--{} {}: holds a space or a control character",
+                                       option.substr(2), quote(value)));
     std::error_code ec;
     const fs::path vaup = fs::read_symlink("/proc/self/exe", ec);
     if (ec) throw std::runtime_error("cannot find the vaup binary: " + ec.message());

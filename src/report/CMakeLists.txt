@@ -1,5 +1,10 @@
 # Rendering only: the report model from the dataset and the published tables, figures,
 # templates, LaTeX.
+# What `make report` runs, from the Makefile (make_report_steps.cmake).
+set(VAUP_MAKEFILE ${PROJECT_SOURCE_DIR}/Makefile)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${VAUP_MAKEFILE})
+include(${CMAKE_CURRENT_SOURCE_DIR}/make_report_steps.cmake)
+configure_file(make_report_steps.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/make_report_steps.cpp @ONLY)
 add_library(vaup_report STATIC
   text_escape.cpp
   report_dataset.cpp
@@ -19,6 +24,7 @@ add_library(vaup_report STATIC
   report_verdicts.cpp
   report_claims.cpp
   report_differences.cpp
-  report_extensions.cpp)
+  report_extensions.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/make_report_steps.cpp)
 target_link_libraries(vaup_report PUBLIC vaup_dataset vaup_published vaup_figures
                                          nlohmann_json::nlohmann_json fmt::fmt)

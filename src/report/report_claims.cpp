@@ -4,7 +4,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <filesystem>
 
+#include "base/shell_quote.hpp"
+#include "report/make_report_steps.hpp"
 #include "report/report_parts.hpp"
 
 namespace vaup::report {
@@ -133,21 +136,26 @@ Json conclusion_context(const DataIndex& index) {
 
 Json rerun_context(const DataIndex& index, const ModelOptions& options) {
   const auto& p = index.data().provenance;
-  Json configs = Json::array();
-  // The `--set` overrides, each once: the command line applies every one to the configs it
-  // names (an id-selected one only to the config defining the id), as provenance recorded.
-  Json sets = Json::array();
+  // The command that wrote this dataset, every word quoted for the shell: its configs, then the
+  // `--set` overrides, each once (the command line applies every one to the configs it names,
+  // an id-selected one only to the config defining the id), as provenance recorded.
+  std::vector<std::string> run{"build/src/vaup", "run"};
+  if (!options.data_dir.empty() &&
+      std::filesystem::path(options.data_dir).lexically_normal() != "report/data")
+    run.insert(run.end(), {"--data", options.data_dir});
   std::vector<std::string> seen;
-  for (const auto& c : p.configs) {
-    configs.push_back({{"file", c.file}});
+  for (const auto& c : p.configs) run.insert(run.end(), {"--config", c.file});
+  for (const auto& c : p.configs)
     for (const auto& o : c.overrides)
       if (std::find(seen.begin(), seen.end(), o) == seen.end()) {
         seen.push_back(o);
-        sets.push_back({{"set", o}});
+        run.insert(run.end(), {"--set", o});
       }
-  }
-  return {{"configs", configs},
-          {"sets", sets},
+  // What `make report` runs, as the Makefile says (make_report_steps.hpp).
+  Json make_report = Json::array();
+  for (const auto& step : make_report_steps()) make_report.push_back({{"command", step}});
+  return {{"make_report", make_report},
+          {"dataset_run", base::shell_command(run)},
           {"units", p.units},
           {"trials", p.trials},
           {"compute_hours", fmt::format("{:.2f}", p.compute_seconds / 3600)},

@@ -2,6 +2,9 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "dataset/ids.hpp"
 
 namespace vaup::report {
@@ -27,6 +30,61 @@ ReferenceRuns load_reference_runs(const std::filesystem::path& file) {
   return dataset::load_file<ReferenceRuns>(file);
 }
 
+namespace {
+
+// A verification record whose summary and overall counts are not those of its own rows (an
+// edited file) would make the report say two things ("28 of 28" in one table, "27/28" in
+// another): refused, naming the first count that differs.
+void check_verification_counts(const std::filesystem::path& dir, const dataset::Verification& v) {
+  const auto file = (dir / dataset::kVerificationFile).string();
+  const auto refuse = [&](const std::string& key, const std::string& what) {
+    throw dataset::DatasetError(fmt::format(
+        "{}: key '{}': {}; the summary does not match the rows it summarises (an edited "
+        "file?): run `vaup verify --write` to write it again",
+        file, key, what));
+  };
+  int agreeing = 0;
+  for (std::size_t i = 0; i < v.rows.size(); ++i) {
+    const auto& r = v.rows[i];
+    if (r.differs != (r.p_adjusted < v.q))
+      refuse(fmt::format("rows[{}].differs", i),
+             fmt::format("{} with an adjusted p of {} at q = {}", r.differs, r.p_adjusted, v.q));
+    agreeing += r.differs ? 0 : 1;
+  }
+  if (v.overall.rows != static_cast<int>(v.rows.size()))
+    refuse("overall.rows", fmt::format("{}, but it lists {} rows", v.overall.rows, v.rows.size()));
+  if (v.overall.agreeing != agreeing)
+    refuse("overall.agreeing",
+           fmt::format("{}, but {} of its rows agree", v.overall.agreeing, agreeing));
+  const double share = v.rows.empty() ? 0.0 : static_cast<double>(agreeing) / v.rows.size();
+  if (std::abs(v.overall.agreement - share) > 1e-9)
+    refuse("overall.agreement", fmt::format("{}, but {} of {} rows agree", v.overall.agreement,
+                                            agreeing, v.rows.size()));
+  for (std::size_t k = 0; k < v.summary.size(); ++k) {
+    const auto& s = v.summary[k];
+    int rows = 0, agree = 0;
+    std::vector<std::string> differing;
+    for (const auto& r : v.rows) {
+      if (r.agent != s.agent || r.action_set != s.action_set) continue;
+      ++rows;
+      agree += r.differs ? 0 : 1;
+      if (r.differs && std::find(differing.begin(), differing.end(), r.table) == differing.end())
+        differing.push_back(r.table);
+    }
+    if (s.rows != rows)
+      refuse(fmt::format("summary[{}].rows", k),
+             fmt::format("{}, but it lists {} rows of that agent and action set", s.rows, rows));
+    if (s.agreeing != agree)
+      refuse(fmt::format("summary[{}].agreeing", k),
+             fmt::format("{}, but {} of those rows agree", s.agreeing, agree));
+    if (s.differing_tables != differing)
+      refuse(fmt::format("summary[{}].differing_tables", k),
+             "not the tables of the rows that differ");
+  }
+}
+
+}  // namespace
+
 ReportInputs load_report_inputs(const std::filesystem::path& dir) {
   auto d = dataset::load_dataset(dir, {.performance = true, .provenance = true});
   if (!d.performance_curves)
@@ -40,6 +98,7 @@ ReportInputs load_report_inputs(const std::filesystem::path& dir) {
   in.performance = std::move(*d.performance);
   in.provenance = std::move(*d.provenance);
   if (d.ablation) in.ablation = std::move(d.ablation->tables);
+  if (d.verification) check_verification_counts(dir, *d.verification);
   in.verification = std::move(d.verification);
   in.trial_exact = std::move(d.trial_exact);
   in.shared_streams = std::move(d.shared_streams);

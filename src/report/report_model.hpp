@@ -33,6 +33,9 @@ struct ModelOptions {
   // changes outside report/ then; the results' commit is provenance.json's.
   std::string rendered_commit;
   bool rendered_dirty = false;
+  // The dataset directory as the report was given it, named with --data in the command that
+  // wrote it ("How to reproduce") unless it is the default, report/data.
+  std::string data_dir;
 };
 
 // Top-level keys, one per template partial: provenance, reproduce, text_vs_code, profiles,

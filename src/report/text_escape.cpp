@@ -1,7 +1,10 @@
 #include "report/text_escape.hpp"
 
+#include "base/text_check.hpp"
+
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cstdint>
 #include <regex>
 #include <string>
@@ -15,68 +18,12 @@ namespace {
 constexpr std::uint32_t kFormulaOpen = 0x27E6;
 constexpr std::uint32_t kFormulaClose = 0x27E7;
 
-// Decodes one UTF-8 sequence at text[i]; malformed bytes decode as themselves (one byte).
-std::pair<std::uint32_t, std::size_t> decode(std::string_view text, std::size_t i) {
-  const auto b = static_cast<unsigned char>(text[i]);
-  auto cont = [&](std::size_t k) {
-    return i + k < text.size() && (static_cast<unsigned char>(text[i + k]) & 0xC0) == 0x80;
-  };
-  auto bits = [&](std::size_t k) {
-    return static_cast<std::uint32_t>(static_cast<unsigned char>(text[i + k]) & 0x3F);
-  };
-  if (b < 0x80) return {b, 1};
-  if ((b & 0xE0) == 0xC0 && cont(1)) return {(b & 0x1Fu) << 6 | bits(1), 2};
-  if ((b & 0xF0) == 0xE0 && cont(1) && cont(2))
-    return {(b & 0x0Fu) << 12 | bits(1) << 6 | bits(2), 3};
-  if ((b & 0xF8) == 0xF0 && cont(1) && cont(2) && cont(3))
-    return {(b & 0x07u) << 18 | bits(1) << 12 | bits(2) << 6 | bits(3), 4};
-  return {0xFFFD, 1};
-}
-
-struct Symbol {
-  std::uint32_t code;
-  std::string_view latex;
-};
-
-// The symbols the report's text uses; braces end each command so letters may follow.
-constexpr std::array<Symbol, 29> kSymbols{{
-    {0x03B1, "$\\alpha$"},
-    {0x03B3, "$\\gamma$"},
-    {0x03B5, "$\\varepsilon$"},
-    {0x03BB, "$\\lambda$"},
-    {0x03C0, "$\\pi$"},
-    {0x0394, "$\\Delta$"},
-    {0x2713, "$\\checkmark$"},
-    {0x2717, "$\\times$"},
-    {0x00B1, "$\\pm$"},
-    {0x2260, "$\\neq$"},
-    {0x2264, "$\\leq$"},
-    {0x2265, "$\\geq$"},
-    {0x2192, "$\\rightarrow$"},
-    {0x00B7, "$\\cdot$"},
-    {0x00D7, "$\\times$"},
-    {0x2212, "$-$"},
-    {0x2013, "--"},
-    {0x2014, "---"},
-    {0x2026, "\\dots{}"},
-    {0x2205, "$\\varnothing$"},
-    {0x221A, "$\\surd$"},
-    {0x2248, "$\\approx$"},
-    {0x2208, "$\\in$"},
-    {0x2209, "$\\notin$"},
-    {0x00A0, "~"},
-    {0x211B, "$\\mathcal{R}$"},
-    {0x03A3, "$\\Sigma$"},
-    {0x2032, "$'$"},
-    {0x00AC, "$\\neg$"},
-}};
-
 // A formula's body in math mode: subscripts and bars stay markup, a run of letters is an upright
 // name (mean_i), Σ is the sum operator and the other symbols their math commands.
 std::string latex_math(std::string_view text) {
   std::string out;
   for (std::size_t i = 0; i < text.size();) {
-    const auto [code, length] = decode(text, i);
+    const auto [code, length] = base::decode_utf8(text, i);
     const std::string_view raw = text.substr(i, length);
     i += length;
     const auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
@@ -110,9 +57,11 @@ std::string latex_math(std::string_view text) {
       out += raw;
       continue;
     }
-    const auto symbol = std::find_if(kSymbols.begin(), kSymbols.end(),
+    const auto symbol = std::find_if(base::kLatexSymbols.begin(), base::kLatexSymbols.end(),
                                      [c = code](const auto& s) { return s.code == c; });
-    std::string_view latex = symbol == kSymbols.end() ? "?" : std::string_view(symbol->latex);
+    if (symbol == base::kLatexSymbols.end())
+      throw base::UntypesetText(base::describe_character(raw, code));
+    const std::string_view latex = symbol->latex;
     if (latex.size() > 2 && latex.front() == '$' && latex.back() == '$') {
       out += latex.substr(1, latex.size() - 2);
       out += ' ';
@@ -131,18 +80,18 @@ std::string latex_escape(std::string_view text) {
   std::string out;
   out.reserve(text.size() + text.size() / 4);
   for (std::size_t i = 0; i < text.size();) {
-    const auto [code, length] = decode(text, i);
+    const auto [code, length] = base::decode_utf8(text, i);
     const std::string_view raw = text.substr(i, length);
     i += length;
     if (code == kFormulaOpen) {
       // Up to the closing mark (or the end): one formula, typeset as mathematics.
       std::size_t end = i;
-      while (end < text.size() && decode(text, end).first != kFormulaClose)
-        end += decode(text, end).second;
+      while (end < text.size() && base::decode_utf8(text, end).first != kFormulaClose)
+        end += base::decode_utf8(text, end).second;
       out += "$";
       out += latex_math(text.substr(i, end - i));
       out += "$";
-      i = end < text.size() ? end + decode(text, end).second : end;
+      i = end < text.size() ? end + base::decode_utf8(text, end).second : end;
       continue;
     }
     switch (code) {
@@ -197,13 +146,17 @@ std::string latex_escape(std::string_view text) {
       continue;
     }
     bool known = false;
-    for (const auto& s : kSymbols)
+    for (const auto& s : base::kLatexSymbols)
       if (s.code == code) {
         out += s.latex;
         known = true;
         break;
       }
-    if (!known) out += code >= 0xC0 && code <= 0xFF && code != 0xD7 && code != 0xF7 ? raw : "?";
+    if (!known) {
+      if (!base::latin1_letter(code))
+        throw base::UntypesetText(base::describe_character(raw, code));
+      out += raw;
+    }
   }
   return out;
 }
@@ -256,7 +209,7 @@ std::string markdown_escape(std::string_view text) {
   out.reserve(text.size());
   bool formula = false;
   for (std::size_t i = 0; i < text.size();) {
-    const auto [code, length] = decode(text, i);
+    const auto [code, length] = base::decode_utf8(text, i);
     const std::string_view raw = text.substr(i, length);
     i += length;
     if (code == kFormulaOpen || code == kFormulaClose) {
@@ -269,7 +222,21 @@ std::string markdown_escape(std::string_view text) {
       ++i;
       continue;
     }
-    if (code == '|') out += '\\';
+    // A line break would let a value start a heading, a list or a table row of its own.
+    if (code == '\n' || code == '\r') {
+      out += ' ';
+      continue;
+    }
+    // `|` would split a table cell, `<` before a letter, `/`, `!` or `?` open raw HTML
+    // (<script>, </x>, <!-- -->) or an autolink (<http://...>), and a `(` or `[` right after
+    // `]` make a link or an image of what the brackets hold (![x](http://...),
+    // [x](javascript:...), [x][ref]). Text that opens nothing ("p < 0.05", "[0.25, 0.58]")
+    // stays as it is.
+    const bool after_bracket = !out.empty() && out.back() == ']';
+    const auto next = i < text.size() ? static_cast<unsigned char>(text[i]) : '\0';
+    const bool opens_html =
+        code == '<' && (std::isalpha(next) || next == '/' || next == '!' || next == '?');
+    if (code == '|' || opens_html || (after_bracket && (code == '(' || code == '['))) out += '\\';
     out += raw;
   }
   return out;
