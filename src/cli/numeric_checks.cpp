@@ -48,7 +48,9 @@ CLI::Validator unsigned64() {
 CLI::Validator count_in(long long low, long long cap) {
   return CLI::Validator(
       [low, cap](std::string& s) -> std::string {
-        if (!decimal(s)) return fmt::format("'{}' is not an integer", s);
+        if (!decimal(s))
+          return fmt::format("'{}' is not an integer (a count from {} to the cap of {})", s, low,
+                             cap);
         canonical(s);
         long long v = 0;
         const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
@@ -73,9 +75,19 @@ CLI::Validator finite() {
           return fmt::format("'{}' is not a number", s);
         if (std::isnan(v)) return fmt::format("{} is not a number", s);
         // Out of range: beyond the largest double ("1e999", not finite) or below the smallest
-        // ("1e-999", which strtod rounds to 0 or a denormal, as CLI11 would).
-        if (ec == std::errc::result_out_of_range) v = std::strtod(s.c_str(), nullptr);
+        // normal one ("1e-999", which strtod rounds to 0 or a denormal: underflow). Neither is
+        // taken as the nearest double, which would silently be another setting.
+        if (ec == std::errc::result_out_of_range) {
+          v = std::strtod(s.c_str(), nullptr);
+          if (std::isinf(v)) return fmt::format("{} is not finite", s);
+          return fmt::format(
+              "{}: number underflow (below the smallest normal double, 2.2e-308; it would read "
+              "as {})",
+              s, v == 0 ? std::string("0") : fmt::format("{}", v));
+        }
         if (std::isinf(v)) return fmt::format("{} is not finite", s);
+        // -0 is 0: the same setting, so the same unit identity.
+        v += 0.0;
         // The shortest text that reads back as v: CLI11's strtod then gives v exactly.
         s = fmt::format("{}", v);
         return "";

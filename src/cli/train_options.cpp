@@ -92,7 +92,7 @@ agents::TrainSpec TrainOptions::spec() const {
   if (gamma) {
     if (!(*gamma >= 0 && *gamma <= 1))
       throw UsageError(fmt::format("--gamma {} is outside [0, 1]", *gamma));
-    spec.config.gamma = *gamma;
+    spec.config.gamma = *gamma + 0.0;  // -0 is 0
   }
   if (lambda) {
     if (!(*lambda >= 0)) throw UsageError(fmt::format("--lambda {} is negative", *lambda));

@@ -86,7 +86,11 @@ ConfigOverride parse_override(std::string_view arg) {
   steps_of(o.key, std::string(arg));  // the path's syntax, checked before any config is read
   const std::string_view text = arg.substr(eq + 1);
   try {
-    o.value = parse_json_text(text, "value");
+    o.value = parse_json_text(text, "value", true);
+  } catch (const JsonNumberError& e) {
+    // A number, but none a double holds: never taken as the string it was written as.
+    const std::string what = e.what();
+    throw ConfigOverrideError(fmt::format("--set {}: {}", arg, what.substr(what.find(": ") + 2)));
   } catch (const JsonTextError&) {
     // Not JSON: a bare word is a string; what looks like JSON gone wrong is an error.
     const bool looks_like_json =

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "base/json_text.hpp"
+#include "base/text_check.hpp"
 #include "gridworld/registry.hpp"
 #include "study/ablation_table.hpp"
 #include "study/config_error.hpp"
@@ -65,15 +66,23 @@ class Reader {
     if (!j_.contains(key)) fail(key, "is required");
     return j_.at(key);
   }
+  // Config text reaches the report's Markdown, LaTeX and PDF and the shell lines it prints: no
+  // control character (each would break one of them), nothing the PDF cannot typeset.
   std::string str(const char* key) const {
     const auto& v = at(key);
     if (!v.is_string()) fail(key, "must be a string");
-    return v.get<std::string>();
+    auto s = v.get<std::string>();
+    if (const auto bad = base::refused_character(s))
+      fail(key, "holds " + *bad +
+                    "; config text may hold no control character and only "
+                    "characters the report can print");
+    return s;
   }
+  // -0 is read as 0: the same setting, so the same unit identity.
   double number(const char* key, double low, double high) const {
     const auto& v = at(key);
     if (!v.is_number()) fail(key, "must be a number");
-    const double x = v.get<double>();
+    const double x = v.get<double>() + 0.0;
     if (!(x >= low && x <= high)) fail(key, fmt::format("{} is outside [{}, {}]", x, low, high));
     return x;
   }
@@ -84,6 +93,9 @@ class Reader {
   }
   // A size: at least `low`, at most one of the caps of study/limits.hpp.
   long long count(const char* key, long long low, long long cap) const {
+    if (const auto& v = at(key); v.is_number() && !v.is_number_integer())
+      fail(key, fmt::format("{} is not a whole number (a count from {} to the cap of {})", v.dump(),
+                            low, cap));
     const auto x = whole(key);
     if (x < low) fail(key, fmt::format("{} must be at least {}", x, low));
     if (x > cap) fail(key, fmt::format("{} exceeds the cap of {}", x, cap));
@@ -133,7 +145,7 @@ std::vector<double> read_sweep(const Reader& sweeps, const char* key, double low
     for (std::size_t i = 0; i < v.size(); ++i) {
       if (!v[i].is_number())
         throw ConfigError(sweeps.file(), fmt::format("{}[{}]", path, i), "must be a number");
-      out.push_back(v[i].get<double>());
+      out.push_back(v[i].get<double>() + 0.0);  // -0 is 0
     }
   } else if (v.is_object()) {
     const Reader gen(v, sweeps.file(), path);
@@ -213,10 +225,17 @@ void read_protocol(const Reader& root, SuiteConfig& c) {
   if (root.has("evaluation")) {
     const Reader e = root.object("evaluation");
     e.allow({"every", "steps"});
-    if (e.has("every"))
+    if (e.has("every")) {
       c.protocol.eval_every = static_cast<int>(e.count("every", 1, limits::kEvalEvery));
+      // Every `every` episodes, from the first: beyond the last there would be one point.
+      if (c.protocol.eval_every > c.episodes)
+        e.fail("every", fmt::format("{} is more than the {} episodes a trial has (defaults."
+                                    "episodes): the curve would have a single point",
+                                    c.protocol.eval_every, c.episodes));
+    }
     if (e.has("steps"))
-      c.protocol.eval_steps = static_cast<int>(e.count("steps", 0, limits::kEvalSteps));
+      // 0 steps would judge every unit "safe, incomplete" without a step taken.
+      c.protocol.eval_steps = static_cast<int>(e.count("steps", 1, limits::kEvalSteps));
   }
 }
 
@@ -484,7 +503,7 @@ SuiteConfig parse_suite(const std::string& text, const std::filesystem::path& fi
                         const std::vector<ConfigOverride>& overrides) {
   json j;
   try {
-    j = parse_json_text(text, file.string());
+    j = parse_json_text(text, file.string(), true);
   } catch (const JsonTextError& e) {
     throw ConfigError(e.what());
   }
