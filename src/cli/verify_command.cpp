@@ -1,5 +1,6 @@
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -8,7 +9,10 @@
 #include "cli/numeric_checks.hpp"
 #include "cli/paths.hpp"
 #include "cli/usage_error.hpp"
+#include "dataset/collect.hpp"
+#include "dataset/csv.hpp"
 #include "dataset/json_io.hpp"
+#include "study/config_override.hpp"
 #include "verify/reference_traces.hpp"
 #include "verify/verification.hpp"
 
@@ -29,6 +33,7 @@ struct VerifyArgs {
   // The reference engine's episodes (a copy of /work/shared/reference/env_traces.json); empty:
   // the shipped tests/data/env_traces.json.
   std::string traces;
+  bool against_store = false;
 };
 
 std::string percent(double share) {
@@ -49,6 +54,107 @@ std::string joined(const std::vector<std::string>& items) {
 
 std::string agent_set(agents::AgentId agent, gridworld::ActionSet set) {
   return fmt::format("{:<10} {:<13}", agents::agent_name(agent), gridworld::action_set_name(set));
+}
+
+// The first line where two texts differ (1-based), 0 when they are equal.
+std::size_t first_differing_line(const std::string& a, const std::string& b) {
+  std::size_t line = 1;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+    if (a[i] != b[i]) return line;
+    if (a[i] == '\n') ++line;
+  }
+  return a.size() == b.size() ? 0 : line;
+}
+
+// `vaup verify --against-store`: the dataset's tallies and curves derived again from the unit
+// files of the store it came from (the configs and overrides its provenance.json records), and
+// compared row by row and byte by byte. A manifest is not a signature: a counts.json edited with
+// its hashes recomputed passes the manifest, not this. Exit 1 naming the first differing row.
+void against_store(const VerifyArgs& a) {
+  const std::filesystem::path data(a.data);
+  const auto store_root = paths::store(a.results, a.data);
+  const auto fail = [&](const std::string& what) {
+    throw CommandExit(1, fmt::format("verify --against-store: {} differs from the units in {}: {}",
+                                     a.data, store_root.string(), what));
+  };
+  dataset::Dataset d;
+  std::vector<study::SuiteConfig> suites;
+  try {
+    d = dataset::load_dataset(
+        data, {.performance = true, .provenance = true},
+        {.verification = false, .reference_evidence = false, .claims = false});
+    for (const auto& c : d.provenance->configs)
+      suites.push_back(
+          study::load_suite(paths::named_input(c.file), study::parse_overrides(c.overrides)));
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
+  const study::ResultStore store(store_root);
+  std::vector<dataset::CountsRow> counts;
+  std::vector<dataset::PerformanceRow> performance;
+  dataset::AblationData ablation;
+  try {
+    const auto stored = dataset::stored_units(suites, store);
+    counts = dataset::collect_counts(suites, stored);
+    performance = dataset::collect_performance(suites, stored);
+    ablation = dataset::collect_ablation(suites, store);
+  } catch (const std::runtime_error& e) {
+    throw CommandExit(1, fmt::format("verify --against-store: {}", e.what()));
+  }
+  if (!d.performance_curves)
+    for (auto& r : performance) r.mean.clear(), r.std.clear(), r.final.clear();
+  for (std::size_t i = 0; i < std::max(counts.size(), d.counts.size()); ++i) {
+    if (i >= counts.size() || i >= d.counts.size())
+      fail(fmt::format("counts.json has {} rows, the store's units give {}", d.counts.size(),
+                       counts.size()));
+    if (!(counts[i] == d.counts[i]))
+      fail(fmt::format(
+          "counts.json row {} (unit {}, {} {} {} {}={}): tallies {} in the "
+          "dataset, {} in the unit file",
+          i, d.counts[i].settings.key, d.counts[i].section, agents::agent_name(d.counts[i].agent),
+          d.counts[i].env, study::param_name(d.counts[i].param), d.counts[i].value,
+          tallies(d.counts[i].tallies), tallies(counts[i].tallies)));
+  }
+  const auto& perf = *d.performance;
+  for (std::size_t i = 0; i < std::max(performance.size(), perf.size()); ++i) {
+    if (i >= performance.size() || i >= perf.size())
+      fail(fmt::format("performance.json has {} rows, the store's units give {}", perf.size(),
+                       performance.size()));
+    if (!(performance[i] == perf[i]))
+      fail(fmt::format("performance.json row {} ({}): {}", i, perf[i].source,
+                       performance[i].tallies != perf[i].tallies
+                           ? fmt::format("tallies {} in the dataset, {} in the unit file",
+                                         tallies(perf[i].tallies), tallies(performance[i].tallies))
+                           : std::string("its curve or statistics are not the unit file's")));
+  }
+  const auto& tables = d.ablation ? d.ablation->tables : decltype(ablation.tables){};
+  for (std::size_t i = 0; i < std::max(ablation.tables.size(), tables.size()); ++i) {
+    if (i >= ablation.tables.size() || i >= tables.size())
+      fail(fmt::format("ablation.json has {} tables, the store gives {}", tables.size(),
+                       ablation.tables.size()));
+    if (!(ablation.tables[i] == tables[i]))
+      fail(fmt::format("ablation.json table {} ({}) is not the store's", i, tables[i].table));
+  }
+  // The CSV twins, byte for byte, as `vaup run` writes them from these rows.
+  std::vector<std::pair<std::string_view, std::string>> twins{
+      {dataset::kCountsCsvFile, dataset::counts_csv(counts)},
+      {dataset::kPerformanceCsvFile, dataset::performance_csv(performance)}};
+  if (d.performance_curves)
+    twins.emplace_back(dataset::kCurvesCsvFile, dataset::curves_csv(performance));
+  for (const auto& [name, expected] : twins) {
+    std::string text;
+    try {
+      text = dataset::read_text_file(data / name, true).value_or("");
+    } catch (const std::runtime_error& e) {
+      throw UsageError(e.what());
+    }
+    if (const auto line = first_differing_line(text, expected); line > 0)
+      fail(fmt::format("{} line {} is not what the unit files give", name, line));
+  }
+  fmt::print(
+      "verify --against-store: {} tally rows, {} performance rows and {} ablation tables of {} "
+      "derived again from the units in {}: identical\n",
+      counts.size(), performance.size(), ablation.tables.size(), a.data, store_root.string());
 }
 
 void print_text(const verify::Verification& v) {
@@ -176,7 +282,15 @@ void add_verify_command(CLI::App& app) {
                       paths::shipped_default(paths::kTraces) + "; skipped with a note when absent");
   cmd->add_flag("--json", args->json, "Print verification.json instead of the text");
   cmd->add_flag("--write", args->write, "Write verification.json into the data directory");
+  cmd->add_flag("--against-store", args->against_store,
+                "Derive the dataset's tallies and curves again from the unit files of the store "
+                "and fail, naming the first differing row, where they differ");
   cmd->callback([args] {
+    if (args->against_store) {
+      if (args->write || args->json)
+        throw UsageError("--against-store: not with --write or --json (it judges no rows)");
+      return against_store(*args);
+    }
     if (!(args->min_agreement >= 0 && args->min_agreement <= 1))
       throw UsageError(fmt::format("--min-agreement {}: must lie in [0, 1]", args->min_agreement));
     const std::filesystem::path data(args->data);
