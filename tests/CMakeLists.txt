@@ -126,5 +126,21 @@ if(VAUP_SYSTEM_PYTHON3)
                    ${PROJECT_SOURCE_DIR})
 endif()
 
+# Destructive operations and strings that leave vaup (label safety): files of the user's,
+# links and hostile strings where gc, report and run work, each case its own test
+# (tests/safety_test.py), and the quoting functions by destination (tests/safety_quoting_test.cpp).
+set(VAUP_TEST_LIBS vaup_report)
+vaup_test(safety_quoting_tests safety_quoting_test.cpp)
+set_tests_properties(safety_quoting_tests PROPERTIES LABELS safety)
+if(VAUP_SYSTEM_PYTHON3)
+  foreach(case gc_links report_out run_data reproduce markdown control_characters tex unit_paths
+               degenerate_values against_store status_temporary)
+    add_test(NAME safety_${case}
+             COMMAND ${VAUP_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/safety_test.py
+                     $<TARGET_FILE:vaup> ${PROJECT_SOURCE_DIR} ${case})
+    set_tests_properties(safety_${case} PROPERTIES LABELS safety SKIP_RETURN_CODE 77 TIMEOUT 600)
+  endforeach()
+endif()
+
 # The fuzz targets' regressions and seeds, replayed once in this build (tests/fuzz).
 add_subdirectory(fuzz)

@@ -14,6 +14,7 @@
 
 #include <unistd.h>
 
+#include "base/text_check.hpp"
 #include "dataset_samples.hpp"
 #include "gridworld/registry.hpp"
 #include "report/latex_build.hpp"
@@ -118,7 +119,8 @@ BOOST_AUTO_TEST_CASE(latex_escape_covers_the_special_characters) {
              "\\textbar{}$\\mathcal{R}$\\textbar{}");
   BOOST_TEST(latex_escape("--write <a>") == "-{}-write \\textless{}a\\textgreater{}");
   BOOST_TEST(latex_escape("Müller") == "Müller");  // Latin-1 letters pass (utf8 inputenc)
-  BOOST_TEST(latex_escape("😀") == "?");            // nothing pdflatex would choke on
+  // What the PDF has no glyph for is refused, naming it: never a silent "?".
+  BOOST_CHECK_THROW(latex_escape("😀"), vaup::base::UntypesetText);
   BOOST_TEST(markdown_escape("a|b `c`") == "a\\|b `c`");
 }
 
@@ -169,9 +171,14 @@ BOOST_AUTO_TEST_CASE(provenance_shows_the_run) {
   }
   // The --set overrides beside their config and on the command that reruns it.
   BOOST_TEST(has(r.md, "with `--set defaults.episodes=30`"));
-  BOOST_TEST(has(r.md, "--config experiments/my_suite&co.json --set 'defaults.episodes=30'"));
+  // The rerun command's words quoted for the shell: `&` needs quotes, the override does not.
+  BOOST_TEST(has(r.md,
+                 "build/src/vaup run --config 'experiments/my_suite&co.json' --set "
+                 "defaults.episodes=30\n"));
   BOOST_TEST(has(r.tex, "with \\code{--set defaults.episodes=30}"));
-  BOOST_TEST(has(r.tex, "\\code{--set 'defaults.episodes=30'}"));
+  BOOST_TEST(has(r.tex,
+                 "\\code{build/src/vaup run -{}-config 'experiments/my\\_suite\\&co.json' "
+                 "-{}-set defaults.episodes=30}"));
   // Provenance comes first: before the first numbered section.
   BOOST_TEST(r.tex.find("4242") < r.tex.find("\\section*{Does it reproduce?}"));
   BOOST_TEST(r.md.find("4242") < r.md.find("## Does it reproduce?"));

@@ -263,7 +263,8 @@ BOOST_AUTO_TEST_CASE(set_overrides_keys_changes_identities_and_is_recorded) {
       run_vaup(fmt::format("slurm submit --config {} --store {} --tasks 2 --set trials=1 --dry-run",
                            d.config.string(), d.store.string()));
   BOOST_TEST(slurm.status == 0, slurm.err);
-  BOOST_TEST(count(slurm.out, "--set 'trials=1'") == 2);
+  // Both scripts pass it on; a word with nothing the shell would read needs no quotes.
+  BOOST_TEST(count(slurm.out, "--set trials=1 ") == 2);
 }
 
 // Q-learning's identity names neither lambda nor |R| (it has no penalty), so its unit of a sweep

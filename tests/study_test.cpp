@@ -157,14 +157,18 @@ BOOST_AUTO_TEST_CASE(leaving_curves_out_changes_no_unit_and_configs_must_agree) 
 
 // Issue 12, case 4: a section id is a directory of the store, so only a plain word is one.
 BOOST_AUTO_TEST_CASE(section_ids_cannot_name_a_path_outside_the_store) {
-  for (const char* id : {"../../x", "../x", "/tmp/x", "/", "a/b", "..", ".", "a\\\\b", "x\\u0000",
-                         "5 2", "\\u00e9", "..x", ".vaup-lock", ".hidden"}) {
+  for (const char* id : {"../../x", "../x", "/tmp/x", "/", "a/b", "..", ".", "a\\\\b", "5 2",
+                         "\\u00e9", "..x", ".vaup-lock", ".hidden"}) {
     BOOST_TEST_CONTEXT(id) {
       const auto what = error_of(with("\"id\": \"t\"", fmt::format("\"id\": \"{}\"", id)));
       BOOST_TEST(what.find("bad.json: key 'sections[0].id': ") == 0u, what);
       BOOST_TEST(what.find("must be letters, digits, '.', '_' or '-'") != std::string::npos, what);
     }
   }
+  // A control character is refused before the id is judged, as in any config text.
+  BOOST_TEST(error_of(with("\"id\": \"t\"", "\"id\": \"x\\u0000\"")) ==
+             "bad.json: key 'sections[0].id': holds the control character U+0000 (NUL) at byte 1; "
+             "config text may hold no control character and only characters the report can print");
   BOOST_TEST(error_of(with("\"id\": \"t\"", "\"id\": \"slurm\""))
                  .find("'slurm' is the store's directory") != std::string::npos);
   // What is allowed stays one directory below the store's root.
