@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "base/atomic_file.hpp"
+#include "base/owned_file.hpp"
 #include "dataset/csv.hpp"
 #include "dataset/dataset.hpp"
 #include "dataset_samples.hpp"
@@ -391,6 +392,10 @@ BOOST_AUTO_TEST_CASE(a_set_whose_parts_do_not_belong_together_is_refused) {
   std::ofstream(dir.path / dataset::kAblationFile) << "{}";
   BOOST_TEST(error_of(dir.path).find("ablation.json: not part of the dataset manifest.json "
                                      "lists") != std::string::npos);
+  // Nor is it vaup's (no "format", not listed): a set written there leaves it, naming it.
+  BOOST_CHECK_THROW(test::write_sample_dataset(dir.path), base::ForeignFile);
+  BOOST_TEST(slurp(dir.path / dataset::kAblationFile) == "{}");
+  fs::remove(dir.path / dataset::kAblationFile);
   // A verification of another set: the set was written again after `vaup verify --write`.
   test::write_sample_dataset(dir.path);
   d = test::sample_dataset();

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -48,10 +49,12 @@ std::optional<std::string> read_head(const fs::path& path, std::size_t limit) {
     ::close(fd);
     return std::nullopt;
   }
-  std::string out(limit, '\0');
+  // Sized by the file (plus one byte, to see a file that grew), never by the limit.
+  const auto size = static_cast<std::size_t>(st.st_size);
+  std::string out(std::min(limit, size + 1), '\0');
   std::size_t got = 0;
-  while (got < limit) {
-    const ssize_t n = ::read(fd, out.data() + got, limit - got);
+  while (got < out.size()) {
+    const ssize_t n = ::read(fd, out.data() + got, out.size() - got);
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) {
       ::close(fd);

@@ -129,10 +129,15 @@ bool written_by_vaup(const std::filesystem::path& path) {
   return listed_by_manifest(path, *bytes);
 }
 
-void check_dataset_dir(const std::filesystem::path& dir) {
+void check_dataset_dir(const std::filesystem::path& dir, bool files_and_links_only) {
   std::vector<std::string> names{std::string(kManifestFile), std::string(kCodebookFile)};
   for (auto n : kDatasetFiles) names.emplace_back(n);
-  for (const auto& n : names) base::check_replaceable(dir / n, written_by_vaup, "vaup run");
+  for (const auto& n : names) {
+    const auto kind = base::entry_kind(dir / n);
+    if (files_and_links_only && kind != base::EntryKind::Regular && kind != base::EntryKind::Link)
+      continue;
+    base::check_replaceable(dir / n, written_by_vaup, "vaup run");
+  }
 }
 
 Manifest write_dataset_set(const std::filesystem::path& dir,
@@ -144,7 +149,9 @@ Manifest write_dataset_set(const std::filesystem::path& dir,
     std::filesystem::create_directories(dir, ec);
     if (ec)
       throw std::runtime_error(fmt::format("cannot create {}: {}", dir.string(), ec.message()));
-    check_dataset_dir(dir);
+    // A directory where a file goes cannot be renamed over: it fails below, naming the OS's
+    // reason, and the old set is refused as half-written.
+    check_dataset_dir(dir, true);
     // Temporaries of an earlier write killed midway (their writers gone) are litter.
     for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
       const auto name = entry.path().filename().string();

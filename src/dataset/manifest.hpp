@@ -61,8 +61,9 @@ std::string manifest_json(const Manifest& m);
 bool written_by_vaup(const std::filesystem::path& path);
 
 // Throws base::ForeignFile naming the first file where `vaup run` writes its dataset in `dir`
-// (manifest.json, kDatasetFiles, the codebook README.md) that vaup did not write.
-void check_dataset_dir(const std::filesystem::path& dir);
+// (manifest.json, kDatasetFiles, the codebook README.md) that vaup did not write: a file or a
+// link, and unless `files_and_links_only`, a directory, device or fifo.
+void check_dataset_dir(const std::filesystem::path& dir, bool files_and_links_only = false);
 
 // Writes `files` (name, bytes) into `dir` as one set: every file staged first (a failure there
 // leaves the old set whole), then the old manifest removed, the files renamed into place, the
