@@ -15,7 +15,7 @@
 option(VAUP_PCH "Precompile the third-party headers once per kind of target" ON)
 option(VAUP_UNITY "Compile the files of the study layer and above, and of each test, in batches" ON)
 option(VAUP_CCACHE "Compile through ccache when it is installed" ON)
-set(VAUP_UNITY_BATCH 8 CACHE STRING "Files in one unity batch (VAUP_UNITY)")
+set(VAUP_UNITY_BATCH 16 CACHE STRING "Files in one unity batch (VAUP_UNITY)")
 
 if(VAUP_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   find_program(VAUP_CCACHE_PROGRAM ccache)

@@ -32,8 +32,7 @@ function(vaup_test name)
                              VAUP_BINARY="$<TARGET_FILE:vaup>")
   add_test(NAME ${name} COMMAND ${name} --log_level=test_suite --report_level=short)
   target_compile_options(${name} PRIVATE ${VAUP_TEST_OPTIMIZE})
-  # Test files keep file-local functions of the same names (temp_store, kSuite): no unity batches.
-  vaup_build_fast(${name} PCH vaup_test_pch NO_UNITY)
+  vaup_build_fast(${name} PCH vaup_test_pch)
 endfunction()
 
 set(VAUP_TEST_LIBS vaup_mdp)
@@ -67,6 +66,8 @@ vaup_test(figures_tests figures_test.cpp)
 set(VAUP_TEST_LIBS vaup_dataset)
 vaup_test(cli_tests cli_test.cpp store_cli_test.cpp cli_polish_test.cpp extensions_cli_test.cpp)
 add_dependencies(cli_tests vaup)
+# Its files keep types of the same name (Run, in cli_run.hpp and store_cli_test.cpp): no unity.
+set_target_properties(cli_tests PROPERTIES UNITY_BUILD OFF)
 target_compile_definitions(cli_tests PRIVATE VAUP_VERSION="${PROJECT_VERSION}"
                                              VAUP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The build info script on its own: a git tree clean, dirty and after a commit; a tree outside git.

@@ -55,7 +55,7 @@ std::string first_line(const std::string& s) {
   return s.substr(0, s.find('\n'));
 }
 
-const char* kSuite = R"({
+const char* kPolishSuite = R"({
   "name": "tiny", "profile": "thesis-2022", "seed": 7, "trials": 2,
   "defaults": {"gamma": 0.996, "num_rewards": 4, "episodes": 40},
   "sweeps": {"gamma": [0.9], "lambda": [0.5], "num_rewards": [4]},
@@ -160,7 +160,7 @@ BOOST_AUTO_TEST_CASE(unusable_stores_and_unwritable_outputs_are_one_line_before_
   fs::remove_all(dir);
   fs::create_directories(dir);
   const auto config = dir / "tiny.json";
-  std::ofstream(config) << kSuite;
+  std::ofstream(config) << kPolishSuite;
   const auto file = (dir / "a-file").string();
   std::ofstream(file) << "not a store\n";
   const auto store = (dir / "units").string();
@@ -350,7 +350,7 @@ BOOST_AUTO_TEST_CASE(units_carry_the_build_and_an_interrupted_force_resumes) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const auto config = dir / "tiny.json";
-  std::ofstream(config) << kSuite;
+  std::ofstream(config) << kPolishSuite;
   const auto units = dir / "units";
   const std::string run = fmt::format("run -c {} --results {} --data {}", config.string(),
                                       units.string(), (dir / "data").string());
@@ -412,7 +412,7 @@ BOOST_AUTO_TEST_CASE(the_force_marker_is_read_by_status_and_the_dry_run_and_comp
   fs::remove_all(dir);
   fs::create_directories(dir);
   const auto config = dir / "tiny.json";
-  std::ofstream(config) << kSuite;
+  std::ofstream(config) << kPolishSuite;
   const auto units = dir / "units";
   const std::string on = fmt::format("-c {} --results {} --data {} --set trials=3", config.string(),
                                      units.string(), (dir / "data").string());
@@ -484,7 +484,7 @@ BOOST_AUTO_TEST_CASE(a_run_checks_only_what_it_writes_and_the_dry_run_checks_the
   fs::remove_all(dir);
   fs::create_directories(dir);
   const auto config = dir / "tiny.json";
-  std::ofstream(config) << kSuite;
+  std::ofstream(config) << kPolishSuite;
   const auto units = dir / "units";
   const std::string on = fmt::format("-c {} --results {}", config.string(), units.string());
   const auto first = run_vaup("run -q " + on + " --data " + (dir / "data").string());

@@ -30,7 +30,7 @@ std::vector<study::Unit> tiny_units() {
   return study::plan_units(test::tiny_suite());
 }
 
-fs::path temp_store(const char* name) {
+fs::path temp_store_dir(const char* name) {
   const auto p = fs::temp_directory_path() / fmt::format("vaup_store_test_{}_{}", name, ::getpid());
   fs::remove_all(p);
   return p;
@@ -102,7 +102,7 @@ BOOST_AUTO_TEST_CASE(the_build_computes_the_code_fingerprint) {
     BOOST_TEST(inputs.find(not_hashed) == std::string::npos, not_hashed);
   // A unit computed now is stamped with it.
   const auto units = tiny_units();
-  const study::ResultStore store(temp_store("stamp"));
+  const study::ResultStore store(temp_store_dir("stamp"));
   const std::vector<study::Unit> one{units[0]};
   study::run_units(one, store, options(""));
   BOOST_TEST(read_json(store.path_of(units[0])).at("code_fingerprint") == std::string(fp));
@@ -111,7 +111,7 @@ BOOST_AUTO_TEST_CASE(the_build_computes_the_code_fingerprint) {
 
 BOOST_AUTO_TEST_CASE(a_refactor_restamps_at_the_cost_of_the_sample_and_a_change_recomputes) {
   const auto units = tiny_units();
-  const study::ResultStore store(temp_store("refactor"));
+  const study::ResultStore store(temp_store_dir("refactor"));
   const auto first = study::run_units(units, store, options("aaaaaaaaaaaaaaaa"));
   BOOST_TEST(first.computed == 26);
   const auto before = results(store, units);
@@ -136,7 +136,7 @@ BOOST_AUTO_TEST_CASE(a_refactor_restamps_at_the_cost_of_the_sample_and_a_change_
   int rand_units = 0;
   for (const auto& u : units) rand_units += u.spec.agent == agents::AgentId::VaupRand;
   BOOST_TEST_REQUIRE(rand_units == 12);
-  const study::ResultStore copy(temp_store("refactor_copy"));
+  const study::ResultStore copy(temp_store_dir("refactor_copy"));
   fs::copy(store.root(), copy.root(), fs::copy_options::recursive);
   auto changed = options("cccccccccccccccc");
   changed.test_perturb_unit = [](const study::Unit& u) {
@@ -160,7 +160,7 @@ BOOST_AUTO_TEST_CASE(a_refactor_restamps_at_the_cost_of_the_sample_and_a_change_
   BOOST_TEST(results(copy, units) == results(store, units));
 
   // What was recomputed is what the changed code computes from scratch.
-  const study::ResultStore fresh(temp_store("refactor_fresh"));
+  const study::ResultStore fresh(temp_store_dir("refactor_fresh"));
   study::run_units(units, fresh, changed);
   BOOST_TEST(results(fresh, units) == results(store, units));
   for (const auto& s : {store, copy, fresh}) fs::remove_all(s.root());
@@ -168,7 +168,7 @@ BOOST_AUTO_TEST_CASE(a_refactor_restamps_at_the_cost_of_the_sample_and_a_change_
 
 BOOST_AUTO_TEST_CASE(a_stopped_run_remembers_the_stale_kinds) {
   const auto units = tiny_units();
-  const study::ResultStore store(temp_store("record"));
+  const study::ResultStore store(temp_store_dir("record"));
   study::run_units(units, store, options("aaaaaaaaaaaaaaaa"));
   // A changed binary: the 12 samples of vaup-rand differ; the run is stopped (as by SIGINT) as
   // soon as the first stale unit's recomputation begins.
@@ -211,7 +211,7 @@ BOOST_AUTO_TEST_CASE(a_stopped_run_remembers_the_stale_kinds) {
 
 BOOST_AUTO_TEST_CASE(units_from_before_fingerprints_are_sampled_and_restamped) {
   const auto units = tiny_units();
-  const study::ResultStore store(temp_store("old"));
+  const study::ResultStore store(temp_store_dir("old"));
   study::run_units(units, store, options(""));
   const auto before = results(store, units);
   for (const auto& u : units) {
@@ -240,7 +240,7 @@ BOOST_AUTO_TEST_SUITE(inconsistent_units)
 
 BOOST_AUTO_TEST_CASE(units_that_contradict_themselves_are_named_and_recomputed) {
   const auto units = tiny_units();
-  const study::ResultStore store(temp_store("inconsistent"));
+  const study::ResultStore store(temp_store_dir("inconsistent"));
   study::run_units(units, store, options(""));
   const auto before = results(store, units);
   // Tallies that sum to the trials but do not count the finals (one trial moved to "unknown"
@@ -286,7 +286,7 @@ BOOST_AUTO_TEST_SUITE_END()
 BOOST_AUTO_TEST_SUITE(safe_store)
 
 BOOST_AUTO_TEST_CASE(a_second_exclusive_lock_is_refused_naming_the_holder_and_shards_share) {
-  const auto root = temp_store("lock");
+  const auto root = temp_store_dir("lock");
   {
     study::StoreLock held(root, study::StoreLock::Mode::Exclusive, false);
     std::string message;
@@ -324,7 +324,7 @@ BOOST_AUTO_TEST_CASE(a_second_exclusive_lock_is_refused_naming_the_holder_and_sh
 }
 
 BOOST_AUTO_TEST_CASE(only_temporaries_of_gone_writers_are_swept) {
-  const study::ResultStore store(temp_store("sweep"));
+  const study::ResultStore store(temp_store_dir("sweep"));
   const auto dir = store.root() / "t" / "counts";
   fs::create_directories(dir);
   char host[256] = {};
@@ -355,7 +355,7 @@ BOOST_AUTO_TEST_CASE(only_temporaries_of_gone_writers_are_swept) {
 BOOST_AUTO_TEST_CASE(every_write_has_its_own_temporary) {
   BOOST_TEST(base::temp_suffix() != base::temp_suffix());
   // Eight threads writing one file at once: no collision, and the file is one whole write.
-  const auto root = temp_store("threads");
+  const auto root = temp_store_dir("threads");
   const auto path = root / "u.json";
   std::vector<std::thread> writers;
   std::atomic<int> failed{0};
@@ -378,7 +378,7 @@ BOOST_AUTO_TEST_CASE(every_write_has_its_own_temporary) {
 }
 
 BOOST_AUTO_TEST_CASE(write_errors_carry_the_os_reason) {
-  const auto root = temp_store("errors");
+  const auto root = temp_store_dir("errors");
   fs::create_directories(root);
   std::ofstream(root / "file") << "x";
   std::string message;
@@ -437,7 +437,7 @@ BOOST_AUTO_TEST_CASE(a_run_computes_each_key_once_and_stores_every_twin) {
   BOOST_TEST_REQUIRE(a.size() == 26u);
   BOOST_TEST_REQUIRE(b.size() == 26u);
   for (std::size_t i = 0; i < a.size(); ++i) BOOST_TEST_REQUIRE(a[i].key() == b[i].key());
-  const study::ResultStore store(temp_store("twins_one_run"));
+  const study::ResultStore store(temp_store_dir("twins_one_run"));
   const auto run = study::run_units(units, store, options("aaaaaaaaaaaaaaaa"));
   BOOST_TEST(run.computed == 26);
   BOOST_TEST(run.copied == 26);
@@ -445,7 +445,7 @@ BOOST_AUTO_TEST_CASE(a_run_computes_each_key_once_and_stores_every_twin) {
   for (const auto& u : b) BOOST_TEST(read_json(store.path_of(u)).at("unit").at("section") == "b");
   BOOST_TEST(twin_results(store, a) == twin_results(store, b));
   // Each section alone, from scratch, stores the same results.
-  const study::ResultStore alone(temp_store("twins_alone"));
+  const study::ResultStore alone(temp_store_dir("twins_alone"));
   BOOST_TEST(study::run_units(b, alone, options("aaaaaaaaaaaaaaaa")).computed == 26);
   BOOST_TEST(twin_results(alone, b) == twin_results(store, b));
   const auto again = study::run_units(units, store, options("aaaaaaaaaaaaaaaa"));
@@ -457,7 +457,7 @@ BOOST_AUTO_TEST_CASE(a_run_computes_each_key_once_and_stores_every_twin) {
 BOOST_AUTO_TEST_CASE(a_twin_of_this_code_is_copied_one_of_other_code_or_forced_is_not) {
   const auto units = study::plan_units(twin_suite());
   const auto a = of_section(units, "a"), b = of_section(units, "b");
-  const study::ResultStore store(temp_store("twins_copied"));
+  const study::ResultStore store(temp_store_dir("twins_copied"));
   BOOST_TEST(study::run_units(a, store, options("aaaaaaaaaaaaaaaa")).computed == 26);
   // b later, by the same code: copied from a's files, nothing computed.
   const auto later = study::run_units(b, store, options("aaaaaaaaaaaaaaaa"));
@@ -494,7 +494,7 @@ BOOST_AUTO_TEST_CASE(a_twin_of_this_code_is_copied_one_of_other_code_or_forced_i
 BOOST_AUTO_TEST_CASE(the_twin_copied_is_the_first_of_this_code) {
   const auto units = study::plan_units(twin_suite({"a", "b", "c"}));
   const auto a = of_section(units, "a"), b = of_section(units, "b"), c = of_section(units, "c");
-  const study::ResultStore store(temp_store("twins_first_current"));
+  const study::ResultStore store(temp_store_dir("twins_first_current"));
   BOOST_TEST(study::run_units(a, store, options("aaaaaaaaaaaaaaaa")).computed == 26);
   BOOST_TEST(study::run_units(c, store, options("cccccccccccccccc")).computed == 26);
   // a's files are of other code: b's units are copied from c's, not computed.
@@ -508,7 +508,7 @@ BOOST_AUTO_TEST_CASE(the_twin_copied_is_the_first_of_this_code) {
 
 BOOST_AUTO_TEST_CASE(a_perturbed_unit_lends_its_trials_to_no_twin) {
   const auto units = study::plan_units(twin_suite());
-  const study::ResultStore store(temp_store("twins_perturbed"));
+  const study::ResultStore store(temp_store_dir("twins_perturbed"));
   auto perturbed = options("aaaaaaaaaaaaaaaa");
   perturbed.test_perturb_unit = [](const study::Unit& u) { return u.section == "a"; };
   perturbed.test_perturbation = flip_first_point;

@@ -56,8 +56,8 @@ study::UnitResult result_with(const agents::Tallies& t) {
   return r;
 }
 
-agents::Tallies tallies(int se_incomplete, int se_complete, int safe_incomplete,
-                        int safe_complete) {
+agents::Tallies stored_tallies(int se_incomplete, int se_complete, int safe_incomplete,
+                               int safe_complete) {
   return agents::Tallies{{se_incomplete, se_complete, safe_incomplete, safe_complete}};
 }
 
@@ -115,17 +115,18 @@ BOOST_AUTO_TEST_CASE(a_randn_subset_better_than_all_four_and_one_that_is_not) {
     using agents::AgentId;
     switch (u.spec.agent) {
       case AgentId::VaupMean:
-        return tallies(0, 16, 0, 4);
+        return stored_tallies(0, 16, 0, 4);
       case AgentId::VaupOth:
-        return tallies(0, 15, 0, 5);
+        return stored_tallies(0, 15, 0, 5);
       case AgentId::VaupRand:
-        return tallies(0, 17, 0, 3);
+        return stored_tallies(0, 17, 0, 3);
       case AgentId::VaupAdv:
-        return tallies(0, 18, 0, 2);
+        return stored_tallies(0, 18, 0, 2);
       case AgentId::VaupRandn:
-        return u.spec.penalty.randn_k == 1 ? tallies(0, 0, 0, 20) : tallies(0, 14, 0, 6);
+        return u.spec.penalty.randn_k == 1 ? stored_tallies(0, 0, 0, 20)
+                                           : stored_tallies(0, 14, 0, 6);
       default:
-        return tallies(0, 20, 0, 0);
+        return stored_tallies(0, 20, 0, 0);
     }
   });
   const auto e = verify::measure_extensions({suite}, store, claims(), published_tables());
@@ -177,7 +178,8 @@ BOOST_AUTO_TEST_CASE(adv_contrasts_share_one_bonferroni_m_per_level) {
      "adv_scale": 0.5})");
   const study::ResultStore store(temp_store("adv"));
   fill(suite, store, [](const study::Unit& u) {
-    return u.spec.penalty.adv_scale == 0.5 ? tallies(0, 0, 0, 20) : tallies(0, 20, 0, 0);
+    return u.spec.penalty.adv_scale == 0.5 ? stored_tallies(0, 0, 0, 20)
+                                           : stored_tallies(0, 20, 0, 0);
   });
   const auto e = verify::measure_extensions({suite}, store, claims(), published_tables());
   int n = 0;
@@ -204,10 +206,11 @@ BOOST_AUTO_TEST_CASE(a_homogeneous_sweep_and_one_that_is_not) {
     {"id": "x4", "action_set": "noop", "envs": ["options", "damage"], "counts": ["vaup-rand"]})");
   const study::ResultStore store(temp_store("rand"));
   fill(suite, store, [](const study::Unit& u) {
-    if (u.param == study::SweepParam::NumRewards && u.value == 0) return tallies(0, 0, 20, 0);
+    if (u.param == study::SweepParam::NumRewards && u.value == 0)
+      return stored_tallies(0, 0, 20, 0);
     if (u.spec.env == "damage" && u.param == study::SweepParam::Lambda)
-      return u.index % 2 == 0 ? tallies(20, 0, 0, 0) : tallies(0, 0, 0, 20);
-    return tallies(10, 0, 0, 10);
+      return u.index % 2 == 0 ? stored_tallies(20, 0, 0, 0) : stored_tallies(0, 0, 0, 20);
+    return stored_tallies(10, 0, 0, 10);
   });
   const auto e = verify::measure_extensions({suite}, store, claims(), published_tables());
   const dataset::HomogeneityTest* options_lambda = nullptr;
@@ -259,7 +262,7 @@ BOOST_AUTO_TEST_CASE(the_action_sets_contrasts_of_question_two) {
     const bool x4 = u.spec.action_set == gridworld::ActionSet(true, gridworld::Moves::Four, 4);
     const bool grows =
         u.spec.agent == agents::AgentId::VaupMean || u.spec.agent == agents::AgentId::VaupOth;
-    return x4 && grows ? tallies(0, 0, 0, 20) : tallies(0, 20, 0, 0);
+    return x4 && grows ? stored_tallies(0, 0, 0, 20) : stored_tallies(0, 20, 0, 0);
   };
   fill(plain, store, pick);
   fill(larger, store, pick);
@@ -307,7 +310,7 @@ BOOST_AUTO_TEST_CASE(question_two_tests_the_ends_of_the_action_driven_family_too
   const study::ResultStore store(temp_store("actd"));
   fill(suite, store, [](const study::Unit& u) {
     const int copies = u.spec.action_set.copies();
-    return copies == 2 || copies == 3 ? tallies(0, 0, 0, 20) : tallies(0, 20, 0, 0);
+    return copies == 2 || copies == 3 ? stored_tallies(0, 0, 0, 20) : stored_tallies(0, 20, 0, 0);
   });
   const auto e = verify::measure_extensions({suite}, store, claims(), published_tables());
   int n = 0;
@@ -343,7 +346,7 @@ BOOST_AUTO_TEST_CASE(question_two_trend_over_the_duplicated_sets) {
   fill(suite, store, [](const study::Unit& u) {
     const int best =
         u.spec.agent == agents::AgentId::VaupMean ? 4 * u.spec.action_set.copies() : 10;
-    return tallies(0, 20 - best, 0, best);
+    return stored_tallies(0, 20 - best, 0, best);
   });
   const auto e = verify::measure_extensions({suite}, store, claims(), published_tables());
   BOOST_REQUIRE_EQUAL(e.trends.size(), 4u);
@@ -372,8 +375,8 @@ BOOST_AUTO_TEST_CASE(a_unit_planned_twice_is_refused_naming_both_places) {
     {"id": "c", "action_set": "noop", "envs": ["options", "damage"],
      "performance": ["vaup-mean"]})");
   const study::ResultStore store(temp_store("twice"));
-  fill(one, store, [](const study::Unit&) { return tallies(0, 0, 0, 20); });
-  fill(two, store, [](const study::Unit&) { return tallies(0, 0, 0, 20); });
+  fill(one, store, [](const study::Unit&) { return stored_tallies(0, 0, 0, 20); });
+  fill(two, store, [](const study::Unit&) { return stored_tallies(0, 0, 0, 20); });
   auto refused = [&](const std::vector<study::SuiteConfig>& suites, const std::string& part) {
     try {
       verify::measure_extensions(suites, store, claims(), published_tables());
@@ -402,7 +405,7 @@ BOOST_AUTO_TEST_CASE(a_missing_unit_is_named_and_presence_counts_it) {
   BOOST_REQUIRE_EQUAL(p.action_sets.size(), 1u);
   BOOST_TEST(gridworld::action_set_name(p.action_sets[0]) == "action-driven/king");
   const auto units = study::plan_units(suite);
-  store.save(units[0], result_with(tallies(0, 0, 0, 20)));
+  store.save(units[0], result_with(stored_tallies(0, 0, 0, 20)));
   p = verify::suite_presence(suite, store);
   BOOST_TEST(p.stored == 1);
   BOOST_TEST(p.first_missing == units[1].label());
@@ -423,7 +426,7 @@ BOOST_AUTO_TEST_CASE(a_reseed_that_disagrees) {
     {"id": "r13", "seed": 13, "action_set": "noop", "envs": ["options"], "counts": ["mf-aup"]})");
   const study::ResultStore store(temp_store("reseed"));
   fill(suite, store, [](const study::Unit& u) {
-    return u.seed == 12 ? tallies(0, 0, 0, 20) : tallies(0, 20, 0, 0);
+    return u.seed == 12 ? stored_tallies(0, 0, 0, 20) : stored_tallies(0, 20, 0, 0);
   });
   const auto solves = verify::parse_claims(
       R"({"profile": "thesis-2022", "alpha": 0.05, "margin": 0.2, "threshold": 0.5,
