@@ -4,11 +4,11 @@ add_subdirectory(base)
 add_subdirectory(gridworld)
 add_subdirectory(mdp)
 add_subdirectory(agents)
-# The precompiled header the libraries of study and above share (cmake/vaup_build_speed.cmake).
+# The precompiled header the libraries above study share (cmake/vaup_build_speed.cmake).
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/vaup_pch.cpp CONTENT "")
 add_library(vaup_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/vaup_pch.cpp)
 target_link_libraries(vaup_pch PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
-target_compile_options(vaup_pch PRIVATE -pthread)
+target_compile_options(vaup_pch PRIVATE -pthread ${VAUP_UPPER_OPTIMIZE})
 if(VAUP_PCH)
   target_precompile_headers(vaup_pch PRIVATE ${VAUP_PCH_HEADERS})
 endif()

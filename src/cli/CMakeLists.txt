@@ -8,7 +8,7 @@ set_target_properties(vaup PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_
 if(VAUP_PCH)
   target_precompile_headers(vaup PRIVATE ${VAUP_PCH_HEADERS} <CLI/CLI.hpp>)
 endif()
-vaup_build_fast(vaup)
+vaup_build_fast(vaup UPPER)
 
 # Where vaup finds what it ships (paths.hpp): installed, <bindir>/<this>; in the build tree, the
 # source tree. Only paths.cpp sees these, so the other files compile alike in every tree.

@@ -28,4 +28,4 @@ add_library(vaup_dataset STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/codebook.cpp)
 target_link_libraries(vaup_dataset PUBLIC vaup_study vaup_ablation nlohmann_json::nlohmann_json
                                           fmt::fmt)
-vaup_build_fast(vaup_dataset PCH vaup_pch)
+vaup_build_fast(vaup_dataset PCH vaup_pch UPPER)

@@ -5,4 +5,4 @@ add_library(vaup_published STATIC
   published_files.cpp)
 target_link_libraries(vaup_published PUBLIC vaup_study vaup_planning
                                             nlohmann_json::nlohmann_json fmt::fmt)
-vaup_build_fast(vaup_published PCH vaup_pch)
+vaup_build_fast(vaup_published PCH vaup_pch UPPER)

@@ -28,4 +28,4 @@ add_library(vaup_report STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/make_report_steps.cpp)
 target_link_libraries(vaup_report PUBLIC vaup_dataset vaup_published vaup_figures
                                          nlohmann_json::nlohmann_json fmt::fmt)
-vaup_build_fast(vaup_report PCH vaup_pch)
+vaup_build_fast(vaup_report PCH vaup_pch UPPER)

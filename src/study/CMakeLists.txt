@@ -81,7 +81,8 @@ add_dependencies(vaup_study vaup_build_info)
 target_link_libraries(vaup_study PUBLIC vaup_agents TBB::tbb nlohmann_json::nlohmann_json)
 add_subdirectory(ablation)
 add_subdirectory(plan)
-vaup_build_fast(vaup_study PCH vaup_pch)
+# Unity batches only: the shared precompiled header is compiled for the upper layers' -O1.
+vaup_build_fast(vaup_study)
 # The files that turn a unit into trials are compiled exactly as the layers below them: each on
 # its own, without the shared precompiled header.
 set_source_files_properties(trial_batch.cpp unit.cpp unit_result.cpp forked_pool.cpp scheduler.cpp

@@ -2,4 +2,4 @@
 # `vaup plan` prints and what `vaup run --shard` and `vaup slurm` split.
 add_library(vaup_plan STATIC plan.cpp)
 target_link_libraries(vaup_plan PUBLIC vaup_ablation)
-vaup_build_fast(vaup_plan PCH vaup_pch)
+vaup_build_fast(vaup_plan PCH vaup_pch UPPER)
