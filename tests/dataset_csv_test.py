@@ -48,6 +48,8 @@ ID_COLUMNS = ["unit_key", "unit_file", "profile", "section", "study", "action_se
 
 # Top-level keys only a dataset without curves has.
 OFF_ONLY_KEYS = {"performance.json": {"curves"}}
+# Keys only a partial dataset (a --section run while other sections are still to run) has.
+PARTIAL_ONLY_KEYS = {"provenance.json": {"sections"}}
 
 failures = []
 
@@ -211,8 +213,10 @@ def main():
             own = documented(book, name, "key")
             for key in doc:
                 check(key in own, f"{name}: the codebook names key {key}")
-            for key in own - OFF_ONLY_KEYS.get(name, set()):
+            for key in own - OFF_ONLY_KEYS.get(name, set()) - PARTIAL_ONLY_KEYS.get(name, set()):
                 check(key in doc, f"{name}: the codebook's key {key} is in the file")
+            check(not PARTIAL_ONLY_KEYS.get(name, set()) & set(doc),
+                  f"{name}: a whole dataset has no key of a partial one")
             check(not OFF_ONLY_KEYS.get(name, set()) & set(doc),
                   f"{name}: with curves, no key of a dataset without them")
             if name in ("counts.json", "performance.json"):
