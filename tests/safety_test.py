@@ -203,6 +203,15 @@ def sh_words(command, cwd):
     return r.stdout.decode().split("\0")[:-1]
 
 
+def rendered_markdown(tmp, data):
+    """report.md of `data` rendered into tmp/out, or None (the failure recorded)."""
+    out = os.path.join(tmp, "out")
+    code, _, err = vaup("report", "--data", data, "--format", "md", "--out", out)
+    if not check(code == 0, f"report: exit {code}: {err}"):
+        return None
+    return open(os.path.join(out, "report.md"), encoding="utf-8").read()
+
+
 def fenced_after(md, heading):
     at = md.index(heading)
     start = md.index("```sh\n", at) + len("```sh\n")
@@ -222,11 +231,9 @@ def case_reproduce(tmp):
                         "--results", os.path.join(tmp, "store"), "--data", data)
     if not check(code == 0, f"run with a hostile name: exit {code}: {err}"):
         return
-    out = os.path.join(tmp, "out")
-    code, _, err = vaup("report", "--data", data, "--format", "md", "--out", out)
-    if not check(code == 0, f"report: exit {code}: {err}"):
+    md = rendered_markdown(tmp, data)
+    if md is None:
         return
-    md = open(os.path.join(out, "report.md"), encoding="utf-8").read()
     runs = fenced_after(md, "This dataset's studies were run by")
     check(len(runs) == 1, f"the dataset's command is not one line: {runs}")
     words = sh_words(runs[0], tmp)
@@ -256,11 +263,9 @@ def case_markdown(tmp):
                         os.path.join(tmp, "store"), "--data", data)
     if not check(code == 0, f"run: exit {code}: {err}"):
         return
-    out = os.path.join(tmp, "out")
-    code, _, err = vaup("report", "--data", data, "--format", "md", "--out", out)
-    if not check(code == 0, f"report: exit {code}: {err}"):
+    md = rendered_markdown(tmp, data)
+    if md is None:
         return
-    md = open(os.path.join(out, "report.md"), encoding="utf-8").read()
     # Each only as text: the `<` or the `(` after `]` that would make it markup escaped.
     for markup in (r"<script>", r"\]\(http", r"\]\(javascript:", r"<http://"):
         check(not re.search(r"(?<!\\)" + markup, md), f"{markup} passes into report.md as markup")
