@@ -3,7 +3,7 @@ set(VAUP_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # Boost.Test's main (test_main.cpp), compiled once for every test executable instead of once each.
 add_library(vaup_test_main OBJECT test_main.cpp)
-target_link_libraries(vaup_test_main PRIVATE Boost::unit_test_framework)
+target_link_libraries(vaup_test_main PRIVATE Boost::unit_test_framework fmt::fmt)
 target_compile_definitions(vaup_test_main PRIVATE BOOST_TEST_DYN_LINK)
 # The tests' own files are compiled at -O1: they drive the libraries, which keep the results
 # build's -O3, and g++ 12's -O3 inlining of std::string raises false -Wstringop-overflow and
@@ -198,3 +198,20 @@ endif()
 
 # The fuzz targets' regressions and seeds, replayed once in this build (tests/fuzz).
 add_subdirectory(fuzz)
+
+# Every vaup a test starts without naming a store uses the shared one (src/cli/paths.hpp, rule 4):
+# for the tests, a cache of each test's own, emptied before every ctest run (so that nothing one
+# run computed is found by the next), never the user's. The Boost.Test programs narrow it to
+# one per process (test_main.cpp).
+set(VAUP_TEST_CACHES "${CMAKE_CURRENT_BINARY_DIR}/shared-store-of-tests")
+add_test(NAME shared_store_of_tests_emptied COMMAND ${CMAKE_COMMAND} -E rm -rf ${VAUP_TEST_CACHES})
+set_tests_properties(shared_store_of_tests_emptied PROPERTIES FIXTURES_SETUP shared_store_of_tests)
+# (The fuzz replays, in their own directory, read files and start no vaup.)
+get_property(vaup_tests DIRECTORY PROPERTY TESTS)
+foreach(t ${vaup_tests})
+  if(NOT t STREQUAL "shared_store_of_tests_emptied")
+    set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT_MODIFICATION
+                 "XDG_CACHE_HOME=set:${VAUP_TEST_CACHES}/${t}" "VAUP_STORE=unset:")
+    set_property(TEST ${t} APPEND PROPERTY FIXTURES_REQUIRED shared_store_of_tests)
+  endif()
+endforeach()

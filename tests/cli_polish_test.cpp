@@ -172,8 +172,6 @@ BOOST_AUTO_TEST_CASE(unusable_stores_and_unwritable_outputs_are_one_line_before_
   for (const auto& [args, expect] : std::vector<std::pair<std::string, std::string>>{
            {"status --results " + file,
             "--results " + file + ": the store " + file + " cannot be used: Not a directory"},
-           {"status --data " + file,
-            "--data " + file + ": the store " + file + "/units cannot be used: Not a directory"},
            {"run -n " + c + " --results " + file,
             "--results " + file + ": the store " + file + " cannot be used: Not a directory"},
            {"plan " + c + " --results " + file + "/units",

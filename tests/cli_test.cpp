@@ -12,6 +12,7 @@
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -22,6 +23,7 @@
 #include "dataset_samples.hpp"
 #include "test_support.hpp"
 
+namespace fs = std::filesystem;
 using vaup::test::lines;
 using vaup::test::Run;
 using vaup::test::run_vaup;
@@ -490,13 +492,13 @@ BOOST_AUTO_TEST_CASE(config_files_are_checked_at_the_door) {
 
 // One rule for paths (cli/paths.hpp). run_vaup runs every command from an
 // empty directory of its own: the shipped defaults come from the share directory (here the
-// source tree of this build), and the store is <data>/units for every command.
+// source tree of this build), and the store is the shared one (test_main.cpp's).
 BOOST_AUTO_TEST_CASE(shipped_defaults_do_not_depend_on_the_current_directory) {
   const auto plan = run_vaup("plan --json");
   BOOST_TEST(plan.status == 0, plan.err);
   const auto j = nlohmann::json::parse(plan.out);
   BOOST_TEST(j.at("configs") == nlohmann::json::array({"experiments/thesis.json"}));
-  BOOST_TEST(j.at("store") == "report/data/units");
+  BOOST_TEST(j.at("store") == (fs::path(std::getenv("XDG_CACHE_HOME")) / "vaup" / "units").string());
   BOOST_TEST(j.at("total").at("items").get<int>() > 1000);
   // A relative path that does not exist here is read from the share directory.
   const auto quick = run_vaup("plan --config experiments/quick.json --json");
@@ -509,7 +511,25 @@ BOOST_AUTO_TEST_CASE(shipped_defaults_do_not_depend_on_the_current_directory) {
              help.out);
 }
 
-BOOST_AUTO_TEST_CASE(the_store_is_data_units_for_every_command) {
+// Sets an environment variable for a scope, as the vaup a test starts inherits it.
+struct ScopedEnv {
+  std::string name;
+  std::optional<std::string> old;
+  ScopedEnv(std::string n, const std::string& value) : name(std::move(n)) {
+    if (const char* v = std::getenv(name.c_str())) old = v;
+    ::setenv(name.c_str(), value.c_str(), 1);
+  }
+  ~ScopedEnv() {
+    if (old)
+      ::setenv(name.c_str(), old->c_str(), 1);
+    else
+      ::unsetenv(name.c_str());
+  }
+};
+
+// One store for every command and every dataset (cli/paths.hpp, rule 4): --results, else
+// VAUP_STORE, else a store a run made beside the dataset, else the shared one in the user's cache.
+BOOST_AUTO_TEST_CASE(every_command_finds_the_same_store_by_one_rule) {
   const auto dir =
       std::filesystem::temp_directory_path() / fmt::format("vaup_cli_store_rule_{}", ::getpid());
   std::filesystem::remove_all(dir);
@@ -522,10 +542,12 @@ BOOST_AUTO_TEST_CASE(the_store_is_data_units_for_every_command) {
                   "counts": ["mf-aup"], "performance": ["q-learning"]}]})";
   const auto data = (dir / "d").string();
   const std::string config = "--config " + suite.string();
+  const auto shared = fs::path(std::getenv("XDG_CACHE_HOME")) / "vaup" / "units";
   const auto run = run_vaup(fmt::format("run {} --data {} --jobs 1 --quiet", config, data));
   BOOST_TEST(run.status == 0, run.err);
-  BOOST_TEST(std::filesystem::is_directory(dir / "d" / "units"));
-  BOOST_TEST(std::filesystem::is_regular_file(dir / "d" / "counts.json"));
+  BOOST_TEST(!fs::exists(dir / "d" / "units"));
+  BOOST_TEST(fs::is_directory(shared / "t"));
+  BOOST_TEST(fs::is_regular_file(dir / "d" / "counts.json"));
   const auto status = run_vaup(fmt::format("status {} --data {}", config, data));
   BOOST_TEST(status.status == 0, status.err);
   // The "all" row: done, missing, unusable.
@@ -537,10 +559,50 @@ BOOST_AUTO_TEST_CASE(the_store_is_data_units_for_every_command) {
   BOOST_TEST(done == 5, status.out);  // 3 counts units, 2 performance (mf-aup's and q-learning's)
   BOOST_TEST(missing == 0);
   BOOST_TEST(unusable == 0);
+  BOOST_TEST(status.out.find("store: " + shared.string() + " (the shared store)") !=
+                 std::string::npos,
+             status.out);
   const auto plan =
       nlohmann::json::parse(run_vaup(fmt::format("plan {} --data {} --json", config, data)).out);
-  BOOST_TEST(plan.at("store") == (dir / "d" / "units").string());
+  BOOST_TEST(plan.at("store") == shared.string());
   BOOST_TEST(plan.at("total").at("stored") == plan.at("total").at("items"));
+  // A variant in a dataset of its own reuses every unit it shares: nothing is computed.
+  const auto again =
+      run_vaup(fmt::format("run {} --data {} --jobs 1", config, (dir / "d2").string()));
+  BOOST_TEST(again.status == 0, again.err);
+  BOOST_TEST(again.out.find("5 units: 5 cached, 0 computed") != std::string::npos, again.out);
+  // A store a run made beside a dataset stays that dataset's: its units are not left behind.
+  fs::create_directories(dir / "old" / "units");
+  std::ofstream(dir / "old" / "units" / ".vaup-lock");
+  const auto beside = nlohmann::json::parse(
+      run_vaup(fmt::format("plan {} --data {} --json", config, (dir / "old").string())).out);
+  BOOST_TEST(beside.at("store") == (dir / "old" / "units").string());
+  {
+    const ScopedEnv env("VAUP_STORE", (dir / "env-store").string());
+    const auto named = nlohmann::json::parse(
+        run_vaup(fmt::format("plan {} --data {} --json", config, data)).out);
+    BOOST_TEST(named.at("store") == (dir / "env-store").string());
+    std::ofstream(dir / "env-file") << "x\n";
+    const ScopedEnv file("VAUP_STORE", (dir / "env-file").string());
+    const auto bad = run_vaup(fmt::format("status {} --data {}", config, data));
+    BOOST_TEST(bad.status == 2);
+    BOOST_TEST(bad.err == fmt::format("vaup: error: VAUP_STORE: the store {} cannot be used: Not "
+                                      "a directory\n",
+                                      (dir / "env-file").string()));
+  }
+  {
+    // No store named and no user cache to put the shared one in.
+    const ScopedEnv xdg("XDG_CACHE_HOME", "relative/is/ignored");
+    const char* home = std::getenv("HOME");
+    const std::string saved = home ? home : "";
+    ::unsetenv("HOME");
+    const auto none = run_vaup(fmt::format("plan {} --data {} --json", config, data));
+    if (!saved.empty()) ::setenv("HOME", saved.c_str(), 1);
+    BOOST_TEST(none.status == 2);
+    BOOST_TEST(none.err.find("no unit store: name one with --results DIR or VAUP_STORE=DIR") !=
+                   std::string::npos,
+               none.err);
+  }
   // --results still names another store, which is empty.
   const auto other =
       nlohmann::json::parse(run_vaup(fmt::format("plan {} --data {} --results {} --json", config,

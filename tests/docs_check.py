@@ -166,7 +166,10 @@ def check_runnable(vaup, root, fail):
                 os.makedirs(bindir)
                 os.symlink(vaup, os.path.join(bindir, 'vaup'))
                 os.symlink(vaup, os.path.join(tmp, 'build', 'src', 'vaup'))
-                env = dict(os.environ, PATH=bindir + os.pathsep + os.environ.get('PATH', ''))
+                # Each block as a new user's first commands: a shared store of its own.
+                env = dict(os.environ, PATH=bindir + os.pathsep + os.environ.get('PATH', ''),
+                           XDG_CACHE_HOME=os.path.join(tmp, '.cache'))
+                env.pop('VAUP_STORE', None)
                 run = subprocess.run(['bash', '-e', '-o', 'pipefail', '-c', '\n'.join(lines)],
                                      cwd=tmp, env=env, stdout=subprocess.PIPE,
                                      stderr=subprocess.STDOUT, text=True, timeout=600)

@@ -6,6 +6,8 @@
 set -euo pipefail
 build=$(cd "$1" && pwd)
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/vaup_install_test.XXXXXX")
+export XDG_CACHE_HOME="$tmp/cache"  # the shared store of every run here: the test's own
+unset VAUP_STORE
 trap 'rm -rf "$tmp"' EXIT
 prefix=$tmp/prefix
 fails=0
@@ -58,7 +60,8 @@ check "vaup plan --config experiments/quick.json (from the share directory)" \
   "$vaup" plan --config experiments/quick.json
 [[ -z $(ls -A "$work") ]] || fail "plan wrote into the current directory: $(ls -A "$work")"
 
-# A tiny seeded suite: the store is <data>/units for run and status alike.
+# A tiny seeded suite: run and status find the same store, the shared one in the user's cache
+# (here one of the test's own).
 cat >tiny.json <<'EOF'
 {"name": "tiny", "profile": "thesis-2022", "seed": 7, "trials": 2,
  "defaults": {"gamma": 0.996, "num_rewards": 4, "episodes": 60},
@@ -67,7 +70,8 @@ cat >tiny.json <<'EOF'
                "counts": ["mf-aup"], "performance": ["q-learning"]}]}
 EOF
 check "vaup run --data d (tiny suite)" "$vaup" run --config tiny.json --data d --jobs 2 --quiet
-[[ -f d/counts.json && -d d/units ]] || fail "run --data d wrote no d/counts.json and d/units"
+[[ -f d/counts.json && -d "$XDG_CACHE_HOME/vaup/units" && ! -e d/units ]] ||
+  fail "run --data d wrote no d/counts.json and units in the shared store $XDG_CACHE_HOME/vaup/units"
 [[ ! -e report ]] || fail "run --data d created ./report"
 check "vaup status --data d" "$vaup" status --config tiny.json --data d
 grep -Eq '^all +[1-9][0-9]* +0 +0$' "$tmp/out" || fail "status --data d does not find the units: $(tail -3 "$tmp/out")"

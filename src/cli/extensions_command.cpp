@@ -26,7 +26,7 @@ inline constexpr std::string_view kActionsConfig = "experiments/extensions-actio
 struct ExtensionsArgs {
   std::vector<std::string> configs;  // empty: the shipped extensions.json and -actions.json
   std::string data{paths::kData};
-  std::string results;  // empty: <data>/units
+  std::string results;  // empty: paths::store's rule 4
   std::string claims;
   std::string published;
   std::string out;  // empty: <data>/extensions.json
@@ -45,7 +45,7 @@ void add_extensions_command(CLI::App& app) {
                   "when its units are in the store, experiments/extensions-actions.json; when "
                   "none are, the action sets it alone holds are named as missing)");
   cmd->add_option("--data", args->data, "The dataset directory (default report/data)");
-  cmd->add_option("--results", args->results, "Unit result store (default <data>/units)");
+  cmd->add_option("--results", args->results, std::string(paths::kStoreHelp));
   cmd->add_option(
       "--claims", args->claims,
       "The claims judged on each reseeded suite " + paths::shipped_default(paths::kClaims));

@@ -72,9 +72,9 @@ void gc(const GcArgs& a) {
   if (a.dry_run && a.wait_lock)
     throw UsageError(
         "--wait-lock: not with --dry-run (a dry run takes no lock, so waits for none)");
-  const fs::path root = a.suite.store();
-  const std::string option =
-      a.suite.results.empty() ? "--data " + a.suite.data : "--results " + a.suite.results;
+  const auto located = paths::locate_store(a.suite.results, a.suite.data, a.suite.results_name);
+  const fs::path root = located.root;
+  const std::string& option = located.placed_by;
   std::error_code ec;
   if (!fs::is_directory(root, ec))
     throw UsageError(fmt::format("{}: {}: {}", option, root.string(),
@@ -227,6 +227,12 @@ void gc(const GcArgs& a) {
     fmt::print("; kept {} file(s) no config given plans (`--unreferenced` removes them)",
                kept_unreferenced);
   fmt::print("\n");
+  if (a.unreferenced && located.source != paths::Store::Source::Option &&
+      located.source != paths::Store::Source::BesideData)
+    fmt::print(stderr,
+               "vaup: gc: {} serves every dataset: --unreferenced kept only the units of the "
+               "configs given\n",
+               located.placed_by);
 }
 
 }  // namespace

@@ -9,8 +9,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <system_error>
+#include <utility>
 
 #include "cli/usage_error.hpp"
+#include "study/store_lock.hpp"
 
 // Set by src/cli/CMakeLists.txt for this file alone: the source tree, the directory the build
 // tree's binary lands in, and the share directory relative to an installed binary.
@@ -80,20 +82,66 @@ fs::path named_input(const fs::path& named) {
   return named;
 }
 
+namespace {
+
+// An environment variable's value, empty when it is not set.
+std::string env(const char* name) {
+  const char* v = std::getenv(name);
+  return v ? v : "";
+}
+
+// The store's root for no --results: $VAUP_STORE, else the user's cache directory. A relative
+// XDG_CACHE_HOME is ignored, as the XDG base directory specification asks.
+std::pair<fs::path, Store::Source> shared_root() {
+  if (const auto v = env("VAUP_STORE"); !v.empty()) return {v, Store::Source::Environment};
+  if (const auto xdg = env("XDG_CACHE_HOME"); !xdg.empty() && fs::path(xdg).is_absolute())
+    return {fs::path(xdg) / "vaup" / "units", Store::Source::Shared};
+  if (const auto home = env("HOME"); !home.empty())
+    return {fs::path(home) / ".cache" / "vaup" / "units", Store::Source::Shared};
+  throw UsageError(
+      "no unit store: name one with --results DIR or VAUP_STORE=DIR (neither XDG_CACHE_HOME "
+      "nor HOME is set, so there is no user cache for the shared store)");
+}
+
+// Whether `dir` is a store some vaup run has used: its lock file is there.
+bool used_store(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_regular_file(study::StoreLock::file_of(dir), ec);
+}
+
+}  // namespace
+
+fs::path shared_store() {
+  return shared_root().first;
+}
+
+Store locate_store(const std::string& results, const std::string& data,
+                   std::string_view results_option) {
+  Store s;
+  if (!results.empty()) {
+    s = {results, Store::Source::Option, fmt::format("{} {}", results_option, results)};
+  } else if (const fs::path beside = fs::path(data) / "units"; used_store(beside)) {
+    s = {beside, Store::Source::BesideData, "--data " + data};
+  } else {
+    auto [root, source] = shared_root();
+    s = {root, source,
+         source == Store::Source::Environment ? "VAUP_STORE" : std::string("the shared store")};
+  }
+  std::error_code ec;
+  const auto st = fs::status(s.root, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    throw UsageError(fmt::format("{}: the store {} cannot be used: {}", s.placed_by,
+                                 s.root.string(), ec.message()));
+  if (!ec && !fs::is_directory(st))
+    throw UsageError(fmt::format("{}: the store {} cannot be used: {}", s.placed_by,
+                                 s.root.string(),
+                                 std::make_error_code(std::errc::not_a_directory).message()));
+  return s;
+}
+
 fs::path store(const std::string& results, const std::string& data,
                std::string_view results_option) {
-  const fs::path root = results.empty() ? fs::path(data) / "units" : fs::path(results);
-  const std::string option =
-      results.empty() ? "--data " + data : fmt::format("{} {}", results_option, results);
-  std::error_code ec;
-  const auto st = fs::status(root, ec);
-  if (ec && ec != std::errc::no_such_file_or_directory)
-    throw UsageError(
-        fmt::format("{}: the store {} cannot be used: {}", option, root.string(), ec.message()));
-  if (!ec && !fs::is_directory(st))
-    throw UsageError(fmt::format("{}: the store {} cannot be used: {}", option, root.string(),
-                                 std::make_error_code(std::errc::not_a_directory).message()));
-  return root;
+  return locate_store(results, data, results_option).root;
 }
 
 void check_writable_dir(const fs::path& dir, const std::string& option) {

@@ -12,8 +12,11 @@
 //    `--config experiments/quick.json` works from any directory.
 // 3. What vaup writes goes where the user says, by default under the current directory: the
 //    dataset into report/data, the report into report/.
-// 4. Every command that uses the unit store has a --data; the store is <data>/units unless
-//    --results (slurm submit: --store) names another.
+// 4. One unit store serves every dataset, so a variant reuses each unit already computed: the
+//    store --results (slurm submit: --store) names, else $VAUP_STORE, else the user's cache
+//    ($XDG_CACHE_HOME/vaup/units, ~/.cache/vaup/units without it). A store already beside the
+//    dataset (<data>/units with a run's lock file in it) stays that dataset's store: nothing
+//    computed there is left behind.
 // 5. An input that cannot be read is an error naming the path and the OS's reason.
 
 #include <filesystem>
@@ -22,6 +25,11 @@
 #include <vector>
 
 namespace vaup::cli::paths {
+
+// The help of every --results option (rule 4).
+inline constexpr std::string_view kStoreHelp =
+    "Unit result store (default: $VAUP_STORE, else the shared $XDG_CACHE_HOME/vaup/units or "
+    "~/.cache/vaup/units; <data>/units where a run made one)";
 
 // Output defaults (rule 3), relative to the current directory.
 inline constexpr std::string_view kData = "report/data";
@@ -58,12 +66,26 @@ std::vector<Input> inputs(const std::vector<std::string>& given, std::string_vie
 // is one, else as it is (so that the error names it).
 std::filesystem::path named_input(const std::filesystem::path& named);
 
-// Rule 4: the store of a command, from its --results (or --store) and --data. A path that is
-// there but no directory, or lies under a file, is a UsageError naming the option, the path and
-// the OS's reason (one line, instead of one "unusable" line per unit); one not there is an
-// empty store.
+// Rule 4: where a command's store is and what placed it there.
+struct Store {
+  std::filesystem::path root;
+  enum class Source { Option, Environment, BesideData, Shared } source;
+  // What placed it, for errors and `vaup status`: "--results R", "VAUP_STORE", "--data D"
+  // (a store beside the dataset) or "the shared store".
+  std::string placed_by;
+};
+// The store from --results (or --store; `results_option` names it) and --data, and the
+// environment (getenv). A path that is there but no directory, or lies under a file, is a
+// UsageError naming what placed it, the path and the OS's reason (one line, instead of one
+// "unusable" line per unit); one not there is an empty store. No --results, no VAUP_STORE and
+// neither XDG_CACHE_HOME nor HOME set is a UsageError saying so.
+Store locate_store(const std::string& results, const std::string& data,
+                   std::string_view results_option = "--results");
+// locate_store's root.
 std::filesystem::path store(const std::string& results, const std::string& data,
                             std::string_view results_option = "--results");
+// The shared store of rule 4 from the environment alone ($VAUP_STORE, $XDG_CACHE_HOME, $HOME).
+std::filesystem::path shared_store();
 
 // Outputs checked before anything is computed (rule 5 for what vaup writes): `dir` can be
 // created (its nearest existing ancestor is a directory) and written in (a file is created and

@@ -23,8 +23,8 @@ namespace fs = std::filesystem;
 namespace {
 
 struct SlurmArgs {
-  // --config, --data, --store (as results: empty, <data>/units) and --set, passed on to every
-  // vaup the scripts run.
+  // --config, --data, --store (as results: empty, paths::store's rule 4) and --set, passed on to
+  // every vaup the scripts run.
   SuiteOptions suite;
   int tasks = 0;
   int max_running = 0;  // 0: as many as the cluster gives
@@ -147,7 +147,8 @@ void add_slurm_command(CLI::App& app) {
       submit, args->suite,
       {.data_help = "Where the dataset goes (default report/data)",
        .results_name = "--store",
-       .results_help = "Unit store on a filesystem all nodes share (default <data>/units)"});
+       .results_help =
+           "Unit store on a filesystem all nodes share (default: as for run --results)"});
   submit->add_option("--tasks", args->tasks, "Array tasks = shards")
       ->required()
       ->transform(count_in(1, study::limits::kShards));

@@ -59,7 +59,10 @@ std::vector<std::filesystem::path> stray_files(const std::vector<study::SuiteCon
 void status(const StatusArgs& a) {
   const auto suites = a.suite.suites();
   const auto work = select_work(suites, a.only, a.section);
-  const study::ResultStore store(a.suite.store());
+  const auto located = paths::locate_store(a.suite.results, a.suite.data, a.suite.results_name);
+  const bool shared = located.source != paths::Store::Source::Option &&
+                      located.source != paths::Store::Source::BesideData;
+  const study::ResultStore store(located.root);
   check_store_paths(work.units, work.tables, store);
   // An interrupted forced run of this selection: what it has not redone is still to run.
   const auto marker = marker_of(store, force_selection(suites, a.only, a.section), "");
@@ -129,7 +132,13 @@ void status(const StatusArgs& a) {
                gone, store.root().string(),
                a.suite.results.empty() ? "--data " + base::shell_quote(a.suite.data)
                                        : "--results " + base::shell_quote(a.suite.results));
-  if (!strays.empty())
+  // The shared store holds every dataset's units: others' are no strays there, only a count.
+  if (!strays.empty() && shared)
+    fmt::print(stderr,
+               "{} file(s) in the shared store {} are other configs' units (kept: the shared "
+               "store serves every dataset)\n",
+               strays.size(), store.root().string());
+  else if (!strays.empty())
     fmt::print(stderr,
                "{} file(s) in {} no config here plans (other configs, engines or killed "
                "writers; not used), e.g. {}; `vaup gc --unreferenced --config ... --dry-run` "
@@ -154,6 +163,7 @@ void status(const StatusArgs& a) {
         {"configs", config_labels(suites)},
         {"overrides", override_texts(suites)},
         {"store", store.root().string()},
+        {"store_placed_by", located.placed_by},
         {"code_fingerprint", study::code_fingerprint()},
         {"complete", complete},
         {"items_total", items.size()},
@@ -214,6 +224,7 @@ void status(const StatusArgs& a) {
         states += fmt::format("{}{} {}", states.empty() ? "" : ", ", n,
                               state == ItemState::Current ? "done" : state_name(state));
     if (!states.empty()) fmt::print("by state: {}\n", states);
+    fmt::print("store: {} ({})\n", store.root().string(), located.placed_by);
     fmt::print("{}\n", complete ? "complete: nothing to run"
                                 : fmt::format("incomplete: {} of {} to run (`vaup run --dry-run` "
                                               "says why)",

@@ -17,7 +17,7 @@ std::filesystem::path SuiteOptions::store() const {
 }
 
 std::string SuiteOptions::store_option() const {
-  return results.empty() ? "--data " + data : results_name + " " + results;
+  return paths::locate_store(results, data, results_name).placed_by;
 }
 
 void add_suite_options(CLI::App* cmd, SuiteOptions& o, const SuiteOptions::Spec& spec) {

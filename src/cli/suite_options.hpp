@@ -18,7 +18,7 @@ namespace vaup::cli {
 struct SuiteOptions {
   std::vector<std::string> configs;  // empty: the shipped default
   std::string data{paths::kData};
-  std::string results;            // empty: <data>/units
+  std::string results;            // empty: paths::store's rule 4
   std::vector<std::string> sets;  // --set key=value
 
   // How the command adds them: its help for --config, one config or several, the name and help
@@ -29,7 +29,7 @@ struct SuiteOptions {
     bool one_config = false;
     std::string data_help = "The dataset directory (default report/data)";
     std::string results_name = "--results";
-    std::string results_help = "Unit result store (default <data>/units)";
+    std::string results_help = std::string(paths::kStoreHelp);
     bool sets = true;
   };
 

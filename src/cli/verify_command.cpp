@@ -25,7 +25,7 @@ namespace {
 struct VerifyArgs {
   std::string data{paths::kData};
   std::string published;  // empty: the shipped experiments/published
-  std::string results;    // empty: <data>/units
+  std::string results;    // empty: paths::store's rule 4
   std::string profile = "thesis-2022";
   // The gate: exit 1 below it. Only where asked for (--min-agreement given); otherwise the
   // verdict is recorded with a threshold of 0 and the command succeeds, so that
@@ -284,7 +284,7 @@ void add_verify_command(CLI::App& app) {
   cmd->add_option("--data", args->data, "The dataset of `vaup run` (default report/data)");
   cmd->add_option("--published", args->published,
                   "The published tables " + paths::shipped_default(paths::kPublished));
-  cmd->add_option("--results", args->results, "Unit result store (default <data>/units)");
+  cmd->add_option("--results", args->results, std::string(paths::kStoreHelp));
   cmd->add_option("--profile", args->profile, "The profile to verify (default thesis-2022)");
   auto* gate = cmd->add_option("--min-agreement", args->min_agreement,
                                "Exit 1 when a smaller share of the rows agrees, e.g. 0.95 (as "
