@@ -49,7 +49,7 @@ ID_COLUMNS = ["unit_key", "unit_file", "profile", "section", "study", "action_se
 # Top-level keys only a dataset without curves has.
 OFF_ONLY_KEYS = {"performance.json": {"curves"}}
 # Keys only a partial dataset (a --section run while other sections are still to run) has.
-PARTIAL_ONLY_KEYS = {"provenance.json": {"sections"}}
+PARTIAL_ONLY_KEYS = {"provenance.json": {"sections", "only"}}
 
 failures = []
 

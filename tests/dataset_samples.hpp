@@ -115,7 +115,8 @@ inline dataset::Dataset sample_dataset() {
                                      "2026-01-02T03:04:05Z",
                                      true,
                                      "9.8.7",
-                                     {}};  // every section: not a partial dataset
+                                     {},   // every section
+                                     {}};  // every kind: not a partial dataset
 
   dataset::AblationTableRow table{
       "5.2", "s5.2", ActionSet::Noop,          "thesis-2022",         4242,

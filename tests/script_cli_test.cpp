@@ -118,12 +118,60 @@ BOOST_AUTO_TEST_CASE(a_section_run_writes_a_partial_dataset_that_says_so) {
   const auto report = run_vaup(fmt::format("report --data {} --out {} --format md -q",
                                            data.string(), (d.root / "r").string()));
   BOOST_TEST_REQUIRE(report.status == 0, report.err);
-  BOOST_TEST(read(d.root / "r" / "report.md").find("| Sections | only a: a partial dataset") !=
+  BOOST_TEST(read(d.root / "r" / "report.md").find("| Part | only section a: a partial dataset") !=
              std::string::npos);
   // The whole suite: the whole dataset, not marked.
   BOOST_TEST_REQUIRE(run_vaup("run -q " + on).status == 0);
   const auto whole = json::parse(read(data / "provenance.json"));
   BOOST_TEST(!whole.contains("sections"));
+  BOOST_TEST(whole.at("units") == 8);
+}
+
+// An --only run whose kind of work is complete while the rest is still to run writes that
+// kind's part of the dataset, marked partial ("only"): the tally rows without the curves for
+// --only counts; the whole run afterwards writes the whole dataset.
+BOOST_AUTO_TEST_CASE(an_only_run_writes_a_partial_dataset_of_its_kind) {
+  const Dir d;
+  const auto two = d.root / "two.json";
+  std::ofstream(two) << R"({
+  "name": "two", "profile": "thesis-2022", "seed": 5, "trials": 2,
+  "defaults": {"gamma": 0.996, "num_rewards": 4, "episodes": 40},
+  "sweeps": {"gamma": [0.9], "lambda": [0.5], "num_rewards": [4]},
+  "sections": [{"id": "a", "action_set": "noop", "envs": ["correction"], "counts": ["mf-aup"]},
+               {"id": "b", "action_set": "noop", "envs": ["options"], "counts": ["mf-aup"]}]
+})";
+  const auto data = d.root / "data";
+  const auto on = fmt::format("--config {} --results {} --data {}", two.string(), d.store.string(),
+                              data.string());
+  const auto dry = run_vaup("run -n --only counts " + on);
+  BOOST_TEST(
+      dry.out.find("then a partial dataset (counts only) in " + data.string()) != std::string::npos,
+      dry.out);
+  const auto part = run_vaup("run --only counts " + on);
+  BOOST_TEST_REQUIRE(part.status == 0, part.err);
+  // Two sections of 3 sweep units each; their 2 units at the defaults are performance work.
+  BOOST_TEST(
+      part.out.find("dataset (partial: counts only; the suite has 2 units still to run): "
+                    "6 tally rows, 0 performance rows, 0 ablation tables") != std::string::npos,
+      part.out);
+  const auto provenance = json::parse(read(data / "provenance.json"));
+  BOOST_TEST(provenance.at("only") == "counts");
+  BOOST_TEST(!provenance.contains("sections"));
+  BOOST_TEST(provenance.at("units") == 6);
+  BOOST_TEST(json::parse(read(data / "performance.json")).at("rows").empty());
+  const auto report = run_vaup(fmt::format("report --data {} --out {} --format md -q",
+                                           data.string(), (d.root / "r").string()));
+  BOOST_TEST_REQUIRE(report.status == 0, report.err);
+  BOOST_TEST(read(d.root / "r" / "report.md").find("| Part | only counts work: a partial") !=
+             std::string::npos);
+  // --section and --only together: that section's kind of work.
+  const auto both = run_vaup("run -n --section b --only performance " + on);
+  BOOST_TEST(
+      both.out.find("then a partial dataset (section b, performance only)") != std::string::npos,
+      both.out);
+  BOOST_TEST_REQUIRE(run_vaup("run -q " + on).status == 0);
+  const auto whole = json::parse(read(data / "provenance.json"));
+  BOOST_TEST(!whole.contains("only"));
   BOOST_TEST(whole.at("units") == 8);
 }
 
@@ -169,7 +217,9 @@ BOOST_AUTO_TEST_CASE(dry_run_and_status_say_what_a_run_would_do_and_why) {
   BOOST_TEST(dry_json.at("writes_dataset") == true);
   const auto part =
       json::parse(run_vaup(fmt::format("run {} -n --json --only counts", d.on())).out);
-  BOOST_TEST(part.at("writes_dataset") == false);
+  // The rest still to run: a partial dataset of the counts alone.
+  BOOST_TEST(part.at("writes_dataset") == true);
+  BOOST_TEST(part.at("partial_dataset") == true);
   BOOST_TEST(part.at("summary").at("ablation_tables") == 0);
   std::set<std::string> keys;
   for (const auto& i : dry_json.at("items")) keys.insert(i.at("key").get<std::string>());

@@ -138,6 +138,14 @@ void check_outputs(const RunArgs& a, const study::ResultStore& store, const Sele
   }
 }
 
+// The part of the suites a --section and --only run selects, as the dataset lines say it:
+// "section 5.2 only", "counts only", "section 5.2, counts only".
+std::string part_text(const RunArgs& a) {
+  std::string s = a.section.empty() ? "" : "section " + a.section;
+  if (!a.only.empty()) s += (s.empty() ? "" : ", ") + a.only;
+  return s + " only";
+}
+
 // `vaup run --dry-run`: what the run would compute and why, from the store as it is now; no
 // lock (a run under way may change it), nothing computed, nothing written.
 void dry_run(const std::vector<study::SuiteConfig>& suites, const Selection& work,
@@ -160,17 +168,13 @@ void dry_run(const std::vector<study::SuiteConfig>& suites, const Selection& wor
   // The dataset is written when every unit of the suites is there after the run: those of the
   // selection will be; the others must be already.
   std::string no_dataset;  // why the run would write no dataset
-  bool partial = false;    // a --section run with the rest still to run: that section's alone
+  // A --section or --only run with the rest still to run: its own part alone.
+  bool partial = false;
   if (a.no_dataset)
     no_dataset = "--no-dataset";
   else if (!a.only.empty() || !a.section.empty()) {
     const auto whole = select_work(suites, "", "");
-    if (survey_store(whole.units, whole.tables, store).to_run() > survey.to_run()) {
-      if (a.only.empty())
-        partial = true;
-      else
-        no_dataset = "units outside --only are still to run";
-    }
+    partial = survey_store(whole.units, whole.tables, store).to_run() > survey.to_run();
   }
   if (a.json) {
     nlohmann::json items = nlohmann::json::array();
@@ -193,9 +197,8 @@ void dry_run(const std::vector<study::SuiteConfig>& suites, const Selection& wor
     if (i.state != ItemState::Current) fmt::print("{}\n", item_line(i));
   fmt::print("dry run: {}; then {}; nothing computed or written now\n", survey_line(survey),
              !no_dataset.empty() ? "no dataset (" + no_dataset + ")"
-             : partial
-                 ? fmt::format("a partial dataset (section {} only) in {}", a.section, a.suite.data)
-                 : "the dataset in " + a.suite.data);
+             : partial ? fmt::format("a partial dataset ({}) in {}", part_text(a), a.suite.data)
+                       : "the dataset in " + a.suite.data);
 }
 
 // The store's lock for this run (store_lock.hpp): shared for a shard, else exclusive; a busy
@@ -372,12 +375,14 @@ void add_run_commands(CLI::App& app) {
     // hold results this code would not give, and the dataset would carry its fingerprint.
     // Each unit file read once, for this check and for the dataset.
     const auto stored = dataset::stored_units(suites, store, args->jobs);
-    // Counted for the whole suites and for the --section run's own section: when the section is
-    // whole but the suites are not, the dataset of that section alone is written, marked partial.
+    // Counted for the whole suites and for the run's own selection (--section, --only): when
+    // the selection is whole but the suites are not, the dataset of that part alone is written,
+    // marked partial.
     int missing = 0, unchecked = 0, missing_here = 0, unchecked_here = 0;
-    const auto here = [&](const std::string& section) {
-      return !args->section.empty() && section == args->section;
-    };
+    const bool selected = !args->section.empty() || !args->only.empty();
+    std::set<std::string> here;  // the selection's units and tables, by their store paths
+    for (const auto& u : units) here.insert(u.relative_path().string());
+    for (const auto& t : tables) here.insert(t.relative_path().string());
     for (const auto& s : suites) {
       for (const auto& u : study::plan_units(s)) {
         const auto& loaded = stored.at(u);
@@ -386,27 +391,30 @@ void add_run_commands(CLI::App& app) {
             loaded.result && loaded.result->code_fingerprint != study::code_fingerprint() ? 1 : 0;
         missing += m;
         unchecked += c;
-        if (here(u.section)) missing_here += m, unchecked_here += c;
+        if (here.count(u.relative_path().string())) missing_here += m, unchecked_here += c;
       }
       for (const auto& t : study::ablation::plan_ablation_units(s)) {
         std::string problem;
         const int m = study::ablation::load_ablation(store, t, problem).has_value() ? 0 : 1;
         missing += m;
-        if (here(t.section)) missing_here += m;
+        if (here.count(t.relative_path().string())) missing_here += m;
       }
     }
     std::vector<std::string> labels;
     for (const auto& c : configs) labels.push_back(c.label);
-    const bool partial = (missing > 0 || unchecked > 0) && !args->section.empty() &&
-                         args->only.empty() && missing_here == 0 && unchecked_here == 0;
+    const bool partial =
+        (missing > 0 || unchecked > 0) && selected && missing_here == 0 && unchecked_here == 0;
     if (partial) {
-      const auto d = dataset::write_dataset(suites, labels, stored, args->suite.data, computed_now,
-                                            {args->section});
+      dataset::DatasetPart part;
+      if (!args->section.empty()) part.sections = {args->section};
+      part.only = args->only;
+      const auto d =
+          dataset::write_dataset(suites, labels, stored, args->suite.data, computed_now, part);
       if (!args->quiet)
         fmt::print(
-            "dataset (partial: section {} only; the suite has {} units still to run): {} tally "
-            "rows, {} performance rows, {} ablation tables in {}\n",
-            args->section, missing, d.counts_rows, d.performance_rows, d.ablation_tables,
+            "dataset (partial: {}; the suite has {} units still to run): {} tally rows, {} "
+            "performance rows, {} ablation tables in {}\n",
+            part_text(*args), missing, d.counts_rows, d.performance_rows, d.ablation_tables,
             args->suite.data);
       return;
     }

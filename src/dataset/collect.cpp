@@ -125,13 +125,18 @@ AblationData collect_ablation(const std::vector<study::SuiteConfig>& suites,
 
 Provenance collect_provenance(const std::vector<study::SuiteConfig>& suites,
                               const std::vector<std::string>& config_files,
-                              const study::StoreSnapshot& stored, const study::BuildInfo& build) {
+                              const study::StoreSnapshot& stored, const study::BuildInfo& build,
+                              const std::string& only) {
   Provenance p;
   p.engine = study::kEngineVersion;
   p.code_fingerprint = study::code_fingerprint();
   p.git_commit = study::commit_text(study::BuildInfo{build.version, build.git_commit, false});
   p.git_dirty = build.git_dirty;
   p.vaup_version = build.version;
+  // --only's units: a study's, and for performance the sweep units its curves come from.
+  study::UnitFilter filter;
+  if (only == "counts") filter.only = study::StudyKind::Counts;
+  if (only == "performance") filter.only = study::StudyKind::Performance;
   for (std::size_t i = 0; i < suites.size(); ++i) {
     const auto& s = suites[i];
     // Hashed where the suite was read (s.file), recorded as named (config_files).
@@ -143,7 +148,8 @@ Provenance collect_provenance(const std::vector<study::SuiteConfig>& suites,
                   {}};
     for (const auto& o : s.overrides) ref.overrides.push_back(o.text());
     p.configs.push_back(std::move(ref));
-    for (const auto& u : study::plan_units(s)) {
+    if (only == "ablation") continue;  // no unit: the tables are all
+    for (const auto& u : study::plan_units(s, filter)) {
       const auto& loaded = stored.at(u);
       if (!loaded.result) continue;
       ++p.units;
@@ -161,26 +167,35 @@ WrittenDataset write_dataset(const std::vector<study::SuiteConfig>& all_suites,
                              const std::vector<std::string>& config_files,
                              const study::StoreSnapshot& stored,
                              const std::filesystem::path& data_dir, bool computed_now,
-                             const std::vector<std::string>& only_sections) {
+                             const DatasetPart& part) {
   // First: configs that disagree write nothing.
   const auto options = study::shared_dataset_options(all_suites);
   // A partial dataset: the suites with only the sections named, so every file (and the
   // provenance's units and trials) holds those sections; the configs keep their hashes.
   std::vector<study::SuiteConfig> suites = all_suites;
+  const auto& only_sections = part.sections;
   if (!only_sections.empty())
     for (auto& s : suites)
       std::erase_if(s.sections, [&](const study::Section& sec) {
         return std::find(only_sections.begin(), only_sections.end(), sec.id) == only_sections.end();
       });
-  const auto counts = collect_counts(suites, stored);
-  const auto performance = collect_performance(suites, stored);
-  const auto ablation = collect_ablation(suites, stored.store());
+  // One kind of work: the other kinds' rows are left out (and never read: their units may be
+  // still to run).
+  const auto kind = [&](std::string_view k) { return part.only.empty() || part.only == k; };
+  std::vector<CountsRow> counts;
+  if (kind("counts")) counts = collect_counts(suites, stored);
+  // --only performance runs the sweep units its curves come from too (study::plan_units).
+  std::vector<PerformanceRow> performance;
+  if (kind("performance")) performance = collect_performance(suites, stored);
+  AblationData ablation;
+  if (kind("ablation")) ablation = collect_ablation(suites, stored.store());
   // The build that computed: this one when it computed anything now, else the one the previous
   // provenance.json names (so a cached rerun writes the same bytes).
   auto build = previous_build(data_dir / kProvenanceFile);
   if (computed_now || !build) build = study::this_build();
-  auto provenance = collect_provenance(suites, config_files, stored, *build);
+  auto provenance = collect_provenance(suites, config_files, stored, *build, part.only);
   provenance.sections = only_sections;
+  provenance.only = part.only;
   std::vector<std::pair<std::string, std::string>> files{
       {std::string(kCountsFile), counts_json(counts)},
       {std::string(kCountsCsvFile), counts_csv(counts)},

@@ -25,10 +25,13 @@ AblationData collect_ablation(const std::vector<study::SuiteConfig>& suites,
                               const study::ResultStore& store);
 // `config_files` as given on the command line, one per suite (each read from its suite's
 // file, which may lie elsewhere, e.g. a shipped default); `build` the build to
-// record (the previous provenance's is kept by the caller when nothing was computed).
+// record (the previous provenance's is kept by the caller when nothing was computed);
+// `only` ("counts", "performance") counts the units --only selects, "ablation" none
+// (DatasetPart).
 Provenance collect_provenance(const std::vector<study::SuiteConfig>& suites,
                               const std::vector<std::string>& config_files,
-                              const study::StoreSnapshot& stored, const study::BuildInfo& build);
+                              const study::StoreSnapshot& stored, const study::BuildInfo& build,
+                              const std::string& only = {});
 // Every unit the suites plan, read from `store` on `jobs` threads (study::StoreSnapshot).
 study::StoreSnapshot stored_units(const std::vector<study::SuiteConfig>& suites,
                                   const study::ResultStore& store, int jobs = 0);
@@ -38,6 +41,16 @@ struct WrittenDataset {
   int performance_rows = 0;
   int ablation_tables = 0;
   bool curves = true;  // curves.csv and performance.json's curves written
+};
+
+// What a partial dataset holds (`vaup run --section S`, `--only K`, both): those sections, and
+// of them one kind of work: "counts" (the tally rows), "performance" (the curves' rows) or
+// "ablation" (the tables), as `vaup run --only` selects its units (study::plan_units). Empty:
+// everything; the whole dataset.
+struct DatasetPart {
+  std::vector<std::string> sections;
+  std::string only;
+  bool whole() const { return sections.empty() && only.empty(); }
 };
 
 // Writes counts.json/.csv, performance.json/.csv, curves.csv (unless the suites' "dataset":
@@ -50,6 +63,6 @@ WrittenDataset write_dataset(const std::vector<study::SuiteConfig>& suites,
                              const std::vector<std::string>& config_files,
                              const study::StoreSnapshot& stored,
                              const std::filesystem::path& data_dir, bool computed_now,
-                             const std::vector<std::string>& only_sections = {});
+                             const DatasetPart& part = {});
 
 }  // namespace vaup::dataset

@@ -37,6 +37,7 @@ void to_json(Json& j, const Provenance& p) {
            {"last_finished", p.last_finished}};
   // Only a partial dataset has the key, so a whole one's bytes are as they always were.
   if (!p.sections.empty()) j["sections"] = p.sections;
+  if (!p.only.empty()) j["only"] = p.only;
 }
 
 void from_json(const OrderedJson& j, Provenance& p) {
@@ -52,6 +53,7 @@ void from_json(const OrderedJson& j, Provenance& p) {
   field(j, "compute_seconds", p.compute_seconds);
   field(j, "last_finished", p.last_finished);
   optional_field(j, "sections", p.sections);
+  optional_field(j, "only", p.only);
 }
 
 std::string provenance_json(const Provenance& p) {

@@ -40,6 +40,9 @@ struct Provenance {
   // A partial dataset's sections (`vaup run --section`): the dataset holds these sections of
   // the configs only. Empty, and absent from the file: every section, the whole suites.
   std::vector<std::string> sections;
+  // A partial dataset's one kind of work (`vaup run --only`): "counts", "performance" or
+  // "ablation". Empty, and absent from the file: every kind.
+  std::string only;
   friend bool operator==(const Provenance&, const Provenance&) = default;
 };
 

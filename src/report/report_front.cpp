@@ -206,9 +206,11 @@ Json provenance_context(const DataIndex& index) {
                        ? std::string(kNotRun)
                        : fmt::format("{} tables", index.data().ablation.size())},
       {"verification", index.data().verification ? "present" : "not run"},
-      // A partial dataset (`vaup run --section`): which sections it holds.
-      {"partial", !p.sections.empty()},
-      {"partial_sections", join(p.sections)},
+      // A partial dataset (`vaup run --section`, `--only`): which part it holds.
+      {"partial", !p.sections.empty() || !p.only.empty()},
+      {"partial_part",
+       (p.sections.empty() ? "" : "section " + join(p.sections)) +
+           (p.only.empty() ? "" : (p.sections.empty() ? "" : ", ") + p.only + " work")},
       {"published_file", src.file},
       {"published_sha256", src.sha256},
   };
