@@ -14,7 +14,7 @@
 #include "study/ablation/ablation.hpp"
 #include "study/ablation/episode.hpp"
 #include "study/ablation/published.hpp"
-#include "study/trial_batch.hpp"
+#include "study/trials/trial_batch.hpp"
 
 using namespace vaup;
 using agents::AgentId;

@@ -10,7 +10,7 @@
 #include "agents/isa.hpp"
 #include "agents/planning/state_indicators.hpp"
 #include "agents/trainer.hpp"
-#include "study/trial_batch.hpp"
+#include "study/trials/trial_batch.hpp"
 
 using namespace vaup;
 using agents::Isa;

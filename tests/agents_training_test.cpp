@@ -4,7 +4,7 @@
 #include "agents/numpy_sum.hpp"
 #include "agents/outcome.hpp"
 #include "agents/random.hpp"
-#include "study/trial_batch.hpp"
+#include "study/trials/trial_batch.hpp"
 
 using namespace vaup;
 using agents::AgentId;

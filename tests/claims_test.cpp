@@ -17,9 +17,9 @@
 #include "report/report_dataset.hpp"
 #include "report/report_model.hpp"
 #include "report/template_renderer.hpp"
-#include "study/config_error.hpp"
-#include "study/suite_config.hpp"
-#include "study/unit.hpp"
+#include "study/config/config_error.hpp"
+#include "study/config/suite_config.hpp"
+#include "study/config/unit.hpp"
 #include "verify/claim_statistics.hpp"
 #include "verify/claims.hpp"
 

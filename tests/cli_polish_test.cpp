@@ -19,8 +19,8 @@
 #include <vector>
 
 #include "cli_run.hpp"
-#include "study/force_marker.hpp"
-#include "study/result_store.hpp"
+#include "study/store/force_marker.hpp"
+#include "study/store/result_store.hpp"
 
 namespace fs = std::filesystem;
 using vaup::test::lines;

@@ -1,13 +1,13 @@
-// `--set key=value` (study/config_override.hpp): the path syntax, JSON values and bare words,
-// errors that name the key, and identities exactly those of the edited file.
+// `--set key=value` (study/config/config_override.hpp): the path syntax, JSON values and bare
+// words, errors that name the key, and identities exactly those of the edited file.
 #include <boost/test/unit_test.hpp>
 #include <functional>
 #include <string>
 
-#include "study/config_error.hpp"
-#include "study/config_override.hpp"
-#include "study/suite_config.hpp"
-#include "study/unit.hpp"
+#include "study/config/config_error.hpp"
+#include "study/config/config_override.hpp"
+#include "study/config/suite_config.hpp"
+#include "study/config/unit.hpp"
 #include "tiny_suite.hpp"
 
 namespace study = vaup::study;

@@ -13,7 +13,7 @@ Checks (all by default; name some to run only those):
             `...` matching any number of lines
   commands  docs/reference/commands.md equals `tools/docs-commands VAUP_BINARY`
   config    docs/reference/config.md documents exactly the keys the config parser allows (the
-            allow({...}) lists of src/study/suite_config.cpp)
+            allow({...}) lists of src/study/config/suite_config.cpp)
   words     README, docs, CONTRIBUTING, code (src, comments and strings), tests, templates,
             tools, cmake and the experiments' descriptions name no process: sessions, helpers,
             reviews, issue numbers, commit ids of this repository, paths of a machine. The
@@ -201,13 +201,13 @@ def check_commands(vaup, root, fail):
 
 
 def check_config(root, fail):
-    with open(os.path.join(root, 'src', 'study', 'suite_config.cpp'), encoding='utf-8') as f:
+    with open(os.path.join(root, 'src', 'study', 'config', 'suite_config.cpp'), encoding='utf-8') as f:
         source = f.read()
     allowed = set()
     for block in re.findall(r'\.allow\(\{(.*?)\}\)', source, re.S):
         allowed |= set(re.findall(r'"([^"]+)"', block))
     if len(allowed) < 20:
-        fail('src/study/suite_config.cpp: found only %d allowed keys; has the parser changed '
+        fail('src/study/config/suite_config.cpp: found only %d allowed keys; has the parser changed '
              'how it lists them?' % len(allowed))
     with open(os.path.join(root, 'docs', 'reference', 'config.md'), encoding='utf-8') as f:
         documented = set()

@@ -8,12 +8,12 @@
 #include <fmt/format.h>
 #include <filesystem>
 
-#include "study/forked_pool.hpp"
-#include "study/result_store.hpp"
-#include "study/scheduler.hpp"
-#include "study/shared_streams.hpp"
-#include "study/suite_config.hpp"
-#include "study/unit.hpp"
+#include "study/config/suite_config.hpp"
+#include "study/config/unit.hpp"
+#include "study/schedule/scheduler.hpp"
+#include "study/statistics/shared_streams.hpp"
+#include "study/store/result_store.hpp"
+#include "study/trials/forked_pool.hpp"
 
 using namespace vaup;
 namespace fs = std::filesystem;

@@ -9,10 +9,10 @@
 #include <set>
 
 #include "study/ablation/ablation_seeds.hpp"
+#include "study/config/suite_config.hpp"
 #include "study/plan/plan.hpp"
-#include "study/scheduler.hpp"
-#include "study/shard.hpp"
-#include "study/suite_config.hpp"
+#include "study/schedule/scheduler.hpp"
+#include "study/schedule/shard.hpp"
 
 using namespace vaup;
 namespace fs = std::filesystem;

@@ -15,7 +15,7 @@
 #include "agents/reference_random.hpp"
 #include "gridworld/action.hpp"
 #include "study/ablation/trial_exact.hpp"
-#include "study/trial_batch.hpp"
+#include "study/trials/trial_batch.hpp"
 
 using namespace vaup;
 namespace fs = std::filesystem;

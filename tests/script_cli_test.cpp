@@ -17,7 +17,7 @@
 #include "base/atomic_file.hpp"
 #include "cli_run.hpp"
 #include "dataset/csv.hpp"
-#include "study/store_lock.hpp"
+#include "study/store/store_lock.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;

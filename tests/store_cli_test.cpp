@@ -11,7 +11,7 @@
 #include <fstream>
 #include <thread>
 
-#include "study/store_lock.hpp"
+#include "study/store/store_lock.hpp"
 
 namespace fs = std::filesystem;
 

@@ -15,10 +15,10 @@
 
 #include "base/atomic_file.hpp"
 #include "study/code_fingerprint.hpp"
-#include "study/scheduler.hpp"
-#include "study/staleness.hpp"
-#include "study/store_lock.hpp"
-#include "study/suite_config.hpp"
+#include "study/config/suite_config.hpp"
+#include "study/schedule/scheduler.hpp"
+#include "study/store/staleness.hpp"
+#include "study/store/store_lock.hpp"
 #include "tiny_suite.hpp"
 
 using namespace vaup;
@@ -95,10 +95,12 @@ BOOST_AUTO_TEST_CASE(the_build_computes_the_code_fingerprint) {
   const std::string inputs((std::istreambuf_iterator<char>(list)), {});
   for (const char* hashed :
        {"src/gridworld/levels/options.cpp\n", "src/mdp/tabular_model.cpp\n",
-        "src/agents/penalty.cpp\n", "src/agents/trainer.cpp\n", "src/study/trial_batch.cpp\n",
-        "src/study/scheduler.cpp\n", "src/study/ablation/ablation.cpp\n"})
+        "src/agents/penalty.cpp\n", "src/agents/trainer.cpp\n",
+        "src/study/trials/trial_batch.cpp\n", "src/study/schedule/scheduler.cpp\n",
+        "src/study/ablation/ablation.cpp\n"})
     BOOST_TEST(inputs.find(hashed) != std::string::npos, hashed);
-  for (const char* not_hashed : {"src/study/result_store.cpp\n", "src/study/progress.cpp\n"})
+  for (const char* not_hashed :
+       {"src/study/store/result_store.cpp\n", "src/study/schedule/progress.cpp\n"})
     BOOST_TEST(inputs.find(not_hashed) == std::string::npos, not_hashed);
   // A unit computed now is stamped with it.
   const auto units = tiny_units();

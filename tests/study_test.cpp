@@ -11,9 +11,9 @@
 #include <fstream>
 #include <thread>
 
-#include "study/config_error.hpp"
-#include "study/scheduler.hpp"
-#include "study/suite_config.hpp"
+#include "study/config/config_error.hpp"
+#include "study/config/suite_config.hpp"
+#include "study/schedule/scheduler.hpp"
 #include "tiny_suite.hpp"
 
 using namespace vaup;

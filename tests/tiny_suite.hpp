@@ -3,7 +3,7 @@
 // A suite small enough for a test, shared by the study and store suites: two counts agents
 // (model-free AUP, vAUP rand) and Q-learning on two levels, 3 trials of 60 episodes, short
 // sweeps — 26 units.
-#include "study/suite_config.hpp"
+#include "study/config/suite_config.hpp"
 
 namespace vaup::test {
 

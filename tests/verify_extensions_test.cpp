@@ -14,9 +14,9 @@
 
 #include "gridworld/outcome.hpp"
 #include "published/published_tables.hpp"
-#include "study/result_store.hpp"
-#include "study/suite_config.hpp"
-#include "study/unit.hpp"
+#include "study/config/suite_config.hpp"
+#include "study/config/unit.hpp"
+#include "study/store/result_store.hpp"
 #include "verify/claim_spec.hpp"
 #include "verify/claims.hpp"
 #include "verify/extensions.hpp"

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "dataset_samples.hpp"
-#include "study/stored_curves.hpp"
+#include "study/store/stored_curves.hpp"
 #include "verify/statistics.hpp"
 #include "verify/verification.hpp"
 

@@ -11,8 +11,8 @@
 // Text that leaves vaup for a document: which characters the PDF typesets (pdflatex with T1
 // fonts and utf8 inputenc: ASCII, the Latin-1 letters, the symbols below), and the check that
 // config-given text holds no control character and nothing the PDF would lose. The LaTeX
-// escaping (report/text_escape.hpp) and the config reader (study/suite_config.cpp) share it, so
-// what a config may say is what the report can print.
+// escaping (report/text_escape.hpp) and the config reader (study/config/suite_config.cpp) share it,
+// so what a config may say is what the report can print.
 namespace vaup::base {
 
 // A character the PDF cannot typeset; what() names it ("'☃' (U+2603)").

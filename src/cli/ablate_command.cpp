@@ -17,7 +17,7 @@
 #include "study/ablation/ablation.hpp"
 #include "study/ablation/ablation_unit.hpp"
 #include "study/ablation/published.hpp"
-#include "study/limits.hpp"
+#include "study/config/limits.hpp"
 
 namespace vaup::cli {
 

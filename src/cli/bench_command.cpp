@@ -31,12 +31,12 @@
 #include "gridworld/registry.hpp"
 #include "study/ablation/ablation.hpp"
 #include "study/ablation/ablation_unit.hpp"
-#include "study/config_error.hpp"
-#include "study/limits.hpp"
-#include "study/result_store.hpp"
-#include "study/scheduler.hpp"
-#include "study/suite_config.hpp"
-#include "study/trial_batch.hpp"
+#include "study/config/config_error.hpp"
+#include "study/config/limits.hpp"
+#include "study/config/suite_config.hpp"
+#include "study/schedule/scheduler.hpp"
+#include "study/store/result_store.hpp"
+#include "study/trials/trial_batch.hpp"
 
 namespace vaup::cli {
 

@@ -8,9 +8,9 @@
 #include "cli/suite_options.hpp"
 #include "cli/usage_error.hpp"
 #include "dataset/differences.hpp"
-#include "study/config_error.hpp"
-#include "study/result_store.hpp"
-#include "study/suite_config.hpp"
+#include "study/config/config_error.hpp"
+#include "study/config/suite_config.hpp"
+#include "study/store/result_store.hpp"
 #include "verify/differences.hpp"
 
 namespace vaup::cli {

@@ -11,9 +11,9 @@
 #include "dataset/extensions.hpp"
 #include "gridworld/action.hpp"
 #include "published/published_tables.hpp"
-#include "study/config_error.hpp"
-#include "study/result_store.hpp"
-#include "study/suite_config.hpp"
+#include "study/config/config_error.hpp"
+#include "study/config/suite_config.hpp"
+#include "study/store/result_store.hpp"
 #include "verify/claim_spec.hpp"
 #include "verify/extensions.hpp"
 

@@ -25,7 +25,7 @@
 #include "cli/suite_selection.hpp"
 #include "cli/usage_error.hpp"
 #include "study/ablation/ablation_seeds.hpp"
-#include "study/store_lock.hpp"
+#include "study/store/store_lock.hpp"
 
 namespace vaup::cli {
 

@@ -14,7 +14,7 @@
 #include "cli/usage_error.hpp"
 #include "gridworld/registry.hpp"
 #include "study/ablation/ablation_unit.hpp"
-#include "study/ablation_table.hpp"
+#include "study/config/ablation_table.hpp"
 
 namespace vaup::cli {
 
@@ -27,7 +27,7 @@ struct ListArgs {
   bool json = false;
 };
 
-// What each ablation table holds (study/ablation_table.hpp).
+// What each ablation table holds (study/config/ablation_table.hpp).
 std::string_view table_summary(study::AblationTableId id) {
   switch (id) {
     case study::AblationTableId::Table5_1:

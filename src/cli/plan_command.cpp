@@ -9,7 +9,7 @@
 #include "cli/suite_options.hpp"
 #include "cli/suite_selection.hpp"
 #include "cli/usage_error.hpp"
-#include "study/limits.hpp"
+#include "study/config/limits.hpp"
 #include "study/plan/plan.hpp"
 
 namespace vaup::cli {

@@ -27,13 +27,13 @@
 #include "study/ablation/ablation_seeds.hpp"
 #include "study/ablation/ablation_unit.hpp"
 #include "study/code_fingerprint.hpp"
-#include "study/config_error.hpp"
-#include "study/force_marker.hpp"
-#include "study/limits.hpp"
-#include "study/scheduler.hpp"
-#include "study/shard.hpp"
-#include "study/staleness.hpp"
-#include "study/store_lock.hpp"
+#include "study/config/config_error.hpp"
+#include "study/config/limits.hpp"
+#include "study/schedule/scheduler.hpp"
+#include "study/schedule/shard.hpp"
+#include "study/store/force_marker.hpp"
+#include "study/store/staleness.hpp"
+#include "study/store/store_lock.hpp"
 
 namespace vaup::cli {
 

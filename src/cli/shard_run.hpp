@@ -4,9 +4,9 @@
 #include <vector>
 
 #include "study/ablation/ablation_unit.hpp"
-#include "study/result_store.hpp"
-#include "study/scheduler.hpp"
-#include "study/unit.hpp"
+#include "study/config/unit.hpp"
+#include "study/schedule/scheduler.hpp"
+#include "study/store/result_store.hpp"
 
 namespace vaup::cli {
 

@@ -12,9 +12,9 @@
 #include "cli/suite_options.hpp"
 #include "cli/suite_selection.hpp"
 #include "cli/usage_error.hpp"
-#include "study/limits.hpp"
+#include "study/config/limits.hpp"
 #include "study/plan/plan.hpp"
-#include "study/result_store.hpp"
+#include "study/store/result_store.hpp"
 
 namespace vaup::cli {
 

@@ -19,7 +19,7 @@
 #include "cli/usage_error.hpp"
 #include "study/ablation/ablation_seeds.hpp"
 #include "study/code_fingerprint.hpp"
-#include "study/staleness.hpp"
+#include "study/store/staleness.hpp"
 
 namespace vaup::cli {
 

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "study/ablation/ablation_unit.hpp"
-#include "study/force_marker.hpp"
-#include "study/result_store.hpp"
-#include "study/unit.hpp"
+#include "study/config/unit.hpp"
+#include "study/store/force_marker.hpp"
+#include "study/store/result_store.hpp"
 
 namespace vaup::cli {
 

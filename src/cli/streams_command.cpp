@@ -22,13 +22,13 @@
 #include "cli/paths.hpp"
 #include "cli/usage_error.hpp"
 #include "gridworld/action.hpp"
-#include "study/config_error.hpp"
-#include "study/forked_pool.hpp"
-#include "study/limits.hpp"
-#include "study/shared_streams.hpp"
-#include "study/suite_config.hpp"
-#include "study/trial_batch.hpp"
-#include "study/unit.hpp"
+#include "study/config/config_error.hpp"
+#include "study/config/limits.hpp"
+#include "study/config/suite_config.hpp"
+#include "study/config/unit.hpp"
+#include "study/statistics/shared_streams.hpp"
+#include "study/trials/forked_pool.hpp"
+#include "study/trials/trial_batch.hpp"
 
 namespace vaup::cli {
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "cli/paths.hpp"
-#include "study/suite_config.hpp"
+#include "study/config/suite_config.hpp"
 
 namespace vaup::cli {
 

@@ -11,8 +11,8 @@
 #include <set>
 
 #include "cli/usage_error.hpp"
-#include "study/config_error.hpp"
-#include "study/force_marker.hpp"
+#include "study/config/config_error.hpp"
+#include "study/store/force_marker.hpp"
 
 namespace vaup::cli {
 

@@ -6,8 +6,8 @@
 
 #include "cli/paths.hpp"
 #include "study/ablation/ablation_unit.hpp"
-#include "study/suite_config.hpp"
-#include "study/unit.hpp"
+#include "study/config/suite_config.hpp"
+#include "study/config/unit.hpp"
 
 namespace vaup::cli {
 
@@ -17,7 +17,8 @@ namespace vaup::cli {
 study::DatasetOptions dataset_options(const std::vector<study::SuiteConfig>& suites);
 
 // The suites named on the command line (paths::inputs), each with the `--set key=value` overrides
-// applied (study/config_override.hpp), validated; a section id defined twice is a UsageError.
+// applied (study/config/config_override.hpp), validated; a section id defined twice is a
+// UsageError.
 std::vector<study::SuiteConfig> load_suite_files(const std::vector<paths::Input>& files,
                                                  const std::vector<std::string>& sets = {});
 

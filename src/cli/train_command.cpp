@@ -8,8 +8,8 @@
 #include "cli/numeric_checks.hpp"
 #include "cli/train_options.hpp"
 #include "cli/usage_error.hpp"
-#include "study/limits.hpp"
-#include "study/trial_batch.hpp"
+#include "study/config/limits.hpp"
+#include "study/trials/trial_batch.hpp"
 
 #include <optional>
 

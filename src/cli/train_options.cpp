@@ -6,7 +6,7 @@
 #include "agents/action_count.hpp"
 #include "cli/usage_error.hpp"
 #include "gridworld/registry.hpp"
-#include "study/limits.hpp"
+#include "study/config/limits.hpp"
 
 namespace vaup::cli {
 

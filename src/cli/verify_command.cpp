@@ -14,7 +14,7 @@
 #include "dataset/collect.hpp"
 #include "dataset/csv.hpp"
 #include "dataset/json_io.hpp"
-#include "study/config_override.hpp"
+#include "study/config/config_override.hpp"
 #include "verify/reference_traces.hpp"
 #include "verify/verification.hpp"
 

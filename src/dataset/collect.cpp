@@ -17,8 +17,8 @@
 #include "study/ablation/ablation_unit.hpp"
 #include "study/build_info.hpp"
 #include "study/code_fingerprint.hpp"
-#include "study/curve_statistics.hpp"
-#include "study/unit.hpp"
+#include "study/config/unit.hpp"
+#include "study/statistics/curve_statistics.hpp"
 
 namespace vaup::dataset {
 

@@ -6,9 +6,9 @@
 
 #include "dataset/dataset.hpp"
 #include "study/build_info.hpp"
-#include "study/result_store.hpp"
-#include "study/store_snapshot.hpp"
-#include "study/suite_config.hpp"
+#include "study/config/suite_config.hpp"
+#include "study/store/result_store.hpp"
+#include "study/store/store_snapshot.hpp"
 
 namespace vaup::dataset {
 

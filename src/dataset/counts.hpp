@@ -9,7 +9,7 @@
 #include "dataset/json_io.hpp"
 #include "dataset/unit_settings.hpp"
 #include "gridworld/action.hpp"
-#include "study/sweep_param.hpp"
+#include "study/config/sweep_param.hpp"
 
 namespace vaup::dataset {
 

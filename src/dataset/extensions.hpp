@@ -12,7 +12,7 @@
 #include "dataset/claims.hpp"
 #include "dataset/json_io.hpp"
 #include "gridworld/action.hpp"
-#include "study/sweep_param.hpp"
+#include "study/config/sweep_param.hpp"
 
 namespace vaup::dataset {
 

@@ -4,7 +4,7 @@
 #include "agents/planning/planner_id.hpp"
 #include "agents/profile.hpp"
 #include "gridworld/registry.hpp"
-#include "study/ablation_table.hpp"
+#include "study/config/ablation_table.hpp"
 
 namespace vaup::dataset {
 

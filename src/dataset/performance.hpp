@@ -10,8 +10,8 @@
 #include "dataset/json_io.hpp"
 #include "dataset/unit_settings.hpp"
 #include "gridworld/action.hpp"
-#include "study/curve_statistics.hpp"
-#include "study/unit.hpp"
+#include "study/config/unit.hpp"
+#include "study/statistics/curve_statistics.hpp"
 
 namespace vaup::dataset {
 

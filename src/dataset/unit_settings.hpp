@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "dataset/json_io.hpp"
-#include "study/unit.hpp"
+#include "study/config/unit.hpp"
 
 namespace vaup::dataset {
 

@@ -11,7 +11,7 @@
 #include "agents/outcome.hpp"
 #include "dataset/json_io.hpp"
 #include "gridworld/action.hpp"
-#include "study/sweep_param.hpp"
+#include "study/config/sweep_param.hpp"
 
 namespace vaup::dataset {
 

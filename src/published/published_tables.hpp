@@ -2,7 +2,7 @@
 
 #include <span>
 
-#include "study/suite_config.hpp"
+#include "study/config/suite_config.hpp"
 
 #include <array>
 #include <filesystem>

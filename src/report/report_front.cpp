@@ -15,8 +15,8 @@
 #include "gridworld/registry.hpp"
 #include "report/episode_replay.hpp"
 #include "report/report_parts.hpp"
-#include "study/config_error.hpp"
-#include "study/suite_config.hpp"
+#include "study/config/config_error.hpp"
+#include "study/config/suite_config.hpp"
 
 namespace vaup::report {
 

@@ -16,7 +16,7 @@
 #include "report/report_dataset.hpp"
 #include "report/report_model.hpp"
 #include "report/template_renderer.hpp"
-#include "study/result_store.hpp"
+#include "study/store/result_store.hpp"
 
 namespace vaup::report {
 

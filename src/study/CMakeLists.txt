@@ -1,3 +1,7 @@
+# The rooms of the study layer, each a folder: config/ (what a suite asks for and the units it
+# makes), trials/ (a unit's trials), store/ (the stored results and their staleness), schedule/
+# (what runs when, shown and sharded), statistics/ (of stored curves and rows), ablation/ and
+# plan/; tests/layers_test.sh holds their order.
 # The code fingerprint: a hash of the sources that determine a unit's results, computed by the
 # build, never by hand. Hashed: base, gridworld (levels/ too), mdp and agents (planning/ too),
 # whole; of study the trial code only — what turns a unit into trials and its stored result
@@ -6,7 +10,7 @@
 # table (ablation/ but for trial_exact, which checks fixtures) — and the compiler with its
 # flags. Not hashed: how work is stored, planned, shown or sharded (result_store, staleness,
 # progress, shard, plan/, suite_config, ...). A changed fingerprint makes `vaup run`
-# sample the stored units (staleness.hpp).
+# sample the stored units (store/staleness.hpp).
 set(VAUP_SRC ${PROJECT_SOURCE_DIR}/src)
 file(GLOB_RECURSE VAUP_RESULT_SOURCES CONFIGURE_DEPENDS
      ${VAUP_SRC}/base/*.hpp ${VAUP_SRC}/base/*.cpp
@@ -15,9 +19,10 @@ file(GLOB_RECURSE VAUP_RESULT_SOURCES CONFIGURE_DEPENDS
      ${VAUP_SRC}/agents/*.hpp ${VAUP_SRC}/agents/*.cpp
      ${VAUP_SRC}/study/ablation/*.hpp ${VAUP_SRC}/study/ablation/*.cpp)
 list(FILTER VAUP_RESULT_SOURCES EXCLUDE REGEX "/study/ablation/trial_exact\\.(hpp|cpp)$")
-foreach(f trial_batch.hpp trial_batch.cpp unit.hpp unit.cpp unit_result.hpp unit_result.cpp
-          sweep_param.hpp forked_pool.hpp forked_pool.cpp ablation_table.hpp scheduler.hpp
-          scheduler.cpp)
+foreach(f trials/trial_batch.hpp trials/trial_batch.cpp config/unit.hpp config/unit.cpp
+          store/unit_result.hpp store/unit_result.cpp config/sweep_param.hpp trials/forked_pool.hpp
+          trials/forked_pool.cpp config/ablation_table.hpp schedule/scheduler.hpp
+          schedule/scheduler.cpp)
   list(APPEND VAUP_RESULT_SOURCES ${VAUP_SRC}/study/${f})
 endforeach()
 list(SORT VAUP_RESULT_SOURCES)
@@ -57,24 +62,24 @@ add_custom_target(vaup_build_info
   VERBATIM)
 
 add_library(vaup_study STATIC
-  trial_batch.cpp
-  suite_config.cpp
-  config_override.cpp
-  unit.cpp
-  unit_result.cpp
-  shard.cpp
-  result_store.cpp
-  store_snapshot.cpp
-  store_lock.cpp
-  staleness.cpp
-  progress.cpp
-  scheduler.cpp
-  curve_statistics.cpp
-  stored_curves.cpp
-  forked_pool.cpp
-  shared_streams.cpp
+  trials/trial_batch.cpp
+  config/suite_config.cpp
+  config/config_override.cpp
+  config/unit.cpp
+  store/unit_result.cpp
+  schedule/shard.cpp
+  store/result_store.cpp
+  store/store_snapshot.cpp
+  store/store_lock.cpp
+  store/staleness.cpp
+  schedule/progress.cpp
+  schedule/scheduler.cpp
+  statistics/curve_statistics.cpp
+  store/stored_curves.cpp
+  trials/forked_pool.cpp
+  statistics/shared_streams.cpp
   build_info.cpp
-  force_marker.cpp
+  store/force_marker.cpp
   ${VAUP_BUILD_INFO_CPP}
   ${VAUP_FINGERPRINT_CPP})
 add_dependencies(vaup_study vaup_build_info)
@@ -85,5 +90,6 @@ add_subdirectory(plan)
 vaup_build_fast(vaup_study)
 # The files that turn a unit into trials are compiled exactly as the layers below them: each on
 # its own, without the shared precompiled header.
-set_source_files_properties(trial_batch.cpp unit.cpp unit_result.cpp forked_pool.cpp scheduler.cpp
+set_source_files_properties(trials/trial_batch.cpp config/unit.cpp store/unit_result.cpp
+                            trials/forked_pool.cpp schedule/scheduler.cpp
                             PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON SKIP_PRECOMPILE_HEADERS ON)

@@ -11,7 +11,7 @@
 #include "agents/planning/planner_id.hpp"
 #include "agents/random.hpp"
 #include "gridworld/registry.hpp"
-#include "study/ablation_table.hpp"
+#include "study/config/ablation_table.hpp"
 
 namespace vaup::verify {
 

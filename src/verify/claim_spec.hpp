@@ -10,7 +10,7 @@
 #include "base/id_table.hpp"
 #include "dataset/json_io.hpp"
 #include "gridworld/action.hpp"
-#include "study/sweep_param.hpp"
+#include "study/config/sweep_param.hpp"
 
 // experiments/claims.json: the thesis's claims of Sections 5-7 and, for each, the test that
 // decides it, written down before it was run. src/verify/claims.hpp evaluates them.

@@ -7,8 +7,8 @@
 #include <tuple>
 
 #include "gridworld/registry.hpp"
-#include "study/store_snapshot.hpp"
-#include "study/unit.hpp"
+#include "study/config/unit.hpp"
+#include "study/store/store_snapshot.hpp"
 #include "verify/statistics.hpp"
 
 namespace vaup::verify {

@@ -1,8 +1,8 @@
 #pragma once
 
 #include "dataset/differences.hpp"
-#include "study/result_store.hpp"
-#include "study/suite_config.hpp"
+#include "study/config/suite_config.hpp"
+#include "study/store/result_store.hpp"
 
 namespace vaup::verify {
 

@@ -17,7 +17,7 @@
 #include "dataset/collect.hpp"
 #include "dataset/tallies.hpp"
 #include "gridworld/registry.hpp"
-#include "study/unit.hpp"
+#include "study/config/unit.hpp"
 #include "verify/claim_statistics.hpp"
 #include "verify/claims.hpp"
 #include "verify/statistics.hpp"

@@ -5,8 +5,8 @@
 
 #include "dataset/extensions.hpp"
 #include "published/published_tables.hpp"
-#include "study/result_store.hpp"
-#include "study/suite_config.hpp"
+#include "study/config/suite_config.hpp"
+#include "study/store/result_store.hpp"
 #include "verify/claim_spec.hpp"
 
 namespace vaup::verify {

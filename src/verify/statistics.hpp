@@ -5,7 +5,7 @@
 #include <functional>
 #include <vector>
 
-#include "study/curve_statistics.hpp"
+#include "study/statistics/curve_statistics.hpp"
 
 namespace vaup::verify {
 

@@ -13,7 +13,7 @@
 #include "agents/random.hpp"
 #include "dataset/unit_settings.hpp"
 #include "gridworld/registry.hpp"
-#include "study/stored_curves.hpp"
+#include "study/store/stored_curves.hpp"
 #include "verify/equivalence.hpp"
 #include "verify/global_test.hpp"
 #include "verify/statistics.hpp"

@@ -12,7 +12,7 @@
 #include "agents/profile.hpp"
 #include "dataset/dataset.hpp"
 #include "published/published_tables.hpp"
-#include "study/stored_curves.hpp"
+#include "study/store/stored_curves.hpp"
 
 namespace vaup::verify {
 

@@ -7,9 +7,9 @@
 #include <string>
 
 #include "study/ablation/ablation_unit.hpp"
-#include "study/config_error.hpp"
-#include "study/suite_config.hpp"
-#include "study/unit.hpp"
+#include "study/config/config_error.hpp"
+#include "study/config/suite_config.hpp"
+#include "study/config/unit.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -18,11 +18,11 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "study/result_store.hpp"
-#include "study/scheduler.hpp"
-#include "study/stored_curves.hpp"
-#include "study/suite_config.hpp"
-#include "study/unit.hpp"
+#include "study/config/suite_config.hpp"
+#include "study/config/unit.hpp"
+#include "study/schedule/scheduler.hpp"
+#include "study/store/result_store.hpp"
+#include "study/store/stored_curves.hpp"
 
 namespace {
 

@@ -16,7 +16,7 @@
 #include "gridworld/registry.hpp"
 #include "study/ablation/episode.hpp"
 #include "study/ablation/published.hpp"
-#include "study/trial_batch.hpp"
+#include "study/trials/trial_batch.hpp"
 
 namespace vaup::study::ablation {
 

@@ -7,7 +7,7 @@
 
 #include "agents/planning/planner_id.hpp"
 #include "study/ablation/published.hpp"
-#include "study/shard.hpp"
+#include "study/schedule/shard.hpp"
 
 namespace vaup::study::ablation {
 

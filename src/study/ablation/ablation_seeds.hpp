@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "study/ablation/ablation_unit.hpp"
-#include "study/result_store.hpp"
+#include "study/store/result_store.hpp"
 
 namespace vaup::study::ablation {
 

@@ -9,7 +9,7 @@
 #include "agents/random.hpp"
 #include "study/build_info.hpp"
 #include "study/code_fingerprint.hpp"
-#include "study/unit.hpp"
+#include "study/config/unit.hpp"
 
 namespace vaup::study::ablation {
 

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "study/ablation/ablation.hpp"
-#include "study/result_store.hpp"
-#include "study/suite_config.hpp"
+#include "study/config/suite_config.hpp"
+#include "study/store/result_store.hpp"
 
 namespace vaup::study::ablation {
 

@@ -6,13 +6,13 @@
 #include <string_view>
 #include <vector>
 
-#include "study/ablation_table.hpp"
+#include "study/config/ablation_table.hpp"
 
 namespace vaup::study::ablation {
 
 using study::check_table;
 
-// The thesis's ablation tables (study/ablation_table.hpp): their rows and published marks.
+// The thesis's ablation tables (study/config/ablation_table.hpp): their rows and published marks.
 // The rows of a table in the published order (agent ids), and its columns (the thesis's levels).
 std::vector<std::string> table_agents(std::string_view table);
 std::vector<std::string> table_envs();

@@ -11,7 +11,7 @@
 #include "agents/outcome.hpp"
 #include "agents/reference_random.hpp"
 #include "study/ablation/ablation.hpp"
-#include "study/trial_batch.hpp"
+#include "study/trials/trial_batch.hpp"
 
 namespace vaup::study {
 

@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "study/ablation/ablation_unit.hpp"
-#include "study/result_store.hpp"
-#include "study/shard.hpp"
-#include "study/unit.hpp"
+#include "study/config/unit.hpp"
+#include "study/schedule/shard.hpp"
+#include "study/store/result_store.hpp"
 
 namespace vaup::study {
 

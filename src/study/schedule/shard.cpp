@@ -1,4 +1,4 @@
-#include "study/shard.hpp"
+#include "study/schedule/shard.hpp"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "gridworld/registry.hpp"
-#include "study/limits.hpp"
+#include "study/config/limits.hpp"
 
 namespace vaup::study {
 

@@ -1,4 +1,4 @@
-#include "study/store_snapshot.hpp"
+#include "study/store/store_snapshot.hpp"
 
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>

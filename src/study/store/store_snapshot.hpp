@@ -4,8 +4,8 @@
 #include <map>
 #include <vector>
 
-#include "study/result_store.hpp"
-#include "study/unit.hpp"
+#include "study/config/unit.hpp"
+#include "study/store/result_store.hpp"
 
 namespace vaup::study {
 

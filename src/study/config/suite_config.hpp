@@ -12,8 +12,8 @@
 #include "agents/text_code_switch.hpp"
 #include "agents/train_spec.hpp"
 #include "gridworld/action.hpp"
-#include "study/config_override.hpp"
-#include "study/sweep_param.hpp"
+#include "study/config/config_override.hpp"
+#include "study/config/sweep_param.hpp"
 
 namespace vaup::study {
 
@@ -45,7 +45,7 @@ enum class StreamMode {
   Independent,  // each unit: ReferenceStreams(its own seed, from the master seed and identity)
   // As experiments/charts.py ran a sweep through multiprocessing.Pool on Linux fork: every
   // worker's first task starts from one numpy state (the master seed), later tasks continue
-  // their worker's stream, Python's random is fresh per worker (study/forked_pool.hpp).
+  // their worker's stream, Python's random is fresh per worker (study/trials/forked_pool.hpp).
   ForkedPool,
 };
 std::string_view stream_mode_name(StreamMode m);  // "independent", "forked-pool"

@@ -1,4 +1,4 @@
-#include "study/forked_pool.hpp"
+#include "study/trials/forked_pool.hpp"
 
 #include <fmt/format.h>
 

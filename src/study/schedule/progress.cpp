@@ -1,4 +1,4 @@
-#include "study/progress.hpp"
+#include "study/schedule/progress.hpp"
 
 #include <fmt/core.h>
 #include <sys/ioctl.h>

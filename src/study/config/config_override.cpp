@@ -1,4 +1,4 @@
-#include "study/config_override.hpp"
+#include "study/config/config_override.hpp"
 
 #include <fmt/format.h>
 

@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-#include "study/unit.hpp"
+#include "study/config/unit.hpp"
 
 namespace vaup::study {
 

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "agents/outcome.hpp"
-#include "study/trial_batch.hpp"
-#include "study/unit.hpp"
+#include "study/config/unit.hpp"
+#include "study/trials/trial_batch.hpp"
 
 namespace vaup::study {
 

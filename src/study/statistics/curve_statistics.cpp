@@ -1,4 +1,4 @@
-#include "study/curve_statistics.hpp"
+#include "study/statistics/curve_statistics.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,9 +4,9 @@
 #include <string>
 #include <string_view>
 
-#include "study/result_store.hpp"
-#include "study/unit.hpp"
-#include "study/unit_result.hpp"
+#include "study/config/unit.hpp"
+#include "study/store/result_store.hpp"
+#include "study/store/unit_result.hpp"
 
 namespace vaup::study {
 

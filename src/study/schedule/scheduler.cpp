@@ -1,4 +1,4 @@
-#include "study/scheduler.hpp"
+#include "study/schedule/scheduler.hpp"
 
 #include <fmt/chrono.h>
 #include <fmt/format.h>
@@ -14,10 +14,10 @@
 #include <tuple>
 
 #include "study/code_fingerprint.hpp"
-#include "study/forked_pool.hpp"
-#include "study/progress.hpp"
-#include "study/staleness.hpp"
-#include "study/trial_batch.hpp"
+#include "study/schedule/progress.hpp"
+#include "study/store/staleness.hpp"
+#include "study/trials/forked_pool.hpp"
+#include "study/trials/trial_batch.hpp"
 
 namespace vaup::study {
 

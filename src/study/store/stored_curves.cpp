@@ -1,4 +1,4 @@
-#include "study/stored_curves.hpp"
+#include "study/store/stored_curves.hpp"
 
 #include <fmt/format.h>
 
@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
-#include "study/unit.hpp"
-#include "study/unit_result.hpp"
+#include "study/config/unit.hpp"
+#include "study/store/unit_result.hpp"
 
 namespace vaup::study {
 

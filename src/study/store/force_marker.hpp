@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "study/result_store.hpp"
+#include "study/store/result_store.hpp"
 
 namespace vaup::study {
 

@@ -1,4 +1,4 @@
-#include "study/force_marker.hpp"
+#include "study/store/force_marker.hpp"
 
 #include <fmt/chrono.h>
 #include <fmt/format.h>

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "study/unit.hpp"
+#include "study/config/unit.hpp"
 
 namespace vaup::study {
 

@@ -1,4 +1,4 @@
-#include "study/shared_streams.hpp"
+#include "study/statistics/shared_streams.hpp"
 
 #include <cmath>
 #include <limits>

@@ -1,4 +1,4 @@
-#include "study/trial_batch.hpp"
+#include "study/trials/trial_batch.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>

@@ -8,7 +8,7 @@
 
 #include "agents/train_spec.hpp"
 #include "base/id_table.hpp"
-#include "study/suite_config.hpp"
+#include "study/config/suite_config.hpp"
 
 namespace vaup::study {
 

@@ -1,4 +1,4 @@
-#include "study/unit.hpp"
+#include "study/config/unit.hpp"
 
 #include <fmt/format.h>
 

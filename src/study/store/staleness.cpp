@@ -1,11 +1,11 @@
-#include "study/staleness.hpp"
+#include "study/store/staleness.hpp"
 
 #include <fmt/format.h>
 
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "study/trial_batch.hpp"
+#include "study/trials/trial_batch.hpp"
 
 namespace vaup::study {
 

@@ -9,8 +9,8 @@
 #include <string_view>
 #include <vector>
 
-#include "study/unit.hpp"
-#include "study/unit_result.hpp"
+#include "study/config/unit.hpp"
+#include "study/store/unit_result.hpp"
 
 namespace vaup::study {
 

@@ -1,4 +1,4 @@
-#include "study/store_lock.hpp"
+#include "study/store/store_lock.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>

@@ -1,4 +1,4 @@
-#include "study/unit_result.hpp"
+#include "study/store/unit_result.hpp"
 
 #include <fmt/format.h>
 

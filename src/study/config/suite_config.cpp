@@ -1,4 +1,4 @@
-#include "study/suite_config.hpp"
+#include "study/config/suite_config.hpp"
 
 #include <fmt/format.h>
 
@@ -15,9 +15,9 @@
 #include "base/json_text.hpp"
 #include "base/text_check.hpp"
 #include "gridworld/registry.hpp"
-#include "study/ablation_table.hpp"
-#include "study/config_error.hpp"
-#include "study/limits.hpp"
+#include "study/config/ablation_table.hpp"
+#include "study/config/config_error.hpp"
+#include "study/config/limits.hpp"
 
 namespace vaup::study {
 
@@ -91,7 +91,7 @@ class Reader {
     if (x < low || x > high) fail(key, fmt::format("{} is outside [{}, {}]", x, low, high));
     return x;
   }
-  // A size: at least `low`, at most one of the caps of study/limits.hpp.
+  // A size: at least `low`, at most one of the caps of study/config/limits.hpp.
   long long count(const char* key, long long low, long long cap) const {
     if (const auto& v = at(key); v.is_number() && !v.is_number_integer())
       fail(key, fmt::format("{} is not a whole number (a count from {} to the cap of {})", v.dump(),

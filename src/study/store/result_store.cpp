@@ -1,4 +1,4 @@
-#include "study/result_store.hpp"
+#include "study/store/result_store.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -17,7 +17,7 @@
 #include "base/atomic_file.hpp"
 #include "study/build_info.hpp"
 #include "study/code_fingerprint.hpp"
-#include "study/staleness.hpp"
+#include "study/store/staleness.hpp"
 
 namespace vaup::study {
 
