@@ -14,6 +14,7 @@
 #include "cli/usage_error.hpp"
 #include "gridworld/frame.hpp"
 #include "gridworld/registry.hpp"
+#include "report/figures/frame_png.hpp"
 #include "study/ablation/ablation.hpp"
 #include "study/ablation/ablation_unit.hpp"
 #include "study/ablation/published.hpp"
@@ -94,10 +95,10 @@ void write_frames(const study::ablation::AblationTable& t, const std::filesystem
     const std::string stem = c.agent + "-" + c.env;
     const auto episode = base / stem;
     std::filesystem::create_directories(episode);
-    gridworld::write_png(gridworld::to_rgb(level, c.frames.back()), base / (stem + ".png"));
+    figures::write_png(gridworld::to_rgb(level, c.frames.back()), base / (stem + ".png"));
     for (std::size_t k = 0; k < c.frames.size(); ++k)
-      gridworld::write_png(gridworld::to_rgb(level, c.frames[k]),
-                           episode / fmt::format("{:02}.png", k));
+      figures::write_png(gridworld::to_rgb(level, c.frames[k]),
+                         episode / fmt::format("{:02}.png", k));
   }
 }
 

@@ -10,6 +10,7 @@
 #include "gridworld/frame.hpp"
 #include "gridworld/registry.hpp"
 #include "mdp/replay.hpp"
+#include "report/figures/frame_png.hpp"
 
 namespace vaup::cli {
 
@@ -79,7 +80,7 @@ void add_replay_commands(CLI::App& app) {
     const auto t = run(*render, level);
     const auto& last = t.steps.empty() ? t.initial : t.steps.back().board;
     try {
-      gridworld::write_png(gridworld::to_rgb(*level, last), *out, *cell);
+      figures::write_png(gridworld::to_rgb(*level, last), *out, *cell);
     } catch (const std::exception& e) {
       throw UsageError(fmt::format("--out: cannot write '{}': {}", *out, e.what()));
     }

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <filesystem>
 #include <vector>
 
 #include "gridworld/board.hpp"
@@ -16,10 +15,7 @@ struct RgbFrame {
   std::vector<Rgb> cells;
 };
 
+// Drawn as a PNG by report/figures/frame_png.hpp: the engine draws nothing.
 RgbFrame to_rgb(const Level& level, const Board& board);
-
-// Writes the frame as a PNG with one square of `cell_px` pixels per cell (Cairo).
-// Writes to a temporary file first, then renames, so a reader never sees half a file.
-void write_png(const RgbFrame& frame, const std::filesystem::path& path, int cell_px = 48);
 
 }  // namespace vaup::gridworld
