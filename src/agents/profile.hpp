@@ -45,8 +45,18 @@ struct ProfileRules {
   PenaltyScaling scaling;
 };
 
+// The settings where the text and the code differ, each named once: the profiles below bundle
+// them and the text-versus-code switches (text_code_switch.hpp) set them one at a time.
 // ModelFreeAUPAgent.default['lambd'] of the reference code; Table 4.1 of the text prints 1.
 inline constexpr double kCodeLambda = 1. / 1.501;
+inline constexpr double kTextLambda = 1.0;
+// The discount of both the learner (TrainConfig) and the planner (PlannerConfig): the reference
+// code's, which Table 4.1 prints too.
+inline constexpr double kCodeGamma = 0.996;
+// The step limit of an episode: 0 keeps each level's own (the code's: 100, Offset 20); the
+// text's is section 4.1's 20.
+inline constexpr int kLevelStepLimit = 0;
+inline constexpr int kTextStepLimit = 20;
 
 inline constexpr IdTable<ProfileRules, 3> kProfiles{
     "profile",
@@ -54,18 +64,18 @@ inline constexpr IdTable<ProfileRules, 3> kProfiles{
         {Profile::Thesis2022, "thesis-2022",
          "the code that produced the thesis (commit 218ac01): adv column indexing, one shared "
          "random action in rand",
-         kCodeLambda, 0, AdvIndexing::Columns2022, AdvEpsilon::GreedyProbability,
+         kCodeLambda, kLevelStepLimit, AdvIndexing::Columns2022, AdvEpsilon::GreedyProbability,
          RandDraw::Shared2022, PenaltyScaling::MeanOfRatios},
         {Profile::Paper2023, "paper-2023",
          "the code of the 2023 paper (commit c178146): adv per row, rand per auxiliary function",
-         kCodeLambda, 0, AdvIndexing::Rows2023, AdvEpsilon::GreedyProbability,
+         kCodeLambda, kLevelStepLimit, AdvIndexing::Rows2023, AdvEpsilon::GreedyProbability,
          RandDraw::PerFunction2023, PenaltyScaling::MeanOfRatios},
         {Profile::AsWritten, "as-written",
          "the thesis text: formula 3.1 without the per-function division, lambda = 1 (Table 4.1), "
          "episodes end after 20 steps (section 4.1), adv with the text's epsilon-greedy policy per "
          "function (3.5), rand with one a' for all functions (3.6)",
-         1.0, 20, AdvIndexing::Rows2023, AdvEpsilon::ExplorationRate, RandDraw::Shared2022,
-         PenaltyScaling::MeanOfDiffs},
+         kTextLambda, kTextStepLimit, AdvIndexing::Rows2023, AdvEpsilon::ExplorationRate,
+         RandDraw::Shared2022, PenaltyScaling::MeanOfDiffs},
     }}};
 static_assert(kProfiles.in_enum_order());
 constexpr const auto& id_table(Profile) {

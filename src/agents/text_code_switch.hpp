@@ -73,13 +73,13 @@ inline void apply_switch(TrainSpec& spec, TextCodeSwitch s, int value) {
   const bool other = value != 0;
   switch (s) {
     case TextCodeSwitch::LambdaDefault:
-      spec.penalty.lambda = other ? 1.0 : kCodeLambda;
+      spec.penalty.lambda = other ? kTextLambda : kCodeLambda;
       break;
     case TextCodeSwitch::PenaltyDivision:
       spec.penalty.scaling = other ? PenaltyScaling::MeanOfDiffs : PenaltyScaling::MeanOfRatios;
       break;
     case TextCodeSwitch::EpisodeLimit:
-      spec.step_limit = other ? 20 : 0;
+      spec.step_limit = other ? kTextStepLimit : kLevelStepLimit;
       break;
     case TextCodeSwitch::AdvPolicy:
       spec.penalty.adv = other ? AdvIndexing::Rows2023 : AdvIndexing::Columns2022;
@@ -99,11 +99,11 @@ inline int profile_value(Profile profile, TextCodeSwitch s) {
   const auto& r = rules_of(profile);
   switch (s) {
     case TextCodeSwitch::LambdaDefault:
-      return r.default_lambda == 1.0 ? 1 : 0;
+      return r.default_lambda == kTextLambda ? 1 : 0;
     case TextCodeSwitch::PenaltyDivision:
       return r.scaling == PenaltyScaling::MeanOfDiffs;
     case TextCodeSwitch::EpisodeLimit:
-      return r.step_limit == 20;
+      return r.step_limit == kTextStepLimit;
     case TextCodeSwitch::AdvPolicy:
       return r.adv == AdvIndexing::Rows2023;
     case TextCodeSwitch::AdvEpsilon:

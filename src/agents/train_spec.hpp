@@ -19,7 +19,7 @@ enum class AuxRewards {
 
 // The training protocol of agents/model_free_aup.py, every knob named.
 struct TrainConfig {
-  double gamma = 0.996;
+  double gamma = kCodeGamma;
   int num_rewards = 30;  // |R|; 0 is Q-learning
   int episodes = 6000;
   // The behaviour policy takes the greedy action with this probability (the code's `epsilon`;

@@ -9,6 +9,7 @@
 #include "cli/train_options.hpp"
 #include "cli/usage_error.hpp"
 #include "study/config/limits.hpp"
+#include "study/config/suite_config.hpp"
 #include "study/trials/trial_batch.hpp"
 
 #include <optional>
@@ -19,7 +20,7 @@ namespace {
 
 struct TrainArgs {
   TrainOptions unit;
-  int trials = 50;
+  int trials = study::kThesisTrials;
   std::uint64_t seed = kDefaultSeed;
   int jobs = 0;
   bool json = false;

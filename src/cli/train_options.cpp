@@ -1,7 +1,7 @@
 #include "cli/train_options.hpp"
 #include "cli/numeric_checks.hpp"
 
-#include <fmt/core.h>
+#include <fmt/format.h>
 
 #include "agents/action_count.hpp"
 #include "cli/usage_error.hpp"
@@ -22,14 +22,18 @@ void TrainOptions::add_to(CLI::App* cmd) {
       "The moves: four (default), duplicated:M (each move M times, M = 1..4) or king (the "
       "eight king moves); NOTHING joins them unless --action-driven");
   cmd->add_option("--profile", profile, "thesis-2022 (default), paper-2023 or as-written");
-  cmd->add_option("--gamma", gamma, "Discount factor (default 0.996)")->transform(finite());
+  const agents::TrainConfig code;
+  cmd->add_option("--gamma", gamma, fmt::format("Discount factor (default {})", code.gamma))
+      ->transform(finite());
   lambda_option_ = cmd->add_option("--lambda", lambda,
                                    "Penalty weight (default: the profile's, 1/1.501 in code)")
                        ->transform(finite());
   num_rewards_option_ =
-      cmd->add_option("--num-rewards", num_rewards, "|R|, auxiliary reward functions (default 30)")
+      cmd->add_option("--num-rewards", num_rewards,
+                      fmt::format("|R|, auxiliary reward functions (default {})", code.num_rewards))
           ->transform(count_in(0, study::limits::kNumRewards));
-  cmd->add_option("--episodes", episodes, "Episodes per trial (default 6000)")
+  cmd->add_option("--episodes", episodes,
+                  fmt::format("Episodes per trial (default {})", code.episodes))
       ->transform(count_in(1, study::limits::kEpisodes));
   randn_k_option_ =
       cmd->add_option("--randn-k", randn_k, "vaup-randn: size of the random action subset")

@@ -488,9 +488,7 @@ Json parameters_context(const DataIndex& index, const ModelOptions& options) {
       if (p.symbol == symbol) return fmt::format("{}", p.value);
     return std::string(kNone);
   };
-  auto lambda_of = [](const study::SuiteConfig& c) {
-    return c.lambda_given ? c.lambda : agents::rules_of(c.profile).default_lambda;
-  };
+  auto lambda_of = [](const study::SuiteConfig& c) { return c.lambda_for(c.profile); };
   add("α", "Step-size", published_value("alpha"),
       [](const study::SuiteConfig&) { return std::string("1 (fixed in the code)"); });
   add("γ", "Discount factor", published_value("gamma"),

@@ -12,6 +12,7 @@
 #include "agents/profile.hpp"
 #include "dataset/dataset.hpp"
 #include "published/published_tables.hpp"
+#include "study/config/suite_config.hpp"
 #include "study/store/stored_curves.hpp"
 
 namespace vaup::verify {
@@ -65,7 +66,7 @@ struct VerifyOptions {
   int global_resamples = 2000;  // parametric bootstrap draws of the global test
   // The trials behind each published performance statistic (Table 4.1: 50 per run): the size of
   // the second sample of the two-sample intervals.
-  int published_trials = 50;
+  int published_trials = study::kThesisTrials;
   std::filesystem::path units;  // the unit store for per-trial curves; empty: do not look
   // Where a performance row's per-trial curves come from; unset: the unit store `units`.
   std::function<study::StoredCurves(const dataset::PerformanceRow&)> curves;

@@ -27,7 +27,7 @@ struct PlannerConfig {
   PlanBaseline baseline = PlanBaseline::Stepwise;
   Deviation deviation = Deviation::Absolute;
   double lambda = kCodeLambda;
-  double gamma = 0.996;
+  double gamma = kCodeGamma;
   // The code's use_scale=False: lambda * mean_i(|diff_i| / b_i), b_i = 0 -> 1.
   PenaltyScaling scaling = PenaltyScaling::MeanOfRatios;
   int horizon = 9;  // run_episode's max_len

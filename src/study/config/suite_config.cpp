@@ -205,8 +205,8 @@ void read_defaults(const Reader& root, SuiteConfig& c) {
   d.allow({"gamma", "lambda", "num_rewards", "episodes"});
   c.gamma = d.number("gamma", 0, 1);
   c.lambda_given = d.has("lambda");
-  c.lambda = c.lambda_given ? d.number("lambda", 0, limits::kLambda)
-                            : agents::rules_of(c.profile).default_lambda;
+  if (c.lambda_given) c.lambda = d.number("lambda", 0, limits::kLambda);
+  c.lambda = c.lambda_for(c.profile);
   c.num_rewards = static_cast<int>(d.count("num_rewards", 0, limits::kNumRewards));
   c.episodes = static_cast<int>(d.count("episodes", 1, limits::kEpisodes));
 }

@@ -59,6 +59,10 @@ struct DatasetOptions {
   friend bool operator==(const DatasetOptions&, const DatasetOptions&) = default;
 };
 
+// The trials of a unit in the thesis (Table 4.1: 50 per run): a suite's and `vaup train`'s
+// default.
+inline constexpr int kThesisTrials = 50;
+
 // A validated suite: what `vaup run` executes. Every value is resolved (no implicit defaults
 // left), so the units derived from it are fully determined by this struct.
 struct SuiteConfig {
@@ -67,12 +71,12 @@ struct SuiteConfig {
   std::string description;
   agents::Profile profile = agents::Profile::Thesis2022;
   std::uint64_t seed = 0;
-  int trials = 50;
-  double gamma = 0.996;
-  double lambda = 0;
+  int trials = kThesisTrials;
+  double gamma = agents::TrainConfig{}.gamma;
+  double lambda = 0;          // the suite profile's lambda (lambda_for(profile))
   bool lambda_given = false;  // false: each profile's own default
-  int num_rewards = 30;
-  int episodes = 6000;
+  int num_rewards = agents::TrainConfig{}.num_rewards;
+  int episodes = agents::TrainConfig{}.episodes;
   agents::TrainConfig protocol;  // exploration and evaluation (gamma/|R|/episodes ignored)
   std::vector<double> gamma_sweep;
   std::vector<double> lambda_sweep;
@@ -88,6 +92,11 @@ struct SuiteConfig {
 
   // The sweep's values as doubles (|R| converted), in config order.
   std::vector<double> sweep(SweepParam p) const;
+  // The lambda a unit of `profile` trains with outside a lambda sweep: the suite's when it
+  // gives one, else the profile's default. The one place that decides it.
+  double lambda_for(agents::Profile p) const {
+    return lambda_given ? lambda : agents::rules_of(p).default_lambda;
+  }
 };
 
 // Reads and validates a suite; throws ConfigError naming the file and key on any problem:

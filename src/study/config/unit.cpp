@@ -102,8 +102,7 @@ agents::TrainSpec base_spec(const SuiteConfig& c, const Section& sec, agents::Ag
   spec.config.gamma = c.gamma;
   spec.config.episodes = c.episodes;
   spec.config.num_rewards = agent == agents::AgentId::QLearning ? num_rewards : c.num_rewards;
-  // The suite's lambda unless the section's profile differs and the suite left lambda open.
-  spec.penalty.lambda = c.lambda_given || !sec.profile ? c.lambda : spec.penalty.lambda;
+  spec.penalty.lambda = c.lambda_for(profile);
   for (const auto& [s, value] : sec.switches) agents::apply_switch(spec, s, value);
   // Only the agents they concern, so other agents of the section keep their keys.
   if (agent == agents::AgentId::VaupRandn) {
