@@ -16,9 +16,11 @@
 #include "agents/trainer.hpp"
 #include "agents/trainer_greedy.hpp"
 
-// The AVX2 loop passes W = 4 vectors only to what it inlines into itself (agents/lanes.hpp).
-// g++ warns at the explicit instantiations, after this header: so not popped, for the rest of
-// the including file (a trainer_loops_*.cpp, which holds nothing but those instantiations).
+// The AVX2 loop passes W = 4 vectors only to what it inlines into itself (agents/lanes.hpp), so
+// -Wpsabi's ABI note does not apply: off for this header's loops (pushed and popped, so it
+// stays on in whatever includes it), and off in each trainer_loops_*.cpp for the explicit
+// instantiations, where g++ warns.
+#pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace vaup::agents {
@@ -160,3 +162,5 @@ TrialResult Trainer::train(Streams& streams) {
 }
 
 }  // namespace vaup::agents
+
+#pragma GCC diagnostic pop
