@@ -7,6 +7,7 @@
 
 #include "published/published_tables.hpp"
 #include "report/figure_job.hpp"
+#include "report/model_options.hpp"
 #include "report/report_dataset.hpp"
 
 namespace vaup::report {
@@ -20,22 +21,6 @@ using published::Published;
 struct ReportModel {
   nlohmann::ordered_json context;
   std::vector<FigureJob> figures;
-};
-
-struct ModelOptions {
-  // Where a config path of provenance.json is read (Table 4.1's "used" columns): by default as
-  // recorded, relative to the current directory; the cli adds its share directory.
-  std::function<std::filesystem::path(const std::filesystem::path&)> config_path =
-      [](const std::filesystem::path& recorded) { return recorded; };
-  // Runs of the reference code shown beside the ablation cells they concern; may be null.
-  const ReferenceRuns* reference = nullptr;
-  // The commit of the code that renders the report (empty: unknown) and whether its tree had
-  // changes outside report/ then; the results' commit is provenance.json's.
-  std::string rendered_commit;
-  bool rendered_dirty = false;
-  // The dataset directory as the report was given it, named with --data in the command that
-  // wrote it ("How to reproduce") unless it is the default, report/data.
-  std::string data_dir;
 };
 
 // Top-level keys, one per template partial: provenance, reproduce, text_vs_code, profiles,

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "report/figure_job.hpp"
+#include "report/model_options.hpp"
 #include "report/report_index.hpp"
-#include "report/report_model.hpp"
 
 // The parts of the report model, one function per template partial; each appends the figures
 // it names to `figures`. Internal to build_report_model.
