@@ -41,7 +41,7 @@ vaup_test(gridworld_tests gridworld_traces_test.cpp gridworld_rules_test.cpp gri
 vaup_test(mdp_tests mdp_model_test.cpp)
 set(VAUP_TEST_LIBS vaup_study)
 vaup_test(agents_tests agents_penalty_test.cpp agents_training_test.cpp)
-vaup_test(study_tests study_test.cpp store_test.cpp config_override_test.cpp)
+vaup_test(study_tests study_test.cpp store_test.cpp config_override_test.cpp json_text_test.cpp)
 target_compile_definitions(
   study_tests PRIVATE
   VAUP_CODE_FINGERPRINT_INPUTS="${PROJECT_BINARY_DIR}/src/study/code_fingerprint_inputs.txt")
