@@ -364,7 +364,8 @@ BOOST_AUTO_TEST_CASE(every_write_has_its_own_temporary) {
   for (int i = 0; i < 8; ++i)
     writers.emplace_back([&, i] {
       for (int k = 0; k < 50; ++k) try {
-          study::write_atomically(path, std::string(1000, static_cast<char>('a' + i)));
+          base::write_file_atomically(path, std::string(1000, static_cast<char>('a' + i)),
+                                      base::Dirs::Create);
         } catch (const std::exception&) {
           ++failed;
         }
@@ -385,7 +386,8 @@ BOOST_AUTO_TEST_CASE(write_errors_carry_the_os_reason) {
   std::ofstream(root / "file") << "x";
   std::string message;
   try {
-    study::write_atomically(root / "file" / "u.json", "{}");
+    // The directory "file/" cannot be made: the error names it and says why.
+    base::write_file_atomically(root / "file" / "u.json", "{}", base::Dirs::Create);
   } catch (const std::runtime_error& e) {
     message = e.what();
   }

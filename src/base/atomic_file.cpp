@@ -70,7 +70,12 @@ std::string temp_suffix() {
   return owner + "-" + std::to_string(written.fetch_add(1));
 }
 
-void write_file_atomically(const fs::path& path, std::string_view bytes) {
+void write_file_atomically(const fs::path& path, std::string_view bytes, Dirs dirs) {
+  if (dirs == Dirs::Create) {
+    std::error_code ec;
+    fs::create_directories(path.parent_path(), ec);
+    if (ec) fail("cannot create", path.parent_path(), ec.value());
+  }
   StagedFile(path, bytes).commit();
 }
 

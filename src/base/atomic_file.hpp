@@ -15,9 +15,14 @@ namespace vaup::base {
 // ".tmp.<host>.<pid>-<n>", n counting this process's writes: the suffix of a new temporary.
 std::string temp_suffix();
 
-// Writes `bytes` to `path` atomically; its directory must exist. Throws std::runtime_error
-// naming the path and the OS's reason.
-void write_file_atomically(const std::filesystem::path& path, std::string_view bytes);
+// Whether write_file_atomically may create the target's directory (and its parents).
+enum class Dirs { MustExist, Create };
+
+// Writes `bytes` to `path` atomically; its directory must exist, or is created with
+// Dirs::Create. Throws std::runtime_error naming the path (or the directory it could not
+// create) and the OS's reason. Every file vaup writes is written through this.
+void write_file_atomically(const std::filesystem::path& path, std::string_view bytes,
+                           Dirs dirs = Dirs::MustExist);
 
 // A temporary written now and renamed over its target later, so that a set of files can be
 // staged before any of them replaces what is there. Removed when destroyed uncommitted.

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "base/atomic_file.hpp"
 #include "base/shell_quote.hpp"
 #include "cli/commands.hpp"
 #include "cli/numeric_checks.hpp"
@@ -227,8 +228,8 @@ void add_slurm_command(CLI::App& app) {
     if (ec)
       throw CommandExit(1, fmt::format("--store {}: cannot create {}: {}", args->suite.results,
                                        logs.string(), ec.message()));
-    study::write_atomically(array_file, array);
-    study::write_atomically(dataset_file, dataset);
+    base::write_file_atomically(array_file, array, base::Dirs::Create);
+    base::write_file_atomically(dataset_file, dataset, base::Dirs::Create);
     fmt::print("{}\n", summary);
     const auto array_id = job_id(run_captured("sbatch --parsable " + quote(array_file.string())));
     fmt::print("submitted array job {} ({} tasks): {}\n", array_id, args->tasks,

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "base/atomic_file.hpp"
 #include "base/owned_file.hpp"
 #include "published/published_tables.hpp"
 #include "report/latex_build.hpp"
@@ -16,7 +17,6 @@
 #include "report/report_dataset.hpp"
 #include "report/report_model.hpp"
 #include "report/template_renderer.hpp"
-#include "study/store/result_store.hpp"
 
 namespace vaup::report {
 
@@ -57,7 +57,7 @@ void write_marker(const fs::path& out, const std::set<std::string>& names) {
   std::string text(kMarkerTitle);
   text += '\n';
   for (const auto& n : names) text += n + '\n';
-  study::write_atomically(out / kMarkerFile, text);
+  base::write_file_atomically(out / kMarkerFile, text, base::Dirs::Create);
 }
 
 // Whether the bytes at `path` are of the kind its extension names (a figure vaup draws, a
@@ -166,12 +166,12 @@ ReportFiles write_report(const ReportOptions& options) {
 
   if (options.markdown) {
     const auto path = options.out / "report.md";
-    study::write_atomically(path, markdown);
+    base::write_file_atomically(path, markdown, base::Dirs::Create);
     files.documents.push_back(path);
   }
   if (latex) {
     const auto path = options.out / "report.tex";
-    study::write_atomically(path, tex);
+    base::write_file_atomically(path, tex, base::Dirs::Create);
     files.documents.push_back(path);
   }
   if (options.pdf) {

@@ -7,6 +7,7 @@
 
 #include "agents/outcome.hpp"
 #include "agents/random.hpp"
+#include "base/atomic_file.hpp"
 #include "study/build_info.hpp"
 #include "study/code_fingerprint.hpp"
 #include "study/config/unit.hpp"
@@ -113,7 +114,8 @@ void save_ablation(const ResultStore& store, const AblationUnit& unit,
   const nlohmann::json j{
       {"format", kFormat},     {"key", unit.key()},    {"code_fingerprint", code_fingerprint()},
       {"build", this_build()}, {"unit", unit.label()}, {"table_result", table_result}};
-  write_atomically(store.root() / unit.relative_path(), j.dump() + "\n");
+  base::write_file_atomically(store.root() / unit.relative_path(), j.dump() + "\n",
+                              base::Dirs::Create);
 }
 
 }  // namespace vaup::study::ablation

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "base/atomic_file.hpp"
+
 namespace vaup::study {
 
 namespace fs = std::filesystem;
@@ -63,11 +65,12 @@ ForceMarker ForceMarker::begin(const ResultStore& store, const std::string& sele
   if (found) m.replaced_ = found->selection_;
   m.since_ns_ = ns_since_epoch(std::chrono::system_clock::now());
   m.since_ = iso_utc(m.since_ns_);
-  write_atomically(
+  base::write_file_atomically(
       m.path_,
       nlohmann::json{{"selection", selection}, {"since", m.since_}, {"since_ns", m.since_ns_}}
               .dump() +
-          "\n");
+          "\n",
+      base::Dirs::Create);
   // Markers of older vaups, one per selection (.vaup-force-<hash>), would never be read again.
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(store.root(), ec))

@@ -17,7 +17,7 @@
 #include "base/atomic_file.hpp"
 #include "study/build_info.hpp"
 #include "study/code_fingerprint.hpp"
-#include "study/store/staleness.hpp"
+#include "study/store/unit_result.hpp"
 
 namespace vaup::study {
 
@@ -38,13 +38,6 @@ std::optional<base::TempOwner> temporary_owner(const std::string& name) {
 
 }  // namespace
 
-void write_atomically(const fs::path& path, const std::string& text) {
-  std::error_code ec;
-  fs::create_directories(path.parent_path(), ec);
-  if (ec) fail("create", path.parent_path(), ec.value());
-  base::write_file_atomically(path, text);
-}
-
 namespace {
 
 // `path` read as `unit`'s result (ResultStore::load's rules); its JSON kept in `file` if given.
@@ -63,7 +56,7 @@ ResultStore::Loaded load_file(const fs::path& path, const Unit& unit,
     auto j = nlohmann::json::parse(text.str());
     auto result = from_json(j, unit);
     // A unit of this very code must hold the aggregates this code makes of its trials (one of
-    // other code is sampled instead: staleness.hpp).
+    // other code is sampled instead: study/store/staleness.hpp).
     if (result.code_fingerprint == code_fingerprint() && !aggregates_agree(result))
       return {std::nullopt, path.string() +
                                 ": inconsistent: its tallies, mean or std are not those of its "
@@ -113,14 +106,14 @@ void ResultStore::save_copy(const Unit& unit, const Twin& twin) const {
   j["copied_from"] = twin.result.copied_from.empty()
                          ? fs::relative(twin.path, root_).generic_string()
                          : twin.result.copied_from;  // a copy's copy names the computed file
-  write_atomically(path_of(unit), j.dump() + "\n");
+  base::write_file_atomically(path_of(unit), j.dump() + "\n", base::Dirs::Create);
 }
 
 void ResultStore::save(const Unit& unit, const UnitResult& result) const {
   auto j = to_json(unit, result);
   // Which build wrote it (build_info.hpp); not read back, so files without it load the same.
   j["build"] = this_build();
-  write_atomically(path_of(unit), j.dump() + "\n");
+  base::write_file_atomically(path_of(unit), j.dump() + "\n", base::Dirs::Create);
 }
 
 void ResultStore::restamp(const Unit& unit, std::string_view code_fingerprint) const {
@@ -136,7 +129,7 @@ void ResultStore::restamp(const Unit& unit, std::string_view code_fingerprint) c
   j["trial_fingerprints"] = fingerprints;
   j["code_fingerprint"] = code_fingerprint;
   // "build" stays that of the build that computed the trials (this one only re-checked them).
-  write_atomically(path, j.dump() + "\n");
+  base::write_file_atomically(path, j.dump() + "\n", base::Dirs::Create);
 }
 
 std::vector<fs::path> ResultStore::strays(const std::set<fs::path>& known) const {

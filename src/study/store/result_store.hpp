@@ -66,9 +66,4 @@ class ResultStore {
   std::filesystem::path root_;
 };
 
-// Writes `text` to `path` (creating its directory) whole or not at all, through a temporary of
-// its own writer (base/atomic_file.hpp). Throws std::runtime_error with the OS's reason
-// ("cannot write P: No space left on device").
-void write_atomically(const std::filesystem::path& path, const std::string& text);
-
 }  // namespace vaup::study

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "base/atomic_file.hpp"
 #include "study/trials/trial_batch.hpp"
 
 namespace vaup::study {
@@ -39,7 +40,7 @@ StaleRecord load_stale_record(const ResultStore& store) {
 void save_stale_record(const ResultStore& store, const StaleRecord& record) {
   const nlohmann::json j{
       {"format", kFormat}, {"code_fingerprint", record.code_fingerprint}, {"kinds", record.kinds}};
-  write_atomically(record_path(store), j.dump(1) + "\n");
+  base::write_file_atomically(record_path(store), j.dump(1) + "\n", base::Dirs::Create);
 }
 
 Freshness freshness_of(const Unit& unit, const UnitResult& result,
@@ -69,14 +70,6 @@ bool sample_agrees(const Unit& unit, const UnitResult& stored, const agents::Tri
     return false;
   }
   return true;
-}
-
-bool aggregates_agree(const UnitResult& stored) {
-  BatchResult batch;
-  for (const auto& c : stored.curves) batch.trials.push_back(agents::TrialResult{c});
-  summarise(batch);
-  const auto again = UnitResult::from_batch(batch, "");
-  return again.tallies == stored.tallies && again.mean == stored.mean && again.std == stored.std;
 }
 
 }  // namespace vaup::study

@@ -50,8 +50,4 @@ Freshness freshness_of(const Unit& unit, const UnitResult& result,
 bool sample_agrees(const Unit& unit, const UnitResult& stored, const agents::TrialResult& sample,
                    std::string& why);
 
-// Whether the stored tallies, mean and std are, bit for bit, what the current code makes of the
-// stored trials.
-bool aggregates_agree(const UnitResult& stored);
-
 }  // namespace vaup::study

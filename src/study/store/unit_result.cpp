@@ -166,4 +166,12 @@ UnitResult from_json(const nlohmann::json& j, const Unit& unit) {
   return r;
 }
 
+bool aggregates_agree(const UnitResult& stored) {
+  BatchResult batch;
+  for (const auto& c : stored.curves) batch.trials.push_back(agents::TrialResult{c});
+  summarise(batch);
+  const auto again = UnitResult::from_batch(batch, "");
+  return again.tallies == stored.tallies && again.mean == stored.mean && again.std == stored.std;
+}
+
 }  // namespace vaup::study

@@ -46,4 +46,9 @@ nlohmann::json to_json(const Unit& unit, const UnitResult& result);
 // fingerprint that does not match the trial's stored result.
 UnitResult from_json(const nlohmann::json& j, const Unit& unit);
 
+// Whether the stored tallies, mean and std are, bit for bit, what the current code makes of the
+// stored trials (what loading a unit of this code and sampling one of other code check,
+// result_store.cpp and staleness.hpp).
+bool aggregates_agree(const UnitResult& stored);
+
 }  // namespace vaup::study
