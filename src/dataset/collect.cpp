@@ -42,24 +42,20 @@ std::optional<study::BuildInfo> previous_build(const std::filesystem::path& path
   return std::nullopt;
 }
 
-}  // namespace
+// Each suite's units (study::plan_units), in suite order: planned once for all a dataset reads.
+using PlannedUnits = std::vector<std::vector<study::Unit>>;
 
-study::StoreSnapshot stored_units(const std::vector<study::SuiteConfig>& suites,
-                                  const study::ResultStore& store, int jobs) {
-  std::vector<study::Unit> units;
-  for (const auto& suite : suites) {
-    auto planned = study::plan_units(suite);
-    units.insert(units.end(), std::make_move_iterator(planned.begin()),
-                 std::make_move_iterator(planned.end()));
-  }
-  return study::StoreSnapshot(store, units, jobs);
+PlannedUnits plan_suites(const std::vector<study::SuiteConfig>& suites) {
+  PlannedUnits planned;
+  planned.reserve(suites.size());
+  for (const auto& suite : suites) planned.push_back(study::plan_units(suite));
+  return planned;
 }
 
-std::vector<CountsRow> collect_counts(const std::vector<study::SuiteConfig>& suites,
-                                      const study::StoreSnapshot& stored) {
+std::vector<CountsRow> counts_of(const PlannedUnits& planned, const study::StoreSnapshot& stored) {
   std::vector<CountsRow> rows;
-  for (const auto& suite : suites)
-    for (const auto& u : study::plan_units(suite)) {
+  for (const auto& units : planned)
+    for (const auto& u : units) {
       if (u.study != study::StudyKind::Counts) continue;
       const auto& r = stored.result(u);
       rows.push_back({std::string(agents::rules_of(u.spec.profile).name), u.section,
@@ -69,11 +65,34 @@ std::vector<CountsRow> collect_counts(const std::vector<study::SuiteConfig>& sui
   return rows;
 }
 
-std::vector<PerformanceRow> collect_performance(const std::vector<study::SuiteConfig>& suites,
-                                                const study::StoreSnapshot& stored) {
+PerformanceRow performance_row(const study::Unit& u, agents::AgentId agent,
+                               const study::UnitResult& r) {
+  PerformanceRow row;
+  row.profile = agents::rules_of(u.spec.profile).name;
+  row.section = u.section;
+  row.action_set = u.spec.action_set;
+  row.agent = agent;
+  row.env = u.spec.env;
+  row.source = u.label();
+  row.unit = u.address();
+  if (u.param) row.value = u.value;
+  row.settings = settings_of(u);
+  row.trials = u.trials;
+  row.every = u.spec.config.eval_every;
+  row.stats = study::describe(r.mean);
+  row.mean = r.mean;
+  row.std = r.std;
+  row.final = r.final;
+  row.tallies = r.tallies;
+  return row;
+}
+
+std::vector<PerformanceRow> performance_of(const std::vector<study::SuiteConfig>& suites,
+                                           const PlannedUnits& planned,
+                                           const study::StoreSnapshot& stored) {
   std::vector<PerformanceRow> rows;
-  for (const auto& suite : suites) {
-    const auto units = study::plan_units(suite);
+  for (std::size_t i = 0; i < suites.size(); ++i) {
+    const auto& suite = suites[i];
     for (const auto& sec : suite.sections) {
       if (!sec.action_set) continue;
       std::vector<agents::AgentId> agents_list = sec.counts;
@@ -81,31 +100,67 @@ std::vector<PerformanceRow> collect_performance(const std::vector<study::SuiteCo
       for (const auto& env : sec.envs)
         for (auto agent : agents_list) {
           const study::Unit* u =
-              study::performance_source(units, sec.id, *sec.action_set, agent, env, suite);
-          if (!u) continue;
-          const auto& r = stored.result(*u);
-          PerformanceRow row;
-          row.profile = agents::rules_of(u->spec.profile).name;
-          row.section = u->section;
-          row.action_set = u->spec.action_set;
-          row.agent = agent;
-          row.env = u->spec.env;
-          row.source = u->label();
-          row.unit = u->address();
-          if (u->param) row.value = u->value;
-          row.settings = settings_of(*u);
-          row.trials = u->trials;
-          row.every = u->spec.config.eval_every;
-          row.stats = study::describe(r.mean);
-          row.mean = r.mean;
-          row.std = r.std;
-          row.final = r.final;
-          row.tallies = r.tallies;
-          rows.push_back(std::move(row));
+              study::performance_source(planned[i], sec.id, *sec.action_set, agent, env, suite);
+          if (u) rows.push_back(performance_row(*u, agent, stored.result(*u)));
         }
     }
   }
   return rows;
+}
+
+Provenance provenance_of(const std::vector<study::SuiteConfig>& suites, const PlannedUnits& planned,
+                         const std::vector<std::string>& config_files,
+                         const study::StoreSnapshot& stored, const study::BuildInfo& build) {
+  Provenance p;
+  p.engine = study::kEngineVersion;
+  p.code_fingerprint = study::code_fingerprint();
+  p.git_commit = study::commit_text(study::BuildInfo{build.version, build.git_commit, false});
+  p.git_dirty = build.git_dirty;
+  p.vaup_version = build.version;
+  for (std::size_t i = 0; i < suites.size(); ++i) {
+    const auto& s = suites[i];
+    // Hashed where the suite was read (s.file), recorded as named (config_files).
+    ConfigRef ref{config_files[i],
+                  s.name,
+                  fmt::format("{:016x}", agents::fnv1a64(*read_text_file(s.file, true))),
+                  std::string(agents::rules_of(s.profile).name),
+                  s.seed,
+                  {}};
+    for (const auto& o : s.overrides) ref.overrides.push_back(o.text());
+    p.configs.push_back(std::move(ref));
+    for (const auto& u : planned[i]) {
+      const auto& loaded = stored.at(u);
+      if (!loaded.result) continue;
+      ++p.units;
+      p.trials += u.trials;
+      // A copy's seconds were spent once, by its source: counted here when that is not.
+      if (const auto& from = loaded.result->copied_from; from.empty() || !stored.holds(from))
+        p.compute_seconds += loaded.result->seconds;
+      p.last_finished = std::max(p.last_finished, loaded.result->finished_at);
+    }
+  }
+  return p;
+}
+
+}  // namespace
+
+study::StoreSnapshot stored_units(const std::vector<study::SuiteConfig>& suites,
+                                  const study::ResultStore& store, int jobs) {
+  std::vector<study::Unit> units;
+  for (auto& planned : plan_suites(suites))
+    units.insert(units.end(), std::make_move_iterator(planned.begin()),
+                 std::make_move_iterator(planned.end()));
+  return study::StoreSnapshot(store, units, jobs);
+}
+
+std::vector<CountsRow> collect_counts(const std::vector<study::SuiteConfig>& suites,
+                                      const study::StoreSnapshot& stored) {
+  return counts_of(plan_suites(suites), stored);
+}
+
+std::vector<PerformanceRow> collect_performance(const std::vector<study::SuiteConfig>& suites,
+                                                const study::StoreSnapshot& stored) {
+  return performance_of(suites, plan_suites(suites), stored);
 }
 
 AblationData collect_ablation(const std::vector<study::SuiteConfig>& suites,
@@ -126,35 +181,7 @@ AblationData collect_ablation(const std::vector<study::SuiteConfig>& suites,
 Provenance collect_provenance(const std::vector<study::SuiteConfig>& suites,
                               const std::vector<std::string>& config_files,
                               const study::StoreSnapshot& stored, const study::BuildInfo& build) {
-  Provenance p;
-  p.engine = study::kEngineVersion;
-  p.code_fingerprint = study::code_fingerprint();
-  p.git_commit = study::commit_text(study::BuildInfo{build.version, build.git_commit, false});
-  p.git_dirty = build.git_dirty;
-  p.vaup_version = build.version;
-  for (std::size_t i = 0; i < suites.size(); ++i) {
-    const auto& s = suites[i];
-    // Hashed where the suite was read (s.file), recorded as named (config_files).
-    ConfigRef ref{config_files[i],
-                  s.name,
-                  fmt::format("{:016x}", agents::fnv1a64(*read_text_file(s.file, true))),
-                  std::string(agents::rules_of(s.profile).name),
-                  s.seed,
-                  {}};
-    for (const auto& o : s.overrides) ref.overrides.push_back(o.text());
-    p.configs.push_back(std::move(ref));
-    for (const auto& u : study::plan_units(s)) {
-      const auto& loaded = stored.at(u);
-      if (!loaded.result) continue;
-      ++p.units;
-      p.trials += u.trials;
-      // A copy's seconds were spent once, by its source: counted here when that is not.
-      if (const auto& from = loaded.result->copied_from; from.empty() || !stored.holds(from))
-        p.compute_seconds += loaded.result->seconds;
-      p.last_finished = std::max(p.last_finished, loaded.result->finished_at);
-    }
-  }
-  return p;
+  return provenance_of(suites, plan_suites(suites), config_files, stored, build);
 }
 
 WrittenDataset write_dataset(const std::vector<study::SuiteConfig>& all_suites,
@@ -172,14 +199,15 @@ WrittenDataset write_dataset(const std::vector<study::SuiteConfig>& all_suites,
       std::erase_if(s.sections, [&](const study::Section& sec) {
         return std::find(only_sections.begin(), only_sections.end(), sec.id) == only_sections.end();
       });
-  const auto counts = collect_counts(suites, stored);
-  const auto performance = collect_performance(suites, stored);
+  const auto planned = plan_suites(suites);
+  const auto counts = counts_of(planned, stored);
+  const auto performance = performance_of(suites, planned, stored);
   const auto ablation = collect_ablation(suites, stored.store());
   // The build that computed: this one when it computed anything now, else the one the previous
   // provenance.json names (so a cached rerun writes the same bytes).
   auto build = previous_build(data_dir / kProvenanceFile);
   if (computed_now || !build) build = study::this_build();
-  auto provenance = collect_provenance(suites, config_files, stored, *build);
+  auto provenance = provenance_of(suites, planned, config_files, stored, *build);
   provenance.sections = only_sections;
   std::vector<std::pair<std::string, std::string>> files{
       {std::string(kCountsFile), counts_json(counts)},
