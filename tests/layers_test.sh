@@ -29,26 +29,32 @@ declare -A allowed=(
   [report]="base gridworld mdp agents study dataset published report/figures report"
   [cli]="base gridworld mdp agents study dataset published verify report/figures report cli"
 )
-# The room of a path under src/: its layer, but report/figures and each folder of study apart
-# (a file directly in study/ is in the room "study").
+# Sets `room` to the room of a path under src/: its layer, but report/figures and each folder
+# of study apart (a file directly in study/ is in the room "study"). No subshell: it runs for
+# every include.
 room_of() {
-  local path="$1"
+  local path="$1" rest
   case "$path" in
-    report/figures/*) echo "report/figures" ;;
-    study/*/*) echo "study/$(echo "$path" | cut -d/ -f2)" ;;
-    *) echo "${path%%/*}" ;;
+    report/figures/*) room="report/figures" ;;
+    study/*/*)
+      rest="${path#study/}"
+      room="study/${rest%%/*}"
+      ;;
+    *) room="${path%%/*}" ;;
   esac
 }
 bad=0
 checked=0
 while IFS= read -r file; do
   rel="${file#"$src"/}"
-  layer="$(room_of "$rel")"
+  room_of "$rel"
+  layer="$room"
   [[ -n "${allowed[$layer]+x}" ]] || { echo "layers: $rel: not in any layer"; bad=1; continue; }
   while IFS=: read -r line inc; do
     target="${inc#*\"}"
     target="${target%%\"*}"
-    top="$(room_of "$target")"
+    room_of "$target"
+    top="$room"
     # Above study, its rooms are one layer.
     [[ "$layer" != study* && "$top" == study/* ]] && top="study"
     ok=0
