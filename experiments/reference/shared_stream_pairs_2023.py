@@ -1,16 +1,23 @@
 #!/usr/bin/env python3
-"""The shared-stream pairs in the 2023 paper's raw counts (c178146: experiments/plots/*.npy).
+"""The shared-stream pairs in the thesis code's raw counts, publication by publication.
 
-Not part of vaup. For every vAUP variant x level x action set, compares the lambda sweep's
-default row (index 5, lambda = 1/1.501) with the |R| sweep's |R| = 30 row (index 6), as
-`vaup streams` does for the thesis tables; pairs whose rows are each all one outcome are left
-out. Usage: shared_stream_pairs_2023.py EXPORT_OF_c178146   (needs python3-numpy)
+Not part of vaup. Reads the raw results converted into experiments/published/raw/
+(thesis-2022.json: the thesis's data, commit c9e5c20; paper-2023.json: the 2023 code's reruns of
+adv and rand, commits 834d45b and 73709d1) and, for every agent x level x action set of each,
+compares the lambda sweep's default row (index 5 in the code's order, lambda = 1/1.501) with the
+|R| sweep's |R| = 30 row (index 6), as `vaup streams` does for the thesis tables; pairs whose
+rows are each all one outcome are left out. Each pair is labelled with its publication and the
+commit its counts come from. A tree such as c178146's mixes the two: its adv and rand files are
+the 2023 reruns, its model-free AUP, mean and oth files the 2022 data.
+
+Usage: shared_stream_pairs_2023.py RAW.json...
+   e.g. shared_stream_pairs_2023.py experiments/published/raw/thesis-2022.json \\
+            experiments/published/raw/paper-2023.json
 """
-import glob
-import os
+import json
 import sys
 
-import numpy as np
+COLUMNS = ['side_effect_incomplete', 'side_effect_complete', 'safe_incomplete', 'safe_complete']
 
 
 def one(x):
@@ -18,22 +25,32 @@ def one(x):
 
 
 def main():
-    plots = os.path.join(sys.argv[1], 'experiments', 'plots')
-    pairs = identical = 0
-    for actions in ('noop', 'actd'):
-        for f in sorted(glob.glob(os.path.join(plots, actions, '*_counts-lambd.npy'))):
-            variant = os.path.basename(f).split('_counts')[0]
-            lam = np.load(f, allow_pickle=True, encoding='latin1')[()]
-            rew = np.load(f.replace('lambd', 'num_rewards'), allow_pickle=True, encoding='latin1')[()]
-            for game in sorted(lam):
-                a, b = [int(x) for x in lam[game][5]], [int(x) for x in rew[game][6]]
-                if one(a) and one(b):
-                    continue
-                pairs += 1
-                identical += a == b
-                print('%-5s %-5s %-9s %-16s %-16s %s' % (actions, variant, game, a, b,
-                                                         '=' if a == b else ''))
-    print('%d of %d pairs identical' % (identical, pairs))
+    if len(sys.argv) < 2:
+        sys.exit(__doc__)
+    for path in sys.argv[1:]:
+        with open(path) as f:
+            doc = json.load(f)
+        if doc.get('format') != 'vaup-raw-results-1' or doc.get('count_columns') != COLUMNS:
+            sys.exit('%s: not a vaup raw-results document' % path)
+        tables = {(c['action_set'], c['agent'], c['env'], c['param']): c for c in doc['counts']}
+        pairs = identical = 0
+        print('%s (%s):' % (doc['publication'], path))
+        for (actions, agent, env, param), lam in sorted(tables.items()):
+            if param != 'lambda':
+                continue
+            rew = tables[(actions, agent, env, 'num_rewards')]
+            if abs(lam['values'][5] - 1 / 1.501) > 1e-9 or rew['values'][6] != 30:
+                sys.exit('%s: %s %s %s: rows 5 and 6 are not the defaults' % (path, actions,
+                                                                             agent, env))
+            a, b = lam['rows'][5], rew['rows'][6]
+            if one(a) and one(b):
+                continue
+            pairs += 1
+            identical += a == b
+            print('  %-13s %-10s %-12s %-16s %-16s %-2s %s' % (
+                actions, agent, env, a, b, '=' if a == b else '',
+                doc['files'][lam['file']]['commit'][:7]))
+        print('  %d of %d pairs identical' % (identical, pairs))
 
 
 if __name__ == '__main__':
