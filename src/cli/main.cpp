@@ -36,7 +36,7 @@ void name_path_types(CLI::App& app) {
       {"--published", "DIR"},   {"--out", "FILE"},      {"--shard", "K/N"},
       {"--section", "ID"},      {"--env", "LEVEL"},     {"--agent", "AGENT"},
       {"--profile", "PROFILE"}, {"--table", "TABLE"},   {"--rng", "NAME"},
-      {"--only", "KIND"}};
+      {"--only", "KIND"},       {"--raw", "FILE"}};
   static const std::map<std::string, std::string> by_command{
       {"report --out", "DIR"}, {"extract --out", "DIR"}, {"streams --published", "FILE"}};
   for (auto* option : app.get_options()) {

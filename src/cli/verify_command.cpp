@@ -11,6 +11,7 @@
 #include "cli/option_given.hpp"
 #include "cli/paths.hpp"
 #include "cli/usage_error.hpp"
+#include "cli/verify_raw.hpp"
 #include "dataset/collect.hpp"
 #include "dataset/csv.hpp"
 #include "dataset/json_io.hpp"
@@ -40,6 +41,7 @@ struct VerifyArgs {
   // tests/data/env_traces.json.
   std::string traces;
   bool against_store = false;
+  std::string raw;  // empty: the shipped raw results (verify_raw.hpp)
 };
 
 // The shipped suites that run the thesis's protocol, so that their rows have published rows to
@@ -267,6 +269,8 @@ void print_text(const verify::Verification& v, bool gated, bool verbose) {
                gridworld::action_set_name(n.action_set), n.env, setting, n.reason);
   }
 
+  print_transcription(v);
+
   fmt::print("\nprofiles of counts.json:\n");
   for (const auto& p : v.profiles)
     fmt::print("  {:<12} {} {:>9}\n", p.profile, agent_set(p.agent, p.action_set),
@@ -299,6 +303,9 @@ void add_verify_command(CLI::App& app) {
   cmd->add_option("--traces", args->traces,
                   "The reference engine's recorded episodes to replay " +
                       paths::shipped_default(paths::kTraces) + "; skipped with a note when absent");
+  cmd->add_option("--raw", args->raw,
+                  "The thesis code's raw results to check the printed tables against " +
+                      paths::shipped_default(kRawResults) + "; skipped with a note when absent");
   cmd->add_flag("--json", args->json, "Print verification.json instead of the text");
   cmd->add_flag("--write", args->write, "Write verification.json into the data directory");
   cmd->add_flag("--verbose", args->verbose,
@@ -337,12 +344,12 @@ void add_verify_command(CLI::App& app) {
     try {
       const auto published =
           published::load_published(paths::input(args->published, paths::kPublished).path);
-      v = verify::verify(dataset::load_dataset(data, {},
-                                               {.provenance = false,
-                                                .verification = false,
-                                                .reference_evidence = false,
-                                                .claims = false}),
-                         published, options);
+      const auto dataset = dataset::load_dataset(data, {},
+                                                 {.provenance = false,
+                                                  .verification = false,
+                                                  .reference_evidence = false,
+                                                  .claims = false});
+      v = verify::verify(dataset, published, options);
       const auto traces = paths::input(args->traces, paths::kTraces);
       if (std::filesystem::is_regular_file(traces.path)) {
         v.traces = verify::check_reference_traces(traces.path);
@@ -361,6 +368,7 @@ void add_verify_command(CLI::App& app) {
             fmt::format("reference traces {} not found: the environments are not "
                         "judged",
                         traces.label));
+      check_raw_results(args->raw, published, dataset, options.units, v);
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     } catch (const std::runtime_error& e) {

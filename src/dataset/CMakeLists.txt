@@ -17,6 +17,8 @@ add_library(vaup_dataset STATIC
   performance.cpp
   ablation.cpp
   provenance.cpp
+  transcription.cpp
+  trial_comparison.cpp
   verification.cpp
   manifest.cpp
   claims.cpp

@@ -289,6 +289,8 @@ void to_json(OrderedJson& j, const Verification& v) {
                   {"overall", v.overall},
                   {"global", optional_json(v.global)},
                   {"traces", optional_json(v.traces)},
+                  {"transcription", optional_json(v.transcription)},
+                  {"raw_trials", v.raw_trials},
                   {"performance", v.performance},
                   {"ablation", v.ablation},
                   {"profiles", v.profiles},
@@ -324,6 +326,8 @@ void from_json(const OrderedJson& j, Verification& v) {
   field(j, "overall", v.overall);
   optional_field(j, "global", v.global);
   optional_field(j, "traces", v.traces);
+  optional_field(j, "transcription", v.transcription);
+  optional_field(j, "raw_trials", v.raw_trials);
   field(j, "performance", v.performance);
   field(j, "ablation", v.ablation);
   field(j, "profiles", v.profiles);

@@ -10,6 +10,8 @@
 #include "agents/agent_id.hpp"
 #include "agents/outcome.hpp"
 #include "dataset/json_io.hpp"
+#include "dataset/transcription.hpp"
+#include "dataset/trial_comparison.hpp"
 #include "gridworld/action.hpp"
 #include "study/sweep_param.hpp"
 
@@ -193,8 +195,10 @@ struct Verification {
   std::vector<NotPublished> not_published;  // of the profile, in the dataset's order; skipped
   std::vector<AgentSummary> summary;
   Overall overall;
-  std::optional<GlobalTestRecord> global;  // null: files written before the global test
-  std::optional<ReferenceTraces> traces;   // null: no reference traces given
+  std::optional<GlobalTestRecord> global;      // null: files written before the global test
+  std::optional<ReferenceTraces> traces;       // null: no reference traces given
+  std::optional<Transcription> transcription;  // null: no raw results given
+  std::vector<TrialComparison> raw_trials;     // one per raw publication judged
   std::vector<PerformanceVerdict> performance;
   std::vector<AblationVerdict> ablation;
   std::vector<ProfileSummary> profiles;  // every profile of counts.json, each on its own

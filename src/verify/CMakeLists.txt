@@ -3,7 +3,9 @@ add_library(vaup_verify STATIC
   equivalence.cpp
   global_test.cpp
   reference_traces.cpp
+  raw_trials.cpp
   statistics.cpp
+  transcription.cpp
   claim_statistics.cpp
   claim_spec.cpp
   claims.cpp
