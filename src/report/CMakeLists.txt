@@ -20,6 +20,7 @@ add_library(vaup_report STATIC
   markdown_toc.cpp
   latex_build.cpp
   report_writer.cpp
+  report_raw_data.cpp
   report_streams.cpp
   report_verdicts.cpp
   report_claims.cpp

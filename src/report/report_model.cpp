@@ -42,6 +42,7 @@ ReportModel build_report_model(const ReportInputs& data, const Published& publis
   c["section_5_1"] = section_context(index, "5.1", m.figures);
   c["section_5_2"] = section_context(index, "5.2", m.figures);
   c["section_5_3"] = section_context(index, "5.3", m.figures);
+  c["raw_data"] = raw_data_context(index);
   c["reference_streams"] = reference_streams_context(index);
   c["claims"] = claims_context(index);
   c["extensions"] = extensions_context(index, m.figures);

@@ -44,6 +44,10 @@ std::vector<HeadlineRow> evidence_rows(const DataIndex& index);
 Json headline_context(const DataIndex& index);
 Json verdicts_context(const DataIndex& index);
 
+// report_raw_data.cpp: the printed tables and our trials against the thesis code's raw results.
+void raw_data_rows(const DataIndex& index, std::vector<HeadlineRow>& rows);
+Json raw_data_context(const DataIndex& index);
+
 // report_streams.cpp: --rng reference (trial-exact runs) and the shared-stream finding.
 Json reference_streams_context(const DataIndex& index);
 

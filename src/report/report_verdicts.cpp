@@ -102,6 +102,7 @@ std::vector<HeadlineRow> evidence_rows(const DataIndex& index) {
                   outside, unjudged,
                   "the published value ±0.005 meets the interval; cannot judge: a typo or not "
                   "derivable"});
+  raw_data_rows(index, rows);
   long share_agree = 0, share_differ = 0, share_cannot = 0, seed_agree = 0, seed_differ = 0,
        seed_cannot = 0;
   for (const auto& a : v->ablation) {
