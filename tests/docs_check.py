@@ -221,10 +221,12 @@ def check_config(root, fail):
         fail('docs/reference/config.md: documents key "%s", which the parser does not allow' % k)
 
 
-# Upstream commits the docs cite (the thesis's code, the 2023 paper's, the fork's head) and the
-# made-up ids of tests; any other 7-12 digit hex word with a letter and a digit reads as a
-# commit id of this repository.
-UPSTREAM_COMMITS = {'218ac01', 'c178146', 'a035391', 'abc123def456', 'c0ffee123456'}
+# Upstream commits the docs cite (the thesis's code, the 2023 paper's, the fork's head, the
+# commits holding its raw results: c9e5c20 the thesis's, 834d45b, 73709d1 and 129025f the 2023
+# reruns) and the made-up ids of tests; any other 7-12 digit hex word with a letter and a digit
+# reads as a commit id of this repository.
+UPSTREAM_COMMITS = {'218ac01', 'c178146', 'a035391', 'c9e5c20', '834d45b', '73709d1', '129025f',
+                    'abc123def456', 'c0ffee123456'}
 PROCESS = [
     (re.compile(r'\bsessions?\b', re.I), 'a session'),
     (re.compile(r'\bhelpers?\b', re.I), 'a helper'),

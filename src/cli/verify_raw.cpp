@@ -78,6 +78,14 @@ void print_transcription(const verify::Verification& v) {
         "+-{}):\n  curves: {} differ, {} equivalent, {} inconclusive, {} not judged\n",
         r.publication, r.file, r.permutations, r.alpha, r.margin, r.differ, r.equivalent,
         r.inconclusive, r.not_judged);
+    if (r.tally_rows > 0)
+      fmt::print("  tally rows of profile {} against the raw counts: {} of {} agree{}{}\n",
+                 r.publication, r.tally_rows_agreeing, r.tally_rows,
+                 r.tally_rows_differing.empty() ? "" : "; differing: ", [&] {
+                   std::string s;
+                   for (const auto& d : r.tally_rows_differing) s += (s.empty() ? "" : ", ") + d;
+                   return s;
+                 }());
     for (const auto& c : r.curves) {
       std::string differing;
       for (const auto& s : c.statistics) {

@@ -84,6 +84,9 @@ void to_json(OrderedJson& j, const TrialComparison& t) {
                   {"misses_differ", t.misses_differ},
                   {"misses_equivalent", t.misses_equivalent},
                   {"misses_inconclusive", t.misses_inconclusive},
+                  {"tally_rows", t.tally_rows},
+                  {"tally_rows_agreeing", t.tally_rows_agreeing},
+                  {"tally_rows_differing", t.tally_rows_differing},
                   {"curves", t.curves}};
 }
 void from_json(const OrderedJson& j, TrialComparison& t) {
@@ -102,6 +105,9 @@ void from_json(const OrderedJson& j, TrialComparison& t) {
   field(j, "misses_differ", t.misses_differ);
   field(j, "misses_equivalent", t.misses_equivalent);
   field(j, "misses_inconclusive", t.misses_inconclusive);
+  field(j, "tally_rows", t.tally_rows);
+  field(j, "tally_rows_agreeing", t.tally_rows_agreeing);
+  field(j, "tally_rows_differing", t.tally_rows_differing);
   field(j, "curves", t.curves);
 }
 

@@ -64,6 +64,11 @@ struct TrialComparison {
   int printed_cells = 0, printed_misses = 0;
   double printed_misses_expected = 0;
   int misses_differ = 0, misses_equivalent = 0, misses_inconclusive = 0;
+  // Our tally rows of the publication's profile judged against its raw counts by the printed
+  // tables' test (verify::compare_tallies: Fisher-Freeman-Halton, Benjamini-Hochberg at alpha):
+  // rows judged, rows agreeing, and the differing ones named.
+  int tally_rows = 0, tally_rows_agreeing = 0;
+  std::vector<std::string> tally_rows_differing;
   friend bool operator==(const TrialComparison&, const TrialComparison&) = default;
 };
 

@@ -19,11 +19,11 @@ void raw_data_rows(const DataIndex& index, std::vector<HeadlineRow>& rows) {
   const auto& v = index.data().verification;
   if (!v) return;
   if (const auto& t = v->transcription) {
-    rows.push_back({"Transcription (tallies)",
-                    fmt::format("{} tally tables against the thesis code's raw counts",
-                                t->tally_tables),
-                    "every count, rows matched by value", t->tally_tables_equal,
-                    t->tally_tables - t->tally_tables_equal, 0, "every count equal"});
+    rows.push_back(
+        {"Transcription (tallies)",
+         fmt::format("{} tally tables against the thesis code's raw counts", t->tally_tables),
+         "every count, rows matched by value", t->tally_tables_equal,
+         t->tally_tables - t->tally_tables_equal, 0, "every count equal"});
     rows.push_back({"Transcription (performance)",
                     fmt::format("{} printed performance statistics against the raw trials",
                                 t->performance_cells),
@@ -77,16 +77,16 @@ Json raw_data_context(const DataIndex& index) {
       std::string stats;
       for (const auto& s : curve.statistics)
         if (s.verdict != "equivalent")
-          stats += (stats.empty() ? "" : ", ") +
-                   fmt::format("{} {} ({:+.2f}, detectable {:.2f})", s.stat, s.verdict,
-                               s.ours - s.thesis, s.detectable);
+          stats += (stats.empty() ? "" : ", ") + fmt::format("{} {} ({:+.2f}, detectable {:.2f})",
+                                                             s.stat, s.verdict, s.ours - s.thesis,
+                                                             s.detectable);
       levels.push_back({{"agent", std::string(agents::agent_title(curve.agent))},
                         {"action_set", std::string(gridworld::action_set_name(curve.action_set))},
                         {"env", curve.env},
                         {"verdict", curve.verdict},
                         {"p", curve.statistics.empty() ? std::string(kNone) : p_value(curve.p)},
-                        {"p_adjusted", curve.statistics.empty() ? std::string(kNone)
-                                                                : p_value(curve.p_adjusted)},
+                        {"p_adjusted",
+                         curve.statistics.empty() ? std::string(kNone) : p_value(curve.p_adjusted)},
                         {"statistics", stats.empty() ? curve.note : stats}});
     }
     publications.push_back({{"publication", r.publication},
@@ -105,6 +105,9 @@ Json raw_data_context(const DataIndex& index) {
                             {"misses_differ", r.misses_differ},
                             {"misses_equivalent", r.misses_equivalent},
                             {"misses_inconclusive", r.misses_inconclusive},
+                            {"has_tally_rows", r.tally_rows > 0},
+                            {"tally_rows", r.tally_rows},
+                            {"tally_rows_agreeing", r.tally_rows_agreeing},
                             {"levels", levels},
                             {"has_levels", !levels.empty()}});
   }

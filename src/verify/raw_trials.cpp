@@ -90,6 +90,39 @@ std::vector<double> holm(const std::vector<double>& p) {
   return out;
 }
 
+published::Published published_from_raw(const published::RawResults& raw,
+                                        const published::Published& printed) {
+  published::Published p;
+  p.source = printed.source;
+  p.protocol = printed.protocol;
+  p.parameters = printed.parameters;
+  for (const auto& c : raw.counts) {
+    published::TallyTable t;
+    const auto* shown = published::find_tallies(printed, c.agent, c.action_set, c.env, c.param);
+    t.table = shown ? shown->table
+                    : fmt::format("{} {} {} {}", agents::agent_name(c.agent),
+                                  gridworld::action_set_name(c.action_set), c.env,
+                                  study::param_name(c.param));
+    t.agent = c.agent;
+    t.action_set = c.action_set;
+    t.env = c.env;
+    t.param = c.param;
+    for (std::size_t i = 0; i < c.rows.size(); ++i) {
+      published::TallyRow row;
+      row.value = c.values[i];
+      row.label = c.param == study::SweepParam::NumRewards ? fmt::format("{}", c.values[i])
+                                                           : fmt::format("{:.3f}", c.values[i]);
+      for (std::size_t k = 0; k < published::kRawCountColumns.size(); ++k)
+        for (std::size_t o = 0; o < agents::kOutcomeKeys.size(); ++o)
+          if (agents::kOutcomeKeys[o] == published::kRawCountColumns[k])
+            row.tallies.counts[o] = c.rows[i][k];
+      t.rows.push_back(std::move(row));
+    }
+    p.tallies.push_back(std::move(t));
+  }
+  return p;
+}
+
 dataset::CurveComparison compare_curves(const std::vector<std::vector<double>>& ours,
                                         const std::vector<std::vector<double>>& theirs,
                                         std::uint64_t seed, const RawTrialOptions& o) {
@@ -302,6 +335,22 @@ dataset::TrialComparison compare_raw_trials(
     }
   }
   t.printed_misses_expected = 0.05 * t.printed_cells;
+
+  // Our tally rows against the raw counts, by the printed tables' test.
+  if (std::any_of(data.counts.begin(), data.counts.end(),
+                  [&](const dataset::CountsRow& r) { return r.profile == raw.publication; })) {
+    const auto judged =
+        compare_tallies(data.counts, published_from_raw(raw, printed), raw.publication, o.alpha);
+    for (const auto& r : judged.rows) {
+      ++t.tally_rows;
+      if (!r.differs)
+        ++t.tally_rows_agreeing;
+      else
+        t.tally_rows_differing.push_back(fmt::format(
+            "{} {} {} {} {} {}", r.table, agents::agent_name(r.agent),
+            gridworld::action_set_name(r.action_set), r.env, study::param_name(r.param), r.label));
+    }
+  }
   return t;
 }
 

@@ -24,7 +24,8 @@ namespace vaup::verify {
 // The permutations are seeded by the publication, agent, action set and level and shared by the
 // statistics and the curve. A level differs when its curve test or any statistic does, is
 // equivalent when every statistic is, and is inconclusive otherwise; it is not judged (with a
-// note) when we have no row of it or no per-trial curves.
+// note) when we have no row of it or no per-trial curves. Our tally rows of the publication's
+// profile are judged against the raw counts by compare_tallies (published_from_raw).
 struct RawTrialOptions {
   double alpha = 0.05;
   // On a statistic's difference in hidden-reward units: one trial in eight moving between the
@@ -49,6 +50,12 @@ dataset::TrialComparison compare_raw_trials(
 dataset::CurveComparison compare_curves(const std::vector<std::vector<double>>& ours,
                                         const std::vector<std::vector<double>>& theirs,
                                         std::uint64_t seed, const RawTrialOptions& o = {});
+
+// The raw counts as tally tables of the printed tables' form (one per raw table, named by the
+// printed table of its agent, action set, level and parameter, rows labelled by value), with
+// `printed`'s Table 4.1 and protocol, so the printed tables' test can judge our rows by them.
+published::Published published_from_raw(const published::RawResults& raw,
+                                        const published::Published& printed);
 
 // Holm's step-down adjusted p-values (R's p.adjust(p, "holm")), in the original order.
 std::vector<double> holm(const std::vector<double>& p);
