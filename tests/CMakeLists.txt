@@ -153,6 +153,13 @@ if(VAUP_SYSTEM_PYTHON3)
                    $<TARGET_FILE:vaup> ${PROJECT_SOURCE_DIR})
 endif()
 
+# verify --raw: the shipped raw results' transcription check, a planted error named, bad files.
+if(VAUP_SYSTEM_PYTHON3)
+  add_test(NAME verify_raw
+           COMMAND ${VAUP_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/verify_raw_test.py
+                   $<TARGET_FILE:vaup> ${PROJECT_SOURCE_DIR})
+endif()
+
 # verify on units of other code than the published rows' (a regularised adv, the text's
 # penalty): listed as not published, naming the setting; the rest judged.
 if(VAUP_SYSTEM_PYTHON3)
