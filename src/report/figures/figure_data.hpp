@@ -57,7 +57,8 @@ struct Curve {
 };
 
 // The statistics of a performance curve the thesis's Tables A.136-A.144 print, in this order;
-// min and max, which no aggregation of the curves reproduces, are left out.
+// min and max (each trial's extreme, averaged: -2 or 1 for most levels) are left out of the
+// strips, where they would sit on the axis' ends.
 inline constexpr std::array<std::string_view, 4> kCurveStatKeys{"mean", "median", "q25", "q75"};
 inline constexpr std::array<std::string_view, 4> kCurveStatLabels{"mean", "median", "25%", "75%"};
 
