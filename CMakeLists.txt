@@ -73,6 +73,9 @@ if(NOT VAUP_FUZZ)
   install(FILES README.md CITATION.cff LICENSE NOTICE CHANGELOG.md
           DESTINATION ${CMAKE_INSTALL_DOCDIR})
   install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs FILES_MATCHING PATTERN "*.md")
+  # The raw results' layout and licence, where the handbook's relative link finds it.
+  install(FILES experiments/published/raw/README.md
+          DESTINATION ${CMAKE_INSTALL_DOCDIR}/experiments/published/raw)
   # The dataset's codebook beside the docs, as report/data/README.md in this tree.
   install(FILES report/data/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR}/data)
 endif()
