@@ -53,7 +53,7 @@ set(VAUP_TEST_LIBS vaup_published)
 vaup_test(published_tests published_test.cpp)
 set(VAUP_TEST_LIBS vaup_verify)
 vaup_test(verify_tests verify_statistics_test.cpp verify_equivalence_test.cpp verify_verification_test.cpp
-           verify_extensions_test.cpp)
+           verify_extensions_test.cpp raw_results_test.cpp)
 set(VAUP_TEST_LIBS vaup_plan)
 vaup_test(plan_tests plan_test.cpp)
 # The thesis's claims and the text-versus-code switches: statistics, claims.json, the section.
@@ -150,6 +150,13 @@ endif()
 if(VAUP_SYSTEM_PYTHON3)
   add_test(NAME dataset_csv
            COMMAND ${VAUP_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/dataset_csv_test.py
+                   $<TARGET_FILE:vaup> ${PROJECT_SOURCE_DIR})
+endif()
+
+# verify --raw: the shipped raw results' transcription check, a planted error named, bad files.
+if(VAUP_SYSTEM_PYTHON3)
+  add_test(NAME verify_raw
+           COMMAND ${VAUP_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/verify_raw_test.py
                    $<TARGET_FILE:vaup> ${PROJECT_SOURCE_DIR})
 endif()
 
