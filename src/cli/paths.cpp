@@ -12,7 +12,7 @@
 #include <utility>
 
 #include "cli/usage_error.hpp"
-#include "study/store_lock.hpp"
+#include "study/store/store_lock.hpp"
 
 // Set by src/cli/CMakeLists.txt for this file alone: the source tree, the directory the build
 // tree's binary lands in, and the share directory relative to an installed binary.

@@ -9,7 +9,7 @@
 #include "cli/paths.hpp"
 #include "cli/usage_error.hpp"
 #include "published/raw_results.hpp"
-#include "study/stored_curves.hpp"
+#include "study/store/stored_curves.hpp"
 #include "verify/raw_trials.hpp"
 #include "verify/transcription.hpp"
 

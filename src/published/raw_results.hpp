@@ -9,7 +9,7 @@
 
 #include "agents/agent_id.hpp"
 #include "gridworld/action.hpp"
-#include "study/suite_config.hpp"
+#include "study/config/suite_config.hpp"
 
 namespace vaup::published {
 

@@ -12,7 +12,7 @@
 #include <stdexcept>
 
 #include "agents/random.hpp"
-#include "study/curve_statistics.hpp"
+#include "study/statistics/curve_statistics.hpp"
 #include "verify/statistics.hpp"
 #include "verify/verification.hpp"
 

@@ -8,7 +8,7 @@
 #include "dataset/trial_comparison.hpp"
 #include "published/published_tables.hpp"
 #include "published/raw_results.hpp"
-#include "study/stored_curves.hpp"
+#include "study/store/stored_curves.hpp"
 
 namespace vaup::verify {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "study/curve_statistics.hpp"
+#include "study/statistics/curve_statistics.hpp"
 
 namespace vaup::verify {
 
