@@ -24,6 +24,7 @@ void add_trial_exact_command(CLI::App& app);  // --rng reference against the fix
 void add_claims_command(CLI::App& app);       // the thesis's claims judged
 void add_differences_command(CLI::App& app);  // text versus code, one difference at a time
 void add_extensions_command(CLI::App& app);   // the chapter "Beyond the thesis"
+void add_replicates_command(CLI::App& app);   // settings shown twice, their runs compared
 void add_completion_command(CLI::App& app);   // the bash completion script, from the tree
 
 }  // namespace vaup::cli

@@ -158,6 +158,7 @@ int main(int argc, char** argv) {
   vaup::cli::add_claims_command(app);
   vaup::cli::add_differences_command(app);
   vaup::cli::add_extensions_command(app);
+  vaup::cli::add_replicates_command(app);
   vaup::cli::add_completion_command(app);
   name_path_types(app);
   add_footer(app);

@@ -22,6 +22,7 @@ add_library(vaup_dataset STATIC
   claims.cpp
   differences.cpp
   extensions.cpp
+  replicates.cpp
   dataset.cpp
   collect.cpp
   reference_evidence.cpp

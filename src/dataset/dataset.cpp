@@ -144,6 +144,7 @@ Dataset load_dataset(const std::filesystem::path& dir, const Required& required,
   if (wanted.reference_evidence) d.differences = maybe_outside<Differences>(dir / kDifferencesFile);
   // Runs of experiments/extensions.json, in the same store.
   if (wanted.reference_evidence) d.extensions = maybe_outside<Extensions>(dir / kExtensionsFile);
+  if (wanted.reference_evidence) d.replicates = maybe_outside<Replicates>(dir / kReplicatesFile);
   return d;
 }
 

@@ -13,6 +13,7 @@
 #include "dataset/performance.hpp"
 #include "dataset/provenance.hpp"
 #include "dataset/reference_evidence.hpp"
+#include "dataset/replicates.hpp"
 #include "dataset/verification.hpp"
 
 namespace vaup::dataset {
@@ -39,6 +40,8 @@ struct Dataset {
   std::optional<Differences> differences;
   // The chapter "Beyond the thesis" (`vaup extensions --write`).
   std::optional<Extensions> extensions;
+  // Settings shown by more than one table, their runs compared (`vaup replicates --write`).
+  std::optional<Replicates> replicates;
 };
 
 // Which files must be there; counts.json always must.

@@ -9,6 +9,7 @@ add_library(vaup_verify STATIC
   claims.cpp
   differences.cpp
   extensions.cpp
+  replicates.cpp
   verification.cpp)
 target_link_libraries(vaup_verify PUBLIC vaup_dataset vaup_published vaup_mdp fmt::fmt Boost::headers)
 vaup_build_fast(vaup_verify PCH vaup_pch UPPER)
