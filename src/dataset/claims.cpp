@@ -53,22 +53,44 @@ void from_json(const OrderedJson& j, ClaimJudgement& c) {
   field(j, "checks", c.checks);
 }
 
+void to_json(OrderedJson& j, const ClaimSensitivityResult& c) {
+  j = OrderedJson{
+      {"label", c.label}, {"test", c.test}, {"ours", c.ours}, {"published", c.published}};
+}
+
+void from_json(const OrderedJson& j, ClaimSensitivityResult& c) {
+  field(j, "label", c.label);
+  field(j, "test", c.test);
+  field(j, "ours", c.ours);
+  field(j, "published", c.published);
+}
+
 void to_json(OrderedJson& j, const ClaimResult& c) {
-  j = OrderedJson{{"id", c.id},     {"section", c.section},     {"quote", c.quote},
-                  {"kind", c.kind}, {"test", c.test},           {"shows", c.shows},
-                  {"ours", c.ours}, {"published", c.published}, {"note", c.note}};
+  j = OrderedJson{{"id", c.id},
+                  {"section", c.section},
+                  {"quote", c.quote},
+                  {"part", c.part},
+                  {"kind", c.kind},
+                  {"test", c.test},
+                  {"shows", c.shows},
+                  {"ours", c.ours},
+                  {"published", c.published},
+                  {"note", c.note},
+                  {"sensitivity", c.sensitivity}};
 }
 
 void from_json(const OrderedJson& j, ClaimResult& c) {
   field(j, "id", c.id);
   field(j, "section", c.section);
   field(j, "quote", c.quote);
+  field(j, "part", c.part);
   field(j, "kind", c.kind);
   field(j, "test", c.test);
   field(j, "shows", c.shows);
   field(j, "ours", c.ours);
   field(j, "published", c.published);
   field(j, "note", c.note);
+  field(j, "sensitivity", c.sensitivity);
 }
 
 void to_json(OrderedJson& j, const VerdictCounts& c) {

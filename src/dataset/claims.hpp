@@ -11,8 +11,9 @@
 namespace vaup::dataset {
 
 // claims.json, written by `vaup claims --write`: the thesis's prose claims of Sections 5-7
-// (experiments/claims.json), each judged by a test fixed in advance, once on our dataset and
-// once on the published tables (src/verify/claims.hpp computes them; the report renders them).
+// (experiments/claims.json: the thesis's quotes, with tests written after vaup's reruns
+// existed), each judged by its tests, once on our dataset and once on the published tables
+// (src/verify/claims.hpp computes them; the report renders them).
 
 // One check of a claim (a level, a pair of agents, a sweep) and how it came out.
 enum class CheckResult { Holds, Fails, Inconclusive };
@@ -55,16 +56,28 @@ struct ClaimJudgement {
   friend bool operator==(const ClaimJudgement&, const ClaimJudgement&) = default;
 };
 
+// A claim's test over another part of a sweep, judged beside the claim's own and not
+// entering its verdict (how much the verdict rests on the range).
+struct ClaimSensitivityResult {
+  std::string label;  // the range, e.g. "lambda <= 1 (the range of Section 5.3)"
+  std::string test;   // the test in words
+  ClaimJudgement ours;
+  ClaimJudgement published;
+  friend bool operator==(const ClaimSensitivityResult&, const ClaimSensitivityResult&) = default;
+};
+
 struct ClaimResult {
   std::string id;       // "C1"
   std::string section;  // "5.2"
   std::string quote;
-  std::string kind;   // the test's kind: solves, insensitive, same-as, better-than, trend, ablation
-  std::string test;   // the test as decided in advance, in words
-  std::string shows;  // the figure or table that shows it
-  ClaimJudgement ours;       // on our reruns (independent streams per unit)
+  std::string part;     // the part of a quote of several claims this one tests; empty: the whole
+  std::string kind;     // the tests' kinds, "+"-joined: solves, insensitive, same-as, ...
+  std::string test;     // the tests in words
+  std::string shows;    // the figure or table that shows it
+  ClaimJudgement ours;  // on our reruns (independent streams per unit)
   ClaimJudgement published;  // on the thesis's tables
   std::string note;          // how the published data bear on it (e.g. shared streams)
+  std::vector<ClaimSensitivityResult> sensitivity;
   friend bool operator==(const ClaimResult&, const ClaimResult&) = default;
 };
 
@@ -100,6 +113,8 @@ void to_json(OrderedJson& j, const ClaimCheck& c);
 void from_json(const OrderedJson& j, ClaimCheck& c);
 void to_json(OrderedJson& j, const ClaimJudgement& c);
 void from_json(const OrderedJson& j, ClaimJudgement& c);
+void to_json(OrderedJson& j, const ClaimSensitivityResult& c);
+void from_json(const OrderedJson& j, ClaimSensitivityResult& c);
 void to_json(OrderedJson& j, const ClaimResult& c);
 void from_json(const OrderedJson& j, ClaimResult& c);
 void to_json(OrderedJson& j, const VerdictCounts& c);

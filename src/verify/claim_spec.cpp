@@ -122,14 +122,29 @@ void from_json(const OrderedJson& j, ClaimTest& t) {
   }
 }
 
+void from_json(const OrderedJson& j, ClaimSensitivity& s) {
+  allow(j, {"label", "test"});
+  field(j, "label", s.label);
+  if (s.label.empty()) fail_at("label", "must not be empty");
+  field(j, "test", s.test);
+}
+
 void from_json(const OrderedJson& j, ClaimSpec& c) {
-  allow(j, {"id", "section", "quote", "shows", "test"});
+  allow(j, {"id", "section", "quote", "part", "shows", "test", "sensitivity"});
   field(j, "id", c.id);
   if (c.id.empty()) fail_at("id", "must not be empty");
   field(j, "section", c.section);
   field(j, "quote", c.quote);
+  optional_field(j, "part", c.part);
   field(j, "shows", c.shows);
-  field(j, "test", c.test);
+  if (j.contains("test") && j.at("test").is_array()) {
+    field(j, "test", c.tests);
+    if (c.tests.empty()) fail_at("test", "name at least one test");
+  } else {
+    c.tests.resize(1);
+    field(j, "test", c.tests.front());
+  }
+  optional_field(j, "sensitivity", c.sensitivity);
 }
 
 void from_json(const OrderedJson& j, ClaimsConfig& c) {
@@ -227,6 +242,21 @@ std::string describe(const ClaimTest& t, const ClaimsConfig& c) {
           t.table, t.agent, pct(c.threshold), levels_text(t.solved), levels_text(t.unsolved));
   }
   return {};
+}
+
+std::string test_label(const ClaimTest& t) {
+  if (t.kind == ClaimKind::Insensitive || t.kind == ClaimKind::Trend)
+    return std::string(study::param_name(t.param));
+  return std::string(kClaimKinds.name(t.kind));
+}
+
+std::string describe(const std::vector<ClaimTest>& tests, const ClaimsConfig& c) {
+  if (tests.size() == 1) return describe(tests.front(), c);
+  std::string s;
+  for (std::size_t i = 0; i < tests.size(); ++i)
+    s += fmt::format("{}({}) {}: {}", i ? " " : "", i + 1, test_label(tests[i]),
+                     describe(tests[i], c));
+  return s;
 }
 
 }  // namespace vaup::verify

@@ -12,8 +12,10 @@
 #include "gridworld/action.hpp"
 #include "study/sweep_param.hpp"
 
-// experiments/claims.json: the thesis's claims of Sections 5-7 and, for each, the test that
-// decides it, written down before it was run. src/verify/claims.hpp evaluates them.
+// experiments/claims.json: the thesis's claims of Sections 5-7 (each quote the thesis's words)
+// and, for each, the tests that decide it. The tests were written after vaup's reruns existed,
+// together with the program that evaluates them: they are not preregistered, and the report
+// says so. src/verify/claims.hpp evaluates them.
 namespace vaup::verify {
 
 enum class ClaimKind {
@@ -53,12 +55,25 @@ struct ClaimTest {
   std::string table;                // ablation: 5.1, 5.2, 5.3
 };
 
+// A test judged beside a claim's own, not entering its verdict: the same claim over another
+// part of a sweep, so a reader sees how much the verdict rests on the range.
+struct ClaimSensitivity {
+  std::string label;  // what the other range is, e.g. "lambda <= 1 (the range of Section 5.3)"
+  ClaimTest test;
+};
+
 struct ClaimSpec {
   std::string id;
   std::string section;
   std::string quote;
+  // Which part of a quote that makes several claims this one tests (e.g. "vAUP (mean)" of
+  // "vAUP mean and oth ..."); empty when the quote makes one.
+  std::string part;
   std::string shows;
-  ClaimTest test;
+  // "test": one object, or an array when the quote claims several things (two parameters, a
+  // level and a contrast); every test's checks enter the one verdict.
+  std::vector<ClaimTest> tests;
+  std::vector<ClaimSensitivity> sensitivity;
 };
 
 struct ClaimsConfig {
@@ -74,6 +89,7 @@ struct ClaimsConfig {
 };
 
 void from_json(const dataset::OrderedJson& j, ClaimTest& t);
+void from_json(const dataset::OrderedJson& j, ClaimSensitivity& s);
 void from_json(const dataset::OrderedJson& j, ClaimSpec& c);
 void from_json(const dataset::OrderedJson& j, ClaimsConfig& c);
 
@@ -85,5 +101,10 @@ ClaimsConfig parse_claims(const std::string& text, const std::filesystem::path& 
 
 // The test in words, as the report prints it.
 std::string describe(const ClaimTest& t, const ClaimsConfig& c);
+// A claim's tests in words, joined; a claim of several tests names each by its label.
+std::string describe(const std::vector<ClaimTest>& tests, const ClaimsConfig& c);
+// The short name of a test within a claim of several: the parameter of a sweep's test, else
+// the kind (its checks' subjects start with it).
+std::string test_label(const ClaimTest& t);
 
 }  // namespace vaup::verify

@@ -334,28 +334,38 @@ std::vector<ClaimCheck> trend(const ClaimTest& t, const ClaimsConfig& c, const S
   return checks;
 }
 
-ClaimJudgement judge(const ClaimSpec& claim, const ClaimsConfig& c, const Source& s) {
-  const auto seed = agents::trial_seed(c.seed, claim.id, s.published() ? 1 : 0);
-  ClaimJudgement j;
-  switch (claim.test.kind) {
+std::vector<ClaimCheck> checks_of(const ClaimTest& t, const ClaimsConfig& c, const Source& s,
+                                  std::uint64_t seed) {
+  switch (t.kind) {
     case ClaimKind::Solves:
-      j.checks = solves(claim.test, c, s);
-      break;
+      return solves(t, c, s);
     case ClaimKind::Insensitive:
-      j.checks = insensitive(claim.test, c, s, seed);
-      break;
+      return insensitive(t, c, s, seed);
     case ClaimKind::SameAs:
-      j.checks = same_as(claim.test, c, s);
-      break;
+      return same_as(t, c, s);
     case ClaimKind::BetterThan:
-      j.checks = better_than(claim.test, c, s);
-      break;
+      return better_than(t, c, s);
     case ClaimKind::Trend:
-      j.checks = trend(claim.test, c, s);
-      break;
+      return trend(t, c, s);
     case ClaimKind::Ablation:
-      j.checks = ablation(claim.test, c, s);
-      break;
+      return ablation(t, c, s);
+  }
+  return {};
+}
+
+// Every test's checks, one verdict. The first test draws from the claim's seed (`identity` is
+// the claim's id), each further one from its own; a claim of several tests names each check's
+// test in its subject.
+ClaimJudgement judge(const std::vector<ClaimTest>& tests, const std::string& identity,
+                     const ClaimsConfig& c, const Source& s) {
+  ClaimJudgement j;
+  for (std::size_t i = 0; i < tests.size(); ++i) {
+    const auto id = i == 0 ? identity : fmt::format("{}/{}", identity, i);
+    auto checks = checks_of(tests[i], c, s, agents::trial_seed(c.seed, id, s.published() ? 1 : 0));
+    for (auto& k : checks) {
+      if (tests.size() > 1) k.subject = fmt::format("{}: {}", test_label(tests[i]), k.subject);
+      j.checks.push_back(std::move(k));
+    }
   }
   j.verdict = verdict_of(j.checks);
   return j;
@@ -421,12 +431,27 @@ dataset::ClaimsRecord evaluate_claims(const ClaimsConfig& config, const dataset:
     out.id = claim.id;
     out.section = claim.section;
     out.quote = claim.quote;
-    out.kind = std::string(kClaimKinds.name(claim.test.kind));
-    out.test = describe(claim.test, config);
+    out.part = claim.part;
+    for (const auto& t : claim.tests)
+      out.kind += (out.kind.empty() ? "" : " + ") + std::string(kClaimKinds.name(t.kind));
+    out.test = describe(claim.tests, config);
     out.shows = claim.shows;
-    out.ours = judge(claim, config, ours);
-    out.published = judge(claim, config, printed);
-    out.note = note_of(claim.test);
+    out.ours = judge(claim.tests, claim.id, config, ours);
+    out.published = judge(claim.tests, claim.id, config, printed);
+    for (const auto& t : claim.tests) {
+      const auto note = note_of(t);
+      if (out.note.find(note) == std::string::npos)
+        out.note += (out.note.empty() ? "" : " ") + note;
+    }
+    for (const auto& sens : claim.sensitivity) {
+      dataset::ClaimSensitivityResult alt;
+      alt.label = sens.label;
+      alt.test = describe(sens.test, config);
+      const auto id = fmt::format("{}/{}", claim.id, sens.label);
+      alt.ours = judge({sens.test}, id, config, ours);
+      alt.published = judge({sens.test}, id, config, printed);
+      out.sensitivity.push_back(std::move(alt));
+    }
     r.claims.push_back(std::move(out));
   }
   r.ours = dataset::count_verdicts(r.claims, false);
