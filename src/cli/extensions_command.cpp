@@ -8,6 +8,7 @@
 #include "cli/commands.hpp"
 #include "cli/paths.hpp"
 #include "cli/usage_error.hpp"
+#include "dataset/dataset.hpp"
 #include "dataset/extensions.hpp"
 #include "gridworld/action.hpp"
 #include "published/published_tables.hpp"
@@ -29,7 +30,8 @@ struct ExtensionsArgs {
   std::string results;  // empty: <data>/units
   std::string claims;
   std::string published;
-  std::string out;  // empty: <data>/extensions.json
+  std::string out;           // empty: <data>/extensions.json
+  std::string reseeds_from;  // a dataset directory: question 5 from it, the rest from --out
   bool write = false;
 };
 }  // namespace
@@ -53,58 +55,110 @@ void add_extensions_command(CLI::App& app) {
                   "The published tables " + paths::shipped_default(paths::kPublished));
   cmd->add_option("-o,--out", args->out,
                   "Where --write puts the record (default <data>/extensions.json)");
+  cmd->add_option("--reseeds-from", args->reseeds_from,
+                  "Judge the reseeded suites (question 5) again from this dataset directory "
+                  "(e.g. report/data/extensions-full) instead of the store, keeping the rest of "
+                  "the record in --out, which must exist; -c defaults to the suites it names");
   cmd->add_flag("--write", args->write, "Write the record to --out");
   cmd->callback([args] {
     dataset::Extensions e;
-    try {
-      const study::ResultStore store(paths::store(args->results, args->data));
-      std::vector<study::SuiteConfig> suites;
-      auto load = [&](const std::string& name, std::string_view shipped) {
-        const auto config = paths::input(name, shipped);
-        auto suite = study::load_suite(config.path);
-        suite.file = config.label;  // the record names it as the user did (paths.hpp)
-        return suite;
-      };
-      if (args->configs.empty()) {
-        suites.push_back(load("", kExtensionsConfig));
-        auto actions = load("", kActionsConfig);
-        const auto p = verify::suite_presence(actions, store);
-        if (p.stored == 0) {
-          std::string sets;
-          for (const auto set : p.action_sets)
-            sets += (sets.empty() ? "" : ", ") + std::string(gridworld::action_set_name(set));
-          // A note, not the command's output: on stderr, as the run commands' notes are.
-          fmt::print(
-              stderr,
-              "vaup: {}: none of its {} units in {}: the record leaves out the action sets {} "
-              "(the chapter names them as missing; `vaup run -c {} --no-dataset --results {}` "
-              "computes them)\n",
-              actions.file.string(), p.units, store.root().string(), sets, kActionsConfig,
-              store.root().string());
-        } else if (p.stored < p.units) {
-          throw UsageError(
-              fmt::format("{}: {} of its {} units in {} (first missing: {}); run `vaup run -c {} "
-                          "--no-dataset --results {}` to finish it",
-                          actions.file.string(), p.stored, p.units, store.root().string(),
-                          p.first_missing, kActionsConfig, store.root().string()));
-        } else {
-          suites.push_back(std::move(actions));
+    const auto out_path = args->out.empty()
+                              ? std::filesystem::path(args->data) / dataset::kExtensionsFile
+                              : std::filesystem::path(args->out);
+    if (!args->reseeds_from.empty()) {
+      try {
+        e = dataset::load_file<dataset::Extensions>(out_path, "run `vaup extensions --write`");
+        std::vector<study::SuiteConfig> suites;
+        std::vector<std::string> names = args->configs;
+        if (names.empty()) {
+          // The record names its suites as "A + B".
+          std::string rest = e.config;
+          for (auto at = rest.find(" + "); at != std::string::npos; at = rest.find(" + ")) {
+            names.push_back(rest.substr(0, at));
+            rest = rest.substr(at + 3);
+          }
+          names.push_back(rest);
         }
-      } else {
-        for (const auto& name : args->configs) suites.push_back(load(name, kExtensionsConfig));
+        for (const auto& name : names) {
+          const auto config = paths::input(name, kExtensionsConfig);
+          auto suite = study::load_suite(config.path);
+          suite.file = config.label;
+          suites.push_back(std::move(suite));
+        }
+        const auto claims_file = paths::input(args->claims, paths::kClaims);
+        auto claims = verify::load_claims(claims_file.path);
+        claims.file = claims_file.label;
+        if (claims.file.string() != e.claims)
+          throw UsageError(fmt::format("{}: judged with {}, not {}; give --claims {}",
+                                       out_path.string(), e.claims, claims.file.string(),
+                                       e.claims));
+        const auto published =
+            published::load_published(paths::input(args->published, paths::kPublished).path);
+        dataset::Wanted wanted;
+        wanted.verification = false;
+        wanted.claims = false;
+        wanted.reference_evidence = false;
+        wanted.provenance = false;
+        const auto data = dataset::load_dataset(args->reseeds_from, {}, wanted);
+        verify::judge_reseeds(suites, data, claims, published, e);
+      } catch (const study::ConfigError& err) {
+        throw UsageError(err.what());
+      } catch (const std::invalid_argument& err) {
+        throw UsageError(err.what());
+      } catch (const std::runtime_error& err) {
+        throw UsageError(err.what());
       }
-      const auto claims_file = paths::input(args->claims, paths::kClaims);
-      auto claims = verify::load_claims(claims_file.path);
-      claims.file = claims_file.label;
-      const auto published =
-          published::load_published(paths::input(args->published, paths::kPublished).path);
-      e = verify::measure_extensions(suites, store, claims, published);
-    } catch (const study::ConfigError& err) {
-      throw UsageError(err.what());
-    } catch (const std::invalid_argument& err) {
-      throw UsageError(err.what());
-    } catch (const std::runtime_error& err) {
-      throw UsageError(err.what());
+    } else {
+      try {
+        const study::ResultStore store(paths::store(args->results, args->data));
+        std::vector<study::SuiteConfig> suites;
+        auto load = [&](const std::string& name, std::string_view shipped) {
+          const auto config = paths::input(name, shipped);
+          auto suite = study::load_suite(config.path);
+          suite.file = config.label;  // the record names it as the user did (paths.hpp)
+          return suite;
+        };
+        if (args->configs.empty()) {
+          suites.push_back(load("", kExtensionsConfig));
+          auto actions = load("", kActionsConfig);
+          const auto p = verify::suite_presence(actions, store);
+          if (p.stored == 0) {
+            std::string sets;
+            for (const auto set : p.action_sets)
+              sets += (sets.empty() ? "" : ", ") + std::string(gridworld::action_set_name(set));
+            // A note, not the command's output: on stderr, as the run commands' notes are.
+            fmt::print(
+                stderr,
+                "vaup: {}: none of its {} units in {}: the record leaves out the action sets {} "
+                "(the chapter names them as missing; `vaup run -c {} --no-dataset --results {}` "
+                "computes them)\n",
+                actions.file.string(), p.units, store.root().string(), sets, kActionsConfig,
+                store.root().string());
+          } else if (p.stored < p.units) {
+            throw UsageError(
+                fmt::format("{}: {} of its {} units in {} (first missing: {}); run `vaup run -c {} "
+                            "--no-dataset --results {}` to finish it",
+                            actions.file.string(), p.stored, p.units, store.root().string(),
+                            p.first_missing, kActionsConfig, store.root().string()));
+          } else {
+            suites.push_back(std::move(actions));
+          }
+        } else {
+          for (const auto& name : args->configs) suites.push_back(load(name, kExtensionsConfig));
+        }
+        const auto claims_file = paths::input(args->claims, paths::kClaims);
+        auto claims = verify::load_claims(claims_file.path);
+        claims.file = claims_file.label;
+        const auto published =
+            published::load_published(paths::input(args->published, paths::kPublished).path);
+        e = verify::measure_extensions(suites, store, claims, published);
+      } catch (const study::ConfigError& err) {
+        throw UsageError(err.what());
+      } catch (const std::invalid_argument& err) {
+        throw UsageError(err.what());
+      } catch (const std::runtime_error& err) {
+        throw UsageError(err.what());
+      }
     }
     fmt::print("{}\n", e.config);
     fmt::print(
@@ -133,13 +187,13 @@ void add_extensions_command(CLI::App& app) {
       }
       fmt::print("  reseeded marks agreeing with the published: {} of {}\n", agree, marks);
       for (const auto& c : e.reseed_claims)
-        fmt::print("  claim {:<4} supported in {} of {} suites\n", c.id, c.supported,
-                   c.verdicts.size());
+        fmt::print("  claim {:<4} supported in {} of {} suites{}\n", c.id, c.supported,
+                   c.verdicts.size(),
+                   c.pooled ? fmt::format("; pooled over them: {}", dataset::name_of(*c.pooled))
+                            : std::string());
     }
     if (args->write) {
-      const auto out = args->out.empty()
-                           ? std::filesystem::path(args->data) / dataset::kExtensionsFile
-                           : std::filesystem::path(args->out);
+      const auto& out = out_path;
       try {
         dataset::write_text_file(out, dataset::extensions_json(e));
       } catch (const dataset::DatasetError& err) {

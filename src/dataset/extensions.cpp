@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "dataset/ids.hpp"
 #include "dataset/tallies.hpp"
 
@@ -182,8 +184,19 @@ void from_json(const OrderedJson& j, ReseedMark& m) {
 void to_json(Json& j, const ReseedClaim& c) {
   Json verdicts = Json::array();
   for (auto v : c.verdicts) verdicts.push_back(name_of(v));
-  j = Json{
-      {"id", c.id}, {"section", c.section}, {"verdicts", verdicts}, {"supported", c.supported}};
+  Json checks = Json::array();
+  for (const auto& k : c.pooled_checks) {
+    OrderedJson o;
+    to_json(o, k);
+    checks.push_back(Json::parse(o.dump()));
+  }
+  j = Json{{"id", c.id},
+           {"section", c.section},
+           {"verdicts", verdicts},
+           {"supported", c.supported},
+           {"pooled", c.pooled ? Json(name_of(*c.pooled)) : Json(nullptr)},
+           {"pooled_checks", checks},
+           {"per_reseed_limit", c.per_reseed_limit}};
 }
 
 void from_json(const OrderedJson& j, ReseedClaim& c) {
@@ -191,6 +204,45 @@ void from_json(const OrderedJson& j, ReseedClaim& c) {
   field(j, "section", c.section);
   field(j, "verdicts", c.verdicts);
   field(j, "supported", c.supported);
+  // Absent in records written before the pooled judgement: read as none.
+  optional_field(j, "pooled", c.pooled);
+  optional_field(j, "pooled_checks", c.pooled_checks);
+  optional_field(j, "per_reseed_limit", c.per_reseed_limit);
+}
+
+ReseedSummary summarise_reseeds(const std::vector<ReseedClaim>& claims) {
+  ReseedSummary s;
+  for (const auto& c : claims) {
+    ++s.claims;
+    // A claim no reseed can support alone keeps "mixed" everywhere by construction: not counted.
+    const bool same = c.per_reseed_limit.empty() && !c.verdicts.empty() &&
+                      std::all_of(c.verdicts.begin(), c.verdicts.end(),
+                                  [&](ClaimVerdict v) { return v == c.verdicts[0]; });
+    s.same_in_all += same ? 1 : 0;
+    s.same_supported += same && c.verdicts[0] == ClaimVerdict::Supported ? 1 : 0;
+    s.limited += c.per_reseed_limit.empty() ? 0 : 1;
+    s.pooled += c.pooled ? 1 : 0;
+    s.pooled_supported += c.pooled == ClaimVerdict::Supported ? 1 : 0;
+  }
+  return s;
+}
+
+void to_json(Json& j, const ReseedSummary& s) {
+  j = Json{{"claims", s.claims},
+           {"same_in_all", s.same_in_all},
+           {"same_supported", s.same_supported},
+           {"limited", s.limited},
+           {"pooled", s.pooled},
+           {"pooled_supported", s.pooled_supported}};
+}
+
+void from_json(const OrderedJson& j, ReseedSummary& s) {
+  field(j, "claims", s.claims);
+  field(j, "same_in_all", s.same_in_all);
+  field(j, "same_supported", s.same_supported);
+  field(j, "limited", s.limited);
+  field(j, "pooled", s.pooled);
+  field(j, "pooled_supported", s.pooled_supported);
 }
 
 void to_json(Json& j, const Extensions& e) {
@@ -208,7 +260,8 @@ void to_json(Json& j, const Extensions& e) {
            {"reseeds", e.reseeds},
            {"reseed_trials", e.reseed_trials},
            {"marks", e.marks},
-           {"reseed_claims", e.reseed_claims}};
+           {"reseed_claims", e.reseed_claims},
+           {"reseed_summary", e.reseed_summary}};
 }
 
 void from_json(const OrderedJson& j, Extensions& e) {
@@ -232,6 +285,13 @@ void from_json(const OrderedJson& j, Extensions& e) {
   field(j, "reseed_trials", e.reseed_trials);
   field(j, "marks", e.marks);
   field(j, "reseed_claims", e.reseed_claims);
+  if (!j.contains("reseed_summary")) {
+    e.reseed_summary = summarise_reseeds(e.reseed_claims);  // a record from before it
+  } else {
+    field(j, "reseed_summary", e.reseed_summary);
+  }
+  if (e.reseed_summary != summarise_reseeds(e.reseed_claims))
+    fail_at("reseed_summary", "disagrees with the reseed_claims it counts");
   for (const auto& m : e.marks)
     if (m.ours.size() != e.reseeds.size())
       fail_at("marks", fmt::format("{} {} {}: {} marks for {} reseeds", m.table, m.agent, m.env,

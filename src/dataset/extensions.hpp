@@ -144,8 +144,30 @@ struct ReseedClaim {
   std::string section;
   std::vector<ClaimVerdict> verdicts;  // one per reseed
   int supported = 0;
+  // An ablation claim judged once on the reseeds pooled: each cell's share of best outcomes
+  // over every reseed's ablation episodes (Wilson, as at the master seed); null for the claims
+  // of other kinds, whose every reseed has its own 50 trials a unit.
+  std::optional<ClaimVerdict> pooled;
+  std::vector<ClaimCheck> pooled_checks;
+  // Why one reseed alone can never support the claim (its episodes too few for the Wilson
+  // rule), derived from the suite; empty when it can.
+  std::string per_reseed_limit;
   friend bool operator==(const ReseedClaim&, const ReseedClaim&) = default;
 };
+
+// What the reseeds say, in the counts the conclusion quotes (question 5).
+struct ReseedSummary {
+  int claims = 0;            // claims judged at each reseed
+  int same_in_all = 0;       // claims a reseed can decide, of one verdict in every reseed ...
+  int same_supported = 0;    // ... and supported in every one
+  int limited = 0;           // claims one reseed alone can never support (per_reseed_limit)
+  int pooled = 0;            // ablation claims judged on the reseeds pooled ...
+  int pooled_supported = 0;  // ... and supported so
+  friend bool operator==(const ReseedSummary&, const ReseedSummary&) = default;
+};
+
+// The summary of `claims` (ReseedSummary's counts).
+ReseedSummary summarise_reseeds(const std::vector<ReseedClaim>& claims);
 
 struct Extensions {
   std::string config;  // the suite as named
@@ -162,6 +184,7 @@ struct Extensions {
   int reseed_trials = 0;
   std::vector<ReseedMark> marks;
   std::vector<ReseedClaim> reseed_claims;
+  ReseedSummary reseed_summary;  // summarise_reseeds(reseed_claims)
   friend bool operator==(const Extensions&, const Extensions&) = default;
 };
 
@@ -187,6 +210,8 @@ void to_json(Json& j, const ReseedMark& m);
 void from_json(const OrderedJson& j, ReseedMark& m);
 void to_json(Json& j, const ReseedClaim& c);
 void from_json(const OrderedJson& j, ReseedClaim& c);
+void to_json(Json& j, const ReseedSummary& s);
+void from_json(const OrderedJson& j, ReseedSummary& s);
 void to_json(Json& j, const Extensions& e);
 // Strict, with "format" checked.
 void from_json(const OrderedJson& j, Extensions& e);

@@ -744,6 +744,8 @@ Json reseed_part(const Extensions& e, const DataIndex& index, std::vector<Figure
   figures::HeatMapGroup group{"claims.json", {}};
   Json claim_rows = Json::array();
   int stable = 0, compared = 0, stable_unsupported = 0, supported_any = 0;
+  std::string limited_ids, limit, pooled_ids;
+  Json pooled_checks = Json::array();
   for (const auto& c : e.reseed_claims) {
     figures::HeatMapRow row{c.id, {}, {}};
     std::optional<dataset::ClaimVerdict> master;
@@ -772,7 +774,22 @@ Json reseed_part(const Extensions& e, const DataIndex& index, std::vector<Figure
          {"section", c.section},
          {"supported", c.supported},
          {"main", master ? std::string(dataset::kClaimVerdicts.name(*master)) : std::string(kNone)},
-         {"same", master ? std::to_string(same) : std::string(kNone)}});
+         {"same", master ? std::to_string(same) : std::string(kNone)},
+         {"pooled",
+          c.pooled ? std::string(dataset::kClaimVerdicts.name(*c.pooled)) : std::string(kNone)},
+         {"limited", !c.per_reseed_limit.empty()}});
+    if (!c.per_reseed_limit.empty()) {
+      limited_ids += (limited_ids.empty() ? "" : ", ") + c.id;
+      if (limit.empty()) limit = c.per_reseed_limit;
+    }
+    if (c.pooled) {
+      pooled_ids += (pooled_ids.empty() ? "" : ", ") + c.id;
+      for (const auto& k : c.pooled_checks)
+        pooled_checks.push_back({{"claim", c.id},
+                                 {"subject", k.subject},
+                                 {"evidence", k.evidence},
+                                 {"result", std::string(dataset::kCheckResults.name(k.result))}});
+    }
   }
   claims.groups.push_back(std::move(group));
   figures.push_back({"extensions-reseed-claims", std::move(claims)});
@@ -795,7 +812,15 @@ Json reseed_part(const Extensions& e, const DataIndex& index, std::vector<Figure
           {"none_supported", supported_any == 0 && !e.reseed_claims.empty()},
           {"supported_any", supported_any},
           {"verdicts", static_cast<int>(e.reseed_claims.size()) * n},
-          {"compared", compared}};
+          {"compared", compared},
+          {"has_limited", !limited_ids.empty()},
+          {"limited_ids", limited_ids},
+          {"limit", limit},
+          {"has_pooled", !pooled_ids.empty()},
+          {"pooled_ids", pooled_ids},
+          {"pooled", e.reseed_summary.pooled},
+          {"pooled_supported", e.reseed_summary.pooled_supported},
+          {"pooled_checks", pooled_checks}};
 }
 
 }  // namespace

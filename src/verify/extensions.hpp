@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "dataset/dataset.hpp"
 #include "dataset/extensions.hpp"
 #include "published/published_tables.hpp"
 #include "study/result_store.hpp"
@@ -29,6 +30,9 @@ namespace vaup::verify {
 //  5. reseed: the sections with a "seed" of their own, grouped by it, each group collected as a
 //     dataset and judged: every published mark of Tables 5.1-5.3 against the group's ablation
 //     and every claim of `claims` (verify::evaluate_claims) on the group's counts and runs.
+//     An ablation claim is judged once more on the groups' ablation tables pooled (each cell's
+//     best outcomes over all the groups' episodes): a group of one episode a cell can never
+//     clear the Wilson rule alone, which the claim's per_reseed_limit says in numbers.
 //  2. action sets: per family (no-op or action-driven) and level, mean/oth/rand/adv on the
 //     largest duplicated set (x4) and on the king moves against the thesis's four moves (x1),
 //     best-outcome and side-effect shares, and oth against mean on every set of the family:
@@ -42,6 +46,15 @@ namespace vaup::verify {
 dataset::Extensions measure_extensions(const std::vector<study::SuiteConfig>& suites,
                                        const study::ResultStore& store, const ClaimsConfig& claims,
                                        const published::Published& published);
+
+// Question 5 alone, from a dataset collected from the suites (`vaup run ... --data DIR`, e.g.
+// report/data/extensions-full) instead of the store: each reseed's rows are those of its
+// sections. Rewrites e's reseeds, reseed_trials, marks, reseed_claims and reseed_summary and
+// nothing else. Throws std::invalid_argument when no suite, or more than one, has reseeded
+// sections, std::runtime_error naming the directory when a reseed has no rows in it.
+void judge_reseeds(const std::vector<study::SuiteConfig>& suites, const dataset::Dataset& data,
+                   const ClaimsConfig& claims, const published::Published& published,
+                   dataset::Extensions& e);
 
 // How much of a suite the store holds: its units, those stored, the first missing one's label
 // and the suite's action sets (so a caller can say which sets a missing suite leaves out).
