@@ -56,6 +56,7 @@ report: vaup report-deps
 	@# The report shows the verdict whatever it is; `make verify` is the gate.
 	$(BUILD)/src/vaup verify --write --min-agreement 0
 	$(BUILD)/src/vaup claims --write
+	$(BUILD)/src/vaup replicates --write
 	$(BUILD)/src/vaup report
 
 verify: vaup

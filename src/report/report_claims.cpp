@@ -60,17 +60,60 @@ std::string ids_with(const dataset::ClaimsRecord& r, ClaimVerdict v) {
 
 }  // namespace
 
+namespace {
+
+// Settings shown by more than one table (report/data/replicates.json): the counts, and the
+// pairs of different units whose test falls below alpha before adjustment.
+Json replicates_context(const DataIndex& index) {
+  const auto& r = index.data().replicates;
+  if (!r) return Json{{"present", false}};
+  Json rows = Json::array();
+  for (const auto& p : r->pairs)
+    if (p.p && *p.p < r->alpha)
+      rows.push_back({{"setting", p.setting},
+                      {"a", fmt::format("{} {}/{}", p.a.table, p.a.best, p.a.n)},
+                      {"b", fmt::format("{} {}/{}", p.b.table, p.b.best, p.b.n)},
+                      {"p", fmt::format("{:.3g}", *p.p)},
+                      {"p_holm", fmt::format("{:.3g}", p.p_holm.value_or(1))},
+                      {"rejected", p.rejected ? "yes" : "no"}});
+  std::string sources;
+  for (const auto& s : r->sources) sources += (sources.empty() ? "" : ", ") + s;
+  return {{"present", true},
+          {"sources", sources},
+          {"settings", r->settings},
+          {"same_unit", r->same_unit},
+          {"tested", r->tested},
+          {"below_alpha", r->below_alpha},
+          {"expected", fmt::format("{:.1f}", r->expected)},
+          {"rejected", r->rejected},
+          {"alpha", fmt::format("{:g}", r->alpha)},
+          {"any_below", !rows.empty()},
+          {"rows", rows}};
+}
+
+}  // namespace
+
 Json claims_context(const DataIndex& index) {
   const auto& rec = index.data().claims;
-  if (!rec) return Json{{"present", false}};
+  if (!rec) return Json{{"present", false}, {"replicates", replicates_context(index)}};
   Json rows = Json::array();
   int disagree = 0;
   for (const auto& c : rec->claims) {
     const bool differs = c.ours.verdict != c.published.verdict;
     disagree += differs ? 1 : 0;
+    Json sensitivity = Json::array();
+    for (const auto& r : c.sensitivity)
+      sensitivity.push_back({{"label", r.label},
+                             {"test", r.test},
+                             {"ours", verdict_text(r.ours.verdict)},
+                             {"published", verdict_text(r.published.verdict)},
+                             {"ours_checks", checks_context(r.ours)}});
     rows.push_back({{"id", c.id},
                     {"section", c.section},
                     {"quote", c.quote},
+                    {"part", c.part},
+                    {"has_part", !c.part.empty()},
+                    {"sensitivity", sensitivity},
                     {"kind", c.kind},
                     {"test", c.test},
                     {"shows", c.shows},
@@ -94,7 +137,8 @@ Json claims_context(const DataIndex& index) {
           {"ours", counts_context(rec->ours)},
           {"published", counts_context(rec->published)},
           {"verdicts_differ", disagree},
-          {"claims", rows}};
+          {"claims", rows},
+          {"replicates", replicates_context(index)}};
 }
 
 Json conclusion_context(const DataIndex& index) {
@@ -125,6 +169,17 @@ Json conclusion_context(const DataIndex& index) {
                    {"supported_ids", ids_with(*d.claims, ClaimVerdict::Supported)},
                    {"not_supported_ids", ids_with(*d.claims, ClaimVerdict::NotSupported)},
                    {"mixed_ids", ids_with(*d.claims, ClaimVerdict::Mixed)}};
+  }
+  if (d.extensions && !d.extensions->reseeds.empty()) {
+    const auto& r = d.extensions->reseed_summary;
+    c["reseeds"] = {{"suites", d.extensions->reseeds.size()},
+                    {"claims", r.claims},
+                    {"same_in_all", r.same_in_all},
+                    {"same_supported", r.same_supported},
+                    {"limited", r.limited},
+                    {"decidable", r.claims - r.limited},
+                    {"pooled", r.pooled},
+                    {"pooled_supported", r.pooled_supported}};
   }
   if (d.shared_streams)
     c["streams"] = {{"identical", d.shared_streams->published.identical},

@@ -105,6 +105,7 @@ ReportInputs load_report_inputs(const std::filesystem::path& dir) {
   in.claims = std::move(d.claims);
   in.differences = std::move(d.differences);
   in.extensions = std::move(d.extensions);
+  in.replicates = std::move(d.replicates);
   return in;
 }
 

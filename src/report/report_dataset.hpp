@@ -35,6 +35,7 @@ struct ReportInputs {
   std::optional<dataset::ClaimsRecord> claims;           // claims.json not there
   std::optional<dataset::Differences> differences;       // differences.json not there
   std::optional<dataset::Extensions> extensions;         // extensions.json not there
+  std::optional<dataset::Replicates> replicates;         // replicates.json not there
 };
 
 // Bad or missing input: one line naming the file and the key.

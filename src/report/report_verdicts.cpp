@@ -138,8 +138,9 @@ std::vector<HeadlineRow> evidence_rows(const DataIndex& index) {
     rows.push_back(
         {"The thesis's claims",
          fmt::format("{} claims of Sections 5–7 ({})", c->claims.size(), c->source),
-         "each by its test fixed in advance, on our reruns and on the published tables", same,
-         other, not_judged,
+         "each by its tests (written after the reruns existed), on our reruns and on the published "
+         "tables",
+         same, other, not_judged,
          fmt::format("the same verdict on both; ours: {} supported, {} not supported, {} mixed",
                      c->ours.supported, c->ours.not_supported, c->ours.mixed)});
   }
