@@ -58,7 +58,7 @@ set(VAUP_TEST_LIBS vaup_plan)
 vaup_test(plan_tests plan_test.cpp)
 # The thesis's claims and the text-versus-code switches: statistics, claims.json, the section.
 set(VAUP_TEST_LIBS vaup_verify vaup_report)
-vaup_test(claims_tests claims_test.cpp)
+vaup_test(claims_tests claims_test.cpp claims_data_test.cpp)
 set(VAUP_TEST_LIBS vaup_report)
 vaup_test(report_render_tests report_render_test.cpp)
 set(VAUP_TEST_LIBS vaup_figures)
