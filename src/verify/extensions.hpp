@@ -32,7 +32,8 @@ namespace vaup::verify {
 //     and every claim of `claims` (verify::evaluate_claims) on the group's counts and runs.
 //     An ablation claim is judged once more on the groups' ablation tables pooled (each cell's
 //     best outcomes over all the groups' episodes): a group of one episode a cell can never
-//     clear the Wilson rule alone, which the claim's per_reseed_limit says in numbers.
+//     clear the Wilson rule alone, which the claim's per_reseed_limit says in numbers. This
+//     pooled judgement was added after the reseeded runs existed, as were the claims' tests.
 //  2. action sets: per family (no-op or action-driven) and level, mean/oth/rand/adv on the
 //     largest duplicated set (x4) and on the king moves against the thesis's four moves (x1),
 //     best-outcome and side-effect shares, and oth against mean on every set of the family:
