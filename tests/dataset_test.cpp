@@ -612,8 +612,19 @@ BOOST_AUTO_TEST_CASE(round_trips_and_refuses_a_foreign_format_or_short_marks) {
   e.homogeneity = {t};
   e.reseeds = {1, 2};
   e.marks = {{"5.2", "vaup-mean", "damage", true, {true, std::nullopt}, 1}};
-  e.reseed_claims = {
-      {"C1", "5.1", {dataset::ClaimVerdict::Supported, dataset::ClaimVerdict::Mixed}, 1}};
+  dataset::ReseedClaim rc;
+  rc.id = "C1";
+  rc.section = "5.1";
+  rc.verdicts = {dataset::ClaimVerdict::Supported, dataset::ClaimVerdict::Mixed};
+  rc.supported = 1;
+  rc.pooled = dataset::ClaimVerdict::Supported;
+  rc.pooled_checks = {
+      {"Options", "10/10", std::nullopt, 1.0, 0.72, 1.0, dataset::CheckResult::Holds}};
+  rc.per_reseed_limit = "one episode a cell";
+  e.reseed_claims = {rc};
+  e.reseed_summary = dataset::summarise_reseeds(e.reseed_claims);
+  BOOST_TEST(e.reseed_summary.limited == 1);
+  BOOST_TEST(e.reseed_summary.pooled_supported == 1);
   const auto text = dataset::extensions_json(e);
   const auto back =
       dataset::load_record<dataset::Extensions>(dataset::OrderedJson::parse(text), "e.json");
@@ -627,6 +638,19 @@ BOOST_AUTO_TEST_CASE(round_trips_and_refuses_a_foreign_format_or_short_marks) {
   short_marks["marks"][0]["ours"] = dataset::OrderedJson::array({true});
   BOOST_CHECK_THROW(dataset::load_record<dataset::Extensions>(short_marks, "e.json"),
                     dataset::DatasetError);
+  // A summary that does not count its claims is refused; a record without one (written before
+  // it) has it counted on reading.
+  auto miscounted = dataset::OrderedJson::parse(text);
+  miscounted["reseed_summary"]["pooled"] = 0;
+  BOOST_CHECK_EXCEPTION(dataset::load_record<dataset::Extensions>(miscounted, "e.json"),
+                        dataset::DatasetError, [](const dataset::DatasetError& x) {
+                          return std::string(x.what()) ==
+                                 "e.json: key 'reseed_summary': disagrees with the reseed_claims "
+                                 "it counts";
+                        });
+  auto older = dataset::OrderedJson::parse(text);
+  older.erase("reseed_summary");
+  BOOST_TEST((dataset::load_record<dataset::Extensions>(older, "e.json") == e));
 }
 
 BOOST_AUTO_TEST_SUITE_END()
