@@ -64,7 +64,8 @@ vaup_test(report_render_tests report_render_test.cpp)
 set(VAUP_TEST_LIBS vaup_figures)
 vaup_test(figures_tests figures_test.cpp)
 set(VAUP_TEST_LIBS vaup_dataset)
-vaup_test(cli_tests cli_test.cpp store_cli_test.cpp cli_polish_test.cpp extensions_cli_test.cpp)
+vaup_test(cli_tests cli_test.cpp store_cli_test.cpp cli_polish_test.cpp extensions_cli_test.cpp
+          replicates_cli_test.cpp)
 add_dependencies(cli_tests vaup)
 # Its files keep types of the same name (Run, in cli_run.hpp and store_cli_test.cpp): no unity.
 set_target_properties(cli_tests PROPERTIES UNITY_BUILD OFF)

@@ -4,11 +4,13 @@
 #include <memory>
 #include <string>
 
+#include "base/owned_file.hpp"
 #include "cli/commands.hpp"
 #include "cli/paths.hpp"
 #include "cli/usage_error.hpp"
 #include "dataset/claims.hpp"
 #include "dataset/dataset.hpp"
+#include "dataset/manifest.hpp"
 #include "verify/claims.hpp"
 
 namespace vaup::cli {
@@ -40,9 +42,15 @@ void add_claims_command(CLI::App& app) {
                   "The claims and their tests " + paths::shipped_default(paths::kClaims));
   cmd->add_flag("--write", args->write, "Write claims.json into the data directory");
   cmd->callback([args] {
-    if (args->write)
-      paths::check_writable_file(std::filesystem::path(args->data) / dataset::kClaimsFile,
-                                 "--data " + args->data);
+    if (args->write) {
+      const auto file = std::filesystem::path(args->data) / dataset::kClaimsFile;
+      paths::check_writable_file(file, "--data " + args->data);
+      try {
+        base::check_replaceable(file, dataset::written_by_vaup, "vaup claims");
+      } catch (const base::ForeignFile& e) {
+        throw UsageError(e.what());
+      }
+    }
     dataset::ClaimsRecord record;
     try {
       const auto claims = paths::input(args->claims, paths::kClaims);

@@ -5,10 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "base/owned_file.hpp"
 #include "cli/commands.hpp"
 #include "cli/paths.hpp"
 #include "cli/usage_error.hpp"
 #include "dataset/dataset.hpp"
+#include "dataset/manifest.hpp"
 #include "dataset/replicates.hpp"
 #include "verify/replicates.hpp"
 
@@ -38,7 +40,14 @@ void add_replicates_command(CLI::App& app) {
   cmd->add_flag("--write", args->write, "Write replicates.json into the data directory");
   cmd->callback([args] {
     const auto path = std::filesystem::path(args->data) / dataset::kReplicatesFile;
-    if (args->write) paths::check_writable_file(path, "--data " + args->data);
+    if (args->write) {
+      paths::check_writable_file(path, "--data " + args->data);
+      try {
+        base::check_replaceable(path, dataset::written_by_vaup, "vaup replicates");
+      } catch (const base::ForeignFile& e) {
+        throw UsageError(e.what());
+      }
+    }
     dataset::Replicates record;
     try {
       dataset::Wanted wanted;
