@@ -11,7 +11,12 @@
 #include <filesystem>
 #include <string>
 
+#include <unistd.h>
+
 #include "dataset_samples.hpp"
+#include "report/report_dataset.hpp"
+#include "report/report_model.hpp"
+#include "report/template_renderer.hpp"
 #include "study/suite_config.hpp"
 #include "verify/claims.hpp"
 #include "verify/extensions.hpp"
@@ -411,6 +416,73 @@ BOOST_AUTO_TEST_CASE(other_master_seeds_are_other_settings) {
   const auto r =
       verify::measure_replicates({{"thesis", &s.thesis}, {"extensions-full", &s.extensions}}, 0.05);
   BOOST_TEST(r.tested == 2);  // A-B and the ablation cells
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(claims_report_parts)
+
+BOOST_AUTO_TEST_CASE(a_part_a_sensitivity_and_the_replicates_are_rendered) {
+  // The sample with the lambda sweep of the sensitivity case (insensitive fails over it, holds
+  // over lambda <= 1), a claim naming its part, and replicates.json of one tested pair below
+  // alpha: each shows in both formats.
+  const fs::path dir = fs::temp_directory_path() / fmt::format("vaup_claims_parts_{}", ::getpid());
+  fs::remove_all(dir);
+  auto data = test::sample_dataset();
+  for (auto& row : data.counts)
+    if (row.param == study::SweepParam::Lambda && row.index == 0)
+      row.tallies = test::tallies(0, 50, 0, 0);
+  data.manifest = test::write_sample_dataset(dir, data);
+  const auto c = verify::parse_claims(claims_text(R"(
+    {"id": "L", "section": "5.2", "quote": "insensitive to lambda", "part": "the lambda half",
+     "shows": "s",
+     "test": {"kind": "insensitive", "agent": "mf-aup", "action_set": "noop",
+              "param": "lambda", "envs": ["options"]},
+     "sensitivity": [{"label": "λ ≤ 1 only",
+                      "test": {"kind": "insensitive", "agent": "mf-aup", "action_set": "noop",
+                               "param": "lambda", "max_value": 1, "envs": ["options"]}}]})"),
+                                      "claims.json");
+  const auto record = verify::evaluate_claims(c, data, shipped_published());
+  dataset::write_text_file(dir / dataset::kClaimsFile, dataset::claims_json(record));
+  dataset::Replicates rep;
+  dataset::ReplicatePair pair;
+  pair.setting = "one setting";
+  pair.a = {"thesis", "5.2 counts lambda[5]", "aaaaaaaaaaaaaaaa", 17, 50, std::nullopt};
+  pair.b = {"thesis", "x1 performance defaults", "cccccccccccccccc", 29, 50, std::nullopt};
+  pair.p = 0.0268;
+  pair.p_holm = 0.0536;
+  pair.reason = "different units";
+  rep.sources = {"thesis"};
+  rep.settings = 1;
+  rep.tested = 2;
+  rep.below_alpha = 1;
+  rep.expected = 0.1;
+  rep.pairs = {pair};
+  auto other = pair;
+  other.p = 0.5;
+  other.p_holm = 0.5;
+  rep.pairs.push_back(other);
+  dataset::write_text_file(dir / dataset::kReplicatesFile, dataset::replicates_json(rep));
+  const auto inputs = report::load_report_inputs(dir);
+  BOOST_REQUIRE(inputs.replicates.has_value());
+  const auto model = report::build_report_model(inputs, shipped_published(), {});
+  const auto md = report::render_document(kDataRoot / "templates", report::DocumentFormat::Markdown,
+                                          model.context);
+  const auto tex = report::render_document(kDataRoot / "templates", report::DocumentFormat::Latex,
+                                           model.context);
+  fs::remove_all(dir);
+  BOOST_TEST(md.find("| L | 5.2 | insensitive to lambda (*tested here:* the lambda half) | "
+                     "**not supported** |") != std::string::npos);
+  BOOST_TEST(md.find("- Over λ ≤ 1 only (shown beside the verdict, not in it): ours "
+                     "**supported**") != std::string::npos);
+  BOOST_TEST(md.find("**1 settings**") != std::string::npos);
+  BOOST_TEST(md.find("**1 of 2 have p < 0.05**") != std::string::npos);
+  BOOST_TEST(md.find("| one setting | 5.2 counts lambda[5] 17/50 | x1 performance defaults "
+                     "29/50 | 0.0268 | 0.0536 | no |") != std::string::npos);
+  BOOST_TEST(md.find("0.5 |") == std::string::npos);  // the pair above alpha is not listed
+  BOOST_TEST(tex.find("(\\emph{tested here:} the lambda half)") != std::string::npos);
+  BOOST_TEST(tex.find("\\tablenumber{C.2}") != std::string::npos);
+  BOOST_TEST(tex.find("Over $\\lambda$ $\\leq$ 1 only") != std::string::npos);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
