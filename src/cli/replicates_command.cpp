@@ -76,7 +76,8 @@ void add_replicates_command(CLI::App& app) {
     }
     fmt::print(
         "{} settings shown by more than one table: {} pairs of one unit shown twice, {} pairs "
-        "of different units tested; {} with p < {:g} ({:.1f} expected by chance), {} rejected "
+        "of different units tested; {} with p < {:g} (at most {:.1f} expected by chance), {} "
+        "rejected "
         "after Holm\n",
         record.settings, record.same_unit, record.tested, record.below_alpha, record.alpha,
         record.expected, record.rejected);

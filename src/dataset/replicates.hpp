@@ -44,7 +44,7 @@ struct Replicates {
   int same_unit = 0;                 // pairs that are one unit shown twice
   int tested = 0;                    // pairs of different units
   int below_alpha = 0;               // of them with p < alpha before adjustment ...
-  double expected = 0;  // ... and the number expected so by chance when all agree (alpha x tested)
+  double expected = 0;  // ... and at most this many so by chance when all agree (alpha x tested)
   int rejected = 0;     // of them rejected after Holm's adjustment
   std::vector<ReplicatePair> pairs;
   friend bool operator==(const Replicates&, const Replicates&) = default;
