@@ -58,13 +58,14 @@ set(VAUP_TEST_LIBS vaup_plan)
 vaup_test(plan_tests plan_test.cpp)
 # The thesis's claims and the text-versus-code switches: statistics, claims.json, the section.
 set(VAUP_TEST_LIBS vaup_verify vaup_report)
-vaup_test(claims_tests claims_test.cpp)
+vaup_test(claims_tests claims_test.cpp claims_data_test.cpp)
 set(VAUP_TEST_LIBS vaup_report)
 vaup_test(report_render_tests report_render_test.cpp)
 set(VAUP_TEST_LIBS vaup_figures)
 vaup_test(figures_tests figures_test.cpp frame_png_test.cpp)
 set(VAUP_TEST_LIBS vaup_dataset)
-vaup_test(cli_tests cli_test.cpp store_cli_test.cpp cli_polish_test.cpp extensions_cli_test.cpp)
+vaup_test(cli_tests cli_test.cpp store_cli_test.cpp cli_polish_test.cpp extensions_cli_test.cpp
+          replicates_cli_test.cpp)
 add_dependencies(cli_tests vaup)
 # Its files keep types of the same name (Run, in cli_run.hpp and store_cli_test.cpp): no unity.
 set_target_properties(cli_tests PROPERTIES UNITY_BUILD OFF)

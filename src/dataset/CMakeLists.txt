@@ -24,6 +24,7 @@ add_library(vaup_dataset STATIC
   claims.cpp
   differences.cpp
   extensions.cpp
+  replicates.cpp
   dataset.cpp
   collect.cpp
   reference_evidence.cpp
