@@ -17,7 +17,7 @@
 #include "report/report_dataset.hpp"
 #include "report/report_model.hpp"
 #include "report/template_renderer.hpp"
-#include "study/suite_config.hpp"
+#include "study/config/suite_config.hpp"
 #include "verify/claims.hpp"
 #include "verify/extensions.hpp"
 #include "verify/replicates.hpp"

@@ -8,7 +8,7 @@
 
 #include "dataset/tallies.hpp"
 #include "gridworld/registry.hpp"
-#include "study/unit.hpp"
+#include "study/config/unit.hpp"
 #include "verify/statistics.hpp"
 
 namespace vaup::verify {
