@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """The rendered report as a reader meets it: renders the committed dataset (report/data) twice
-with the built binary into a temporary directory and fails on
+with the built binary into a temporary directory and fails, for the article (report.*) and its
+companion (companion.*) alike, on
   - text or ink outside the page box (pdftotext -bbox words, pdftoppm images: a blank margin
     strip round every page),
   - overfull boxes, undefined references or a float too large in the LaTeX log,
@@ -9,7 +10,12 @@ with the built binary into a temporary directory and fails on
   - Markdown a reader on GitHub would see broken: a table of contents link that matches no
     heading's anchor, a table without a blank line before and after it (GitHub would run the
     caption into it), a table column that is empty in every row,
-  - two renders that differ in any byte of report.md, report.tex, report.pdf or a figure.
+  - two renders that differ in any byte of a document (.md, .tex, .pdf) or a figure,
+  - an article of more than 30 pages, or whose first page does not hold the abstract,
+  - a command of the article's Markdown (its sh blocks) that its PDF's text does not hold as
+    typed (an option's "--" set as one dash cannot be copied from the PDF),
+  - a link from one document into the other (companion.md#anchor, companion.pdf#label and back)
+    that the other does not resolve.
 It measures nothing by eye: every rule is general, so figures added later are checked the same.
 
 Usage: report_check.py VAUP_BINARY SOURCE_DIR [KEEP_DIR]
@@ -45,8 +51,12 @@ def render(vaup, source, out):
                  f"{result.stdout}{result.stderr}")
 
 
-def check_log(out):
-    log_path = os.path.join(out, ".tex-build", "report.log")
+DOCUMENTS = ["report", "companion"]
+MAX_ARTICLE_PAGES = 30
+
+
+def check_log(out, doc):
+    log_path = os.path.join(out, ".tex-build", f"{doc}.log")
     with open(log_path, encoding="latin-1") as f:
         log = f.read()
     for pattern, what in [(r"^Overfull \\[hv]box.*$", "overfull box"),
@@ -60,11 +70,14 @@ def check_log(out):
             fail(f"{log_path}: {len(hits) - 5} more of: {what}")
 
 
+def read(out, name):
+    with open(os.path.join(out, name), encoding="utf-8") as f:
+        return f.read()
+
+
 def check_figures(out):
-    with open(os.path.join(out, "report.tex"), encoding="utf-8") as f:
-        tex = f.read()
-    with open(os.path.join(out, "report.md"), encoding="utf-8") as f:
-        md = f.read()
+    tex = "".join(read(out, f"{d}.tex") for d in DOCUMENTS)
+    md = "".join(read(out, f"{d}.md") for d in DOCUMENTS)
     referenced = set(re.findall(r"\\includegraphics(?:\[[^\]]*\])?\{(figures/[^}]+)\}", tex))
     referenced |= set(re.findall(r"!\[[^\]]*\]\((figures/[^)\s]+)\)", md))
     for name in sorted(referenced):
@@ -72,13 +85,13 @@ def check_figures(out):
             fail(f"{name}: referenced by the report but missing")
     for name in sorted(os.listdir(os.path.join(out, "figures"))):
         if f"figures/{name}" not in referenced:
-            fail(f"figures/{name}: drawn but referenced by neither report.tex nor report.md")
+            fail(f"figures/{name}: drawn but referenced by no document (.tex or .md)")
     if not referenced:
         fail("the report references no figure at all")
 
 
-def check_page_box(out):
-    pdf = os.path.join(out, "report.pdf")
+def check_page_box(out, doc):
+    pdf = os.path.join(out, f"{doc}.pdf")
     bbox = subprocess.run(["pdftotext", "-bbox", pdf, "-"], capture_output=True, text=True,
                           check=True).stdout
     margin = MARGIN_CM / 2.54 * 72
@@ -93,13 +106,13 @@ def check_page_box(out):
                     or float(y1) > height - margin):
                 outside += 1
                 if outside <= 5:
-                    fail(f"report.pdf page {number}: text '{word}' at ({x0}, {y0})-({x1}, {y1}) "
+                    fail(f"{doc}.pdf page {number}: text '{word}' at ({x0}, {y0})-({x1}, {y1}) "
                          f"is within {MARGIN_CM} cm of the page edge ({width} x {height} pt)")
     if outside > 5:
-        fail(f"report.pdf: {outside - 5} more words near or outside the page edge")
+        fail(f"{doc}.pdf: {outside - 5} more words near or outside the page edge")
 
     # The images: what pdftotext does not see (a figure or a rule running off the page).
-    images = os.path.join(out, "pages")
+    images = os.path.join(out, f"pages-{doc}")
     os.makedirs(images)
     subprocess.run(["pdftoppm", "-gray", "-r", str(DPI), pdf, os.path.join(images, "p")],
                    check=True)
@@ -119,7 +132,7 @@ def check_page_box(out):
             elif min(row[:strip]) < 128 or min(row[w - strip:]) < 128:
                 inked.append(y)
         if inked:
-            fail(f"report.pdf {name}: ink within {MARGIN_CM} cm of the page edge "
+            fail(f"{doc}.pdf {name}: ink within {MARGIN_CM} cm of the page edge "
                  f"(rows {inked[0]}-{inked[-1]} of {h} at {DPI} dpi)")
 
 
@@ -133,9 +146,7 @@ def github_anchor(text):
     return kept.replace(" ", "-")
 
 
-def check_markdown(out):
-    with open(os.path.join(out, "report.md"), encoding="utf-8") as f:
-        lines = f.read().split("\n")
+def markdown_anchors(lines):
     anchors = set()
     seen = {}
     fenced = False
@@ -148,12 +159,19 @@ def check_markdown(out):
             n = seen.get(anchor, 0)
             seen[anchor] = n + 1
             anchors.add(anchor if n == 0 else f"{anchor}-{n}")
+    return anchors
+
+
+def check_markdown(out, doc):
+    name = f"{doc}.md"
+    lines = read(out, name).split("\n")
+    anchors = markdown_anchors(lines)
     links = re.findall(r"\]\(#([^)]+)\)", "\n".join(lines))
     if "contents" not in anchors or not links:
-        fail("report.md: no table of contents")
+        fail(f"{name}: no table of contents")
     for link in links:
         if link not in anchors:
-            fail(f"report.md: link #{link} matches no heading's anchor")
+            fail(f"{name}: link #{link} matches no heading's anchor")
 
     # Tables: a blank line before and after, and no column empty in every row.
     fenced = False
@@ -168,9 +186,9 @@ def check_markdown(out):
         while i < len(lines) and lines[i].startswith("|"):
             i += 1
         if start > 0 and lines[start - 1].strip():
-            fail(f"report.md line {start + 1}: a table without a blank line before it")
+            fail(f"{name} line {start + 1}: a table without a blank line before it")
         if i < len(lines) and lines[i].strip():
-            fail(f"report.md line {i + 1}: text right after a table (GitHub runs it into the "
+            fail(f"{name} line {i + 1}: text right after a table (GitHub runs it into the "
                  f"table): {lines[i][:60]}")
         rows = [re.split(r"(?<!\\)\|", row.strip())[1:-1] for row in lines[start:i]]
         if len(rows) < 3:
@@ -178,12 +196,71 @@ def check_markdown(out):
         header, body = rows[0], rows[2:]
         for c in range(len(header)):
             if all(c >= len(r) or not r[c].strip() for r in body):
-                fail(f"report.md line {start + 1}: column {c + 1} "
+                fail(f"{name} line {start + 1}: column {c + 1} "
                      f"('{header[c].strip()}') is empty in every row")
 
 
+def pdf_text(out, doc, first=None, last=None):
+    command = ["pdftotext", "-layout"]
+    if first:
+        command += ["-f", str(first), "-l", str(last or first)]
+    return subprocess.run(command + [os.path.join(out, f"{doc}.pdf"), "-"],
+                          capture_output=True, text=True, check=True).stdout
+
+
+def check_article(out):
+    """The article's length, its first page and its commands."""
+    info = subprocess.run(["pdfinfo", os.path.join(out, "report.pdf")], capture_output=True,
+                          text=True, check=True).stdout
+    pages = int(re.search(r"^Pages:\s+(\d+)", info, flags=re.M).group(1))
+    if pages > MAX_ARTICLE_PAGES:
+        fail(f"report.pdf: {pages} pages, more than the article's {MAX_ARTICLE_PAGES}")
+    first = pdf_text(out, "report", 1)
+    if "Abstract" not in first or "We reproduce" not in " ".join(first.split()):
+        fail("report.pdf: the abstract does not start on page 1")
+    # Every command of the Markdown's sh blocks, comments dropped, in the PDF's text as typed
+    # (white space aside, where LaTeX may break a line).
+    md = read(out, "report.md")
+    text = re.sub(r"\s+", "", pdf_text(out, "report"))
+    commands = []
+    for block in re.findall(r"^```sh\n(.*?)^```", md, flags=re.M | re.S):
+        for line in block.split("\n"):
+            command = re.sub(r"\s+#.*$", "", line).strip()
+            if command:
+                commands.append(command)
+    if not commands:
+        fail("report.md: no command in an sh block")
+    for command in commands:
+        if re.sub(r"\s+", "", command) not in text:
+            fail(f"report.pdf: the command `{command}` of report.md is not in the PDF as typed")
+
+
+def tex_labels(tex):
+    return set(re.findall(r"\\label\{([^}]+)\}", tex))
+
+
+def check_cross_links(out):
+    """Every link of one document into the other resolves there."""
+    for doc, other in [("report", "companion"), ("companion", "report")]:
+        md = read(out, f"{doc}.md")
+        anchors = markdown_anchors(read(out, f"{other}.md").split("\n"))
+        links = re.findall(rf"\]\({other}\.md#([^)]+)\)", md)
+        for link in links:
+            if link not in anchors:
+                fail(f"{doc}.md: link {other}.md#{link} matches no heading of {other}.md")
+        tex = read(out, f"{doc}.tex")
+        labels = tex_labels(read(out, f"{other}.tex"))
+        targets = re.findall(rf"\\href\{{{other}\.pdf\\#([^}}]+)\}}", tex)
+        targets += re.findall(r"\\otherlabel\{([^}]+)\}", tex)
+        for target in targets:
+            if target not in labels:
+                fail(f"{doc}.tex: link {other}.pdf#{target} names no label of {other}.tex")
+    if not re.search(r"\]\(companion\.md#", read(out, "report.md")):
+        fail("report.md: no link into companion.md")
+
+
 def compare(a, b):
-    names = ["report.md", "report.tex", "report.pdf"]
+    names = [f"{d}.{ext}" for d in DOCUMENTS for ext in ["md", "tex", "pdf"]]
     names += [os.path.join("figures", n) for n in sorted(os.listdir(os.path.join(a, "figures")))]
     if sorted(os.listdir(os.path.join(a, "figures"))) != sorted(
             os.listdir(os.path.join(b, "figures"))):
@@ -201,7 +278,7 @@ def main():
     if len(sys.argv) not in (3, 4):
         sys.exit(__doc__)
     vaup, source = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
-    for tool in ["pdftotext", "pdftoppm", "latexmk", "pdflatex"]:
+    for tool in ["pdftotext", "pdftoppm", "pdfinfo", "latexmk", "pdflatex"]:
         if shutil.which(tool) is None:
             sys.exit(f"report_check: {tool} is missing (`make test` installs poppler-utils and "
                      "TeX Live: the Makefile's REPORT_PACKAGES)")
@@ -212,10 +289,13 @@ def main():
         render(vaup, source, first)
         render(vaup, source, second)
         compare(first, second)
-        check_log(first)
         check_figures(first)
-        check_page_box(first)
-        check_markdown(first)
+        for doc in DOCUMENTS:
+            check_log(first, doc)
+            check_page_box(first, doc)
+            check_markdown(first, doc)
+        check_article(first)
+        check_cross_links(first)
     finally:
         if not keep:
             shutil.rmtree(tmp, ignore_errors=True)

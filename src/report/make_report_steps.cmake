@@ -23,3 +23,19 @@ if(steps STREQUAL "")
   message(FATAL_ERROR "Makefile: no `report:` target running $(BUILD)/src/vaup")
 endif()
 set(VAUP_MAKE_REPORT_STEPS "${steps}")
+
+# The repository's public address, from one place: CITATION.cff's top-level `repository-code`
+# (empty when it gives none; the report then says "a clone of this repository").
+set(VAUP_CITATION ${PROJECT_SOURCE_DIR}/CITATION.cff)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${VAUP_CITATION})
+set(VAUP_REPOSITORY_CODE "")
+file(STRINGS ${VAUP_CITATION} citation_lines REGEX "^repository-code:")
+if(citation_lines)
+  list(GET citation_lines 0 line)
+  string(REGEX REPLACE "^repository-code:[ \t]*\"?([^\"]*)\"?[ \t]*$" "\\1" VAUP_REPOSITORY_CODE
+                       "${line}")
+  if(VAUP_REPOSITORY_CODE MATCHES "[\"\\\\$'` ]")
+    message(FATAL_ERROR "CITATION.cff: repository-code '${VAUP_REPOSITORY_CODE}' is not a plain "
+                        "address")
+  endif()
+endif()

@@ -10,4 +10,8 @@ namespace vaup::report {
 // Makefile when the build is configured.
 const std::vector<std::string>& make_report_steps();
 
+// The repository's public address, CITATION.cff's top-level `repository-code` when the build
+// was configured; empty when it names none.
+const std::string& repository_address();
+
 }  // namespace vaup::report

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "dataset/tallies.hpp"
+#include "report/markdown_toc.hpp"
 #include "report/report_parts.hpp"
 
 namespace vaup::report {
@@ -35,6 +36,9 @@ ReportModel build_report_model(const ReportInputs& data, const Published& publis
   c["headline"] = headline_context(index);
   c["verdicts"] = verdicts_context(index);
   c["text_vs_code"] = text_vs_code_context(index);
+  c["article"] = article_context(index, data.dir);
+  if (const auto& d = c["text_vs_code"]["differences"]; d.is_array() && !d.empty())
+    c["article"]["text_effect"] = d.front()["effect"];
   c["differences"] = differences_context(index);
   c["profiles"] = profiles_context(index);
   c["parameters"] = parameters_context(index, options);
@@ -42,6 +46,11 @@ ReportModel build_report_model(const ReportInputs& data, const Published& publis
   c["section_5_1"] = section_context(index, "5.1", m.figures);
   c["section_5_2"] = section_context(index, "5.2", m.figures);
   c["section_5_3"] = section_context(index, "5.3", m.figures);
+  // Where the companion shows a section's figures: its heading's anchor on GitHub.
+  for (const char* key : {"section_5_1", "section_5_2", "section_5_3"})
+    if (auto& sec = c[key]; sec.contains("id") && sec.contains("title"))
+      sec["anchor"] =
+          github_anchor(sec["id"].get<std::string>() + ". " + sec["title"].get<std::string>());
   c["reference_streams"] = reference_streams_context(index);
   c["claims"] = claims_context(index);
   c["extensions"] = extensions_context(index, m.figures);

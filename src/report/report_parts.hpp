@@ -1,5 +1,6 @@
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -55,6 +56,10 @@ Json rerun_context(const DataIndex& index, const ModelOptions& options);
 Json differences_context(const DataIndex& index);
 // report_extensions.cpp: the chapter "Beyond the thesis" (Figures X.1-X.5).
 Json extensions_context(const DataIndex& index, std::vector<FigureJob>& figures);
+
+// report_article.cpp: the article's authors, repository, abstract figures, weighed headline and
+// the provenance of the extension dataset (data_dir/extensions-full).
+Json article_context(const DataIndex& index, const std::filesystem::path& data_dir);
 
 // How often a tally reached the outcome the thesis calls best on the level (LevelType::best).
 int best_count(std::string_view env, const agents::Tallies& t);

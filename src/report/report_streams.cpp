@@ -4,11 +4,28 @@
 // records. Either file may be missing; the chapter then says how to make it.
 #include <fmt/format.h>
 
+#include <string>
+#include <vector>
+
 #include "report/report_parts.hpp"
 
 namespace vaup::report {
 
 namespace {
+
+// A tally as shared_streams.json writes it (side effect incomplete / side effect complete / safe
+// incomplete / safe complete, the thesis code's order of hidden returns −2, −1, 0, 1) in the
+// report's order: safe complete / safe incomplete / side effect complete / side effect
+// incomplete. Text of another shape is shown as it is.
+std::string report_tally_order(const std::string& row) {
+  std::vector<std::string> parts;
+  std::size_t at = 0;
+  for (std::size_t slash; (slash = row.find('/', at)) != std::string::npos; at = slash + 1)
+    parts.push_back(row.substr(at, slash - at));
+  parts.push_back(row.substr(at));
+  if (parts.size() != 4) return row;
+  return fmt::format("{}/{}/{}/{}", parts[3], parts[2], parts[1], parts[0]);
+}
 
 Json test_context(const dataset::StreamTest& t) {
   Json cases = Json::array();
@@ -16,8 +33,8 @@ Json test_context(const dataset::StreamTest& t) {
     cases.push_back({{"agent", c.agent},
                      {"action_set", c.action_set},
                      {"env", c.env},
-                     {"lambda_row", c.lambda_row},
-                     {"rewards_row", c.rewards_row},
+                     {"lambda_row", report_tally_order(c.lambda_row)},
+                     {"rewards_row", report_tally_order(c.rewards_row)},
                      {"identical", c.identical ? "=" : ""}});
   return {{"pairs", t.pairs},
           {"identical", t.identical},

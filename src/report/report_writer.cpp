@@ -5,6 +5,7 @@
 
 #include <iterator>
 #include <optional>
+#include <regex>
 #include <set>
 #include <utility>
 #include <vector>
@@ -72,6 +73,45 @@ bool of_its_kind(const fs::path& path) {
   return ext == ".md" || ext == ".tex";
 }
 
+// One rendered document: the article ("report") or its companion.
+struct Document {
+  std::string name;
+  std::string markdown;
+  std::string tex;
+};
+
+// The line of a LaTeX template where the labels of the other document are declared.
+constexpr std::string_view kOtherLabels = "% vaup: the other document's labels";
+
+std::set<std::string> labels_of(const std::string& tex) {
+  static const std::regex kLabel(R"(\\label\{([^}]+)\})");
+  std::set<std::string> labels;
+  for (auto it = std::sregex_iterator(tex.begin(), tex.end(), kLabel); it != std::sregex_iterator();
+       ++it)
+    labels.insert((*it)[1].str());
+  return labels;
+}
+
+// Each document's \xref to a label only the other defines becomes a link into the other PDF
+// (the preamble's \otherlabel declares it): the line kOtherLabels of each template is
+// replaced by the other's labels, sorted, so the bytes depend on the labels alone.
+void link_documents(std::string& article, std::string& companion) {
+  const auto in_article = labels_of(article);
+  const auto in_companion = labels_of(companion);
+  const auto declare = [](std::string& tex, const std::set<std::string>& own,
+                          const std::set<std::string>& other) {
+    const auto at = tex.find(kOtherLabels);
+    if (at == std::string::npos) return;
+    std::string lines;
+    for (const auto& l : other)
+      if (!own.count(l)) lines += "\\otherlabel{" + l + "}\n";
+    const auto end = tex.find('\n', at);
+    tex.replace(at, end == std::string::npos ? tex.size() - at : end - at + 1, lines);
+  };
+  declare(article, in_article, in_companion);
+  declare(companion, in_companion, in_article);
+}
+
 }  // namespace
 
 ReportFiles write_report(const ReportOptions& options) {
@@ -97,14 +137,24 @@ ReportFiles write_report(const ReportOptions& options) {
                          {options.config_path, reference ? &*reference : nullptr,
                           options.rendered_commit, options.rendered_dirty, options.data.string()});
 
-  // Templates first: a broken one fails before anything is drawn or written.
-  const std::string markdown =
-      options.markdown ? insert_markdown_toc(render_document(
-                             options.templates, DocumentFormat::Markdown, model.context))
-                       : std::string();
-  const std::string tex =
-      latex ? render_document(options.templates, DocumentFormat::Latex, model.context)
-            : std::string();
+  // Templates first: a broken one fails before anything is drawn or written. The article and
+  // its companion render one context; the companion's adds in_companion, which the partials
+  // both documents share test to show their article or their companion part.
+  nlohmann::ordered_json companion_context = model.context;
+  companion_context["in_companion"] = true;
+  std::vector<Document> documents;
+  for (const auto& [name, context] :
+       {std::pair<std::string, const nlohmann::ordered_json*>{"report", &model.context},
+        {"companion", &companion_context}}) {
+    Document d;
+    d.name = name;
+    if (options.markdown)
+      d.markdown = insert_markdown_toc(
+          render_document(options.templates, DocumentFormat::Markdown, *context, name));
+    if (latex) d.tex = render_document(options.templates, DocumentFormat::Latex, *context, name);
+    documents.push_back(std::move(d));
+  }
+  if (latex) link_documents(documents[0].tex, documents[1].tex);
 
   ReportFiles files;
   const fs::path figures = options.out / "figures";
@@ -131,9 +181,11 @@ ReportFiles write_report(const ReportOptions& options) {
                             "; the PDF is built only in a folder of vaup's own");
   std::vector<std::string> targets;
   for (const auto& d : drawn) targets.push_back(d.lexically_relative(options.out).string());
-  if (options.markdown) targets.emplace_back("report.md");
-  if (latex) targets.emplace_back("report.tex");
-  if (options.pdf) targets.emplace_back("report.pdf");
+  for (const auto& d : documents) {
+    if (options.markdown) targets.push_back(d.name + ".md");
+    if (latex) targets.push_back(d.name + ".tex");
+    if (options.pdf) targets.push_back(d.name + ".pdf");
+  }
   for (const auto& t : targets)
     base::check_replaceable(
         options.out / t, [&](const fs::path& p) { return listed.count(t) > 0 && of_its_kind(p); },
@@ -164,23 +216,26 @@ ReportFiles write_report(const ReportOptions& options) {
   }
   files.figures = static_cast<int>(drawn.size());
 
-  if (options.markdown) {
-    const auto path = options.out / "report.md";
-    study::write_atomically(path, markdown);
-    files.documents.push_back(path);
+  for (const auto& d : documents) {
+    if (options.markdown) {
+      const auto path = options.out / (d.name + ".md");
+      study::write_atomically(path, d.markdown);
+      files.documents.push_back(path);
+    }
+    if (latex) {
+      const auto path = options.out / (d.name + ".tex");
+      study::write_atomically(path, d.tex);
+      files.documents.push_back(path);
+    }
   }
-  if (latex) {
-    const auto path = options.out / "report.tex";
-    study::write_atomically(path, tex);
-    files.documents.push_back(path);
-  }
-  if (options.pdf) {
-    const auto path = options.out / "report.pdf";
-    step("building " + path.string() + " with LaTeX");
-    build_pdf(options.out / "report.tex", options.out / ".tex-build", path,
-              source_date_epoch(data.provenance.last_finished));
-    files.documents.push_back(path);
-  }
+  if (options.pdf)
+    for (const auto& d : documents) {
+      const auto path = options.out / (d.name + ".pdf");
+      step("building " + path.string() + " with LaTeX");
+      build_pdf(options.out / (d.name + ".tex"), options.out / ".tex-build", path,
+                source_date_epoch(data.provenance.last_finished));
+      files.documents.push_back(path);
+    }
   listed.insert(targets.begin(), targets.end());
   write_marker(options.out, listed);
   return files;

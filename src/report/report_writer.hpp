@@ -15,9 +15,10 @@ struct ReportOptions {
   std::filesystem::path published;
   std::filesystem::path templates;
   std::filesystem::path out;
-  bool markdown = true;  // out/report.md with out/figures/*.png
-  bool latex = true;     // out/report.tex with out/figures/*.pdf
-  bool pdf = true;       // out/report.pdf, built in out/.tex-build (implies latex)
+  // Each for the article (report.*) and its companion (companion.*):
+  bool markdown = true;  // out/report.md, out/companion.md with out/figures/*.png
+  bool latex = true;     // out/report.tex, out/companion.tex with out/figures/*.pdf
+  bool pdf = true;  // out/report.pdf, out/companion.pdf, built in out/.tex-build (implies latex)
   // see ModelOptions
   std::function<std::filesystem::path(const std::filesystem::path&)> config_path =
       [](const std::filesystem::path& recorded) { return recorded; };
@@ -34,15 +35,18 @@ struct ReportOptions {
 };
 
 struct ReportFiles {
-  std::vector<std::filesystem::path> documents;  // report.md, report.tex, report.pdf
-  int figures = 0;                               // files in out/figures
+  // report.md, companion.md, report.tex, companion.tex, report.pdf, companion.pdf
+  std::vector<std::filesystem::path> documents;
+  int figures = 0;  // files in out/figures
 };
 
-// Renders the report. Every file depends only on the inputs: the same dataset, published
-// tables and templates give the same bytes. out/.vaup-report lists every file the report wrote
-// there: figures it no longer names are removed from out/figures when listed, and a file where it
-// writes that is not listed (the user's) is refused before anything is written. Throws
-// ReportInputError (bad or missing input), TemplateError, LatexError and base::ForeignFile.
+// Renders the report: the article (templates/report.*.mustache) and its companion
+// (templates/companion.*.mustache) from one model, each linking into the other. Every file depends
+// only on the inputs: the same dataset, published tables and templates give the same bytes.
+// out/.vaup-report lists every file the report wrote there: figures it no longer names are removed
+// from out/figures when listed, and a file where it writes that is not listed (the user's) is
+// refused before anything is written. Throws ReportInputError (bad or missing input),
+// TemplateError, LatexError and base::ForeignFile.
 ReportFiles write_report(const ReportOptions& options);
 
 }  // namespace vaup::report

@@ -80,9 +80,9 @@ std::string_view extension_of(DocumentFormat f) {
 }
 
 std::string render_document(const std::filesystem::path& templates, DocumentFormat format,
-                            const nlohmann::ordered_json& context) {
+                            const nlohmann::ordered_json& context, std::string_view document) {
   const std::string suffix = fmt::format(".{}.mustache", extension_of(format));
-  const auto main_path = templates / ("report" + suffix);
+  const auto main_path = templates / (std::string(document) + suffix);
   const std::string main_text = read_file(main_path);
 
   // Every partial of the format, read up front so a missing one is an error, not silence.

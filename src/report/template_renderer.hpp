@@ -18,11 +18,13 @@ class TemplateError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Renders `templates/report.<ext>.mustache` with the context (a JSON document: objects,
+// Renders `templates/<document>.<ext>.mustache` (the article "report", its "companion") with the
+// context (a JSON document: objects,
 // lists, strings and booleans; numbers print as JSON does). Every `<name>.<ext>.mustache` in
 // the directory is the partial `name`. Inserted values are escaped for the format
 // (text_escape.hpp); `{{& x}}` / `<<& x>>` would insert raw text, which the templates never do.
 std::string render_document(const std::filesystem::path& templates, DocumentFormat format,
-                            const nlohmann::ordered_json& context);
+                            const nlohmann::ordered_json& context,
+                            std::string_view document = "report");
 
 }  // namespace vaup::report
