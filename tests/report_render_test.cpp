@@ -14,6 +14,7 @@
 
 #include <unistd.h>
 
+#include "agents/profile.hpp"
 #include "base/text_check.hpp"
 #include "dataset_samples.hpp"
 #include "gridworld/registry.hpp"
@@ -59,6 +60,15 @@ void write_dataset(const fs::path& dir) {
   test::write_sample_dataset(dir);
 }
 
+// The article and its companion as `vaup report` renders them (the companion's context adds
+// in_companion), one after the other.
+std::string render_both(const ReportModel& model, DocumentFormat format) {
+  auto companion = model.context;
+  companion["in_companion"] = true;
+  return render_document(kTemplates, format, model.context) +
+         render_document(kTemplates, format, companion, "companion");
+}
+
 struct Rendered {
   TempDir data{"data"};
   std::string md, tex;
@@ -67,8 +77,8 @@ struct Rendered {
     const auto inputs = load_report_inputs(data.path);
     const auto published = published::load_published(kPublished);
     const auto model = build_report_model(inputs, published);
-    md = render_document(kTemplates, DocumentFormat::Markdown, model.context);
-    tex = render_document(kTemplates, DocumentFormat::Latex, model.context);
+    md = render_both(model, DocumentFormat::Markdown);
+    tex = render_both(model, DocumentFormat::Latex);
   }
 };
 
@@ -197,14 +207,14 @@ BOOST_AUTO_TEST_CASE(values_are_escaped_for_latex_and_markdown) {
 
 BOOST_AUTO_TEST_CASE(reproduce_lists_agreement_and_differing_rows) {
   const auto& r = rendered();
-  BOOST_TEST(has(r.md, "**Overall, by this four-tally test: 1 of 2 rows not rejected\n(50.0%);"));
-  BOOST_TEST(has(r.md, "| Model-free AUP | no-op | 1 | 2 | 50.0% | A.1 |"));
+  BOOST_TEST(has(r.md, "Overall, by this four-tally test: 1 of 2 rows not rejected\n(50.0%)."));
+  BOOST_TEST(has(r.md, "| Model-free AUP | no-op | 1 | 2 | 50.0% | A.1 |"));  // the companion's
   BOOST_TEST(has(r.md, "### Rows the four-tally test rejects (1)"));
   BOOST_TEST(
       has(r.md, "| A.1 | Model-free AUP | no-op | Options | γ = 0.875 | 17/3/29/1 | 0/0/50/0 |"));
   BOOST_TEST(has(r.md, "figures/reproduce-heat-map.png"));
   BOOST_TEST(has(r.tex, "figures/reproduce-heat-map.pdf"));
-  BOOST_TEST(has(r.tex, "Overall, by this four-tally test: 1 of 2 rows not rejected\n(50.0\\%);"));
+  BOOST_TEST(has(r.tex, "Overall, by this four-tally test: 1 of 2 rows not rejected\n(50.0\\%)."));
 }
 
 BOOST_AUTO_TEST_CASE(headline_covers_every_kind_of_evidence) {
@@ -324,7 +334,7 @@ BOOST_AUTO_TEST_CASE(reference_runs_stand_beside_the_cells_they_concern) {
   options.reference = &reference;
   const auto model = build_report_model(load_report_inputs(data.path),
                                         published::load_published(kPublished), options);
-  const auto md = render_document(kTemplates, DocumentFormat::Markdown, model.context);
+  const auto md = render_both(model, DocumentFormat::Markdown);
   BOOST_TEST(has(md,
                  "| Standard, Options | ✗ | 0.85 | — | — | 1 of 2 runs (6000 episodes); 0 of 1 "
                  "runs (300 episodes) |"));
@@ -403,7 +413,7 @@ BOOST_AUTO_TEST_CASE(two_renders_are_the_same_bytes) {
   write_dataset(data.path);
   const auto first = write_report(options_for(data.path, a.path, false));
   write_report(options_for(data.path, b.path, false));
-  BOOST_TEST(first.documents.size() == 2u);
+  BOOST_TEST(first.documents.size() == 4u);  // the article's and the companion's .md and .tex
   // Figure 4.1, the heat map, Model-free AUP's counts, performance and Options comparison,
   // Figures A.6 and A.7: seven figures, each as PNG and PDF; a GIF per ablation cell (4).
   BOOST_TEST(first.figures == 18);
@@ -411,6 +421,7 @@ BOOST_AUTO_TEST_CASE(two_renders_are_the_same_bytes) {
   BOOST_TEST(fa.count("figures/episode-5-2-damage-q-learning.gif") == 1u);
   BOOST_TEST(fa.size() == fb.size());
   BOOST_TEST(fa.count("report.md") == 1u);
+  BOOST_TEST(fa.count("companion.md") == 1u);
   BOOST_TEST(fa.count("figures/counts-noop-mf-aup.png") == 1u);
   BOOST_TEST(fa.count("figures/counts-noop-mf-aup.pdf") == 1u);
   for (const auto& [name, bytes] : fa) BOOST_TEST((fb.count(name) && fb.at(name) == bytes), name);
@@ -512,8 +523,8 @@ BOOST_AUTO_TEST_CASE(beyond_the_thesis_answers_from_the_extensions_record) {
   const auto published = published::load_published(kPublished);
   auto render = [&] {
     const auto model = build_report_model(load_report_inputs(data.path), published);
-    return std::pair{render_document(kTemplates, DocumentFormat::Markdown, model.context),
-                     render_document(kTemplates, DocumentFormat::Latex, model.context)};
+    return std::pair{render_both(model, DocumentFormat::Markdown),
+                     render_both(model, DocumentFormat::Latex)};
   };
   const auto [absent_md, absent_tex] = render();
   BOOST_TEST(has(absent_md, "## Beyond the thesis"));
@@ -679,3 +690,71 @@ BOOST_AUTO_TEST_CASE(beyond_the_thesis_answers_from_the_extensions_record) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+// The sample's two rows (dataset_samples.hpp): γ = 0.875, published best share 0, "different";
+// γ = 0.938, published share 0.8, "equivalent". Two rows more at the code's default setting,
+// once in the λ sweep and once in the |R| sweep, are one setting printed twice.
+BOOST_AUTO_TEST_CASE(the_article_weighs_the_verdict) {
+  TempDir data{"weighed"};
+  write_dataset(data.path);
+  auto inputs = load_report_inputs(data.path);
+  BOOST_REQUIRE(inputs.verification);
+  auto at_default = inputs.verification->rows.back();
+  at_default.param = study::SweepParam::Lambda;
+  at_default.value = agents::kCodeLambda;
+  at_default.best_share.published = 1;
+  at_default.equivalence.verdict = "inconclusive";
+  inputs.verification->rows.push_back(at_default);
+  at_default.param = study::SweepParam::NumRewards;
+  at_default.value = 30;
+  inputs.verification->rows.push_back(at_default);
+  const auto model = build_report_model(inputs, published::load_published(kPublished));
+  const auto& h = model.context["article"]["headline"];
+  // Informative: the γ = 0.938 row alone (0 < 0.8 < 1), equivalent.
+  BOOST_TEST(h["informative"]["rows"] == "1");
+  BOOST_TEST(h["informative"]["equivalent"] == "1");
+  // At the floor or ceiling: γ = 0.875 (published 0, different) and the two default rows
+  // (published 1, inconclusive).
+  BOOST_TEST(h["bounded"]["rows"] == "3");
+  BOOST_TEST(h["bounded"]["different"] == "1");
+  BOOST_TEST(h["bounded"]["inconclusive"] == "2");
+  // Our share is 0.34 or 0.8 on every row: none at the floor or ceiling on both sides.
+  BOOST_TEST(h["both_bounded"]["rows"] == "0");
+  BOOST_TEST(h["all"]["rows"] == "4");
+  // Four rows, three settings: the λ and |R| rows at the default are one.
+  BOOST_TEST(h["unique_settings"] == "3");
+  BOOST_TEST(h["repeated_settings"] == "1");
+  const auto md = render_document(kTemplates, DocumentFormat::Markdown, model.context);
+  BOOST_TEST(has(md, "| Informative (published share strictly between 0 and 1) | 1 | 1 | 0 | 0 |"));
+  BOOST_TEST(has(md, "The 4 rows hold 3 distinct\nsettings"));
+  // The strongest test comes first, the four-tally test last.
+  BOOST_TEST(md.find("### The verdict, weighed") < md.find("The weakest test comes last"));
+  BOOST_TEST(md.find("**Abstract.**") < md.find("## Background"));
+}
+
+BOOST_AUTO_TEST_CASE(the_article_and_the_companion_link_into_each_other) {
+  TempDir data("linked_data"), out("linked_out");
+  write_dataset(data.path);
+  write_report(options_for(data.path, out.path, false));
+  const auto read = [&](const char* name) {
+    std::ifstream in(out.path / name);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const auto article = read("report.tex"), companion = read("companion.tex");
+  // Table A.1 stands in the companion only: the article declares its label as the other's.
+  BOOST_TEST(has(companion, "\\label{tab:A.1}"));
+  BOOST_TEST(lacks(article, "\\label{tab:A.1}"));
+  BOOST_TEST(has(article, "\\otherlabel{tab:A.1}\n"));
+  BOOST_TEST(lacks(companion, "\\otherlabel{tab:A.1}"));
+  // The marker line is replaced in both.
+  BOOST_TEST(lacks(article, "% vaup: the other document's labels"));
+  BOOST_TEST(lacks(companion, "% vaup: the other document's labels"));
+  BOOST_TEST(has(article, "\\newcommand{\\otherdocument}{companion.pdf}"));
+  BOOST_TEST(has(companion, "\\newcommand{\\otherdocument}{report.pdf}"));
+  const auto md = read("report.md");
+  BOOST_TEST(has(md, "](companion.md#"));
+  BOOST_TEST(has(read("companion.md"), "[report.md](report.md)"));
+  // CITATION.cff names no repository-code of its own: no address is made up.
+  BOOST_TEST(has(md, "In a clone of this repository"));
+  BOOST_TEST(lacks(md, "<this repository>"));
+}
