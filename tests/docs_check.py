@@ -221,10 +221,11 @@ def check_config(root, fail):
         fail('docs/reference/config.md: documents key "%s", which the parser does not allow' % k)
 
 
-# Upstream commits the docs cite (the thesis's code, the 2023 paper's, the fork's head) and the
+# Upstream commits the docs cite (the thesis's code, the 2023 paper's, the fork's head, Turner
+# et al.'s that set lambda = 1/1.501) and the
 # made-up ids of tests; any other 7-12 digit hex word with a letter and a digit reads as a
 # commit id of this repository.
-UPSTREAM_COMMITS = {'218ac01', 'c178146', 'a035391', 'abc123def456', 'c0ffee123456'}
+UPSTREAM_COMMITS = {'218ac01', 'c178146', 'd802397', 'a035391', 'abc123def456', 'c0ffee123456'}
 PROCESS = [
     (re.compile(r'\bsessions?\b', re.I), 'a session'),
     (re.compile(r'\bhelpers?\b', re.I), 'a helper'),

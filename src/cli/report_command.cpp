@@ -32,7 +32,9 @@ struct ReportArgs {
 void add_report_command(CLI::App& app) {
   auto args = std::make_shared<ReportArgs>();
   auto* cmd = app.add_subcommand(
-      "report", "Render the report: chapter 5 and appendix A rebuilt, beside the published");
+      "report",
+      "Render the report: an article on chapter 5 and appendix A rebuilt, beside the published, "
+      "and its companion with every table and figure");
   cmd->add_option("--data", args->data, "The dataset of `vaup run` (default report/data)");
   cmd->add_option("--published", args->published,
                   "The published tables " + paths::shipped_default(paths::kPublished));
@@ -41,7 +43,9 @@ void add_report_command(CLI::App& app) {
                       paths::shipped_default(paths::kReferenceRuns) + ", if present");
   cmd->add_option("--templates", args->templates,
                   "The mustache templates " + paths::shipped_default(paths::kTemplates));
-  cmd->add_option("-o,--out", args->out, "Where report.md, .tex, .pdf and figures/ go (report)");
+  cmd->add_option("-o,--out", args->out,
+                  "Where the article (report.md, .tex, .pdf), its companion (companion.md, .tex, "
+                  ".pdf) and figures/ go (report)");
   cmd->add_option("--format", args->format, "Comma-separated: md, tex, pdf (default all)");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress lines on stderr");
   cmd->callback([args] {
