@@ -12,6 +12,8 @@ companion (companion.*) alike, on
     caption into it), a table column that is empty in every row,
   - two renders that differ in any byte of a document (.md, .tex, .pdf) or a figure,
   - an article of more than 30 pages, or whose first page does not hold the abstract,
+  - type below 7 pt in either document's LaTeX (\tiny, or \fontsize under 7 pt), or a table
+    listed twice in a list of tables (a long table's caption repeated on every page),
   - a command of the article's Markdown (its sh blocks) that its PDF's text does not hold as
     typed (an option's "--" set as one dash cannot be copied from the PDF),
   - a link from one document into the other (companion.md#anchor, companion.pdf#label and back)
@@ -235,6 +237,28 @@ def check_article(out):
             fail(f"report.pdf: the command `{command}` of report.md is not in the PDF as typed")
 
 
+def check_type_size(out):
+    """No text, a table's least of all, below 7 pt (\\scriptsize in a 10 pt document)."""
+    for doc in DOCUMENTS:
+        tex = read(out, f"{doc}.tex")
+        for m in re.finditer(r"\\tiny\b|\\fontsize\{([\d.]+)", tex):
+            if m.group(0).startswith("\\tiny") or float(m.group(1)) < 7:
+                line = tex.count("\n", 0, m.start()) + 1
+                fail(f"{doc}.tex line {line}: type below 7 pt ({m.group(0)})")
+
+
+def check_lists_of_tables(out):
+    for doc in DOCUMENTS:
+        path = os.path.join(out, ".tex-build", f"{doc}.lot")
+        if not os.path.isfile(path):
+            continue
+        with open(path, encoding="latin-1") as f:
+            numbers = re.findall(r"\\numberline \{([^}]*)\}", f.read())
+        for number in sorted({n for n in numbers if numbers.count(n) > 1}):
+            fail(f"{doc}.pdf: Table {number} is listed {numbers.count(number)} times in the list of "
+                 "tables")
+
+
 def tex_labels(tex):
     return set(re.findall(r"\\label\{([^}]+)\}", tex))
 
@@ -295,6 +319,8 @@ def main():
             check_page_box(first, doc)
             check_markdown(first, doc)
         check_article(first)
+        check_type_size(first)
+        check_lists_of_tables(first)
         check_cross_links(first)
     finally:
         if not keep:
