@@ -97,6 +97,9 @@ Json article_context(const DataIndex& index, const std::filesystem::path& data_d
   c["clone"] = address.empty() ? std::string()
                                : "git clone " + base::shell_quote(address) + " vaup && cd vaup";
   c["extensions_provenance"] = extension_provenance(data_dir);
+  const auto& prov = index.data().provenance;
+  c["vaup_version"] = prov.vaup_version.empty() ? std::string(kNone) : prov.vaup_version;
+  c["fingerprint"] = prov.code_fingerprint;
 
   const auto& v = index.data().verification;
   c["verified"] = v.has_value();
