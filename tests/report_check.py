@@ -161,6 +161,8 @@ def markdown_anchors(lines):
             n = seen.get(anchor, 0)
             seen[anchor] = n + 1
             anchors.add(anchor if n == 0 else f"{anchor}-{n}")
+        if not fenced:
+            anchors.update(re.findall(r'<a id="([^"]+)"></a>', line))
     return anchors
 
 

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 
 #include <unistd.h>
@@ -19,6 +20,7 @@
 #include "dataset_samples.hpp"
 #include "gridworld/registry.hpp"
 #include "report/latex_build.hpp"
+#include "report/markdown_links.hpp"
 #include "report/markdown_toc.hpp"
 #include "report/report_dataset.hpp"
 #include "report/report_model.hpp"
@@ -757,4 +759,24 @@ BOOST_AUTO_TEST_CASE(the_article_and_the_companion_link_into_each_other) {
   // CITATION.cff names no repository-code of its own: no address is made up.
   BOOST_TEST(has(md, "In a clone of this repository"));
   BOOST_TEST(lacks(md, "<this repository>"));
+}
+
+BOOST_AUTO_TEST_CASE(markdown_references_link_into_the_other_document) {
+  const std::set<std::string> other{"table-A.2", "figure-5.3"};
+  BOOST_TEST(link_markdown_references("see Table A.2 and Figures 5.3, not `Table A.2` or "
+                                      "[Table A.2](x); Table A.9 is nowhere\n",
+                                      {}, other, "companion.md") ==
+             "see Table [A.2](companion.md#table-A.2) and Figures [5.3](companion.md#figure-5.3), "
+             "not `Table A.2` or [Table A.2](x); Table A.9 is nowhere\n");
+  // Shown in the document itself: no link out.
+  BOOST_TEST(link_markdown_references("Table A.2\n", {"table-A.2"}, other, "companion.md") ==
+             "Table A.2\n");
+  // A heading keeps its text (its anchor), a caption names itself, code stays code.
+  const std::string kept = "## Table A.2\n*Table A.2: x*\n```\nTable A.2\n```\n";
+  BOOST_TEST(link_markdown_references(kept, {}, other, "companion.md") == kept);
+  BOOST_TEST(anchor_markdown_captions("*Table A.2: tallies.*\n*Figure R.1: map.*\nTable A.2\n") ==
+             "<a id=\"table-A.2\"></a>*Table A.2: tallies.*\n"
+             "<a id=\"figure-R.1\"></a>*Figure R.1: map.*\nTable A.2\n");
+  BOOST_TEST((markdown_caption_anchors("*Table T.2: x*\n*Figure 5.3: y*\n") ==
+              std::set<std::string>{"table-T.2", "figure-5.3"}));
 }

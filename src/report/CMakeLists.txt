@@ -18,6 +18,7 @@ add_library(vaup_report STATIC
   figure_job.cpp
   template_renderer.cpp
   markdown_toc.cpp
+  markdown_links.cpp
   latex_build.cpp
   report_writer.cpp
   report_streams.cpp

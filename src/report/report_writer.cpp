@@ -13,6 +13,7 @@
 #include "base/owned_file.hpp"
 #include "published/published_tables.hpp"
 #include "report/latex_build.hpp"
+#include "report/markdown_links.hpp"
 #include "report/markdown_toc.hpp"
 #include "report/report_dataset.hpp"
 #include "report/report_model.hpp"
@@ -155,6 +156,17 @@ ReportFiles write_report(const ReportOptions& options) {
     documents.push_back(std::move(d));
   }
   if (latex) link_documents(documents[0].tex, documents[1].tex);
+  if (options.markdown) {
+    // References first (a caption line is left alone), then the captions' anchors.
+    auto& article = documents[0].markdown;
+    auto& companion = documents[1].markdown;
+    const auto in_article = markdown_caption_anchors(article);
+    const auto in_companion = markdown_caption_anchors(companion);
+    article = anchor_markdown_captions(
+        link_markdown_references(article, in_article, in_companion, "companion.md"));
+    companion = anchor_markdown_captions(
+        link_markdown_references(companion, in_companion, in_article, "report.md"));
+  }
 
   ReportFiles files;
   const fs::path figures = options.out / "figures";
