@@ -470,11 +470,19 @@ BOOST_AUTO_TEST_CASE(a_part_a_sensitivity_and_the_replicates_are_rendered) {
                                           model.context);
   const auto tex = report::render_document(kDataRoot / "templates", report::DocumentFormat::Latex,
                                            model.context);
+  // Each claim's checks, its sensitivity tests among them, are the companion's.
+  auto companion_context = model.context;
+  companion_context["in_companion"] = true;
+  const auto md_companion = report::render_document(
+      kDataRoot / "templates", report::DocumentFormat::Markdown, companion_context, "companion");
+  const auto tex_companion = report::render_document(
+      kDataRoot / "templates", report::DocumentFormat::Latex, companion_context, "companion");
   fs::remove_all(dir);
   BOOST_TEST(md.find("| L | 5.2 | insensitive to lambda (*tested here:* the lambda half) | "
                      "**not supported** |") != std::string::npos);
-  BOOST_TEST(md.find("- Over λ ≤ 1 only (shown beside the verdict, not in it): ours "
-                     "**supported**") != std::string::npos);
+  BOOST_TEST(md_companion.find("- Over λ ≤ 1 only (shown beside the verdict, not in it): ours "
+                               "**supported**") != std::string::npos);
+  BOOST_TEST(md.find("- Over λ ≤ 1 only") == std::string::npos);
   BOOST_TEST(md.find("**1 settings**") != std::string::npos);
   BOOST_TEST(md.find("**1 of 2 have p < 0.05**") != std::string::npos);
   BOOST_TEST(md.find("| one setting | 5.2 counts lambda[5] 17/50 | x1 performance defaults "
@@ -482,7 +490,7 @@ BOOST_AUTO_TEST_CASE(a_part_a_sensitivity_and_the_replicates_are_rendered) {
   BOOST_TEST(md.find("0.5 |") == std::string::npos);  // the pair above alpha is not listed
   BOOST_TEST(tex.find("(\\emph{tested here:} the lambda half)") != std::string::npos);
   BOOST_TEST(tex.find("\\tablenumber{C.2}") != std::string::npos);
-  BOOST_TEST(tex.find("Over $\\lambda$ $\\leq$ 1 only") != std::string::npos);
+  BOOST_TEST(tex_companion.find("Over $\\lambda$ $\\leq$ 1 only") != std::string::npos);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
