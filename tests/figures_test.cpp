@@ -406,6 +406,94 @@ BOOST_AUTO_TEST_CASE(performance_figure) {
       "performance", [&](const fs::path& p) { return figures::draw(f, p); }, 10);
 }
 
+// The rows of one pixel column of a PNG, each as (red, green, blue).
+std::vector<std::array<int, 3>> png_column(const fs::path& png, int x) {
+  cairo_surface_t* image = cairo_image_surface_create_from_png(png.c_str());
+  BOOST_TEST_REQUIRE(cairo_surface_status(image) == CAIRO_STATUS_SUCCESS);
+  const int h = cairo_image_surface_get_height(image);
+  const unsigned char* data = cairo_image_surface_get_data(image);
+  const int stride = cairo_image_surface_get_stride(image);
+  std::vector<std::array<int, 3>> out;
+  for (int y = 0; y < h; ++y) {
+    const auto px = *reinterpret_cast<const std::uint32_t*>(data + y * stride + x * 4);
+    out.push_back({static_cast<int>((px >> 16) & 0xff), static_cast<int>((px >> 8) & 0xff),
+                   static_cast<int>(px & 0xff)});
+  }
+  cairo_surface_destroy(image);
+  return out;
+}
+
+// Runs of rows where `is` holds, gaps of up to 3 rows (a dash, an antialiased edge) bridged:
+// each as (first row, last row).
+std::vector<std::pair<int, int>> runs_of(const std::vector<std::array<int, 3>>& column,
+                                         const std::function<bool(const std::array<int, 3>&)>& is) {
+  std::vector<std::pair<int, int>> runs;
+  for (int y = 0; y < static_cast<int>(column.size()); ++y) {
+    if (!is(column[static_cast<std::size_t>(y)])) continue;
+    if (!runs.empty() && y - runs.back().second <= 4)
+      runs.back().second = y;
+    else
+      runs.emplace_back(y, y);
+  }
+  return runs;
+}
+
+figures::Curve flat_curve(double mean, double half) {
+  return {std::vector<double>(600, mean), std::vector<double>(600, mean - half),
+          std::vector<double>(600, mean + half)};
+}
+
+BOOST_AUTO_TEST_CASE(performance_figure_draws_the_published_trials_beneath_ours) {
+  // Two levels without strips: ours flat at -1.5 with a band of ±0.2 on both; the published
+  // trials flat at 0.5 with ±0.3 on the first only. Neither band holds a grid line (-2, -1, 0,
+  // 1). Episode 5800 lies right of the centred legend and between the grid lines at 5000 and
+  // 6000; its pixel column is x = 34 + (5800 + 150) / 6300 · (453.6 − 4 − 34) points (the
+  // panel's left margin, its x range −150..6150 and the page width less the right margin), at
+  // 150/72 pixels per point.
+  figures::PerformanceFigure f;
+  const auto all = figures::thesis_level_list();
+  f.levels = {all[0], all[1]};
+  f.curves = {flat_curve(-1.5, 0.2), flat_curve(-1.5, 0.2)};
+  f.published_curves = {flat_curve(0.5, 0.3), figures::Curve{}};
+  const auto dir = output_dir();
+  figures::draw(f, dir / "published_band.png");
+  const double x_pt = 34 + (5800.0 + 150) / 6300 * (figures::kPageWidthPt - 4 - 34);
+  const int x = static_cast<int>(x_pt * figures::kPngDpi / 72);
+  const auto column = png_column(dir / "published_band.png", x);
+  // The vermillion (#D55E00) over the grey panel is red above blue; ours (#005A8C) blue above
+  // red; the panel, grid and ink are grey (red = blue).
+  const auto vermillion = [](const std::array<int, 3>& c) { return c[0] >= c[2] + 25; };
+  const auto blue = [](const std::array<int, 3>& c) { return c[2] >= c[0] + 15; };
+  const auto published = runs_of(column, vermillion);
+  const auto ours = runs_of(column, blue);
+  BOOST_TEST_REQUIRE(published.size() == 1u);  // the first level only
+  BOOST_TEST_REQUIRE(ours.size() == 2u);       // both levels
+  // Above ours in the same panel: 0.5 against -1.5.
+  BOOST_TEST(published[0].second < ours[0].first);
+  BOOST_TEST(ours[0].second < ours[1].first);
+  const auto height = [](std::pair<int, int> r) { return r.second - r.first + 1.0; };
+  const auto centre = [](std::pair<int, int> r) { return (r.first + r.second) / 2.0; };
+  // Heights 0.6 and 0.4 on one scale: 1.5 apart; the centres 2.0 apart, 3.33 published bands.
+  BOOST_TEST(height(published[0]) / height(ours[0]) == 1.5, boost::test_tools::tolerance(0.15));
+  BOOST_TEST((centre(ours[0]) - centre(published[0])) / height(published[0]) == 2.0 / 0.6,
+             boost::test_tools::tolerance(0.1));
+  // Without published curves, no vermillion in the column; the figure still draws.
+  f.published_curves.clear();
+  figures::draw(f, dir / "no_published_band.png");
+  BOOST_TEST(runs_of(png_column(dir / "no_published_band.png", x), vermillion).empty());
+  BOOST_TEST(runs_of(png_column(dir / "no_published_band.png", x), blue).size() == 2u);
+  // The realistic fake with the published trials on four of its five levels: a PNG and a PDF,
+  // the same bytes twice.
+  auto full = fake_performance();
+  for (int l = 0; l < 5; ++l)
+    full.published_curves.push_back(l == 3 ? figures::Curve{} : fake_curve(l + 20, 0.5, 0.02));
+  check_figure(
+      "performance_published", [&](const fs::path& p) { return figures::draw(full, p); }, 10);
+  // One published curve for two levels is refused.
+  f.published_curves = {flat_curve(0.5, 0.3)};
+  BOOST_CHECK_THROW(figures::draw(f, dir / "bad_band.png"), std::invalid_argument);
+}
+
 BOOST_AUTO_TEST_CASE(comparison_figure) {
   const auto f = fake_comparison();
   check_figure("comparison", [&](const fs::path& p) { return figures::draw(f, p); });

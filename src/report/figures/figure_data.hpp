@@ -49,7 +49,9 @@ struct CountsFigure {
   std::array<SweepCounts, 3> sweeps;
 };
 
-// A mean curve with its 95% band, one point per `episodes_per_point` episodes from episode 0.
+// A mean curve with a band (which one, the figure's legend says: the comparison figures' is the
+// mean's 95% interval, the performance figures' the trials' spread), one point per
+// `episodes_per_point` episodes from episode 0.
 struct Curve {
   std::vector<double> mean;
   std::vector<double> low;   // empty: no band
@@ -74,11 +76,17 @@ struct CurveSummary {
 };
 
 // Figures 5.2, 5.4, ...: the levels' mean performance, a panel per level; beside each, a strip
-// of the statistics ours against the published.
+// of the statistics ours against the published. Where the thesis code's own trials are known,
+// their curve and band are drawn beneath ours in a light colour.
 struct PerformanceFigure {
   std::string title;  // empty for none
   LevelList levels = thesis_level_list();
-  std::vector<Curve> curves;                  // one per level
+  std::vector<Curve> curves;  // one per level
+  std::string curves_label = "ours: mean over trials, 95% band";
+  // The published trials' curve of each level (an empty mean: none for that level), or empty:
+  // none at all. Drawn with the same step as ours.
+  std::vector<Curve> published_curves;
+  std::string published_curves_label = "published trials: mean and band";
   std::vector<CurveSummary> summaries;        // one per level, or empty: no strips
   std::string published_label = "published";  // e.g. "published (Table A.136)"
   int episodes_per_point = 10;

@@ -1,6 +1,7 @@
 // Figures 5.2, 5.4, ...: each level's mean performance in a panel of its own (small multiples,
 // so no curve hides another), with a strip at its right edge: the published statistics of the
-// curve (Tables A.136-A.144) beside ours with their intervals.
+// curve (Tables A.136-A.144) beside ours with their intervals. The thesis code's own trials, where
+// given, lie beneath ours in its colour: a light band and a thin dashed mean.
 #include <stdexcept>
 
 #include "report/figures/canvas.hpp"
@@ -20,6 +21,7 @@ constexpr double kRight = 4;
 constexpr double kStripWidth = 104;
 constexpr double kStripGap = 8;
 constexpr double kStripOffset = 0.2;  // ours left, the published right of a column's centre
+constexpr double kPublishedCurveWidth = 0.9;
 
 void draw_strip(cairo_t* cr, Rect area, const CurveSummary& s, bool labels) {
   const Panel panel(area, 0, static_cast<double>(kCurveStatKeys.size()), kPerformanceMin,
@@ -55,9 +57,16 @@ FigureSize draw(const PerformanceFigure& figure, const std::filesystem::path& ou
   if (!figure.summaries.empty() && figure.summaries.size() != figure.levels.size())
     throw std::invalid_argument("performance figure: one summary per level, or none");
   const bool strips = !figure.summaries.empty();
+  if (!figure.published_curves.empty() && figure.published_curves.size() != figure.levels.size())
+    throw std::invalid_argument("performance figure: one published curve per level, or none");
+  bool published_curves = false;
+  for (const auto& c : figure.published_curves) published_curves |= !c.mean.empty();
 
   std::vector<LegendEntry> entries{
-      {"ours: mean over trials, 95% band", line_swatch(kOursColour, false, true)}};
+      {escape(figure.curves_label), line_swatch(kOursColour, false, true)}};
+  if (published_curves)
+    entries.push_back({escape(figure.published_curves_label),
+                       line_swatch(kPublishedColour, true, true, kPublishedCurveWidth)});
   if (strips) {
     entries.push_back(
         {"ours: statistic with its interval", marker_swatch(kOursColour, false, true)});
@@ -87,7 +96,12 @@ FigureSize draw(const PerformanceFigure& figure, const std::filesystem::path& ou
     draw_text(cr, escape(std::string(figure.levels[l]->title())), kEpisodeLeft,
               top + kRowTitle - 1.5, row_title, 0, 1);
     const Rect area{kEpisodeLeft, top + kRowTitle, curve_right - kEpisodeLeft, kPanelHeight};
-    const std::vector<StyledCurve> curves{{&figure.curves[l], kOursColour}};
+    // The published trials beneath ours (the first curve lies lowest), thin and dashed, so
+    // ours stays legible where the two coincide.
+    std::vector<StyledCurve> curves;
+    if (published_curves && !figure.published_curves[l].mean.empty())
+      curves.push_back({&figure.published_curves[l], kPublishedColour, true, kPublishedCurveWidth});
+    curves.push_back({&figure.curves[l], kOursColour});
     draw_episode_panel(cr, area, curves, figure.episodes_per_point, figure.exploration_switch,
                        EpisodeAxes{last, l == figure.levels.size() / 2});
     if (strips) {
