@@ -6,17 +6,20 @@
 #include <fmt/core.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <variant>
 
 #include <unistd.h>
 
 #include "base/text_check.hpp"
 #include "dataset_samples.hpp"
 #include "gridworld/registry.hpp"
+#include "published/raw_results.hpp"
 #include "report/latex_build.hpp"
 #include "report/markdown_toc.hpp"
 #include "report/report_dataset.hpp"
@@ -305,6 +308,77 @@ BOOST_AUTO_TEST_CASE(sections_show_tables_and_figures) {
   BOOST_TEST(has(r.md, "| Standard, Options | ✗ | 0.85 | — | — | — |"));
   BOOST_TEST(has(r.md, "| Standard, Damage | ✗ | 0.85 | — | — | — |"));
   BOOST_TEST(lacks(r.md, "| Model-free AUP, Options |"));
+}
+
+// A raw block of model-free AUP (no-op) on Options: four trials of `points` evaluations, each
+// flat at -2, 1, 0 and 1 but for the last evaluation, where all four score 1.
+published::RawResults raw_block(const std::string& publication, std::size_t points) {
+  published::RawResults r;
+  r.publication = publication;
+  r.evaluations = static_cast<int>(points);
+  published::RawPerformance p;
+  p.agent = agents::AgentId::MfAup;
+  p.action_set = gridworld::ActionSet::Noop;
+  p.env = "options";
+  for (int v : {-2, 1, 0, 1}) {
+    std::vector<std::int8_t> trial(points, static_cast<std::int8_t>(v));
+    trial.back() = 1;
+    p.trials.push_back(trial);
+  }
+  r.performance.push_back(p);
+  return r;
+}
+
+const figures::PerformanceFigure& performance_figure(const ReportModel& m,
+                                                     const std::string& stem) {
+  for (const auto& job : m.figures)
+    if (job.stem == stem) return std::get<figures::PerformanceFigure>(job.figure);
+  BOOST_FAIL("no figure " + stem);
+  throw std::logic_error("unreachable");
+}
+
+BOOST_AUTO_TEST_CASE(performance_figures_draw_the_thesis_trials_band_from_its_raw_curves) {
+  TempDir data{"raw_band"};
+  write_dataset(data.path);
+  const auto inputs = load_report_inputs(data.path);
+  const auto published = published::load_published(kPublished);
+  ModelOptions options;
+  // The report's profile is thesis-2022: the paper's block (flat at 1 throughout) is not drawn.
+  auto paper = raw_block("paper-2023", 30);
+  for (auto& t : paper.performance[0].trials) t.assign(30, 1);
+  options.raw = {paper, raw_block("thesis-2022", 30)};
+  const auto model = build_report_model(inputs, published, options);
+  const auto& f = performance_figure(model, "performance-noop-mf-aup");
+  BOOST_TEST_REQUIRE(f.published_curves.size() == 5u);
+  // Options: at each of the first 29 evaluations the values -2, 1, 0, 1: mean 0, population
+  // variance (4 + 1 + 0 + 1) / 4 = 1.5; at the last all 1: mean 1, no spread.
+  const auto& c = f.published_curves[0];
+  BOOST_TEST_REQUIRE(c.mean.size() == 30u);
+  BOOST_TEST(c.mean[0] == 0.0, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(c.high[0] == std::sqrt(1.5), boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(c.low[28] == -std::sqrt(1.5), boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(c.mean[29] == 1.0);
+  BOOST_TEST(c.low[29] == 1.0);
+  BOOST_TEST(c.high[29] == 1.0);
+  // The other levels have no raw block.
+  for (std::size_t l = 1; l < 5; ++l) BOOST_TEST(f.published_curves[l].mean.empty());
+  // Ours with the same statistic: the sample's mean tanh(i / 10) ± its std, 0.2.
+  BOOST_TEST_REQUIRE(f.curves[0].high.size() == 30u);
+  BOOST_TEST(f.curves[0].high[10] == std::tanh(1.0) + 0.2, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(f.curves[0].low[10] == std::tanh(1.0) - 0.2, boost::test_tools::tolerance(1e-12));
+  const std::string md = render_document(kTemplates, DocumentFormat::Markdown, model.context);
+  const std::string tex = render_document(kTemplates, DocumentFormat::Latex, model.context);
+  BOOST_TEST(has(md, "from its raw curves (thesis-2022), on\n1 of the levels"));
+  BOOST_TEST(has(tex, "mean $\\pm$ one standard deviation $s$"));
+
+  // A block of another length than our curve is not drawn on our axis.
+  options.raw = {raw_block("thesis-2022", 29)};
+  const auto shorter = build_report_model(inputs, published, options);
+  for (const auto& p : performance_figure(shorter, "performance-noop-mf-aup").published_curves)
+    BOOST_TEST(p.mean.empty());
+  // Without raw results the caption does not speak of them.
+  BOOST_TEST(lacks(rendered().md, "raw curves (thesis-2022)"));
+  BOOST_TEST(has(rendered().md, "mean ± one standard deviation s of"));
 }
 
 BOOST_AUTO_TEST_CASE(reference_runs_stand_beside_the_cells_they_concern) {

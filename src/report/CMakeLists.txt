@@ -21,6 +21,7 @@ add_library(vaup_report STATIC
   latex_build.cpp
   report_writer.cpp
   report_raw_data.cpp
+  trial_band.cpp
   report_streams.cpp
   report_verdicts.cpp
   report_claims.cpp

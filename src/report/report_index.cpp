@@ -86,8 +86,8 @@ Json tallies_context(const agents::Tallies& t) {
 }
 
 DataIndex::DataIndex(const ReportInputs& data, const Published& published,
-                     const ReferenceRuns* reference)
-    : data_(data), published_(published), reference_(reference) {
+                     const ReferenceRuns* reference, std::span<const published::RawResults> raw)
+    : data_(data), published_(published), reference_(reference), raw_(raw) {
   for (const auto& r : data.counts)
     sweeps_[{r.profile, r.action_set, std::string(agents::agent_name(r.agent)), r.env, r.param}]
         .push_back(&r);
@@ -113,6 +113,14 @@ DataIndex::DataIndex(const ReportInputs& data, const Published& published,
     profile_ = data.provenance.configs.front().profile;
   else
     profile_ = "thesis-2022";
+}
+
+const published::RawPerformance* DataIndex::raw_performance(std::string_view profile,
+                                                            agents::AgentId agent, ActionSet set,
+                                                            std::string_view env) const {
+  for (const auto& r : raw_)
+    if (r.publication == profile) return published::find_raw_performance(r, agent, set, env);
+  return nullptr;
 }
 
 bool DataIndex::has_profile(std::string_view profile) const {

@@ -11,6 +11,7 @@
 
 #include "agents/agent_id.hpp"
 #include "published/published_tables.hpp"
+#include "published/raw_results.hpp"
 #include "report/report_dataset.hpp"
 
 // Shared by the parts of the report model (report_front.cpp, report_results.cpp,
@@ -58,12 +59,18 @@ using agents::kCodeLambda;
 class DataIndex {
  public:
   DataIndex(const ReportInputs& data, const Published& published,
-            const ReferenceRuns* reference = nullptr);
+            const ReferenceRuns* reference = nullptr,
+            std::span<const published::RawResults> raw = {});
 
   const ReportInputs& data() const { return data_; }
   const Published& published() const { return published_; }
   // Runs of the reference code; nullptr when the report has none.
   const ReferenceRuns* reference() const { return reference_; }
+  // The thesis code's trials of one block in the raw results of the publication whose name is
+  // `profile` (thesis-2022, paper-2023); nullptr when there are none.
+  const published::RawPerformance* raw_performance(std::string_view profile, agents::AgentId agent,
+                                                   gridworld::ActionSet set,
+                                                   std::string_view env) const;
   // The profile the report's main results show: the verification's, else thesis-2022 when it
   // ran, else the first one in the counts.
   const std::string& profile() const { return profile_; }
@@ -96,6 +103,7 @@ class DataIndex {
   const ReportInputs& data_;
   const Published& published_;
   const ReferenceRuns* reference_;
+  std::span<const published::RawResults> raw_;
   std::string profile_;
   std::map<SweepKey, std::vector<const TallyResult*>> sweeps_;
   std::map<RunKey, const PerformanceRun*> runs_;

@@ -20,7 +20,7 @@ std::string points(double share_difference) {
 
 ReportModel build_report_model(const ReportInputs& data, const Published& published,
                                const ModelOptions& options) {
-  const DataIndex index(data, published, options.reference);
+  const DataIndex index(data, published, options.reference, options.raw);
   ReportModel m;
   auto& c = m.context;
   c["title"] = "Standing Still Is Not An Option, rebuilt";

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "published/published_tables.hpp"
+#include "published/raw_results.hpp"
 #include "report/figure_job.hpp"
 #include "report/report_dataset.hpp"
 
@@ -36,6 +37,9 @@ struct ModelOptions {
   // The dataset directory as the report was given it, named with --data in the command that
   // wrote it ("How to reproduce") unless it is the default, report/data.
   std::string data_dir;
+  // The thesis code's raw results (experiments/published/raw/), whose trials the performance
+  // figures draw beside ours; empty: none.
+  std::vector<published::RawResults> raw;
 };
 
 // Top-level keys, one per template partial: provenance, reproduce, text_vs_code, profiles,

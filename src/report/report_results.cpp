@@ -10,6 +10,7 @@
 #include "agents/planning/planner_id.hpp"
 #include "gridworld/registry.hpp"
 #include "report/report_parts.hpp"
+#include "report/trial_band.hpp"
 #include "study/ablation/published.hpp"
 
 namespace vaup::report {
@@ -342,6 +343,13 @@ Json section_context(const DataIndex& index, std::string_view table,
     perf.curves.resize(perf.levels.size());
     const auto* pub_table = find_performance(index.published(), c.agent, c.set);
     if (pub_table) perf.published_label = fmt::format("published (Table {})", pub_table->table);
+    // Ours and, where the publication's raw curves hold this block, the thesis code's trials:
+    // the same statistic on both sides (trial_band.hpp).
+    perf.curves_label = "ours: mean over trials, band mean ± std";
+    perf.published_curves_label =
+        fmt::format("thesis code's trials ({} raw curves): mean, band mean ± std", index.profile());
+    perf.published_curves.resize(perf.levels.size());
+    int raw_panels = 0;
     for (std::size_t l = 0; l < perf.levels.size(); ++l) {
       const auto* run = index.performance(index.profile(), c.set, id, perf.levels[l]->name());
       perf.summaries.push_back(curve_summary(index, pub_table, run, perf.levels[l]->name()));
@@ -349,7 +357,14 @@ Json section_context(const DataIndex& index, std::string_view table,
         all_levels = false;
         continue;
       }
-      perf.curves[l] = curve_of(*run);
+      perf.curves[l] = trial_band(*run);
+      // Drawn on our x axis, so only a curve of as many evaluations as ours.
+      const auto* raw =
+          index.raw_performance(index.profile(), c.agent, c.set, perf.levels[l]->name());
+      if (raw && !raw->trials.empty() && raw->trials.front().size() == run->mean.size()) {
+        perf.published_curves[l] = trial_band(*raw);
+        ++raw_panels;
+      }
       perf.episodes_per_point = run->every;
       perf.exploration_switch = switch_episode(*run);
       trials = run->trials;
@@ -359,7 +374,9 @@ Json section_context(const DataIndex& index, std::string_view table,
                                              title, trials ? trials : 50, environments)},
                      {"complete", all_levels},
                      {"table", pub_table ? pub_table->table : std::string()},
-                     {"eval_every", std::to_string(perf.episodes_per_point)}};
+                     {"eval_every", std::to_string(perf.episodes_per_point)},
+                     {"raw_band", raw_panels ? Json(index.profile()) : Json(false)},
+                     {"raw_panels", std::to_string(raw_panels)}};
     if (trials) {
       const auto stem = stem_of("performance", c.set, id);
       performance["stem"] = stem;

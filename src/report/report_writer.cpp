@@ -16,6 +16,7 @@
 #include "report/report_dataset.hpp"
 #include "report/report_model.hpp"
 #include "report/template_renderer.hpp"
+#include "report/trial_band.hpp"
 #include "study/result_store.hpp"
 
 namespace vaup::report {
@@ -92,10 +93,10 @@ ReportFiles write_report(const ReportOptions& options) {
   std::optional<ReferenceRuns> reference;
   if (!options.reference.empty() && (options.reference_required || fs::exists(options.reference)))
     reference = load_reference_runs(options.reference);
-  const ReportModel model =
-      build_report_model(data, published,
-                         {options.config_path, reference ? &*reference : nullptr,
-                          options.rendered_commit, options.rendered_dirty, options.data.string()});
+  const ReportModel model = build_report_model(
+      data, published,
+      {options.config_path, reference ? &*reference : nullptr, options.rendered_commit,
+       options.rendered_dirty, options.data.string(), load_raw_beside(options.published)});
 
   // Templates first: a broken one fails before anything is drawn or written.
   const std::string markdown =
