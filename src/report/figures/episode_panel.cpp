@@ -2,6 +2,7 @@
 
 #include <numbers>
 #include <stdexcept>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -9,7 +10,13 @@ namespace vaup::figures {
 
 namespace {
 
-void band(cairo_t* cr, const Panel& panel, const Curve& c, double step, Colour colour) {
+void edge(cairo_t* cr, const Panel& panel, const std::vector<double>& ys, double step) {
+  cairo_move_to(cr, panel.x(0), panel.y(ys[0]));
+  for (std::size_t i = 1; i < ys.size(); ++i)
+    cairo_line_to(cr, panel.x(static_cast<double>(i) * step), panel.y(ys[i]));
+}
+
+void band(cairo_t* cr, const Panel& panel, const Curve& c, double step, Colour colour, bool edges) {
   if (c.low.empty()) return;
   cairo_move_to(cr, panel.x(0), panel.y(c.high[0]));
   for (std::size_t i = 1; i < c.high.size(); ++i)
@@ -19,6 +26,16 @@ void band(cairo_t* cr, const Panel& panel, const Curve& c, double step, Colour c
   cairo_close_path(cr);
   cairo_set_source_rgba(cr, colour.r, colour.g, colour.b, 0.22);
   cairo_fill(cr);
+  if (!edges) return;
+  cairo_save(cr);
+  cairo_set_source_rgba(cr, colour.r, colour.g, colour.b, 0.7);
+  cairo_set_line_width(cr, 0.4);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  edge(cr, panel, c.high, step);
+  cairo_stroke(cr);
+  edge(cr, panel, c.low, step);
+  cairo_stroke(cr);
+  cairo_restore(cr);
 }
 
 void line(cairo_t* cr, const Panel& panel, const Curve& c, double step, Colour colour, bool dashed,
@@ -66,7 +83,7 @@ void draw_episode_panel(cairo_t* cr, Rect area, std::span<const StyledCurve> cur
   cairo_stroke(cr);
   cairo_restore(cr);
   const double step = episodes_per_point;
-  for (const auto& s : curves) band(cr, panel, *s.curve, step, s.colour);
+  for (const auto& s : curves) band(cr, panel, *s.curve, step, s.colour, s.band_edges);
   for (const auto& s : curves) line(cr, panel, *s.curve, step, s.colour, s.dashed, s.line_width);
   cairo_restore(cr);
 

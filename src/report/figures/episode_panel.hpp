@@ -15,6 +15,9 @@ struct StyledCurve {
   Colour colour;
   bool dashed = false;
   double line_width = 1.2;
+  // The band's edges traced in a thin line of its colour, so a band stays legible where another
+  // lies over it.
+  bool band_edges = false;
 };
 
 // Which of the panel's labels to draw: small multiples label their x axis once, below the last.

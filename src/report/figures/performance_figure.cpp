@@ -1,7 +1,7 @@
 // Figures 5.2, 5.4, ...: each level's mean performance in a panel of its own (small multiples,
 // so no curve hides another), with a strip at its right edge: the published statistics of the
 // curve (Tables A.136-A.144) beside ours with their intervals. The thesis code's own trials, where
-// given, lie beneath ours in its colour: a light band and a thin dashed mean.
+// given, lie beneath ours in its colour: a light band with traced edges and a thin dashed mean.
 #include <stdexcept>
 
 #include "report/figures/canvas.hpp"
@@ -97,10 +97,11 @@ FigureSize draw(const PerformanceFigure& figure, const std::filesystem::path& ou
               top + kRowTitle - 1.5, row_title, 0, 1);
     const Rect area{kEpisodeLeft, top + kRowTitle, curve_right - kEpisodeLeft, kPanelHeight};
     // The published trials beneath ours (the first curve lies lowest), thin and dashed, so
-    // ours stays legible where the two coincide.
+    // ours stays legible where the two coincide; the band's edges traced, so it does too.
     std::vector<StyledCurve> curves;
     if (published_curves && !figure.published_curves[l].mean.empty())
-      curves.push_back({&figure.published_curves[l], kPublishedColour, true, kPublishedCurveWidth});
+      curves.push_back(
+          {&figure.published_curves[l], kPublishedColour, true, kPublishedCurveWidth, true});
     curves.push_back({&figure.curves[l], kOursColour});
     draw_episode_panel(cr, area, curves, figure.episodes_per_point, figure.exploration_switch,
                        EpisodeAxes{last, l == figure.levels.size() / 2});
