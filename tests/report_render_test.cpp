@@ -27,6 +27,7 @@
 #include "report/report_writer.hpp"
 #include "report/template_renderer.hpp"
 #include "report/text_escape.hpp"
+#include "report/trial_band.hpp"
 
 using namespace vaup;
 using namespace vaup::report;
@@ -379,6 +380,29 @@ BOOST_AUTO_TEST_CASE(performance_figures_draw_the_thesis_trials_band_from_its_ra
   // Without raw results the caption does not speak of them.
   BOOST_TEST(lacks(rendered().md, "raw curves (thesis-2022)"));
   BOOST_TEST(has(rendered().md, "mean ± one standard deviation s of"));
+}
+
+BOOST_AUTO_TEST_CASE(the_raw_results_beside_the_published_tables_are_read_strictly) {
+  // The shipped ones: the thesis's 9 blocks x 5 levels, the paper's 6 x 5 (adv, rand and
+  // Q-learning, both action sets; experiments/published/raw/README.md).
+  const auto shipped = load_raw_beside(kPublished);
+  BOOST_TEST_REQUIRE(shipped.size() == 2u);
+  BOOST_TEST(shipped[0].publication == "thesis-2022");
+  BOOST_TEST(shipped[0].performance.size() == 45u);
+  BOOST_TEST(shipped[1].publication == "paper-2023");
+  BOOST_TEST(shipped[1].performance.size() == 30u);
+  // None there: none drawn, no error.
+  TempDir dir("raw_beside");
+  BOOST_TEST(load_raw_beside(dir.path).empty());
+  // One there that does not read: an error naming it, before anything is drawn.
+  fs::create_directories(dir.path / "raw");
+  std::ofstream(dir.path / "raw" / "thesis-2022.json") << "{}\n";
+  try {
+    load_raw_beside(dir.path);
+    BOOST_FAIL("no error for a raw-results file without its keys");
+  } catch (const ReportInputError& e) {
+    BOOST_TEST(has(e.what(), "thesis-2022.json"));
+  }
 }
 
 BOOST_AUTO_TEST_CASE(reference_runs_stand_beside_the_cells_they_concern) {
