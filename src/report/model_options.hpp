@@ -3,7 +3,9 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
+#include "published/raw_results.hpp"
 #include "report/report_dataset.hpp"
 
 namespace vaup::report {
@@ -24,6 +26,9 @@ struct ModelOptions {
   // The dataset directory as the report was given it, named with --data in the command that
   // wrote it ("How to reproduce") unless it is the default, report/data.
   std::string data_dir;
+  // The thesis code's raw results (experiments/published/raw/), whose trials the performance
+  // figures draw beside ours; empty: none.
+  std::vector<published::RawResults> raw;
 };
 
 }  // namespace vaup::report
