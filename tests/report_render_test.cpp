@@ -379,8 +379,13 @@ BOOST_AUTO_TEST_CASE(performance_figures_draw_the_thesis_trials_band_from_its_ra
   BOOST_TEST_REQUIRE(f.curves[0].high.size() == 30u);
   BOOST_TEST(f.curves[0].high[10] == std::tanh(1.0) + 0.2, boost::test_tools::tolerance(1e-12));
   BOOST_TEST(f.curves[0].low[10] == std::tanh(1.0) - 0.2, boost::test_tools::tolerance(1e-12));
-  const std::string md = render_document(kTemplates, DocumentFormat::Markdown, model.context);
-  const std::string tex = render_document(kTemplates, DocumentFormat::Latex, model.context);
+  // The learning curves are the companion's.
+  auto companion = model.context;
+  companion["in_companion"] = true;
+  const std::string md =
+      render_document(kTemplates, DocumentFormat::Markdown, companion, "companion");
+  const std::string tex =
+      render_document(kTemplates, DocumentFormat::Latex, companion, "companion");
   BOOST_TEST(has(md, "from its raw curves (thesis-2022), on\n1 of the levels"));
   BOOST_TEST(has(tex, "mean $\\pm$ one standard deviation $s$"));
 
