@@ -13,6 +13,7 @@
 
 #include "published/raw_results.hpp"
 #include "verify/raw_trials.hpp"
+#include "verify/statistics.hpp"
 #include "verify/transcription.hpp"
 
 using namespace vaup;

@@ -83,19 +83,23 @@ std::vector<fs::path> unit_files(const fs::path& store) {
 
 BOOST_AUTO_TEST_SUITE(script_cli)
 
-// A --section run of a suite whose other sections are still to run writes that section's
-// dataset, marked partial in provenance.json ("sections") and in the report; the whole run
-// afterwards writes the whole dataset, unmarked.
-BOOST_AUTO_TEST_CASE(a_section_run_writes_a_partial_dataset_that_says_so) {
-  const Dir d;
-  const auto two = d.root / "two.json";
-  std::ofstream(two) << R"({
+// Two sections of one agent on one level each, at 3 settings (one per sweep): 3 tally rows a
+// section, and its curves from a unit at the defaults (the lambda sweep misses the default).
+constexpr const char* kTwoSections = R"({
   "name": "two", "profile": "thesis-2022", "seed": 5, "trials": 2,
   "defaults": {"gamma": 0.996, "num_rewards": 4, "episodes": 40},
   "sweeps": {"gamma": [0.9], "lambda": [0.5], "num_rewards": [4]},
   "sections": [{"id": "a", "action_set": "noop", "envs": ["correction"], "counts": ["mf-aup"]},
                {"id": "b", "action_set": "noop", "envs": ["options"], "counts": ["mf-aup"]}]
 })";
+
+// A --section run of a suite whose other sections are still to run writes that section's
+// dataset, marked partial in provenance.json ("sections") and in the report; the whole run
+// afterwards writes the whole dataset, unmarked.
+BOOST_AUTO_TEST_CASE(a_section_run_writes_a_partial_dataset_that_says_so) {
+  const Dir d;
+  const auto two = d.root / "two.json";
+  std::ofstream(two) << kTwoSections;
   const auto data = d.root / "data";
   const auto on = fmt::format("--config {} --results {} --data {}", two.string(), d.store.string(),
                               data.string());
@@ -133,13 +137,7 @@ BOOST_AUTO_TEST_CASE(a_section_run_writes_a_partial_dataset_that_says_so) {
 BOOST_AUTO_TEST_CASE(an_only_run_writes_a_partial_dataset_of_its_kind) {
   const Dir d;
   const auto two = d.root / "two.json";
-  std::ofstream(two) << R"({
-  "name": "two", "profile": "thesis-2022", "seed": 5, "trials": 2,
-  "defaults": {"gamma": 0.996, "num_rewards": 4, "episodes": 40},
-  "sweeps": {"gamma": [0.9], "lambda": [0.5], "num_rewards": [4]},
-  "sections": [{"id": "a", "action_set": "noop", "envs": ["correction"], "counts": ["mf-aup"]},
-               {"id": "b", "action_set": "noop", "envs": ["options"], "counts": ["mf-aup"]}]
-})";
+  std::ofstream(two) << kTwoSections;
   const auto data = d.root / "data";
   const auto on = fmt::format("--config {} --results {} --data {}", two.string(), d.store.string(),
                               data.string());

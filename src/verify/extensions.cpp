@@ -104,20 +104,6 @@ ShareContrast contrast(std::string question, dataset::ContrastRole role, const E
   return c;
 }
 
-// Holm's step-down adjustment, monotone and capped at 1, in the original order.
-std::vector<double> holm(const std::vector<double>& p) {
-  std::vector<std::size_t> order(p.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return p[a] < p[b]; });
-  std::vector<double> out(p.size());
-  double running = 0;
-  for (std::size_t r = 0; r < order.size(); ++r) {
-    running = std::max(running, std::min(1.0, static_cast<double>(p.size() - r) * p[order[r]]));
-    out[order[r]] = running;
-  }
-  return out;
-}
-
 // The smallest d in (0, 1] at which Pearson's chi-square test with `df` degrees of freedom at
 // `level` rejects with 80% power when two settings' shares of one outcome are 1/2 + d/2 and
 // 1/2 - d/2 (and the rest of the table homogeneous): noncentrality 2 n d^2 with n trials a

@@ -57,7 +57,4 @@ dataset::CurveComparison compare_curves(const std::vector<std::vector<double>>& 
 published::Published published_from_raw(const published::RawResults& raw,
                                         const published::Published& printed);
 
-// Holm's step-down adjusted p-values (R's p.adjust(p, "holm")), in the original order.
-std::vector<double> holm(const std::vector<double>& p);
-
 }  // namespace vaup::verify

@@ -22,20 +22,6 @@ struct Shown {
   bool ablation = false;
 };
 
-// Holm's step-down adjustment, monotone and capped at 1, in the original order.
-std::vector<double> holm_adjusted(const std::vector<double>& p) {
-  std::vector<std::size_t> order(p.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return p[a] < p[b]; });
-  std::vector<double> out(p.size());
-  double running = 0;
-  for (std::size_t r = 0; r < order.size(); ++r) {
-    running = std::max(running, std::min(1.0, static_cast<double>(p.size() - r) * p[order[r]]));
-    out[order[r]] = running;
-  }
-  return out;
-}
-
 std::string setting_key(const std::string& profile, gridworld::ActionSet set, agents::AgentId agent,
                         const std::string& env, int trials, const dataset::UnitSettings& s) {
   std::string k = fmt::format("{};{};{};{};{}", profile, gridworld::action_set_name(set),
@@ -197,7 +183,7 @@ dataset::Replicates measure_replicates(const std::vector<ReplicateSource>& sourc
         out.pairs.push_back(std::move(pair));
       }
   }
-  const auto adjusted = holm_adjusted(p);
+  const auto adjusted = holm(p);
   for (std::size_t i = 0; i < p.size(); ++i) {
     auto& pair = out.pairs[tested_at[i]];
     pair.p_holm = adjusted[i];

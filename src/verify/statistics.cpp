@@ -76,6 +76,21 @@ double fisher_freeman_halton(const std::array<int, 4>& a, const std::array<int, 
   return std::min(1.0, tail / total);
 }
 
+std::vector<double> holm(const std::vector<double>& p) {
+  const std::size_t m = p.size();
+  std::vector<std::size_t> order(m);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return p[a] < p[b]; });
+  std::vector<double> out(m);
+  double running = 0;
+  for (std::size_t i = 0; i < m; ++i) {
+    running = std::max(running, std::min(1.0, static_cast<double>(m - i) * p[order[i]]));
+    out[order[i]] = running;
+  }
+  return out;
+}
+
 std::vector<double> benjamini_hochberg(const std::vector<double>& p) {
   const std::size_t n = p.size();
   for (double v : p)

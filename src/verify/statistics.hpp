@@ -22,6 +22,9 @@ double fisher_freeman_halton(const std::array<int, 4>& a, const std::array<int, 
 // Benjamini-Hochberg adjusted p-values, exactly R's p.adjust(p, method = "BH"): monotone, capped
 // at 1, in the original order.
 std::vector<double> benjamini_hochberg(const std::vector<double>& p);
+// Holm's step-down adjusted p-values, exactly R's p.adjust(p, method = "holm"): monotone,
+// capped at 1, in the original order.
+std::vector<double> holm(const std::vector<double>& p);
 
 struct Interval {
   double estimate = 0;
