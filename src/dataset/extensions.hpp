@@ -18,7 +18,7 @@ namespace vaup::dataset {
 
 // extensions.json, written by `vaup extensions --write` from the units of
 // experiments/extensions.json (or -full): the measurements behind the report's chapter "Beyond
-// the thesis", each question's data and its test, decided before looking.
+// the thesis", each question's data and its test.
 inline constexpr std::string_view kExtensionsFormat = "vaup-extensions/2";
 inline constexpr std::string_view kExtensionsFile = "extensions.json";
 

@@ -1,6 +1,6 @@
 // The chapter "Beyond the thesis" (report/data/extensions.json, written by `vaup extensions
 // --write` from experiments/extensions.json): for each question the thesis leaves open its data,
-// its test as decided before the runs, a figure (the report's own series X.1 ...) and the answer,
+// its test, a figure (the report's own series X.1 ...) and the answer,
 // every number read from the record.
 #include <fmt/format.h>
 

@@ -13,7 +13,7 @@
 namespace vaup::verify {
 
 // The chapter "Beyond the thesis" measured from the units of an extensions suite
-// (experiments/extensions.json) in `store`, every test as decided before the runs:
+// (experiments/extensions.json) in `store`, every test as the program states it:
 //  1. randn: each (action set, level)'s randn runs (k, with or without the chosen action) at the
 //     defaults; a k is "better than all four published variants" when its best-outcome share
 //     minus the best of mean/oth/rand/adv has a Newcombe interval above 0 at 1 - alpha/m (m the
