@@ -796,6 +796,26 @@ BOOST_AUTO_TEST_CASE(beyond_the_thesis_answers_from_the_extensions_record) {
 
 BOOST_AUTO_TEST_SUITE_END()
 
+// The article names the software that rendered it, each library with its version: fmt's as
+// its header spells it, and pdfTeX's (or "not installed") from the TeX on PATH.
+BOOST_AUTO_TEST_CASE(the_article_names_the_software_that_rendered_it) {
+  TempDir data{"software"};
+  write_dataset(data.path);
+  const auto model =
+      build_report_model(load_report_inputs(data.path), published::load_published(kPublished));
+  const auto md = render_document(kTemplates, DocumentFormat::Markdown, model.context);
+  const auto fmt_version =
+      fmt::format("fmt {}.{}.{}", FMT_VERSION / 10000, FMT_VERSION / 100 % 100, FMT_VERSION % 100);
+  BOOST_TEST(md.find("**Software and hardware.** This article was rendered by a build with g++ ") !=
+                 std::string::npos,
+             md);
+  BOOST_TEST(md.find(fmt_version + ", nlohmann-json ") != std::string::npos);
+  BOOST_TEST((md.find(" and pdfTeX ") != std::string::npos) !=
+             (md.find(" and TeX not installed") != std::string::npos));
+  const auto tex = render_document(kTemplates, DocumentFormat::Latex, model.context);
+  BOOST_TEST(tex.find("\\paragraph{Software and hardware.}") != std::string::npos);
+}
+
 // The sample's two rows (dataset_samples.hpp): γ = 0.875, published best share 0, "different";
 // γ = 0.938, published share 0.8, "equivalent". Two rows more at the code's default setting,
 // once in the λ sweep and once in the |R| sweep, are one setting printed twice.

@@ -28,6 +28,7 @@ add_library(vaup_report STATIC
   report_claims.cpp
   report_differences.cpp
   report_article.cpp
+  software.cpp
   report_extensions.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/make_report_steps.cpp)
 target_link_libraries(vaup_report PUBLIC vaup_dataset vaup_published vaup_figures

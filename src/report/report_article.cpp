@@ -15,6 +15,7 @@
 #include "base/shell_quote.hpp"
 #include "report/make_report_steps.hpp"
 #include "report/report_parts.hpp"
+#include "report/software.hpp"
 
 namespace vaup::report {
 
@@ -100,6 +101,14 @@ Json article_context(const DataIndex& index, const std::filesystem::path& data_d
   const auto& prov = index.data().provenance;
   c["vaup_version"] = prov.vaup_version.empty() ? std::string(kNone) : prov.vaup_version;
   c["fingerprint"] = prov.code_fingerprint;
+  Json software = Json::array();
+  const auto items = rendering_software();
+  for (std::size_t i = 0; i < items.size(); ++i)
+    software.push_back(
+        {{"name", items[i].name},
+         {"version", items[i].version},
+         {"sep", i + 1 == items.size() ? "" : (i + 2 == items.size() ? " and " : ", ")}});
+  c["software"] = software;
 
   const auto& v = index.data().verification;
   c["verified"] = v.has_value();
