@@ -1,5 +1,6 @@
-// `vaup replicates` and `vaup claims --write` as a user runs them on a small dataset: the record
-// written and rewritten, a file of the user's at its name refused with exit 2 and left as it was.
+// `vaup replicates` and the other records' --write (claims, differences, extensions) as a user runs
+// them on a small dataset: the record written and rewritten, a file of the user's at its name
+// refused with exit 2 and left as it was.
 #include <fmt/core.h>
 #include <unistd.h>
 
@@ -40,7 +41,8 @@ BOOST_AUTO_TEST_CASE(writes_its_record_and_refuses_a_file_of_the_users) {
              std::string::npos);
   // Its own file it replaces.
   BOOST_TEST(run_vaup(fmt::format("replicates --data {} --write", data)).status == 0);
-  for (const std::string command : {"replicates", "claims"}) {
+  // Every command that writes a record beside the dataset; each refuses before it measures.
+  for (const std::string command : {"replicates", "claims", "differences", "extensions"}) {
     const auto mine = dir / (command + ".json");
     std::ofstream(mine) << "my notes\n";
     const auto r = run_vaup(fmt::format("{} --data {} --write", command, data));

@@ -3,11 +3,13 @@
 #include <memory>
 #include <string>
 
+#include "base/owned_file.hpp"
 #include "cli/commands.hpp"
 #include "cli/paths.hpp"
 #include "cli/suite_options.hpp"
 #include "cli/usage_error.hpp"
 #include "dataset/differences.hpp"
+#include "dataset/manifest.hpp"
 #include "study/config/config_error.hpp"
 #include "study/config/suite_config.hpp"
 #include "study/store/result_store.hpp"
@@ -42,9 +44,16 @@ void add_differences_command(CLI::App& app) {
     const auto out = args->out.empty()
                          ? std::filesystem::path(args->suite.data) / dataset::kDifferencesFile
                          : std::filesystem::path(args->out);
-    if (args->write)
+    if (args->write) {
       paths::check_writable_file(
           out, args->out.empty() ? "--data " + args->suite.data : "--out " + args->out);
+      // A file of the user's at the record's name is refused, never replaced.
+      try {
+        base::check_replaceable(out, dataset::written_by_vaup, "vaup differences");
+      } catch (const base::ForeignFile& e) {
+        throw UsageError(e.what());
+      }
+    }
     dataset::Differences d;
     try {
       const auto config = args->suite.config_files().front();

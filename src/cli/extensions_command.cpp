@@ -2,14 +2,17 @@
 
 #include <algorithm>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "base/owned_file.hpp"
 #include "cli/commands.hpp"
 #include "cli/paths.hpp"
 #include "cli/usage_error.hpp"
 #include "dataset/dataset.hpp"
 #include "dataset/extensions.hpp"
+#include "dataset/manifest.hpp"
 #include "gridworld/action.hpp"
 #include "published/published_tables.hpp"
 #include "study/config/config_error.hpp"
@@ -65,6 +68,22 @@ void add_extensions_command(CLI::App& app) {
     const auto out_path = args->out.empty()
                               ? std::filesystem::path(args->data) / dataset::kExtensionsFile
                               : std::filesystem::path(args->out);
+    // A file of the user's at the record's name is refused before anything is measured, never
+    // replaced: ours is a dataset record or an extensions record ("vaup-extensions/N").
+    if (args->write) try {
+        base::check_replaceable(
+            out_path,
+            [](const std::filesystem::path& p) {
+              if (dataset::written_by_vaup(p)) return true;
+              const auto text = base::read_head(p, std::size_t{1} << 26);
+              const auto j = text ? nlohmann::json::parse(*text, nullptr, false) : nlohmann::json();
+              return j.is_object() && j.contains("format") && j["format"].is_string() &&
+                     j["format"].get<std::string>().starts_with("vaup-extensions/");
+            },
+            "vaup extensions");
+      } catch (const base::ForeignFile& foreign) {
+        throw UsageError(foreign.what());
+      }
     if (!args->reseeds_from.empty()) {
       try {
         e = dataset::load_file<dataset::Extensions>(out_path, "run `vaup extensions --write`");
