@@ -530,6 +530,52 @@ BOOST_AUTO_TEST_CASE(the_committed_reference_evidence_round_trips) {
              std::string::npos);
 }
 
+BOOST_AUTO_TEST_CASE(every_committed_json_file_reads_and_writes_back_to_its_bytes) {
+  // Each committed report/data/*.json of format 3, read with its record's reader and written
+  // with its writer, gives the committed bytes exactly: the readers and writers derived from
+  // the records' field tables (record.hpp) write what the dataset holds, key for key. The
+  // reference evidence of format 2 is the test above's.
+  const fs::path data = fs::path(VAUP_TEST_DATA) / "../../report/data";
+  const auto check = [&](std::string_view file, const auto& written) {
+    const auto bytes = slurp(data / file);
+    BOOST_TEST_REQUIRE(!bytes.empty(), file);
+    const auto again = written(data / file);
+    BOOST_TEST((again == bytes),
+               file << ": written back " << again.size() << " bytes, committed " << bytes.size());
+  };
+  check(dataset::kManifestFile, [](const fs::path& p) {
+    return dataset::manifest_json(dataset::load_file<dataset::Manifest>(p));
+  });
+  check(dataset::kProvenanceFile, [](const fs::path& p) {
+    return dataset::provenance_json(dataset::load_file<dataset::Provenance>(p));
+  });
+  check(dataset::kVerificationFile, [](const fs::path& p) {
+    return dataset::verification_json(dataset::load_file<dataset::Verification>(p));
+  });
+  check(dataset::kClaimsFile, [](const fs::path& p) {
+    return dataset::claims_json(dataset::load_file<dataset::ClaimsRecord>(p));
+  });
+  check(dataset::kDifferencesFile, [](const fs::path& p) {
+    return dataset::differences_json(dataset::load_file<dataset::Differences>(p));
+  });
+  check(dataset::kReplicatesFile, [](const fs::path& p) {
+    return dataset::replicates_json(dataset::load_file<dataset::Replicates>(p));
+  });
+  check(dataset::kExtensionsFile, [](const fs::path& p) {
+    return dataset::extensions_json(dataset::load_file<dataset::Extensions>(p));
+  });
+  check(dataset::kAblationFile, [](const fs::path& p) {
+    return dataset::ablation_json(dataset::load_file<dataset::AblationData>(p));
+  });
+  check(dataset::kCountsFile, [](const fs::path& p) {
+    return dataset::counts_json(dataset::load_file<dataset::CountsData>(p).rows);
+  });
+  check(dataset::kPerformanceFile, [](const fs::path& p) {
+    const auto d = dataset::load_file<dataset::PerformanceData>(p);
+    return dataset::performance_json(d.rows, d.curves);
+  });
+}
+
 BOOST_AUTO_TEST_CASE(evidence_files_without_their_format_are_refused_naming_their_writer) {
   // claims.json, differences.json, trial_exact.json and shared_streams.json carry the format
   // too; a file without it (or of another) is refused with the command that writes it again.

@@ -1,6 +1,7 @@
 #include "dataset/claims.hpp"
 
 #include "dataset/format.hpp"
+#include "dataset/record.hpp"
 
 namespace vaup::dataset {
 
@@ -25,130 +26,77 @@ VerdictCounts count_verdicts(const std::vector<ClaimResult>& claims, bool publis
   return n;
 }
 
-void to_json(OrderedJson& j, const ClaimCheck& c) {
-  j = OrderedJson{{"subject", c.subject}, {"evidence", c.evidence}};
-  j["p"] = c.p ? OrderedJson(*c.p) : OrderedJson(nullptr);
-  j["effect"] = c.effect ? OrderedJson(*c.effect) : OrderedJson(nullptr);
-  j["low"] = c.low ? OrderedJson(*c.low) : OrderedJson(nullptr);
-  j["high"] = c.high ? OrderedJson(*c.high) : OrderedJson(nullptr);
-  j["result"] = name_of(c.result);
-}
+template <>
+struct Record<ClaimCheck> {
+  using T = ClaimCheck;
+  static constexpr auto fields =
+      std::tuple{key("subject", &T::subject), key("evidence", &T::evidence), key("p", &T::p),
+                 key("effect", &T::effect),   key("low", &T::low),           key("high", &T::high),
+                 key("result", &T::result)};
+};
+VAUP_JSON_RECORD(OrderedJson, ClaimCheck)
 
-void from_json(const OrderedJson& j, ClaimCheck& c) {
-  field(j, "subject", c.subject);
-  field(j, "evidence", c.evidence);
-  field(j, "p", c.p);
-  field(j, "effect", c.effect);
-  field(j, "low", c.low);
-  field(j, "high", c.high);
-  field(j, "result", c.result);
-}
+template <>
+struct Record<ClaimJudgement> {
+  using T = ClaimJudgement;
+  static constexpr auto fields = std::tuple{key("verdict", &T::verdict), key("checks", &T::checks)};
+};
+VAUP_JSON_RECORD(OrderedJson, ClaimJudgement)
 
-void to_json(OrderedJson& j, const ClaimJudgement& c) {
-  j = OrderedJson{{"verdict", name_of(c.verdict)}, {"checks", c.checks}};
-}
+template <>
+struct Record<ClaimSensitivityResult> {
+  using T = ClaimSensitivityResult;
+  static constexpr auto fields = std::tuple{key("label", &T::label), key("test", &T::test),
+                                            key("ours", &T::ours), key("published", &T::published)};
+};
+VAUP_JSON_RECORD(OrderedJson, ClaimSensitivityResult)
 
-void from_json(const OrderedJson& j, ClaimJudgement& c) {
-  field(j, "verdict", c.verdict);
-  field(j, "checks", c.checks);
-}
+template <>
+struct Record<ClaimResult> {
+  using T = ClaimResult;
+  static constexpr auto fields = std::tuple{key("id", &T::id),
+                                            key("section", &T::section),
+                                            key("quote", &T::quote),
+                                            key("part", &T::part),
+                                            key("kind", &T::kind),
+                                            key("test", &T::test),
+                                            key("shows", &T::shows),
+                                            key("ours", &T::ours),
+                                            key("published", &T::published),
+                                            key("note", &T::note),
+                                            key("sensitivity", &T::sensitivity)};
+};
+VAUP_JSON_RECORD(OrderedJson, ClaimResult)
 
-void to_json(OrderedJson& j, const ClaimSensitivityResult& c) {
-  j = OrderedJson{
-      {"label", c.label}, {"test", c.test}, {"ours", c.ours}, {"published", c.published}};
-}
+template <>
+struct Record<VerdictCounts> {
+  using T = VerdictCounts;
+  static constexpr auto fields =
+      std::tuple{key("supported", &T::supported), key("not_supported", &T::not_supported),
+                 key("mixed", &T::mixed), key("not_judged", &T::not_judged)};
+};
+VAUP_JSON_RECORD(OrderedJson, VerdictCounts)
 
-void from_json(const OrderedJson& j, ClaimSensitivityResult& c) {
-  field(j, "label", c.label);
-  field(j, "test", c.test);
-  field(j, "ours", c.ours);
-  field(j, "published", c.published);
-}
-
-void to_json(OrderedJson& j, const ClaimResult& c) {
-  j = OrderedJson{{"id", c.id},
-                  {"section", c.section},
-                  {"quote", c.quote},
-                  {"part", c.part},
-                  {"kind", c.kind},
-                  {"test", c.test},
-                  {"shows", c.shows},
-                  {"ours", c.ours},
-                  {"published", c.published},
-                  {"note", c.note},
-                  {"sensitivity", c.sensitivity}};
-}
-
-void from_json(const OrderedJson& j, ClaimResult& c) {
-  field(j, "id", c.id);
-  field(j, "section", c.section);
-  field(j, "quote", c.quote);
-  field(j, "part", c.part);
-  field(j, "kind", c.kind);
-  field(j, "test", c.test);
-  field(j, "shows", c.shows);
-  field(j, "ours", c.ours);
-  field(j, "published", c.published);
-  field(j, "note", c.note);
-  field(j, "sensitivity", c.sensitivity);
-}
-
-void to_json(OrderedJson& j, const VerdictCounts& c) {
-  j = OrderedJson{{"supported", c.supported},
-                  {"not_supported", c.not_supported},
-                  {"mixed", c.mixed},
-                  {"not_judged", c.not_judged}};
-}
-
-void from_json(const OrderedJson& j, VerdictCounts& c) {
-  field(j, "supported", c.supported);
-  field(j, "not_supported", c.not_supported);
-  field(j, "mixed", c.mixed);
-  field(j, "not_judged", c.not_judged);
-}
-
-void to_json(OrderedJson& j, const ClaimsRecord& c) {
-  j = OrderedJson{{"format", kDatasetFormat},
-                  {"dataset", c.dataset},
-                  {"source", c.source},
-                  {"hash", c.hash},
-                  {"profile", c.profile},
-                  {"alpha", c.alpha},
-                  {"margin", c.margin},
-                  {"threshold", c.threshold},
-                  {"permutations", c.permutations},
-                  {"seed", c.seed},
-                  {"counts", {{"ours", c.ours}, {"published", c.published}}},
-                  {"claims", c.claims}};
-}
-
-void from_json(const OrderedJson& j, ClaimsRecord& c) {
-  read_format(j, "run `vaup claims --write` to write it again");
-  // Absent in files written before the manifest: they judged no dataset that can be named.
-  c.dataset.clear();
-  if (j.contains("dataset")) field(j, "dataset", c.dataset);
-  field(j, "source", c.source);
-  field(j, "hash", c.hash);
-  field(j, "profile", c.profile);
-  field(j, "alpha", c.alpha);
-  field(j, "margin", c.margin);
-  field(j, "threshold", c.threshold);
-  field(j, "permutations", c.permutations);
-  field(j, "seed", c.seed);
-  field(j, "claims", c.claims);
-  if (!j.contains("counts")) fail_at("counts", "missing");
-  try {
-    field(j.at("counts"), "ours", c.ours);
-    field(j.at("counts"), "published", c.published);
-  } catch (SchemaError& e) {
-    e.prefix_key("counts");
-    throw;
-  }
-  if (c.ours != count_verdicts(c.claims, false))
-    fail_at("counts", "the counts of 'ours' disagree with the claims' verdicts");
-  if (c.published != count_verdicts(c.claims, true))
-    fail_at("counts", "the counts of 'published' disagree with the claims' verdicts");
-}
+template <>
+struct Record<ClaimsRecord> {
+  using T = ClaimsRecord;
+  static constexpr auto fields = std::tuple{
+      format_key("run `vaup claims --write` to write it again"),
+      // Absent in files written before the manifest: they judged no dataset that can be named.
+      key("dataset", &T::dataset).optional(), key("source", &T::source), key("hash", &T::hash),
+      key("profile", &T::profile), key("alpha", &T::alpha), key("margin", &T::margin),
+      key("threshold", &T::threshold), key("permutations", &T::permutations), key("seed", &T::seed),
+      nested("counts", key("ours", &T::ours), key("published", &T::published)),
+      key("claims", &T::claims),
+      // The counts are the claims' verdicts counted, so a file edited in one place is refused.
+      check_record([](const ClaimsRecord& c) {
+        if (c.ours != count_verdicts(c.claims, false))
+          fail_at("counts", "the counts of 'ours' disagree with the claims' verdicts");
+        if (c.published != count_verdicts(c.claims, true))
+          fail_at("counts", "the counts of 'published' disagree with the claims' verdicts");
+      })};
+};
+VAUP_JSON_RECORD(OrderedJson, ClaimsRecord)
 
 std::string claims_json(const ClaimsRecord& c) {
   return dump(OrderedJson(c));

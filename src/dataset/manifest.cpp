@@ -12,6 +12,7 @@
 #include "base/owned_file.hpp"
 #include "base/sha256.hpp"
 #include "dataset/codebook.hpp"
+#include "dataset/record.hpp"
 
 namespace vaup::dataset {
 
@@ -40,37 +41,40 @@ bool is_hex_digest(const std::string& s) {
 
 }  // namespace
 
-void to_json(OrderedJson& j, const ManifestFile& f) {
-  j = OrderedJson{{"name", f.name}, {"sha256", f.sha256}, {"bytes", f.bytes}};
-}
+template <>
+struct Record<ManifestFile> {
+  using T = ManifestFile;
+  static constexpr auto fields =
+      std::tuple{key("name", &T::name).check_by([](const std::string& name) {
+                   if (!is_dataset_file(name))
+                     fail(fmt::format("'{}' is not a dataset file", name));
+                 }),
+                 key("sha256", &T::sha256).check_by([](const std::string& digest) {
+                   if (!is_hex_digest(digest)) fail("expected 64 lowercase hex digits");
+                 }),
+                 key("bytes", &T::bytes)};
+};
+VAUP_JSON_RECORD(OrderedJson, ManifestFile)
 
-void from_json(const OrderedJson& j, ManifestFile& f) {
-  field(j, "name", f.name);
-  if (!is_dataset_file(f.name)) fail_at("name", fmt::format("'{}' is not a dataset file", f.name));
-  field(j, "sha256", f.sha256);
-  if (!is_hex_digest(f.sha256)) fail_at("sha256", "expected 64 lowercase hex digits");
-  field(j, "bytes", f.bytes);
-}
-
-void to_json(OrderedJson& j, const Manifest& m) {
-  j = OrderedJson{{"format", m.format},
-                  {"code_fingerprint", m.code_fingerprint},
-                  {"files", m.files},
-                  {"id", m.id}};
-}
-
-void from_json(const OrderedJson& j, Manifest& m) {
-  field(j, "format", m.format);
-  if (m.format != kManifestFormat)
-    fail_at("format", fmt::format("'{}' is not {}", m.format, kManifestFormat));
-  field(j, "code_fingerprint", m.code_fingerprint);
-  field(j, "files", m.files);
-  for (std::size_t i = 1; i < m.files.size(); ++i)
-    if (rank_of(m.files[i - 1].name) >= rank_of(m.files[i].name))
-      fail_at("files", fmt::format("'{}' is listed twice or out of order", m.files[i].name));
-  field(j, "id", m.id);
-  if (m.id != id_of(m.files)) fail_at("id", "is not the SHA-256 of the file list");
-}
+template <>
+struct Record<Manifest> {
+  using T = Manifest;
+  static constexpr auto fields =
+      std::tuple{key("format", &T::format).check_by([](const std::string& format) {
+                   if (format != kManifestFormat)
+                     fail(fmt::format("'{}' is not {}", format, kManifestFormat));
+                 }),
+                 key("code_fingerprint", &T::code_fingerprint),
+                 key("files", &T::files).check_by([](const std::vector<ManifestFile>& files) {
+                   for (std::size_t i = 1; i < files.size(); ++i)
+                     if (rank_of(files[i - 1].name) >= rank_of(files[i].name))
+                       fail(fmt::format("'{}' is listed twice or out of order", files[i].name));
+                 }),
+                 key("id", &T::id), check_record([](const Manifest& m) {
+                   if (m.id != id_of(m.files)) fail_at("id", "is not the SHA-256 of the file list");
+                 })};
+};
+VAUP_JSON_RECORD(OrderedJson, Manifest)
 
 Manifest make_manifest(const std::vector<std::pair<std::string, std::string>>& files,
                        std::string code_fingerprint) {

@@ -4,268 +4,173 @@
 
 #include "dataset/format.hpp"
 #include "dataset/ids.hpp"
+#include "dataset/record.hpp"
 #include "dataset/tallies.hpp"
 
 namespace vaup::dataset {
 
-namespace {
+template <>
+struct Record<ShareComparison> {
+  using T = ShareComparison;
+  static constexpr auto fields =
+      std::tuple{key("ours", &T::ours), key("published", &T::published),
+                 key("difference", &T::difference), key("low", &T::low), key("high", &T::high)};
+};
+VAUP_JSON_RECORD(OrderedJson, ShareComparison)
 
-template <class T>
-OrderedJson optional_json(const std::optional<T>& v) {
-  return v ? OrderedJson(*v) : OrderedJson();
-}
+template <>
+struct Record<EquivalenceRecord> {
+  using T = EquivalenceRecord;
+  static constexpr auto fields =
+      std::tuple{key("verdict", &T::verdict).check_by([](const std::string& v) {
+                   if (v != "equivalent" && v != "inconclusive" && v != "different")
+                     fail("expected equivalent, inconclusive or different, not " + v);
+                 }),
+                 key("low", &T::low),
+                 key("high", &T::high),
+                 key("p_tost", &T::p_tost),
+                 key("mid_p", &T::mid_p),
+                 key("mdd", &T::mdd)};
+};
+VAUP_JSON_RECORD(OrderedJson, EquivalenceRecord)
 
-OrderedJson tallies_json(const agents::Tallies& t) {
-  OrderedJson j;
-  to_json(j, t);
-  return j;
-}
+template <>
+struct Record<GlobalTestRecord> {
+  using T = GlobalTestRecord;
+  static constexpr auto fields =
+      std::tuple{key("rows", &T::rows),
+                 key("resamples", &T::resamples),
+                 key("seed", &T::seed),
+                 key("combined", &T::combined),
+                 key("combined_null_mean", &T::combined_null_mean),
+                 key("combined_p", &T::combined_p),
+                 key("mean_effect", &T::mean_effect),
+                 key("mean_effect_p", &T::mean_effect_p),
+                 key("excluding_zero", &T::excluding_zero),
+                 key("excluding_zero_expected", &T::excluding_zero_expected),
+                 key("excluding_zero_p", &T::excluding_zero_p)};
+};
+VAUP_JSON_RECORD(OrderedJson, GlobalTestRecord)
 
-}  // namespace
+template <>
+struct Record<ReferenceTraces> {
+  using T = ReferenceTraces;
+  static constexpr auto fields = std::tuple{
+      key("file", &T::file),           key("levels", &T::levels), key("episodes", &T::episodes),
+      key("identical", &T::identical), key("steps", &T::steps),   key("differing", &T::differing)};
+};
+VAUP_JSON_RECORD(OrderedJson, ReferenceTraces)
 
-void to_json(OrderedJson& j, const ShareComparison& s) {
-  j = OrderedJson{{"ours", s.ours},
-                  {"published", s.published},
-                  {"difference", s.difference},
-                  {"low", s.low},
-                  {"high", s.high}};
-}
-void from_json(const OrderedJson& j, ShareComparison& s) {
-  field(j, "ours", s.ours);
-  field(j, "published", s.published);
-  field(j, "difference", s.difference);
-  field(j, "low", s.low);
-  field(j, "high", s.high);
-}
+template <>
+struct Record<NotPublished> {
+  using T = NotPublished;
+  static constexpr auto fields =
+      std::tuple{key("study", &T::study).check_by([](const std::string& s) {
+                   if (s != "counts" && s != "performance")
+                     fail(fmt::format("'{}' is neither counts nor performance", s));
+                 }),
+                 key("section", &T::section),
+                 key("agent", &T::agent),
+                 key("action_set", &T::action_set),
+                 key("env", &T::env).read_by(&read_level),
+                 key("param", &T::param),
+                 key("index", &T::index),
+                 key("value", &T::value),
+                 key("reason", &T::reason),
+                 key("differing_settings", &T::differing_settings)};
+};
+VAUP_JSON_RECORD(OrderedJson, NotPublished)
 
-void to_json(OrderedJson& j, const EquivalenceRecord& e) {
-  j = OrderedJson{{"verdict", e.verdict}, {"low", e.low},     {"high", e.high},
-                  {"p_tost", e.p_tost},   {"mid_p", e.mid_p}, {"mdd", optional_json(e.mdd)}};
-}
-void from_json(const OrderedJson& j, EquivalenceRecord& e) {
-  field(j, "verdict", e.verdict);
-  if (e.verdict != "equivalent" && e.verdict != "inconclusive" && e.verdict != "different")
-    fail_at("verdict", "expected equivalent, inconclusive or different, not " + e.verdict);
-  field(j, "low", e.low);
-  field(j, "high", e.high);
-  field(j, "p_tost", e.p_tost);
-  field(j, "mid_p", e.mid_p);
-  field(j, "mdd", e.mdd);
-}
+template <>
+struct Record<RowVerdict> {
+  using T = RowVerdict;
+  static constexpr auto fields = std::tuple{key("table", &T::table),
+                                            key("section", &T::section),
+                                            key("agent", &T::agent),
+                                            key("action_set", &T::action_set),
+                                            key("env", &T::env).read_by(&read_level),
+                                            key("param", &T::param),
+                                            key("label", &T::label),
+                                            key("value", &T::value),
+                                            key("ours", &T::ours),
+                                            key("published", &T::published),
+                                            key("p", &T::p),
+                                            key("p_adjusted", &T::p_adjusted),
+                                            key("differs", &T::differs),
+                                            key("best_share", &T::best_share),
+                                            key("equivalence", &T::equivalence).optional()};
+};
+VAUP_JSON_RECORD(OrderedJson, RowVerdict)
 
-void to_json(OrderedJson& j, const GlobalTestRecord& g) {
-  j = OrderedJson{{"rows", g.rows},
-                  {"resamples", g.resamples},
-                  {"seed", g.seed},
-                  {"combined", g.combined},
-                  {"combined_null_mean", g.combined_null_mean},
-                  {"combined_p", g.combined_p},
-                  {"mean_effect", g.mean_effect},
-                  {"mean_effect_p", g.mean_effect_p},
-                  {"excluding_zero", g.excluding_zero},
-                  {"excluding_zero_expected", g.excluding_zero_expected},
-                  {"excluding_zero_p", g.excluding_zero_p}};
-}
-void from_json(const OrderedJson& j, GlobalTestRecord& g) {
-  field(j, "rows", g.rows);
-  field(j, "resamples", g.resamples);
-  field(j, "seed", g.seed);
-  field(j, "combined", g.combined);
-  field(j, "combined_null_mean", g.combined_null_mean);
-  field(j, "combined_p", g.combined_p);
-  field(j, "mean_effect", g.mean_effect);
-  field(j, "mean_effect_p", g.mean_effect_p);
-  field(j, "excluding_zero", g.excluding_zero);
-  field(j, "excluding_zero_expected", g.excluding_zero_expected);
-  field(j, "excluding_zero_p", g.excluding_zero_p);
-}
+template <>
+struct Record<AgentSummary> {
+  using T = AgentSummary;
+  static constexpr auto fields =
+      std::tuple{key("agent", &T::agent), key("action_set", &T::action_set), key("rows", &T::rows),
+                 key("agreeing", &T::agreeing), key("differing_tables", &T::differing_tables)};
+};
+VAUP_JSON_RECORD(OrderedJson, AgentSummary)
 
-void to_json(OrderedJson& j, const ReferenceTraces& t) {
-  j = OrderedJson{{"file", t.file},           {"levels", t.levels}, {"episodes", t.episodes},
-                  {"identical", t.identical}, {"steps", t.steps},   {"differing", t.differing}};
-}
-void from_json(const OrderedJson& j, ReferenceTraces& t) {
-  field(j, "file", t.file);
-  field(j, "levels", t.levels);
-  field(j, "episodes", t.episodes);
-  field(j, "identical", t.identical);
-  field(j, "steps", t.steps);
-  field(j, "differing", t.differing);
-}
+template <>
+struct Record<Overall> {
+  using T = Overall;
+  static constexpr auto fields =
+      std::tuple{key("rows", &T::rows), key("agreeing", &T::agreeing),
+                 key("agreement", &T::agreement), key("published_rows", &T::published_rows)};
+};
+VAUP_JSON_RECORD(OrderedJson, Overall)
 
-void to_json(OrderedJson& j, const NotPublished& n) {
-  j = OrderedJson{{"study", n.study},
-                  {"section", n.section},
-                  {"agent", name_of(n.agent)},
-                  {"action_set", name_of(n.action_set)},
-                  {"env", n.env},
-                  {"param", n.param ? OrderedJson(name_of(*n.param)) : OrderedJson(nullptr)},
-                  {"index", n.index ? OrderedJson(*n.index) : OrderedJson(nullptr)},
-                  {"value", n.value ? OrderedJson(*n.value) : OrderedJson(nullptr)},
-                  {"reason", n.reason},
-                  {"differing_settings", n.differing_settings}};
-}
+template <>
+struct Record<PerformanceVerdict> {
+  using T = PerformanceVerdict;
+  static constexpr auto fields =
+      std::tuple{key("table", &T::table),
+                 key("section", &T::section),
+                 key("agent", &T::agent),
+                 key("action_set", &T::action_set),
+                 key("env", &T::env).read_by(&read_level),
+                 key("stat", &T::stat),
+                 key("ours", &T::ours),
+                 key("low", &T::low),
+                 key("high", &T::high),
+                 key("pair_low", &T::pair_low).optional(),
+                 key("pair_high", &T::pair_high).optional(),
+                 key("published", &T::published),
+                 key("derivable", &T::derivable),
+                 key("note", &T::note),
+                 key("inside", &T::inside),
+                 key("inside_one_sample", &T::inside_one_sample).optional()};
+};
+VAUP_JSON_RECORD(OrderedJson, PerformanceVerdict)
 
-void from_json(const OrderedJson& j, NotPublished& n) {
-  field(j, "study", n.study);
-  if (n.study != "counts" && n.study != "performance")
-    fail_at("study", fmt::format("'{}' is neither counts nor performance", n.study));
-  field(j, "section", n.section);
-  field(j, "agent", n.agent);
-  field(j, "action_set", n.action_set);
-  read_level(j, "env", n.env);
-  field(j, "param", n.param);
-  field(j, "index", n.index);
-  field(j, "value", n.value);
-  field(j, "reason", n.reason);
-  field(j, "differing_settings", n.differing_settings);
-}
+template <>
+struct Record<AblationVerdict> {
+  using T = AblationVerdict;
+  static constexpr auto fields =
+      std::tuple{key("table", &T::table).read_by(&read_ablation_table),
+                 key("agent", &T::agent).read_by(&read_ablation_agent),
+                 key("env", &T::env).read_by(&read_level),
+                 key("published", &T::published),
+                 key("ours", &T::ours),
+                 key("share", &T::share),
+                 key("agrees", &T::agrees),
+                 key("seeds", &T::seeds).optional(),
+                 key("majority", &T::majority).optional(),
+                 key("agrees_by_share", &T::agrees_by_share).optional(),
+                 key("mark_probability", &T::mark_probability).optional(),
+                 key("mark_low", &T::mark_low).optional(),
+                 key("mark_high", &T::mark_high).optional()};
+};
+VAUP_JSON_RECORD(OrderedJson, AblationVerdict)
 
-void to_json(OrderedJson& j, const RowVerdict& r) {
-  j = OrderedJson{{"table", r.table},
-                  {"section", r.section},
-                  {"agent", name_of(r.agent)},
-                  {"action_set", name_of(r.action_set)},
-                  {"env", r.env},
-                  {"param", name_of(r.param)},
-                  {"label", r.label},
-                  {"value", r.value},
-                  {"ours", tallies_json(r.ours)},
-                  {"published", tallies_json(r.published)},
-                  {"p", r.p},
-                  {"p_adjusted", r.p_adjusted},
-                  {"differs", r.differs},
-                  {"best_share", r.best_share},
-                  {"equivalence", r.equivalence}};
-}
-void from_json(const OrderedJson& j, RowVerdict& r) {
-  field(j, "table", r.table);
-  field(j, "section", r.section);
-  field(j, "agent", r.agent);
-  field(j, "action_set", r.action_set);
-  read_level(j, "env", r.env);
-  field(j, "param", r.param);
-  field(j, "label", r.label);
-  field(j, "value", r.value);
-  field(j, "ours", r.ours);
-  field(j, "published", r.published);
-  field(j, "p", r.p);
-  field(j, "p_adjusted", r.p_adjusted);
-  field(j, "differs", r.differs);
-  field(j, "best_share", r.best_share);
-  optional_field(j, "equivalence", r.equivalence);
-}
-
-void to_json(OrderedJson& j, const AgentSummary& s) {
-  j = OrderedJson{{"agent", name_of(s.agent)},
-                  {"action_set", name_of(s.action_set)},
-                  {"rows", s.rows},
-                  {"agreeing", s.agreeing},
-                  {"differing_tables", s.differing_tables}};
-}
-void from_json(const OrderedJson& j, AgentSummary& s) {
-  field(j, "agent", s.agent);
-  field(j, "action_set", s.action_set);
-  field(j, "rows", s.rows);
-  field(j, "agreeing", s.agreeing);
-  field(j, "differing_tables", s.differing_tables);
-}
-
-void to_json(OrderedJson& j, const Overall& o) {
-  j = OrderedJson{{"rows", o.rows},
-                  {"agreeing", o.agreeing},
-                  {"agreement", o.agreement},
-                  {"published_rows", o.published_rows}};
-}
-void from_json(const OrderedJson& j, Overall& o) {
-  field(j, "rows", o.rows);
-  field(j, "agreeing", o.agreeing);
-  field(j, "agreement", o.agreement);
-  field(j, "published_rows", o.published_rows);
-}
-
-void to_json(OrderedJson& j, const PerformanceVerdict& p) {
-  j = OrderedJson{{"table", p.table},
-                  {"section", p.section},
-                  {"agent", name_of(p.agent)},
-                  {"action_set", name_of(p.action_set)},
-                  {"env", p.env},
-                  {"stat", p.stat},
-                  {"ours", p.ours},
-                  {"low", optional_json(p.low)},
-                  {"high", optional_json(p.high)},
-                  {"pair_low", optional_json(p.pair_low)},
-                  {"pair_high", optional_json(p.pair_high)},
-                  {"published", p.published},
-                  {"derivable", p.derivable},
-                  {"note", p.note},
-                  {"inside", optional_json(p.inside)},
-                  {"inside_one_sample", optional_json(p.inside_one_sample)}};
-}
-void from_json(const OrderedJson& j, PerformanceVerdict& p) {
-  field(j, "table", p.table);
-  field(j, "section", p.section);
-  field(j, "agent", p.agent);
-  field(j, "action_set", p.action_set);
-  read_level(j, "env", p.env);
-  field(j, "stat", p.stat);
-  field(j, "ours", p.ours);
-  field(j, "low", p.low);
-  field(j, "high", p.high);
-  optional_field(j, "pair_low", p.pair_low);
-  optional_field(j, "pair_high", p.pair_high);
-  field(j, "published", p.published);
-  field(j, "derivable", p.derivable);
-  field(j, "note", p.note);
-  field(j, "inside", p.inside);
-  optional_field(j, "inside_one_sample", p.inside_one_sample);
-}
-
-void to_json(OrderedJson& j, const AblationVerdict& a) {
-  j = OrderedJson{{"table", a.table},
-                  {"agent", a.agent},
-                  {"env", a.env},
-                  {"published", a.published},
-                  {"ours", optional_json(a.ours)},
-                  {"share", optional_json(a.share)},
-                  {"agrees", optional_json(a.agrees)},
-                  {"seeds", a.seeds},
-                  {"majority", optional_json(a.majority)},
-                  {"agrees_by_share", optional_json(a.agrees_by_share)},
-                  {"mark_probability", optional_json(a.mark_probability)},
-                  {"mark_low", optional_json(a.mark_low)},
-                  {"mark_high", optional_json(a.mark_high)}};
-}
-void from_json(const OrderedJson& j, AblationVerdict& a) {
-  read_ablation_table(j, "table", a.table);
-  read_ablation_agent(j, "agent", a.agent);
-  read_level(j, "env", a.env);
-  field(j, "published", a.published);
-  field(j, "ours", a.ours);
-  field(j, "share", a.share);
-  field(j, "agrees", a.agrees);
-  optional_field(j, "seeds", a.seeds);
-  optional_field(j, "majority", a.majority);
-  optional_field(j, "agrees_by_share", a.agrees_by_share);
-  optional_field(j, "mark_probability", a.mark_probability);
-  optional_field(j, "mark_low", a.mark_low);
-  optional_field(j, "mark_high", a.mark_high);
-}
-
-void to_json(OrderedJson& j, const ProfileSummary& p) {
-  j = OrderedJson{{"profile", p.profile},
-                  {"agent", name_of(p.agent)},
-                  {"action_set", name_of(p.action_set)},
-                  {"rows", p.rows},
-                  {"agreeing", p.agreeing}};
-}
-void from_json(const OrderedJson& j, ProfileSummary& p) {
-  read_profile(j, "profile", p.profile);
-  field(j, "agent", p.agent);
-  field(j, "action_set", p.action_set);
-  field(j, "rows", p.rows);
-  field(j, "agreeing", p.agreeing);
-}
+template <>
+struct Record<ProfileSummary> {
+  using T = ProfileSummary;
+  static constexpr auto fields = std::tuple{
+      key("profile", &T::profile).read_by(&read_profile), key("agent", &T::agent),
+      key("action_set", &T::action_set), key("rows", &T::rows), key("agreeing", &T::agreeing)};
+};
+VAUP_JSON_RECORD(OrderedJson, ProfileSummary)
 
 PerformanceStatistics Verification::performance_statistics() const {
   for (const auto& [key, text] : method)
@@ -273,66 +178,43 @@ PerformanceStatistics Verification::performance_statistics() const {
   return PerformanceStatistics::MeanCurve;
 }
 
-void to_json(OrderedJson& j, const Verification& v) {
-  OrderedJson method = OrderedJson::object();
-  for (const auto& [key, text] : v.method) method[key] = text;
-  j = OrderedJson{{"format", kDatasetFormat},
-                  {"dataset", v.dataset},
-                  {"profile", v.profile},
-                  {"threshold", v.threshold},
-                  {"q", v.q},
-                  {"margin", v.margin},
-                  {"method", method},
-                  {"rows", v.rows},
-                  {"not_published", v.not_published},
-                  {"summary", v.summary},
-                  {"overall", v.overall},
-                  {"global", optional_json(v.global)},
-                  {"traces", optional_json(v.traces)},
-                  {"transcription", optional_json(v.transcription)},
-                  {"raw_trials", v.raw_trials},
-                  {"performance", v.performance},
-                  {"ablation", v.ablation},
-                  {"profiles", v.profiles},
-                  {"notes", v.notes}};
-}
-
-void from_json(const OrderedJson& j, Verification& v) {
-  read_format(j);
-  // Absent in files written before the manifest: they judged no dataset that can be named.
-  v.dataset.clear();
-  if (j.contains("dataset")) field(j, "dataset", v.dataset);
-  read_profile(j, "profile", v.profile);
-  field(j, "threshold", v.threshold);
-  field(j, "q", v.q);
-  optional_field(j, "margin", v.margin);
-  OrderedJson method;
-  if (!j.contains("method") || !j.at("method").is_object())
-    fail_at("method", "expected an object of texts");
-  v.method.clear();
-  for (const auto& [key, text] : j.at("method").items()) {
-    std::string s;
-    field(j.at("method"), key, s);
-    v.method.emplace_back(key, std::move(s));
+template <>
+struct Record<Verification> {
+  using T = Verification;
+  // The method: an object of texts, in the order written.
+  static void read_method(const OrderedJson& j, std::string_view at, Method& method) {
+    if (!j.contains(at) || !j.at(at).is_object()) fail_at(at, "expected an object of texts");
+    method.clear();
+    for (const auto& [name, text] : j.at(at).items()) {
+      std::string s;
+      field(j.at(at), name, s);
+      method.emplace_back(name, std::move(s));
+    }
   }
-  try {
-    v.performance_statistics();
-  } catch (const std::invalid_argument& e) {
-    fail_at("method.performance_statistics", e.what());
+  static void write_method(OrderedJson& out, const Method& method) {
+    out = OrderedJson::object();
+    for (const auto& [name, text] : method) out[name] = text;
   }
-  field(j, "rows", v.rows);
-  field(j, "not_published", v.not_published);
-  field(j, "summary", v.summary);
-  field(j, "overall", v.overall);
-  optional_field(j, "global", v.global);
-  optional_field(j, "traces", v.traces);
-  optional_field(j, "transcription", v.transcription);
-  optional_field(j, "raw_trials", v.raw_trials);
-  field(j, "performance", v.performance);
-  field(j, "ablation", v.ablation);
-  field(j, "profiles", v.profiles);
-  field(j, "notes", v.notes);
-}
+  static constexpr auto fields = std::tuple{
+      format_key(),
+      // Absent in files written before the manifest: they judged no dataset that can be named.
+      key("dataset", &T::dataset).optional(), key("profile", &T::profile).read_by(&read_profile),
+      key("threshold", &T::threshold), key("q", &T::q), key("margin", &T::margin).optional(),
+      key("method", &T::method).read_by(&read_method).write_by(&write_method),
+      check_record([](const Verification& v) {
+        try {
+          v.performance_statistics();
+        } catch (const std::invalid_argument& e) {
+          fail_at("method.performance_statistics", e.what());
+        }
+      }),
+      key("rows", &T::rows), key("not_published", &T::not_published), key("summary", &T::summary),
+      key("overall", &T::overall), key("global", &T::global).optional(),
+      key("traces", &T::traces).optional(), key("transcription", &T::transcription).optional(),
+      key("raw_trials", &T::raw_trials).optional(), key("performance", &T::performance),
+      key("ablation", &T::ablation), key("profiles", &T::profiles), key("notes", &T::notes)};
+};
+VAUP_JSON_RECORD(OrderedJson, Verification)
 
 std::string verification_json(const Verification& v) {
   return dump(OrderedJson(v));

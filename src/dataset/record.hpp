@@ -1,0 +1,253 @@
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string_view>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "base/id_table.hpp"
+#include "dataset/format.hpp"
+#include "dataset/json_io.hpp"
+
+// A dataset record declared once: a table of its fields (each a JSON key, the member it holds
+// and whether the key may be absent), from which its JSON writer and its strict reader are
+// derived. The reader reads the keys in the table's order with `field()` (json_io.hpp), so a
+// missing or mistyped value is named by its path as every reader names it; the writer writes
+// them in the same order, ids by their names and an absent optional as null.
+//
+//   template <> struct Record<Overall> {
+//     static constexpr auto fields = std::tuple{key("rows", &Overall::rows), ...};
+//   };
+//   VAUP_JSON_RECORD(OrderedJson, Overall)
+//
+// Besides member fields a table may hold the file's "format" key (`format_key`), a key whose
+// value is an object of further fields of the same record (`nested`) and a check of the record
+// read so far (`check_record`), each at the place in the table where it is written or run.
+namespace vaup::dataset {
+
+// Whether a key may be absent from a file, and when it is written.
+enum class Presence {
+  Required,  // read with field(): absent is an error; always written
+  Optional,  // absent leaves the member's default; always written
+  NonEmpty,  // absent leaves the member empty; written only when not empty
+};
+
+template <class T>
+struct Record;  // specialised by each record type: `static constexpr auto fields`
+
+// --- values as written ---------------------------------------------------------------------
+
+template <class J, class T>
+J write_value(const T& v);
+
+template <class T>
+struct IsOptional : std::false_type {};
+template <class T>
+struct IsOptional<std::optional<T>> : std::true_type {};
+template <class T>
+struct IsVector : std::false_type {};
+template <class T, class A>
+struct IsVector<std::vector<T, A>> : std::true_type {};
+
+// Ids by their names, an absent optional as null, a list element by element, anything else as
+// nlohmann writes it (a record through its to_json, found by ADL).
+template <class J, class T>
+J write_value(const T& v) {
+  if constexpr (TabledId<T>) {
+    return J(name_of(v));
+  } else if constexpr (IsOptional<T>::value) {
+    return v ? write_value<J>(*v) : J();
+  } else if constexpr (IsVector<T>::value) {
+    J out = J::array();
+    for (const auto& e : v) out.push_back(write_value<J>(e));
+    return out;
+  } else {
+    return J(v);
+  }
+}
+
+// --- table entries -------------------------------------------------------------------------
+
+struct ReadByField {};  // field() or optional_field(), as the presence says
+struct WriteByValue {};
+struct NoCheck {};
+
+// A member field. `reader(j, key, member)` reads it when the value needs more than its type's
+// read (a level checked against the registry); `writer(out, member)` writes it when its JSON is
+// not write_value's; `check(member)` refuses a value of the right type that is not allowed
+// (fail(...), which is named at the key).
+template <class Owner, class M, class Reader = ReadByField, class Writer = WriteByValue,
+          class Check = NoCheck>
+struct Field {
+  std::string_view key;
+  M Owner::*member;
+  Presence presence = Presence::Required;
+  Reader reader{};
+  Writer writer{};
+  Check check{};
+
+  constexpr Field optional() const {
+    Field f = *this;
+    f.presence = Presence::Optional;
+    return f;
+  }
+  constexpr Field non_empty() const {
+    Field f = *this;
+    f.presence = Presence::NonEmpty;
+    return f;
+  }
+  template <class R>
+  constexpr Field<Owner, M, R, Writer, Check> read_by(R r) const {
+    return {key, member, presence, r, writer, check};
+  }
+  template <class W>
+  constexpr Field<Owner, M, Reader, W, Check> write_by(W w) const {
+    return {key, member, presence, reader, w, check};
+  }
+  template <class C>
+  constexpr Field<Owner, M, Reader, Writer, C> check_by(C c) const {
+    return {key, member, presence, reader, writer, c};
+  }
+
+  template <class J>
+  void write(J& j, const Owner& o) const {
+    const M& v = o.*member;
+    if constexpr (requires { v.empty(); })
+      if (presence == Presence::NonEmpty && v.empty()) return;
+    if constexpr (std::is_same_v<Writer, WriteByValue>) {
+      j[std::string(key)] = write_value<J>(v);
+    } else {
+      J out;
+      writer(out, v);
+      j[std::string(key)] = std::move(out);
+    }
+  }
+
+  template <class J>
+  void read(const J& j, Owner& o) const {
+    M& v = o.*member;
+    if constexpr (std::is_same_v<Reader, ReadByField>) {
+      if (presence == Presence::Required)
+        field(j, key, v);
+      else
+        optional_field(j, key, v);
+    } else {
+      if (presence != Presence::Required && !(j.is_object() && j.contains(key))) return;
+      reader(j, key, v);
+    }
+    if constexpr (!std::is_same_v<Check, NoCheck>) {
+      try {
+        check(std::as_const(v));
+      } catch (SchemaError& e) {
+        e.prefix_key(key);
+        throw;
+      }
+    }
+  }
+};
+
+template <class Owner, class M>
+constexpr Field<Owner, M> key(std::string_view name, M Owner::*member) {
+  return {name, member};
+}
+
+// The file's "format": written as kDatasetFormat, read by read_format (format.hpp) with
+// `rewrite` saying how to write the file again.
+struct FormatKey {
+  std::string_view rewrite;
+  OlderFormats older = OlderFormats::None;
+
+  template <class J, class Owner>
+  void write(J& j, const Owner&) const {
+    j["format"] = kDatasetFormat;
+  }
+  template <class J, class Owner>
+  void read(const J& j, Owner&) const {
+    read_format(j, rewrite, older);
+  }
+};
+
+constexpr FormatKey format_key(std::string_view rewrite = {},
+                               OlderFormats older = OlderFormats::None) {
+  return {rewrite, older};
+}
+
+// A key whose value is an object of further fields of the same record ("counts": {"ours",
+// "published"}); a problem inside it is named below the key ("counts.ours.mixed").
+template <class... Entries>
+struct Nested {
+  std::string_view key;
+  std::tuple<Entries...> entries;
+
+  template <class J, class Owner>
+  void write(J& j, const Owner& o) const {
+    J inner = J::object();
+    std::apply([&](const auto&... e) { (e.write(inner, o), ...); }, entries);
+    j[std::string(key)] = std::move(inner);
+  }
+  template <class J, class Owner>
+  void read(const J& j, Owner& o) const {
+    if (!j.is_object()) fail("expected an object");
+    const auto it = j.find(key);
+    try {
+      if (it == j.end()) fail("missing");
+      if (!it->is_object()) fail("expected an object");
+      std::apply([&](const auto&... e) { (e.read(*it, o), ...); }, entries);
+    } catch (SchemaError& e) {
+      e.prefix_key(key);
+      throw;
+    }
+  }
+};
+
+template <class... Entries>
+constexpr Nested<Entries...> nested(std::string_view name, Entries... entries) {
+  return {name, std::tuple<Entries...>{entries...}};
+}
+
+// A check of the record as read so far, run at its place in the table; `check(record)` names
+// the key it refuses (fail_at).
+template <class Check>
+struct RecordCheck {
+  Check check;
+
+  template <class J, class Owner>
+  void write(J&, const Owner&) const {}
+  template <class J, class Owner>
+  void read(const J&, Owner& o) const {
+    check(std::as_const(o));
+  }
+};
+
+template <class Check>
+constexpr RecordCheck<Check> check_record(Check c) {
+  return {c};
+}
+
+// --- records -------------------------------------------------------------------------------
+
+template <class J, class T>
+void write_record(J& j, const T& v) {
+  j = J::object();
+  std::apply([&](const auto&... e) { (e.write(j, v), ...); }, Record<T>::fields);
+}
+
+template <class J, class T>
+void read_record(const J& j, T& v) {
+  std::apply([&](const auto&... e) { (e.read(j, v), ...); }, Record<T>::fields);
+}
+
+}  // namespace vaup::dataset
+
+// The to_json (into J: OrderedJson keeps the table's key order, Json sorts the keys) and the
+// from_json of record T, derived from Record<T>::fields; in T's namespace, vaup::dataset.
+#define VAUP_JSON_RECORD(J, T)                 \
+  void to_json(J& j, const T& v) {             \
+    ::vaup::dataset::write_record(j, v);       \
+  }                                            \
+  void from_json(const OrderedJson& j, T& v) { \
+    ::vaup::dataset::read_record(j, v);        \
+  }
