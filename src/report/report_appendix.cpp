@@ -40,7 +40,7 @@ constexpr std::array<Stat, 6> kStats{{
 
 // A row's effect on the best-outcome share, its 95% interval, the equivalence verdict and the
 // smallest difference it could detect ("—" where the row was not verified).
-void add_equivalence(Json& row, const VerifiedRow* v) {
+void add_equivalence(Json& row, const dataset::RowVerdict* v) {
   const std::string none(kNone);
   row["effect"] = v ? signed_fixed(v->best_share.difference, 2) : none;
   row["interval"] = v ? fmt::format("[{}, {}]", signed_fixed(v->best_share.low, 2),
@@ -62,8 +62,8 @@ Json appendix_counts_context(const DataIndex& index) {
       const std::string agent(agents::agent_name(t.agent));
       const auto ours = index.sweep(index.profile(), set, agent, t.env, t.param);
       // Our rows by the published row they match; a setting the thesis lacks goes last.
-      std::vector<const TallyResult*> matched(t.rows.size(), nullptr);
-      std::vector<const TallyResult*> extra;
+      std::vector<const dataset::CountsRow*> matched(t.rows.size(), nullptr);
+      std::vector<const dataset::CountsRow*> extra;
       for (const auto* r : ours) {
         const auto k = DataIndex::published_row(t, r->value);
         if (k && !matched[*k])
@@ -73,7 +73,7 @@ Json appendix_counts_context(const DataIndex& index) {
       }
       Json rows = Json::array();
       int differing = 0;
-      auto add = [&](const std::string& label, const TallyRow* pub, const TallyResult* our) {
+      auto add = [&](const std::string& label, const TallyRow* pub, const dataset::CountsRow* our) {
         const auto* v = pub ? index.verified(t.table, pub->label) : nullptr;
         differing += v && v->differs;
         Json row{{"label", label},

@@ -57,7 +57,7 @@ bool at_floor_or_ceiling(double share) {
 
 // The code's default setting, which the λ sweep (λ = 1/1.501) and the |R| sweep (|R| = 30) both
 // print: one setting in two rows.
-bool default_row(const VerifiedRow& r) {
+bool default_row(const dataset::RowVerdict& r) {
   if (r.param == study::SweepParam::Lambda) return std::abs(r.value - kCodeLambda) < 1e-9;
   if (r.param == study::SweepParam::NumRewards) return std::lround(r.value) == 30;
   return false;
@@ -66,7 +66,7 @@ bool default_row(const VerifiedRow& r) {
 Json extension_provenance(const std::filesystem::path& dir) {
   const auto path = dir / "extensions-full" / std::string(dataset::kProvenanceFile);
   if (!std::filesystem::is_regular_file(path)) return Json{{"present", false}};
-  const auto p = dataset::load_file<Provenance>(path);
+  const auto p = dataset::load_file<dataset::Provenance>(path);
   Json configs = Json::array();
   for (const auto& c : p.configs)
     configs.push_back({{"file", c.file},

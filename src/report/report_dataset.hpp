@@ -14,22 +14,13 @@ namespace vaup::report {
 // What `vaup report` reads: the dataset `vaup run` collects (counts, performance and provenance
 // required; ablation optional) and, once `vaup verify --write` has run, the verification, all
 // through the dataset's records (src/dataset).
-using TallyResult = dataset::CountsRow;
-using PerformanceRun = dataset::PerformanceRow;
-using Provenance = dataset::Provenance;
-using AblationRun = dataset::AblationCellRow;
-using AblationRunTable = dataset::AblationTableRow;
-using VerifiedRow = dataset::RowVerdict;
-using PerformanceCheck = dataset::PerformanceVerdict;
-using VerificationDoc = dataset::Verification;
-
 struct ReportInputs {
   std::filesystem::path dir;
-  std::vector<TallyResult> counts;
-  std::vector<PerformanceRun> performance;
-  Provenance provenance;
-  std::vector<AblationRunTable> ablation;                // empty: ablation.json not there
-  std::optional<VerificationDoc> verification;           // verification.json not there
+  std::vector<dataset::CountsRow> counts;
+  std::vector<dataset::PerformanceRow> performance;
+  dataset::Provenance provenance;
+  std::vector<dataset::AblationTableRow> ablation;       // empty: ablation.json not there
+  std::optional<dataset::Verification> verification;     // verification.json not there
   std::optional<dataset::TrialExact> trial_exact;        // trial_exact.json not there
   std::optional<dataset::SharedStreams> shared_streams;  // shared_streams.json not there
   std::optional<dataset::ClaimsRecord> claims;           // claims.json not there

@@ -92,9 +92,10 @@ DataIndex::DataIndex(const ReportInputs& data, const Published& published,
     sweeps_[{r.profile, r.action_set, std::string(agents::agent_name(r.agent)), r.env, r.param}]
         .push_back(&r);
   for (auto& [key, rows] : sweeps_)
-    std::stable_sort(rows.begin(), rows.end(), [](const TallyResult* a, const TallyResult* b) {
-      return a->index < b->index;
-    });
+    std::stable_sort(rows.begin(), rows.end(),
+                     [](const dataset::CountsRow* a, const dataset::CountsRow* b) {
+                       return a->index < b->index;
+                     });
   // The first run of a key wins: a level's defaults are the same unit in every section.
   for (const auto& r : data.performance)
     runs_.emplace(RunKey{r.profile, r.action_set, std::string(agents::agent_name(r.agent)), r.env},
@@ -125,39 +126,43 @@ const published::RawPerformance* DataIndex::raw_performance(std::string_view pro
 
 bool DataIndex::has_profile(std::string_view profile) const {
   return std::any_of(data_.counts.begin(), data_.counts.end(),
-                     [&](const TallyResult& r) { return r.profile == profile; }) ||
+                     [&](const dataset::CountsRow& r) { return r.profile == profile; }) ||
          std::any_of(data_.performance.begin(), data_.performance.end(),
-                     [&](const PerformanceRun& r) { return r.profile == profile; });
+                     [&](const dataset::PerformanceRow& r) { return r.profile == profile; });
 }
 
-std::vector<const TallyResult*> DataIndex::sweep(std::string_view profile, ActionSet set,
-                                                 std::string_view agent, std::string_view env,
-                                                 SweepParam param) const {
+std::vector<const dataset::CountsRow*> DataIndex::sweep(std::string_view profile, ActionSet set,
+                                                        std::string_view agent,
+                                                        std::string_view env,
+                                                        SweepParam param) const {
   const auto it = sweeps_.find(
       SweepKey{std::string(profile), set, std::string(agent), std::string(env), param});
-  return it == sweeps_.end() ? std::vector<const TallyResult*>{} : it->second;
+  return it == sweeps_.end() ? std::vector<const dataset::CountsRow*>{} : it->second;
 }
 
-const PerformanceRun* DataIndex::performance(std::string_view profile, ActionSet set,
-                                             std::string_view agent, std::string_view env) const {
+const dataset::PerformanceRow* DataIndex::performance(std::string_view profile, ActionSet set,
+                                                      std::string_view agent,
+                                                      std::string_view env) const {
   const auto it =
       runs_.find(RunKey{std::string(profile), set, std::string(agent), std::string(env)});
   return it == runs_.end() ? nullptr : it->second;
 }
 
-const AblationRunTable* DataIndex::ablation(std::string_view table) const {
+const dataset::AblationTableRow* DataIndex::ablation(std::string_view table) const {
   for (const auto& t : data_.ablation)
     if (t.table == table) return &t;
   return nullptr;
 }
 
-const VerifiedRow* DataIndex::verified(std::string_view table, std::string_view label) const {
+const dataset::RowVerdict* DataIndex::verified(std::string_view table,
+                                               std::string_view label) const {
   const auto it = verified_.find({std::string(table), std::string(label)});
   return it == verified_.end() ? nullptr : it->second;
 }
 
-const PerformanceCheck* DataIndex::performance_check(std::string_view table, std::string_view env,
-                                                     std::string_view stat) const {
+const dataset::PerformanceVerdict* DataIndex::performance_check(std::string_view table,
+                                                                std::string_view env,
+                                                                std::string_view stat) const {
   if (!data_.verification) return nullptr;
   for (const auto& c : data_.verification->performance)
     if (c.table == table && c.env == env && c.stat == stat) return &c;

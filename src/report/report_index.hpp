@@ -77,16 +77,16 @@ class DataIndex {
   bool has_profile(std::string_view profile) const;
 
   // A sweep of one agent on one level, by sweep index; empty when not run.
-  std::vector<const TallyResult*> sweep(std::string_view profile, gridworld::ActionSet set,
-                                        std::string_view agent, std::string_view env,
-                                        SweepParam param) const;
+  std::vector<const dataset::CountsRow*> sweep(std::string_view profile, gridworld::ActionSet set,
+                                               std::string_view agent, std::string_view env,
+                                               SweepParam param) const;
   // The defaults' run (its curve and tallies); nullptr when not run.
-  const PerformanceRun* performance(std::string_view profile, gridworld::ActionSet set,
-                                    std::string_view agent, std::string_view env) const;
-  const AblationRunTable* ablation(std::string_view table) const;
-  const VerifiedRow* verified(std::string_view table, std::string_view label) const;
-  const PerformanceCheck* performance_check(std::string_view table, std::string_view env,
-                                            std::string_view stat) const;
+  const dataset::PerformanceRow* performance(std::string_view profile, gridworld::ActionSet set,
+                                             std::string_view agent, std::string_view env) const;
+  const dataset::AblationTableRow* ablation(std::string_view table) const;
+  const dataset::RowVerdict* verified(std::string_view table, std::string_view label) const;
+  const dataset::PerformanceVerdict* performance_check(std::string_view table, std::string_view env,
+                                                       std::string_view stat) const;
 
   // The row of a published table printed for this setting (values agree to the printed three
   // decimals); nullopt when the thesis has none.
@@ -105,9 +105,9 @@ class DataIndex {
   const ReferenceRuns* reference_;
   std::span<const published::RawResults> raw_;
   std::string profile_;
-  std::map<SweepKey, std::vector<const TallyResult*>> sweeps_;
-  std::map<RunKey, const PerformanceRun*> runs_;
-  std::map<std::pair<std::string, std::string>, const VerifiedRow*> verified_;
+  std::map<SweepKey, std::vector<const dataset::CountsRow*>> sweeps_;
+  std::map<RunKey, const dataset::PerformanceRow*> runs_;
+  std::map<std::pair<std::string, std::string>, const dataset::RowVerdict*> verified_;
 };
 
 }  // namespace vaup::report

@@ -85,7 +85,7 @@ std::optional<figures::CountsFigure> counts_figure(const DataIndex& index, Agent
       const auto* level = f.levels[l];
       const auto rows = index.sweep(index.profile(), set, id, level->name(), kParams[p]);
       for (std::size_t k = 0; k < values.size(); ++k) {
-        const TallyResult* row = k < rows.size() ? rows[k] : nullptr;
+        const dataset::CountsRow* row = k < rows.size() ? rows[k] : nullptr;
         s.ours[l].push_back(row ? figure_tallies(row->tallies) : figures::Tallies{});
         if (row) {
           any = true;
@@ -111,7 +111,7 @@ std::optional<figures::CountsFigure> counts_figure(const DataIndex& index, Agent
   return f;
 }
 
-figures::Curve curve_of(const PerformanceRun& run) {
+figures::Curve curve_of(const dataset::PerformanceRow& run) {
   // The 95% band of the mean over trials: mean ± 1.96 · std / √trials.
   figures::Curve c{run.mean, {}, {}};
   const double scale = 1.96 / std::sqrt(static_cast<double>(run.trials));
@@ -123,7 +123,7 @@ figures::Curve curve_of(const PerformanceRun& run) {
 }
 
 // The exploration switch of the code: from episode 2/3 · episodes on.
-int switch_episode(const PerformanceRun& run) {
+int switch_episode(const dataset::PerformanceRow& run) {
   return static_cast<int>(std::lround(2.0 / 3 * static_cast<double>(run.mean.size()) * run.every));
 }
 
@@ -132,7 +132,7 @@ int switch_episode(const PerformanceRun& run) {
 // where a second run of the thesis's trials would land), else our run's own statistics.
 figures::CurveSummary curve_summary(const DataIndex& index,
                                     const published::PerformanceTable* table,
-                                    const PerformanceRun* run, std::string_view env) {
+                                    const dataset::PerformanceRow* run, std::string_view env) {
   figures::CurveSummary out;
   const published::PerformanceRow* pub = nullptr;
   if (table)
@@ -244,7 +244,7 @@ Json ablation_context(const DataIndex& index, const SectionSpec& spec) {
       if (published)
         for (const auto& c : published->cells)
           if (c.agent == agent && c.env == level->name()) pub = c.best;
-      const AblationRun* ours = run ? run->cell(agent, level->name()) : nullptr;
+      const dataset::AblationCellRow* ours = run ? run->cell(agent, level->name()) : nullptr;
       Json cell{{"ours", ours ? mark(ours->best) : std::string(kNone)},
                 // false, not "": an empty string would still open {{#share}}.
                 {"share", ours ? Json(format_fixed(ours->share, 2)) : Json(false)},

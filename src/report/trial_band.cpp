@@ -6,7 +6,7 @@
 
 namespace vaup::report {
 
-figures::Curve trial_band(const PerformanceRun& run) {
+figures::Curve trial_band(const dataset::PerformanceRow& run) {
   figures::Curve c{run.mean, {}, {}};
   for (std::size_t i = 0; i < run.mean.size(); ++i) {
     c.low.push_back(run.mean[i] - run.std[i]);

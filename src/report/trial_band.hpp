@@ -14,7 +14,7 @@
 namespace vaup::report {
 
 // Our run's curve: its mean with mean ± std.
-figures::Curve trial_band(const PerformanceRun& run);
+figures::Curve trial_band(const dataset::PerformanceRow& run);
 // The thesis code's trials of one block: their mean with mean ± population std at each
 // evaluation. Throws std::invalid_argument for a block without trials.
 figures::Curve trial_band(const published::RawPerformance& raw);
