@@ -5,42 +5,44 @@
 #include "dataset/csv.hpp"
 #include "dataset/format.hpp"
 #include "dataset/ids.hpp"
+#include "dataset/record.hpp"
 #include "dataset/tallies.hpp"
 
 namespace vaup::dataset {
 
-void to_json(Json& j, const CountsRow& r) {
-  j = Json{
-      {"profile", r.profile},      {"section", r.section},  {"action_set", name_of(r.action_set)},
-      {"agent", name_of(r.agent)}, {"env", r.env},          {"param", name_of(r.param)},
-      {"index", r.index},          {"value", r.value},      {"trials", r.trials},
-      {"tallies", r.tallies},      {"settings", r.settings}};
-}
+template <>
+struct Record<CountsRow> {
+  using T = CountsRow;
+  static constexpr auto fields = std::tuple{
+      key("profile", &T::profile).read_by(&read_profile),
+      key("section", &T::section),
+      key("action_set", &T::action_set),
+      key("agent", &T::agent),
+      key("env", &T::env).read_by(&read_level),
+      key("param", &T::param),
+      key("index", &T::index),
+      key("value", &T::value),
+      key("trials", &T::trials),
+      key("tallies", &T::tallies),
+      key("settings", &T::settings),
+      check_record([](const CountsRow& r) {
+        if (r.trials < 1) fail_at("trials", "must be at least 1");
+        if (r.tallies.total() != r.trials)
+          fail_at("tallies",
+                  fmt::format("sums to {}, not the {} trials", r.tallies.total(), r.trials));
+      })};
+};
+VAUP_JSON_RECORD(Json, CountsRow)
 
-void from_json(const OrderedJson& j, CountsRow& r) {
-  read_profile(j, "profile", r.profile);
-  field(j, "section", r.section);
-  field(j, "action_set", r.action_set);
-  field(j, "agent", r.agent);
-  read_level(j, "env", r.env);
-  field(j, "param", r.param);
-  field(j, "index", r.index);
-  field(j, "value", r.value);
-  field(j, "trials", r.trials);
-  field(j, "tallies", r.tallies);
-  field(j, "settings", r.settings);
-  if (r.trials < 1) fail_at("trials", "must be at least 1");
-  if (r.tallies.total() != r.trials)
-    fail_at("tallies", fmt::format("sums to {}, not the {} trials", r.tallies.total(), r.trials));
-}
-
-void from_json(const OrderedJson& j, CountsData& d) {
-  read_format(j);
-  field(j, "rows", d.rows);
-}
+template <>
+struct Record<CountsData> {
+  using T = CountsData;
+  static constexpr auto fields = std::tuple{format_key(), key("rows", &T::rows)};
+};
+VAUP_JSON_RECORD(Json, CountsData)
 
 std::string counts_json(const std::vector<CountsRow>& rows) {
-  return dump(Json{{"format", kDatasetFormat}, {"rows", rows}});
+  return dump(Json(CountsData{rows}));
 }
 
 std::string counts_csv(const std::vector<CountsRow>& rows) {

@@ -1,47 +1,34 @@
 #include "dataset/transcription.hpp"
 
+#include "dataset/record.hpp"
+
 namespace vaup::dataset {
 
-void to_json(OrderedJson& j, const TranscriptionCell& c) {
-  j = OrderedJson{{"table", c.table},
-                  {"row", c.row},
-                  {"column", c.column},
-                  {"printed", c.printed},
-                  {"raw", c.raw}};
-}
-void from_json(const OrderedJson& j, TranscriptionCell& c) {
-  field(j, "table", c.table);
-  field(j, "row", c.row);
-  field(j, "column", c.column);
-  field(j, "printed", c.printed);
-  field(j, "raw", c.raw);
-}
+template <>
+struct Record<TranscriptionCell> {
+  using T = TranscriptionCell;
+  static constexpr auto fields =
+      std::tuple{key("table", &T::table), key("row", &T::row), key("column", &T::column),
+                 key("printed", &T::printed), key("raw", &T::raw)};
+};
+VAUP_JSON_RECORD(OrderedJson, TranscriptionCell)
 
-void to_json(OrderedJson& j, const Transcription& t) {
-  j = OrderedJson{{"file", t.file},
-                  {"publication", t.publication},
-                  {"commits", t.commits},
-                  {"stored_columns", t.stored_columns},
-                  {"tally_tables", t.tally_tables},
-                  {"tally_tables_equal", t.tally_tables_equal},
-                  {"reversed_tables", t.reversed_tables},
-                  {"performance_cells", t.performance_cells},
-                  {"performance_cells_equal", t.performance_cells_equal},
-                  {"tolerance", t.tolerance},
-                  {"differing", t.differing}};
-}
-void from_json(const OrderedJson& j, Transcription& t) {
-  field(j, "file", t.file);
-  field(j, "publication", t.publication);
-  field(j, "commits", t.commits);
-  field(j, "stored_columns", t.stored_columns);
-  field(j, "tally_tables", t.tally_tables);
-  field(j, "tally_tables_equal", t.tally_tables_equal);
-  field(j, "reversed_tables", t.reversed_tables);
-  field(j, "performance_cells", t.performance_cells);
-  field(j, "performance_cells_equal", t.performance_cells_equal);
-  field(j, "tolerance", t.tolerance);
-  field(j, "differing", t.differing);
-}
+template <>
+struct Record<Transcription> {
+  using T = Transcription;
+  static constexpr auto fields =
+      std::tuple{key("file", &T::file),
+                 key("publication", &T::publication),
+                 key("commits", &T::commits),
+                 key("stored_columns", &T::stored_columns),
+                 key("tally_tables", &T::tally_tables),
+                 key("tally_tables_equal", &T::tally_tables_equal),
+                 key("reversed_tables", &T::reversed_tables),
+                 key("performance_cells", &T::performance_cells),
+                 key("performance_cells_equal", &T::performance_cells_equal),
+                 key("tolerance", &T::tolerance),
+                 key("differing", &T::differing)};
+};
+VAUP_JSON_RECORD(OrderedJson, Transcription)
 
 }  // namespace vaup::dataset
