@@ -531,10 +531,10 @@ BOOST_AUTO_TEST_CASE(the_committed_reference_evidence_round_trips) {
 }
 
 BOOST_AUTO_TEST_CASE(every_committed_json_file_reads_and_writes_back_to_its_bytes) {
-  // Each committed report/data/*.json of format 3, read with its record's reader and written
-  // with its writer, gives the committed bytes exactly: the readers and writers derived from
-  // the records' field tables (record.hpp) write what the dataset holds, key for key. The
-  // reference evidence of format 2 is the test above's.
+  // Each committed report/data/*.json of format 3 (and counts.csv and performance.csv), read
+  // with its record's reader and written with its writer, gives the committed bytes exactly: the
+  // readers and writers derived from the records' field tables (record.hpp) write what the dataset
+  // holds, key for key. The reference evidence of format 2 is the test above's.
   const fs::path data = fs::path(VAUP_TEST_DATA) / "../../report/data";
   const auto check = [&](std::string_view file, const auto& written) {
     const auto bytes = slurp(data / file);
@@ -573,6 +573,15 @@ BOOST_AUTO_TEST_CASE(every_committed_json_file_reads_and_writes_back_to_its_byte
   check(dataset::kPerformanceFile, [](const fs::path& p) {
     const auto d = dataset::load_file<dataset::PerformanceData>(p);
     return dataset::performance_json(d.rows, d.curves);
+  });
+  // The CSV twins, their settings columns named by the settings' field table.
+  check(dataset::kCountsCsvFile, [&](const fs::path&) {
+    return dataset::counts_csv(
+        dataset::load_file<dataset::CountsData>(data / dataset::kCountsFile).rows);
+  });
+  check(dataset::kPerformanceCsvFile, [&](const fs::path&) {
+    return dataset::performance_csv(
+        dataset::load_file<dataset::PerformanceData>(data / dataset::kPerformanceFile).rows);
   });
 }
 

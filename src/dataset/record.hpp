@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <tuple>
 #include <type_traits>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "base/id_table.hpp"
+#include "dataset/csv.hpp"
 #include "dataset/format.hpp"
 #include "dataset/json_io.hpp"
 
@@ -23,6 +25,7 @@
 //   };
 //   VAUP_JSON_RECORD(OrderedJson, Overall)
 //
+// A field marked csv() is also a column of the record's CSV twin (csv_columns, csv_fields).
 // Besides member fields a table may hold the file's "format" key (`format_key`), a key whose
 // value is an object of further fields of the same record (`nested`) and a check of the record
 // read so far (`check_record`), each at the place in the table where it is written or run.
@@ -69,6 +72,20 @@ J write_value(const T& v) {
   }
 }
 
+// A value as a CSV field: a number in its shortest round-trip form, a count in digits, a flag
+// as true or false, a text as it is (csv.hpp quotes it where it lands).
+template <class T>
+std::string csv_text(const T& v) {
+  if constexpr (std::is_same_v<T, bool>)
+    return v ? "true" : "false";
+  else if constexpr (std::is_floating_point_v<T>)
+    return csv_number(v);
+  else if constexpr (std::is_integral_v<T>)
+    return std::to_string(v);
+  else
+    return std::string(v);
+}
+
 // --- table entries -------------------------------------------------------------------------
 
 struct ReadByField {};  // field() or optional_field(), as the presence says
@@ -88,6 +105,7 @@ struct Field {
   Reader reader{};
   Writer writer{};
   Check check{};
+  bool in_csv = false;  // also a CSV column of the same name (csv_columns below)
 
   constexpr Field optional() const {
     Field f = *this;
@@ -99,17 +117,29 @@ struct Field {
     f.presence = Presence::NonEmpty;
     return f;
   }
+  constexpr Field csv() const {
+    Field f = *this;
+    f.in_csv = true;
+    return f;
+  }
   template <class R>
   constexpr Field<Owner, M, R, Writer, Check> read_by(R r) const {
-    return {key, member, presence, r, writer, check};
+    return {key, member, presence, r, writer, check, in_csv};
   }
   template <class W>
   constexpr Field<Owner, M, Reader, W, Check> write_by(W w) const {
-    return {key, member, presence, reader, w, check};
+    return {key, member, presence, reader, w, check, in_csv};
   }
   template <class C>
   constexpr Field<Owner, M, Reader, Writer, C> check_by(C c) const {
-    return {key, member, presence, reader, writer, c};
+    return {key, member, presence, reader, writer, c, in_csv};
+  }
+
+  void csv_column(std::vector<std::string>& out) const {
+    if (in_csv) out.emplace_back(key);
+  }
+  void csv_field(std::vector<std::string>& out, const Owner& o) const {
+    if (in_csv) out.push_back(csv_text(o.*member));
   }
 
   template <class J>
@@ -136,7 +166,12 @@ struct Field {
         optional_field(j, key, v);
     } else {
       if (presence != Presence::Required && !(j.is_object() && j.contains(key))) return;
-      reader(j, key, v);
+      // A reader whose value depends on the fields read before it gets the record too.
+      if constexpr (std::is_invocable_v<const Reader&, const J&, std::string_view, M&,
+                                        const Owner&>)
+        reader(j, key, v, std::as_const(o));
+      else
+        reader(j, key, v);
     }
     if constexpr (!std::is_same_v<Check, NoCheck>) {
       try {
@@ -152,6 +187,37 @@ struct Field {
 template <class Owner, class M>
 constexpr Field<Owner, M> key(std::string_view name, M Owner::*member) {
   return {name, member};
+}
+
+// A key whose value is always `value` (a file's own format, such as extensions.json's):
+// written as it, read as a text that `check(text)` refuses unless it is one this vaup reads.
+template <class Check>
+struct ConstantKey {
+  std::string_view key;
+  std::string_view value;
+  Check check;
+
+  template <class J, class Owner>
+  void write(J& j, const Owner&) const {
+    j[std::string(key)] = value;
+  }
+  template <class J, class Owner>
+  void read(const J& j, Owner&) const {
+    std::string text;
+    field(j, key, text);
+    try {
+      check(std::as_const(text));
+    } catch (SchemaError& e) {
+      e.prefix_key(key);
+      throw;
+    }
+  }
+};
+
+template <class Check>
+constexpr ConstantKey<Check> constant_key(std::string_view name, std::string_view value,
+                                          Check check) {
+  return {name, value, check};
 }
 
 // The file's "format": written as kDatasetFormat, read by read_format (format.hpp) with
@@ -238,6 +304,28 @@ void write_record(J& j, const T& v) {
 template <class J, class T>
 void read_record(const J& j, T& v) {
   std::apply([&](const auto&... e) { (e.read(j, v), ...); }, Record<T>::fields);
+}
+
+// The CSV columns of record T, in the table's order: the keys of the fields marked csv().
+template <class T>
+std::vector<std::string> csv_columns() {
+  std::vector<std::string> out;
+  const auto add = [&](const auto& e) {
+    if constexpr (requires { e.csv_column(out); }) e.csv_column(out);
+  };
+  std::apply([&](const auto&... e) { (add(e), ...); }, Record<T>::fields);
+  return out;
+}
+
+// The fields of `v` under csv_columns<T>().
+template <class T>
+std::vector<std::string> csv_fields(const T& v) {
+  std::vector<std::string> out;
+  const auto add = [&](const auto& e) {
+    if constexpr (requires { e.csv_field(out, v); }) e.csv_field(out, v);
+  };
+  std::apply([&](const auto&... e) { (add(e), ...); }, Record<T>::fields);
+  return out;
 }
 
 }  // namespace vaup::dataset

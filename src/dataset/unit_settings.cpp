@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "dataset/csv.hpp"
+#include "dataset/record.hpp"
 
 namespace vaup::dataset {
 
@@ -98,114 +99,61 @@ UnitSettings profile_defaults(agents::AgentId agent, agents::Profile profile) {
   return settings_of(u);
 }
 
-void to_json(Json& j, const UnitSettings& s) {
-  j = Json{{"key", s.key},
-           {"gamma", s.gamma},
-           {"lambda", s.lambda},
-           {"num_rewards", s.num_rewards},
-           {"episodes", s.episodes},
-           {"seed", s.seed},
-           {"rng", s.rng},
-           {"streams", s.streams},
-           {"pool_workers", s.pool_workers},
-           {"step_limit", s.step_limit},
-           {"eval_every", s.eval_every},
-           {"eval_steps", s.eval_steps},
-           {"explore_greedy_probability", s.explore_greedy_probability},
-           {"exploit_greedy_probability", s.exploit_greedy_probability},
-           {"exploit_after", s.exploit_after},
-           {"aux_rewards", s.aux_rewards},
-           {"penalty_scaling", s.penalty_scaling},
-           {"adv_indexing", s.adv_indexing},
-           {"adv_epsilon", s.adv_epsilon},
-           {"rand_draw", s.rand_draw},
-           {"randn_k", s.randn_k},
-           {"randn_include_chosen", s.randn_include_chosen},
-           {"adv_scale", s.adv_scale}};
+// A setting kept as one of its names, refused by name when it is none of them.
+template <const auto& names>
+void read_setting(const OrderedJson& j, std::string_view at, std::string& out) {
+  read_name(j, at, out, names);
 }
 
-void from_json(const OrderedJson& j, UnitSettings& s) {
-  field(j, "key", s.key);
-  if (s.key.size() != 16 || s.key.find_first_not_of("0123456789abcdef") != std::string::npos)
-    fail_at("key", fmt::format("'{}' is not 16 lowercase hex digits", s.key));
-  field(j, "gamma", s.gamma);
-  field(j, "lambda", s.lambda);
-  field(j, "num_rewards", s.num_rewards);
-  field(j, "episodes", s.episodes);
-  field(j, "seed", s.seed);
-  read_name(j, "rng", s.rng, kRng);
-  read_name(j, "streams", s.streams, kStreams);
-  field(j, "pool_workers", s.pool_workers);
-  field(j, "step_limit", s.step_limit);
-  field(j, "eval_every", s.eval_every);
-  field(j, "eval_steps", s.eval_steps);
-  field(j, "explore_greedy_probability", s.explore_greedy_probability);
-  field(j, "exploit_greedy_probability", s.exploit_greedy_probability);
-  field(j, "exploit_after", s.exploit_after);
-  read_name(j, "aux_rewards", s.aux_rewards, kAux);
-  read_name(j, "penalty_scaling", s.penalty_scaling, kScaling);
-  read_name(j, "adv_indexing", s.adv_indexing, kAdv);
-  read_name(j, "adv_epsilon", s.adv_epsilon, kAdvEpsilon);
-  read_name(j, "rand_draw", s.rand_draw, kRand);
-  field(j, "randn_k", s.randn_k);
-  field(j, "randn_include_chosen", s.randn_include_chosen);
-  if (!j.contains("adv_scale"))  // a dataset of a vaup before the regularised adv was a column
-    fail_at("adv_scale",
-            "missing: the dataset predates this setting; run `vaup run` to write it "
-            "again");
-  field(j, "adv_scale", s.adv_scale);
-  if (!(s.adv_scale >= 0 && s.adv_scale <= 1))
-    fail_at("adv_scale", fmt::format("{} is outside [0, 1]", s.adv_scale));
+// A dataset of a vaup before the regularised adv was a column has no adv_scale.
+void read_adv_scale(const OrderedJson& j, std::string_view at, double& out) {
+  if (!j.contains(at))
+    fail_at(at, "missing: the dataset predates this setting; run `vaup run` to write it again");
+  field(j, at, out);
 }
+
+// Every setting but the key is a column of counts.csv and performance.csv, in this order.
+template <>
+struct Record<UnitSettings> {
+  using T = UnitSettings;
+  static constexpr auto fields = std::tuple{
+      key("key", &T::key).check_by([](const std::string& k) {
+        if (k.size() != 16 || k.find_first_not_of("0123456789abcdef") != std::string::npos)
+          fail(fmt::format("'{}' is not 16 lowercase hex digits", k));
+      }),
+      key("gamma", &T::gamma).csv(),
+      key("lambda", &T::lambda).csv(),
+      key("num_rewards", &T::num_rewards).csv(),
+      key("episodes", &T::episodes).csv(),
+      key("seed", &T::seed).csv(),
+      key("rng", &T::rng).csv().read_by(&read_setting<kRng>),
+      key("streams", &T::streams).csv().read_by(&read_setting<kStreams>),
+      key("pool_workers", &T::pool_workers).csv(),
+      key("step_limit", &T::step_limit).csv(),
+      key("eval_every", &T::eval_every).csv(),
+      key("eval_steps", &T::eval_steps).csv(),
+      key("explore_greedy_probability", &T::explore_greedy_probability).csv(),
+      key("exploit_greedy_probability", &T::exploit_greedy_probability).csv(),
+      key("exploit_after", &T::exploit_after).csv(),
+      key("aux_rewards", &T::aux_rewards).csv().read_by(&read_setting<kAux>),
+      key("penalty_scaling", &T::penalty_scaling).csv().read_by(&read_setting<kScaling>),
+      key("adv_indexing", &T::adv_indexing).csv().read_by(&read_setting<kAdv>),
+      key("adv_epsilon", &T::adv_epsilon).csv().read_by(&read_setting<kAdvEpsilon>),
+      key("rand_draw", &T::rand_draw).csv().read_by(&read_setting<kRand>),
+      key("randn_k", &T::randn_k).csv(),
+      key("randn_include_chosen", &T::randn_include_chosen).csv(),
+      key("adv_scale", &T::adv_scale).csv().read_by(&read_adv_scale).check_by([](double a) {
+        if (!(a >= 0 && a <= 1)) fail(fmt::format("{} is outside [0, 1]", a));
+      })};
+};
+VAUP_JSON_RECORD(Json, UnitSettings)
 
 std::vector<std::string> settings_columns() {
-  return {"gamma",
-          "lambda",
-          "num_rewards",
-          "episodes",
-          "seed",
-          "rng",
-          "streams",
-          "pool_workers",
-          "step_limit",
-          "eval_every",
-          "eval_steps",
-          "explore_greedy_probability",
-          "exploit_greedy_probability",
-          "exploit_after",
-          "aux_rewards",
-          "penalty_scaling",
-          "adv_indexing",
-          "adv_epsilon",
-          "rand_draw",
-          "randn_k",
-          "randn_include_chosen",
-          "adv_scale"};
+  return csv_columns<UnitSettings>();
 }
 
 std::vector<std::string> settings_fields(const UnitSettings& s) {
-  return {csv_number(s.gamma),
-          csv_number(s.lambda),
-          std::to_string(s.num_rewards),
-          std::to_string(s.episodes),
-          std::to_string(s.seed),
-          s.rng,
-          s.streams,
-          std::to_string(s.pool_workers),
-          std::to_string(s.step_limit),
-          std::to_string(s.eval_every),
-          std::to_string(s.eval_steps),
-          csv_number(s.explore_greedy_probability),
-          csv_number(s.exploit_greedy_probability),
-          csv_number(s.exploit_after),
-          s.aux_rewards,
-          s.penalty_scaling,
-          s.adv_indexing,
-          s.adv_epsilon,
-          s.rand_draw,
-          std::to_string(s.randn_k),
-          s.randn_include_chosen ? "true" : "false",
-          csv_number(s.adv_scale)};
+  return csv_fields(s);
 }
 
 std::vector<std::string> unit_columns() {
