@@ -8,6 +8,7 @@
 #include "dataset/csv.hpp"
 #include "dataset/format.hpp"
 #include "dataset/ids.hpp"
+#include "dataset/record.hpp"
 #include "dataset/tallies.hpp"
 
 namespace vaup::study {
@@ -53,55 +54,16 @@ constexpr std::pair<const char*, double study::CurveStatistics::*> kCurveColumns
 
 }  // namespace
 
-void to_json(Json& j, const PerformanceRow& r) {
-  j = Json{{"profile", r.profile},
-           {"section", r.section},
-           {"study", name_of(r.unit.study)},
-           {"action_set", name_of(r.action_set)},
-           {"agent", name_of(r.agent)},
-           {"env", r.env},
-           {"param", r.unit.param ? Json(name_of(*r.unit.param)) : Json(nullptr)},
-           {"index", r.unit.param ? Json(r.unit.index) : Json(nullptr)},
-           {"value", r.value ? Json(*r.value) : Json(nullptr)},
-           {"source", r.source},
-           {"settings", r.settings},
-           {"trials", r.trials},
-           {"every", r.every},
-           {"final", r.final},
-           {"tallies", r.tallies},
-           {"stats", r.stats}};
-  if (r.has_curve()) {  // a sorted json: where they were before
-    j["mean"] = r.mean;
-    j["std"] = r.std;
-  }
-}
-
-void from_json(const OrderedJson& j, PerformanceRow& r) {
-  read_profile(j, "profile", r.profile);
-  field(j, "section", r.section);
-  field(j, "action_set", r.action_set);
-  field(j, "agent", r.agent);
-  read_level(j, "env", r.env);
+// The unit's address is written as its study, param and index; param, index and value are all
+// null for a unit at the defaults.
+void read_study(const OrderedJson& j, PerformanceRow& r) {
   r.unit = {r.section, study::StudyKind::Counts, r.action_set, r.agent, r.env, std::nullopt, -1};
   field(j, "study", r.unit.study);
-  field(j, "param", r.unit.param);
-  std::optional<int> index;
-  field(j, "index", index);
-  field(j, "value", r.value);
-  if (r.unit.param.has_value() != index.has_value() || index.has_value() != r.value.has_value())
-    fail_at("param", "param, index and value are all null (a unit at the defaults) or none");
-  if (r.unit.param && r.unit.study != study::StudyKind::Counts)
-    fail_at("param", "only a counts unit is at a setting of a sweep");
-  r.unit.index = index.value_or(-1);
-  field(j, "source", r.source);
-  if (r.source != r.unit.label(r.value.value_or(0)))
-    fail_at("source", fmt::format("'{}' names another unit than the row's keys ({})", r.source,
-                                  r.unit.label(r.value.value_or(0))));
-  field(j, "settings", r.settings);
-  field(j, "trials", r.trials);
-  field(j, "every", r.every);
-  // Both or neither: a row of a dataset without curves has neither (PerformanceData checks
-  // which the file has).
+}
+
+// Both or neither: a row of a dataset without curves has neither (PerformanceData checks which
+// the file has).
+void read_curve(const OrderedJson& j, PerformanceRow& r) {
   r.mean.clear();
   r.std.clear();
   if (j.contains("mean") || j.contains("std")) {
@@ -109,34 +71,96 @@ void from_json(const OrderedJson& j, PerformanceRow& r) {
     field(j, "std", r.std);
     if (r.mean.empty()) fail_at("mean", "an empty curve");
   }
-  field(j, "final", r.final);
-  field(j, "tallies", r.tallies);
-  field(j, "stats", r.stats);
-  if (r.trials < 1) fail_at("trials", "must be at least 1");
-  if (r.every < 1) fail_at("every", "must be at least 1");
-  if (r.every != r.settings.eval_every)
-    fail_at("every",
-            fmt::format("{} is not the unit's eval_every {}", r.every, r.settings.eval_every));
-  if (r.std.size() != r.mean.size())
-    fail_at("std", fmt::format("has {} points, mean has {}", r.std.size(), r.mean.size()));
-  if (r.final.size() != static_cast<std::size_t>(r.trials))
-    fail_at("final", fmt::format("has {} values, not the {} trials", r.final.size(), r.trials));
-  if (r.tallies.total() != r.trials)
-    fail_at("tallies", fmt::format("sums to {}, not the {} trials", r.tallies.total(), r.trials));
 }
 
-void from_json(const OrderedJson& j, PerformanceData& d) {
-  read_format(j);
-  d.curves = true;
-  optional_field(j, "curves", d.curves);
-  field(j, "rows", d.rows);
-  for (std::size_t i = 0; i < d.rows.size(); ++i) {
-    if (d.curves && !d.rows[i].has_curve())
-      fail_at_row(i, "mean", "missing (the file has curves: no \"curves\": false)");
-    if (!d.curves && d.rows[i].has_curve())
-      fail_at_row(i, "mean", "a curve in a file of \"curves\": false");
-  }
-}
+template <>
+struct Record<PerformanceRow> {
+  using T = PerformanceRow;
+  static constexpr auto fields = std::tuple{
+      key("profile", &T::profile).read_by(&read_profile),
+      key("section", &T::section),
+      key("action_set", &T::action_set),
+      key("agent", &T::agent),
+      key("env", &T::env).read_by(&read_level),
+      custom_key([](Json& j, const T& r) { j["study"] = name_of(r.unit.study); }, &read_study),
+      custom_key([](Json& j, const T& r) { j["param"] = write_value<Json>(r.unit.param); },
+                 [](const OrderedJson& j, T& r) { field(j, "param", r.unit.param); }),
+      custom_key([](Json& j,
+                    const T& r) { j["index"] = r.unit.param ? Json(r.unit.index) : Json(nullptr); },
+                 [](const OrderedJson& j, T& r) {
+                   std::optional<int> index;
+                   field(j, "index", index);
+                   r.unit.index = index.value_or(-1);  // never negative as read
+                 }),
+      key("value", &T::value),
+      check_record([](const T& r) {
+        const bool index = r.unit.index >= 0;
+        if (r.unit.param.has_value() != index || index != r.value.has_value())
+          fail_at("param", "param, index and value are all null (a unit at the defaults) or none");
+        if (r.unit.param && r.unit.study != study::StudyKind::Counts)
+          fail_at("param", "only a counts unit is at a setting of a sweep");
+      }),
+      key("source", &T::source),
+      check_record([](const T& r) {
+        if (r.source != r.unit.label(r.value.value_or(0)))
+          fail_at("source", fmt::format("'{}' names another unit than the row's keys ({})",
+                                        r.source, r.unit.label(r.value.value_or(0))));
+      }),
+      key("settings", &T::settings),
+      key("trials", &T::trials),
+      key("every", &T::every),
+      custom_key(
+          [](Json& j, const T& r) {
+            if (!r.has_curve()) return;
+            j["mean"] = r.mean;
+            j["std"] = r.std;
+          },
+          &read_curve),
+      key("final", &T::final),
+      key("tallies", &T::tallies),
+      key("stats", &T::stats),
+      check_record([](const T& r) {
+        if (r.trials < 1) fail_at("trials", "must be at least 1");
+        if (r.every < 1) fail_at("every", "must be at least 1");
+        if (r.every != r.settings.eval_every)
+          fail_at("every", fmt::format("{} is not the unit's eval_every {}", r.every,
+                                       r.settings.eval_every));
+        if (r.std.size() != r.mean.size())
+          fail_at("std", fmt::format("has {} points, mean has {}", r.std.size(), r.mean.size()));
+        if (r.final.size() != static_cast<std::size_t>(r.trials))
+          fail_at("final",
+                  fmt::format("has {} values, not the {} trials", r.final.size(), r.trials));
+        if (r.tallies.total() != r.trials)
+          fail_at("tallies",
+                  fmt::format("sums to {}, not the {} trials", r.tallies.total(), r.trials));
+      })};
+};
+VAUP_JSON_RECORD(Json, PerformanceRow)
+
+template <>
+struct Record<PerformanceData> {
+  using T = PerformanceData;
+  static constexpr auto fields = std::tuple{
+      format_key(),
+      // Written only without curves: a file with them is as format 2 wrote it but for "format".
+      custom_key(
+          [](Json& j, const T& d) {
+            if (!d.curves) j["curves"] = false;
+          },
+          [](const OrderedJson& j, T& d) {
+            d.curves = true;
+            optional_field(j, "curves", d.curves);
+          }),
+      key("rows", &T::rows), check_record([](const T& d) {
+        for (std::size_t i = 0; i < d.rows.size(); ++i) {
+          if (d.curves && !d.rows[i].has_curve())
+            fail_at_row(i, "mean", "missing (the file has curves: no \"curves\": false)");
+          if (!d.curves && d.rows[i].has_curve())
+            fail_at_row(i, "mean", "a curve in a file of \"curves\": false");
+        }
+      })};
+};
+VAUP_JSON_RECORD(Json, PerformanceData)
 
 std::vector<PerformanceRow> without_curves(std::vector<PerformanceRow> rows) {
   for (auto& r : rows) {
@@ -147,11 +171,7 @@ std::vector<PerformanceRow> without_curves(std::vector<PerformanceRow> rows) {
 }
 
 std::string performance_json(const std::vector<PerformanceRow>& rows, bool curves) {
-  // Written only without curves: a file with them is as format 2 wrote it but for "format".
-  if (!curves)
-    return dump(
-        Json{{"format", kDatasetFormat}, {"curves", false}, {"rows", without_curves(rows)}});
-  return dump(Json{{"format", kDatasetFormat}, {"rows", rows}});
+  return dump(Json(PerformanceData{curves ? rows : without_curves(rows), curves}));
 }
 
 std::string performance_csv(const std::vector<PerformanceRow>& rows) {

@@ -27,8 +27,9 @@
 //
 // A field marked csv() is also a column of the record's CSV twin (csv_columns, csv_fields).
 // Besides member fields a table may hold the file's "format" key (`format_key`), a key whose
-// value is an object of further fields of the same record (`nested`) and a check of the record
-// read so far (`check_record`), each at the place in the table where it is written or run.
+// value is an object of further fields of the same record (`nested`), a key that is not one
+// member (`custom_key`) and a check of the record read so far (`check_record`), each at the
+// place in the table where it is written or run.
 namespace vaup::dataset {
 
 // Whether a key may be absent from a file, and when it is written.
@@ -272,6 +273,28 @@ struct Nested {
 template <class... Entries>
 constexpr Nested<Entries...> nested(std::string_view name, Entries... entries) {
   return {name, std::tuple<Entries...>{entries...}};
+}
+
+// A key that is not one member: `write(j, record)` writes it (or leaves it out), `read(j,
+// record)` reads it, at its place in the table.
+template <class Write, class Read>
+struct CustomKey {
+  Write write_fn;
+  Read read_fn;
+
+  template <class J, class Owner>
+  void write(J& j, const Owner& o) const {
+    write_fn(j, o);
+  }
+  template <class J, class Owner>
+  void read(const J& j, Owner& o) const {
+    read_fn(j, o);
+  }
+};
+
+template <class Write, class Read>
+constexpr CustomKey<Write, Read> custom_key(Write w, Read r) {
+  return {w, r};
 }
 
 // A check of the record as read so far, run at its place in the table; `check(record)` names
