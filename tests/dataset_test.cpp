@@ -19,6 +19,7 @@
 #include "base/owned_file.hpp"
 #include "dataset/csv.hpp"
 #include "dataset/dataset.hpp"
+#include "dataset/record.hpp"
 #include "dataset_samples.hpp"
 #include "study/ablation/ablation_unit.hpp"
 
@@ -706,6 +707,94 @@ BOOST_AUTO_TEST_CASE(round_trips_and_refuses_a_foreign_format_or_short_marks) {
   auto older = dataset::OrderedJson::parse(text);
   older.erase("reseed_summary");
   BOOST_TEST((dataset::load_record<dataset::Extensions>(older, "e.json") == e));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// The field-table layer (dataset/record.hpp) on a record of its own: what each kind of entry
+// writes, and how the reader derived from the same table names a problem.
+namespace vaup::dataset {
+
+struct TableSample {
+  int count = 0;
+  std::optional<double> share;
+  std::vector<std::string> notes;  // written only when there are any
+  std::string kind;                // "a" or "b"
+  int inner_low = 0;
+  int inner_high = 0;
+  friend bool operator==(const TableSample&, const TableSample&) = default;
+};
+
+template <>
+struct Record<TableSample> {
+  using T = TableSample;
+  static constexpr auto fields =
+      std::tuple{key("count", &T::count),
+                 key("share", &T::share).optional(),
+                 key("notes", &T::notes).non_empty(),
+                 key("kind", &T::kind).check_by([](const std::string& k) {
+                   if (k != "a" && k != "b") fail("'" + k + "' is neither a nor b");
+                 }),
+                 nested("range", key("low", &T::inner_low), key("high", &T::inner_high)),
+                 check_record([](const T& t) {
+                   if (t.inner_low > t.inner_high) fail_at("range", "low above high");
+                 })};
+};
+VAUP_JSON_RECORD(OrderedJson, TableSample)
+
+}  // namespace vaup::dataset
+
+BOOST_AUTO_TEST_SUITE(field_tables)
+
+namespace {
+
+std::string error_reading(const std::string& text) {
+  try {
+    (void)dataset::load_record<dataset::TableSample>(dataset::OrderedJson::parse(text), "t.json");
+  } catch (const dataset::DatasetError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(write_in_table_order_and_read_back_equal) {
+  dataset::TableSample t{3, std::nullopt, {}, "a", 1, 2};
+  // The table's order; an absent optional as null; an empty non_empty field left out.
+  BOOST_TEST(dataset::OrderedJson(t).dump() ==
+             R"({"count":3,"share":null,"kind":"a","range":{"low":1,"high":2}})");
+  BOOST_TEST((dataset::load_record<dataset::TableSample>(dataset::OrderedJson(t), "t.json") == t));
+  t.share = 0.5;
+  t.notes = {"x"};
+  BOOST_TEST(dataset::OrderedJson(t).dump() ==
+             R"({"count":3,"share":0.5,"notes":["x"],"kind":"a","range":{"low":1,"high":2}})");
+  BOOST_TEST((dataset::load_record<dataset::TableSample>(dataset::OrderedJson(t), "t.json") == t));
+}
+
+BOOST_AUTO_TEST_CASE(optional_keys_may_be_absent_required_ones_may_not) {
+  const auto t = dataset::load_record<dataset::TableSample>(
+      dataset::OrderedJson::parse(R"({"count":1,"kind":"b","range":{"low":0,"high":0}})"),
+      "t.json");
+  BOOST_TEST(!t.share.has_value());
+  BOOST_TEST(t.notes.empty());
+  BOOST_TEST(error_reading(R"({"kind":"b","range":{"low":0,"high":0}})") ==
+             "t.json: key 'count': missing");
+}
+
+BOOST_AUTO_TEST_CASE(problems_are_named_by_their_path) {
+  BOOST_TEST(error_reading(R"({"count":"1","kind":"b","range":{"low":0,"high":0}})") ==
+             "t.json: key 'count': expected an integer");
+  BOOST_TEST(error_reading(R"({"count":1,"kind":"c","range":{"low":0,"high":0}})") ==
+             "t.json: key 'kind': 'c' is neither a nor b");
+  BOOST_TEST(error_reading(R"({"count":1,"kind":"a","range":{"low":0,"high":true}})") ==
+             "t.json: key 'range.high': expected an integer");
+  BOOST_TEST(error_reading(R"({"count":1,"kind":"a","range":[]})") ==
+             "t.json: key 'range': expected an object");
+  BOOST_TEST(error_reading(R"({"count":1,"kind":"a","range":{"low":2,"high":1}})") ==
+             "t.json: key 'range': low above high");
+  BOOST_TEST(error_reading(R"({"count":1,"notes":[1],"kind":"a","range":{"low":0,"high":0}})") ==
+             "t.json: key 'notes[0]': expected a string");
 }
 
 BOOST_AUTO_TEST_SUITE_END()
