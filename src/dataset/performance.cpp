@@ -11,37 +11,9 @@
 #include "dataset/record.hpp"
 #include "dataset/tallies.hpp"
 
-namespace vaup::study {
-
-template <class J>
-void to_json(J& j, const CurveStatistics& s) {
-  j = J{{"min", s.min},       {"max", s.max}, {"mean", s.mean},
-        {"median", s.median}, {"q25", s.q25}, {"q75", s.q75}};
-}
-
-void from_json(const dataset::OrderedJson& j, CurveStatistics& s) {
-  dataset::field(j, "min", s.min);
-  dataset::field(j, "max", s.max);
-  dataset::field(j, "mean", s.mean);
-  dataset::field(j, "median", s.median);
-  dataset::field(j, "q25", s.q25);
-  dataset::field(j, "q75", s.q75);
-}
-
-}  // namespace vaup::study
-
 namespace vaup::dataset {
 
 namespace {
-
-// The statistics of the mean curve as performance.csv's columns, in to_json's order.
-constexpr std::pair<const char*, double study::CurveStatistics::*> kCurveColumns[] = {
-    {"curve_min", &study::CurveStatistics::min},
-    {"curve_max", &study::CurveStatistics::max},
-    {"curve_mean", &study::CurveStatistics::mean},
-    {"curve_median", &study::CurveStatistics::median},
-    {"curve_q25", &study::CurveStatistics::q25},
-    {"curve_q75", &study::CurveStatistics::q75}};
 
 // A SchemaError at rows[i].key.
 [[noreturn]] void fail_at_row(std::size_t i, std::string_view key, std::string what) {
@@ -53,6 +25,33 @@ constexpr std::pair<const char*, double study::CurveStatistics::*> kCurveColumns
 }
 
 }  // namespace
+
+// The statistics of the mean curve; in performance.csv as curve_min ... curve_q75.
+template <>
+struct Record<study::CurveStatistics> {
+  using T = study::CurveStatistics;
+  static constexpr auto fields = std::tuple{
+      key("min", &T::min).csv("curve_min"),    key("max", &T::max).csv("curve_max"),
+      key("mean", &T::mean).csv("curve_mean"), key("median", &T::median).csv("curve_median"),
+      key("q25", &T::q25).csv("curve_q25"),    key("q75", &T::q75).csv("curve_q75")};
+};
+
+}  // namespace vaup::dataset
+
+namespace vaup::study {
+
+template <class J>
+void to_json(J& j, const CurveStatistics& s) {
+  dataset::write_record(j, s);
+}
+
+void from_json(const dataset::OrderedJson& j, CurveStatistics& s) {
+  dataset::read_record(j, s);
+}
+
+}  // namespace vaup::study
+
+namespace vaup::dataset {
 
 // The unit's address is written as its study, param and index; param, index and value are all
 // null for a unit at the defaults.
@@ -179,7 +178,7 @@ std::string performance_csv(const std::vector<PerformanceRow>& rows) {
   for (auto o : kTallyColumns)
     header.emplace_back(agents::kOutcomeKeys[static_cast<std::size_t>(o)]);
   header.emplace_back("final_mean");
-  for (const auto& [name, stat] : kCurveColumns) header.emplace_back(name);
+  for (auto& name : csv_columns<study::CurveStatistics>()) header.push_back(std::move(name));
   CsvWriter csv(std::move(header));
   for (const auto& r : rows) {
     auto fields = unit_fields(r.profile, r.unit, r.value, r.trials, r.settings);
@@ -188,7 +187,7 @@ std::string performance_csv(const std::vector<PerformanceRow>& rows) {
     double sum = 0;
     for (double f : r.final) sum += f;
     fields.push_back(csv_number(sum / static_cast<double>(r.final.size())));
-    for (const auto& [name, stat] : kCurveColumns) fields.push_back(csv_number(r.stats.*stat));
+    for (auto& stat : csv_fields(r.stats)) fields.push_back(std::move(stat));
     csv.row(fields);
   }
   return csv.text();

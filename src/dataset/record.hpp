@@ -25,7 +25,8 @@
 //   };
 //   VAUP_JSON_RECORD(OrderedJson, Overall)
 //
-// A field marked csv() is also a column of the record's CSV twin (csv_columns, csv_fields).
+// A field marked csv() is also a column of the record's CSV twin (csv_columns, csv_fields),
+// named by its key or by csv("name").
 // Besides member fields a table may hold the file's "format" key (`format_key`), a key whose
 // value is an object of further fields of the same record (`nested`), a key that is not one
 // member (`custom_key`) and a check of the record read so far (`check_record`), each at the
@@ -106,7 +107,8 @@ struct Field {
   Reader reader{};
   Writer writer{};
   Check check{};
-  bool in_csv = false;  // also a CSV column of the same name (csv_columns below)
+  bool in_csv = false;          // also a CSV column (csv_columns below) ...
+  std::string_view csv_name{};  // ... of this name; empty: the key
 
   constexpr Field optional() const {
     Field f = *this;
@@ -118,26 +120,27 @@ struct Field {
     f.presence = Presence::NonEmpty;
     return f;
   }
-  constexpr Field csv() const {
+  constexpr Field csv(std::string_view column = {}) const {
     Field f = *this;
     f.in_csv = true;
+    f.csv_name = column;
     return f;
   }
   template <class R>
   constexpr Field<Owner, M, R, Writer, Check> read_by(R r) const {
-    return {key, member, presence, r, writer, check, in_csv};
+    return {key, member, presence, r, writer, check, in_csv, csv_name};
   }
   template <class W>
   constexpr Field<Owner, M, Reader, W, Check> write_by(W w) const {
-    return {key, member, presence, reader, w, check, in_csv};
+    return {key, member, presence, reader, w, check, in_csv, csv_name};
   }
   template <class C>
   constexpr Field<Owner, M, Reader, Writer, C> check_by(C c) const {
-    return {key, member, presence, reader, writer, c, in_csv};
+    return {key, member, presence, reader, writer, c, in_csv, csv_name};
   }
 
   void csv_column(std::vector<std::string>& out) const {
-    if (in_csv) out.emplace_back(key);
+    if (in_csv) out.emplace_back(csv_name.empty() ? key : csv_name);
   }
   void csv_field(std::vector<std::string>& out, const Owner& o) const {
     if (in_csv) out.push_back(csv_text(o.*member));
