@@ -14,7 +14,8 @@
 #include "base/id_table.hpp"
 
 // Strict reading of the dataset's JSON files, one schema per file: every record has one
-// `to_json` (nlohmann's, found by ADL) and one `from_json` built from `field()` below, which
+// `to_json` (nlohmann's, found by ADL) and one `from_json`, both derived from the record's
+// field table (record.hpp), whose reader reads each key with `field()` below, which
 // checks each value's type and range and, on any problem, names the JSON path of the value
 // ("[3].tallies.safe_complete"); `load_file` adds the file, so an error reads
 // "counts.json: key '[3].agent': unknown agent 'nobody' (valid: ...)".

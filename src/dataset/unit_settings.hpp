@@ -52,7 +52,8 @@ void to_json(Json& j, const UnitSettings& s);
 // Strict: a key that is not 16 hex digits or a name outside its list is an error naming it.
 void from_json(const OrderedJson& j, UnitSettings& s);
 
-// The CSV columns of the settings, in order, and one unit's fields.
+// The CSV columns of the settings, in order, and one unit's fields: the fields of
+// Record<UnitSettings> marked csv() (every setting but the key).
 std::vector<std::string> settings_columns();
 std::vector<std::string> settings_fields(const UnitSettings& s);
 
