@@ -19,6 +19,7 @@
 #include "base/owned_file.hpp"
 #include "dataset/csv.hpp"
 #include "dataset/dataset.hpp"
+#include "dataset/record.hpp"
 #include "dataset_samples.hpp"
 #include "study/ablation/ablation_unit.hpp"
 
@@ -530,6 +531,61 @@ BOOST_AUTO_TEST_CASE(the_committed_reference_evidence_round_trips) {
              std::string::npos);
 }
 
+BOOST_AUTO_TEST_CASE(every_committed_json_file_reads_and_writes_back_to_its_bytes) {
+  // Each committed report/data/*.json of format 3 (and counts.csv and performance.csv), read
+  // with its record's reader and written with its writer, gives the committed bytes exactly: the
+  // readers and writers derived from the records' field tables (record.hpp) write what the dataset
+  // holds, key for key. The reference evidence of format 2 is the test above's.
+  const fs::path data = fs::path(VAUP_TEST_DATA) / "../../report/data";
+  const auto check = [&](std::string_view file, const auto& written) {
+    const auto bytes = slurp(data / file);
+    BOOST_TEST_REQUIRE(!bytes.empty(), file);
+    const auto again = written(data / file);
+    BOOST_TEST((again == bytes),
+               file << ": written back " << again.size() << " bytes, committed " << bytes.size());
+  };
+  check(dataset::kManifestFile, [](const fs::path& p) {
+    return dataset::manifest_json(dataset::load_file<dataset::Manifest>(p));
+  });
+  check(dataset::kProvenanceFile, [](const fs::path& p) {
+    return dataset::provenance_json(dataset::load_file<dataset::Provenance>(p));
+  });
+  check(dataset::kVerificationFile, [](const fs::path& p) {
+    return dataset::verification_json(dataset::load_file<dataset::Verification>(p));
+  });
+  check(dataset::kClaimsFile, [](const fs::path& p) {
+    return dataset::claims_json(dataset::load_file<dataset::ClaimsRecord>(p));
+  });
+  check(dataset::kDifferencesFile, [](const fs::path& p) {
+    return dataset::differences_json(dataset::load_file<dataset::Differences>(p));
+  });
+  check(dataset::kReplicatesFile, [](const fs::path& p) {
+    return dataset::replicates_json(dataset::load_file<dataset::Replicates>(p));
+  });
+  check(dataset::kExtensionsFile, [](const fs::path& p) {
+    return dataset::extensions_json(dataset::load_file<dataset::Extensions>(p));
+  });
+  check(dataset::kAblationFile, [](const fs::path& p) {
+    return dataset::ablation_json(dataset::load_file<dataset::AblationData>(p));
+  });
+  check(dataset::kCountsFile, [](const fs::path& p) {
+    return dataset::counts_json(dataset::load_file<dataset::CountsData>(p).rows);
+  });
+  check(dataset::kPerformanceFile, [](const fs::path& p) {
+    const auto d = dataset::load_file<dataset::PerformanceData>(p);
+    return dataset::performance_json(d.rows, d.curves);
+  });
+  // The CSV twins, their settings columns named by the settings' field table.
+  check(dataset::kCountsCsvFile, [&](const fs::path&) {
+    return dataset::counts_csv(
+        dataset::load_file<dataset::CountsData>(data / dataset::kCountsFile).rows);
+  });
+  check(dataset::kPerformanceCsvFile, [&](const fs::path&) {
+    return dataset::performance_csv(
+        dataset::load_file<dataset::PerformanceData>(data / dataset::kPerformanceFile).rows);
+  });
+}
+
 BOOST_AUTO_TEST_CASE(evidence_files_without_their_format_are_refused_naming_their_writer) {
   // claims.json, differences.json, trial_exact.json and shared_streams.json carry the format
   // too; a file without it (or of another) is refused with the command that writes it again.
@@ -651,6 +707,94 @@ BOOST_AUTO_TEST_CASE(round_trips_and_refuses_a_foreign_format_or_short_marks) {
   auto older = dataset::OrderedJson::parse(text);
   older.erase("reseed_summary");
   BOOST_TEST((dataset::load_record<dataset::Extensions>(older, "e.json") == e));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// The field-table layer (dataset/record.hpp) on a record of its own: what each kind of entry
+// writes, and how the reader derived from the same table names a problem.
+namespace vaup::dataset {
+
+struct TableSample {
+  int count = 0;
+  std::optional<double> share;
+  std::vector<std::string> notes;  // written only when there are any
+  std::string kind;                // "a" or "b"
+  int inner_low = 0;
+  int inner_high = 0;
+  friend bool operator==(const TableSample&, const TableSample&) = default;
+};
+
+template <>
+struct Record<TableSample> {
+  using T = TableSample;
+  static constexpr auto fields =
+      std::tuple{key("count", &T::count),
+                 key("share", &T::share).optional(),
+                 key("notes", &T::notes).non_empty(),
+                 key("kind", &T::kind).check_by([](const std::string& k) {
+                   if (k != "a" && k != "b") fail("'" + k + "' is neither a nor b");
+                 }),
+                 nested("range", key("low", &T::inner_low), key("high", &T::inner_high)),
+                 check_record([](const T& t) {
+                   if (t.inner_low > t.inner_high) fail_at("range", "low above high");
+                 })};
+};
+VAUP_JSON_RECORD(OrderedJson, TableSample)
+
+}  // namespace vaup::dataset
+
+BOOST_AUTO_TEST_SUITE(field_tables)
+
+namespace {
+
+std::string error_reading(const std::string& text) {
+  try {
+    (void)dataset::load_record<dataset::TableSample>(dataset::OrderedJson::parse(text), "t.json");
+  } catch (const dataset::DatasetError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(write_in_table_order_and_read_back_equal) {
+  dataset::TableSample t{3, std::nullopt, {}, "a", 1, 2};
+  // The table's order; an absent optional as null; an empty non_empty field left out.
+  BOOST_TEST(dataset::OrderedJson(t).dump() ==
+             R"({"count":3,"share":null,"kind":"a","range":{"low":1,"high":2}})");
+  BOOST_TEST((dataset::load_record<dataset::TableSample>(dataset::OrderedJson(t), "t.json") == t));
+  t.share = 0.5;
+  t.notes = {"x"};
+  BOOST_TEST(dataset::OrderedJson(t).dump() ==
+             R"({"count":3,"share":0.5,"notes":["x"],"kind":"a","range":{"low":1,"high":2}})");
+  BOOST_TEST((dataset::load_record<dataset::TableSample>(dataset::OrderedJson(t), "t.json") == t));
+}
+
+BOOST_AUTO_TEST_CASE(optional_keys_may_be_absent_required_ones_may_not) {
+  const auto t = dataset::load_record<dataset::TableSample>(
+      dataset::OrderedJson::parse(R"({"count":1,"kind":"b","range":{"low":0,"high":0}})"),
+      "t.json");
+  BOOST_TEST(!t.share.has_value());
+  BOOST_TEST(t.notes.empty());
+  BOOST_TEST(error_reading(R"({"kind":"b","range":{"low":0,"high":0}})") ==
+             "t.json: key 'count': missing");
+}
+
+BOOST_AUTO_TEST_CASE(problems_are_named_by_their_path) {
+  BOOST_TEST(error_reading(R"({"count":"1","kind":"b","range":{"low":0,"high":0}})") ==
+             "t.json: key 'count': expected an integer");
+  BOOST_TEST(error_reading(R"({"count":1,"kind":"c","range":{"low":0,"high":0}})") ==
+             "t.json: key 'kind': 'c' is neither a nor b");
+  BOOST_TEST(error_reading(R"({"count":1,"kind":"a","range":{"low":0,"high":true}})") ==
+             "t.json: key 'range.high': expected an integer");
+  BOOST_TEST(error_reading(R"({"count":1,"kind":"a","range":[]})") ==
+             "t.json: key 'range': expected an object");
+  BOOST_TEST(error_reading(R"({"count":1,"kind":"a","range":{"low":2,"high":1}})") ==
+             "t.json: key 'range': low above high");
+  BOOST_TEST(error_reading(R"({"count":1,"notes":[1],"kind":"a","range":{"low":0,"high":0}})") ==
+             "t.json: key 'notes[0]': expected a string");
 }
 
 BOOST_AUTO_TEST_SUITE_END()
