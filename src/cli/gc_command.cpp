@@ -1,30 +1,23 @@
-// `vaup gc`: removes what no run will read from a store. By default only files that are of no
-// use to anyone: temporaries whose writer is gone (base/atomic_file.hpp) and .json files that
-// are not JSON (a killed copy, a full disk). Results of configs not named here are never removed
-// silently: only `--unreferenced`, with the configs whose units to keep named by --config, removes
-// the files none of them plans. A symbolic link is never followed nor removed
-// (base/owned_file.hpp): gc removes regular files inside the store only. Nothing is removed while a
-// run holds the store (its lock, taken exclusively here); --dry-run lists and takes no lock.
+// `vaup gc`: removes what no run will read from a store (study/store/store_gc.hpp decides what).
+// Results of configs not named here are never removed silently: only `--unreferenced`, with the
+// configs whose units to keep named by --config, removes the files none of them plans. Nothing is
+// removed while a run holds the store (its lock, taken exclusively here); --dry-run lists and
+// takes no lock. This file parses the options, refuses what is not a store, and prints.
 #include <fmt/core.h>
-#include <unistd.h>
 
-#include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "base/atomic_file.hpp"
-#include "base/owned_file.hpp"
 #include "cli/commands.hpp"
 #include "cli/paths.hpp"
 #include "cli/suite_options.hpp"
 #include "cli/suite_selection.hpp"
 #include "cli/usage_error.hpp"
 #include "study/ablation/ablation_seeds.hpp"
+#include "study/plan/plan_survey.hpp"
+#include "study/store/store_gc.hpp"
 #include "study/store/store_lock.hpp"
 
 namespace vaup::cli {
@@ -40,24 +33,6 @@ struct GcArgs {
   bool json = false;
   bool wait_lock = false;
 };
-
-struct Doomed {
-  fs::path path;       // relative to the store
-  std::string reason;  // "temporary", "unreadable", "unreferenced"
-  std::string detail;
-  std::uintmax_t bytes = 0;
-};
-
-// Whether a .json file of the store reads as JSON; `why` is the OS's reason when it cannot be
-// opened (then it is kept: unreadable by us is not unreadable).
-bool is_json(const fs::path& p, std::string& why) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) {
-    why = std::strerror(errno);
-    return true;
-  }
-  return nlohmann::json::accept(in);
-}
 
 void gc(const GcArgs& a) {
   const bool configs_given = a.suite.configs_given();
@@ -87,13 +62,10 @@ void gc(const GcArgs& a) {
         option, root.string(), study::StoreLock::file_of(root).filename().string()));
   std::set<fs::path> known;
   if (configs_given) {
-    for (const auto& s : a.suite.suites()) {
-      for (const auto& u : study::plan_units(s)) known.insert(u.relative_path());
-      for (const auto& t : study::ablation::plan_ablation_units(s)) {
-        known.insert(t.relative_path());
-        for (const auto& p : study::ablation::seed_pieces(t)) known.insert(p.relative_path());
-      }
-    }
+    for (const auto& s : a.suite.suites())
+      for (auto& p :
+           study::planned_paths(study::plan_units(s), study::ablation::plan_ablation_units(s)))
+        known.insert(std::move(p));
   }
   // The lock before looking: what is listed is then what is removed, and no run starts (or is
   // under way, shards included) meanwhile.
@@ -106,99 +78,16 @@ void gc(const GcArgs& a) {
       throw CommandExit(2, std::string(e.what()) + "; gc removes nothing while a run holds it");
     }
   }
-  std::vector<Doomed> doomed;
-  int kept_unreferenced = 0, kept_live = 0;
-  std::vector<std::string> unreadable_by_us;
-  std::vector<std::string> links;
-  // Nothing is followed: the iterator does not descend into a linked directory, each entry's
-  // kind is its own (symlink_status), and its path below the store is lexical (fs::relative
-  // would resolve a link to its target, outside the store).
-  for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
-       ++it) {
-    const auto rel = it->path().lexically_relative(root);
-    const auto kind = it->symlink_status(ec).type();
-    if (kind == fs::file_type::symlink) {
-      links.push_back(rel.string() + ": " + base::entry_description(it->path()));
-      continue;
-    }
-    // `vaup slurm submit`'s scripts and logs, and anything hidden (a .git, an editor's files),
-    // are never looked into.
-    if (kind == fs::file_type::directory &&
-        (rel == "slurm" || rel.filename().string().starts_with("."))) {
-      it.disable_recursion_pending();
-      continue;
-    }
-    if (kind != fs::file_type::regular) continue;
-    const auto name = rel.filename().string();
-    const auto bytes = it->file_size(ec);
-    if (const auto owner = base::temp_owner(name)) {
-      if (base::temp_owner_gone(it->path(), *owner)) {
-        doomed.push_back({rel, "temporary",
-                          owner->pid < 0
-                              ? "names no writer"
-                              : fmt::format("writer pid {} on {} is gone", owner->pid, owner->host),
-                          bytes});
-      } else {
-        ++kept_live;
-      }
-      continue;
-    }
-    if (rel.parent_path().empty() && name.starts_with(".vaup-")) continue;  // lock, stale record
-    // What a store holds is .json (units, ablation tables, seed pieces): no other file is
-    // removed, whatever --unreferenced says.
-    if (rel.extension() != ".json" || name.starts_with(".")) continue;
-    if (rel.extension() == ".json") {
-      std::string why;
-      if (!is_json(it->path(), why)) {
-        doomed.push_back({rel, "unreadable", "not valid JSON", bytes});
-        continue;
-      }
-      if (!why.empty()) unreadable_by_us.push_back(rel.string() + ": " + why);
-    }
-    if (configs_given) {
-      if (known.count(rel)) continue;
-      if (a.unreferenced)
-        doomed.push_back({rel, "unreferenced", "no config given plans it", bytes});
-      else
-        ++kept_unreferenced;
-    }
-  }
-  for (const auto& w : unreadable_by_us) fmt::print(stderr, "vaup: gc: kept {}\n", w);
-  for (const auto& l : links)
+  const auto survey = study::survey_gc(root, configs_given ? &known : nullptr, a.unreferenced);
+  const auto& doomed = survey.doomed;
+  const int kept_unreferenced = survey.kept_unreferenced, kept_live = survey.kept_live;
+  for (const auto& w : survey.unreadable_by_us) fmt::print(stderr, "vaup: gc: kept {}\n", w);
+  for (const auto& l : survey.links)
     fmt::print(stderr, "vaup: gc: kept {} (gc never follows a link, nor removes one)\n", l);
-  int removed = 0;
-  std::uintmax_t freed = 0;
-  if (!a.dry_run) {
-    for (const auto& d : doomed) {
-      // Checked again as it is removed: a file only, never a link put there since.
-      const auto path = root / d.path;
-      if (base::entry_kind(path) != base::EntryKind::Regular) continue;
-      if (::unlink(path.c_str()) != 0 && errno != ENOENT)
-        throw std::runtime_error(
-            fmt::format("cannot remove {}: {}", path.string(), std::strerror(errno)));
-      ++removed;
-      freed += d.bytes;
-    }
-    // Directories left empty (but for the root and slurm/), deepest first.
-    // Never slurm/ or what it holds (its empty logs/ is where submitted jobs write), nor a
-    // hidden directory.
-    std::vector<fs::path> dirs;
-    for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
-         ++it) {
-      if (it->symlink_status(ec).type() != fs::file_type::directory) continue;
-      const auto rel = it->path().lexically_relative(root);
-      if (rel == "slurm" || rel.filename().string().starts_with(".")) {
-        it.disable_recursion_pending();
-        continue;
-      }
-      dirs.push_back(it->path());
-    }
-    std::sort(dirs.rbegin(), dirs.rend());
-    for (const auto& d : dirs)
-      if (fs::is_empty(d, ec)) fs::remove(d, ec);
-  }
-  std::uintmax_t listed_bytes = 0;
-  for (const auto& d : doomed) listed_bytes += d.bytes;
+  const auto gone = a.dry_run ? study::GcRemoved{} : study::remove_gc(root, doomed);
+  const int removed = gone.files;
+  const std::uintmax_t freed = gone.bytes;
+  const std::uintmax_t listed_bytes = survey.bytes();
   if (a.json) {
     nlohmann::json files = nlohmann::json::array();
     for (const auto& d : doomed)

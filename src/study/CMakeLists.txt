@@ -80,6 +80,8 @@ add_library(vaup_study STATIC
   statistics/shared_streams.cpp
   build_info.cpp
   store/force_marker.cpp
+  store/store_gc.cpp
+  store/store_survey.cpp
   ${VAUP_BUILD_INFO_CPP}
   ${VAUP_FINGERPRINT_CPP})
 add_dependencies(vaup_study vaup_build_info)
