@@ -29,6 +29,10 @@ add_library(vaup_report STATIC
   report_differences.cpp
   report_article.cpp
   report_extensions.cpp
+  report_extensions_shared.cpp
+  report_extensions_randn.cpp
+  report_extensions_actions.cpp
+  report_extensions_rand.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/make_report_steps.cpp)
 target_link_libraries(vaup_report PUBLIC vaup_dataset vaup_published vaup_figures
                                          nlohmann_json::nlohmann_json fmt::fmt)
