@@ -12,6 +12,8 @@ add_library(vaup_verify STATIC
   differences.cpp
   extensions.cpp
   replicates.cpp
-  verification.cpp)
+  verification.cpp
+  verification_ablation.cpp
+  verification_performance.cpp)
 target_link_libraries(vaup_verify PUBLIC vaup_dataset vaup_published vaup_mdp fmt::fmt Boost::headers)
 vaup_build_fast(vaup_verify PCH vaup_pch UPPER)
