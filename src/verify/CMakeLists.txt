@@ -11,6 +11,7 @@ add_library(vaup_verify STATIC
   claims.cpp
   differences.cpp
   extensions.cpp
+  extensions_reseeds.cpp
   replicates.cpp
   verification.cpp
   verification_ablation.cpp
