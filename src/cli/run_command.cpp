@@ -255,6 +255,188 @@ int run_ablation_tables(const std::vector<study::ablation::AblationUnit>& tables
   return run;
 }
 
+// The combinations of options `vaup run` refuses, before anything is read.
+void check_run_options(const RunArgs& a) {
+  if (a.json && !a.dry_run) throw UsageError("--json: only with --dry-run");
+  if (a.dry_run && !a.shard.empty())
+    throw UsageError(
+        "--dry-run with --shard: `vaup plan --shards N --json` lists each shard's items");
+  // A forced run resumes through its marker, which the run completing the selection removes;
+  // a shard cannot tell that the other shards are done, so it could neither remove the marker
+  // nor leave it (a later --force would then take everything as redone).
+  if (a.force && !a.shard.empty())
+    throw UsageError(
+        "--force with --shard: a forced run's marker can only be completed by a run of the "
+        "whole selection; force the units with an unsharded `vaup run --force`, or run the "
+        "shards into an empty store");
+}
+
+// A forced run marks its start in the store, so that run again after an interrupt it redoes
+// only what it had not redone yet; an unforced run says when a forced one of its selection was
+// interrupted.
+std::optional<study::ForceMarker> begin_forced_run(const study::ResultStore& store,
+                                                   const std::string& selection, const RunArgs& a) {
+  std::optional<study::ForceMarker> force;
+  if (a.force) {
+    try {
+      force = study::ForceMarker::begin(store, selection);
+    } catch (const std::exception& e) {
+      throw CommandExit(1, e.what());
+    }
+    if (!force->replaced().empty())
+      fmt::print(stderr,
+                 "vaup: replaced the marker of an interrupted forced run of another selection "
+                 "({}): it is not resumed\n",
+                 force->replaced());
+    if (force->resumed() && !a.quiet)
+      fmt::print(stderr, "vaup: resuming the forced run started {}: what it recomputed is kept\n",
+                 force->since());
+  } else if (const auto marker = marker_of(store, selection, ""); marker && !a.quiet) {
+    fmt::print(stderr,
+               "vaup: a forced run of this selection started {} was interrupted; this run "
+               "(without --force) keeps what it has not redone; `vaup run --force` with the "
+               "same options resumes it\n",
+               marker->since());
+  }
+  return force;
+}
+
+// The units' run as it ended: its problems and stale kinds on stderr, exit 130 when interrupted,
+// else its counts (unless --quiet).
+void report_units_run(const study::RunSummary& summary, const RunArgs& a) {
+  for (const auto& p : summary.problems) fmt::print(stderr, "vaup: recomputed {}\n", p);
+  for (const auto& k : summary.stale_kinds) fmt::print(stderr, "vaup: stale: {}\n", k);
+  if (summary.interrupted)
+    throw CommandExit(
+        130, fmt::format("interrupted: {} of {} units done ({} stored now); run the "
+                         "same command again to resume",
+                         summary.cached + summary.restamped + summary.computed + summary.copied,
+                         summary.units, summary.computed + summary.copied));
+  if (!a.quiet) {
+    fmt::print("{} units: {} cached, {} computed ({} trials){} in {:.1f} s\n", summary.units,
+               summary.cached, summary.computed, summary.trials,
+               summary.copied > 0
+                   ? fmt::format(", {} copied from twins (the same key in another section)",
+                                 summary.copied)
+                   : "",
+               summary.seconds);
+    if (summary.sampled > 0 || summary.stale > 0)
+      fmt::print(
+          "code fingerprint {}: {} units of another sampled (first trial), {} re-stamped, {} "
+          "stale and recomputed\n",
+          study::code_fingerprint(), summary.sampled, summary.restamped, summary.stale);
+  }
+}
+
+// The dataset, written when every unit of the suites is there and of this code; of the run's
+// selection alone (marked partial) when that is whole but the suites are not.
+void write_run_dataset(const std::vector<study::SuiteConfig>& suites,
+                       const std::vector<paths::Input>& configs, const study::ResultStore& store,
+                       const Selection& work, const RunArgs& a, bool computed_now) {
+  const auto& [units, tables] = work;
+  // A unit of other code not sampled yet (outside --section or --only) may hold results this
+  // code would not give, and the dataset would carry its fingerprint.
+  // Each unit file read once, for this check and for the dataset.
+  const auto stored = dataset::stored_units(suites, store, a.jobs);
+  // Counted for the whole suites and for the run's own selection (--section, --only): when
+  // the selection is whole but the suites are not, the dataset of that part alone is written,
+  // marked partial.
+  int missing = 0, unchecked = 0, missing_here = 0, unchecked_here = 0;
+  const bool selected = !a.section.empty() || !a.only.empty();
+  std::set<std::string> here;  // the selection's units and tables, by their store paths
+  for (const auto& u : units) here.insert(u.relative_path().string());
+  for (const auto& t : tables) here.insert(t.relative_path().string());
+  for (const auto& s : suites) {
+    for (const auto& u : study::plan_units(s)) {
+      const auto& loaded = stored.at(u);
+      const int m = loaded.result ? 0 : 1;
+      const int c =
+          loaded.result && loaded.result->code_fingerprint != study::code_fingerprint() ? 1 : 0;
+      missing += m;
+      unchecked += c;
+      if (here.count(u.relative_path().string())) missing_here += m, unchecked_here += c;
+    }
+    for (const auto& t : study::ablation::plan_ablation_units(s)) {
+      std::string problem;
+      const int m = study::ablation::load_ablation(store, t, problem).has_value() ? 0 : 1;
+      missing += m;
+      if (here.count(t.relative_path().string())) missing_here += m;
+    }
+  }
+  std::vector<std::string> labels;
+  for (const auto& c : configs) labels.push_back(c.label);
+  const bool partial =
+      (missing > 0 || unchecked > 0) && selected && missing_here == 0 && unchecked_here == 0;
+  if (partial) {
+    dataset::DatasetPart part;
+    if (!a.section.empty()) part.sections = {a.section};
+    part.only = a.only;
+    const auto d = dataset::write_dataset(suites, labels, stored, a.suite.data, computed_now, part);
+    if (!a.quiet)
+      fmt::print(
+          "dataset (partial: {}; the suite has {} units still to run): {} tally rows, {} "
+          "performance rows, {} ablation tables in {}\n",
+          part_text(a), missing, d.counts_rows, d.performance_rows, d.ablation_tables,
+          a.suite.data);
+    return;
+  }
+  if (missing > 0 || unchecked > 0) {
+    if (!a.quiet) {
+      if (missing > 0)
+        fmt::print(
+            "dataset not written: the suite has {} units still to run (see `vaup "
+            "status`)\n",
+            missing);
+      else
+        fmt::print(
+            "dataset not written: {} units of the suite are of other code and not yet "
+            "checked; run `vaup run` on the whole suite (without --section or --only)\n",
+            unchecked);
+    }
+    return;
+  }
+  const auto d = dataset::write_dataset(suites, labels, stored, a.suite.data, computed_now);
+  if (!a.quiet)
+    fmt::print("dataset: {} tally rows, {} performance {}, {} ablation tables in {}\n",
+               d.counts_rows, d.performance_rows,
+               d.curves ? "curves" : "rows (without curves: \"dataset\": {\"curves\": false})",
+               d.ablation_tables, a.suite.data);
+}
+
+void run_suites(const RunArgs& a) {
+  check_run_options(a);
+  const auto configs = a.suite.config_files();
+  const auto suites = load_suite_files(configs, a.suite.sets);
+  if (!a.no_dataset) (void)dataset_options(suites);
+  if (a.dry_run) return dry_run(suites, select_work(suites, a.only, a.section), a);
+  const auto work = select_work(suites, a.only, a.section);
+  if (!a.suite.configs_given() && !a.yes && a.shard.empty()) ask_before_the_default_suite(a, work);
+  const auto& [units, tables] = work;
+  const study::ResultStore store(a.suite.store());
+  check_outputs(a, store, work);
+  // The lock first: while --wait-lock waits, Ctrl-C ends the process at once (nothing is in
+  // flight yet); the handlers, which let units in flight finish, come after.
+  const auto lock = lock_store(store, a);
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  if (!a.shard.empty())
+    return run_shard(a.shard, units, tables, store, {a.jobs, a.force, a.quiet, &g_stop});
+  const auto selection = force_selection(suites, a.only, a.section);
+  std::optional<study::ForceMarker> force = begin_forced_run(store, selection, a);
+  study::RunOptions options{.jobs = a.jobs, .force = a.force, .quiet = a.quiet, .stop = &g_stop};
+  if (force)
+    options.force_redone = [&](const study::Unit& u, const study::UnitResult& r) {
+      return force->redone(store.root() / u.relative_path(), r.finished_at);
+    };
+  const auto summary = study::run_units(units, store, options);
+  report_units_run(summary, a);
+  const int tables_run = run_ablation_tables(tables, store, a, force ? &*force : nullptr);
+  if (force) force->complete();
+  const bool computed_now = summary.computed > 0 || tables_run > 0;
+  if (a.no_dataset) return;
+  write_run_dataset(suites, configs, store, work, a, computed_now);
+}
+
 }  // namespace
 
 void add_run_commands(CLI::App& app) {
@@ -280,166 +462,7 @@ void add_run_commands(CLI::App& app) {
   run->add_flag("--json", args->json, "With --dry-run: print the list as JSON");
   run->add_flag("-y,--yes", args->yes,
                 "Without --config: run the shipped thesis suite without asking first");
-  run->callback([args] {
-    if (args->json && !args->dry_run) throw UsageError("--json: only with --dry-run");
-    if (args->dry_run && !args->shard.empty())
-      throw UsageError(
-          "--dry-run with --shard: `vaup plan --shards N --json` lists each shard's items");
-    // A forced run resumes through its marker, which the run completing the selection removes;
-    // a shard cannot tell that the other shards are done, so it could neither remove the marker
-    // nor leave it (a later --force would then take everything as redone).
-    if (args->force && !args->shard.empty())
-      throw UsageError(
-          "--force with --shard: a forced run's marker can only be completed by a run of the "
-          "whole selection; force the units with an unsharded `vaup run --force`, or run the "
-          "shards into an empty store");
-    const auto configs = args->suite.config_files();
-    const auto suites = load_suite_files(configs, args->suite.sets);
-    if (!args->no_dataset) (void)dataset_options(suites);
-    if (args->dry_run)
-      return dry_run(suites, select_work(suites, args->only, args->section), *args);
-    const auto work = select_work(suites, args->only, args->section);
-    if (!args->suite.configs_given() && !args->yes && args->shard.empty())
-      ask_before_the_default_suite(*args, work);
-    const auto& [units, tables] = work;
-    const study::ResultStore store(args->suite.store());
-    check_outputs(*args, store, work);
-    // The lock first: while --wait-lock waits, Ctrl-C ends the process at once (nothing is in
-    // flight yet); the handlers, which let units in flight finish, come after.
-    const auto lock = lock_store(store, *args);
-    std::signal(SIGINT, request_stop);
-    std::signal(SIGTERM, request_stop);
-    if (!args->shard.empty())
-      return run_shard(args->shard, units, tables, store,
-                       {args->jobs, args->force, args->quiet, &g_stop});
-    // A forced run marks its start in the store, so that run again after an interrupt it redoes
-    // only what it had not redone yet.
-    std::optional<study::ForceMarker> force;
-    const auto selection = force_selection(suites, args->only, args->section);
-    if (args->force) {
-      try {
-        force = study::ForceMarker::begin(store, selection);
-      } catch (const std::exception& e) {
-        throw CommandExit(1, e.what());
-      }
-      if (!force->replaced().empty())
-        fmt::print(stderr,
-                   "vaup: replaced the marker of an interrupted forced run of another selection "
-                   "({}): it is not resumed\n",
-                   force->replaced());
-      if (force->resumed() && !args->quiet)
-        fmt::print(stderr, "vaup: resuming the forced run started {}: what it recomputed is kept\n",
-                   force->since());
-    } else if (const auto marker = marker_of(store, selection, ""); marker && !args->quiet) {
-      fmt::print(stderr,
-                 "vaup: a forced run of this selection started {} was interrupted; this run "
-                 "(without --force) keeps what it has not redone; `vaup run --force` with the "
-                 "same options resumes it\n",
-                 marker->since());
-    }
-    study::RunOptions options{
-        .jobs = args->jobs, .force = args->force, .quiet = args->quiet, .stop = &g_stop};
-    if (force)
-      options.force_redone = [&](const study::Unit& u, const study::UnitResult& r) {
-        return force->redone(store.root() / u.relative_path(), r.finished_at);
-      };
-    const auto summary = study::run_units(units, store, options);
-    for (const auto& p : summary.problems) fmt::print(stderr, "vaup: recomputed {}\n", p);
-    for (const auto& k : summary.stale_kinds) fmt::print(stderr, "vaup: stale: {}\n", k);
-    if (summary.interrupted)
-      throw CommandExit(
-          130, fmt::format("interrupted: {} of {} units done ({} stored now); run the "
-                           "same command again to resume",
-                           summary.cached + summary.restamped + summary.computed + summary.copied,
-                           summary.units, summary.computed + summary.copied));
-    if (!args->quiet) {
-      fmt::print("{} units: {} cached, {} computed ({} trials){} in {:.1f} s\n", summary.units,
-                 summary.cached, summary.computed, summary.trials,
-                 summary.copied > 0
-                     ? fmt::format(", {} copied from twins (the same key in another section)",
-                                   summary.copied)
-                     : "",
-                 summary.seconds);
-      if (summary.sampled > 0 || summary.stale > 0)
-        fmt::print(
-            "code fingerprint {}: {} units of another sampled (first trial), {} re-stamped, {} "
-            "stale and recomputed\n",
-            study::code_fingerprint(), summary.sampled, summary.restamped, summary.stale);
-    }
-    const int tables_run = run_ablation_tables(tables, store, *args, force ? &*force : nullptr);
-    if (force) force->complete();
-    const bool computed_now = summary.computed > 0 || tables_run > 0;
-    if (args->no_dataset) return;
-    // The dataset covers whole suites, so it is written only when every unit is there.
-    // and of this code: a unit of other code not sampled yet (outside --section or --only) may
-    // hold results this code would not give, and the dataset would carry its fingerprint.
-    // Each unit file read once, for this check and for the dataset.
-    const auto stored = dataset::stored_units(suites, store, args->jobs);
-    // Counted for the whole suites and for the run's own selection (--section, --only): when
-    // the selection is whole but the suites are not, the dataset of that part alone is written,
-    // marked partial.
-    int missing = 0, unchecked = 0, missing_here = 0, unchecked_here = 0;
-    const bool selected = !args->section.empty() || !args->only.empty();
-    std::set<std::string> here;  // the selection's units and tables, by their store paths
-    for (const auto& u : units) here.insert(u.relative_path().string());
-    for (const auto& t : tables) here.insert(t.relative_path().string());
-    for (const auto& s : suites) {
-      for (const auto& u : study::plan_units(s)) {
-        const auto& loaded = stored.at(u);
-        const int m = loaded.result ? 0 : 1;
-        const int c =
-            loaded.result && loaded.result->code_fingerprint != study::code_fingerprint() ? 1 : 0;
-        missing += m;
-        unchecked += c;
-        if (here.count(u.relative_path().string())) missing_here += m, unchecked_here += c;
-      }
-      for (const auto& t : study::ablation::plan_ablation_units(s)) {
-        std::string problem;
-        const int m = study::ablation::load_ablation(store, t, problem).has_value() ? 0 : 1;
-        missing += m;
-        if (here.count(t.relative_path().string())) missing_here += m;
-      }
-    }
-    std::vector<std::string> labels;
-    for (const auto& c : configs) labels.push_back(c.label);
-    const bool partial =
-        (missing > 0 || unchecked > 0) && selected && missing_here == 0 && unchecked_here == 0;
-    if (partial) {
-      dataset::DatasetPart part;
-      if (!args->section.empty()) part.sections = {args->section};
-      part.only = args->only;
-      const auto d =
-          dataset::write_dataset(suites, labels, stored, args->suite.data, computed_now, part);
-      if (!args->quiet)
-        fmt::print(
-            "dataset (partial: {}; the suite has {} units still to run): {} tally rows, {} "
-            "performance rows, {} ablation tables in {}\n",
-            part_text(*args), missing, d.counts_rows, d.performance_rows, d.ablation_tables,
-            args->suite.data);
-      return;
-    }
-    if (missing > 0 || unchecked > 0) {
-      if (!args->quiet) {
-        if (missing > 0)
-          fmt::print(
-              "dataset not written: the suite has {} units still to run (see `vaup "
-              "status`)\n",
-              missing);
-        else
-          fmt::print(
-              "dataset not written: {} units of the suite are of other code and not yet "
-              "checked; run `vaup run` on the whole suite (without --section or --only)\n",
-              unchecked);
-      }
-      return;
-    }
-    const auto d = dataset::write_dataset(suites, labels, stored, args->suite.data, computed_now);
-    if (!args->quiet)
-      fmt::print("dataset: {} tally rows, {} performance {}, {} ablation tables in {}\n",
-                 d.counts_rows, d.performance_rows,
-                 d.curves ? "curves" : "rows (without curves: \"dataset\": {\"curves\": false})",
-                 d.ablation_tables, args->suite.data);
-  });
+  run->callback([args] { run_suites(*args); });
 
   add_status_command(app);
 }
