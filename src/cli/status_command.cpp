@@ -56,36 +56,24 @@ std::vector<std::filesystem::path> stray_files(const std::vector<study::SuiteCon
   return strays;
 }
 
-void status(const StatusArgs& a) {
-  const auto suites = a.suite.suites();
-  const auto work = select_work(suites, a.only, a.section);
-  const auto located = paths::locate_store(a.suite.results, a.suite.data, a.suite.results_name);
-  const bool shared = located.source != paths::Store::Source::Option &&
-                      located.source != paths::Store::Source::BesideData;
-  const study::ResultStore store(located.root);
-  check_store_paths(work.units, work.tables, store);
-  // An interrupted forced run of this selection: what it has not redone is still to run.
-  const auto marker = marker_of(store, force_selection(suites, a.only, a.section), "");
-  const auto survey =
-      survey_store(work.units, work.tables, store, {.marker = marker ? &*marker : nullptr});
-  if (marker)
-    fmt::print(stderr,
-               "vaup: a forced run of this selection started {} was interrupted: {} item(s) it "
-               "has not redone are listed as forced; `vaup run --force` with the same options "
-               "resumes it\n",
-               marker->since(), survey.count(ItemState::Forced));
-  const auto& items = survey.items;  // units first, in work.units' order
+// Rows of the table: done, missing, unusable per section, study and action set (units), and
+// one per ablation table.
+struct Row {
+  std::string name;
+  std::array<int, 3> n{};
+};
 
-  // Rows of the table: done, missing, unusable per section, study and action set (units), and
-  // one per ablation table.
-  struct Row {
-    std::string name;
-    std::array<int, 3> n{};
-  };
+struct StatusTable {
   std::map<std::string, Row> unit_rows;
   std::vector<Row> table_rows;
   // Units of other code, by kind and state: what `vaup run` will sample or recompute.
   std::map<std::string, std::map<ItemState, int>> stale;
+};
+
+// The survey's items (units first, in work.units' order) as the table's rows; each unusable
+// file's problem on stderr.
+StatusTable status_table(const Selection& work, const std::vector<SurveyItem>& items) {
+  StatusTable out;
   for (std::size_t i = 0; i < items.size(); ++i) {
     const auto& item = items[i];
     Row* row = nullptr;
@@ -93,14 +81,14 @@ void status(const StatusArgs& a) {
       const auto& u = work.units[i];
       const auto name = fmt::format("{} {} {}", u.section, study::study_name(u.study),
                                     gridworld::action_set_name(u.spec.action_set));
-      row = &unit_rows.try_emplace(name, Row{name, {}}).first->second;
+      row = &out.unit_rows.try_emplace(name, Row{name, {}}).first->second;
       if (item.state == ItemState::Stale || item.state == ItemState::Unchecked)
-        ++stale[study::stale_kind(u)][item.state];
+        ++out.stale[study::stale_kind(u)][item.state];
     } else {
-      table_rows.push_back({work.tables[i - work.units.size()].section + " ablation " +
-                                work.tables[i - work.units.size()].table,
-                            {}});
-      row = &table_rows.back();
+      out.table_rows.push_back({work.tables[i - work.units.size()].section + " ablation " +
+                                    work.tables[i - work.units.size()].table,
+                                {}});
+      row = &out.table_rows.back();
     }
     // A unit to be copied from its twin has no file yet: missing from its own section.
     const int column = item.state == ItemState::Missing || item.state == ItemState::Copied ? 1
@@ -110,6 +98,13 @@ void status(const StatusArgs& a) {
     // Diagnostics go to stderr, so stdout stays the listing (or pure JSON).
     if (item.state == ItemState::Corrupt) fmt::print(stderr, "unusable: {}\n", item.detail);
   }
+  return out;
+}
+
+// What the store holds that no config here plans, and its temporaries, said on stderr; returns
+// the count of the strays (temporaries apart).
+std::size_t report_strays(const std::vector<study::SuiteConfig>& suites,
+                          const study::ResultStore& store, const StatusArgs& a, bool shared) {
   auto strays = stray_files(suites, store);
   // A temporary is no stray for `gc --unreferenced`: a live writer's is a run under way (gc
   // keeps it), a gone writer's is removed by a plain `vaup gc`.
@@ -144,93 +139,139 @@ void status(const StatusArgs& a) {
                "writers; not used), e.g. {}; `vaup gc --unreferenced --config ... --dry-run` "
                "(naming every config whose units to keep) lists them\n",
                strays.size(), store.root().string(), strays.front().string());
+  return strays.size();
+}
 
-  const bool complete = survey.to_run() == 0;
-  if (a.json) {
-    nlohmann::json rows = nlohmann::json::array();
-    const auto add_row = [&](const Row& r) {
-      rows.push_back(
-          {{"name", r.name}, {"done", r.n[0]}, {"missing", r.n[1]}, {"unusable", r.n[2]}});
-    };
-    for (const auto& [k, r] : unit_rows) add_row(r);
-    for (const auto& r : table_rows) add_row(r);
-    nlohmann::json listed = nlohmann::json::array();
-    for (const auto& i : items)
-      if (i.state != ItemState::Current) listed.push_back(item_json(i));
-    int done = 0;
-    for (const auto& i : items) done += i.state == ItemState::Current ? 1 : 0;
-    const nlohmann::json out{
-        {"configs", config_labels(suites)},
-        {"overrides", override_texts(suites)},
-        {"store", store.root().string()},
-        {"store_placed_by", located.placed_by},
-        {"code_fingerprint", study::code_fingerprint()},
-        {"complete", complete},
-        {"items_total", items.size()},
-        {"current", done},
-        {"missing", survey.count(ItemState::Missing)},
-        {"copied", survey.count(ItemState::Copied)},
-        {"unusable", survey.count(ItemState::Corrupt)},
-        {"stale", survey.count(ItemState::Stale)},
-        {"unchecked", survey.count(ItemState::Unchecked)},
-        {"forced", survey.count(ItemState::Forced)},
-        {"forced_run_since", marker ? nlohmann::json(marker->since()) : nullptr},
-        {"rows", rows},
-        {"items", listed},
-        {"stray_files", strays.size()}};
-    fmt::print("{}\n", out.dump(1));
-  } else {
-    // The units a run would still compute (or sample), each by state, key and label: the first
-    // few, or all of them with --list.
-    int listed = 0;
-    for (const auto& i : items)
-      if (i.state != ItemState::Current && (a.list || listed < kFirstToRun)) {
-        fmt::print("{:<9} {} {}\n", state_name(i.state), i.key, i.label);
-        ++listed;
-      }
-    if (survey.to_run() > listed)
-      fmt::print("... and {} more to run (`vaup status --list` lists every one)\n",
-                 survey.to_run() - listed);
-    fmt::print("{:<32} {:>6} {:>8} {:>9}\n", "section study action-set", "done", "missing",
-               "unusable");
-    std::array<int, 3> total{};
-    const auto print_row = [&](const Row& r) {
-      fmt::print("{:<32} {:>6} {:>8} {:>9}\n", r.name, r.n[0], r.n[1], r.n[2]);
-      for (std::size_t c = 0; c < 3; ++c) total[c] += r.n[c];
-    };
-    for (const auto& [k, r] : unit_rows) print_row(r);
-    for (std::size_t t = 0; t < table_rows.size(); ++t) {
-      print_row(table_rows[t]);
-      const auto& item = items[work.units.size() + t];
-      if (!item.detail.empty() && item.state == ItemState::Missing)
-        fmt::print("{:<32} {}\n", "", item.detail);  // "2 of 3 seeds done by shards"
+// What `vaup status` prints, as JSON or as text.
+struct StatusView {
+  const std::vector<study::SuiteConfig>& suites;
+  const Selection& work;
+  const Survey& survey;
+  const StatusTable& table;
+  const paths::Store& located;
+  const study::ResultStore& store;
+  const std::optional<study::ForceMarker>& marker;
+  std::size_t strays = 0;
+};
+
+void print_status_json(const StatusView& v) {
+  const auto& items = v.survey.items;
+  const bool complete = v.survey.to_run() == 0;
+  nlohmann::json rows = nlohmann::json::array();
+  const auto add_row = [&](const Row& r) {
+    rows.push_back({{"name", r.name}, {"done", r.n[0]}, {"missing", r.n[1]}, {"unusable", r.n[2]}});
+  };
+  for (const auto& [k, r] : v.table.unit_rows) add_row(r);
+  for (const auto& r : v.table.table_rows) add_row(r);
+  nlohmann::json listed = nlohmann::json::array();
+  for (const auto& i : items)
+    if (i.state != ItemState::Current) listed.push_back(item_json(i));
+  int done = 0;
+  for (const auto& i : items) done += i.state == ItemState::Current ? 1 : 0;
+  const nlohmann::json out{
+      {"configs", config_labels(v.suites)},
+      {"overrides", override_texts(v.suites)},
+      {"store", v.store.root().string()},
+      {"store_placed_by", v.located.placed_by},
+      {"code_fingerprint", study::code_fingerprint()},
+      {"complete", complete},
+      {"items_total", items.size()},
+      {"current", done},
+      {"missing", v.survey.count(ItemState::Missing)},
+      {"copied", v.survey.count(ItemState::Copied)},
+      {"unusable", v.survey.count(ItemState::Corrupt)},
+      {"stale", v.survey.count(ItemState::Stale)},
+      {"unchecked", v.survey.count(ItemState::Unchecked)},
+      {"forced", v.survey.count(ItemState::Forced)},
+      {"forced_run_since", v.marker ? nlohmann::json(v.marker->since()) : nullptr},
+      {"rows", rows},
+      {"items", listed},
+      {"stray_files", v.strays}};
+  fmt::print("{}\n", out.dump(1));
+}
+
+void print_status_text(const StatusView& v, bool list) {
+  const auto& items = v.survey.items;
+  const bool complete = v.survey.to_run() == 0;
+  // The units a run would still compute (or sample), each by state, key and label: the first
+  // few, or all of them with --list.
+  int listed = 0;
+  for (const auto& i : items)
+    if (i.state != ItemState::Current && (list || listed < kFirstToRun)) {
+      fmt::print("{:<9} {} {}\n", state_name(i.state), i.key, i.label);
+      ++listed;
     }
-    fmt::print("{:<32} {:>6} {:>8} {:>9}\n", "all", total[0], total[1], total[2]);
-    for (const auto& [kind, by] : stale)
-      for (const auto& [state, n] : by)
-        fmt::print("{} done unit(s) of {}: {}\n", n, kind,
-                   state == ItemState::Stale
-                       ? "stale (a sample found a mismatch, or not sampled); `vaup run` "
-                         "recomputes them"
-                       : fmt::format("of other code than this binary's {} (or of none); `vaup "
-                                     "run` reruns their first trials and re-stamps them if "
-                                     "they agree",
-                                     study::code_fingerprint()));
-    std::string states;
-    for (const auto state :
-         {ItemState::Current, ItemState::Missing, ItemState::Copied, ItemState::Corrupt,
-          ItemState::Stale, ItemState::Unchecked, ItemState::Forced})
-      if (const int n = survey.count(state); n > 0)
-        states += fmt::format("{}{} {}", states.empty() ? "" : ", ", n,
-                              state == ItemState::Current ? "done" : state_name(state));
-    if (!states.empty()) fmt::print("by state: {}\n", states);
-    fmt::print("store: {} ({})\n", store.root().string(), located.placed_by);
-    fmt::print("{}\n", complete ? "complete: nothing to run"
-                                : fmt::format("incomplete: {} of {} to run (`vaup run --dry-run` "
-                                              "says why)",
-                                              survey.to_run(), items.size()));
+  if (v.survey.to_run() > listed)
+    fmt::print("... and {} more to run (`vaup status --list` lists every one)\n",
+               v.survey.to_run() - listed);
+  fmt::print("{:<32} {:>6} {:>8} {:>9}\n", "section study action-set", "done", "missing",
+             "unusable");
+  std::array<int, 3> total{};
+  const auto print_row = [&](const Row& r) {
+    fmt::print("{:<32} {:>6} {:>8} {:>9}\n", r.name, r.n[0], r.n[1], r.n[2]);
+    for (std::size_t c = 0; c < 3; ++c) total[c] += r.n[c];
+  };
+  for (const auto& [k, r] : v.table.unit_rows) print_row(r);
+  for (std::size_t t = 0; t < v.table.table_rows.size(); ++t) {
+    print_row(v.table.table_rows[t]);
+    const auto& item = items[v.work.units.size() + t];
+    if (!item.detail.empty() && item.state == ItemState::Missing)
+      fmt::print("{:<32} {}\n", "", item.detail);  // "2 of 3 seeds done by shards"
   }
-  if (!complete) throw CommandExit(1, "");
+  fmt::print("{:<32} {:>6} {:>8} {:>9}\n", "all", total[0], total[1], total[2]);
+  for (const auto& [kind, by] : v.table.stale)
+    for (const auto& [state, n] : by)
+      fmt::print("{} done unit(s) of {}: {}\n", n, kind,
+                 state == ItemState::Stale
+                     ? "stale (a sample found a mismatch, or not sampled); `vaup run` "
+                       "recomputes them"
+                     : fmt::format("of other code than this binary's {} (or of none); `vaup "
+                                   "run` reruns their first trials and re-stamps them if "
+                                   "they agree",
+                                   study::code_fingerprint()));
+  std::string states;
+  for (const auto state :
+       {ItemState::Current, ItemState::Missing, ItemState::Copied, ItemState::Corrupt,
+        ItemState::Stale, ItemState::Unchecked, ItemState::Forced})
+    if (const int n = v.survey.count(state); n > 0)
+      states += fmt::format("{}{} {}", states.empty() ? "" : ", ", n,
+                            state == ItemState::Current ? "done" : state_name(state));
+  if (!states.empty()) fmt::print("by state: {}\n", states);
+  fmt::print("store: {} ({})\n", v.store.root().string(), v.located.placed_by);
+  fmt::print("{}\n", complete ? "complete: nothing to run"
+                              : fmt::format("incomplete: {} of {} to run (`vaup run --dry-run` "
+                                            "says why)",
+                                            v.survey.to_run(), items.size()));
+}
+
+void status(const StatusArgs& a) {
+  const auto suites = a.suite.suites();
+  const auto work = select_work(suites, a.only, a.section);
+  const auto located = paths::locate_store(a.suite.results, a.suite.data, a.suite.results_name);
+  const bool shared = located.source != paths::Store::Source::Option &&
+                      located.source != paths::Store::Source::BesideData;
+  const study::ResultStore store(located.root);
+  check_store_paths(work.units, work.tables, store);
+  // An interrupted forced run of this selection: what it has not redone is still to run.
+  const auto marker = marker_of(store, force_selection(suites, a.only, a.section), "");
+  const auto survey =
+      survey_store(work.units, work.tables, store, {.marker = marker ? &*marker : nullptr});
+  if (marker)
+    fmt::print(stderr,
+               "vaup: a forced run of this selection started {} was interrupted: {} item(s) it "
+               "has not redone are listed as forced; `vaup run --force` with the same options "
+               "resumes it\n",
+               marker->since(), survey.count(ItemState::Forced));
+  const auto& items = survey.items;  // units first, in work.units' order
+
+  const auto table = status_table(work, items);
+  const auto strays = report_strays(suites, store, a, shared);
+  const StatusView view{suites, work, survey, table, located, store, marker, strays};
+  if (a.json)
+    print_status_json(view);
+  else
+    print_status_text(view, a.list);
+  if (survey.to_run() != 0) throw CommandExit(1, "");
 }
 
 }  // namespace
