@@ -155,22 +155,20 @@ Json headline_context(const DataIndex& index) {
   return Json{{"rows", out}, {"has_rows", !rows.empty()}};
 }
 
-Json verdicts_context(const DataIndex& index) {
-  const auto& v = index.data().verification;
-  if (!v) return Json{{"verified", false}};
-  Json c{{"verified", true}, {"margin", fmt::format("{}", v->margin)}};
+namespace {
 
-  // Tallies: the three verdicts, the power, the rows that differ.
+// Tallies: the three verdicts, the power, the rows that differ.
+Json tallies_verdicts(const dataset::Verification& v) {
   long eq = 0, inc = 0, diff = 0, no_mdd = 0, within_margin = 0;
   std::vector<double> mdd;
   Json different = Json::array();
-  for (const auto& r : v->rows) {
+  for (const auto& r : v.rows) {
     const auto& e = r.equivalence;
     eq += e.verdict == "equivalent";
     inc += e.verdict == "inconclusive";
     if (e.mdd) {
       mdd.push_back(*e.mdd);
-      within_margin += *e.mdd <= v->margin;
+      within_margin += *e.mdd <= v.margin;
     } else {
       ++no_mdd;
     }
@@ -193,38 +191,41 @@ Json verdicts_context(const DataIndex& index) {
     return mdd.empty() ? std::string(kNone)
                        : format_fixed(mdd[static_cast<std::size_t>(q * (mdd.size() - 1))], 2);
   };
-  const long rows = static_cast<long>(v->rows.size());
-  c["tallies"] = {{"rows", std::to_string(rows)},
-                  {"equivalent", count_of(eq, rows)},
-                  {"inconclusive", count_of(inc, rows)},
-                  {"different", count_of(diff, rows)},
-                  {"mdd_min", at(0)},
-                  {"mdd_median", at(0.5)},
-                  {"mdd_max", at(1)},
-                  {"mdd_within", count_of(within_margin, rows)},
-                  {"mdd_none", std::to_string(no_mdd)},
-                  {"different_rows", different},
-                  {"has_different", !different.empty()}};
-  if (v->global) {
-    const auto& g = *v->global;
-    c["global"] = {{"rows", std::to_string(g.rows)},
-                   {"resamples", std::to_string(g.resamples)},
-                   {"seed", std::to_string(g.seed)},
-                   {"combined", format_fixed(g.combined, 1)},
-                   {"combined_null_mean", format_fixed(g.combined_null_mean, 1)},
-                   {"combined_p", p_text(g.combined_p)},
-                   {"mean_effect", signed_fixed(g.mean_effect, 4)},
-                   {"mean_effect_p", p_text(g.mean_effect_p)},
-                   {"excluding_zero", std::to_string(g.excluding_zero)},
-                   {"excluding_zero_expected", format_fixed(g.excluding_zero_expected, 1)},
-                   {"excluding_zero_p", p_text(g.excluding_zero_p)}};
-  }
+  const long rows = static_cast<long>(v.rows.size());
+  return {{"rows", std::to_string(rows)},
+          {"equivalent", count_of(eq, rows)},
+          {"inconclusive", count_of(inc, rows)},
+          {"different", count_of(diff, rows)},
+          {"mdd_min", at(0)},
+          {"mdd_median", at(0.5)},
+          {"mdd_max", at(1)},
+          {"mdd_within", count_of(within_margin, rows)},
+          {"mdd_none", std::to_string(no_mdd)},
+          {"different_rows", different},
+          {"has_different", !different.empty()}};
+}
 
-  // Performance: the misses under the two-sample interval, and how many the one-sample
-  // interval over our trials alone would have called.
+// The global test over the rows.
+Json global_verdict(const dataset::GlobalTestRecord& g) {
+  return {{"rows", std::to_string(g.rows)},
+          {"resamples", std::to_string(g.resamples)},
+          {"seed", std::to_string(g.seed)},
+          {"combined", format_fixed(g.combined, 1)},
+          {"combined_null_mean", format_fixed(g.combined_null_mean, 1)},
+          {"combined_p", p_text(g.combined_p)},
+          {"mean_effect", signed_fixed(g.mean_effect, 4)},
+          {"mean_effect_p", p_text(g.mean_effect_p)},
+          {"excluding_zero", std::to_string(g.excluding_zero)},
+          {"excluding_zero_expected", format_fixed(g.excluding_zero_expected, 1)},
+          {"excluding_zero_p", p_text(g.excluding_zero_p)}};
+}
+
+// Performance: the misses under the two-sample interval, and how many the one-sample
+// interval over our trials alone would have called.
+Json performance_verdicts(const dataset::Verification& v) {
   long one_sample_misses = 0, two_sample_misses = 0, judged = 0;
   Json misses = Json::array();
-  for (const auto& p : v->performance) {
+  for (const auto& p : v.performance) {
     if (!p.inside) continue;
     ++judged;
     one_sample_misses += p.inside_one_sample && !*p.inside_one_sample;
@@ -243,22 +244,24 @@ Json verdicts_context(const DataIndex& index) {
                                        : std::string(kNone)}});
   }
   Json typos = Json::array();
-  for (const auto& p : v->performance)
+  for (const auto& p : v.performance)
     if (p.note.find("typo") != std::string::npos)
       typos.push_back(
           {{"text", fmt::format("{} {} {}: {}", p.table, level_title(p.env), p.stat, p.note)}});
-  c["performance"] = {{"judged", std::to_string(judged)},
-                      {"statistics", std::to_string(v->performance.size())},
-                      {"misses", std::to_string(two_sample_misses)},
-                      {"one_sample_misses", std::to_string(one_sample_misses)},
-                      {"rows", misses},
-                      {"has_misses", !misses.empty()},
-                      {"typos", typos}};
+  return {{"judged", std::to_string(judged)},
+          {"statistics", std::to_string(v.performance.size())},
+          {"misses", std::to_string(two_sample_misses)},
+          {"one_sample_misses", std::to_string(one_sample_misses)},
+          {"rows", misses},
+          {"has_misses", !misses.empty()},
+          {"typos", typos}};
+}
 
-  // Ablation: by the share of seeds first, the master seed second.
+// Ablation: by the share of seeds first, the master seed second.
+Json ablation_verdicts(const dataset::Verification& v) {
   Json cells = Json::array();
   long share_differ = 0, seed_differ = 0, ties = 0, improbable = 0;
-  for (const auto& a : v->ablation) {
+  for (const auto& a : v.ablation) {
     share_differ += a.agrees_by_share && !*a.agrees_by_share;
     seed_differ += a.agrees && !*a.agrees;
     ties += a.share && !a.agrees_by_share;
@@ -285,13 +288,25 @@ Json verdicts_context(const DataIndex& index) {
                             format_fixed(*a.mark_low, 2), format_fixed(*a.mark_high, 2))
               : std::string(kNone)}});
   }
-  c["ablation"] = {{"cells", std::to_string(v->ablation.size())},
-                   {"share_differ", std::to_string(share_differ)},
-                   {"seed_differ", std::to_string(seed_differ)},
-                   {"ties", std::to_string(ties)},
-                   {"improbable", std::to_string(improbable)},
-                   {"rows", cells},
-                   {"has_rows", !cells.empty()}};
+  return {{"cells", std::to_string(v.ablation.size())},
+          {"share_differ", std::to_string(share_differ)},
+          {"seed_differ", std::to_string(seed_differ)},
+          {"ties", std::to_string(ties)},
+          {"improbable", std::to_string(improbable)},
+          {"rows", cells},
+          {"has_rows", !cells.empty()}};
+}
+
+}  // namespace
+
+Json verdicts_context(const DataIndex& index) {
+  const auto& v = index.data().verification;
+  if (!v) return Json{{"verified", false}};
+  Json c{{"verified", true}, {"margin", fmt::format("{}", v->margin)}};
+  c["tallies"] = tallies_verdicts(*v);
+  if (v->global) c["global"] = global_verdict(*v->global);
+  c["performance"] = performance_verdicts(*v);
+  c["ablation"] = ablation_verdicts(*v);
   return c;
 }
 
