@@ -197,90 +197,91 @@ dataset::CurveComparison compare_curves(const std::vector<std::vector<double>>& 
   return c;
 }
 
-dataset::TrialComparison compare_raw_trials(
-    const dataset::Dataset& data, const published::Published& printed,
-    const published::RawResults& raw, const std::string& file,
+namespace {
+
+// Our performance row of `profile` at the block's published settings, if any.
+const dataset::PerformanceRow* row_of(const dataset::Dataset& data,
+                                      const published::Published& printed,
+                                      const published::RawPerformance& block,
+                                      const std::string& profile) {
+  if (!data.performance) return nullptr;
+  for (const auto& e : *data.performance)
+    if (e.profile == profile && e.agent == block.agent && e.action_set == block.action_set &&
+        e.env == block.env &&
+        differing_settings(e.settings, e.agent, agents::profile_by_name(e.profile), std::nullopt,
+                           true, printed)
+            .empty())
+      return &e;
+  return nullptr;
+}
+
+// One block of the thesis's raw curves against our trials' curves of the same row, with the
+// printed tables' verdicts on its statistics; "not judged", saying why, without our curves.
+dataset::CurveComparison compare_block(
+    const published::RawPerformance& block, const dataset::Dataset& data,
+    const published::Published& printed, const published::RawResults& raw,
     const std::vector<dataset::PerformanceVerdict>& printed_verdicts,
     const std::function<study::StoredCurves(const dataset::PerformanceRow&)>& curves_of,
     const RawTrialOptions& o) {
-  dataset::TrialComparison t;
-  t.file = file;
-  t.publication = raw.publication;
-  t.alpha = o.alpha;
-  t.margin = o.margin;
-  t.permutations = o.permutations;
-
-  const auto row_of = [&](const published::RawPerformance& block,
-                          const std::string& profile) -> const dataset::PerformanceRow* {
-    if (!data.performance) return nullptr;
-    for (const auto& e : *data.performance)
-      if (e.profile == profile && e.agent == block.agent && e.action_set == block.action_set &&
-          e.env == block.env &&
-          differing_settings(e.settings, e.agent, agents::profile_by_name(e.profile), std::nullopt,
-                             true, printed)
-              .empty())
-        return &e;
-    return nullptr;
-  };
-
-  for (const auto& block : raw.performance) {
-    dataset::CurveComparison c;
-    c.agent = block.agent;
-    c.action_set = block.action_set;
-    c.env = block.env;
-    c.thesis_trials = static_cast<int>(block.trials.size());
-    c.profile = raw.publication;
-    const auto* e = row_of(block, c.profile);
-    if (!e && block.agent == agents::AgentId::QLearning && c.profile != "thesis-2022") {
-      c.profile = "thesis-2022";
-      e = row_of(block, c.profile);
-    }
-    study::StoredCurves found;
-    if (e) found = curves_of(*e);
-    if (!e) {
-      c.verdict = "not judged";
-      c.note = fmt::format("no performance row of profile {} at the published settings", c.profile);
-    } else if (found.curves.empty()) {
+  dataset::CurveComparison c;
+  c.agent = block.agent;
+  c.action_set = block.action_set;
+  c.env = block.env;
+  c.thesis_trials = static_cast<int>(block.trials.size());
+  c.profile = raw.publication;
+  const auto* e = row_of(data, printed, block, c.profile);
+  if (!e && block.agent == agents::AgentId::QLearning && c.profile != "thesis-2022") {
+    c.profile = "thesis-2022";
+    e = row_of(data, printed, block, c.profile);
+  }
+  study::StoredCurves found;
+  if (e) found = curves_of(*e);
+  if (!e) {
+    c.verdict = "not judged";
+    c.note = fmt::format("no performance row of profile {} at the published settings", c.profile);
+  } else if (found.curves.empty()) {
+    c.verdict = "not judged";
+    c.source = e->source;
+    c.ours_trials = e->trials;
+    c.note = fmt::format("no per-trial curves: {}",
+                         found.problem.empty() ? "no unit store given" : found.problem);
+  } else {
+    std::vector<std::vector<double>> ours, theirs;
+    for (const auto& curve : found.curves) ours.emplace_back(curve.begin(), curve.end());
+    for (const auto& curve : block.trials) theirs.emplace_back(curve.begin(), curve.end());
+    if (ours.front().size() != theirs.front().size()) {
       c.verdict = "not judged";
       c.source = e->source;
-      c.ours_trials = e->trials;
-      c.note = fmt::format("no per-trial curves: {}",
-                           found.problem.empty() ? "no unit store given" : found.problem);
+      c.note = fmt::format("our curves have {} points, the thesis's {}", ours.front().size(),
+                           theirs.front().size());
     } else {
-      std::vector<std::vector<double>> ours, theirs;
-      for (const auto& curve : found.curves) ours.emplace_back(curve.begin(), curve.end());
-      for (const auto& curve : block.trials) theirs.emplace_back(curve.begin(), curve.end());
-      if (ours.front().size() != theirs.front().size()) {
-        c.verdict = "not judged";
-        c.source = e->source;
-        c.note = fmt::format("our curves have {} points, the thesis's {}", ours.front().size(),
-                             theirs.front().size());
-      } else {
-        const auto seed = agents::fnv1a64(
-            fmt::format("verify;raw;{};{};{};{}", raw.publication, agents::agent_name(block.agent),
-                        gridworld::action_set_name(block.action_set), block.env));
-        auto judged = compare_curves(ours, theirs, seed, o);
-        judged.agent = c.agent;
-        judged.action_set = c.action_set;
-        judged.env = c.env;
-        judged.profile = c.profile;
-        judged.source = e->source;
-        if (c.profile != raw.publication)
-          judged.note = fmt::format("our rows of profile {}: Q-learning's code is the same in both",
-                                    c.profile);
-        c = std::move(judged);
-        const auto* table = published::find_performance(printed, c.agent, c.action_set);
-        for (auto& s : c.statistics)
-          for (const auto& pv : printed_verdicts)
-            if (table && pv.table == table->table && pv.env == c.env && pv.stat == s.stat &&
-                pv.agent == c.agent && pv.action_set == c.action_set)
-              s.printed_inside = pv.inside;
-      }
+      const auto seed = agents::fnv1a64(
+          fmt::format("verify;raw;{};{};{};{}", raw.publication, agents::agent_name(block.agent),
+                      gridworld::action_set_name(block.action_set), block.env));
+      auto judged = compare_curves(ours, theirs, seed, o);
+      judged.agent = c.agent;
+      judged.action_set = c.action_set;
+      judged.env = c.env;
+      judged.profile = c.profile;
+      judged.source = e->source;
+      if (c.profile != raw.publication)
+        judged.note =
+            fmt::format("our rows of profile {}: Q-learning's code is the same in both", c.profile);
+      c = std::move(judged);
+      const auto* table = published::find_performance(printed, c.agent, c.action_set);
+      for (auto& s : c.statistics)
+        for (const auto& pv : printed_verdicts)
+          if (table && pv.table == table->table && pv.env == c.env && pv.stat == s.stat &&
+              pv.agent == c.agent && pv.action_set == c.action_set)
+            s.printed_inside = pv.inside;
     }
-    t.curves.push_back(std::move(c));
   }
+  return c;
+}
 
-  // Multiplicity across the publication: Holm over the curves, BH over every statistic.
+// Multiplicity across the publication: Holm over the curves, BH over every statistic; then
+// each curve's and statistic's verdict and the counts.
+void judge_across_publication(dataset::TrialComparison& t, const RawTrialOptions& o) {
   std::vector<double> curve_p, stat_p;
   for (const auto& c : t.curves) {
     if (c.statistics.empty()) continue;
@@ -320,8 +321,12 @@ dataset::TrialComparison compare_raw_trials(
     }
   }
   t.printed_misses_expected = 0.05 * t.printed_cells;
+}
 
-  // Our tally rows against the raw counts, by the printed tables' test.
+// Our tally rows against the raw counts, by the printed tables' test.
+void compare_raw_tallies(const dataset::Dataset& data, const published::Published& printed,
+                         const published::RawResults& raw, const RawTrialOptions& o,
+                         dataset::TrialComparison& t) {
   if (std::any_of(data.counts.begin(), data.counts.end(),
                   [&](const dataset::CountsRow& r) { return r.profile == raw.publication; })) {
     const auto judged =
@@ -336,6 +341,27 @@ dataset::TrialComparison compare_raw_trials(
             gridworld::action_set_name(r.action_set), r.env, study::param_name(r.param), r.label));
     }
   }
+}
+
+}  // namespace
+
+dataset::TrialComparison compare_raw_trials(
+    const dataset::Dataset& data, const published::Published& printed,
+    const published::RawResults& raw, const std::string& file,
+    const std::vector<dataset::PerformanceVerdict>& printed_verdicts,
+    const std::function<study::StoredCurves(const dataset::PerformanceRow&)>& curves_of,
+    const RawTrialOptions& o) {
+  dataset::TrialComparison t;
+  t.file = file;
+  t.publication = raw.publication;
+  t.alpha = o.alpha;
+  t.margin = o.margin;
+  t.permutations = o.permutations;
+
+  for (const auto& block : raw.performance)
+    t.curves.push_back(compare_block(block, data, printed, raw, printed_verdicts, curves_of, o));
+  judge_across_publication(t, o);
+  compare_raw_tallies(data, printed, raw, o, t);
   return t;
 }
 
