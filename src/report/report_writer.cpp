@@ -114,34 +114,11 @@ void link_documents(std::string& article, std::string& companion) {
   declare(companion, in_companion, in_article);
 }
 
-}  // namespace
-
-ReportFiles write_report(const ReportOptions& options) {
-  const bool latex = options.latex || options.pdf;
-  const auto step = [&](const std::string& what) {
-    if (options.progress) options.progress(what);
-  };
-  // Fail before any drawing when the PDF cannot be built.
-  if (options.pdf && !latex_available()) build_pdf({}, {}, {}, 0);
-
-  const ReportInputs data = load_report_inputs(options.data);
-  Published published;
-  try {
-    published = published::load_published(options.published);
-  } catch (const std::runtime_error& e) {
-    throw ReportInputError(e.what());
-  }
-  std::optional<ReferenceRuns> reference;
-  if (!options.reference.empty() && (options.reference_required || fs::exists(options.reference)))
-    reference = load_reference_runs(options.reference);
-  const ReportModel model = build_report_model(
-      data, published,
-      {options.config_path, reference ? &*reference : nullptr, options.rendered_commit,
-       options.rendered_dirty, options.data.string(), load_raw_beside(options.published)});
-
-  // Templates first: a broken one fails before anything is drawn or written. The article and
-  // its companion render one context; the companion's adds in_companion, which the partials
-  // both documents share test to show their article or their companion part.
+// Templates first: a broken one fails before anything is drawn or written. The article and
+// its companion render one context; the companion's adds in_companion, which the partials
+// both documents share test to show their article or their companion part.
+std::vector<Document> render_documents(const ReportModel& model, const ReportOptions& options,
+                                       bool latex) {
   nlohmann::ordered_json companion_context = model.context;
   companion_context["in_companion"] = true;
   std::vector<Document> documents;
@@ -169,19 +146,17 @@ ReportFiles write_report(const ReportOptions& options) {
         link_markdown_references(companion, in_companion, in_article, "report.md"));
   }
 
-  ReportFiles files;
-  const fs::path figures = options.out / "figures";
-  std::set<fs::path> drawn;
-  std::vector<std::pair<const FigureJob*, fs::path>> draws;
-  for (const auto& job : model.figures)
-    for (const auto& ext : figure_extensions(job, options.markdown, latex)) {
-      drawn.insert(figures / (job.stem + ext));
-      draws.emplace_back(&job, figures / (job.stem + ext));
-    }
+  return documents;
+}
 
-  // Where the report writes, checked before it writes anything: figures/ a folder (never a
-  // link to one elsewhere), and each file it replaces one it wrote.
-  std::set<std::string> listed = listed_files(options.out);
+// Where the report writes, checked before it writes anything: figures/ a folder (never a
+// link to one elsewhere), and each file it replaces one it wrote (`listed`). Returns the files
+// it writes, relative to the output folder.
+std::vector<std::string> checked_targets(const ReportOptions& options,
+                                         const std::set<std::string>& listed,
+                                         const std::set<fs::path>& drawn,
+                                         const std::vector<Document>& documents, bool latex) {
+  const fs::path figures = options.out / "figures";
   const auto figures_kind = base::entry_kind(figures);
   if (figures_kind != base::EntryKind::Absent && figures_kind != base::EntryKind::Directory)
     throw base::ForeignFile(figures.string() + ": " + base::entry_description(figures) +
@@ -203,20 +178,15 @@ ReportFiles write_report(const ReportOptions& options) {
     base::check_replaceable(
         options.out / t, [&](const fs::path& p) { return listed.count(t) > 0 && of_its_kind(p); },
         "vaup report (" + (options.out / kMarkerFile).string() + " does not list it)");
-  // Listed before they are written: a render killed midway leaves no file of its own unlisted.
-  listed.insert(targets.begin(), targets.end());
-  write_marker(options.out, listed);
-  fs::create_directories(figures);
-  // Told once the inputs are read, the templates rendered and the places checked, so bad input
-  // stays one line.
-  step(options.data.string() + " read and the text rendered; drawing " +
-       std::to_string(draws.size()) + " figure files into " + figures.string());
-  // Each file on its own surface and task (PNG compression is most of the time); the bytes of
-  // a figure do not depend on which thread draws it.
-  tbb::parallel_for(std::size_t{0}, draws.size(),
-                    [&](std::size_t i) { write_figure(*draws[i].first, draws[i].second); });
-  // Figures of an earlier render the report no longer names: only those the marker lists, and
-  // only the formats drawn now (a Markdown-only run keeps the PDFs report.tex names).
+  return targets;
+}
+
+// Figures of an earlier render the report no longer names: only those the marker lists, and
+// only the formats drawn now (a Markdown-only run keeps the PDFs report.tex names). Removed
+// from `listed` too, as are listed files no longer there.
+void remove_stale_figures(const ReportOptions& options, const std::set<fs::path>& drawn, bool latex,
+                          std::set<std::string>& listed) {
+  const fs::path figures = options.out / "figures";
   for (auto it = listed.begin(); it != listed.end();) {
     const fs::path path = options.out / *it;
     const auto ext = path.extension();
@@ -227,8 +197,14 @@ ReportFiles write_report(const ReportOptions& options) {
     it = stale || base::entry_kind(path) == base::EntryKind::Absent ? listed.erase(it)
                                                                     : std::next(it);
   }
-  files.figures = static_cast<int>(drawn.size());
+}
 
+// The documents, each format asked for; the PDFs built last, from the .tex just written.
+void write_documents(const ReportOptions& options, const std::vector<Document>& documents,
+                     bool latex, long epoch, ReportFiles& files) {
+  const auto step = [&](const std::string& what) {
+    if (options.progress) options.progress(what);
+  };
   for (const auto& d : documents) {
     if (options.markdown) {
       const auto path = options.out / (d.name + ".md");
@@ -245,10 +221,66 @@ ReportFiles write_report(const ReportOptions& options) {
     for (const auto& d : documents) {
       const auto path = options.out / (d.name + ".pdf");
       step("building " + path.string() + " with LaTeX");
-      build_pdf(options.out / (d.name + ".tex"), options.out / ".tex-build", path,
-                source_date_epoch(data.provenance.last_finished));
+      build_pdf(options.out / (d.name + ".tex"), options.out / ".tex-build", path, epoch);
       files.documents.push_back(path);
     }
+}
+
+}  // namespace
+
+ReportFiles write_report(const ReportOptions& options) {
+  const bool latex = options.latex || options.pdf;
+  const auto step = [&](const std::string& what) {
+    if (options.progress) options.progress(what);
+  };
+  // Fail before any drawing when the PDF cannot be built.
+  if (options.pdf && !latex_available()) build_pdf({}, {}, {}, 0);
+
+  const ReportInputs data = load_report_inputs(options.data);
+  Published published;
+  try {
+    published = published::load_published(options.published);
+  } catch (const std::runtime_error& e) {
+    throw ReportInputError(e.what());
+  }
+  std::optional<ReferenceRuns> reference;
+  if (!options.reference.empty() && (options.reference_required || fs::exists(options.reference)))
+    reference = load_reference_runs(options.reference);
+  const ReportModel model = build_report_model(
+      data, published,
+      {options.config_path, reference ? &*reference : nullptr, options.rendered_commit,
+       options.rendered_dirty, options.data.string(), load_raw_beside(options.published)});
+
+  std::vector<Document> documents = render_documents(model, options, latex);
+  ReportFiles files;
+  const fs::path figures = options.out / "figures";
+  std::set<fs::path> drawn;
+  std::vector<std::pair<const FigureJob*, fs::path>> draws;
+  for (const auto& job : model.figures)
+    for (const auto& ext : figure_extensions(job, options.markdown, latex)) {
+      drawn.insert(figures / (job.stem + ext));
+      draws.emplace_back(&job, figures / (job.stem + ext));
+    }
+
+  std::set<std::string> listed = listed_files(options.out);
+  const auto targets = checked_targets(options, listed, drawn, documents, latex);
+  // Listed before they are written: a render killed midway leaves no file of its own unlisted.
+  listed.insert(targets.begin(), targets.end());
+  write_marker(options.out, listed);
+  fs::create_directories(figures);
+  // Told once the inputs are read, the templates rendered and the places checked, so bad input
+  // stays one line.
+  step(options.data.string() + " read and the text rendered; drawing " +
+       std::to_string(draws.size()) + " figure files into " + figures.string());
+  // Each file on its own surface and task (PNG compression is most of the time); the bytes of
+  // a figure do not depend on which thread draws it.
+  tbb::parallel_for(std::size_t{0}, draws.size(),
+                    [&](std::size_t i) { write_figure(*draws[i].first, draws[i].second); });
+  remove_stale_figures(options, drawn, latex, listed);
+  files.figures = static_cast<int>(drawn.size());
+
+  write_documents(options, documents, latex, source_date_epoch(data.provenance.last_finished),
+                  files);
   listed.insert(targets.begin(), targets.end());
   write_marker(options.out, listed);
   return files;
