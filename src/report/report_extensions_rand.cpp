@@ -92,7 +92,11 @@ Json rand_part(const Extensions& e, std::vector<FigureJob>& figures) {
           {"missing", joined(missing_sets(e))}};
 }
 
-Json reseed_part(const Extensions& e, const DataIndex& index, std::vector<FigureJob>& figures) {
+namespace {
+
+// The reseeded suites' marks: per table, agent and level the share of the suites whose mark
+// agrees with the published one (a figure), and the counts of the agreement.
+Json reseed_marks(const Extensions& e, std::vector<FigureJob>& figures) {
   const int n = static_cast<int>(e.reseeds.size());
   auto marks = share_map("Agent", fmt::format("share of the {} suites\nagreeing with the mark", n));
   int all = 0, agree_all = 0, agree_majority = 0, agree_total = 0, mark_total = 0;
@@ -131,6 +135,17 @@ Json reseed_part(const Extensions& e, const DataIndex& index, std::vector<Figure
   }
   figures.push_back({"extensions-reseed-marks", std::move(marks)});
 
+  return {{"marks_stem", "extensions-reseed-marks"},
+          {"marks", all},
+          {"agree_all", agree_all},
+          {"agree_majority", agree_majority},
+          {"agree_share", format_percent(agree_total, mark_total)}};
+}
+
+// The claims judged on each reseeded suite: their verdicts (a figure, marked where one differs
+// from the master seed's), the rows of the table and the counts.
+Json reseed_claims(const Extensions& e, const DataIndex& index, std::vector<FigureJob>& figures) {
+  const int n = static_cast<int>(e.reseeds.size());
   figures::HeatMap claims;
   for (int s = 0; s < n; ++s) claims.column_labels.push_back(std::to_string(s + 1));
   claims.row_title = "Claim";
@@ -190,17 +205,7 @@ Json reseed_part(const Extensions& e, const DataIndex& index, std::vector<Figure
   }
   claims.groups.push_back(std::move(group));
   figures.push_back({"extensions-reseed-claims", std::move(claims)});
-  std::string seeds;
-  if (!e.reseeds.empty()) seeds = fmt::format("{}–{}", e.reseeds.front(), e.reseeds.back());
-  return {{"marks_stem", "extensions-reseed-marks"},
-          {"claims_stem", "extensions-reseed-claims"},
-          {"suites", n},
-          {"seeds", seeds},
-          {"trials", e.reseed_trials},
-          {"marks", all},
-          {"agree_all", agree_all},
-          {"agree_majority", agree_majority},
-          {"agree_share", format_percent(agree_total, mark_total)},
+  return {{"claims_stem", "extensions-reseed-claims"},
           {"claims", claim_rows},
           {"claim_count", e.reseed_claims.size()},
           {"has_main", compared > 0},
@@ -218,6 +223,19 @@ Json reseed_part(const Extensions& e, const DataIndex& index, std::vector<Figure
           {"pooled", e.reseed_summary.pooled},
           {"pooled_supported", e.reseed_summary.pooled_supported},
           {"pooled_checks", pooled_checks}};
+}
+
+}  // namespace
+
+Json reseed_part(const Extensions& e, const DataIndex& index, std::vector<FigureJob>& figures) {
+  std::string seeds;
+  if (!e.reseeds.empty()) seeds = fmt::format("{}–{}", e.reseeds.front(), e.reseeds.back());
+  Json out{{"suites", static_cast<int>(e.reseeds.size())},
+           {"seeds", seeds},
+           {"trials", e.reseed_trials}};
+  out.update(reseed_marks(e, figures));
+  out.update(reseed_claims(e, index, figures));
+  return out;
 }
 
 }  // namespace vaup::report::extensions
