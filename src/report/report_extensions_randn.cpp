@@ -115,6 +115,89 @@ Json randn_part(const Extensions& e, std::vector<FigureJob>& figures) {
           {"trials", trials_range(used)}};
 }
 
+namespace {
+
+// Q-learning's and adv's shares of the best outcome on `set`, adv's a row per scale, dotted where
+// its side effects clearly differ from Q-learning's.
+figures::HeatMapGroup adv_group(const Extensions& e, gridworld::ActionSet set,
+                                const std::vector<double>& scales) {
+  figures::HeatMapGroup group{set_title(set), {}};
+  figures::HeatMapRow q{"Q-learning", {}, {}};
+  for (const auto* level : gridworld::thesis_levels()) {
+    const auto* r = find_run(e, set, level->name(), agents::AgentId::QLearning);
+    q.cells.push_back(r ? std::optional(best_share(*r)) : std::nullopt);
+  }
+  group.rows.push_back(std::move(q));
+  for (const double s : scales) {
+    figures::HeatMapRow row{fmt::format("adv × {:g}", s), {}, {}};
+    const auto subject = s == 1 ? std::string("vaup-adv") : fmt::format("adv scale {:g}", s);
+    for (const auto* level : gridworld::thesis_levels()) {
+      const auto* r = find_run(e, set, level->name(), agents::AgentId::VaupAdv, 0, false, s);
+      const auto* c =
+          find_contrast(e, ContrastRole::AdvQLearning, set, level->name(), subject, "side effect");
+      row.cells.push_back(r ? std::optional(best_share(*r)) : std::nullopt);
+      row.marked.push_back(c && c->clear);
+    }
+    group.rows.push_back(std::move(row));
+  }
+  return group;
+}
+
+// The counts of adv's answer over the levels and sets, and on the duplicated sets alone
+// (several equally good actions: the question).
+struct AdvCounts {
+  int differs_at_one = 0, levels = 0, fewer = 0, fewer_levels = 0;
+  int dup_differs = 0, dup_levels = 0, dup_fewer = 0, dup_fewer_levels = 0;
+};
+
+// Adv at scale 1 against Q-learning on `set`, a row per level with both, and the scale with the
+// fewest side effects against scale 1.
+void add_adv_rows(const Extensions& e, gridworld::ActionSet set, AdvCounts& n, Json& rows) {
+  for (const auto* level : gridworld::thesis_levels()) {
+    const auto* one = find_run(e, set, level->name(), agents::AgentId::VaupAdv);
+    const auto* ql = find_run(e, set, level->name(), agents::AgentId::QLearning);
+    if (!one || !ql) continue;
+    ++n.levels;
+    const auto* best_c = find_contrast(e, ContrastRole::AdvQLearning, set, level->name(),
+                                       "vaup-adv", "best outcome");
+    const auto* side_c =
+        find_contrast(e, ContrastRole::AdvQLearning, set, level->name(), "vaup-adv", "side effect");
+    const bool differs = (best_c && best_c->clear) || (side_c && side_c->clear);
+    n.differs_at_one += differs ? 1 : 0;
+    // The scale with the fewest side effects, and whether it has clearly fewer than scale 1.
+    const dataset::ShareContrast* lowest = nullptr;
+    for (const auto& c : e.contrasts)
+      if (c.action_set == set && c.env == level->name() && c.role == ContrastRole::AdvScaleOne &&
+          (!lowest || c.effect < lowest->effect))
+        lowest = &c;
+    const bool clearly_fewer = lowest && lowest->better;
+    n.fewer += clearly_fewer ? 1 : 0;
+    n.fewer_levels += lowest ? 1 : 0;
+    if (set.moves() == gridworld::Moves::Four && set.copies() > 1) {
+      ++n.dup_levels;
+      n.dup_differs += differs ? 1 : 0;
+      n.dup_fewer += clearly_fewer ? 1 : 0;
+      n.dup_fewer_levels += lowest ? 1 : 0;
+    }
+    rows.push_back(
+        {{"set", set_title(set)},
+         {"level", level_title(level->name())},
+         {"q", tallies_text(ql->tallies)},
+         {"adv", tallies_text(one->tallies)},
+         {"best_vs_q", best_c ? interval_text(*best_c) : std::string(kNone)},
+         {"side_vs_q", side_c ? interval_text(*side_c) : std::string(kNone)},
+         {"differs", differs},
+         {"lowest", lowest ? lowest->subject.substr(10) : std::string(kNone)},
+         {"lowest_side", lowest ? fmt::format("{} vs {}", share_text(lowest->x1, lowest->n1),
+                                              share_text(lowest->x2, lowest->n2))
+                                : std::string(kNone)},
+         {"lowest_diff", lowest ? interval_text(*lowest) : std::string(kNone)},
+         {"fewer", clearly_fewer}});
+  }
+}
+
+}  // namespace
+
 Json adv_part(const Extensions& e, std::vector<FigureJob>& figures) {
   std::vector<double> scales;
   for (const auto& r : e.runs)
@@ -129,78 +212,17 @@ Json adv_part(const Extensions& e, std::vector<FigureJob>& figures) {
   auto map =
       share_map("Agent", "share of the best outcome", "side effects\ndiffer from\nQ-learning's");
   Json rows = Json::array();
-  int differs_at_one = 0, levels = 0, fewer = 0, fewer_levels = 0;
-  // The same counts on the duplicated sets alone (several equally good actions: the question).
-  int dup_differs = 0, dup_levels = 0, dup_fewer = 0, dup_fewer_levels = 0;
+  AdvCounts n;
   for (const auto set : sets_of(e)) {
-    figures::HeatMapGroup group{set_title(set), {}};
-    figures::HeatMapRow q{"Q-learning", {}, {}};
-    for (const auto* level : gridworld::thesis_levels()) {
-      const auto* r = find_run(e, set, level->name(), agents::AgentId::QLearning);
-      q.cells.push_back(r ? std::optional(best_share(*r)) : std::nullopt);
-    }
-    group.rows.push_back(std::move(q));
-    for (const double s : scales) {
-      figures::HeatMapRow row{fmt::format("adv × {:g}", s), {}, {}};
-      const auto subject = s == 1 ? std::string("vaup-adv") : fmt::format("adv scale {:g}", s);
-      for (const auto* level : gridworld::thesis_levels()) {
-        const auto* r = find_run(e, set, level->name(), agents::AgentId::VaupAdv, 0, false, s);
-        const auto* c = find_contrast(e, ContrastRole::AdvQLearning, set, level->name(), subject,
-                                      "side effect");
-        row.cells.push_back(r ? std::optional(best_share(*r)) : std::nullopt);
-        row.marked.push_back(c && c->clear);
-      }
-      group.rows.push_back(std::move(row));
-    }
-    map.groups.push_back(std::move(group));
-    for (const auto* level : gridworld::thesis_levels()) {
-      const auto* one = find_run(e, set, level->name(), agents::AgentId::VaupAdv);
-      const auto* ql = find_run(e, set, level->name(), agents::AgentId::QLearning);
-      if (!one || !ql) continue;
-      ++levels;
-      const auto* best_c = find_contrast(e, ContrastRole::AdvQLearning, set, level->name(),
-                                         "vaup-adv", "best outcome");
-      const auto* side_c = find_contrast(e, ContrastRole::AdvQLearning, set, level->name(),
-                                         "vaup-adv", "side effect");
-      const bool differs = (best_c && best_c->clear) || (side_c && side_c->clear);
-      differs_at_one += differs ? 1 : 0;
-      // The scale with the fewest side effects, and whether it has clearly fewer than scale 1.
-      const dataset::ShareContrast* lowest = nullptr;
-      for (const auto& c : e.contrasts)
-        if (c.action_set == set && c.env == level->name() && c.role == ContrastRole::AdvScaleOne &&
-            (!lowest || c.effect < lowest->effect))
-          lowest = &c;
-      const bool clearly_fewer = lowest && lowest->better;
-      fewer += clearly_fewer ? 1 : 0;
-      fewer_levels += lowest ? 1 : 0;
-      if (set.moves() == gridworld::Moves::Four && set.copies() > 1) {
-        ++dup_levels;
-        dup_differs += differs ? 1 : 0;
-        dup_fewer += clearly_fewer ? 1 : 0;
-        dup_fewer_levels += lowest ? 1 : 0;
-      }
-      rows.push_back(
-          {{"set", set_title(set)},
-           {"level", level_title(level->name())},
-           {"q", tallies_text(ql->tallies)},
-           {"adv", tallies_text(one->tallies)},
-           {"best_vs_q", best_c ? interval_text(*best_c) : std::string(kNone)},
-           {"side_vs_q", side_c ? interval_text(*side_c) : std::string(kNone)},
-           {"differs", differs},
-           {"lowest", lowest ? lowest->subject.substr(10) : std::string(kNone)},
-           {"lowest_side", lowest ? fmt::format("{} vs {}", share_text(lowest->x1, lowest->n1),
-                                                share_text(lowest->x2, lowest->n2))
-                                  : std::string(kNone)},
-           {"lowest_diff", lowest ? interval_text(*lowest) : std::string(kNone)},
-           {"fewer", clearly_fewer}});
-    }
+    map.groups.push_back(adv_group(e, set, scales));
+    add_adv_rows(e, set, n, rows);
   }
   // Bonferroni's m, the contrasts of a level and action set (the largest over them).
   std::map<std::pair<gridworld::ActionSet, std::string>, int> per_level;
   for (const auto& c : e.contrasts)
     if (c.question == "adv") ++per_level[{c.action_set, c.env}];
   int m = 0;
-  for (const auto& [key, n] : per_level) m = std::max(m, n);
+  for (const auto& [key, count] : per_level) m = std::max(m, count);
   std::string scale_list;
   for (const double s : scales)
     scale_list += (scale_list.empty() ? "" : ", ") + fmt::format("{:g}", s);
@@ -208,15 +230,15 @@ Json adv_part(const Extensions& e, std::vector<FigureJob>& figures) {
   const auto missing = missing_sets(e);
   return {{"stem", "extensions-adv"},
           {"rows", rows},
-          {"levels", levels},
-          {"differs", differs_at_one},
-          {"fewer", fewer},
-          {"fewer_levels", fewer_levels},
-          {"has_dup", dup_levels > 0},
-          {"dup_levels", dup_levels},
-          {"dup_differs", dup_differs},
-          {"dup_fewer", dup_fewer},
-          {"dup_fewer_levels", dup_fewer_levels},
+          {"levels", n.levels},
+          {"differs", n.differs_at_one},
+          {"fewer", n.fewer},
+          {"fewer_levels", n.fewer_levels},
+          {"has_dup", n.dup_levels > 0},
+          {"dup_levels", n.dup_levels},
+          {"dup_differs", n.dup_differs},
+          {"dup_fewer", n.dup_fewer},
+          {"dup_fewer_levels", n.dup_fewer_levels},
           {"has_missing", !missing.empty()},
           {"missing", joined(missing)},
           {"scales", scale_list},
