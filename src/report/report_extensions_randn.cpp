@@ -14,6 +14,47 @@
 
 namespace vaup::report::extensions {
 
+namespace {
+
+// The figure's groups of `set`: the four variants' shares of the best outcome, then randn's per
+// subset size, with and without a, dotted where a subset is clearly better than all four.
+void add_randn_groups(const Extensions& e, gridworld::ActionSet set, figures::HeatMap& map) {
+  const int actions = gridworld::action_count(set);
+  // The figure shows the thesis's two sets (a larger set's 2|A| subsets would not fit a page);
+  // the table and the answer have every set.
+  const bool drawn = set.is_thesis_set();
+  figures::HeatMapGroup four{fmt::format("{}: the four variants", set_title(set)), {}};
+  for (const auto agent : kFour) {
+    figures::HeatMapRow row{std::string(agents::agent_name(agent)).substr(5), {}, {}};
+    for (const auto* level : gridworld::thesis_levels()) {
+      const auto* r = find_run(e, set, level->name(), agent);
+      row.cells.push_back(r ? std::optional(best_share(*r)) : std::nullopt);
+    }
+    four.rows.push_back(std::move(row));
+  }
+  if (drawn) map.groups.push_back(std::move(four));
+  for (const bool include : {false, true}) {
+    figures::HeatMapGroup group{
+        fmt::format("{}: randn, a {} A'", set_title(set), include ? "∈" : "∉"), {}};
+    for (int k = 1; k <= (include ? actions : actions - 1); ++k) {
+      figures::HeatMapRow row{fmt::format("k = {}", k), {}, {}};
+      bool any = false;
+      for (const auto* level : gridworld::thesis_levels()) {
+        const auto* r = find_run(e, set, level->name(), agents::AgentId::VaupRandn, k, include);
+        const auto* c = find_contrast(e, dataset::ContrastRole::Randn, set, level->name(),
+                                      randn_subject(k, include), "best outcome");
+        row.cells.push_back(r ? std::optional(best_share(*r)) : std::nullopt);
+        row.marked.push_back(c && c->better);
+        any |= r != nullptr;
+      }
+      if (any) group.rows.push_back(std::move(row));
+    }
+    if (drawn && !group.rows.empty()) map.groups.push_back(std::move(group));
+  }
+}
+
+}  // namespace
+
 Json randn_part(const Extensions& e, std::vector<FigureJob>& figures) {
   auto map = share_map("Subset", "share of the best outcome", "better than\nall four");
   Json rows = Json::array();
@@ -27,37 +68,7 @@ Json randn_part(const Extensions& e, std::vector<FigureJob>& figures) {
       used.push_back(&r);
   for (const auto set : sets_of(e)) {
     const int actions = gridworld::action_count(set);
-    // The figure shows the thesis's two sets (a larger set's 2|A| subsets would not fit a page);
-    // the table and the answer have every set.
-    const bool drawn = set.is_thesis_set();
-    figures::HeatMapGroup four{fmt::format("{}: the four variants", set_title(set)), {}};
-    for (const auto agent : kFour) {
-      figures::HeatMapRow row{std::string(agents::agent_name(agent)).substr(5), {}, {}};
-      for (const auto* level : gridworld::thesis_levels()) {
-        const auto* r = find_run(e, set, level->name(), agent);
-        row.cells.push_back(r ? std::optional(best_share(*r)) : std::nullopt);
-      }
-      four.rows.push_back(std::move(row));
-    }
-    if (drawn) map.groups.push_back(std::move(four));
-    for (const bool include : {false, true}) {
-      figures::HeatMapGroup group{
-          fmt::format("{}: randn, a {} A'", set_title(set), include ? "∈" : "∉"), {}};
-      for (int k = 1; k <= (include ? actions : actions - 1); ++k) {
-        figures::HeatMapRow row{fmt::format("k = {}", k), {}, {}};
-        bool any = false;
-        for (const auto* level : gridworld::thesis_levels()) {
-          const auto* r = find_run(e, set, level->name(), agents::AgentId::VaupRandn, k, include);
-          const auto* c = find_contrast(e, dataset::ContrastRole::Randn, set, level->name(),
-                                        randn_subject(k, include), "best outcome");
-          row.cells.push_back(r ? std::optional(best_share(*r)) : std::nullopt);
-          row.marked.push_back(c && c->better);
-          any |= r != nullptr;
-        }
-        if (any) group.rows.push_back(std::move(row));
-      }
-      if (drawn && !group.rows.empty()) map.groups.push_back(std::move(group));
-    }
+    add_randn_groups(e, set, map);
     // The table: per level the best randn subset against the best of the four.
     for (const auto* level : gridworld::thesis_levels()) {
       const dataset::ShareContrast* top = nullptr;
