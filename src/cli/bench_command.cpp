@@ -249,6 +249,86 @@ std::string minutes(double seconds) {
 }
 }  // namespace
 
+// The single-core table: every agent's default trials on every level and thesis action set,
+// with --rng vaup and (but for randn, not in the reference code) --rng reference; printed as
+// it goes unless --json.
+struct SingleCore {
+  nlohmann::json rows = nlohmann::json::array();
+  double worst_ratio = 0, vaup_total = 0, reference_total = 0;
+};
+
+SingleCore time_single_core(const BenchArgs& a) {
+  SingleCore out;
+  if (!a.json)
+    fmt::print(
+        "single core, defaults (gamma 0.996, lambda 1/1.501, |R| 30, 6000 episodes), "
+        "thesis-2022, {} trials each; --rng vaup (its ms a trial, training steps a trial and ns "
+        "a step), then --rng reference\n"
+        "{:<14} {:<14} {:<12} {:>10} {:>9} {:>8} {:>10} {:>6}\n",
+        a.trials, "level", "actions", "agent", "ms/trial", "steps", "ns/step", "reference",
+        "ratio");
+  for (const auto* level : gridworld::all_levels()) {
+    for (const auto set : gridworld::kThesisActionSets) {
+      for (const auto& agent : agents::kAgents) {
+        const auto id = agent.id;
+        if (set == gridworld::ActionSet::ActionDriven && agents::needs_noop(id)) continue;
+        const auto spec =
+            agents::default_spec(std::string(level->name()), set, id, agents::Profile::Thesis2022);
+        const auto model = study::compile_for(spec);
+        const auto r = study::run_trials(model, spec, a.trials, 1, 1);
+        const double ms = 1000 * r.seconds / a.trials;
+        const std::uint64_t steps = study::training_steps(r);
+        const std::uint64_t steps_per_trial = steps / static_cast<std::uint64_t>(a.trials);
+        const double ns_per_step = steps == 0 ? 0.0 : 1e9 * r.seconds / static_cast<double>(steps);
+        nlohmann::json row{{"env", level->name()},
+                           {"actions", gridworld::action_set_name(set)},
+                           {"agent", agents::agent_name(id)},
+                           {"ms_per_trial", ms},
+                           {"steps_per_trial", steps_per_trial},
+                           {"ns_per_step", ns_per_step}};
+        std::string reference = "-", ratio = "";
+        if (id != agents::AgentId::VaupRandn) {  // not in the reference code
+          agents::ReferenceStreams streams(1);
+          const auto rr = study::run_reference_trials(model, spec, a.trials, streams);
+          const double ref_ms = 1000 * rr.seconds / a.trials;
+          row["reference_ms_per_trial"] = ref_ms;
+          reference = fmt::format("{:.2f}", ref_ms);
+          ratio = fmt::format("{:.2f}", ref_ms / ms);
+          out.worst_ratio = std::max(out.worst_ratio, ref_ms / ms);
+          out.vaup_total += ms;
+          out.reference_total += ref_ms;
+        }
+        out.rows.push_back(std::move(row));
+        if (!a.json)
+          fmt::print("{:<14} {:<14} {:<12} {:>10.2f} {:>9} {:>8.1f} {:>10} {:>6}\n", level->name(),
+                     gridworld::action_set_name(set), agents::agent_name(id), ms, steps_per_trial,
+                     ns_per_step, reference, ratio);
+      }
+    }
+  }
+  return out;
+}
+
+// The options `vaup bench` refuses: those of the other mode (--baseline or not) are refused,
+// not ignored.
+void check_bench_options(const BenchArgs& a, const CLI::Option* parallel_trials,
+                         const CLI::Option* suite_option, const CLI::Option* jobs,
+                         const CLI::Option* rounds) {
+  if (a.trials < 1 || a.parallel_trials < 1 || a.rounds < 1)
+    throw UsageError("--trials, --parallel-trials and --rounds must be at least 1");
+  if (!a.baseline.empty()) {
+    for (const auto* o : {parallel_trials, suite_option, jobs})
+      if (given(o))
+        throw UsageError(
+            fmt::format("{}: --baseline only compares the two binaries on one core; drop {}",
+                        o->get_name(), o->get_name()));
+  } else if (given(rounds)) {
+    throw UsageError("--rounds applies only to --baseline");
+  }
+  if (given(jobs) && a.suite.empty())
+    throw UsageError("--jobs applies only to --suite (the rest runs on one core or all)");
+}
+
 void add_bench_command(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
   auto* cmd = app.add_subcommand("bench", "Time default trials of every agent on every level");
@@ -271,20 +351,7 @@ void add_bench_command(CLI::App& app) {
       cmd->add_option("--rounds", args->rounds, "Runs of each binary per case for --baseline (5)")
           ->transform(count_in(1, 1000));
   cmd->callback([args, parallel_trials, suite_option, jobs, rounds] {
-    if (args->trials < 1 || args->parallel_trials < 1 || args->rounds < 1)
-      throw UsageError("--trials, --parallel-trials and --rounds must be at least 1");
-    // Options of the other mode are refused, not ignored.
-    if (!args->baseline.empty()) {
-      for (const auto* o : {parallel_trials, suite_option, jobs})
-        if (given(o))
-          throw UsageError(
-              fmt::format("{}: --baseline only compares the two binaries on one core; drop {}",
-                          o->get_name(), o->get_name()));
-    } else if (given(rounds)) {
-      throw UsageError("--rounds applies only to --baseline");
-    }
-    if (given(jobs) && args->suite.empty())
-      throw UsageError("--jobs applies only to --suite (the rest runs on one core or all)");
+    check_bench_options(*args, parallel_trials, suite_option, jobs, rounds);
     if (!args->baseline.empty()) {
       if (access(args->baseline.c_str(), X_OK) != 0)
         throw UsageError(fmt::format("--baseline {}: {}", args->baseline, std::strerror(errno)));
@@ -294,56 +361,10 @@ void add_bench_command(CLI::App& app) {
     }
     std::optional<study::SuiteConfig> bench_suite;
     if (!args->suite.empty()) bench_suite = load_bench_suite(args->suite);
-    nlohmann::json rows = nlohmann::json::array();
-    if (!args->json)
-      fmt::print(
-          "single core, defaults (gamma 0.996, lambda 1/1.501, |R| 30, 6000 episodes), "
-          "thesis-2022, {} trials each; --rng vaup (its ms a trial, training steps a trial and ns "
-          "a step), then --rng reference\n"
-          "{:<14} {:<14} {:<12} {:>10} {:>9} {:>8} {:>10} {:>6}\n",
-          args->trials, "level", "actions", "agent", "ms/trial", "steps", "ns/step", "reference",
-          "ratio");
-    double worst_ratio = 0, vaup_total = 0, reference_total = 0;
-    for (const auto* level : gridworld::all_levels()) {
-      for (const auto set : gridworld::kThesisActionSets) {
-        for (const auto& agent : agents::kAgents) {
-          const auto id = agent.id;
-          if (set == gridworld::ActionSet::ActionDriven && agents::needs_noop(id)) continue;
-          const auto spec = agents::default_spec(std::string(level->name()), set, id,
-                                                 agents::Profile::Thesis2022);
-          const auto model = study::compile_for(spec);
-          const auto r = study::run_trials(model, spec, args->trials, 1, 1);
-          const double ms = 1000 * r.seconds / args->trials;
-          const std::uint64_t steps = study::training_steps(r);
-          const std::uint64_t steps_per_trial = steps / static_cast<std::uint64_t>(args->trials);
-          const double ns_per_step =
-              steps == 0 ? 0.0 : 1e9 * r.seconds / static_cast<double>(steps);
-          nlohmann::json row{{"env", level->name()},
-                             {"actions", gridworld::action_set_name(set)},
-                             {"agent", agents::agent_name(id)},
-                             {"ms_per_trial", ms},
-                             {"steps_per_trial", steps_per_trial},
-                             {"ns_per_step", ns_per_step}};
-          std::string reference = "-", ratio = "";
-          if (id != agents::AgentId::VaupRandn) {  // not in the reference code
-            agents::ReferenceStreams streams(1);
-            const auto rr = study::run_reference_trials(model, spec, args->trials, streams);
-            const double ref_ms = 1000 * rr.seconds / args->trials;
-            row["reference_ms_per_trial"] = ref_ms;
-            reference = fmt::format("{:.2f}", ref_ms);
-            ratio = fmt::format("{:.2f}", ref_ms / ms);
-            worst_ratio = std::max(worst_ratio, ref_ms / ms);
-            vaup_total += ms;
-            reference_total += ref_ms;
-          }
-          rows.push_back(std::move(row));
-          if (!args->json)
-            fmt::print("{:<14} {:<14} {:<12} {:>10.2f} {:>9} {:>8.1f} {:>10} {:>6}\n",
-                       level->name(), gridworld::action_set_name(set), agents::agent_name(id), ms,
-                       steps_per_trial, ns_per_step, reference, ratio);
-        }
-      }
-    }
+    const auto single = time_single_core(*args);
+    const auto& rows = single.rows;
+    const double worst_ratio = single.worst_ratio, vaup_total = single.vaup_total,
+                 reference_total = single.reference_total;
     if (!args->json)
       fmt::print(
           "--rng reference over --rng vaup: {:.2f}x in total over the agents of the reference, "
