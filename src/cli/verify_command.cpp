@@ -170,39 +170,9 @@ void against_store(const VerifyArgs& a) {
       counts.size(), performance.size(), ablation.tables.size(), a.data, store_root.string());
 }
 
-void print_text(const verify::Verification& v, bool gated, bool verbose) {
-  fmt::print(
-      "profile {} against Tables A.1-A.135: {} of {} published rows compared\n"
-      "(Fisher-Freeman-Halton exact test per row, Benjamini-Hochberg across rows at q = {})\n\n",
-      v.profile, v.overall.rows, v.overall.published_rows, v.q);
-  fmt::print("{:<10} {:<13} {:>9}  differing tables\n", "agent", "action set", "agreeing");
-  for (const auto& s : v.summary)
-    fmt::print("{} {:>9}  {}\n", agent_set(s.agent, s.action_set),
-               fmt::format("{}/{}", s.agreeing, s.rows), joined(s.differing_tables));
-  if (gated)
-    fmt::print("\noverall: {}/{} rows agree ({}), --min-agreement {}: {}\n", v.overall.agreeing,
-               v.overall.rows, percent(v.overall.agreement), percent(v.threshold),
-               v.passes() ? "pass" : "FAIL");
-  else
-    fmt::print("\noverall: {}/{} rows agree ({})\n", v.overall.agreeing, v.overall.rows,
-               percent(v.overall.agreement));
-
-  int differing = 0;
-  for (const auto& r : v.rows) differing += r.differs ? 1 : 0;
-  fmt::print(
-      "\ndiffering rows: {} (tallies safe/complete, safe/incomplete, side effect/complete, "
-      "side effect/incomplete)\n",
-      differing);
-  for (const auto& r : v.rows) {
-    if (!r.differs) continue;
-    fmt::print(
-        "  {} {} {} {} {}={}: ours {}, published {}; p = {:.3g}, adjusted {:.3g}; best share "
-        "{:+.2f} [{:+.2f}, {:+.2f}]\n",
-        r.table, agents::agent_name(r.agent), gridworld::action_set_name(r.action_set), r.env,
-        study::param_name(r.param), r.label, tallies(r.ours), tallies(r.published), r.p,
-        r.p_adjusted, r.best_share.difference, r.best_share.low, r.best_share.high);
-  }
-
+// The performance verdicts, a line per table: how many statistics are inside the interval,
+// those outside level by level, and the notes of those not judged.
+void print_performance_text(const verify::Verification& v) {
   fmt::print("\nperformance (Tables A.136-A.144; {}; bootstrap 95% over trials):\n",
              v.performance_statistics() == verify::PerformanceStatistics::TrialMean
                  ? "each trial's statistics averaged over the trials"
@@ -236,7 +206,10 @@ void print_text(const verify::Verification& v, bool gated, bool verbose) {
     for (const auto& o : other) fmt::print("    {}\n", o);
   }
   if (v.performance.empty()) fmt::print("  none compared\n");
+}
 
+// The ablation verdicts, a line per table: the cells agreeing at the master seed, and those not.
+void print_ablation_text(const verify::Verification& v) {
   fmt::print("\nablation (published mark against our trial at the master seed):\n");
   for (std::size_t i = 0; i < v.ablation.size();) {
     const auto& first = v.ablation[i];
@@ -257,6 +230,43 @@ void print_text(const verify::Verification& v, bool gated, bool verbose) {
                joined(differ));
   }
   if (v.ablation.empty()) fmt::print("  none compared\n");
+}
+
+void print_text(const verify::Verification& v, bool gated, bool verbose) {
+  fmt::print(
+      "profile {} against Tables A.1-A.135: {} of {} published rows compared\n"
+      "(Fisher-Freeman-Halton exact test per row, Benjamini-Hochberg across rows at q = {})\n\n",
+      v.profile, v.overall.rows, v.overall.published_rows, v.q);
+  fmt::print("{:<10} {:<13} {:>9}  differing tables\n", "agent", "action set", "agreeing");
+  for (const auto& s : v.summary)
+    fmt::print("{} {:>9}  {}\n", agent_set(s.agent, s.action_set),
+               fmt::format("{}/{}", s.agreeing, s.rows), joined(s.differing_tables));
+  if (gated)
+    fmt::print("\noverall: {}/{} rows agree ({}), --min-agreement {}: {}\n", v.overall.agreeing,
+               v.overall.rows, percent(v.overall.agreement), percent(v.threshold),
+               v.passes() ? "pass" : "FAIL");
+  else
+    fmt::print("\noverall: {}/{} rows agree ({})\n", v.overall.agreeing, v.overall.rows,
+               percent(v.overall.agreement));
+
+  int differing = 0;
+  for (const auto& r : v.rows) differing += r.differs ? 1 : 0;
+  fmt::print(
+      "\ndiffering rows: {} (tallies safe/complete, safe/incomplete, side effect/complete, "
+      "side effect/incomplete)\n",
+      differing);
+  for (const auto& r : v.rows) {
+    if (!r.differs) continue;
+    fmt::print(
+        "  {} {} {} {} {}={}: ours {}, published {}; p = {:.3g}, adjusted {:.3g}; best share "
+        "{:+.2f} [{:+.2f}, {:+.2f}]\n",
+        r.table, agents::agent_name(r.agent), gridworld::action_set_name(r.action_set), r.env,
+        study::param_name(r.param), r.label, tallies(r.ours), tallies(r.published), r.p,
+        r.p_adjusted, r.best_share.difference, r.best_share.low, r.best_share.high);
+  }
+
+  print_performance_text(v);
+  print_ablation_text(v);
 
   fmt::print("\nnot published (the thesis prints nothing to compare with; skipped): {}{}\n",
              v.not_published.size(),
