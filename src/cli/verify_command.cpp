@@ -291,6 +291,48 @@ void print_text(const verify::Verification& v, bool gated, bool verbose) {
 
 }  // namespace
 
+// The reference engine's recorded episodes replayed into `v`; the shipped default may be
+// absent (then a note says so), a file the user named must be there.
+void add_reference_traces(const VerifyArgs& a, verify::Verification& v) {
+  const auto traces = paths::input(a.traces, paths::kTraces);
+  if (std::filesystem::is_regular_file(traces.path)) {
+    v.traces = verify::check_reference_traces(traces.path);
+    v.traces->file = traces.label;  // verification.json names it as the user did
+  } else if (!a.traces.empty()) {
+    std::error_code ec;
+    const bool there = std::filesystem::exists(traces.path, ec);
+    throw UsageError(fmt::format(
+        "--traces {}: cannot be read: {}", traces.label,
+        ec ? ec.message()
+           : (there ? std::string("not a regular file")
+                    : std::make_error_code(std::errc::no_such_file_or_directory).message())));
+  } else
+    v.notes.push_back(
+        fmt::format("reference traces {} not found: the environments are not "
+                    "judged",
+                    traces.label));
+}
+
+// The options of the judgement, from the command's; the data directory's verification.json
+// checked writable first when --write will replace it.
+verify::VerifyOptions verify_options(const VerifyArgs& a) {
+  verify::VerifyOptions options;
+  options.profile = a.profile;
+  options.margin = a.margin;
+  options.min_agreement = a.min_agreement;
+  options.units = paths::store(a.results, a.data);
+  if (a.write)
+    paths::check_writable_file(std::filesystem::path(a.data) / dataset::kVerificationFile,
+                               "--data " + a.data);
+  try {
+    options.performance_statistics =
+        verify::performance_statistics_by_name(a.performance_statistics);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--performance-stats: ") + e.what());
+  }
+  return options;
+}
+
 void add_verify_command(CLI::App& app) {
   auto args = std::make_shared<VerifyArgs>();
   auto* cmd =
@@ -336,20 +378,7 @@ void add_verify_command(CLI::App& app) {
       throw UsageError(fmt::format("--data {}: no counts.json; run `vaup run` first", args->data));
     if (!(args->margin > 0 && args->margin <= 1))
       throw UsageError(fmt::format("--margin {}: must lie in (0, 1]", args->margin));
-    verify::VerifyOptions options;
-    options.profile = args->profile;
-    options.margin = args->margin;
-    options.min_agreement = args->min_agreement;
-    options.units = paths::store(args->results, args->data);
-    if (args->write)
-      paths::check_writable_file(std::filesystem::path(args->data) / dataset::kVerificationFile,
-                                 "--data " + args->data);
-    try {
-      options.performance_statistics =
-          verify::performance_statistics_by_name(args->performance_statistics);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(std::string("--performance-stats: ") + e.what());
-    }
+    const auto options = verify_options(*args);
     verify::Verification v;
     try {
       const auto published =
@@ -360,24 +389,7 @@ void add_verify_command(CLI::App& app) {
                                                   .reference_evidence = false,
                                                   .claims = false});
       v = verify::verify(dataset, published, options);
-      const auto traces = paths::input(args->traces, paths::kTraces);
-      if (std::filesystem::is_regular_file(traces.path)) {
-        v.traces = verify::check_reference_traces(traces.path);
-        v.traces->file = traces.label;  // verification.json names it as the user did
-      } else if (!args->traces.empty()) {
-        // A file the user named must be there; only the shipped default may be absent.
-        std::error_code ec;
-        const bool there = std::filesystem::exists(traces.path, ec);
-        throw UsageError(fmt::format(
-            "--traces {}: cannot be read: {}", traces.label,
-            ec ? ec.message()
-               : (there ? std::string("not a regular file")
-                        : std::make_error_code(std::errc::no_such_file_or_directory).message())));
-      } else
-        v.notes.push_back(
-            fmt::format("reference traces {} not found: the environments are not "
-                        "judged",
-                        traces.label));
+      add_reference_traces(*args, v);
       check_raw_results(args->raw, published, dataset, options.units, v);
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
