@@ -34,7 +34,9 @@ struct GcArgs {
   bool wait_lock = false;
 };
 
-void gc(const GcArgs& a) {
+// The store gc is to clean, refused (exit 2) with the options that do not go together, or when
+// it is not a directory where a vaup run has been.
+paths::Store located_store(const GcArgs& a) {
   const bool configs_given = a.suite.configs_given();
   if (a.unreferenced && !configs_given)
     throw UsageError(
@@ -60,31 +62,15 @@ void gc(const GcArgs& a) {
     throw UsageError(fmt::format(
         "{}: {}: not a vaup store (no {} there: no vaup run has used it); gc removes nothing",
         option, root.string(), study::StoreLock::file_of(root).filename().string()));
-  std::set<fs::path> known;
-  if (configs_given) {
-    for (const auto& s : a.suite.suites())
-      for (auto& p :
-           study::planned_paths(study::plan_units(s), study::ablation::plan_ablation_units(s)))
-        known.insert(std::move(p));
-  }
-  // The lock before looking: what is listed is then what is removed, and no run starts (or is
-  // under way, shards included) meanwhile.
-  std::unique_ptr<study::StoreLock> lock;
-  if (!a.dry_run) {
-    try {
-      lock = std::make_unique<study::StoreLock>(root, study::StoreLock::Mode::Exclusive,
-                                                a.wait_lock, a.json);
-    } catch (const study::StoreBusy& e) {
-      throw CommandExit(2, std::string(e.what()) + "; gc removes nothing while a run holds it");
-    }
-  }
-  const auto survey = study::survey_gc(root, configs_given ? &known : nullptr, a.unreferenced);
+  return located;
+}
+
+// What gc removed (or, with --dry-run, would remove) and kept, as JSON or as text.
+void print_gc(const GcArgs& a, const paths::Store& located, const study::GcSurvey& survey,
+              const study::GcRemoved& gone) {
+  const fs::path& root = located.root;
   const auto& doomed = survey.doomed;
   const int kept_unreferenced = survey.kept_unreferenced, kept_live = survey.kept_live;
-  for (const auto& w : survey.unreadable_by_us) fmt::print(stderr, "vaup: gc: kept {}\n", w);
-  for (const auto& l : survey.links)
-    fmt::print(stderr, "vaup: gc: kept {} (gc never follows a link, nor removes one)\n", l);
-  const auto gone = a.dry_run ? study::GcRemoved{} : study::remove_gc(root, doomed);
   const int removed = gone.files;
   const std::uintmax_t freed = gone.bytes;
   const std::uintmax_t listed_bytes = survey.bytes();
@@ -122,6 +108,36 @@ void gc(const GcArgs& a) {
                "vaup: gc: {} serves every dataset: --unreferenced kept only the units of the "
                "configs given\n",
                located.placed_by);
+}
+
+void gc(const GcArgs& a) {
+  const bool configs_given = a.suite.configs_given();
+  const auto located = located_store(a);
+  const fs::path root = located.root;
+  std::set<fs::path> known;
+  if (configs_given) {
+    for (const auto& s : a.suite.suites())
+      for (auto& p :
+           study::planned_paths(study::plan_units(s), study::ablation::plan_ablation_units(s)))
+        known.insert(std::move(p));
+  }
+  // The lock before looking: what is listed is then what is removed, and no run starts (or is
+  // under way, shards included) meanwhile.
+  std::unique_ptr<study::StoreLock> lock;
+  if (!a.dry_run) {
+    try {
+      lock = std::make_unique<study::StoreLock>(root, study::StoreLock::Mode::Exclusive,
+                                                a.wait_lock, a.json);
+    } catch (const study::StoreBusy& e) {
+      throw CommandExit(2, std::string(e.what()) + "; gc removes nothing while a run holds it");
+    }
+  }
+  const auto survey = study::survey_gc(root, configs_given ? &known : nullptr, a.unreferenced);
+  for (const auto& w : survey.unreadable_by_us) fmt::print(stderr, "vaup: gc: kept {}\n", w);
+  for (const auto& l : survey.links)
+    fmt::print(stderr, "vaup: gc: kept {} (gc never follows a link, nor removes one)\n", l);
+  const auto gone = a.dry_run ? study::GcRemoved{} : study::remove_gc(root, survey.doomed);
+  print_gc(a, located, survey, gone);
 }
 
 }  // namespace
