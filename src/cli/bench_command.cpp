@@ -247,7 +247,6 @@ std::string minutes(double seconds) {
   const long s = std::lround(seconds);
   return fmt::format("{} min {:02} s", s / 60, s % 60);
 }
-}  // namespace
 
 // The single-core table: every agent's default trials on every level and thesis action set,
 // with --rng vaup and (but for randn, not in the reference code) --rng reference; printed as
@@ -328,6 +327,8 @@ void check_bench_options(const BenchArgs& a, const CLI::Option* parallel_trials,
   if (given(jobs) && a.suite.empty())
     throw UsageError("--jobs applies only to --suite (the rest runs on one core or all)");
 }
+
+}  // namespace
 
 void add_bench_command(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();

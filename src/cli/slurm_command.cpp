@@ -136,6 +136,120 @@ std::string job_id(const std::string& parsable) {
   return line.substr(0, line.find(';'));
 }
 
+// The jobs' name, checked: what Slurm and the scripts' file names take as they are.
+std::string job_name(const SlurmArgs& a, const std::vector<study::SuiteConfig>& suites) {
+  std::string name = a.job_name;
+  if (name.empty()) {
+    name = "vaup";
+    for (const auto& s : suites) name += "-" + s.name;
+  }
+  for (char c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.')
+      throw UsageError(fmt::format("--job-name {}: use letters, digits, '-', '_', '.'", name));
+  // #SBATCH lines take their values as they are: a space or a line break there would end
+  // the directive or start another line of the script.
+  for (const auto& [option, value] :
+       {std::pair<std::string, std::string>{"--partition", a.partition}, {"--time", a.time}})
+    for (char c : value)
+      if (static_cast<unsigned char>(c) <= ' ' || c == 0x7f)
+        throw UsageError(fmt::format("--{} {}: holds a space or a control character",
+                                     option.substr(2), quote(value)));
+  return name;
+}
+
+// Runs the dependent job's sbatch --wait, its lines passed on as they come; exits with the
+// job's code when it did not succeed.
+void wait_for_dataset_job(const std::string& dependent, const std::string& array_id,
+                          const fs::path& logs) {
+  // sbatch --wait prints the job id at once and exits when the job has ended.
+  FILE* p = popen((dependent + " 2>&1").c_str(), "r");
+  if (!p) throw std::runtime_error("cannot run " + dependent);
+  char buf[512];
+  for (bool first = true; std::fgets(buf, sizeof buf, p); first = false) {
+    std::string line = buf;
+    while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
+    if (first)
+      fmt::print("submitted dataset job {} (runs when array job {} has succeeded); waiting\n",
+                 job_id(line), array_id);
+    else
+      fmt::print("{}\n", line);
+    std::fflush(stdout);
+  }
+  const int status = pclose(p);
+  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+  if (code != 0)
+    throw CommandExit(code, fmt::format("the dataset job did not succeed (sbatch --wait exit "
+                                        "{}); logs in {}; `vaup status` shows what is done",
+                                        code, logs.string()));
+}
+
+// `vaup slurm submit`: the scripts written into the store's slurm/ and submitted (or, with
+// --dry-run, printed).
+void submit_suite(SlurmArgs& a) {
+  a.suite.results = a.suite.store().string();  // the scripts name it
+  const auto suites = a.suite.suites();
+  (void)dataset_options(suites);  // the dataset job writes them into one dataset
+  auto work = select_work(suites, "", "");
+  const auto plan = study::make_plan(std::move(work.units), std::move(work.tables), a.tasks);
+  const std::string name = job_name(a, suites);
+  std::error_code ec;
+  const fs::path vaup = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw std::runtime_error("cannot find the vaup binary: " + ec.message());
+  const fs::path cwd = fs::current_path();
+  const fs::path dir = fs::absolute(a.suite.results) / "slurm";
+  const fs::path logs = dir / "logs";
+  const auto array = array_script(a, vaup.string(), cwd, name, logs);
+  const auto dataset = dataset_script(a, vaup.string(), cwd, name, logs);
+
+  const auto costs = plan.shard_costs();
+  double most = 0, total = 0;
+  for (double c : costs) {
+    most = std::max(most, c);
+    total += c;
+  }
+  const auto summary = fmt::format(
+      "{} items ({} units, {} ablation seeds) in {} shards; largest shard {:.4g} trial-steps "
+      "({:.3f} x the mean; `vaup plan --shards {}` lists them)",
+      plan.items.size(), plan.units.size(), plan.pieces.size(), a.tasks, most,
+      total > 0 ? most * a.tasks / total : 0.0, a.tasks);
+  const fs::path array_file = dir / (name + "-array.sh");
+  const fs::path dataset_file = dir / (name + "-dataset.sh");
+  if (a.dry_run) {
+    fmt::print(
+        "# {}\n# would run: sbatch --parsable {}\n#            sbatch --parsable "
+        "--dependency=afterok:<array job> --kill-on-invalid-dep=yes {}\n# {}\n{}\n# {}\n{}",
+        summary, quote(array_file.string()), quote(dataset_file.string()), array_file.string(),
+        array, dataset_file.string(), dataset);
+    return;
+  }
+  if (std::system("command -v sbatch >/dev/null 2>&1") != 0)
+    throw CommandExit(1,
+                      "sbatch is not on PATH: submit from a Slurm login node, or use "
+                      "--dry-run to see the scripts");
+  fs::create_directories(logs, ec);
+  if (ec)
+    throw CommandExit(1, fmt::format("--store {}: cannot create {}: {}", a.suite.results,
+                                     logs.string(), ec.message()));
+  base::write_file_atomically(array_file, array, base::Dirs::Create);
+  base::write_file_atomically(dataset_file, dataset, base::Dirs::Create);
+  fmt::print("{}\n", summary);
+  const auto array_id = job_id(run_captured("sbatch --parsable " + quote(array_file.string())));
+  fmt::print("submitted array job {} ({} tasks): {}\n", array_id, a.tasks, array_file.string());
+  std::fflush(stdout);
+  const std::string dependent =
+      fmt::format("sbatch --parsable --dependency=afterok:{} --kill-on-invalid-dep=yes{} {}",
+                  array_id, a.wait ? " --wait" : "", quote(dataset_file.string()));
+  if (!a.wait) {
+    const auto id = job_id(run_captured(dependent));
+    fmt::print("submitted dataset job {} (runs when array job {} has succeeded): {}\n", id,
+               array_id, dataset_file.string());
+    fmt::print("logs in {}; `vaup status` shows what is done\n", logs.string());
+    return;
+  }
+  wait_for_dataset_job(dependent, array_id, logs);
+  fmt::print("dataset written to {}\n", a.suite.data);
+}
+
 }  // namespace
 
 void add_slurm_command(CLI::App& app) {
@@ -168,106 +282,7 @@ void add_slurm_command(CLI::App& app) {
   submit->add_option("--report-out", args->report_out, "With --report: its --out (report)");
   submit->add_flag("-n,--dry-run", args->dry_run, "Print the scripts; submit nothing");
   submit->add_flag("--wait", args->wait, "Return when the dataset job has ended, with its code");
-  submit->callback([args] {
-    args->suite.results = args->suite.store().string();  // the scripts name it
-    const auto suites = args->suite.suites();
-    (void)dataset_options(suites);  // the dataset job writes them into one dataset
-    auto work = select_work(suites, "", "");
-    const auto plan = study::make_plan(std::move(work.units), std::move(work.tables), args->tasks);
-    std::string name = args->job_name;
-    if (name.empty()) {
-      name = "vaup";
-      for (const auto& s : suites) name += "-" + s.name;
-    }
-    for (char c : name)
-      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.')
-        throw UsageError(fmt::format("--job-name {}: use letters, digits, '-', '_', '.'", name));
-    // #SBATCH lines take their values as they are: a space or a line break there would end
-    // the directive or start another line of the script.
-    for (const auto& [option, value] :
-         {std::pair<std::string, std::string>{"--partition", args->partition},
-          {"--time", args->time}})
-      for (char c : value)
-        if (static_cast<unsigned char>(c) <= ' ' || c == 0x7f)
-          throw UsageError(fmt::format("--{} {}: holds a space or a control character",
-                                       option.substr(2), quote(value)));
-    std::error_code ec;
-    const fs::path vaup = fs::read_symlink("/proc/self/exe", ec);
-    if (ec) throw std::runtime_error("cannot find the vaup binary: " + ec.message());
-    const fs::path cwd = fs::current_path();
-    const fs::path dir = fs::absolute(args->suite.results) / "slurm";
-    const fs::path logs = dir / "logs";
-    const auto array = array_script(*args, vaup.string(), cwd, name, logs);
-    const auto dataset = dataset_script(*args, vaup.string(), cwd, name, logs);
-
-    const auto costs = plan.shard_costs();
-    double most = 0, total = 0;
-    for (double c : costs) {
-      most = std::max(most, c);
-      total += c;
-    }
-    const auto summary = fmt::format(
-        "{} items ({} units, {} ablation seeds) in {} shards; largest shard {:.4g} trial-steps "
-        "({:.3f} x the mean; `vaup plan --shards {}` lists them)",
-        plan.items.size(), plan.units.size(), plan.pieces.size(), args->tasks, most,
-        total > 0 ? most * args->tasks / total : 0.0, args->tasks);
-    const fs::path array_file = dir / (name + "-array.sh");
-    const fs::path dataset_file = dir / (name + "-dataset.sh");
-    if (args->dry_run) {
-      fmt::print(
-          "# {}\n# would run: sbatch --parsable {}\n#            sbatch --parsable "
-          "--dependency=afterok:<array job> --kill-on-invalid-dep=yes {}\n# {}\n{}\n# {}\n{}",
-          summary, quote(array_file.string()), quote(dataset_file.string()), array_file.string(),
-          array, dataset_file.string(), dataset);
-      return;
-    }
-    if (std::system("command -v sbatch >/dev/null 2>&1") != 0)
-      throw CommandExit(1,
-                        "sbatch is not on PATH: submit from a Slurm login node, or use "
-                        "--dry-run to see the scripts");
-    fs::create_directories(logs, ec);
-    if (ec)
-      throw CommandExit(1, fmt::format("--store {}: cannot create {}: {}", args->suite.results,
-                                       logs.string(), ec.message()));
-    base::write_file_atomically(array_file, array, base::Dirs::Create);
-    base::write_file_atomically(dataset_file, dataset, base::Dirs::Create);
-    fmt::print("{}\n", summary);
-    const auto array_id = job_id(run_captured("sbatch --parsable " + quote(array_file.string())));
-    fmt::print("submitted array job {} ({} tasks): {}\n", array_id, args->tasks,
-               array_file.string());
-    std::fflush(stdout);
-    const std::string dependent =
-        fmt::format("sbatch --parsable --dependency=afterok:{} --kill-on-invalid-dep=yes{} {}",
-                    array_id, args->wait ? " --wait" : "", quote(dataset_file.string()));
-    if (!args->wait) {
-      const auto id = job_id(run_captured(dependent));
-      fmt::print("submitted dataset job {} (runs when array job {} has succeeded): {}\n", id,
-                 array_id, dataset_file.string());
-      fmt::print("logs in {}; `vaup status` shows what is done\n", logs.string());
-      return;
-    }
-    // sbatch --wait prints the job id at once and exits when the job has ended.
-    FILE* p = popen((dependent + " 2>&1").c_str(), "r");
-    if (!p) throw std::runtime_error("cannot run " + dependent);
-    char buf[512];
-    for (bool first = true; std::fgets(buf, sizeof buf, p); first = false) {
-      std::string line = buf;
-      while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
-      if (first)
-        fmt::print("submitted dataset job {} (runs when array job {} has succeeded); waiting\n",
-                   job_id(line), array_id);
-      else
-        fmt::print("{}\n", line);
-      std::fflush(stdout);
-    }
-    const int status = pclose(p);
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 1;
-    if (code != 0)
-      throw CommandExit(code, fmt::format("the dataset job did not succeed (sbatch --wait exit "
-                                          "{}); logs in {}; `vaup status` shows what is done",
-                                          code, logs.string()));
-    fmt::print("dataset written to {}\n", args->suite.data);
-  });
+  submit->callback([args] { submit_suite(*args); });
 }
 
 }  // namespace vaup::cli

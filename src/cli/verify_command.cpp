@@ -289,8 +289,6 @@ void print_text(const verify::Verification& v, bool gated, bool verbose) {
   for (const auto& n : v.notes) fmt::print("  - {}\n", n);
 }
 
-}  // namespace
-
 // The reference engine's recorded episodes replayed into `v`; the shipped default may be
 // absent (then a note says so), a file the user named must be there.
 void add_reference_traces(const VerifyArgs& a, verify::Verification& v) {
@@ -332,6 +330,8 @@ verify::VerifyOptions verify_options(const VerifyArgs& a) {
   }
   return options;
 }
+
+}  // namespace
 
 void add_verify_command(CLI::App& app) {
   auto args = std::make_shared<VerifyArgs>();
