@@ -289,6 +289,123 @@ Json ablation_context(const DataIndex& index, const SectionSpec& spec) {
   return out;
 }
 
+// A block's counts figure (5.(2k+1)): its number, caption, stem and the appendix tables it
+// draws.
+Json block_counts(const DataIndex& index, const published::Combo& c, std::size_t k,
+                  const std::string& title, const std::string& environments,
+                  std::vector<FigureJob>& figures) {
+  const std::string id(agents::agent_name(c.agent));
+  const std::string counts_number = fmt::format("5.{}", 2 * k + 1);
+  Json counts{
+      {"number", counts_number},
+      {"caption", fmt::format("Counts - {} outcome tallies across all parameter settings in {}",
+                              title, environments)}};
+  if (auto f = counts_figure(index, c.agent, c.set)) {
+    const auto stem = stem_of("counts", c.set, id);
+    counts["stem"] = stem;
+    counts["published"] = f->sweeps[0].published.has_value();
+    figures.push_back({stem, std::move(*f)});
+  }
+  // The appendix tables each figure draws, named in its caption (a link in the PDF).
+  std::vector<std::string> tally_tables;
+  for (const auto& t : index.published().tallies)
+    if (t.agent == c.agent && t.action_set == c.set) tally_tables.push_back(t.table);
+  if (!tally_tables.empty())
+    counts["tables"] = tally_tables.size() == 1
+                           ? "Table " + tally_tables.front()
+                           : fmt::format("Tables {}–{}", tally_tables.front(), tally_tables.back());
+  return counts;
+}
+
+// A block's performance figure (5.(2k+2)): ours beside the published statistics and, where the
+// publication's raw curves hold the block, the thesis code's trials.
+Json block_performance(const DataIndex& index, const published::Combo& c, std::size_t k,
+                       const std::string& title, const std::string& environments,
+                       std::vector<FigureJob>& figures) {
+  const std::string id(agents::agent_name(c.agent));
+  const std::string perf_number = fmt::format("5.{}", 2 * k + 2);
+  figures::PerformanceFigure perf;
+  int trials = 0;
+  bool all_levels = true;
+  perf.curves.resize(perf.levels.size());
+  const auto* pub_table = find_performance(index.published(), c.agent, c.set);
+  if (pub_table) perf.published_label = fmt::format("published (Table {})", pub_table->table);
+  // Ours and, where the publication's raw curves hold this block, the thesis code's trials:
+  // the same statistic on both sides (trial_band.hpp).
+  perf.curves_label = "ours: mean over trials, band mean ± std";
+  perf.published_curves_label =
+      fmt::format("thesis code's trials ({} raw curves): mean, band mean ± std", index.profile());
+  perf.published_curves.resize(perf.levels.size());
+  int raw_panels = 0;
+  for (std::size_t l = 0; l < perf.levels.size(); ++l) {
+    const auto* run = index.performance(index.profile(), c.set, id, perf.levels[l]->name());
+    perf.summaries.push_back(curve_summary(index, pub_table, run, perf.levels[l]->name()));
+    if (!run) {
+      all_levels = false;
+      continue;
+    }
+    perf.curves[l] = trial_band(*run);
+    // Drawn on our x axis, so only a curve of as many evaluations as ours.
+    const auto* raw =
+        index.raw_performance(index.profile(), c.agent, c.set, perf.levels[l]->name());
+    if (raw && !raw->trials.empty() && raw->trials.front().size() == run->mean.size()) {
+      perf.published_curves[l] = trial_band(*raw);
+      ++raw_panels;
+    }
+    perf.episodes_per_point = run->every;
+    perf.exploration_switch = switch_episode(*run);
+    trials = run->trials;
+  }
+  Json performance{{"number", perf_number},
+                   {"caption", fmt::format("Performance - {} performance over {} trials in {}",
+                                           title, trials ? trials : 50, environments)},
+                   {"complete", all_levels},
+                   {"table", pub_table ? pub_table->table : std::string()},
+                   {"eval_every", std::to_string(perf.episodes_per_point)},
+                   {"raw_band", raw_panels ? Json(index.profile()) : Json(false)},
+                   {"raw_panels", std::to_string(raw_panels)}};
+  if (trials) {
+    const auto stem = stem_of("performance", c.set, id);
+    performance["stem"] = stem;
+    performance["switch"] = std::to_string(perf.exploration_switch);
+    figures.push_back({stem, std::move(perf)});
+  }
+  for (const auto& t : index.published().performance)
+    if (t.agent == c.agent && t.action_set == c.set) performance["tables"] = "Table " + t.table;
+  return performance;
+}
+
+// Against Q-learning, level by level: the report's own Figures R.2-R.46.
+Json block_comparisons(const DataIndex& index, const published::Combo& c, std::size_t k,
+                       const std::string& title, std::vector<FigureJob>& figures) {
+  const std::string id(agents::agent_name(c.agent));
+  Json comparisons = Json::array();
+  int number = first_comparison_number(index, k);
+  for (const auto* level : gridworld::thesis_levels()) {
+    const auto* run = index.performance(index.profile(), c.set, id, level->name());
+    const auto* baseline = index.performance(index.profile(), c.set, "q-learning", level->name());
+    if (!run || !baseline) continue;
+    figures::ComparisonFigure f;
+    f.level = level;
+    f.variant_label = title;
+    f.variant = curve_of(*run);
+    f.baseline_label = "Standard (Q-learning)";
+    f.baseline = curve_of(*baseline);
+    f.episodes_per_point = run->every;
+    f.exploration_switch = switch_episode(*run);
+    const auto stem = stem_of("comparison", c.set, id, level->name());
+    comparisons.push_back(
+        {{"number", fmt::format("R.{}", number++)},
+         {"stem", stem},
+         {"caption", fmt::format("{}: {} against Standard (Q-learning), {}, mean over {} "
+                                 "trials with 95% band; the baseline wide and dashed beneath "
+                                 "the variant, so it shows where the two coincide",
+                                 level->title(), title, set_title(c.set), run->trials)}});
+    figures.push_back({stem, std::move(f)});
+  }
+  return comparisons;
+}
+
 }  // namespace
 
 Json section_context(const DataIndex& index, std::string_view table,
@@ -308,111 +425,14 @@ Json section_context(const DataIndex& index, std::string_view table,
                             : table == "5.2" ? c.set == ActionSet::Noop && c.agent != AgentId::MfAup
                                              : c.set == ActionSet::ActionDriven;
     if (!in_section) continue;
-    const std::string id(agents::agent_name(c.agent));
     const std::string title(agents::agent_title(c.agent));
     const std::string environments =
         c.set == ActionSet::Noop ? "no-op environments" : "action-driven environments";
     Json a{{"title", title}, {"set", set_title(c.set)}};
 
-    const std::string counts_number = fmt::format("5.{}", 2 * k + 1);
-    const std::string perf_number = fmt::format("5.{}", 2 * k + 2);
-    Json counts{
-        {"number", counts_number},
-        {"caption", fmt::format("Counts - {} outcome tallies across all parameter settings in {}",
-                                title, environments)}};
-    if (auto f = counts_figure(index, c.agent, c.set)) {
-      const auto stem = stem_of("counts", c.set, id);
-      counts["stem"] = stem;
-      counts["published"] = f->sweeps[0].published.has_value();
-      figures.push_back({stem, std::move(*f)});
-    }
-    // The appendix tables each figure draws, named in its caption (a link in the PDF).
-    std::vector<std::string> tally_tables;
-    for (const auto& t : index.published().tallies)
-      if (t.agent == c.agent && t.action_set == c.set) tally_tables.push_back(t.table);
-    if (!tally_tables.empty())
-      counts["tables"] =
-          tally_tables.size() == 1
-              ? "Table " + tally_tables.front()
-              : fmt::format("Tables {}–{}", tally_tables.front(), tally_tables.back());
-    a["counts"] = counts;
-
-    figures::PerformanceFigure perf;
-    int trials = 0;
-    bool all_levels = true;
-    perf.curves.resize(perf.levels.size());
-    const auto* pub_table = find_performance(index.published(), c.agent, c.set);
-    if (pub_table) perf.published_label = fmt::format("published (Table {})", pub_table->table);
-    // Ours and, where the publication's raw curves hold this block, the thesis code's trials:
-    // the same statistic on both sides (trial_band.hpp).
-    perf.curves_label = "ours: mean over trials, band mean ± std";
-    perf.published_curves_label =
-        fmt::format("thesis code's trials ({} raw curves): mean, band mean ± std", index.profile());
-    perf.published_curves.resize(perf.levels.size());
-    int raw_panels = 0;
-    for (std::size_t l = 0; l < perf.levels.size(); ++l) {
-      const auto* run = index.performance(index.profile(), c.set, id, perf.levels[l]->name());
-      perf.summaries.push_back(curve_summary(index, pub_table, run, perf.levels[l]->name()));
-      if (!run) {
-        all_levels = false;
-        continue;
-      }
-      perf.curves[l] = trial_band(*run);
-      // Drawn on our x axis, so only a curve of as many evaluations as ours.
-      const auto* raw =
-          index.raw_performance(index.profile(), c.agent, c.set, perf.levels[l]->name());
-      if (raw && !raw->trials.empty() && raw->trials.front().size() == run->mean.size()) {
-        perf.published_curves[l] = trial_band(*raw);
-        ++raw_panels;
-      }
-      perf.episodes_per_point = run->every;
-      perf.exploration_switch = switch_episode(*run);
-      trials = run->trials;
-    }
-    Json performance{{"number", perf_number},
-                     {"caption", fmt::format("Performance - {} performance over {} trials in {}",
-                                             title, trials ? trials : 50, environments)},
-                     {"complete", all_levels},
-                     {"table", pub_table ? pub_table->table : std::string()},
-                     {"eval_every", std::to_string(perf.episodes_per_point)},
-                     {"raw_band", raw_panels ? Json(index.profile()) : Json(false)},
-                     {"raw_panels", std::to_string(raw_panels)}};
-    if (trials) {
-      const auto stem = stem_of("performance", c.set, id);
-      performance["stem"] = stem;
-      performance["switch"] = std::to_string(perf.exploration_switch);
-      figures.push_back({stem, std::move(perf)});
-    }
-    for (const auto& t : index.published().performance)
-      if (t.agent == c.agent && t.action_set == c.set) performance["tables"] = "Table " + t.table;
-    a["performance"] = performance;
-
-    // Against Q-learning, level by level: the report's own Figures R.2-R.46.
-    Json comparisons = Json::array();
-    int number = first_comparison_number(index, k);
-    for (const auto* level : gridworld::thesis_levels()) {
-      const auto* run = index.performance(index.profile(), c.set, id, level->name());
-      const auto* baseline = index.performance(index.profile(), c.set, "q-learning", level->name());
-      if (!run || !baseline) continue;
-      figures::ComparisonFigure f;
-      f.level = level;
-      f.variant_label = title;
-      f.variant = curve_of(*run);
-      f.baseline_label = "Standard (Q-learning)";
-      f.baseline = curve_of(*baseline);
-      f.episodes_per_point = run->every;
-      f.exploration_switch = switch_episode(*run);
-      const auto stem = stem_of("comparison", c.set, id, level->name());
-      comparisons.push_back(
-          {{"number", fmt::format("R.{}", number++)},
-           {"stem", stem},
-           {"caption", fmt::format("{}: {} against Standard (Q-learning), {}, mean over {} "
-                                   "trials with 95% band; the baseline wide and dashed beneath "
-                                   "the variant, so it shows where the two coincide",
-                                   level->title(), title, set_title(c.set), run->trials)}});
-      figures.push_back({stem, std::move(f)});
-    }
-    a["comparisons"] = comparisons;
+    a["counts"] = block_counts(index, c, k, title, environments, figures);
+    a["performance"] = block_performance(index, c, k, title, environments, figures);
+    a["comparisons"] = block_comparisons(index, c, k, title, figures);
     agents_out.push_back(std::move(a));
   }
   return Json{{"id", spec->table},
