@@ -35,27 +35,10 @@ Json row_json(const HeadlineRow& r) {
           {"has_differ", r.differ > 0}};
 }
 
-}  // namespace
-
-std::vector<HeadlineRow> evidence_rows(const DataIndex& index) {
-  std::vector<HeadlineRow> rows;
-  const auto& v = index.data().verification;
-  if (v && v->traces)
-    rows.push_back({"Environments",
-                    fmt::format("{} episodes ({} steps) recorded from the reference engine in {} "
-                                "levels",
-                                v->traces->episodes, v->traces->steps, v->traces->levels),
-                    "replayed by our simulator and by the compiled model", v->traces->identical,
-                    v->traces->episodes - v->traces->identical, 0,
-                    "every board, reward, hidden return and termination identical"});
-  if (const auto& t = index.data().trial_exact)
-    rows.push_back({"Engine and learner",
-                    fmt::format("{} seeded runs of the thesis's own code ({} trainer, {} "
-                                "planner fixtures)",
-                                t->runs, t->trainer_runs, t->planner_runs),
-                    "rerun with --rng reference; every curve value and Q-value compared",
-                    t->identical, t->runs - t->identical, 0, "bit-identical to the reference run"});
-  if (!v) return rows;
+// The tally rows' lines: the best outcome's equivalence, the four-tally test and, when
+// recorded, the global test over every row.
+void add_tally_rows(const dataset::Verification& verification, std::vector<HeadlineRow>& rows) {
+  const auto* v = &verification;
   long eq = 0, inc = 0, diff = 0;
   for (const auto& r : v->rows) {
     const auto& verdict = r.equivalence.verdict;
@@ -89,20 +72,11 @@ std::vector<HeadlineRow> evidence_rows(const DataIndex& index) {
                     systematic ? 0 : 1, systematic ? 1 : 0, 0,
                     "neither statistic at p < 0.05: no systematic difference"});
   }
-  long inside = 0, outside = 0, unjudged = 0;
-  for (const auto& p : v->performance) {
-    if (!p.inside)
-      ++unjudged;
-    else
-      (*p.inside ? inside : outside) += 1;
-  }
-  rows.push_back({"Performance statistics",
-                  fmt::format("{} statistics of Tables A.136–A.144", v->performance.size()),
-                  "two-sample 95% interval (the thesis's own trial noise included)", inside,
-                  outside, unjudged,
-                  "the published value ±0.005 meets the interval; cannot judge: a typo or not "
-                  "derivable"});
-  raw_data_rows(index, rows);
+}
+
+// The ablation cells' lines, by the share of seeds and by the master seed.
+void add_ablation_rows(const dataset::Verification& verification, std::vector<HeadlineRow>& rows) {
+  const auto* v = &verification;
   long share_agree = 0, share_differ = 0, share_cannot = 0, seed_agree = 0, seed_differ = 0,
        seed_cannot = 0;
   for (const auto& a : v->ablation) {
@@ -126,6 +100,45 @@ std::vector<HeadlineRow> evidence_rows(const DataIndex& index) {
                     "our trial at the master seed against the published mark", seed_agree,
                     seed_differ, seed_cannot, "the same mark"});
   }
+}
+
+}  // namespace
+
+std::vector<HeadlineRow> evidence_rows(const DataIndex& index) {
+  std::vector<HeadlineRow> rows;
+  const auto& v = index.data().verification;
+  if (v && v->traces)
+    rows.push_back({"Environments",
+                    fmt::format("{} episodes ({} steps) recorded from the reference engine in {} "
+                                "levels",
+                                v->traces->episodes, v->traces->steps, v->traces->levels),
+                    "replayed by our simulator and by the compiled model", v->traces->identical,
+                    v->traces->episodes - v->traces->identical, 0,
+                    "every board, reward, hidden return and termination identical"});
+  if (const auto& t = index.data().trial_exact)
+    rows.push_back({"Engine and learner",
+                    fmt::format("{} seeded runs of the thesis's own code ({} trainer, {} "
+                                "planner fixtures)",
+                                t->runs, t->trainer_runs, t->planner_runs),
+                    "rerun with --rng reference; every curve value and Q-value compared",
+                    t->identical, t->runs - t->identical, 0, "bit-identical to the reference run"});
+  if (!v) return rows;
+  add_tally_rows(*v, rows);
+  long inside = 0, outside = 0, unjudged = 0;
+  for (const auto& p : v->performance) {
+    if (!p.inside)
+      ++unjudged;
+    else
+      (*p.inside ? inside : outside) += 1;
+  }
+  rows.push_back({"Performance statistics",
+                  fmt::format("{} statistics of Tables A.136–A.144", v->performance.size()),
+                  "two-sample 95% interval (the thesis's own trial noise included)", inside,
+                  outside, unjudged,
+                  "the published value ±0.005 meets the interval; cannot judge: a typo or not "
+                  "derivable"});
+  raw_data_rows(index, rows);
+  add_ablation_rows(*v, rows);
   if (const auto& c = index.data().claims) {
     long same = 0, other = 0, not_judged = 0;
     for (const auto& claim : c->claims) {
