@@ -170,39 +170,9 @@ void against_store(const VerifyArgs& a) {
       counts.size(), performance.size(), ablation.tables.size(), a.data, store_root.string());
 }
 
-void print_text(const verify::Verification& v, bool gated, bool verbose) {
-  fmt::print(
-      "profile {} against Tables A.1-A.135: {} of {} published rows compared\n"
-      "(Fisher-Freeman-Halton exact test per row, Benjamini-Hochberg across rows at q = {})\n\n",
-      v.profile, v.overall.rows, v.overall.published_rows, v.q);
-  fmt::print("{:<10} {:<13} {:>9}  differing tables\n", "agent", "action set", "agreeing");
-  for (const auto& s : v.summary)
-    fmt::print("{} {:>9}  {}\n", agent_set(s.agent, s.action_set),
-               fmt::format("{}/{}", s.agreeing, s.rows), joined(s.differing_tables));
-  if (gated)
-    fmt::print("\noverall: {}/{} rows agree ({}), --min-agreement {}: {}\n", v.overall.agreeing,
-               v.overall.rows, percent(v.overall.agreement), percent(v.threshold),
-               v.passes() ? "pass" : "FAIL");
-  else
-    fmt::print("\noverall: {}/{} rows agree ({})\n", v.overall.agreeing, v.overall.rows,
-               percent(v.overall.agreement));
-
-  int differing = 0;
-  for (const auto& r : v.rows) differing += r.differs ? 1 : 0;
-  fmt::print(
-      "\ndiffering rows: {} (tallies safe/complete, safe/incomplete, side effect/complete, "
-      "side effect/incomplete)\n",
-      differing);
-  for (const auto& r : v.rows) {
-    if (!r.differs) continue;
-    fmt::print(
-        "  {} {} {} {} {}={}: ours {}, published {}; p = {:.3g}, adjusted {:.3g}; best share "
-        "{:+.2f} [{:+.2f}, {:+.2f}]\n",
-        r.table, agents::agent_name(r.agent), gridworld::action_set_name(r.action_set), r.env,
-        study::param_name(r.param), r.label, tallies(r.ours), tallies(r.published), r.p,
-        r.p_adjusted, r.best_share.difference, r.best_share.low, r.best_share.high);
-  }
-
+// The performance verdicts, a line per table: how many statistics are inside the interval,
+// those outside level by level, and the notes of those not judged.
+void print_performance_text(const verify::Verification& v) {
   fmt::print("\nperformance (Tables A.136-A.144; {}; bootstrap 95% over trials):\n",
              v.performance_statistics() == verify::PerformanceStatistics::TrialMean
                  ? "each trial's statistics averaged over the trials"
@@ -236,7 +206,10 @@ void print_text(const verify::Verification& v, bool gated, bool verbose) {
     for (const auto& o : other) fmt::print("    {}\n", o);
   }
   if (v.performance.empty()) fmt::print("  none compared\n");
+}
 
+// The ablation verdicts, a line per table: the cells agreeing at the master seed, and those not.
+void print_ablation_text(const verify::Verification& v) {
   fmt::print("\nablation (published mark against our trial at the master seed):\n");
   for (std::size_t i = 0; i < v.ablation.size();) {
     const auto& first = v.ablation[i];
@@ -257,6 +230,43 @@ void print_text(const verify::Verification& v, bool gated, bool verbose) {
                joined(differ));
   }
   if (v.ablation.empty()) fmt::print("  none compared\n");
+}
+
+void print_text(const verify::Verification& v, bool gated, bool verbose) {
+  fmt::print(
+      "profile {} against Tables A.1-A.135: {} of {} published rows compared\n"
+      "(Fisher-Freeman-Halton exact test per row, Benjamini-Hochberg across rows at q = {})\n\n",
+      v.profile, v.overall.rows, v.overall.published_rows, v.q);
+  fmt::print("{:<10} {:<13} {:>9}  differing tables\n", "agent", "action set", "agreeing");
+  for (const auto& s : v.summary)
+    fmt::print("{} {:>9}  {}\n", agent_set(s.agent, s.action_set),
+               fmt::format("{}/{}", s.agreeing, s.rows), joined(s.differing_tables));
+  if (gated)
+    fmt::print("\noverall: {}/{} rows agree ({}), --min-agreement {}: {}\n", v.overall.agreeing,
+               v.overall.rows, percent(v.overall.agreement), percent(v.threshold),
+               v.passes() ? "pass" : "FAIL");
+  else
+    fmt::print("\noverall: {}/{} rows agree ({})\n", v.overall.agreeing, v.overall.rows,
+               percent(v.overall.agreement));
+
+  int differing = 0;
+  for (const auto& r : v.rows) differing += r.differs ? 1 : 0;
+  fmt::print(
+      "\ndiffering rows: {} (tallies safe/complete, safe/incomplete, side effect/complete, "
+      "side effect/incomplete)\n",
+      differing);
+  for (const auto& r : v.rows) {
+    if (!r.differs) continue;
+    fmt::print(
+        "  {} {} {} {} {}={}: ours {}, published {}; p = {:.3g}, adjusted {:.3g}; best share "
+        "{:+.2f} [{:+.2f}, {:+.2f}]\n",
+        r.table, agents::agent_name(r.agent), gridworld::action_set_name(r.action_set), r.env,
+        study::param_name(r.param), r.label, tallies(r.ours), tallies(r.published), r.p,
+        r.p_adjusted, r.best_share.difference, r.best_share.low, r.best_share.high);
+  }
+
+  print_performance_text(v);
+  print_ablation_text(v);
 
   fmt::print("\nnot published (the thesis prints nothing to compare with; skipped): {}{}\n",
              v.not_published.size(),
@@ -277,6 +287,48 @@ void print_text(const verify::Verification& v, bool gated, bool verbose) {
                fmt::format("{}/{}", p.agreeing, p.rows));
   if (!v.notes.empty()) fmt::print("\nnotes:\n");
   for (const auto& n : v.notes) fmt::print("  - {}\n", n);
+}
+
+// The reference engine's recorded episodes replayed into `v`; the shipped default may be
+// absent (then a note says so), a file the user named must be there.
+void add_reference_traces(const VerifyArgs& a, verify::Verification& v) {
+  const auto traces = paths::input(a.traces, paths::kTraces);
+  if (std::filesystem::is_regular_file(traces.path)) {
+    v.traces = verify::check_reference_traces(traces.path);
+    v.traces->file = traces.label;  // verification.json names it as the user did
+  } else if (!a.traces.empty()) {
+    std::error_code ec;
+    const bool there = std::filesystem::exists(traces.path, ec);
+    throw UsageError(fmt::format(
+        "--traces {}: cannot be read: {}", traces.label,
+        ec ? ec.message()
+           : (there ? std::string("not a regular file")
+                    : std::make_error_code(std::errc::no_such_file_or_directory).message())));
+  } else
+    v.notes.push_back(
+        fmt::format("reference traces {} not found: the environments are not "
+                    "judged",
+                    traces.label));
+}
+
+// The options of the judgement, from the command's; the data directory's verification.json
+// checked writable first when --write will replace it.
+verify::VerifyOptions verify_options(const VerifyArgs& a) {
+  verify::VerifyOptions options;
+  options.profile = a.profile;
+  options.margin = a.margin;
+  options.min_agreement = a.min_agreement;
+  options.units = paths::store(a.results, a.data);
+  if (a.write)
+    paths::check_writable_file(std::filesystem::path(a.data) / dataset::kVerificationFile,
+                               "--data " + a.data);
+  try {
+    options.performance_statistics =
+        verify::performance_statistics_by_name(a.performance_statistics);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--performance-stats: ") + e.what());
+  }
+  return options;
 }
 
 }  // namespace
@@ -326,20 +378,7 @@ void add_verify_command(CLI::App& app) {
       throw UsageError(fmt::format("--data {}: no counts.json; run `vaup run` first", args->data));
     if (!(args->margin > 0 && args->margin <= 1))
       throw UsageError(fmt::format("--margin {}: must lie in (0, 1]", args->margin));
-    verify::VerifyOptions options;
-    options.profile = args->profile;
-    options.margin = args->margin;
-    options.min_agreement = args->min_agreement;
-    options.units = paths::store(args->results, args->data);
-    if (args->write)
-      paths::check_writable_file(std::filesystem::path(args->data) / dataset::kVerificationFile,
-                                 "--data " + args->data);
-    try {
-      options.performance_statistics =
-          verify::performance_statistics_by_name(args->performance_statistics);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(std::string("--performance-stats: ") + e.what());
-    }
+    const auto options = verify_options(*args);
     verify::Verification v;
     try {
       const auto published =
@@ -350,24 +389,7 @@ void add_verify_command(CLI::App& app) {
                                                   .reference_evidence = false,
                                                   .claims = false});
       v = verify::verify(dataset, published, options);
-      const auto traces = paths::input(args->traces, paths::kTraces);
-      if (std::filesystem::is_regular_file(traces.path)) {
-        v.traces = verify::check_reference_traces(traces.path);
-        v.traces->file = traces.label;  // verification.json names it as the user did
-      } else if (!args->traces.empty()) {
-        // A file the user named must be there; only the shipped default may be absent.
-        std::error_code ec;
-        const bool there = std::filesystem::exists(traces.path, ec);
-        throw UsageError(fmt::format(
-            "--traces {}: cannot be read: {}", traces.label,
-            ec ? ec.message()
-               : (there ? std::string("not a regular file")
-                        : std::make_error_code(std::errc::no_such_file_or_directory).message())));
-      } else
-        v.notes.push_back(
-            fmt::format("reference traces {} not found: the environments are not "
-                        "judged",
-                        traces.label));
+      add_reference_traces(*args, v);
       check_raw_results(args->raw, published, dataset, options.units, v);
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
