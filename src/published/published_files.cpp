@@ -22,6 +22,7 @@
 #include "base/json_text.hpp"
 #include "base/sha256.hpp"
 #include "gridworld/registry.hpp"
+#include "published/json_node.hpp"
 
 namespace vaup::published {
 
@@ -56,103 +57,22 @@ ordered_json source_json(const Source& s) {
   return {{"file", s.file}, {"sha256", s.sha256}};
 }
 
-// Read access that names the file and key path of whatever is missing or mistyped.
-class Node {
- public:
-  Node(const json& j, std::string file, std::string path)
-      : j_(&j), file_(std::move(file)), path_(std::move(path)) {}
-
-  [[noreturn]] void fail(std::string_view what) const {
-    throw std::runtime_error(
-        fmt::format("{}: {}: {}", file_, path_.empty() ? "top level" : path_, what));
-  }
-
-  Node operator[](std::string_view key) const {
-    if (!j_->is_object()) fail("expected an object");
-    const auto it = j_->find(key);
-    if (it == j_->end()) fail(fmt::format("missing key '{}'", key));
-    return {*it, file_, path_.empty() ? std::string(key) : path_ + "." + std::string(key)};
-  }
-
-  std::vector<Node> items() const {
-    if (!j_->is_array()) fail("expected an array");
-    std::vector<Node> out;
-    for (std::size_t i = 0; i < j_->size(); ++i)
-      out.emplace_back((*j_)[i], file_, fmt::format("{}[{}]", path_, i));
-    return out;
-  }
-
-  std::string string() const {
-    if (!j_->is_string()) fail("expected a string");
-    return j_->get<std::string>();
-  }
-  double number() const {
-    if (!j_->is_number()) fail("expected a number");
-    return j_->get<double>();
-  }
-  int count() const {
-    if (!j_->is_number_integer() || j_->get<std::int64_t>() < 0 ||
-        j_->get<std::int64_t>() > 1'000'000'000)
-      fail("expected a non-negative integer");
-    return j_->get<int>();
-  }
-  bool boolean() const {
-    if (!j_->is_boolean()) fail("expected true or false");
-    return j_->get<bool>();
-  }
-
-  AgentId agent() const {
-    try {
-      return agents::agent_by_name(string());
-    } catch (const std::invalid_argument& e) {
-      fail(e.what());
-    }
-  }
-  ActionSet action_set() const {
-    const std::string s = string();
-    for (ActionSet set : {ActionSet::Noop, ActionSet::ActionDriven})
-      if (s == gridworld::action_set_name(set)) return set;
-    fail(fmt::format("unknown action set '{}' (valid: noop, action-driven)", s));
-  }
-  std::string env() const {
-    std::string s = string();
-    try {
-      gridworld::level_by_name(s);
-    } catch (const std::invalid_argument& e) {
-      fail(e.what());
-    }
-    return s;
-  }
-  SweepParam param() const {
-    try {
-      return param_by_name(string());
-    } catch (const std::invalid_argument& e) {
-      fail(e.what());
-    }
-  }
-
- private:
-  const json* j_;
-  std::string file_;
-  std::string path_;
-};
-
-Source source_from(const Node& root) {
-  const Node s = root["source"];
+Source source_from(const JsonNode& root) {
+  const JsonNode s = root["source"];
   return {s["file"].string(), s["sha256"].string()};
 }
 
-std::vector<TallyTable> tallies_from(const Node& root) {
+std::vector<TallyTable> tallies_from(const JsonNode& root) {
   std::vector<TallyTable> out;
-  for (const Node& t : root["tables"].items()) {
+  for (const JsonNode& t : root["tables"].items()) {
     TallyTable table{t["table"].string(), t["agent"].agent(), t["action_set"].action_set(),
                      t["env"].env(),      t["param"].param(), {}};
-    for (const Node& r : t["rows"].items()) {
+    for (const JsonNode& r : t["rows"].items()) {
       TallyRow row{r["label"].string(), r["value"].number(), {}};
-      const Node tallies = r["tallies"];
+      const JsonNode tallies = r["tallies"];
       for (std::size_t k = 0; k < agents::kOutcomeKeys.size(); ++k)
         row.tallies.counts[k] = tallies[agents::kOutcomeKeys[k]].count();
-      const Node trials = r["trials"];
+      const JsonNode trials = r["trials"];
       if (trials.count() != row.trials())
         trials.fail(
             fmt::format("{} is not the sum of the tallies, {}", trials.count(), row.trials()));
@@ -163,12 +83,12 @@ std::vector<TallyTable> tallies_from(const Node& root) {
   return out;
 }
 
-std::vector<PerformanceTable> performance_from(const Node& root) {
+std::vector<PerformanceTable> performance_from(const JsonNode& root) {
   std::vector<PerformanceTable> out;
-  for (const Node& t : root["tables"].items()) {
+  for (const JsonNode& t : root["tables"].items()) {
     PerformanceTable table{
         t["table"].string(), t["agent"].agent(), t["action_set"].action_set(), {}};
-    for (const Node& r : t["rows"].items())
+    for (const JsonNode& r : t["rows"].items())
       table.rows.push_back({r["env"].env(), r["min"].number(), r["max"].number(),
                             r["mean"].number(), r["median"].number(), r["q25"].number(),
                             r["q75"].number()});
@@ -177,12 +97,12 @@ std::vector<PerformanceTable> performance_from(const Node& root) {
   return out;
 }
 
-std::vector<AblationTable> ablation_from(const Node& root) {
+std::vector<AblationTable> ablation_from(const JsonNode& root) {
   std::vector<AblationTable> out;
-  for (const Node& t : root["tables"].items()) {
+  for (const JsonNode& t : root["tables"].items()) {
     AblationTable table{t["table"].string(), t["action_set"].action_set(), {}};
-    for (const Node& c : t["cells"].items()) {
-      const Node agent = c["agent"];
+    for (const JsonNode& c : t["cells"].items()) {
+      const JsonNode agent = c["agent"];
       const std::string id = agent.string();
       if (!agents::planning::find_planner(id)) agent.agent();  // throws for an unknown id
       table.cells.push_back({id, c["env"].env(), c["best"].boolean()});
@@ -192,16 +112,16 @@ std::vector<AblationTable> ablation_from(const Node& root) {
   return out;
 }
 
-Protocol protocol_from(const Node& root) {
-  const Node q = root["protocol"];
+Protocol protocol_from(const JsonNode& root) {
+  const JsonNode q = root["protocol"];
   return {q["trials"].count(),           q["episodes"].count(),
           q["explore_epsilon"].number(), q["explore_episodes"].count(),
           q["exploit_epsilon"].number(), q["eval_every"].count()};
 }
 
-std::vector<Parameter> parameters_from(const Node& root) {
+std::vector<Parameter> parameters_from(const JsonNode& root) {
   std::vector<Parameter> out;
-  for (const Node& p : root["parameters"].items())
+  for (const JsonNode& p : root["parameters"].items())
     out.push_back({p["symbol"].string(), p["value"].number(), p["description"].string()});
   return out;
 }
@@ -322,7 +242,7 @@ Published load_published(const std::filesystem::path& dir) {
         std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()),
         names[k]);
   }
-  const auto root = [&](std::size_t k) { return Node(docs[k], names[k], ""); };
+  const auto root = [&](std::size_t k) { return JsonNode(docs[k], names[k], ""); };
   Published p;
   p.source = source_from(root(0));
   for (std::size_t k = 1; k < docs.size(); ++k)

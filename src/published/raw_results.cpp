@@ -14,6 +14,7 @@
 
 #include "base/json_text.hpp"
 #include "gridworld/registry.hpp"
+#include "published/json_node.hpp"
 
 namespace vaup::published {
 
@@ -21,105 +22,8 @@ namespace {
 
 using nlohmann::json;
 
-// A value at a key path of one file; every error names both.
-class At {
- public:
-  At(const json& j, const std::string& file, std::string path)
-      : j_(&j), file_(&file), path_(std::move(path)) {}
-
-  [[noreturn]] void fail(std::string_view what) const {
-    throw std::runtime_error(
-        fmt::format("{}: {}: {}", *file_, path_.empty() ? "top level" : path_, what));
-  }
-
-  // An object with exactly these keys.
-  void keys(std::initializer_list<std::string_view> allowed) const {
-    if (!j_->is_object()) fail("expected an object");
-    for (const auto& [key, value] : j_->items())
-      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-        fail(fmt::format("unknown key '{}'", key));
-    for (std::string_view key : allowed)
-      if (!j_->contains(key)) fail(fmt::format("missing key '{}'", key));
-  }
-
-  At operator[](std::string_view key) const {
-    if (!j_->is_object()) fail("expected an object");
-    const auto it = j_->find(key);
-    if (it == j_->end()) fail(fmt::format("missing key '{}'", key));
-    return {*it, *file_, path_.empty() ? std::string(key) : path_ + "." + std::string(key)};
-  }
-
-  std::vector<At> items() const {
-    if (!j_->is_array()) fail("expected an array");
-    std::vector<At> out;
-    for (std::size_t i = 0; i < j_->size(); ++i)
-      out.emplace_back((*j_)[i], *file_, fmt::format("{}[{}]", path_, i));
-    return out;
-  }
-
-  std::string string() const {
-    if (!j_->is_string()) fail("expected a string");
-    return j_->get<std::string>();
-  }
-  double number() const {
-    if (!j_->is_number()) fail("expected a number");
-    return j_->get<double>();
-  }
-  std::int64_t integer(std::int64_t lo, std::int64_t hi) const {
-    if (!j_->is_number_integer()) fail("expected an integer");
-    const auto v = j_->get<std::int64_t>();
-    if (v < lo || v > hi) fail(fmt::format("{} lies outside [{}, {}]", v, lo, hi));
-    return v;
-  }
-  // A string that must be this one.
-  void exactly(std::string_view want) const {
-    if (string() != want) fail(fmt::format("'{}', expected '{}'", string(), want));
-  }
-  std::string hex(std::size_t digits) const {
-    const std::string s = string();
-    if (s.size() != digits || s.find_first_not_of("0123456789abcdef") != std::string::npos)
-      fail(fmt::format("'{}' is not {} lower-case hex digits", s, digits));
-    return s;
-  }
-
-  agents::AgentId agent() const {
-    try {
-      return agents::agent_by_name(string());
-    } catch (const std::invalid_argument& e) {
-      fail(e.what());
-    }
-  }
-  gridworld::ActionSet action_set() const {
-    const std::string s = string();
-    for (auto set : {gridworld::ActionSet::Noop, gridworld::ActionSet::ActionDriven})
-      if (s == gridworld::action_set_name(set)) return set;
-    fail(fmt::format("unknown action set '{}' (valid: noop, action-driven)", s));
-  }
-  std::string env() const {
-    std::string s = string();
-    try {
-      gridworld::level_by_name(s);
-    } catch (const std::invalid_argument& e) {
-      fail(e.what());
-    }
-    return s;
-  }
-  study::SweepParam param() const {
-    try {
-      return study::param_by_name(string());
-    } catch (const std::invalid_argument& e) {
-      fail(e.what());
-    }
-  }
-
- private:
-  const json* j_;
-  const std::string* file_;
-  std::string path_;
-};
-
 // The trials of every run: the rows of the first count table fix it for the document.
-void check_trials(const At& at, int sum, int& trials) {
+void check_trials(const JsonNode& at, int sum, int& trials) {
   if (trials == 0) trials = sum;
   if (sum != trials)
     at.fail(fmt::format("the counts sum to {}, the other rows' to {} trials", sum, trials));
@@ -129,7 +33,7 @@ void check_trials(const At& at, int sum, int& trials) {
 
 RawResults parse_raw_results(std::string_view text, const std::string& file) {
   const json doc = parse_json_text(text, file);
-  const At root(doc, file, "");
+  const JsonNode root(doc, file, "");
   root.keys({"format", "publication", "repository", "licence", "count_columns", "evaluations",
              "files", "counts", "performance"});
   root["format"].exactly(kRawFormat);
@@ -147,17 +51,17 @@ RawResults parse_raw_results(std::string_view text, const std::string& file) {
   for (std::size_t k = 0; k < columns.size(); ++k) columns[k].exactly(kRawCountColumns[k]);
   r.evaluations = static_cast<int>(root["evaluations"].integer(1, 1'000'000));
 
-  for (const At& f : root["files"].items()) {
+  for (const JsonNode& f : root["files"].items()) {
     f.keys({"commit", "path", "sha256"});
     r.files.push_back({f["commit"].hex(40), f["path"].string(), f["sha256"].hex(64)});
   }
-  const auto file_index = [&](const At& at) {
+  const auto file_index = [&](const JsonNode& at) {
     if (r.files.empty()) at.fail("no files to refer to");
     return static_cast<std::size_t>(at.integer(0, static_cast<std::int64_t>(r.files.size()) - 1));
   };
 
   int trials = 0;
-  for (const At& c : root["counts"].items()) {
+  for (const JsonNode& c : root["counts"].items()) {
     c.keys({"file", "agent", "action_set", "env", "param", "values", "rows"});
     RawCounts counts{file_index(c["file"]),
                      c["agent"].agent(),
@@ -166,11 +70,11 @@ RawResults parse_raw_results(std::string_view text, const std::string& file) {
                      c["param"].param(),
                      {},
                      {}};
-    for (const At& v : c["values"].items()) counts.values.push_back(v.number());
+    for (const JsonNode& v : c["values"].items()) counts.values.push_back(v.number());
     const auto rows = c["rows"].items();
     if (rows.size() != counts.values.size())
       c["rows"].fail(fmt::format("{} rows for {} values", rows.size(), counts.values.size()));
-    for (const At& row : rows) {
+    for (const JsonNode& row : rows) {
       const auto cells = row.items();
       if (cells.size() != 4) row.fail(fmt::format("{} counts, expected 4", cells.size()));
       std::array<int, 4> a{};
@@ -183,7 +87,7 @@ RawResults parse_raw_results(std::string_view text, const std::string& file) {
     r.counts.push_back(std::move(counts));
   }
 
-  for (const At& p : root["performance"].items()) {
+  for (const JsonNode& p : root["performance"].items()) {
     p.keys({"file", "agent", "action_set", "env", "trials"});
     RawPerformance perf{file_index(p["file"]),
                         p["agent"].agent(),
@@ -193,7 +97,7 @@ RawResults parse_raw_results(std::string_view text, const std::string& file) {
     const auto curves = p["trials"].items();
     if (trials != 0 && static_cast<int>(curves.size()) != trials)
       p["trials"].fail(fmt::format("{} trials, the counts' rows sum to {}", curves.size(), trials));
-    for (const At& t : curves) {
+    for (const JsonNode& t : curves) {
       const std::string s = t.string();
       if (static_cast<int>(s.size()) != r.evaluations)
         t.fail(fmt::format("{} evaluations, expected {}", s.size(), r.evaluations));
