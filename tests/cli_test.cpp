@@ -498,7 +498,8 @@ BOOST_AUTO_TEST_CASE(shipped_defaults_do_not_depend_on_the_current_directory) {
   BOOST_TEST(plan.status == 0, plan.err);
   const auto j = nlohmann::json::parse(plan.out);
   BOOST_TEST(j.at("configs") == nlohmann::json::array({"experiments/thesis.json"}));
-  BOOST_TEST(j.at("store") == (fs::path(std::getenv("XDG_CACHE_HOME")) / "vaup" / "units").string());
+  BOOST_TEST(j.at("store") ==
+             (fs::path(std::getenv("XDG_CACHE_HOME")) / "vaup" / "units").string());
   BOOST_TEST(j.at("total").at("items").get<int>() > 1000);
   // A relative path that does not exist here is read from the share directory.
   const auto quick = run_vaup("plan --config experiments/quick.json --json");
@@ -559,9 +560,9 @@ BOOST_AUTO_TEST_CASE(every_command_finds_the_same_store_by_one_rule) {
   BOOST_TEST(done == 5, status.out);  // 3 counts units, 2 performance (mf-aup's and q-learning's)
   BOOST_TEST(missing == 0);
   BOOST_TEST(unusable == 0);
-  BOOST_TEST(status.out.find("store: " + shared.string() + " (the shared store)") !=
-                 std::string::npos,
-             status.out);
+  BOOST_TEST(
+      status.out.find("store: " + shared.string() + " (the shared store)") != std::string::npos,
+      status.out);
   const auto plan =
       nlohmann::json::parse(run_vaup(fmt::format("plan {} --data {} --json", config, data)).out);
   BOOST_TEST(plan.at("store") == shared.string());
@@ -579,8 +580,8 @@ BOOST_AUTO_TEST_CASE(every_command_finds_the_same_store_by_one_rule) {
   BOOST_TEST(beside.at("store") == (dir / "old" / "units").string());
   {
     const ScopedEnv env("VAUP_STORE", (dir / "env-store").string());
-    const auto named = nlohmann::json::parse(
-        run_vaup(fmt::format("plan {} --data {} --json", config, data)).out);
+    const auto named =
+        nlohmann::json::parse(run_vaup(fmt::format("plan {} --data {} --json", config, data)).out);
     BOOST_TEST(named.at("store") == (dir / "env-store").string());
     std::ofstream(dir / "env-file") << "x\n";
     const ScopedEnv file("VAUP_STORE", (dir / "env-file").string());
