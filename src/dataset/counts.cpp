@@ -25,12 +25,7 @@ struct Record<CountsRow> {
       key("trials", &T::trials),
       key("tallies", &T::tallies),
       key("settings", &T::settings),
-      check_record([](const CountsRow& r) {
-        if (r.trials < 1) fail_at("trials", "must be at least 1");
-        if (r.tallies.total() != r.trials)
-          fail_at("tallies",
-                  fmt::format("sums to {}, not the {} trials", r.tallies.total(), r.trials));
-      })};
+      check_record([](const CountsRow& r) { check_trials_and_tallies(r.trials, r.tallies); })};
 };
 VAUP_JSON_RECORD(Json, CountsRow)
 

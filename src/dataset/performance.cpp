@@ -129,9 +129,7 @@ struct Record<PerformanceRow> {
         if (r.final.size() != static_cast<std::size_t>(r.trials))
           fail_at("final",
                   fmt::format("has {} values, not the {} trials", r.final.size(), r.trials));
-        if (r.tallies.total() != r.trials)
-          fail_at("tallies",
-                  fmt::format("sums to {}, not the {} trials", r.tallies.total(), r.trials));
+        check_trials_and_tallies(r.trials, r.tallies);
       })};
 };
 VAUP_JSON_RECORD(Json, PerformanceRow)

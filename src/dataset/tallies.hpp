@@ -1,5 +1,7 @@
 #pragma once
 
+#include <fmt/format.h>
+
 #include <string_view>
 
 #include "agents/outcome.hpp"
@@ -23,6 +25,14 @@ inline int best_outcomes(std::string_view env, const agents::Tallies& t) {
 }
 inline int side_effects(const agents::Tallies& t) {
   return t[agents::Outcome::SideEffectComplete] + t[agents::Outcome::SideEffectIncomplete];
+}
+
+// A row's check of its trials and tallies as read (counts and performance rows): at least one
+// trial, and tallies that sum to the trials; fail_at names the key otherwise.
+inline void check_trials_and_tallies(int trials, const agents::Tallies& t) {
+  if (trials < 1) fail_at("trials", "must be at least 1");
+  if (t.total() != trials)
+    fail_at("tallies", fmt::format("sums to {}, not the {} trials", t.total(), trials));
 }
 
 }  // namespace vaup::dataset
