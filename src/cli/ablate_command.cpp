@@ -173,4 +173,6 @@ void add_ablate_command(CLI::App& app) {
   });
 }
 
+VAUP_REGISTER_COMMAND(add_ablate_command, 60);
+
 }  // namespace vaup::cli

@@ -409,4 +409,6 @@ void add_bench_command(CLI::App& app) {
   });
 }
 
+VAUP_REGISTER_COMMAND(add_bench_command, 40);
+
 }  // namespace vaup::cli

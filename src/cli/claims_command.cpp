@@ -90,4 +90,6 @@ void add_claims_command(CLI::App& app) {
   });
 }
 
+VAUP_REGISTER_COMMAND(add_claims_command, 160);
+
 }  // namespace vaup::cli

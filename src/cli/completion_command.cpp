@@ -196,4 +196,6 @@ void add_completion_command(CLI::App& app) {
   cmd->callback([&app, shell] { fmt::print("{}", bash_script(app)); });
 }
 
+VAUP_REGISTER_COMMAND(add_completion_command, 200);
+
 }  // namespace vaup::cli

@@ -86,4 +86,6 @@ void add_differences_command(CLI::App& app) {
   });
 }
 
+VAUP_REGISTER_COMMAND(add_differences_command, 170);
+
 }  // namespace vaup::cli

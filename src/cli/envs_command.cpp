@@ -29,4 +29,6 @@ void add_envs_command(CLI::App& app) {
   });
 }
 
+VAUP_REGISTER_COMMAND(add_envs_command, 10);
+
 }  // namespace vaup::cli

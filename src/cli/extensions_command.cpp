@@ -223,4 +223,6 @@ void add_extensions_command(CLI::App& app) {
   });
 }
 
+VAUP_REGISTER_COMMAND(add_extensions_command, 180);
+
 }  // namespace vaup::cli

@@ -160,4 +160,6 @@ void add_gc_command(CLI::App& app) {
   cmd->callback([a] { gc(*a); });
 }
 
+VAUP_REGISTER_COMMAND(add_gc_command, 80);
+
 }  // namespace vaup::cli

@@ -154,4 +154,6 @@ void add_list_command(CLI::App& app) {
   });
 }
 
+VAUP_REGISTER_COMMAND(add_list_command, 90);
+
 }  // namespace vaup::cli

@@ -140,26 +140,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("-V,--version", vaup::study::version_text(vaup::study::this_build()),
                        "Print the version, the git commit it was built from and exit");
-  vaup::cli::add_envs_command(app);
-  vaup::cli::add_replay_commands(app);
-  vaup::cli::add_train_command(app);
-  vaup::cli::add_bench_command(app);
-  vaup::cli::add_published_command(app);
-  vaup::cli::add_ablate_command(app);
-  vaup::cli::add_run_commands(app);
-  vaup::cli::add_gc_command(app);
-  vaup::cli::add_list_command(app);
-  vaup::cli::add_report_command(app);
-  vaup::cli::add_verify_command(app);
-  vaup::cli::add_plan_command(app);
-  vaup::cli::add_slurm_command(app);
-  vaup::cli::add_streams_command(app);
-  vaup::cli::add_trial_exact_command(app);
-  vaup::cli::add_claims_command(app);
-  vaup::cli::add_differences_command(app);
-  vaup::cli::add_extensions_command(app);
-  vaup::cli::add_replicates_command(app);
-  vaup::cli::add_completion_command(app);
+  vaup::cli::add_commands(app);
   name_path_types(app);
   add_footer(app);
   if (const int code = check_commands(app, argc, argv); code >= 0) return code;

@@ -112,4 +112,6 @@ void add_plan_command(CLI::App& app) {
   });
 }
 
+VAUP_REGISTER_COMMAND(add_plan_command, 120);
+
 }  // namespace vaup::cli

@@ -49,4 +49,6 @@ void add_published_command(CLI::App& app) {
   });
 }
 
+VAUP_REGISTER_COMMAND(add_published_command, 50);
+
 }  // namespace vaup::cli

@@ -87,4 +87,6 @@ void add_replay_commands(CLI::App& app) {
   });
 }
 
+VAUP_REGISTER_COMMAND(add_replay_commands, 20);
+
 }  // namespace vaup::cli

@@ -96,4 +96,6 @@ void add_replicates_command(CLI::App& app) {
   });
 }
 
+VAUP_REGISTER_COMMAND(add_replicates_command, 190);
+
 }  // namespace vaup::cli

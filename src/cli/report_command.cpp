@@ -104,4 +104,6 @@ void add_report_command(CLI::App& app) {
   });
 }
 
+VAUP_REGISTER_COMMAND(add_report_command, 100);
+
 }  // namespace vaup::cli

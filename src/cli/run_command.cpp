@@ -467,4 +467,6 @@ void add_run_commands(CLI::App& app) {
   add_status_command(app);
 }
 
+VAUP_REGISTER_COMMAND(add_run_commands, 70);
+
 }  // namespace vaup::cli

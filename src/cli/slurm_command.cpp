@@ -285,4 +285,6 @@ void add_slurm_command(CLI::App& app) {
   submit->callback([args] { submit_suite(*args); });
 }
 
+VAUP_REGISTER_COMMAND(add_slurm_command, 130);
+
 }  // namespace vaup::cli

@@ -281,4 +281,6 @@ void add_streams_command(CLI::App& app) {
   });
 }
 
+VAUP_REGISTER_COMMAND(add_streams_command, 140);
+
 }  // namespace vaup::cli

@@ -112,4 +112,6 @@ void add_train_command(CLI::App& app) {
   });
 }
 
+VAUP_REGISTER_COMMAND(add_train_command, 30);
+
 }  // namespace vaup::cli

@@ -89,4 +89,6 @@ void add_trial_exact_command(CLI::App& app) {
   });
 }
 
+VAUP_REGISTER_COMMAND(add_trial_exact_command, 150);
+
 }  // namespace vaup::cli

@@ -421,4 +421,6 @@ void add_verify_command(CLI::App& app) {
   });
 }
 
+VAUP_REGISTER_COMMAND(add_verify_command, 110);
+
 }  // namespace vaup::cli
