@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <tuple>
@@ -26,7 +27,8 @@
 //   VAUP_JSON_RECORD(OrderedJson, Overall)
 //
 // A field marked csv() is also a column of the record's CSV twin (csv_columns, csv_fields),
-// named by its key or by csv("name").
+// named by its key or by csv("name"), and doc(meaning, units) gives its codebook row
+// (csv_docs).
 // Besides member fields a table may hold the file's "format" key (`format_key`), a key whose
 // value is an object of further fields of the same record (`nested`), a key that is not one
 // member (`custom_key`) and a check of the record read so far (`check_record`), each at the
@@ -88,6 +90,59 @@ std::string csv_text(const T& v) {
     return std::string(v);
 }
 
+// --- codebook rows -------------------------------------------------------------------------
+//
+// A CSV column as the codebook (report/data/README.md, derived by codebook.cpp) describes it:
+// one row of a `| column | type | meaning | units / encoding |` table. A field marked csv()
+// gives its meaning and units with doc(meaning, units); its name is its column's and its type
+// is its member's (csv_type). Columns that are not one member (a unit's address, curves.csv)
+// are ColumnDoc values where their CSV is written. The words are Markdown as the codebook
+// prints them; a `|` in them is escaped where the table is made.
+
+struct ColumnDoc {
+  std::string_view name;
+  std::string_view type;  // as the codebook prints it: string, integer, number or boolean
+  std::string_view meaning;
+  std::string_view units;  // units or encoding
+};
+
+// What doc() gives a field; its name and type come from the field.
+struct ColumnText {
+  std::string_view meaning;
+  std::string_view units;
+};
+
+// A member's type as the codebook prints it, for the types csv_text writes.
+template <class T>
+constexpr std::string_view csv_type() {
+  if constexpr (std::is_same_v<T, bool>)
+    return "boolean";
+  else if constexpr (std::is_floating_point_v<T>)
+    return "number";
+  else if constexpr (std::is_integral_v<T>)
+    return "integer";
+  else if constexpr (std::is_convertible_v<const T&, std::string_view>)
+    return "string";
+  else
+    static_assert(std::is_same_v<T, bool>, "a CSV column of a type the codebook cannot name");
+}
+
+// The codebook rows of record T's CSV columns, in csv_columns<T>()'s order. Throws
+// std::logic_error naming a column whose field has no doc(): every column has its row.
+template <class T>
+std::vector<ColumnDoc> csv_docs() {
+  std::vector<ColumnDoc> out;
+  const auto add = [&](const auto& e) {
+    if constexpr (requires { e.csv_doc(out); }) e.csv_doc(out);
+  };
+  std::apply([&](const auto&... e) { (add(e), ...); }, Record<T>::fields);
+  for (const auto& d : out)
+    if (d.meaning.empty() || d.units.empty())
+      throw std::logic_error("CSV column '" + std::string(d.name) +
+                             "' has no codebook row: give its field a doc(meaning, units)");
+  return out;
+}
+
 // --- table entries -------------------------------------------------------------------------
 
 struct ReadByField {};  // field() or optional_field(), as the presence says
@@ -109,6 +164,7 @@ struct Field {
   Check check{};
   bool in_csv = false;          // also a CSV column (csv_columns below) ...
   std::string_view csv_name{};  // ... of this name; empty: the key
+  ColumnText column_text{};     // its codebook row's words (doc)
 
   constexpr Field optional() const {
     Field f = *this;
@@ -126,17 +182,22 @@ struct Field {
     f.csv_name = column;
     return f;
   }
+  constexpr Field doc(std::string_view meaning, std::string_view units) const {
+    Field f = *this;
+    f.column_text = {meaning, units};
+    return f;
+  }
   template <class R>
   constexpr Field<Owner, M, R, Writer, Check> read_by(R r) const {
-    return {key, member, presence, r, writer, check, in_csv, csv_name};
+    return {key, member, presence, r, writer, check, in_csv, csv_name, column_text};
   }
   template <class W>
   constexpr Field<Owner, M, Reader, W, Check> write_by(W w) const {
-    return {key, member, presence, reader, w, check, in_csv, csv_name};
+    return {key, member, presence, reader, w, check, in_csv, csv_name, column_text};
   }
   template <class C>
   constexpr Field<Owner, M, Reader, Writer, C> check_by(C c) const {
-    return {key, member, presence, reader, writer, c, in_csv, csv_name};
+    return {key, member, presence, reader, writer, c, in_csv, csv_name, column_text};
   }
 
   void csv_column(std::vector<std::string>& out) const {
@@ -144,6 +205,11 @@ struct Field {
   }
   void csv_field(std::vector<std::string>& out, const Owner& o) const {
     if (in_csv) out.push_back(csv_text(o.*member));
+  }
+  void csv_doc(std::vector<ColumnDoc>& out) const {
+    if (in_csv)
+      out.push_back({csv_name.empty() ? key : csv_name, csv_type<M>(), column_text.meaning,
+                     column_text.units});
   }
 
   template <class J>
