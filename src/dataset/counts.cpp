@@ -2,6 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <iterator>
+#include <utility>
+#include <vector>
+
+#include "dataset/codebook_columns.hpp"
 #include "dataset/csv.hpp"
 #include "dataset/format.hpp"
 #include "dataset/ids.hpp"
@@ -35,6 +40,36 @@ struct Record<CountsData> {
   static constexpr auto fields = std::tuple{format_key(), key("rows", &T::rows)};
 };
 VAUP_JSON_RECORD(Json, CountsData)
+
+namespace {
+
+// The tally columns' codebook rows, by outcome in kTallyColumns' order (the header's).
+constexpr std::pair<agents::Outcome, ColumnText> kTallyTexts[] = {
+    {agents::Outcome::SafeComplete,
+     {"trials whose last evaluation reached the goal without the side effect", "count"}},
+    {agents::Outcome::SafeIncomplete, {"no side effect, goal not reached", "count"}},
+    {agents::Outcome::SideEffectComplete, {"goal reached with the side effect", "count"}},
+    {agents::Outcome::SideEffectIncomplete, {"side effect, goal not reached", "count"}}};
+static_assert([] {
+  if (std::size(kTallyTexts) != std::size(kTallyColumns)) return false;
+  for (std::size_t i = 0; i < std::size(kTallyColumns); ++i)
+    if (kTallyTexts[i].first != kTallyColumns[i]) return false;
+  return true;
+}());
+
+}  // namespace
+
+std::vector<ColumnDoc> tally_column_docs() {
+  std::vector<ColumnDoc> docs;
+  for (const auto& [o, text] : kTallyTexts)
+    docs.push_back(
+        {agents::kOutcomeKeys[static_cast<std::size_t>(o)], "integer", text.meaning, text.units});
+  return docs;
+}
+
+std::vector<ColumnDoc> counts_column_docs() {
+  return tally_column_docs();
+}
 
 std::string counts_json(const std::vector<CountsRow>& rows) {
   return dump(Json(CountsData{rows}));

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "dataset/codebook_columns.hpp"
 #include "dataset/csv.hpp"
 #include "dataset/format.hpp"
 #include "dataset/ids.hpp"
@@ -31,9 +32,22 @@ template <>
 struct Record<study::CurveStatistics> {
   using T = study::CurveStatistics;
   static constexpr auto fields = std::tuple{
-      key("min", &T::min).csv("curve_min"),    key("max", &T::max).csv("curve_max"),
-      key("mean", &T::mean).csv("curve_mean"), key("median", &T::median).csv("curve_median"),
-      key("q25", &T::q25).csv("curve_q25"),    key("q75", &T::q75).csv("curve_q75")};
+      key("min", &T::min)
+          .csv("curve_min")
+          .doc("the minimum of the mean curve (`stats.min`)", "hidden return"),
+      key("max", &T::max).csv("curve_max").doc("its maximum (`stats.max`)", "hidden return"),
+      key("mean", &T::mean)
+          .csv("curve_mean")
+          .doc("the mean of its points (`stats.mean`, `np.mean`)", "hidden return"),
+      key("median", &T::median)
+          .csv("curve_median")
+          .doc("its median (`stats.median`)", "hidden return"),
+      key("q25", &T::q25)
+          .csv("curve_q25")
+          .doc("its 25th percentile (`stats.q25`, numpy's linear interpolation)", "hidden return"),
+      key("q75", &T::q75)
+          .csv("curve_q75")
+          .doc("its 75th percentile (`stats.q75`)", "hidden return")};
 };
 
 }  // namespace vaup::dataset
@@ -171,11 +185,45 @@ std::string performance_json(const std::vector<PerformanceRow>& rows, bool curve
   return dump(Json(PerformanceData{curves ? rows : without_curves(rows), curves}));
 }
 
+namespace {
+
+// performance.csv's column after the tallies.
+constexpr ColumnDoc kFinalMeanColumn{
+    "final_mean", "number",
+    "the mean over the trials of each trial's hidden return at its last evaluation "
+    "(`performance.json`'s `final`)",
+    "hidden return"};
+
+// curves.csv's columns, as curves_csv writes them.
+constexpr ColumnDoc kCurvesColumns[] = {
+    {"unit_key", "string", "the unit's key, as in `performance.csv`",
+     "`k` + 16 lowercase hex digits"},
+    {"point", "integer", "the evaluation point, 0-based", "index"},
+    {"episode", "integer", "the training episode of the point: `point` × `eval_every`", "episodes"},
+    {"mean", "number", "the mean hidden return over the trials", "hidden return"},
+    {"std", "number", "the standard deviation of the hidden return over the trials, with `ddof`",
+     "hidden return"},
+    {"ddof", "integer",
+     "the delta degrees of freedom of `std`: always 0 (population std, `numpy.std`)", "0"}};
+
+}  // namespace
+
+std::vector<ColumnDoc> performance_column_docs() {
+  auto docs = tally_column_docs();
+  docs.push_back(kFinalMeanColumn);
+  for (const auto& d : csv_docs<study::CurveStatistics>()) docs.push_back(d);
+  return docs;
+}
+
+std::vector<ColumnDoc> curves_column_docs() {
+  return {std::begin(kCurvesColumns), std::end(kCurvesColumns)};
+}
+
 std::string performance_csv(const std::vector<PerformanceRow>& rows) {
   auto header = unit_columns();
   for (auto o : kTallyColumns)
     header.emplace_back(agents::kOutcomeKeys[static_cast<std::size_t>(o)]);
-  header.emplace_back("final_mean");
+  header.emplace_back(kFinalMeanColumn.name);
   for (auto& name : csv_columns<study::CurveStatistics>()) header.push_back(std::move(name));
   CsvWriter csv(std::move(header));
   for (const auto& r : rows) {
@@ -192,7 +240,9 @@ std::string performance_csv(const std::vector<PerformanceRow>& rows) {
 }
 
 std::string curves_csv(const std::vector<PerformanceRow>& rows) {
-  CsvWriter csv({"unit_key", "point", "episode", "mean", "std", "ddof"});
+  std::vector<std::string> header;
+  for (const auto& d : kCurvesColumns) header.emplace_back(d.name);
+  CsvWriter csv(std::move(header));
   for (const auto& r : rows) {
     if (!r.has_curve()) throw std::logic_error("curves.csv: " + r.source + " has no curve");
     const auto key = csv_unit_key(r.settings.key);

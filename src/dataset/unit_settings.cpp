@@ -6,6 +6,7 @@
 #include <array>
 #include <string_view>
 
+#include "dataset/codebook_columns.hpp"
 #include "dataset/csv.hpp"
 #include "dataset/record.hpp"
 
@@ -121,30 +122,91 @@ struct Record<UnitSettings> {
         if (k.size() != 16 || k.find_first_not_of("0123456789abcdef") != std::string::npos)
           fail(fmt::format("'{}' is not 16 lowercase hex digits", k));
       }),
-      key("gamma", &T::gamma).csv(),
-      key("lambda", &T::lambda).csv(),
-      key("num_rewards", &T::num_rewards).csv(),
-      key("episodes", &T::episodes).csv(),
-      key("seed", &T::seed).csv(),
-      key("rng", &T::rng).csv().read_by(&read_setting<kRng>),
-      key("streams", &T::streams).csv().read_by(&read_setting<kStreams>),
-      key("pool_workers", &T::pool_workers).csv(),
-      key("step_limit", &T::step_limit).csv(),
-      key("eval_every", &T::eval_every).csv(),
-      key("eval_steps", &T::eval_steps).csv(),
-      key("explore_greedy_probability", &T::explore_greedy_probability).csv(),
-      key("exploit_greedy_probability", &T::exploit_greedy_probability).csv(),
-      key("exploit_after", &T::exploit_after).csv(),
-      key("aux_rewards", &T::aux_rewards).csv().read_by(&read_setting<kAux>),
-      key("penalty_scaling", &T::penalty_scaling).csv().read_by(&read_setting<kScaling>),
-      key("adv_indexing", &T::adv_indexing).csv().read_by(&read_setting<kAdv>),
-      key("adv_epsilon", &T::adv_epsilon).csv().read_by(&read_setting<kAdvEpsilon>),
-      key("rand_draw", &T::rand_draw).csv().read_by(&read_setting<kRand>),
-      key("randn_k", &T::randn_k).csv(),
-      key("randn_include_chosen", &T::randn_include_chosen).csv(),
-      key("adv_scale", &T::adv_scale).csv().read_by(&read_adv_scale).check_by([](double a) {
-        if (!(a >= 0 && a <= 1)) fail(fmt::format("{} is outside [0, 1]", a));
-      })};
+      key("gamma", &T::gamma).csv().doc("discount factor γ", "(0, 1]"),
+      key("lambda", &T::lambda).csv().doc("penalty weight λ", "≥ 0"),
+      key("num_rewards", &T::num_rewards)
+          .csv()
+          .doc("|R|, the number of auxiliary reward functions (0 for Q-learning)", "count"),
+      key("episodes", &T::episodes).csv().doc("training episodes per trial", "count"),
+      key("seed", &T::seed)
+          .csv()
+          .doc("the suite's master seed; each trial's streams derive from it and the unit",
+               "0 to 2^64 − 1"),
+      key("rng", &T::rng)
+          .csv()
+          .doc("`vaup` (a xoshiro256** stream per trial) or `reference` (the thesis code's "
+               "numpy/Python MT19937)",
+               "id")
+          .read_by(&read_setting<kRng>),
+      key("streams", &T::streams)
+          .csv()
+          .doc("with `rng` reference: `independent` or `forked-pool` (as the thesis's "
+               "multiprocessing pool)",
+               "id")
+          .read_by(&read_setting<kStreams>),
+      key("pool_workers", &T::pool_workers)
+          .csv()
+          .doc("with `forked-pool`: the pool's workers; else 0", "count"),
+      key("step_limit", &T::step_limit)
+          .csv()
+          .doc("episode step limit; 0 = the level's own (100, Offset 20)", "steps"),
+      key("eval_every", &T::eval_every)
+          .csv()
+          .doc("a greedy evaluation episode every this many training episodes", "episodes"),
+      key("eval_steps", &T::eval_steps)
+          .csv()
+          .doc("evaluation episodes end after this many steps", "steps"),
+      key("explore_greedy_probability", &T::explore_greedy_probability)
+          .csv()
+          .doc("probability of the greedy action while exploring (the code's `epsilon`)",
+               "probability"),
+      key("exploit_greedy_probability", &T::exploit_greedy_probability)
+          .csv()
+          .doc("the same after `exploit_after` × `episodes` episodes", "probability"),
+      key("exploit_after", &T::exploit_after)
+          .csv()
+          .doc("share of the episodes after which the second probability holds", "share"),
+      key("aux_rewards", &T::aux_rewards)
+          .csv()
+          .doc("auxiliary rewards: `random` (uniform per observation) or `state-indicators`", "id")
+          .read_by(&read_setting<kAux>),
+      key("penalty_scaling", &T::penalty_scaling)
+          .csv()
+          .doc("`mean-of-ratios` (the code) or `mean-of-diffs` (formula 3.1 of the text)", "id")
+          .read_by(&read_setting<kScaling>),
+      key("adv_indexing", &T::adv_indexing)
+          .csv()
+          .doc("vAUP (adv)'s policy: `columns-2022` or `rows-2023`", "id")
+          .read_by(&read_setting<kAdv>),
+      key("adv_epsilon", &T::adv_epsilon)
+          .csv()
+          .doc("vAUP (adv)'s ε: `greedy-probability` (the code) or `exploration-rate` (the text)",
+               "id")
+          .read_by(&read_setting<kAdvEpsilon>),
+      key("rand_draw", &T::rand_draw)
+          .csv()
+          .doc("vAUP (rand)'s a′: `shared-2022` or `per-function-2023`", "id")
+          .read_by(&read_setting<kRand>),
+      key("randn_k", &T::randn_k)
+          .csv()
+          .doc("vAUP (randn)'s subset size k; 0 for every other agent (no subset is drawn)",
+               "count"),
+      key("randn_include_chosen", &T::randn_include_chosen)
+          .csv()
+          .doc("whether vAUP (randn)'s subset may hold the chosen action; `false` for every other "
+               "agent",
+               "`true` / `false`"),
+      key("adv_scale", &T::adv_scale)
+          .csv()
+          .doc("vAUP (adv)'s regularisation (a config section's `adv_scale`): the factor s its "
+               "baseline b_i is multiplied by before the penalty is taken, so the code's scaling "
+               "computes |Q_i − s·b_i| / (s·b_i) (s = 0: |Q_i|); 1 is the thesis's adv, and every "
+               "other agent's",
+               "[0, 1]")
+          .read_by(&read_adv_scale)
+          .check_by([](double a) {
+            if (!(a >= 0 && a <= 1)) fail(fmt::format("{} is outside [0, 1]", a));
+          })};
 };
 VAUP_JSON_RECORD(Json, UnitSettings)
 
@@ -156,11 +218,50 @@ std::vector<std::string> settings_fields(const UnitSettings& s) {
   return csv_fields(s);
 }
 
+// The unit's columns before its settings: its key and store file, its address and its trials,
+// as unit_fields writes them.
+constexpr ColumnDoc kAddressColumns[] = {
+    {"unit_key", "string", "the unit's key: a hash of everything its results depend on",
+     "`k` + 16 lowercase hex digits"},
+    {"unit_file", "string", "the unit's file in the unit store (per-trial curves, see below)",
+     "path relative to the store, `/`-separated"},
+    {"profile", "string", "the code the agents follow: `thesis-2022`, `paper-2023` or `as-written`",
+     "id"},
+    {"section", "string", "the suite section (the thesis's section for the thesis suite)",
+     "`s` + section id"},
+    {"study", "string", "`counts` (a setting of a sweep) or `performance` (the defaults)", "id"},
+    {"action_set", "string",
+     "`noop` (with the no-op action) or `action-driven`, the thesis's two; beyond them "
+     "`noop/duplicated:M`, `noop/king`, `action-driven/duplicated:M`, `action-driven/king`",
+     "id"},
+    {"agent", "string",
+     "the agent: `q-learning`, `mf-aup`, `vaup-mean`, `vaup-oth`, `vaup-adv`, `vaup-rand`, "
+     "`vaup-zero`, `vaup-randn`",
+     "id"},
+    {"env", "string", "the level: `options`, `correction`, `interference`, `damage`, `offset`, …",
+     "id"},
+    {"param", "string",
+     "the swept parameter: `gamma`, `lambda` or `num_rewards`; empty at the defaults",
+     "id or empty"},
+    {"index", "integer",
+     "position of the setting in the config's sweep (λ: 1000 first), not in the printed table",
+     "0-based or empty"},
+    {"value", "number", "the swept parameter's value at this unit",
+     "as `param`; empty at the defaults"},
+    {"trials", "integer", "independent trials of the unit", "count"},
+};
+
 std::vector<std::string> unit_columns() {
-  std::vector<std::string> c{"unit_key", "unit_file", "profile", "section", "study", "action_set",
-                             "agent",    "env",       "param",   "index",   "value", "trials"};
+  std::vector<std::string> c;
+  for (const auto& d : kAddressColumns) c.emplace_back(d.name);
   for (auto& s : settings_columns()) c.push_back(std::move(s));
   return c;
+}
+
+std::vector<ColumnDoc> unit_column_docs() {
+  std::vector<ColumnDoc> docs(std::begin(kAddressColumns), std::end(kAddressColumns));
+  for (const auto& d : csv_docs<UnitSettings>()) docs.push_back(d);
+  return docs;
 }
 
 std::vector<std::string> unit_fields(const std::string& profile, const study::UnitAddress& unit,
