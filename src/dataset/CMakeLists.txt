@@ -1,6 +1,8 @@
-# The codebook, embedded so every dataset directory `vaup run` writes gets it (codebook.hpp);
-# editing it reconfigures.
-set(VAUP_CODEBOOK_SOURCE ${PROJECT_SOURCE_DIR}/report/data/README.md)
+# The codebook's prose, embedded so every dataset directory `vaup run` writes gets the codebook
+# (codebook.hpp); its column tables are filled in from the CSVs' column entries
+# (codebook_columns.hpp). Editing it reconfigures. report/data/README.md is the codebook as
+# derived (tests/codebook_test.cpp checks it; the `codebook` target below writes it).
+set(VAUP_CODEBOOK_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/codebook.md.in)
 file(READ ${VAUP_CODEBOOK_SOURCE} VAUP_CODEBOOK_TEXT)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${VAUP_CODEBOOK_SOURCE})
 configure_file(codebook.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/codebook.cpp @ONLY)
@@ -32,3 +34,14 @@ add_library(vaup_dataset STATIC
 target_link_libraries(vaup_dataset PUBLIC vaup_study vaup_ablation nlohmann_json::nlohmann_json
                                           fmt::fmt)
 vaup_build_fast(vaup_dataset PCH vaup_pch UPPER)
+
+# `cmake --build build --target codebook` writes the codebook as this build derives it into the
+# committed dataset directories (report/data, report/data/extensions-full), as `vaup run` would,
+# after an edit of codebook.md.in or of a CSV column's doc(); built only for it.
+add_executable(vaup_codebook EXCLUDE_FROM_ALL codebook_main.cpp)
+target_link_libraries(vaup_codebook PRIVATE vaup_dataset)
+add_custom_target(
+  codebook
+  COMMAND vaup_codebook ${PROJECT_SOURCE_DIR}/report/data
+  COMMAND vaup_codebook ${PROJECT_SOURCE_DIR}/report/data/extensions-full
+  COMMENT "Writing the committed datasets' README.md, the codebook as derived")
