@@ -108,86 +108,136 @@ published::Published published_from_raw(const published::RawResults& raw,
   return p;
 }
 
-dataset::CurveComparison compare_curves(const std::vector<std::vector<double>>& ours,
-                                        const std::vector<std::vector<double>>& theirs,
-                                        std::uint64_t seed, const RawTrialOptions& o) {
+namespace {
+
+// The trials of both sets pooled, ours first, with each trial's statistics, the pooled sums
+// and the observed differences the permutations are measured against.
+struct Pool {
+  std::vector<const std::vector<double>*> curves;
+  std::size_t points = 0, n1 = 0, n = 0;
+  double dn1 = 0, dn2 = 0;
+  std::vector<std::array<double, kStatCount>> stats;
+  std::vector<double> total;
+  std::array<double, kStatCount> stat_total{}, observed{};
+  double observed_distance = 0;
+};
+
+Pool pool_trials(const std::vector<std::vector<double>>& ours,
+                 const std::vector<std::vector<double>>& theirs) {
   if (ours.size() < 2 || theirs.size() < 2)
     throw std::invalid_argument("compare_curves: fewer than two trials in a set");
-  const std::size_t points = ours.front().size();
-  std::vector<const std::vector<double>*> pooled;
+  Pool pool;
+  pool.points = ours.front().size();
+  const std::size_t points = pool.points;
+  auto& pooled = pool.curves;
   for (const auto& c : ours) pooled.push_back(&c);
   for (const auto& c : theirs) pooled.push_back(&c);
   for (const auto* c : pooled)
     if (c->size() != points || points == 0)
       throw std::invalid_argument("compare_curves: curves of different lengths");
-  const std::size_t n1 = ours.size(), n = pooled.size();
+  pool.n1 = ours.size();
+  pool.n = pooled.size();
+  const std::size_t n1 = pool.n1, n = pool.n;
 
   // Per trial statistics, and the pooled curves' sum.
-  std::vector<std::array<double, kStatCount>> stats(n);
+  auto& stats = pool.stats;
+  stats.resize(n);
   for (std::size_t i = 0; i < n; ++i) stats[i] = trial_statistics(*pooled[i]);
-  std::vector<double> total(points, 0.0), first(points, 0.0);
+  pool.total.assign(points, 0.0);
+  std::vector<double> first(points, 0.0);
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t k = 0; k < points; ++k) total[k] += (*pooled[i])[k];
+    for (std::size_t k = 0; k < points; ++k) pool.total[k] += (*pooled[i])[k];
   for (std::size_t i = 0; i < n1; ++i)
     for (std::size_t k = 0; k < points; ++k) first[k] += (*pooled[i])[k];
-  const double dn1 = static_cast<double>(n1), dn2 = static_cast<double>(n - n1);
+  pool.dn1 = static_cast<double>(n1);
+  pool.dn2 = static_cast<double>(n - n1);
+  const double dn1 = pool.dn1, dn2 = pool.dn2;
 
-  std::array<double, kStatCount> stat_total{}, observed{};
   for (std::size_t s = 0; s < kStatCount; ++s) {
     double a = 0;
-    for (std::size_t i = 0; i < n; ++i) stat_total[s] += stats[i][s];
+    for (std::size_t i = 0; i < n; ++i) pool.stat_total[s] += stats[i][s];
     for (std::size_t i = 0; i < n1; ++i) a += stats[i][s];
-    observed[s] = std::abs(a / dn1 - (stat_total[s] - a) / dn2);
+    pool.observed[s] = std::abs(a / dn1 - (pool.stat_total[s] - a) / dn2);
   }
-  const double observed_distance = curve_distance(first, total, dn1, dn2);
+  pool.observed_distance = curve_distance(first, pool.total, dn1, dn2);
+  return pool;
+}
 
-  // Seeded permutations shared by the statistics and the curve: a Fisher-Yates shuffle of the
-  // pooled trials, the first n1 taken as ours.
+// How many permutations give a difference at least as large as the observed one, per
+// statistic and for the curve.
+struct AsExtreme {
+  std::array<int, kStatCount> stats{};
+  int curve = 0;
+};
+
+// Seeded permutations shared by the statistics and the curve: a Fisher-Yates shuffle of the
+// pooled trials, the first n1 taken as ours.
+AsExtreme permute(const Pool& pool, std::uint64_t seed, int permutations) {
   constexpr double kTie = 1e-12;
+  const std::size_t n1 = pool.n1, n = pool.n, points = pool.points;
+  const double dn1 = pool.dn1, dn2 = pool.dn2;
   agents::Rng rng(seed);
   std::vector<std::size_t> index(n);
   std::iota(index.begin(), index.end(), std::size_t{0});
-  std::array<int, kStatCount> as_extreme{};
-  int curve_as_extreme = 0;
-  for (int r = 0; r < o.permutations; ++r) {
+  std::vector<double> first(points, 0.0);
+  AsExtreme out;
+  for (int r = 0; r < permutations; ++r) {
     for (std::size_t i = n - 1; i > 0; --i)
       std::swap(index[i], index[rng.below(static_cast<std::uint32_t>(i + 1))]);
     for (std::size_t s = 0; s < kStatCount; ++s) {
       double a = 0;
-      for (std::size_t i = 0; i < n1; ++i) a += stats[index[i]][s];
-      as_extreme[s] += std::abs(a / dn1 - (stat_total[s] - a) / dn2) >= observed[s] - kTie;
+      for (std::size_t i = 0; i < n1; ++i) a += pool.stats[index[i]][s];
+      out.stats[s] += std::abs(a / dn1 - (pool.stat_total[s] - a) / dn2) >= pool.observed[s] - kTie;
     }
     std::fill(first.begin(), first.end(), 0.0);
     for (std::size_t i = 0; i < n1; ++i) {
-      const auto& c = *pooled[index[i]];
+      const auto& c = *pool.curves[index[i]];
       for (std::size_t k = 0; k < points; ++k) first[k] += c[k];
     }
-    curve_as_extreme += curve_distance(first, total, dn1, dn2) >= observed_distance - kTie;
+    out.curve += curve_distance(first, pool.total, dn1, dn2) >= pool.observed_distance - kTie;
   }
+  return out;
+}
+
+// One statistic: Welch's 90% interval of the difference of the means, its permutation p and
+// the difference detectable with 80% power.
+dataset::StatisticComparison compare_statistic(const Pool& pool, std::size_t s, int as_extreme,
+                                               double denominator, double z) {
+  std::vector<double> x, y;
+  for (std::size_t i = 0; i < pool.n; ++i) (i < pool.n1 ? x : y).push_back(pool.stats[i][s]);
+  const auto w = welch(x, y, 0.90);
+  dataset::StatisticComparison sc;
+  sc.stat = kTrialStats[s];
+  sc.ours = mean_of(x);
+  sc.thesis = mean_of(y);
+  sc.low = w.low;
+  sc.high = w.high;
+  sc.p = sc.p_adjusted = (1 + as_extreme) / denominator;
+  sc.detectable = z * w.se;
+  return sc;
+}
+
+}  // namespace
+
+dataset::CurveComparison compare_curves(const std::vector<std::vector<double>>& ours,
+                                        const std::vector<std::vector<double>>& theirs,
+                                        std::uint64_t seed, const RawTrialOptions& o) {
+  const Pool pool = pool_trials(ours, theirs);
+  const AsExtreme as_extreme = permute(pool, seed, o.permutations);
   const double denominator = o.permutations + 1.0;
 
   dataset::CurveComparison c;
-  c.ours_trials = static_cast<int>(n1);
-  c.thesis_trials = static_cast<int>(n - n1);
-  c.distance = observed_distance;
-  c.p = c.p_adjusted = (1 + curve_as_extreme) / denominator;
+  c.ours_trials = static_cast<int>(pool.n1);
+  c.thesis_trials = static_cast<int>(pool.n - pool.n1);
+  c.distance = pool.observed_distance;
+  c.p = c.p_adjusted = (1 + as_extreme.curve) / denominator;
   const double z = boost::math::quantile(boost::math::normal(), 0.975) +
                    boost::math::quantile(boost::math::normal(), 0.8);
   bool any_differs = c.p_adjusted < o.alpha, all_equivalent = true;
   for (std::size_t s = 0; s < kStatCount; ++s) {
-    std::vector<double> x, y;
-    for (std::size_t i = 0; i < n; ++i) (i < n1 ? x : y).push_back(stats[i][s]);
-    const auto w = welch(x, y, 0.90);
-    dataset::StatisticComparison sc;
-    sc.stat = kTrialStats[s];
-    sc.ours = mean_of(x);
-    sc.thesis = mean_of(y);
-    sc.low = w.low;
-    sc.high = w.high;
-    sc.p = sc.p_adjusted = (1 + as_extreme[s]) / denominator;
-    sc.detectable = z * w.se;
+    auto sc = compare_statistic(pool, s, as_extreme.stats[s], denominator, z);
     const bool differs = sc.p_adjusted < o.alpha;
-    const bool equivalent = !differs && w.low >= -o.margin && w.high <= o.margin;
+    const bool equivalent = !differs && sc.low >= -o.margin && sc.high <= o.margin;
     sc.verdict = trial_verdict(differs, equivalent);
     any_differs = any_differs || differs;
     all_equivalent = all_equivalent && equivalent;
