@@ -438,15 +438,20 @@ Json profiles_context(const DataIndex& index) {
   return out;
 }
 
-Json parameters_context(const DataIndex& index, const ModelOptions& options) {
-  struct Used {
-    std::string header;
-    std::optional<study::SuiteConfig> config;
-    std::string problem;
-  };
-  std::vector<Used> used;
+namespace {
+
+// A config the dataset's provenance names, read with the run's `--set`s so the table shows the
+// values the units ran with; `problem` says why a column has no values.
+struct UsedConfig {
+  std::string header;
+  std::optional<study::SuiteConfig> config;
+  std::string problem;
+};
+
+std::vector<UsedConfig> used_configs(const DataIndex& index, const ModelOptions& options) {
+  std::vector<UsedConfig> used;
   for (const auto& ref : index.data().provenance.configs) {
-    Used u{fmt::format("{} ({}", ref.name, ref.profile), std::nullopt, ""};
+    UsedConfig u{fmt::format("{} ({}", ref.name, ref.profile), std::nullopt, ""};
     const auto path = options.config_path(ref.file);
     std::ifstream in(path, std::ios::binary);
     const std::string text{std::istreambuf_iterator<char>(in), {}};
@@ -454,7 +459,6 @@ Json parameters_context(const DataIndex& index, const ModelOptions& options) {
       u.problem = "config not found";
     } else {
       try {
-        // With the run's `--set`s, so the table shows the values the units ran with.
         u.config = study::parse_suite(text, ref.file, study::parse_overrides(ref.overrides));
         if (fmt::format("{:016x}", agents::fnv1a64(text)) != ref.hash)
           u.header += ", config changed since the run";
@@ -467,15 +471,15 @@ Json parameters_context(const DataIndex& index, const ModelOptions& options) {
     u.header += ")";
     used.push_back(std::move(u));
   }
-  auto value_of = [&](const Used& u, auto&& f) -> std::string {
+  return used;
+}
+
+// Table 4.1's rows and the protocol's, each with the published value and every used config's.
+Json parameter_rows(const DataIndex& index, const std::vector<UsedConfig>& used) {
+  auto value_of = [&](const UsedConfig& u, auto&& f) -> std::string {
     if (!u.config) return u.problem;
     return f(*u.config);
   };
-  // LaTeX splits what the first three columns leave of the 16 cm text width.
-  Json header = Json::array();
-  const std::string width = fmt::format(
-      "{:.1f}cm", 7.4 / static_cast<double>(std::max<std::size_t>(1, used.size())) - 0.3);
-  for (const auto& u : used) header.push_back({{"name", u.header}, {"width", width}});
   Json rows = Json::array();
   auto add = [&](std::string symbol, std::string description, std::string published, auto&& f) {
     Json cells = Json::array();
@@ -520,6 +524,11 @@ Json parameters_context(const DataIndex& index, const ModelOptions& options) {
   add("", "Master seed", "not given",
       [](const study::SuiteConfig& c) { return std::to_string(c.seed); });
 
+  return rows;
+}
+
+// What each profile's rules do, aspect by aspect.
+Json profile_rules() {
   Json rules = Json::array();
   auto rule = [&](std::string aspect, auto&& f) {
     Json cells = Json::array();
@@ -532,11 +541,26 @@ Json parameters_context(const DataIndex& index, const ModelOptions& options) {
   rule("adv policy", [](const ProfileRules& r) { return adv_text(r.adv); });
   rule("adv ε", [](const ProfileRules& r) { return adv_epsilon_text(r.adv_epsilon); });
   rule("rand action", [](const ProfileRules& r) { return rand_text(r.rand); });
+  return rules;
+}
+
+}  // namespace
+
+Json parameters_context(const DataIndex& index, const ModelOptions& options) {
+  const auto used = used_configs(index, options);
+  // LaTeX splits what the first three columns leave of the 16 cm text width.
+  Json header = Json::array();
+  const std::string width = fmt::format(
+      "{:.1f}cm", 7.4 / static_cast<double>(std::max<std::size_t>(1, used.size())) - 0.3);
+  for (const auto& u : used) header.push_back({{"name", u.header}, {"width", width}});
   Json profiles = Json::array();
   for (auto p : kProfiles)
     profiles.push_back(
         {{"name", agents::rules_of(p).name}, {"summary", agents::rules_of(p).summary}});
-  return Json{{"header", header}, {"rows", rows}, {"rules", rules}, {"profiles", profiles}};
+  return Json{{"header", header},
+              {"rows", parameter_rows(index, used)},
+              {"rules", profile_rules()},
+              {"profiles", profiles}};
 }
 
 Json environments_context(std::vector<FigureJob>& figures) {
