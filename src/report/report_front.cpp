@@ -315,15 +315,10 @@ Json reproduce_context(const DataIndex& index, std::vector<FigureJob>& figures) 
   Json differing = Json::array();
   for (const auto& r : v.rows) {
     if (!r.differs) continue;
-    differing.push_back({{"table", r.table},
-                         {"agent", agent_title(agents::agent_name(r.agent))},
-                         {"set", set_title(r.action_set)},
-                         {"level", level_title(r.env)},
-                         {"setting", fmt::format("{} = {}", param_symbol(r.param), r.label)},
-                         {"ours", tallies_context(r.ours)},
-                         {"published", tallies_context(r.published)},
-                         {"p", fmt::format("{:.2g}", r.p)},
-                         {"p_adjusted", fmt::format("{:.2g}", r.p_adjusted)}});
+    auto row = verdict_row_context(r);
+    row["p"] = fmt::format("{:.2g}", r.p);
+    row["p_adjusted"] = fmt::format("{:.2g}", r.p_adjusted);
+    differing.push_back(std::move(row));
   }
   out["differing_count"] = std::to_string(differing.size());
   out["has_differing"] = !differing.empty();

@@ -85,6 +85,16 @@ Json tallies_context(const agents::Tallies& t) {
               {"text", tallies_text(t)}};
 }
 
+Json verdict_row_context(const dataset::RowVerdict& r) {
+  return Json{{"table", r.table},
+              {"agent", agent_title(agents::agent_name(r.agent))},
+              {"set", set_title(r.action_set)},
+              {"level", level_title(r.env)},
+              {"setting", fmt::format("{} = {}", param_symbol(r.param), r.label)},
+              {"ours", tallies_context(r.ours)},
+              {"published", tallies_context(r.published)}};
+}
+
 DataIndex::DataIndex(const ReportInputs& data, const Published& published,
                      const ReferenceRuns* reference, std::span<const published::RawResults> raw)
     : data_(data), published_(published), reference_(reference), raw_(raw) {

@@ -49,6 +49,9 @@ std::string verdict_mark(std::string_view verdict);  // "97.3%"; "—" for an em
 // {"sc", "si", "sec", "sei", "text": "46/0/4/0"}, in the thesis's column order.
 Json tallies_context(const agents::Tallies& t);
 std::string tallies_text(const agents::Tallies& t);
+// A tally row's verdict as the tables of differing rows print it: table, agent, set, level,
+// setting and both tallies; each table adds its own columns of the test after these.
+Json verdict_row_context(const dataset::RowVerdict& r);
 inline constexpr std::string_view kNotRun = "not run";
 inline constexpr std::string_view kNone = "—";
 

@@ -187,17 +187,12 @@ Json tallies_verdicts(const dataset::Verification& v) {
     }
     if (e.verdict != "different") continue;
     ++diff;
-    different.push_back({{"table", r.table},
-                         {"agent", agent_title(agents::agent_name(r.agent))},
-                         {"set", set_title(r.action_set)},
-                         {"level", level_title(r.env)},
-                         {"setting", fmt::format("{} = {}", param_symbol(r.param), r.label)},
-                         {"ours", tallies_context(r.ours)},
-                         {"published", tallies_context(r.published)},
-                         {"effect", signed_fixed(r.best_share.difference, 2)},
-                         {"interval", fmt::format("[{}, {}]", signed_fixed(r.best_share.low, 2),
-                                                  signed_fixed(r.best_share.high, 2))},
-                         {"p", p_text(r.p)}});
+    auto row = verdict_row_context(r);
+    row["effect"] = signed_fixed(r.best_share.difference, 2);
+    row["interval"] = fmt::format("[{}, {}]", signed_fixed(r.best_share.low, 2),
+                                  signed_fixed(r.best_share.high, 2));
+    row["p"] = p_text(r.p);
+    different.push_back(std::move(row));
   }
   std::sort(mdd.begin(), mdd.end());
   const auto at = [&](double q) {
