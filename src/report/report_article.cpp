@@ -87,6 +87,84 @@ Json extension_provenance(const std::filesystem::path& dir) {
           {"configs", configs}};
 }
 
+// The software that renders the report, as a sentence's list ("A, B and C").
+Json software_context() {
+  Json software = Json::array();
+  const auto items = rendering_software();
+  for (std::size_t i = 0; i < items.size(); ++i)
+    software.push_back(
+        {{"name", items[i].name},
+         {"version", items[i].version},
+         {"sep", i + 1 == items.size() ? "" : (i + 2 == items.size() ? " and " : ", ")}});
+  return software;
+}
+
+// The headline's tally rows: their equivalence verdicts by kind of row, and the
+// Fisher-Freeman-Halton agreement.
+Json tally_headline(const dataset::Verification& v) {
+  // The strongest test first: equivalence of the best-outcome share, over every row, over the
+  // rows whose published share lies strictly between 0 and 1 (informative), over those at
+  // the floor or the ceiling, and over the 10-90% band.
+  VerdictTally all, informative, bounded, both_bounded, band;
+  std::set<std::tuple<std::string, std::string, std::string>> doubled;
+  long default_rows = 0;
+  for (const auto& r : v.rows) {
+    const auto& verdict = r.equivalence.verdict;
+    all.add(verdict);
+    const double pub = r.best_share.published;
+    (at_floor_or_ceiling(pub) ? bounded : informative).add(verdict);
+    if (at_floor_or_ceiling(pub) && at_floor_or_ceiling(r.best_share.ours))
+      both_bounded.add(verdict);
+    if (pub >= 0.1 && pub <= 0.9) band.add(verdict);
+    if (default_row(r)) {
+      ++default_rows;
+      doubled.insert({std::string(agents::agent_name(r.agent)), set_title(r.action_set), r.env});
+    }
+  }
+  // A combination with both default rows holds one setting twice.
+  const long repeated = default_rows - static_cast<long>(doubled.size());
+  Json h{{"all", tally_json(all)},
+         {"informative", tally_json(informative)},
+         {"bounded", tally_json(bounded)},
+         {"both_bounded", tally_json(both_bounded)},
+         {"band", tally_json(band)},
+         {"margin", fmt::format("{}", v.margin)},
+         {"unique_settings", article_grouped(all.rows - repeated)},
+         {"repeated_settings", article_grouped(repeated)},
+         {"ffh_agreeing", article_grouped(v.overall.agreeing)},
+         {"ffh_rows", article_grouped(v.overall.rows)},
+         {"q", fmt::format("{}", v.q)}};
+  return h;
+}
+
+// The headline's performance intervals and ablation cells, and the global test.
+void add_performance_headline(const dataset::Verification& v, Json& h) {
+  long judged = 0, misses = 0, extreme_misses = 0;
+  for (const auto& p : v.performance) {
+    if (!p.inside) continue;
+    ++judged;
+    misses += !*p.inside;
+    extreme_misses += !*p.inside && (p.stat == "min" || p.stat == "max");
+  }
+  h["performance_extreme_misses"] = article_grouped(extreme_misses);
+  h["performance_judged"] = article_grouped(judged);
+  h["performance_misses"] = article_grouped(misses);
+  // A 95% interval misses its target in 5% of cases when all is well.
+  h["performance_expected"] = format_fixed(0.05 * static_cast<double>(judged), 1);
+  long share_differ = 0, cells = 0;
+  for (const auto& a : v.ablation) {
+    ++cells;
+    share_differ += a.agrees_by_share && !*a.agrees_by_share;
+  }
+  h["ablation_cells"] = article_grouped(cells);
+  h["ablation_differ"] = article_grouped(share_differ);
+  if (v.global) {
+    h["global_p"] = format_fixed(v.global->combined_p, 3);
+    h["excluding_zero"] = std::to_string(v.global->excluding_zero);
+    h["excluding_zero_expected"] = format_fixed(v.global->excluding_zero_expected, 1);
+  }
+}
+
 }  // namespace
 
 Json article_context(const DataIndex& index, const std::filesystem::path& data_dir) {
@@ -101,74 +179,13 @@ Json article_context(const DataIndex& index, const std::filesystem::path& data_d
   const auto& prov = index.data().provenance;
   c["vaup_version"] = prov.vaup_version.empty() ? std::string(kNone) : prov.vaup_version;
   c["fingerprint"] = prov.code_fingerprint;
-  Json software = Json::array();
-  const auto items = rendering_software();
-  for (std::size_t i = 0; i < items.size(); ++i)
-    software.push_back(
-        {{"name", items[i].name},
-         {"version", items[i].version},
-         {"sep", i + 1 == items.size() ? "" : (i + 2 == items.size() ? " and " : ", ")}});
-  c["software"] = software;
+  c["software"] = software_context();
 
   const auto& v = index.data().verification;
   c["verified"] = v.has_value();
   if (v) {
-    // The strongest test first: equivalence of the best-outcome share, over every row, over the
-    // rows whose published share lies strictly between 0 and 1 (informative), over those at
-    // the floor or the ceiling, and over the 10-90% band.
-    VerdictTally all, informative, bounded, both_bounded, band;
-    std::set<std::tuple<std::string, std::string, std::string>> doubled;
-    long default_rows = 0;
-    for (const auto& r : v->rows) {
-      const auto& verdict = r.equivalence.verdict;
-      all.add(verdict);
-      const double pub = r.best_share.published;
-      (at_floor_or_ceiling(pub) ? bounded : informative).add(verdict);
-      if (at_floor_or_ceiling(pub) && at_floor_or_ceiling(r.best_share.ours))
-        both_bounded.add(verdict);
-      if (pub >= 0.1 && pub <= 0.9) band.add(verdict);
-      if (default_row(r)) {
-        ++default_rows;
-        doubled.insert({std::string(agents::agent_name(r.agent)), set_title(r.action_set), r.env});
-      }
-    }
-    // A combination with both default rows holds one setting twice.
-    const long repeated = default_rows - static_cast<long>(doubled.size());
-    Json h{{"all", tally_json(all)},
-           {"informative", tally_json(informative)},
-           {"bounded", tally_json(bounded)},
-           {"both_bounded", tally_json(both_bounded)},
-           {"band", tally_json(band)},
-           {"margin", fmt::format("{}", v->margin)},
-           {"unique_settings", article_grouped(all.rows - repeated)},
-           {"repeated_settings", article_grouped(repeated)},
-           {"ffh_agreeing", article_grouped(v->overall.agreeing)},
-           {"ffh_rows", article_grouped(v->overall.rows)},
-           {"q", fmt::format("{}", v->q)}};
-    long judged = 0, misses = 0, extreme_misses = 0;
-    for (const auto& p : v->performance) {
-      if (!p.inside) continue;
-      ++judged;
-      misses += !*p.inside;
-      extreme_misses += !*p.inside && (p.stat == "min" || p.stat == "max");
-    }
-    h["performance_extreme_misses"] = article_grouped(extreme_misses);
-    h["performance_judged"] = article_grouped(judged);
-    h["performance_misses"] = article_grouped(misses);
-    // A 95% interval misses its target in 5% of cases when all is well.
-    h["performance_expected"] = format_fixed(0.05 * static_cast<double>(judged), 1);
-    long share_differ = 0, cells = 0;
-    for (const auto& a : v->ablation) {
-      ++cells;
-      share_differ += a.agrees_by_share && !*a.agrees_by_share;
-    }
-    h["ablation_cells"] = article_grouped(cells);
-    h["ablation_differ"] = article_grouped(share_differ);
-    if (v->global) {
-      h["global_p"] = format_fixed(v->global->combined_p, 3);
-      h["excluding_zero"] = std::to_string(v->global->excluding_zero);
-      h["excluding_zero_expected"] = format_fixed(v->global->excluding_zero_expected, 1);
-    }
+    Json h = tally_headline(*v);
+    add_performance_headline(*v, h);
     c["headline"] = h;
   }
   if (const auto& t = index.data().trial_exact)
