@@ -106,12 +106,10 @@ Json appendix_counts_context(const DataIndex& index) {
               {"groups", groups}};
 }
 
-Json appendix_performance_context(const DataIndex& index) {
-  // The verification says how it read the published statistics (trial-mean by default; older
-  // verification files, written before the choice existed, are mean-curve).
-  const auto& verification = index.data().verification;
-  const bool trial_mean = verification && verification->performance_statistics() ==
-                                              dataset::PerformanceStatistics::TrialMean;
+namespace {
+
+// How each statistic is defined, as the verification read the published ones.
+Json stat_definitions(bool trial_mean) {
   Json definitions = Json::array();
   for (const auto& s : kStats)
     definitions.push_back(
@@ -120,75 +118,100 @@ Json appendix_performance_context(const DataIndex& index) {
                             (trial_mean ? ", of each trial's curve, then averaged over the trials"
                                         : ", of the mean-over-trials curve")},
          {"derivable", trial_mean || (s.key != "min" && s.key != "max")}});
+  return definitions;
+}
+
+// What a performance table gathers over its rows: the typo footnotes, the intervals judged and
+// missed, and whether any row has an interval.
+struct PerformanceTally {
+  Json notes = Json::array();
+  int misses = 0;
+  int judged = 0;
+  bool any_interval = false;
+};
+
+// One level's row of a performance table: ours, the published values and the intervals.
+Json performance_row(const DataIndex& index, const PerformanceTable& t,
+                     const published::PerformanceRow& pub, const dataset::PerformanceRow* run,
+                     PerformanceTally& tally) {
+  Json ours = Json::array(), published = Json::array(), intervals = Json::array();
+  for (const auto& s : kStats) {
+    const auto* check = index.performance_check(t.table, pub.env, s.key);
+    const bool derivable = check ? check->derivable : s.key != "min" && s.key != "max";
+    // The verification's value where there is one: it is the statistic compared.
+    ours.push_back({{"text", check ? format_fixed(check->ours, 2)
+                             : run ? format_fixed(run->stats.*s.member, 2)
+                                   : std::string(kNotRun)}});
+    // A published value the verification names as a typo gets a footnote beside it.
+    const bool typo = check && check->note.find("typo") != std::string::npos;
+    std::string mark;
+    if (typo) {
+      mark = std::string(tally.notes.size() + 1, '*');
+      tally.notes.push_back({{"mark", mark},
+                             {"text", fmt::format("{} {}, {}: {}", t.table, level_title(pub.env),
+                                                  s.title, check->note)}});
+    }
+    published.push_back({{"text", format_fixed(pub.*s.published, 2)},
+                         {"derivable", derivable},
+                         {"typo", typo},
+                         {"mark", mark}});
+    std::string interval(kNone);
+    const bool miss = check && check->inside && !*check->inside;
+    const auto lo = check ? (check->pair_low ? check->pair_low : check->low) : std::nullopt;
+    const auto hi = check ? (check->pair_high ? check->pair_high : check->high) : std::nullopt;
+    if (lo && hi) {
+      interval = fmt::format("[{}, {}]{}", format_fixed(*lo, 2), format_fixed(*hi, 2),
+                             check->inside ? (*check->inside ? " ✓" : " ✗") : "");
+      tally.any_interval = true;
+    }
+    tally.misses += miss;
+    tally.judged += check && check->inside;
+    intervals.push_back({{"text", interval}, {"miss", miss}});
+  }
+  return Json{{"level", level_title(pub.env)},
+              {"ran", run != nullptr},
+              {"ours", ours},
+              {"published", published},
+              {"intervals", intervals}};
+}
+
+// One of Tables A.136-A.144 beside ours.
+Json performance_table(const DataIndex& index, const PerformanceTable& t, ActionSet set) {
+  const std::string agent(agents::agent_name(t.agent));
+  Json rows = Json::array();
+  PerformanceTally tally;
+  int trials = 0;
+  for (const auto& pub : t.rows) {
+    const auto* run = index.performance(index.profile(), set, agent, pub.env);
+    if (run) trials = run->trials;
+    rows.push_back(performance_row(index, t, pub, run, tally));
+  }
+  for (auto& r : rows) r["has_interval"] = tally.any_interval;
+  return {{"id", t.table},
+          {"caption",
+           fmt::format("Average {} performance in {} environments over {} trials",
+                       agents::agent_title(t.agent), set_caption(set), trials ? trials : 50)},
+          {"has_interval", tally.any_interval},
+          {"misses", std::to_string(tally.misses)},
+          {"judged", std::to_string(tally.judged)},
+          {"notes", tally.notes},
+          {"has_notes", !tally.notes.empty()},
+          {"rows", rows}};
+}
+
+}  // namespace
+
+Json appendix_performance_context(const DataIndex& index) {
+  // The verification says how it read the published statistics (trial-mean by default; older
+  // verification files, written before the choice existed, are mean-curve).
+  const auto& verification = index.data().verification;
+  const bool trial_mean = verification && verification->performance_statistics() ==
+                                              dataset::PerformanceStatistics::TrialMean;
   Json groups = Json::array();
   for (const auto set : {ActionSet::Noop, ActionSet::ActionDriven}) {
     Json tables = Json::array();
-    for (const auto& t : index.published().performance) {
-      if (t.action_set != set) continue;
-      const std::string agent(agents::agent_name(t.agent));
-      Json rows = Json::array();
-      Json notes = Json::array();
-      int trials = 0;
-      int misses = 0;
-      int judged = 0;
-      bool any_interval = false;
-      for (const auto& pub : t.rows) {
-        const auto* run = index.performance(index.profile(), set, agent, pub.env);
-        if (run) trials = run->trials;
-        Json ours = Json::array(), published = Json::array(), intervals = Json::array();
-        for (const auto& s : kStats) {
-          const auto* check = index.performance_check(t.table, pub.env, s.key);
-          const bool derivable = check ? check->derivable : s.key != "min" && s.key != "max";
-          // The verification's value where there is one: it is the statistic compared.
-          ours.push_back({{"text", check ? format_fixed(check->ours, 2)
-                                   : run ? format_fixed(run->stats.*s.member, 2)
-                                         : std::string(kNotRun)}});
-          // A published value the verification names as a typo gets a footnote beside it.
-          const bool typo = check && check->note.find("typo") != std::string::npos;
-          std::string mark;
-          if (typo) {
-            mark = std::string(notes.size() + 1, '*');
-            notes.push_back({{"mark", mark},
-                             {"text", fmt::format("{} {}, {}: {}", t.table, level_title(pub.env),
-                                                  s.title, check->note)}});
-          }
-          published.push_back({{"text", format_fixed(pub.*s.published, 2)},
-                               {"derivable", derivable},
-                               {"typo", typo},
-                               {"mark", mark}});
-          std::string interval(kNone);
-          const bool miss = check && check->inside && !*check->inside;
-          const auto lo = check ? (check->pair_low ? check->pair_low : check->low) : std::nullopt;
-          const auto hi =
-              check ? (check->pair_high ? check->pair_high : check->high) : std::nullopt;
-          if (lo && hi) {
-            interval = fmt::format("[{}, {}]{}", format_fixed(*lo, 2), format_fixed(*hi, 2),
-                                   check->inside ? (*check->inside ? " ✓" : " ✗") : "");
-            any_interval = true;
-          }
-          misses += miss;
-          judged += check && check->inside;
-          intervals.push_back({{"text", interval}, {"miss", miss}});
-        }
-        rows.push_back({{"level", level_title(pub.env)},
-                        {"ran", run != nullptr},
-                        {"ours", ours},
-                        {"published", published},
-                        {"intervals", intervals}});
-      }
-      for (auto& r : rows) r["has_interval"] = any_interval;
-      tables.push_back(
-          {{"id", t.table},
-           {"caption",
-            fmt::format("Average {} performance in {} environments over {} trials",
-                        agents::agent_title(t.agent), set_caption(set), trials ? trials : 50)},
-           {"has_interval", any_interval},
-           {"misses", std::to_string(misses)},
-           {"judged", std::to_string(judged)},
-           {"notes", notes},
-           {"has_notes", !notes.empty()},
-           {"rows", rows}});
-    }
+    for (const auto& t : index.published().performance)
+      if (t.action_set == set) tables.push_back(performance_table(index, t, set));
     groups.push_back({{"heading", subsection("A.2", set)}, {"tables", tables}});
   }
   Json header = Json::array();
@@ -200,9 +223,12 @@ Json appendix_performance_context(const DataIndex& index) {
       points = r.mean.size();
       break;
     }
-  return Json{
-      {"profile", index.profile()}, {"trial_mean", trial_mean}, {"points", std::to_string(points)},
-      {"definitions", definitions}, {"header", header},         {"groups", groups}};
+  return Json{{"profile", index.profile()},
+              {"trial_mean", trial_mean},
+              {"points", std::to_string(points)},
+              {"definitions", stat_definitions(trial_mean)},
+              {"header", header},
+              {"groups", groups}};
 }
 
 }  // namespace vaup::report
