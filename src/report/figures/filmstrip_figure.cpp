@@ -58,10 +58,15 @@ void check(const EpisodeFilm& e) {
     throw std::invalid_argument("filmstrip: " + e.agent + ": no such outcome");
 }
 
-}  // namespace
+// One cell size for the figure, so that its strips compare; a strip too long for it breaks into
+// rows of equal length.
+struct StripLayout {
+  std::size_t per_row = 0;
+  double cell = 0;
+  double frame_w = 0, frame_h = 0;
+};
 
-FigureSize draw(const FilmstripFigure& figure, const std::filesystem::path& out) {
-  if (figure.episodes.empty()) throw std::invalid_argument("filmstrip figure: no episodes");
+StripLayout layout_of(const FilmstripFigure& figure, double width) {
   std::size_t most_frames = 0;
   int rows = 0, cols = 0;
   for (const auto& e : figure.episodes) {
@@ -69,9 +74,6 @@ FigureSize draw(const FilmstripFigure& figure, const std::filesystem::path& out)
     most_frames = std::max(most_frames, e.frames.size());
     for (const auto& f : e.frames) rows = std::max(rows, f.rows), cols = std::max(cols, f.cols);
   }
-  const double width = kPageWidthPt;
-  // One cell size for the figure, so that its strips compare; a strip too long for it breaks
-  // into rows of equal length.
   std::size_t per_row = most_frames;
   const auto cell_for = [&](std::size_t n) {
     return (width - 2 * kMargin - kFrameGap * static_cast<double>(n - 1)) /
@@ -79,7 +81,46 @@ FigureSize draw(const FilmstripFigure& figure, const std::filesystem::path& out)
   };
   while (per_row > 1 && cell_for(per_row) < kMinCell) per_row = (per_row + 1) / 2;
   const double cell = std::min(kMaxCell, cell_for(per_row));
-  const double frame_w = cols * cell, frame_h = rows * cell;
+  return {per_row, cell, cols * cell, rows * cell};
+}
+
+// The last frame is framed in its outcome's colour.
+void frame_outcome(cairo_t* cr, const EpisodeFilm& e, const gridworld::RgbFrame& frame, double x,
+                   double y, double cell) {
+  const Colour c = kOutcomeColours.at(static_cast<std::size_t>(e.outcome));
+  cairo_save(cr);
+  cairo_set_source_rgb(cr, c.r, c.g, c.b);
+  cairo_set_line_width(cr, 1.6);
+  cairo_rectangle(cr, x - 0.8, y - 0.8, frame.cols * cell + 1.6, frame.rows * cell + 1.6);
+  cairo_stroke(cr);
+  cairo_restore(cr);
+}
+
+// One episode's frames from `y` on, each with its step number and the action taken from it;
+// returns the y below its last row.
+double draw_strip(cairo_t* cr, const EpisodeFilm& e, const StripLayout& layout, double row_h,
+                  const TextStyle& step_style, double y) {
+  const double cell = layout.cell;
+  for (std::size_t f = 0; f < e.frames.size(); ++f) {
+    const std::size_t col = f % layout.per_row;
+    if (f > 0 && col == 0) y += row_h;
+    const double x = kMargin + static_cast<double>(col) * (layout.frame_w + kFrameGap);
+    draw_frame(cr, e.frames[f], x, y, cell);
+    if (f + 1 < e.frames.size() && e.agent_cells[f])
+      draw_action(cr, x, y, cell, *e.agent_cells[f], e.actions[f]);
+    if (f + 1 == e.frames.size()) frame_outcome(cr, e, e.frames[f], x, y, cell);
+    draw_text(cr, std::to_string(f), x + e.frames[f].cols * cell / 2, y + layout.frame_h + 2.5,
+              step_style, 0.5);
+  }
+  return y;
+}
+
+}  // namespace
+
+FigureSize draw(const FilmstripFigure& figure, const std::filesystem::path& out) {
+  if (figure.episodes.empty()) throw std::invalid_argument("filmstrip figure: no episodes");
+  const double width = kPageWidthPt;
+  const StripLayout layout = layout_of(figure, width);
 
   const TextStyle title_style{kTitlePt, kTitleInk, false, true};
   const TextStyle label_style{kLabelPt, kTitleInk};
@@ -100,11 +141,11 @@ FigureSize draw(const FilmstripFigure& figure, const std::filesystem::path& out)
     label_h = std::max(label_h, extent.height);
   }
   const double step_h = measure_text("0", step_style).height;
-  const double row_h = frame_h + 2.5 + step_h;
+  const double row_h = layout.frame_h + 2.5 + step_h;
 
   double height = kMargin + title_h + key_h;
   for (const auto& e : figure.episodes) {
-    const auto strip_rows = (e.frames.size() + per_row - 1) / per_row;
+    const auto strip_rows = (e.frames.size() + layout.per_row - 1) / layout.per_row;
     height += label_h + kLabelGap + static_cast<double>(strip_rows) * row_h + kEpisodeGap;
   }
   height += kMargin - kEpisodeGap;
@@ -121,30 +162,9 @@ FigureSize draw(const FilmstripFigure& figure, const std::filesystem::path& out)
     y += key_h;
   }
   for (std::size_t i = 0; i < figure.episodes.size(); ++i) {
-    const auto& e = figure.episodes[i];
     draw_text(cr, labels[i], kMargin, y, label_style);
     y += label_h + kLabelGap;
-    for (std::size_t f = 0; f < e.frames.size(); ++f) {
-      const std::size_t col = f % per_row;
-      if (f > 0 && col == 0) y += row_h;
-      const double x = kMargin + static_cast<double>(col) * (frame_w + kFrameGap);
-      draw_frame(cr, e.frames[f], x, y, cell);
-      if (f + 1 < e.frames.size() && e.agent_cells[f])
-        draw_action(cr, x, y, cell, *e.agent_cells[f], e.actions[f]);
-      if (f + 1 == e.frames.size()) {
-        // The last frame is framed in its outcome's colour.
-        const Colour c = kOutcomeColours.at(static_cast<std::size_t>(e.outcome));
-        cairo_save(cr);
-        cairo_set_source_rgb(cr, c.r, c.g, c.b);
-        cairo_set_line_width(cr, 1.6);
-        cairo_rectangle(cr, x - 0.8, y - 0.8, e.frames[f].cols * cell + 1.6,
-                        e.frames[f].rows * cell + 1.6);
-        cairo_stroke(cr);
-        cairo_restore(cr);
-      }
-      draw_text(cr, std::to_string(f), x + e.frames[f].cols * cell / 2, y + frame_h + 2.5,
-                step_style, 0.5);
-    }
+    y = draw_strip(cr, figure.episodes[i], layout, row_h, step_style, y);
     y += row_h + kEpisodeGap;
   }
   return canvas.finish();
