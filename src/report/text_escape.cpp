@@ -74,6 +74,55 @@ std::string latex_math(std::string_view text) {
   return out;
 }
 
+// The LaTeX of an ASCII character T1 does not print as itself; empty for the rest. A dash before
+// a dash is kept from forming a ligature.
+std::string_view ascii_escape(std::uint32_t code, bool dash_follows) {
+  switch (code) {
+    case '\\':
+      return "\\textbackslash{}";
+    case '{':
+      return "\\{";
+    case '}':
+      return "\\}";
+    case '$':
+      return "\\$";
+    case '&':
+      return "\\&";
+    case '#':
+      return "\\#";
+    case '%':
+      return "\\%";
+    case '_':
+      return "\\_";
+    case '^':
+      return "\\^{}";
+    case '~':
+      return "\\~{}";
+    // Literal in T1 only with help: |, <, > and the dash ligatures.
+    case '|':
+      return "\\textbar{}";
+    case '<':
+      return "\\textless{}";
+    case '>':
+      return "\\textgreater{}";
+    case '-':
+      return dash_follows ? "-{}" : "-";
+    default:
+      return {};
+  }
+}
+
+// A character beyond ASCII: its symbol's LaTeX, or itself when T1 has the letter.
+void append_non_ascii(std::string& out, std::string_view raw, std::uint32_t code) {
+  for (const auto& s : base::kLatexSymbols)
+    if (s.code == code) {
+      out += s.latex;
+      return;
+    }
+  if (!base::latin1_letter(code)) throw base::UntypesetText(base::describe_character(raw, code));
+  out += raw;
+}
+
 }  // namespace
 
 std::string latex_escape(std::string_view text) {
@@ -94,69 +143,13 @@ std::string latex_escape(std::string_view text) {
       i = end < text.size() ? end + base::decode_utf8(text, end).second : end;
       continue;
     }
-    switch (code) {
-      case '\\':
-        out += "\\textbackslash{}";
-        continue;
-      case '{':
-        out += "\\{";
-        continue;
-      case '}':
-        out += "\\}";
-        continue;
-      case '$':
-        out += "\\$";
-        continue;
-      case '&':
-        out += "\\&";
-        continue;
-      case '#':
-        out += "\\#";
-        continue;
-      case '%':
-        out += "\\%";
-        continue;
-      case '_':
-        out += "\\_";
-        continue;
-      case '^':
-        out += "\\^{}";
-        continue;
-      case '~':
-        out += "\\~{}";
-        continue;
-      // Literal in T1 only with help: |, <, > and the dash ligatures.
-      case '|':
-        out += "\\textbar{}";
-        continue;
-      case '<':
-        out += "\\textless{}";
-        continue;
-      case '>':
-        out += "\\textgreater{}";
-        continue;
-      case '-':
-        out += i < text.size() && text[i] == '-' ? "-{}" : "-";
-        continue;
-      default:
-        break;
-    }
-    if (code < 0x80) {
+    if (const auto escaped = ascii_escape(code, i < text.size() && text[i] == '-');
+        !escaped.empty())
+      out += escaped;
+    else if (code < 0x80)
       out += raw;
-      continue;
-    }
-    bool known = false;
-    for (const auto& s : base::kLatexSymbols)
-      if (s.code == code) {
-        out += s.latex;
-        known = true;
-        break;
-      }
-    if (!known) {
-      if (!base::latin1_letter(code))
-        throw base::UntypesetText(base::describe_character(raw, code));
-      out += raw;
-    }
+    else
+      append_non_ascii(out, raw, code);
   }
   return out;
 }
