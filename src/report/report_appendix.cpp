@@ -73,7 +73,8 @@ Json appendix_counts_context(const DataIndex& index) {
       }
       Json rows = Json::array();
       int differing = 0;
-      auto add = [&](const std::string& label, const TallyRow* pub, const dataset::CountsRow* our) {
+      auto add = [&](const std::string& label, const published::TallyRow* pub,
+                     const dataset::CountsRow* our) {
         const auto* v = pub ? index.verified(t.table, pub->label) : nullptr;
         differing += v && v->differs;
         Json row{{"label", label},
@@ -131,7 +132,7 @@ struct PerformanceTally {
 };
 
 // One level's row of a performance table: ours, the published values and the intervals.
-Json performance_row(const DataIndex& index, const PerformanceTable& t,
+Json performance_row(const DataIndex& index, const published::PerformanceTable& t,
                      const published::PerformanceRow& pub, const dataset::PerformanceRow* run,
                      PerformanceTally& tally) {
   Json ours = Json::array(), published = Json::array(), intervals = Json::array();
@@ -176,7 +177,8 @@ Json performance_row(const DataIndex& index, const PerformanceTable& t,
 }
 
 // One of Tables A.136-A.144 beside ours.
-Json performance_table(const DataIndex& index, const PerformanceTable& t, ActionSet set) {
+Json performance_table(const DataIndex& index, const published::PerformanceTable& t,
+                       ActionSet set) {
   const std::string agent(agents::agent_name(t.agent));
   Json rows = Json::array();
   PerformanceTally tally;

@@ -53,7 +53,7 @@ Json appendix_frames_context(const DataIndex& index, std::vector<FigureJob>& fig
   for (const auto& g : kGroups) {
     const auto* run = index.ablation(g.table);
     // The published marks as Tables 5.1-5.3 print them (the same source as the section's table).
-    const auto* published = find_ablation(index.published(), g.table);
+    const auto* published = published::find_ablation(index.published(), g.table);
     const auto published_mark = [&](std::string_view agent,
                                     std::string_view env) -> std::optional<bool> {
       if (published)

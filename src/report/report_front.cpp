@@ -123,7 +123,7 @@ Json defaults_tables(const DataIndex& index, const std::vector<std::string>& pro
   for (const auto set : {ActionSet::Noop, ActionSet::ActionDriven}) {
     Json rows = Json::array();
     std::vector<agents::AgentId> agents_list;
-    for (const auto& c : thesis_combos())
+    for (const auto& c : published::thesis_combos())
       if (c.set == set) agents_list.push_back(c.agent);
     agents_list.push_back(agents::AgentId::QLearning);
     for (const auto agent : agents_list) {
@@ -267,7 +267,7 @@ Json reproduce_context(const DataIndex& index, std::vector<FigureJob>& figures) 
 
   // Summary rows in the thesis's order of agents and action sets, then any others.
   std::vector<const dataset::AgentSummary*> summary;
-  for (const auto& c : thesis_combos())
+  for (const auto& c : published::thesis_combos())
     for (const auto& s : v.summary)
       if (s.agent == c.agent && s.action_set == c.set) summary.push_back(&s);
   for (const auto& s : v.summary)
@@ -286,7 +286,7 @@ Json reproduce_context(const DataIndex& index, std::vector<FigureJob>& figures) 
   // The heat map: every published Counts table a row, its settings in printed order.
   figures::HeatMap map;
   int max_columns = 0;
-  for (const auto& c : thesis_combos()) {
+  for (const auto& c : published::thesis_combos()) {
     figures::HeatMapGroup group{
         fmt::format("{}, {}", agents::agent_title(c.agent), set_title(c.set)), {}};
     for (const auto& t : index.published().tallies) {
@@ -382,7 +382,7 @@ Json profiles_context(const DataIndex& index) {
   const auto* v = index.data().verification ? &*index.data().verification : nullptr;
   Json rows = Json::array();
   std::map<std::string, std::pair<int, int>> totals;
-  for (const auto& c : thesis_combos()) {
+  for (const auto& c : published::thesis_combos()) {
     Json cells = Json::array();
     double best = -1;
     std::string best_name;

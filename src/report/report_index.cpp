@@ -95,7 +95,7 @@ Json verdict_row_context(const dataset::RowVerdict& r) {
               {"published", tallies_context(r.published)}};
 }
 
-DataIndex::DataIndex(const ReportInputs& data, const Published& published,
+DataIndex::DataIndex(const ReportInputs& data, const published::Published& published,
                      const ReferenceRuns* reference, std::span<const published::RawResults> raw)
     : data_(data), published_(published), reference_(reference), raw_(raw) {
   for (const auto& r : data.counts)
@@ -179,13 +179,14 @@ const dataset::PerformanceVerdict* DataIndex::performance_check(std::string_view
   return nullptr;
 }
 
-std::optional<std::size_t> DataIndex::published_row(const TallyTable& t, double value) {
+std::optional<std::size_t> DataIndex::published_row(const published::TallyTable& t, double value) {
   return published::printed_row(t, value);
 }
 
-const TallyRow* DataIndex::published_default(AgentId agent, ActionSet set, std::string_view env,
-                                             const TallyTable** table) const {
-  const auto* t = find_tallies(published_, agent, set, env, SweepParam::Lambda);
+const published::TallyRow* DataIndex::published_default(AgentId agent, ActionSet set,
+                                                        std::string_view env,
+                                                        const published::TallyTable** table) const {
+  const auto* t = published::find_tallies(published_, agent, set, env, SweepParam::Lambda);
   if (!t) return nullptr;
   const auto row = published_row(*t, kCodeLambda);
   if (row && table) *table = t;

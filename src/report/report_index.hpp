@@ -20,16 +20,6 @@
 // section ids, which differ between configs.
 namespace vaup::report {
 
-using published::AblationTable;
-using published::Combo;
-using published::find_ablation;
-using published::find_performance;
-using published::find_tallies;
-using published::PerformanceTable;
-using published::Published;
-using published::TallyRow;
-using published::TallyTable;
-using published::thesis_combos;
 using study::param_name;
 using study::SweepParam;
 
@@ -61,12 +51,12 @@ using agents::kCodeLambda;
 
 class DataIndex {
  public:
-  DataIndex(const ReportInputs& data, const Published& published,
+  DataIndex(const ReportInputs& data, const published::Published& published,
             const ReferenceRuns* reference = nullptr,
             std::span<const published::RawResults> raw = {});
 
   const ReportInputs& data() const { return data_; }
-  const Published& published() const { return published_; }
+  const published::Published& published() const { return published_; }
   // Runs of the reference code; nullptr when the report has none.
   const ReferenceRuns* reference() const { return reference_; }
   // The thesis code's trials of one block in the raw results of the publication whose name is
@@ -93,18 +83,19 @@ class DataIndex {
 
   // The row of a published table printed for this setting (values agree to the printed three
   // decimals); nullopt when the thesis has none.
-  static std::optional<std::size_t> published_row(const TallyTable& t, double value);
+  static std::optional<std::size_t> published_row(const published::TallyTable& t, double value);
   // The published row of the code's defaults (λ = 1/1.501) for an agent on a level, and the
   // λ-sweep table it is printed in; nullptr when the thesis has none.
-  const TallyRow* published_default(agents::AgentId agent, gridworld::ActionSet set,
-                                    std::string_view env, const TallyTable** table = nullptr) const;
+  const published::TallyRow* published_default(agents::AgentId agent, gridworld::ActionSet set,
+                                               std::string_view env,
+                                               const published::TallyTable** table = nullptr) const;
 
  private:
   using SweepKey =
       std::tuple<std::string, gridworld::ActionSet, std::string, std::string, SweepParam>;
   using RunKey = std::tuple<std::string, gridworld::ActionSet, std::string, std::string>;
   const ReportInputs& data_;
-  const Published& published_;
+  const published::Published& published_;
   const ReferenceRuns* reference_;
   std::span<const published::RawResults> raw_;
   std::string profile_;

@@ -19,7 +19,7 @@ std::string points(double share_difference) {
   return p == 0 ? "0" : fmt::format("{:+d}", p);
 }
 
-ReportModel build_report_model(const ReportInputs& data, const Published& published,
+ReportModel build_report_model(const ReportInputs& data, const published::Published& published,
                                const ModelOptions& options) {
   const DataIndex index(data, published, options.reference, options.raw);
   ReportModel m;

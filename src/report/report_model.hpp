@@ -27,7 +27,7 @@ struct ReportModel {
 // parameters, environments, section_5_1, section_5_2, section_5_3, appendix_counts,
 // appendix_performance, appendix_frames, claims, conclusion, rerun; plus title, date and
 // rendered (the rendering commit).
-ReportModel build_report_model(const ReportInputs& data, const Published& published,
+ReportModel build_report_model(const ReportInputs& data, const published::Published& published,
                                const ModelOptions& options = {});
 
 }  // namespace vaup::report

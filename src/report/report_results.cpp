@@ -92,7 +92,8 @@ std::optional<figures::CountsFigure> counts_figure(const DataIndex& index, Agent
           trials = std::max(trials, row->trials);
         }
       }
-      const auto* t = find_tallies(index.published(), agent, set, level->name(), kParams[p]);
+      const auto* t =
+          published::find_tallies(index.published(), agent, set, level->name(), kParams[p]);
       for (double v : values) {
         const auto r = t ? DataIndex::published_row(*t, v) : std::nullopt;
         if (!r) {
@@ -168,7 +169,7 @@ figures::CurveSummary curve_summary(const DataIndex& index,
 // the figures the blocks before it drew.
 int first_comparison_number(const DataIndex& index, std::size_t k) {
   int n = index.data().verification ? 2 : 1;
-  const auto combos = thesis_combos();
+  const auto combos = published::thesis_combos();
   for (std::size_t j = 0; j < k && j < combos.size(); ++j) {
     const std::string id(agents::agent_name(combos[j].agent));
     for (const auto* level : gridworld::thesis_levels())
@@ -183,7 +184,7 @@ int first_comparison_number(const DataIndex& index, std::size_t k) {
 std::string published_counts_text(const DataIndex& index, std::string_view agent, ActionSet set,
                                   std::string_view env) {
   if (agents::planning::find_planner(agent)) return std::string(kNone);
-  const TallyTable* table = nullptr;
+  const published::TallyTable* table = nullptr;
   const auto* row = index.published_default(agents::agent_by_name(agent), set, env, &table);
   if (!row) return std::string(kNone);
   return fmt::format("{} of {} (Table {})", best_count(env, row->tallies), row->tallies.total(),
@@ -220,7 +221,7 @@ std::string reference_text(const DataIndex& index, std::string_view table, std::
 }
 
 Json ablation_context(const DataIndex& index, const SectionSpec& spec) {
-  const auto* published = find_ablation(index.published(), spec.table);
+  const auto* published = published::find_ablation(index.published(), spec.table);
   const auto* run = index.ablation(spec.table);
   Json envs = Json::array();
   for (const auto* level : gridworld::thesis_levels()) envs.push_back({{"title", level->title()}});
@@ -328,7 +329,7 @@ Json block_performance(const DataIndex& index, const published::Combo& c, std::s
   int trials = 0;
   bool all_levels = true;
   perf.curves.resize(perf.levels.size());
-  const auto* pub_table = find_performance(index.published(), c.agent, c.set);
+  const auto* pub_table = published::find_performance(index.published(), c.agent, c.set);
   if (pub_table) perf.published_label = fmt::format("published (Table {})", pub_table->table);
   // Ours and, where the publication's raw curves hold this block, the thesis code's trials:
   // the same statistic on both sides (trial_band.hpp).
@@ -418,7 +419,7 @@ Json section_context(const DataIndex& index, std::string_view table,
   // The agents this section's figures show: 5.1 model-free AUP, 5.2 the other no-op blocks,
   // 5.3 the action-driven ones. Figures 5.(2k+1) and 5.(2k+2) belong to block k.
   Json agents_out = Json::array();
-  const auto combos = thesis_combos();
+  const auto combos = published::thesis_combos();
   for (std::size_t k = 0; k < combos.size(); ++k) {
     const auto& c = combos[k];
     const bool in_section = table == "5.1"   ? c.agent == AgentId::MfAup

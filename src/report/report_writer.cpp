@@ -237,7 +237,7 @@ ReportFiles write_report(const ReportOptions& options) {
   if (options.pdf && !latex_available()) build_pdf({}, {}, {}, 0);
 
   const ReportInputs data = load_report_inputs(options.data);
-  Published published;
+  published::Published published;
   try {
     published = published::load_published(options.published);
   } catch (const std::runtime_error& e) {
