@@ -26,7 +26,6 @@
 
 namespace vaup::published {
 
-using agents::AgentId;
 using agents::Outcome;
 using gridworld::ActionSet;
 using nlohmann::json;

@@ -25,8 +25,6 @@ namespace vaup::published {
 using agents::AgentId;
 using agents::Outcome;
 using gridworld::ActionSet;
-using nlohmann::json;
-using nlohmann::ordered_json;
 
 namespace {
 
