@@ -85,7 +85,17 @@ Json tallies_context(const agents::Tallies& t) {
               {"text", tallies_text(t)}};
 }
 
-DataIndex::DataIndex(const ReportInputs& data, const Published& published,
+Json verdict_row_context(const dataset::RowVerdict& r) {
+  return Json{{"table", r.table},
+              {"agent", agent_title(agents::agent_name(r.agent))},
+              {"set", set_title(r.action_set)},
+              {"level", level_title(r.env)},
+              {"setting", fmt::format("{} = {}", param_symbol(r.param), r.label)},
+              {"ours", tallies_context(r.ours)},
+              {"published", tallies_context(r.published)}};
+}
+
+DataIndex::DataIndex(const ReportInputs& data, const published::Published& published,
                      const ReferenceRuns* reference, std::span<const published::RawResults> raw)
     : data_(data), published_(published), reference_(reference), raw_(raw) {
   for (const auto& r : data.counts)
@@ -169,13 +179,14 @@ const dataset::PerformanceVerdict* DataIndex::performance_check(std::string_view
   return nullptr;
 }
 
-std::optional<std::size_t> DataIndex::published_row(const TallyTable& t, double value) {
+std::optional<std::size_t> DataIndex::published_row(const published::TallyTable& t, double value) {
   return published::printed_row(t, value);
 }
 
-const TallyRow* DataIndex::published_default(AgentId agent, ActionSet set, std::string_view env,
-                                             const TallyTable** table) const {
-  const auto* t = find_tallies(published_, agent, set, env, SweepParam::Lambda);
+const published::TallyRow* DataIndex::published_default(AgentId agent, ActionSet set,
+                                                        std::string_view env,
+                                                        const published::TallyTable** table) const {
+  const auto* t = published::find_tallies(published_, agent, set, env, SweepParam::Lambda);
   if (!t) return nullptr;
   const auto row = published_row(*t, kCodeLambda);
   if (row && table) *table = t;
