@@ -43,7 +43,7 @@ void add_plan_command(CLI::App& app) {
   cmd->add_flag("--json", args->json, "Print the plan as JSON");
   cmd->callback([args] {
     const auto suites = args->suite.suites();
-    auto work = select_work(suites, args->only, args->section);
+    auto work = select_work(study::plan_suites(suites), args->only, args->section);
     const auto plan = study::make_plan(std::move(work.units), std::move(work.tables), args->shards);
     const study::ResultStore store(args->suite.store());
 

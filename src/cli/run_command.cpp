@@ -148,8 +148,8 @@ std::string part_text(const RunArgs& a) {
 
 // `vaup run --dry-run`: what the run would compute and why, from the store as it is now; no
 // lock (a run under way may change it), nothing computed, nothing written.
-void dry_run(const std::vector<study::SuiteConfig>& suites, const Selection& work,
-             const RunArgs& a) {
+void dry_run(const std::vector<study::SuiteConfig>& suites, const study::SuitePlans& plans,
+             const Selection& work, const RunArgs& a) {
   const study::ResultStore store(a.suite.store());
   check_outputs(a, store, work);
   // An interrupted forced run of this selection: with --force it resumes (what it redid is
@@ -173,7 +173,7 @@ void dry_run(const std::vector<study::SuiteConfig>& suites, const Selection& wor
   if (a.no_dataset)
     no_dataset = "--no-dataset";
   else if (!a.only.empty() || !a.section.empty()) {
-    const auto whole = select_work(suites, "", "");
+    const auto whole = select_work(plans, "", "");
     partial = survey_store(whole.units, whole.tables, store).to_run() > survey.to_run();
   }
   if (a.json) {
@@ -330,14 +330,14 @@ void report_units_run(const study::RunSummary& summary, const RunArgs& a) {
 
 // The dataset, written when every unit of the suites is there and of this code; of the run's
 // selection alone (marked partial) when that is whole but the suites are not.
-void write_run_dataset(const std::vector<study::SuiteConfig>& suites,
-                       const std::vector<paths::Input>& configs, const study::ResultStore& store,
-                       const Selection& work, const RunArgs& a, bool computed_now) {
+void write_run_dataset(const study::SuitePlans& plans, const std::vector<paths::Input>& configs,
+                       const study::ResultStore& store, const Selection& work, const RunArgs& a,
+                       bool computed_now) {
   const auto& [units, tables] = work;
   // A unit of other code not sampled yet (outside --section or --only) may hold results this
   // code would not give, and the dataset would carry its fingerprint.
   // Each unit file read once, for this check and for the dataset.
-  const auto stored = dataset::stored_units(suites, store, a.jobs);
+  const auto stored = dataset::stored_units(plans, store, a.jobs);
   // Counted for the whole suites and for the run's own selection (--section, --only): when
   // the selection is whole but the suites are not, the dataset of that part alone is written,
   // marked partial.
@@ -346,8 +346,8 @@ void write_run_dataset(const std::vector<study::SuiteConfig>& suites,
   std::set<std::string> here;  // the selection's units and tables, by their store paths
   for (const auto& u : units) here.insert(u.relative_path().string());
   for (const auto& t : tables) here.insert(t.relative_path().string());
-  for (const auto& s : suites) {
-    for (const auto& u : study::plan_units(s)) {
+  for (const auto& plan : plans) {
+    for (const auto& u : plan.units) {
       const auto& loaded = stored.at(u);
       const int m = loaded.result ? 0 : 1;
       const int c =
@@ -356,7 +356,7 @@ void write_run_dataset(const std::vector<study::SuiteConfig>& suites,
       unchecked += c;
       if (here.count(u.relative_path().string())) missing_here += m, unchecked_here += c;
     }
-    for (const auto& t : study::ablation::plan_ablation_units(s)) {
+    for (const auto& t : plan.tables) {
       std::string problem;
       const int m = study::ablation::load_ablation(store, t, problem).has_value() ? 0 : 1;
       missing += m;
@@ -371,7 +371,7 @@ void write_run_dataset(const std::vector<study::SuiteConfig>& suites,
     dataset::DatasetPart part;
     if (!a.section.empty()) part.sections = {a.section};
     part.only = a.only;
-    const auto d = dataset::write_dataset(suites, labels, stored, a.suite.data, computed_now, part);
+    const auto d = dataset::write_dataset(plans, labels, stored, a.suite.data, computed_now, part);
     if (!a.quiet)
       fmt::print(
           "dataset (partial: {}; the suite has {} units still to run): {} tally rows, {} "
@@ -395,7 +395,7 @@ void write_run_dataset(const std::vector<study::SuiteConfig>& suites,
     }
     return;
   }
-  const auto d = dataset::write_dataset(suites, labels, stored, a.suite.data, computed_now);
+  const auto d = dataset::write_dataset(plans, labels, stored, a.suite.data, computed_now);
   if (!a.quiet)
     fmt::print("dataset: {} tally rows, {} performance {}, {} ablation tables in {}\n",
                d.counts_rows, d.performance_rows,
@@ -408,8 +408,10 @@ void run_suites(const RunArgs& a) {
   const auto configs = a.suite.config_files();
   const auto suites = load_suite_files(configs, a.suite.sets);
   if (!a.no_dataset) (void)dataset_options(suites);
-  if (a.dry_run) return dry_run(suites, select_work(suites, a.only, a.section), a);
-  const auto work = select_work(suites, a.only, a.section);
+  // Planned once: the selection, the store's survey and the dataset are of these units.
+  const auto plans = study::plan_suites(suites);
+  const auto work = select_work(plans, a.only, a.section);
+  if (a.dry_run) return dry_run(suites, plans, work, a);
   if (!a.suite.configs_given() && !a.yes && a.shard.empty()) ask_before_the_default_suite(a, work);
   const auto& [units, tables] = work;
   const study::ResultStore store(a.suite.store());
@@ -434,7 +436,7 @@ void run_suites(const RunArgs& a) {
   if (force) force->complete();
   const bool computed_now = summary.computed > 0 || tables_run > 0;
   if (a.no_dataset) return;
-  write_run_dataset(suites, configs, store, work, a, computed_now);
+  write_run_dataset(plans, configs, store, work, a, computed_now);
 }
 
 }  // namespace

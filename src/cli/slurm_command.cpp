@@ -189,7 +189,7 @@ void submit_suite(SlurmArgs& a) {
   a.suite.results = a.suite.store().string();  // the scripts name it
   const auto suites = a.suite.suites();
   (void)dataset_options(suites);  // the dataset job writes them into one dataset
-  auto work = select_work(suites, "", "");
+  auto work = select_work(study::plan_suites(suites), "", "");
   const auto plan = study::make_plan(std::move(work.units), std::move(work.tables), a.tasks);
   const std::string name = job_name(a, suites);
   std::error_code ec;

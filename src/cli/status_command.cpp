@@ -39,12 +39,12 @@ constexpr int kFirstToRun = 5;
 
 // Files of the store no config here plans (other configs, engines, killed writers), but for
 // the store's own and `vaup slurm submit`'s scripts and logs (its slurm/ directory).
-std::vector<std::filesystem::path> stray_files(const std::vector<study::SuiteConfig>& suites,
+std::vector<std::filesystem::path> stray_files(const study::SuitePlans& plans,
                                                const study::ResultStore& store) {
   std::set<std::filesystem::path> known;
-  for (const auto& s : suites) {
-    for (const auto& u : study::plan_units(s)) known.insert(u.relative_path());
-    for (const auto& t : study::ablation::plan_ablation_units(s)) {
+  for (const auto& plan : plans) {
+    for (const auto& u : plan.units) known.insert(u.relative_path());
+    for (const auto& t : plan.tables) {
       known.insert(t.relative_path());
       for (const auto& p : study::ablation::seed_pieces(t)) known.insert(p.relative_path());
     }
@@ -103,9 +103,9 @@ StatusTable status_table(const Selection& work, const std::vector<SurveyItem>& i
 
 // What the store holds that no config here plans, and its temporaries, said on stderr; returns
 // the count of the strays (temporaries apart).
-std::size_t report_strays(const std::vector<study::SuiteConfig>& suites,
-                          const study::ResultStore& store, const StatusArgs& a, bool shared) {
-  auto strays = stray_files(suites, store);
+std::size_t report_strays(const study::SuitePlans& plans, const study::ResultStore& store,
+                          const StatusArgs& a, bool shared) {
+  auto strays = stray_files(plans, store);
   // A temporary is no stray for `gc --unreferenced`: a live writer's is a run under way (gc
   // keeps it), a gone writer's is removed by a plain `vaup gc`.
   int live = 0, gone = 0;
@@ -246,7 +246,8 @@ void print_status_text(const StatusView& v, bool list) {
 
 void status(const StatusArgs& a) {
   const auto suites = a.suite.suites();
-  const auto work = select_work(suites, a.only, a.section);
+  const auto plans = study::plan_suites(suites);
+  const auto work = select_work(plans, a.only, a.section);
   const auto located = paths::locate_store(a.suite.results, a.suite.data, a.suite.results_name);
   const bool shared = located.source != paths::Store::Source::Option &&
                       located.source != paths::Store::Source::BesideData;
@@ -265,7 +266,7 @@ void status(const StatusArgs& a) {
   const auto& items = survey.items;  // units first, in work.units' order
 
   const auto table = status_table(work, items);
-  const auto strays = report_strays(suites, store, a, shared);
+  const auto strays = report_strays(plans, store, a, shared);
   const StatusView view{suites, work, survey, table, located, store, marker, strays};
   if (a.json)
     print_status_json(view);

@@ -120,29 +120,20 @@ std::string force_selection(const std::vector<study::SuiteConfig>& suites, const
   return study::ForceMarker::selection_text(files, override_texts(suites), only, section);
 }
 
-Selection select_work(const std::vector<study::SuiteConfig>& suites, const std::string& only,
+Selection select_work(const study::SuitePlans& plans, const std::string& only,
                       const std::string& section) {
-  study::UnitFilter filter;
-  if (!only.empty() && only != "ablation")
-    filter.only = only == "counts" ? study::StudyKind::Counts : study::StudyKind::Performance;
-  if (!section.empty()) filter.section = section;
   Selection out;
-  for (const auto& s : suites) {
-    if (only != "ablation") {
-      auto u = study::plan_units(s, filter);
-      out.units.insert(out.units.end(), std::make_move_iterator(u.begin()),
-                       std::make_move_iterator(u.end()));
-    }
-    if (only.empty() || only == "ablation")
-      for (auto& t : study::ablation::plan_ablation_units(s, filter.section))
-        out.tables.push_back(t);
+  for (const auto& plan : study::select_part(
+           plans, section.empty() ? std::vector<std::string>{} : std::vector{section}, only)) {
+    out.units.insert(out.units.end(), plan.units.begin(), plan.units.end());
+    out.tables.insert(out.tables.end(), plan.tables.begin(), plan.tables.end());
   }
-  if (out.units.empty() && out.tables.empty() && filter.section) {
+  if (out.units.empty() && out.tables.empty() && !section.empty()) {
     // Name what is wrong: no section of that id, or one without work of the kind asked for.
     std::vector<std::string> ids;
-    for (const auto& s : suites)
-      for (const auto& sec : s.sections) {
-        if (sec.id != *filter.section) {
+    for (const auto& plan : plans)
+      for (const auto& sec : plan.suite.sections) {
+        if (sec.id != section) {
           ids.push_back(sec.id);
           continue;
         }
@@ -152,8 +143,8 @@ Selection select_work(const std::vector<study::SuiteConfig>& suites, const std::
         if (sec.ablation) has.push_back("ablation (Table " + *sec.ablation + ")");
         std::string kinds;
         for (const auto& h : has) kinds += (kinds.empty() ? "" : ", ") + h;
-        throw UsageError(fmt::format("--section {}{}: the section has no {} work{}",
-                                     *filter.section, only.empty() ? "" : " --only " + only,
+        throw UsageError(fmt::format("--section {}{}: the section has no {} work{}", section,
+                                     only.empty() ? "" : " --only " + only,
                                      only.empty() ? "planned" : only,
                                      kinds.empty() ? "" : " (it has " + kinds + ")"));
       }
@@ -162,7 +153,7 @@ Selection select_work(const std::vector<study::SuiteConfig>& suites, const std::
     throw UsageError(
         fmt::format("--section {}: no section of that id in the config(s) (they "
                     "define {})",
-                    *filter.section, known.empty() ? "none" : known));
+                    section, known.empty() ? "none" : known));
   }
   return out;
 }

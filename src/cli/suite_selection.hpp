@@ -8,6 +8,7 @@
 #include "study/ablation/ablation_unit.hpp"
 #include "study/config/suite_config.hpp"
 #include "study/config/unit.hpp"
+#include "study/plan/suite_plan.hpp"
 
 namespace vaup::cli {
 
@@ -41,8 +42,9 @@ struct Selection {
   std::vector<study::Unit> units;
   std::vector<study::ablation::AblationUnit> tables;
 };
-// `only` is "", "counts", "performance" or "ablation"; `section` "" for all.
-Selection select_work(const std::vector<study::SuiteConfig>& suites, const std::string& only,
+// `only` is "", "counts", "performance" or "ablation"; `section` "" for all (study::select_part).
+// A section of no such id, or without work of that kind, is a UsageError naming the sections.
+Selection select_work(const study::SuitePlans& plans, const std::string& only,
                       const std::string& section);
 
 }  // namespace vaup::cli

@@ -107,10 +107,11 @@ void against_store(const VerifyArgs& a) {
   std::vector<dataset::PerformanceRow> performance;
   dataset::AblationData ablation;
   try {
-    const auto stored = dataset::stored_units(suites, store);
-    counts = dataset::collect_counts(suites, stored);
-    performance = dataset::collect_performance(suites, stored);
-    ablation = dataset::collect_ablation(suites, store);
+    const auto plans = study::plan_suites(suites);
+    const auto stored = dataset::stored_units(plans, store);
+    counts = dataset::collect_counts(plans, stored);
+    performance = dataset::collect_performance(plans, stored);
+    ablation = dataset::collect_ablation(plans, store);
   } catch (const std::runtime_error& e) {
     throw CommandExit(1, fmt::format("verify --against-store: {}", e.what()));
   }

@@ -29,6 +29,6 @@ add_library(vaup_dataset STATIC
   collect.cpp
   reference_evidence.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/codebook.cpp)
-target_link_libraries(vaup_dataset PUBLIC vaup_study vaup_ablation nlohmann_json::nlohmann_json
+target_link_libraries(vaup_dataset PUBLIC vaup_study vaup_ablation vaup_plan nlohmann_json::nlohmann_json
                                           fmt::fmt)
 vaup_build_fast(vaup_dataset PCH vaup_pch UPPER)

@@ -42,32 +42,11 @@ std::optional<study::BuildInfo> previous_build(const std::filesystem::path& path
   return std::nullopt;
 }
 
-// Each suite's units (study::plan_units), in suite order: planned once for all a dataset reads.
-using PlannedUnits = std::vector<std::vector<study::Unit>>;
-
-PlannedUnits plan_suites(const std::vector<study::SuiteConfig>& suites,
-                         const study::UnitFilter& filter = {}) {
-  PlannedUnits planned;
-  planned.reserve(suites.size());
-  for (const auto& suite : suites) planned.push_back(study::plan_units(suite, filter));
-  return planned;
-}
-
-// The units of one kind of work (DatasetPart::only), as `vaup run --only` selects them: a
-// study's, for performance with the sweep units its curves come from; none for the ablation
-// tables; every unit for none.
-PlannedUnits plan_part(const std::vector<study::SuiteConfig>& suites, const std::string& only) {
-  study::UnitFilter filter;
-  if (only == "counts") filter.only = study::StudyKind::Counts;
-  if (only == "performance") filter.only = study::StudyKind::Performance;
-  if (only == "ablation") return PlannedUnits(suites.size());
-  return plan_suites(suites, filter);
-}
-
-std::vector<CountsRow> counts_of(const PlannedUnits& planned, const study::StoreSnapshot& stored) {
+std::vector<CountsRow> counts_of(const study::SuitePlans& plans,
+                                 const study::StoreSnapshot& stored) {
   std::vector<CountsRow> rows;
-  for (const auto& units : planned)
-    for (const auto& u : units) {
+  for (const auto& plan : plans)
+    for (const auto& u : plan.units) {
       if (u.study != study::StudyKind::Counts) continue;
       const auto& r = stored.result(u);
       rows.push_back({std::string(agents::rules_of(u.spec.profile).name), u.section,
@@ -99,12 +78,10 @@ PerformanceRow performance_row(const study::Unit& u, agents::AgentId agent,
   return row;
 }
 
-std::vector<PerformanceRow> performance_of(const std::vector<study::SuiteConfig>& suites,
-                                           const PlannedUnits& planned,
+std::vector<PerformanceRow> performance_of(const study::SuitePlans& plans,
                                            const study::StoreSnapshot& stored) {
   std::vector<PerformanceRow> rows;
-  for (std::size_t i = 0; i < suites.size(); ++i) {
-    const auto& suite = suites[i];
+  for (const auto& [suite, units, tables] : plans) {
     for (const auto& sec : suite.sections) {
       if (!sec.action_set) continue;
       std::vector<agents::AgentId> agents_list = sec.counts;
@@ -112,7 +89,7 @@ std::vector<PerformanceRow> performance_of(const std::vector<study::SuiteConfig>
       for (const auto& env : sec.envs)
         for (auto agent : agents_list) {
           const study::Unit* u =
-              study::performance_source(planned[i], sec.id, *sec.action_set, agent, env, suite);
+              study::performance_source(units, sec.id, *sec.action_set, agent, env, suite);
           if (u) rows.push_back(performance_row(*u, agent, stored.result(*u)));
         }
     }
@@ -120,7 +97,7 @@ std::vector<PerformanceRow> performance_of(const std::vector<study::SuiteConfig>
   return rows;
 }
 
-Provenance provenance_of(const std::vector<study::SuiteConfig>& suites, const PlannedUnits& planned,
+Provenance provenance_of(const study::SuitePlans& plans,
                          const std::vector<std::string>& config_files,
                          const study::StoreSnapshot& stored, const study::BuildInfo& build) {
   Provenance p;
@@ -129,8 +106,8 @@ Provenance provenance_of(const std::vector<study::SuiteConfig>& suites, const Pl
   p.git_commit = study::commit_text(study::BuildInfo{build.version, build.git_commit, false});
   p.git_dirty = build.git_dirty;
   p.vaup_version = build.version;
-  for (std::size_t i = 0; i < suites.size(); ++i) {
-    const auto& s = suites[i];
+  for (std::size_t i = 0; i < plans.size(); ++i) {
+    const auto& s = plans[i].suite;
     // Hashed where the suite was read (s.file), recorded as named (config_files).
     ConfigRef ref{config_files[i],
                   s.name,
@@ -140,7 +117,7 @@ Provenance provenance_of(const std::vector<study::SuiteConfig>& suites, const Pl
                   {}};
     for (const auto& o : s.overrides) ref.overrides.push_back(o.text());
     p.configs.push_back(std::move(ref));
-    for (const auto& u : planned[i]) {
+    for (const auto& u : plans[i].units) {
       const auto& loaded = stored.at(u);
       if (!loaded.result) continue;
       ++p.units;
@@ -156,30 +133,27 @@ Provenance provenance_of(const std::vector<study::SuiteConfig>& suites, const Pl
 
 }  // namespace
 
-study::StoreSnapshot stored_units(const std::vector<study::SuiteConfig>& suites,
-                                  const study::ResultStore& store, int jobs) {
+study::StoreSnapshot stored_units(const study::SuitePlans& plans, const study::ResultStore& store,
+                                  int jobs) {
   std::vector<study::Unit> units;
-  for (auto& planned : plan_suites(suites))
-    units.insert(units.end(), std::make_move_iterator(planned.begin()),
-                 std::make_move_iterator(planned.end()));
+  for (const auto& plan : plans) units.insert(units.end(), plan.units.begin(), plan.units.end());
   return study::StoreSnapshot(store, units, jobs);
 }
 
-std::vector<CountsRow> collect_counts(const std::vector<study::SuiteConfig>& suites,
+std::vector<CountsRow> collect_counts(const study::SuitePlans& plans,
                                       const study::StoreSnapshot& stored) {
-  return counts_of(plan_suites(suites), stored);
+  return counts_of(plans, stored);
 }
 
-std::vector<PerformanceRow> collect_performance(const std::vector<study::SuiteConfig>& suites,
+std::vector<PerformanceRow> collect_performance(const study::SuitePlans& plans,
                                                 const study::StoreSnapshot& stored) {
-  return performance_of(suites, plan_suites(suites), stored);
+  return performance_of(plans, stored);
 }
 
-AblationData collect_ablation(const std::vector<study::SuiteConfig>& suites,
-                              const study::ResultStore& store) {
+AblationData collect_ablation(const study::SuitePlans& plans, const study::ResultStore& store) {
   AblationData data;
-  for (const auto& s : suites)
-    for (const auto& t : study::ablation::plan_ablation_units(s)) {
+  for (const auto& plan : plans)
+    for (const auto& t : plan.tables) {
       std::string problem;
       auto j = study::ablation::load_ablation(store, t, problem);
       if (!j) throw std::runtime_error(t.label() + " is missing: " + problem);
@@ -190,47 +164,61 @@ AblationData collect_ablation(const std::vector<study::SuiteConfig>& suites,
   return data;
 }
 
-Provenance collect_provenance(const std::vector<study::SuiteConfig>& suites,
+Provenance collect_provenance(const study::SuitePlans& plans,
                               const std::vector<std::string>& config_files,
                               const study::StoreSnapshot& stored, const study::BuildInfo& build,
                               const std::string& only) {
-  return provenance_of(suites, plan_part(suites, only), config_files, stored, build);
+  return provenance_of(study::select_part(plans, {}, only), config_files, stored, build);
 }
 
-WrittenDataset write_dataset(const std::vector<study::SuiteConfig>& all_suites,
+std::vector<CountsRow> collect_counts(const std::vector<study::SuiteConfig>& suites,
+                                      const study::StoreSnapshot& stored) {
+  return collect_counts(study::plan_suites(suites), stored);
+}
+
+std::vector<PerformanceRow> collect_performance(const std::vector<study::SuiteConfig>& suites,
+                                                const study::StoreSnapshot& stored) {
+  return collect_performance(study::plan_suites(suites), stored);
+}
+
+AblationData collect_ablation(const std::vector<study::SuiteConfig>& suites,
+                              const study::ResultStore& store) {
+  return collect_ablation(study::plan_suites(suites), store);
+}
+
+study::StoreSnapshot stored_units(const std::vector<study::SuiteConfig>& suites,
+                                  const study::ResultStore& store, int jobs) {
+  return stored_units(study::plan_suites(suites), store, jobs);
+}
+
+WrittenDataset write_dataset(const study::SuitePlans& all_plans,
                              const std::vector<std::string>& config_files,
                              const study::StoreSnapshot& stored,
                              const std::filesystem::path& data_dir, bool computed_now,
                              const DatasetPart& part) {
   // First: configs that disagree write nothing.
+  std::vector<study::SuiteConfig> all_suites;
+  for (const auto& plan : all_plans) all_suites.push_back(plan.suite);
   const auto options = study::shared_dataset_options(all_suites);
   // A partial dataset: the suites with only the sections named, so every file (and the
   // provenance's units and trials) holds those sections; the configs keep their hashes.
-  std::vector<study::SuiteConfig> suites = all_suites;
   const auto& only_sections = part.sections;
-  if (!only_sections.empty())
-    for (auto& s : suites)
-      std::erase_if(s.sections, [&](const study::Section& sec) {
-        return std::find(only_sections.begin(), only_sections.end(), sec.id) == only_sections.end();
-      });
-  const auto planned = plan_suites(suites);
+  const auto plans = study::select_part(all_plans, only_sections, "");
   // One kind of work: the other kinds' rows are left out (and never read: their units may be
   // still to run).
   const auto kind = [&](std::string_view k) { return part.only.empty() || part.only == k; };
   std::vector<CountsRow> counts;
-  if (kind("counts")) counts = counts_of(planned, stored);
-  // --only performance runs the sweep units its curves come from too (study::plan_units).
+  if (kind("counts")) counts = counts_of(plans, stored);
+  // --only performance runs the sweep units its curves come from too (study::select_part).
   std::vector<PerformanceRow> performance;
-  if (kind("performance")) performance = performance_of(suites, planned, stored);
+  if (kind("performance")) performance = performance_of(plans, stored);
   AblationData ablation;
-  if (kind("ablation")) ablation = collect_ablation(suites, stored.store());
+  if (kind("ablation")) ablation = collect_ablation(plans, stored.store());
   // The build that computed: this one when it computed anything now, else the one the previous
   // provenance.json names (so a cached rerun writes the same bytes).
   auto build = previous_build(data_dir / kProvenanceFile);
   if (computed_now || !build) build = study::this_build();
-  auto provenance =
-      provenance_of(suites, part.only.empty() ? planned : plan_part(suites, part.only),
-                    config_files, stored, *build);
+  auto provenance = collect_provenance(plans, config_files, stored, *build, part.only);
   provenance.sections = only_sections;
   provenance.only = part.only;
   std::vector<std::pair<std::string, std::string>> files{

@@ -7,32 +7,43 @@
 #include "dataset/dataset.hpp"
 #include "study/build_info.hpp"
 #include "study/config/suite_config.hpp"
+#include "study/plan/suite_plan.hpp"
 #include "study/store/result_store.hpp"
 #include "study/store/store_snapshot.hpp"
 
 namespace vaup::dataset {
 
 // The dataset collected from the store: every row comes from a stored unit or ablation table of
-// the suites; a unit missing from the store is an error naming it. The units are read from
-// `stored`, which must hold every unit the suites plan (stored_units makes one).
-std::vector<CountsRow> collect_counts(const std::vector<study::SuiteConfig>& suites,
+// the plans (study/plan/suite_plan.hpp); a unit missing from the store is an error naming it. The
+// units are read from `stored`, which must hold every unit the plans hold (stored_units makes
+// one).
+std::vector<CountsRow> collect_counts(const study::SuitePlans& plans,
                                       const study::StoreSnapshot& stored);
 // Every counts agent (its lambda-sweep unit at the default) and every performance agent (its
 // defaults unit), per section and level.
-std::vector<PerformanceRow> collect_performance(const std::vector<study::SuiteConfig>& suites,
+std::vector<PerformanceRow> collect_performance(const study::SuitePlans& plans,
                                                 const study::StoreSnapshot& stored);
-AblationData collect_ablation(const std::vector<study::SuiteConfig>& suites,
-                              const study::ResultStore& store);
+AblationData collect_ablation(const study::SuitePlans& plans, const study::ResultStore& store);
 // `config_files` as given on the command line, one per suite (each read from its suite's
 // file, which may lie elsewhere, e.g. a shipped default); `build` the build to
 // record (the previous provenance's is kept by the caller when nothing was computed);
 // `only` ("counts", "performance") counts the units --only selects, "ablation" none
 // (DatasetPart).
-Provenance collect_provenance(const std::vector<study::SuiteConfig>& suites,
+Provenance collect_provenance(const study::SuitePlans& plans,
                               const std::vector<std::string>& config_files,
                               const study::StoreSnapshot& stored, const study::BuildInfo& build,
                               const std::string& only = {});
-// Every unit the suites plan, read from `store` on `jobs` threads (study::StoreSnapshot).
+// Every unit the plans hold, read from `store` on `jobs` threads (study::StoreSnapshot).
+study::StoreSnapshot stored_units(const study::SuitePlans& plans, const study::ResultStore& store,
+                                  int jobs = 0);
+
+// The same for a caller that holds the suites alone: each planned here (study::plan_suites).
+std::vector<CountsRow> collect_counts(const std::vector<study::SuiteConfig>& suites,
+                                      const study::StoreSnapshot& stored);
+std::vector<PerformanceRow> collect_performance(const std::vector<study::SuiteConfig>& suites,
+                                                const study::StoreSnapshot& stored);
+AblationData collect_ablation(const std::vector<study::SuiteConfig>& suites,
+                              const study::ResultStore& store);
 study::StoreSnapshot stored_units(const std::vector<study::SuiteConfig>& suites,
                                   const study::ResultStore& store, int jobs = 0);
 
@@ -59,7 +70,7 @@ struct DatasetPart {
 // written. `computed_now`: units ran in this process, so the commit is the
 // current one; otherwise the previous provenance's commit is kept (a cached rerun writes the
 // same bytes).
-WrittenDataset write_dataset(const std::vector<study::SuiteConfig>& suites,
+WrittenDataset write_dataset(const study::SuitePlans& plans,
                              const std::vector<std::string>& config_files,
                              const study::StoreSnapshot& stored,
                              const std::filesystem::path& data_dir, bool computed_now,
