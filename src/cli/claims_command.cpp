@@ -52,7 +52,7 @@ void add_claims_command(CLI::App& app) {
       }
     }
     dataset::ClaimsRecord record;
-    try {
+    as_usage_error([&] {
       const auto claims = paths::input(args->claims, paths::kClaims);
       auto config = verify::load_claims(claims.path);
       config.file = claims.label;  // claims.json names it as the user did (paths.hpp)
@@ -64,11 +64,7 @@ void add_claims_command(CLI::App& app) {
       wanted.reference_evidence = false;
       const auto data = dataset::load_dataset(args->data, {}, wanted);
       record = verify::evaluate_claims(config, data, published);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    } catch (const std::runtime_error& e) {
-      throw UsageError(e.what());
-    }
+    });
     fmt::print("{:<5} {:<8} {:<15} {:<15}\n", "claim", "section", "ours", "published");
     for (const auto& c : record.claims)
       fmt::print("{:<5} {:<8} {:<15} {:<15}\n", c.id, c.section, verdict(c.ours.verdict),

@@ -10,7 +10,6 @@
 #include "cli/usage_error.hpp"
 #include "dataset/differences.hpp"
 #include "dataset/manifest.hpp"
-#include "study/config/config_error.hpp"
 #include "study/config/suite_config.hpp"
 #include "study/store/result_store.hpp"
 #include "verify/differences.hpp"
@@ -55,18 +54,12 @@ void add_differences_command(CLI::App& app) {
       }
     }
     dataset::Differences d;
-    try {
+    as_usage_error([&] {
       const auto config = args->suite.config_files().front();
       auto suite = study::load_suite(config.path);
       suite.file = config.label;  // the record names it as the user did (paths.hpp)
       d = verify::measure_differences(suite, study::ResultStore(args->suite.store()));
-    } catch (const study::ConfigError& e) {
-      throw UsageError(e.what());
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    } catch (const std::runtime_error& e) {
-      throw UsageError(e.what());
-    }
+    });
     fmt::print("{:<17} {:<13} {:<12} {:<13} {:<12} {:>6} {:>6} {:>22}\n", "switch", "profile",
                "value", "action set", "agent", "base", "with", "effect [95%]");
     for (const auto& r : d.rows)

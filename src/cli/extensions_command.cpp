@@ -15,7 +15,6 @@
 #include "dataset/manifest.hpp"
 #include "gridworld/action.hpp"
 #include "published/published_tables.hpp"
-#include "study/config/config_error.hpp"
 #include "study/config/suite_config.hpp"
 #include "study/store/result_store.hpp"
 #include "verify/claim_spec.hpp"
@@ -85,7 +84,7 @@ void add_extensions_command(CLI::App& app) {
         throw UsageError(foreign.what());
       }
     if (!args->reseeds_from.empty()) {
-      try {
+      as_usage_error([&] {
         e = dataset::load_file<dataset::Extensions>(out_path, "run `vaup extensions --write`");
         std::vector<study::SuiteConfig> suites;
         std::vector<std::string> names = args->configs;
@@ -120,15 +119,9 @@ void add_extensions_command(CLI::App& app) {
         wanted.provenance = false;
         const auto data = dataset::load_dataset(args->reseeds_from, {}, wanted);
         verify::judge_reseeds(suites, data, claims, published, e);
-      } catch (const study::ConfigError& err) {
-        throw UsageError(err.what());
-      } catch (const std::invalid_argument& err) {
-        throw UsageError(err.what());
-      } catch (const std::runtime_error& err) {
-        throw UsageError(err.what());
-      }
+      });
     } else {
-      try {
+      as_usage_error([&] {
         const study::ResultStore store(paths::store(args->results, args->data));
         std::vector<study::SuiteConfig> suites;
         auto load = [&](const std::string& name, std::string_view shipped) {
@@ -171,13 +164,7 @@ void add_extensions_command(CLI::App& app) {
         const auto published =
             published::load_published(paths::input(args->published, paths::kPublished).path);
         e = verify::measure_extensions(suites, store, claims, published);
-      } catch (const study::ConfigError& err) {
-        throw UsageError(err.what());
-      } catch (const std::invalid_argument& err) {
-        throw UsageError(err.what());
-      } catch (const std::runtime_error& err) {
-        throw UsageError(err.what());
-      }
+      });
     }
     fmt::print("{}\n", e.config);
     fmt::print(

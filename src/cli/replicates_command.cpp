@@ -49,7 +49,7 @@ void add_replicates_command(CLI::App& app) {
       }
     }
     dataset::Replicates record;
-    try {
+    as_usage_error([&] {
       dataset::Wanted wanted;
       wanted.verification = false;
       wanted.claims = false;
@@ -69,11 +69,7 @@ void add_replicates_command(CLI::App& app) {
       std::vector<verify::ReplicateSource> sources;
       for (std::size_t i = 0; i < data.size(); ++i) sources.push_back({names[i], &data[i]});
       record = verify::measure_replicates(sources, args->alpha);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    } catch (const std::runtime_error& e) {
-      throw UsageError(e.what());
-    }
+    });
     fmt::print(
         "{} settings shown by more than one table: {} pairs of one unit shown twice, {} pairs "
         "of different units tested; {} with p < {:g} (at most {:.1f} expected by chance), {} "

@@ -381,7 +381,8 @@ void add_verify_command(CLI::App& app) {
       throw UsageError(fmt::format("--margin {}: must lie in (0, 1]", args->margin));
     const auto options = verify_options(*args);
     verify::Verification v;
-    try {
+    // Unreadable or unmatched data is bad input, reported in one line.
+    as_usage_error([&] {
       const auto published =
           published::load_published(paths::input(args->published, paths::kPublished).path);
       const auto dataset = dataset::load_dataset(data, {},
@@ -392,12 +393,7 @@ void add_verify_command(CLI::App& app) {
       v = verify::verify(dataset, published, options);
       add_reference_traces(*args, v);
       check_raw_results(args->raw, published, dataset, options.units, v);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    } catch (const std::runtime_error& e) {
-      // Unreadable or unmatched data is bad input, reported in one line.
-      throw UsageError(e.what());
-    }
+    });
     const auto doc = dataset::verification_json(v);
     if (args->write) dataset::write_text_file(data / dataset::kVerificationFile, doc);
     const bool nothing_judged = v.overall.rows == 0;
