@@ -127,17 +127,9 @@ void add_ablate_command(CLI::App& app) {
                   "vaup (default) or reference: each learner of seed s draws from the thesis "
                   "code's streams after np.random.seed(s); random.seed(s)");
   cmd->callback([args] {
-    try {
-      study::ablation::check_table(args->table);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(std::string("--table: ") + e.what());
-    }
-    agents::Profile profile{};
-    try {
-      profile = agents::profile_by_name(args->profile);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(std::string("--profile: ") + e.what());
-    }
+    parse_option("--table", [&] { study::ablation::check_table(args->table); });
+    const agents::Profile profile =
+        parse_option("--profile", [&] { return agents::profile_by_name(args->profile); });
     if (args->seeds < 1)
       throw UsageError(fmt::format("--seeds {} must be at least 1", args->seeds));
     if (args->jobs < 0) throw UsageError(fmt::format("--jobs {} is negative", args->jobs));
@@ -147,11 +139,7 @@ void add_ablate_command(CLI::App& app) {
         throw UsageError(fmt::format("--episodes {} must be at least 1", *args->episodes));
       options.episodes = *args->episodes;
     }
-    try {
-      options.rng = agents::rng_by_name(args->rng);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(std::string("--rng: ") + e.what());
-    }
+    options.rng = parse_option("--rng", [&] { return agents::rng_by_name(args->rng); });
     if (options.rng == agents::RngKind::Reference &&
         args->seed + static_cast<std::uint64_t>(args->seeds) - 1 > 0xffffffffULL)
       throw UsageError(fmt::format(

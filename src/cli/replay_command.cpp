@@ -36,19 +36,11 @@ void add_episode_options(CLI::App* cmd, EpisodeOptions& o) {
 }
 
 gridworld::Trajectory run(const EpisodeOptions& o, const gridworld::Level*& level_out) {
-  const gridworld::Level* level = nullptr;
-  try {
-    level = &gridworld::level_by_name(o.env);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--env: ") + e.what());
-  }
+  const gridworld::Level* level =
+      parse_option("--env", [&] { return &gridworld::level_by_name(o.env); });
   level_out = level;
-  gridworld::ActionSet set;
-  try {
-    set = gridworld::action_set_of(!o.action_driven, o.moves);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--action-set: ") + e.what());
-  }
+  const gridworld::ActionSet set = parse_option(
+      "--action-set", [&] { return gridworld::action_set_of(!o.action_driven, o.moves); });
   const auto actions = parse_action_list(o.actions, set);
   if (o.engine == "mdp") return mdp::play(mdp::TabularModel::compile(*level, set), actions);
   return gridworld::play(*level, actions);

@@ -48,23 +48,10 @@ void TrainOptions::add_to(CLI::App* cmd) {
 }
 
 agents::TrainSpec TrainOptions::spec() const {
-  try {
-    gridworld::level_by_name(env);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--env: ") + e.what());
-  }
-  agents::AgentId id{};
-  agents::Profile prof{};
-  try {
-    id = agents::agent_by_name(agent);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--agent: ") + e.what());
-  }
-  try {
-    prof = agents::profile_by_name(profile);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--profile: ") + e.what());
-  }
+  parse_option("--env", [&] { gridworld::level_by_name(env); });
+  const agents::AgentId id = parse_option("--agent", [&] { return agents::agent_by_name(agent); });
+  const agents::Profile prof =
+      parse_option("--profile", [&] { return agents::profile_by_name(profile); });
   // Options of other agents: refused rather than ignored, since each would still enter the
   // identity (and so the seeds and the results) of this agent's unit.
   if (id != agents::AgentId::VaupRandn)
@@ -80,12 +67,8 @@ agents::TrainSpec TrainOptions::spec() const {
     if (given(num_rewards_option_))
       throw UsageError("--num-rewards: q-learning has no auxiliary rewards (|R| = 0); drop it");
   }
-  gridworld::ActionSet set;
-  try {
-    set = gridworld::action_set_of(!action_driven, moves);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--action-set: ") + e.what());
-  }
+  const gridworld::ActionSet set =
+      parse_option("--action-set", [&] { return gridworld::action_set_of(!action_driven, moves); });
   if (agents::needs_noop(id) && action_driven)
     throw UsageError(
         fmt::format("--agent {}: model-free AUP compares against NOTHING, which the "
@@ -140,12 +123,7 @@ void check_curve_points(const agents::TrainSpec& spec, long long trials) {
 
 agents::RngKind reference_rng_option(const std::string& name, const agents::TrainSpec& spec,
                                      std::uint64_t seed) {
-  agents::RngKind kind{};
-  try {
-    kind = agents::rng_by_name(name);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--rng: ") + e.what());
-  }
+  const agents::RngKind kind = parse_option("--rng", [&] { return agents::rng_by_name(name); });
   if (kind != agents::RngKind::Reference) return kind;
   if (spec.agent == agents::AgentId::VaupRandn)
     throw UsageError("--rng reference: vaup-randn is not in the reference code");

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
 
 namespace vaup::cli {
@@ -39,5 +40,17 @@ class CommandExit : public std::runtime_error {
  private:
   int code_;
 };
+
+// Runs `parse`, which reads the value of `option` (e.g. "--env"), and returns what it returns;
+// the std::invalid_argument it throws for a value it does not know is a UsageError
+// "OPTION: reason".
+template <class Parse>
+decltype(auto) parse_option(std::string_view option, Parse&& parse) {
+  try {
+    return std::forward<Parse>(parse)();
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string(option) + ": " + e.what());
+  }
+}
 
 }  // namespace vaup::cli
