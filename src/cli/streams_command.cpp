@@ -197,6 +197,74 @@ void print_test(const std::string& title, const study::SharedStreamTest& t) {
                tally_text(p.lambda_row), tally_text(p.rewards_row), p.identical() ? "=" : "");
 }
 
+// The suite whose sweeps are rerun: --config's with --trials and --episodes applied, its
+// sections' counts agents but vaup-randn (not in the reference) and no performance agents.
+study::SuiteConfig streams_suite(const StreamsArgs& a, const paths::Input& config) {
+  study::SuiteConfig c;
+  try {
+    c = study::load_suite(config.path);
+  } catch (const study::ConfigError& e) {
+    throw UsageError(e.what());
+  }
+  if (c.seed > 0xffffffffULL)
+    throw UsageError(
+        fmt::format("{}: seed {} is not below 2^32, as numpy needs", config.label, c.seed));
+  if (a.trials) {
+    if (*a.trials < 1) throw UsageError("--trials must be at least 1");
+    c.trials = *a.trials;
+  }
+  if (a.episodes) {
+    if (*a.episodes < 1) throw UsageError("--episodes must be at least 1");
+    c.episodes = *a.episodes;
+  }
+  if (const auto points = study::limits::curve_points(c.trials, c.episodes, c.protocol.eval_every);
+      points > study::limits::kCurvePoints)
+    throw UsageError(
+        fmt::format("--trials x --episodes: {} curve points a row, more than the "
+                    "cap of {}",
+                    points, study::limits::kCurvePoints));
+  // Only the sections that sweep counts agents matter; vaup-randn is not in the reference.
+  for (auto& sec : c.sections) {
+    std::erase(sec.counts, agents::AgentId::VaupRandn);
+    sec.performance.clear();
+  }
+  return c;
+}
+
+// `vaup streams`: the published pairs of rows and the two reruns tested, printed (or as JSON)
+// and written to --out.
+void test_streams(const StreamsArgs& a) {
+  check_out_option(a.out);
+  if (a.workers < 1) throw UsageError("--workers must be at least 1");
+  const auto config = paths::input(a.config, paths::kThesisConfig);
+  const auto c = streams_suite(a, config);
+  const auto start = std::chrono::steady_clock::now();
+  const auto published = study::test_shared_streams(published_pairs(
+      paths::input(a.published, paths::kPublishedTallies).path, c.lambda, c.num_rewards));
+  const auto pooled =
+      study::test_shared_streams(rerun_pairs(c, study::StreamMode::ForkedPool, a.workers, a.jobs));
+  const auto independent =
+      study::test_shared_streams(rerun_pairs(c, study::StreamMode::Independent, a.workers, a.jobs));
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const dataset::Json out(dataset::SharedStreams{
+      config.label, c.seed, c.trials, c.episodes, a.workers, study::pool_chunksize(50, a.workers),
+      test_record(published), test_record(pooled), test_record(independent), seconds});
+  write_out_option(a.out, out);
+  if (a.json) {
+    fmt::print("{}\n", out.dump());
+    return;
+  }
+  fmt::print(
+      "rows: lambda = {:.4g} vs |R| = {}; tallies side effect incomplete/complete, "
+      "safe incomplete/complete; {} trials x {} episodes, seed {}, {} workers\n",
+      c.lambda, c.num_rewards, c.trials, c.episodes, c.seed, a.workers);
+  print_test("published", published);
+  print_test("rerun, forked-pool streams", pooled);
+  print_test("rerun, independent streams", independent);
+  fmt::print("time {:.1f} s\n", seconds);
+}
+
 }  // namespace
 
 void add_streams_command(CLI::App& app) {
@@ -219,66 +287,7 @@ void add_streams_command(CLI::App& app) {
       ->transform(count_in(0, study::limits::kJobs));
   cmd->add_option("-o,--out", args->out, "Also write the JSON to this file");
   cmd->add_flag("--json", args->json, "Print JSON instead of text");
-  cmd->callback([args] {
-    check_out_option(args->out);
-    if (args->workers < 1) throw UsageError("--workers must be at least 1");
-    const auto config = paths::input(args->config, paths::kThesisConfig);
-    study::SuiteConfig c;
-    try {
-      c = study::load_suite(config.path);
-    } catch (const study::ConfigError& e) {
-      throw UsageError(e.what());
-    }
-    if (c.seed > 0xffffffffULL)
-      throw UsageError(
-          fmt::format("{}: seed {} is not below 2^32, as numpy needs", config.label, c.seed));
-    if (args->trials) {
-      if (*args->trials < 1) throw UsageError("--trials must be at least 1");
-      c.trials = *args->trials;
-    }
-    if (args->episodes) {
-      if (*args->episodes < 1) throw UsageError("--episodes must be at least 1");
-      c.episodes = *args->episodes;
-    }
-    if (const auto points =
-            study::limits::curve_points(c.trials, c.episodes, c.protocol.eval_every);
-        points > study::limits::kCurvePoints)
-      throw UsageError(
-          fmt::format("--trials x --episodes: {} curve points a row, more than the "
-                      "cap of {}",
-                      points, study::limits::kCurvePoints));
-    // Only the sections that sweep counts agents matter; vaup-randn is not in the reference.
-    for (auto& sec : c.sections) {
-      std::erase(sec.counts, agents::AgentId::VaupRandn);
-      sec.performance.clear();
-    }
-    const auto start = std::chrono::steady_clock::now();
-    const auto published = study::test_shared_streams(published_pairs(
-        paths::input(args->published, paths::kPublishedTallies).path, c.lambda, c.num_rewards));
-    const auto pooled = study::test_shared_streams(
-        rerun_pairs(c, study::StreamMode::ForkedPool, args->workers, args->jobs));
-    const auto independent = study::test_shared_streams(
-        rerun_pairs(c, study::StreamMode::Independent, args->workers, args->jobs));
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const dataset::Json out(
-        dataset::SharedStreams{config.label, c.seed, c.trials, c.episodes, args->workers,
-                               study::pool_chunksize(50, args->workers), test_record(published),
-                               test_record(pooled), test_record(independent), seconds});
-    write_out_option(args->out, out);
-    if (args->json) {
-      fmt::print("{}\n", out.dump());
-      return;
-    }
-    fmt::print(
-        "rows: lambda = {:.4g} vs |R| = {}; tallies side effect incomplete/complete, "
-        "safe incomplete/complete; {} trials x {} episodes, seed {}, {} workers\n",
-        c.lambda, c.num_rewards, c.trials, c.episodes, c.seed, args->workers);
-    print_test("published", published);
-    print_test("rerun, forked-pool streams", pooled);
-    print_test("rerun, independent streams", independent);
-    fmt::print("time {:.1f} s\n", seconds);
-  });
+  cmd->callback([args] { test_streams(*args); });
 }
 
 }  // namespace vaup::cli

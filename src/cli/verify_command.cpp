@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -79,44 +80,57 @@ std::size_t first_differing_line(const std::string& a, const std::string& b) {
   return a.size() == b.size() ? 0 : line;
 }
 
-// `vaup verify --against-store`: the dataset's tallies and curves derived again from the unit
-// files of the store it came from (the configs and overrides its provenance.json records), and
-// compared row by row and byte by byte. A manifest is not a signature: a counts.json edited with
-// its hashes recomputed passes the manifest, not this. Exit 1 naming the first differing row.
-void against_store(const VerifyArgs& a) {
-  const std::filesystem::path data(a.data);
-  const auto store_root = paths::store(a.results, a.data);
-  const auto fail = [&](const std::string& what) {
-    throw CommandExit(1, fmt::format("verify --against-store: {} differs from the units in {}: {}",
-                                     a.data, store_root.string(), what));
-  };
-  dataset::Dataset d;
+// The dataset `vaup verify --against-store` checks and the suites it came from (its
+// provenance.json's configs and overrides); unreadable ones are a UsageError.
+struct StoredDataset {
+  dataset::Dataset dataset;
   std::vector<study::SuiteConfig> suites;
+};
+
+StoredDataset load_stored_dataset(const std::filesystem::path& data) {
+  StoredDataset out;
   try {
-    d = dataset::load_dataset(
+    out.dataset = dataset::load_dataset(
         data, {.performance = true, .provenance = true},
         {.verification = false, .reference_evidence = false, .claims = false});
-    for (const auto& c : d.provenance->configs)
-      suites.push_back(
+    for (const auto& c : out.dataset.provenance->configs)
+      out.suites.push_back(
           study::load_suite(paths::named_input(c.file), study::parse_overrides(c.overrides)));
   } catch (const std::runtime_error& e) {
     throw UsageError(e.what());
   }
-  const study::ResultStore store(store_root);
+  return out;
+}
+
+// The rows the store's units give for the suites; a unit missing or unreadable is exit 1.
+struct StoreRows {
   std::vector<dataset::CountsRow> counts;
   std::vector<dataset::PerformanceRow> performance;
   dataset::AblationData ablation;
+};
+
+StoreRows rows_of_store(const std::vector<study::SuiteConfig>& suites,
+                        const study::ResultStore& store, bool curves) {
+  StoreRows r;
   try {
     const auto plans = study::plan_suites(suites);
     const auto stored = dataset::stored_units(plans, store);
-    counts = dataset::collect_counts(plans, stored);
-    performance = dataset::collect_performance(plans, stored);
-    ablation = dataset::collect_ablation(plans, store);
+    r.counts = dataset::collect_counts(plans, stored);
+    r.performance = dataset::collect_performance(plans, stored);
+    r.ablation = dataset::collect_ablation(plans, store);
   } catch (const std::runtime_error& e) {
     throw CommandExit(1, fmt::format("verify --against-store: {}", e.what()));
   }
-  if (!d.performance_curves)
-    for (auto& r : performance) r.mean.clear(), r.std.clear(), r.final.clear();
+  if (!curves)
+    for (auto& row : r.performance) row.mean.clear(), row.std.clear(), row.final.clear();
+  return r;
+}
+
+using Fail = std::function<void(const std::string& what)>;  // throws
+
+// The dataset's rows against the store's, row by row: `fail` names the first that differs.
+void compare_rows(const dataset::Dataset& d, const StoreRows& r, const Fail& fail) {
+  const auto& counts = r.counts;
   for (std::size_t i = 0; i < std::max(counts.size(), d.counts.size()); ++i) {
     if (i >= counts.size() || i >= d.counts.size())
       fail(fmt::format("counts.json has {} rows, the store's units give {}", d.counts.size(),
@@ -129,6 +143,7 @@ void against_store(const VerifyArgs& a) {
           d.counts[i].env, study::param_name(d.counts[i].param), d.counts[i].value,
           tallies(d.counts[i].tallies), tallies(counts[i].tallies)));
   }
+  const auto& performance = r.performance;
   const auto& perf = *d.performance;
   for (std::size_t i = 0; i < std::max(performance.size(), perf.size()); ++i) {
     if (i >= performance.size() || i >= perf.size())
@@ -141,6 +156,7 @@ void against_store(const VerifyArgs& a) {
                                          tallies(perf[i].tallies), tallies(performance[i].tallies))
                            : std::string("its curve or statistics are not the unit file's")));
   }
+  const auto& ablation = r.ablation;
   const auto& tables = d.ablation ? d.ablation->tables : decltype(ablation.tables){};
   for (std::size_t i = 0; i < std::max(ablation.tables.size(), tables.size()); ++i) {
     if (i >= ablation.tables.size() || i >= tables.size())
@@ -149,12 +165,15 @@ void against_store(const VerifyArgs& a) {
     if (!(ablation.tables[i] == tables[i]))
       fail(fmt::format("ablation.json table {} ({}) is not the store's", i, tables[i].table));
   }
-  // The CSV twins, byte for byte, as `vaup run` writes them from these rows.
+}
+
+// The CSV twins, byte for byte, as `vaup run` writes them from the store's rows.
+void compare_csv_twins(const std::filesystem::path& data, bool curves, const StoreRows& r,
+                       const Fail& fail) {
   std::vector<std::pair<std::string_view, std::string>> twins{
-      {dataset::kCountsCsvFile, dataset::counts_csv(counts)},
-      {dataset::kPerformanceCsvFile, dataset::performance_csv(performance)}};
-  if (d.performance_curves)
-    twins.emplace_back(dataset::kCurvesCsvFile, dataset::curves_csv(performance));
+      {dataset::kCountsCsvFile, dataset::counts_csv(r.counts)},
+      {dataset::kPerformanceCsvFile, dataset::performance_csv(r.performance)}};
+  if (curves) twins.emplace_back(dataset::kCurvesCsvFile, dataset::curves_csv(r.performance));
   for (const auto& [name, expected] : twins) {
     std::string text;
     try {
@@ -165,10 +184,28 @@ void against_store(const VerifyArgs& a) {
     if (const auto line = first_differing_line(text, expected); line > 0)
       fail(fmt::format("{} line {} is not what the unit files give", name, line));
   }
+}
+
+// `vaup verify --against-store`: the dataset's tallies and curves derived again from the unit
+// files of the store it came from (the configs and overrides its provenance.json records), and
+// compared row by row and byte by byte. A manifest is not a signature: a counts.json edited with
+// its hashes recomputed passes the manifest, not this. Exit 1 naming the first differing row.
+void against_store(const VerifyArgs& a) {
+  const std::filesystem::path data(a.data);
+  const auto store_root = paths::store(a.results, a.data);
+  const Fail fail = [&](const std::string& what) {
+    throw CommandExit(1, fmt::format("verify --against-store: {} differs from the units in {}: {}",
+                                     a.data, store_root.string(), what));
+  };
+  const auto [d, suites] = load_stored_dataset(data);
+  const auto rows = rows_of_store(suites, study::ResultStore(store_root), d.performance_curves);
+  compare_rows(d, rows, fail);
+  compare_csv_twins(data, d.performance_curves, rows, fail);
   fmt::print(
       "verify --against-store: {} tally rows, {} performance rows and {} ablation tables of {} "
       "derived again from the units in {}: identical\n",
-      counts.size(), performance.size(), ablation.tables.size(), a.data, store_root.string());
+      rows.counts.size(), rows.performance.size(), rows.ablation.tables.size(), a.data,
+      store_root.string());
 }
 
 // The performance verdicts, a line per table: how many statistics are inside the interval,
@@ -323,13 +360,88 @@ verify::VerifyOptions verify_options(const VerifyArgs& a) {
   if (a.write)
     paths::check_writable_file(std::filesystem::path(a.data) / dataset::kVerificationFile,
                                "--data " + a.data);
-  try {
-    options.performance_statistics =
-        verify::performance_statistics_by_name(a.performance_statistics);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--performance-stats: ") + e.what());
-  }
+  options.performance_statistics = parse_option("--performance-stats", [&] {
+    return verify::performance_statistics_by_name(a.performance_statistics);
+  });
   return options;
+}
+
+// The options of `vaup verify`; returns --min-agreement's, whose being given sets the gate.
+CLI::Option* add_verify_options(CLI::App* cmd, VerifyArgs& args) {
+  cmd->add_option("--data", args.data, "The dataset of `vaup run` (default report/data)");
+  cmd->add_option("--published", args.published,
+                  "The published tables " + paths::shipped_default(paths::kPublished));
+  cmd->add_option("--results", args.results, std::string(paths::kStoreHelp));
+  cmd->add_option("--profile", args.profile, "The profile to verify (default thesis-2022)");
+  auto* gate = cmd->add_option("--min-agreement", args.min_agreement,
+                               "Exit 1 when a smaller share of the rows agrees, e.g. 0.95 (as "
+                               "make verify gives); not given: no gate, exit 0 whatever the "
+                               "verdict")
+                   ->transform(finite());
+  cmd->add_option("--performance-stats", args.performance_statistics,
+                  "trial-mean (default: each trial's statistic averaged over the trials, what "
+                  "the published tables match) or mean-curve (of the mean-over-trials curve)");
+  cmd->add_option("--margin", args.margin,
+                  "Equivalence margin on the best-outcome share (TOST; default 0.2)");
+  cmd->add_option("--traces", args.traces,
+                  "The reference engine's recorded episodes to replay " +
+                      paths::shipped_default(paths::kTraces) + "; skipped with a note when absent");
+  cmd->add_option("--raw", args.raw,
+                  "The thesis code's raw results to check the printed tables against " +
+                      paths::shipped_default(kRawResults) + "; skipped with a note when absent");
+  cmd->add_flag("--json", args.json, "Print verification.json instead of the text");
+  cmd->add_flag("--write", args.write, "Write verification.json into the data directory");
+  cmd->add_flag("--verbose", args.verbose,
+                "List every row not published, each with the reason (default: their count)");
+  cmd->add_flag("--against-store", args.against_store,
+                "Derive the dataset's tallies and curves again from the unit files of the store "
+                "and fail, naming the first differing row, where they differ");
+  return gate;
+}
+
+// `vaup verify`: the dataset judged against the published tables; `gated`: --min-agreement
+// given, so a verdict below it is exit 1.
+void judge(const VerifyArgs& a, bool gated) {
+  if (!(a.min_agreement >= 0 && a.min_agreement <= 1))
+    throw UsageError(fmt::format("--min-agreement {}: must lie in [0, 1]", a.min_agreement));
+  const std::filesystem::path data(a.data);
+  if (!std::filesystem::is_regular_file(data / "counts.json"))
+    throw UsageError(fmt::format("--data {}: no counts.json; run `vaup run` first", a.data));
+  if (!(a.margin > 0 && a.margin <= 1))
+    throw UsageError(fmt::format("--margin {}: must lie in (0, 1]", a.margin));
+  const auto options = verify_options(a);
+  verify::Verification v;
+  // Unreadable or unmatched data is bad input, reported in one line.
+  as_usage_error([&] {
+    const auto published =
+        published::load_published(paths::input(a.published, paths::kPublished).path);
+    const auto dataset = dataset::load_dataset(
+        data, {},
+        {.provenance = false, .verification = false, .reference_evidence = false, .claims = false});
+    v = verify::verify(dataset, published, options);
+    add_reference_traces(a, v);
+    check_raw_results(a.raw, published, dataset, options.units, v);
+  });
+  const auto doc = dataset::verification_json(v);
+  if (a.write) dataset::write_text_file(data / dataset::kVerificationFile, doc);
+  const bool nothing_judged = v.overall.rows == 0;
+  if (a.json)
+    fmt::print("{}", doc);
+  else if (!nothing_judged || a.verbose)
+    print_text(v, gated, a.verbose);
+  if (nothing_judged) {
+    std::string suites;
+    for (const auto* s : kVerifiableSuites) suites += (suites.empty() ? "" : ", ") + std::string(s);
+    throw UsageError(fmt::format(
+        "no row of profile {} in {} has a published row to be judged by ({} not published: "
+        "the thesis prints no table of their settings{}); suites that can be verified: {}",
+        v.profile, a.data, v.not_published.size(), a.verbose ? "" : "; --verbose lists them",
+        suites));
+  }
+  if (gated && !v.passes())
+    throw CommandExit(
+        1, fmt::format("{}/{} rows agree ({}), below --min-agreement {}", v.overall.agreeing,
+                       v.overall.rows, percent(v.overall.agreement), a.min_agreement));
 }
 
 }  // namespace
@@ -338,83 +450,14 @@ void add_verify_command(CLI::App& app) {
   auto args = std::make_shared<VerifyArgs>();
   auto* cmd =
       app.add_subcommand("verify", "Judge the dataset against the thesis's published tables");
-  cmd->add_option("--data", args->data, "The dataset of `vaup run` (default report/data)");
-  cmd->add_option("--published", args->published,
-                  "The published tables " + paths::shipped_default(paths::kPublished));
-  cmd->add_option("--results", args->results, std::string(paths::kStoreHelp));
-  cmd->add_option("--profile", args->profile, "The profile to verify (default thesis-2022)");
-  auto* gate = cmd->add_option("--min-agreement", args->min_agreement,
-                               "Exit 1 when a smaller share of the rows agrees, e.g. 0.95 (as "
-                               "make verify gives); not given: no gate, exit 0 whatever the "
-                               "verdict")
-                   ->transform(finite());
-  cmd->add_option("--performance-stats", args->performance_statistics,
-                  "trial-mean (default: each trial's statistic averaged over the trials, what "
-                  "the published tables match) or mean-curve (of the mean-over-trials curve)");
-  cmd->add_option("--margin", args->margin,
-                  "Equivalence margin on the best-outcome share (TOST; default 0.2)");
-  cmd->add_option("--traces", args->traces,
-                  "The reference engine's recorded episodes to replay " +
-                      paths::shipped_default(paths::kTraces) + "; skipped with a note when absent");
-  cmd->add_option("--raw", args->raw,
-                  "The thesis code's raw results to check the printed tables against " +
-                      paths::shipped_default(kRawResults) + "; skipped with a note when absent");
-  cmd->add_flag("--json", args->json, "Print verification.json instead of the text");
-  cmd->add_flag("--write", args->write, "Write verification.json into the data directory");
-  cmd->add_flag("--verbose", args->verbose,
-                "List every row not published, each with the reason (default: their count)");
-  cmd->add_flag("--against-store", args->against_store,
-                "Derive the dataset's tallies and curves again from the unit files of the store "
-                "and fail, naming the first differing row, where they differ");
+  auto* gate = add_verify_options(cmd, *args);
   cmd->callback([args, gate] {
     if (args->against_store) {
       if (args->write || args->json)
         throw UsageError("--against-store: not with --write or --json (it judges no rows)");
       return against_store(*args);
     }
-    if (!(args->min_agreement >= 0 && args->min_agreement <= 1))
-      throw UsageError(fmt::format("--min-agreement {}: must lie in [0, 1]", args->min_agreement));
-    const std::filesystem::path data(args->data);
-    if (!std::filesystem::is_regular_file(data / "counts.json"))
-      throw UsageError(fmt::format("--data {}: no counts.json; run `vaup run` first", args->data));
-    if (!(args->margin > 0 && args->margin <= 1))
-      throw UsageError(fmt::format("--margin {}: must lie in (0, 1]", args->margin));
-    const auto options = verify_options(*args);
-    verify::Verification v;
-    // Unreadable or unmatched data is bad input, reported in one line.
-    as_usage_error([&] {
-      const auto published =
-          published::load_published(paths::input(args->published, paths::kPublished).path);
-      const auto dataset = dataset::load_dataset(data, {},
-                                                 {.provenance = false,
-                                                  .verification = false,
-                                                  .reference_evidence = false,
-                                                  .claims = false});
-      v = verify::verify(dataset, published, options);
-      add_reference_traces(*args, v);
-      check_raw_results(args->raw, published, dataset, options.units, v);
-    });
-    const auto doc = dataset::verification_json(v);
-    if (args->write) dataset::write_text_file(data / dataset::kVerificationFile, doc);
-    const bool nothing_judged = v.overall.rows == 0;
-    if (args->json)
-      fmt::print("{}", doc);
-    else if (!nothing_judged || args->verbose)
-      print_text(v, given(gate), args->verbose);
-    if (nothing_judged) {
-      std::string suites;
-      for (const auto* s : kVerifiableSuites)
-        suites += (suites.empty() ? "" : ", ") + std::string(s);
-      throw UsageError(fmt::format(
-          "no row of profile {} in {} has a published row to be judged by ({} not published: "
-          "the thesis prints no table of their settings{}); suites that can be verified: {}",
-          v.profile, args->data, v.not_published.size(),
-          args->verbose ? "" : "; --verbose lists them", suites));
-    }
-    if (given(gate) && !v.passes())
-      throw CommandExit(
-          1, fmt::format("{}/{} rows agree ({}), below --min-agreement {}", v.overall.agreeing,
-                         v.overall.rows, percent(v.overall.agreement), args->min_agreement));
+    judge(*args, given(gate));
   });
 }
 
