@@ -439,6 +439,23 @@ void run_suites(const RunArgs& a) {
   write_run_dataset(plans, configs, store, work, a, computed_now);
 }
 
+// The switches of `vaup run` after --shard, in the order its --help lists them.
+struct RunSwitch {
+  const char* names;
+  bool RunArgs::*member;
+  const char* help;
+};
+constexpr RunSwitch kRunSwitches[] = {
+    {"--no-dataset", &RunArgs::no_dataset, "Run units only; do not write the dataset"},
+    {"--wait-lock", &RunArgs::wait_lock,
+     "When another vaup run holds the store, wait for it instead of exiting 2"},
+    {"-n,--dry-run", &RunArgs::dry_run,
+     "List what would run and why (missing, corrupt, stale, unchecked, forced); compute and "
+     "write nothing"},
+    {"--json", &RunArgs::json, "With --dry-run: print the list as JSON"},
+    {"-y,--yes", &RunArgs::yes,
+     "Without --config: run the shipped thesis suite without asking first"}};
+
 }  // namespace
 
 void add_run_commands(CLI::App& app) {
@@ -455,15 +472,8 @@ void add_run_commands(CLI::App& app) {
   run->add_option("--shard", args->shard,
                   "K/N: only shard K (0-based) of N, cost-balanced; writes units, no dataset; "
                   "not with --force");
-  run->add_flag("--no-dataset", args->no_dataset, "Run units only; do not write the dataset");
-  run->add_flag("--wait-lock", args->wait_lock,
-                "When another vaup run holds the store, wait for it instead of exiting 2");
-  run->add_flag("-n,--dry-run", args->dry_run,
-                "List what would run and why (missing, corrupt, stale, unchecked, forced); "
-                "compute and write nothing");
-  run->add_flag("--json", args->json, "With --dry-run: print the list as JSON");
-  run->add_flag("-y,--yes", args->yes,
-                "Without --config: run the shipped thesis suite without asking first");
+  for (const auto& [names, member, help] : kRunSwitches)
+    run->add_flag(names, (*args).*member, help);
   run->callback([args] { run_suites(*args); });
 
   add_status_command(app);
