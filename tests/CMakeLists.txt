@@ -56,6 +56,9 @@ vaup_test(verify_tests verify_statistics_test.cpp verify_equivalence_test.cpp ve
            verify_extensions_test.cpp raw_results_test.cpp)
 set(VAUP_TEST_LIBS vaup_plan)
 vaup_test(plan_tests plan_test.cpp suite_plan_test.cpp)
+# The mapping of bad input to a usage error (cli/usage_error.hpp, header only).
+set(VAUP_TEST_LIBS vaup_study)
+vaup_test(usage_error_tests usage_error_test.cpp)
 # The thesis's claims and the text-versus-code switches: statistics, claims.json, the section.
 set(VAUP_TEST_LIBS vaup_verify vaup_report)
 vaup_test(claims_tests claims_test.cpp claims_data_test.cpp)
