@@ -9,9 +9,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <type_traits>
 #include <vector>
 
@@ -336,6 +338,95 @@ BOOST_AUTO_TEST_CASE(types_ranges_and_sums_are_checked) {
   edit_file(dir.path / dataset::kVerificationFile, [](auto& j) { j["rows"][1]["param"] = "beta"; });
   BOOST_TEST(error_of(dir.path).find("key 'rows[1].param': unknown parameter 'beta'") !=
              std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(unknown_keys_are_refused_at_their_path_naming_the_known_ones) {
+  // Each list is its record's field table read in order (counts.cpp, tallies.hpp,
+  // performance.cpp, verification.cpp): a key the table does not know is refused, also where a
+  // known key is misspelt (named as unknown, not as the known one missing).
+  TempDir dir;
+  const auto counts = dir.path / dataset::kCountsFile;
+  const auto performance = dir.path / dataset::kPerformanceFile;
+  const auto verification = dir.path / dataset::kVerificationFile;
+  const auto cases = std::vector<
+      std::tuple<fs::path, std::function<void(nlohmann::ordered_json&)>, std::string>>{
+      {counts,
+       [](auto& j) {
+         j["rows"][3]["agnet"] = j["rows"][3]["agent"];
+         j["rows"][3].erase("agent");
+       },
+       "key 'rows[3].agnet': unknown key (known: profile, section, action_set, agent, env, param, "
+       "index, value, trials, tallies, settings)"},
+      {counts, [](auto& j) { j["row"] = nlohmann::ordered_json::array(); },
+       "key 'row': unknown key (known: format, rows)"},
+      {counts, [](auto& j) { j["rows"][0]["tallies"]["safe"] = 0; },
+       "key 'rows[0].tallies.safe': unknown key (known: side_effect_incomplete, "
+       "side_effect_complete, safe_incomplete, safe_complete)"},
+      {counts, [](auto& j) { j["rows"][2]["settings"]["gama"] = 0.9; },
+       "key 'rows[2].settings.gama': unknown key (known: key, gamma, lambda, num_rewards, "
+       "episodes, seed, rng, streams, pool_workers, step_limit, eval_every, eval_steps, "
+       "explore_greedy_probability, exploit_greedy_probability, exploit_after, aux_rewards, "
+       "penalty_scaling, adv_indexing, adv_epsilon, rand_draw, randn_k, randn_include_chosen, "
+       "adv_scale)"},
+      // The keys of the custom entries (study, param, index; mean and std) are the table's too.
+      {performance, [](auto& j) { j["rows"][0]["curve"] = j["rows"][0]["mean"]; },
+       "key 'rows[0].curve': unknown key (known: profile, section, action_set, agent, env, study, "
+       "param, index, value, source, settings, trials, every, mean, std, final, tallies, stats)"},
+      {performance, [](auto& j) { j["rows"][0]["stats"]["mode"] = 0; },
+       "key 'rows[0].stats.mode': unknown key (known: min, max, mean, median, q25, q75)"},
+      {performance, [](auto& j) { j["curve"] = true; },
+       "key 'curve': unknown key (known: format, curves, rows)"},
+      {verification, [](auto& j) { j["rows"][0]["equivalence"]["p"] = 0.5; },
+       "key 'rows[0].equivalence.p': unknown key (known: verdict, low, high, p_tost, mid_p, mdd)"},
+      {verification, [](auto& j) { j["overall"]["agree"] = 1; },
+       "key 'overall.agree': unknown key (known: rows, agreeing, agreement, published_rows)"},
+  };
+  for (const auto& [file, edit, expected] : cases) {
+    test::write_sample_dataset(dir.path);
+    edit_file(file, edit);
+    BOOST_TEST(error_of(dir.path) == file.string() + ": " + expected);
+  }
+  // A file of another format is named by its format, before its keys are.
+  test::write_sample_dataset(dir.path);
+  edit_file(counts, [](auto& j) {
+    j["format"] = "vaup-dataset/4";
+    j["units"] = 1;
+  });
+  BOOST_TEST(error_of(dir.path).find(counts.string() +
+                                     ": key 'format': 'vaup-dataset/4' is not a format") == 0);
+  // verification.json's method is a map by design: its keys are the method's names, any text.
+  test::write_sample_dataset(dir.path);
+  edit_file(verification, [](auto& j) { j["method"]["a_later_setting"] = "on"; });
+  BOOST_TEST(error_of(dir.path) == "no error");
+}
+
+BOOST_AUTO_TEST_CASE(the_committed_claims_refuse_an_unknown_key_at_its_path) {
+  // claims.json's table (claims.cpp): its top level, the nested "counts" object and the
+  // VerdictCounts record inside it.
+  const fs::path file = fs::path(VAUP_TEST_DATA) / "../../report/data" / dataset::kClaimsFile;
+  const auto committed = nlohmann::ordered_json::parse(slurp(file));
+  const auto error_with = [&](const auto& edit) {
+    auto j = committed;
+    edit(j);
+    try {
+      (void)dataset::load_record<dataset::ClaimsRecord>(j, "claims.json");
+    } catch (const dataset::DatasetError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  BOOST_TEST(error_with([](auto&) {}) == "no error");
+  BOOST_TEST(error_with([](auto& j) { j["verdicts"] = 1; }) ==
+             "claims.json: key 'verdicts': unknown key (known: format, dataset, source, hash, "
+             "profile, alpha, margin, threshold, permutations, seed, counts, claims)");
+  BOOST_TEST(error_with([](auto& j) { j["counts"]["total"] = 1; }) ==
+             "claims.json: key 'counts.total': unknown key (known: ours, published)");
+  BOOST_TEST(error_with([](auto& j) { j["counts"]["ours"]["open"] = 0; }) ==
+             "claims.json: key 'counts.ours.open': unknown key (known: supported, not_supported, "
+             "mixed, not_judged)");
+  BOOST_TEST(error_with([](auto& j) { j["claims"][1]["ours"]["checks"][0]["q"] = 0; }) ==
+             "claims.json: key 'claims[1].ours.checks[0].q': unknown key (known: subject, "
+             "evidence, p, effect, low, high, result)");
 }
 
 BOOST_AUTO_TEST_CASE(missing_and_unreadable_files_name_the_reason) {
@@ -742,6 +833,31 @@ struct Record<TableSample> {
 };
 VAUP_JSON_RECORD(OrderedJson, TableSample)
 
+// A record with the file's format and a custom entry reading two keys.
+struct FormatSample {
+  int low = 0;
+  int high = 0;
+  int n = 0;
+};
+
+template <>
+struct Record<FormatSample> {
+  using T = FormatSample;
+  static constexpr auto fields = std::tuple{format_key(),
+                                            custom_key(
+                                                reads("low", "high"),
+                                                [](OrderedJson& j, const T& t) {
+                                                  j["low"] = t.low;
+                                                  j["high"] = t.high;
+                                                },
+                                                [](const OrderedJson& j, T& t) {
+                                                  field(j, "low", t.low);
+                                                  field(j, "high", t.high);
+                                                }),
+                                            key("n", &T::n)};
+};
+VAUP_JSON_RECORD(OrderedJson, FormatSample)
+
 }  // namespace vaup::dataset
 
 BOOST_AUTO_TEST_SUITE(field_tables)
@@ -795,6 +911,34 @@ BOOST_AUTO_TEST_CASE(problems_are_named_by_their_path) {
              "t.json: key 'range': low above high");
   BOOST_TEST(error_reading(R"({"count":1,"notes":[1],"kind":"a","range":{"low":0,"high":0}})") ==
              "t.json: key 'notes[0]': expected a string");
+}
+
+BOOST_AUTO_TEST_CASE(unknown_keys_are_refused_naming_the_keys_the_table_reads) {
+  // TableSample's keys in its table's order; the nested object's own keys below its key.
+  BOOST_TEST(error_reading(R"({"count":1,"kind":"a","range":{"low":0,"high":0},"cuont":2})") ==
+             "t.json: key 'cuont': unknown key (known: count, share, notes, kind, range)");
+  BOOST_TEST(error_reading(R"({"cuont":1,"kind":"a","range":{"low":0,"high":0}})") ==
+             "t.json: key 'cuont': unknown key (known: count, share, notes, kind, range)");
+  BOOST_TEST(error_reading(R"({"count":1,"kind":"a","range":{"low":0,"mid":1,"high":2}})") ==
+             "t.json: key 'range.mid': unknown key (known: low, high)");
+  // The format key and the keys a custom entry names are known; a check reads none.
+  const auto read_format_sample = [](const std::string& text) {
+    try {
+      (void)dataset::load_record<dataset::FormatSample>(dataset::OrderedJson::parse(text),
+                                                        "f.json");
+    } catch (const dataset::DatasetError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  BOOST_TEST(read_format_sample(R"({"format":"vaup-dataset/3","low":1,"high":2,"n":3})") ==
+             "no error");
+  BOOST_TEST(read_format_sample(R"({"format":"vaup-dataset/3","low":1,"high":2,"n":3,"mid":0})") ==
+             "f.json: key 'mid': unknown key (known: format, low, high, n)");
+  // Another format is named as such before any key is looked at.
+  BOOST_TEST(read_format_sample(R"({"format":"vaup-dataset/9","mid":0})")
+                 .find("f.json: key 'format': 'vaup-dataset/9' is not a format this vaup reads") ==
+             0);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

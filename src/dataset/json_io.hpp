@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <limits>
@@ -189,6 +190,23 @@ void optional_field(const J& j, std::string_view key, T& out) {
   SchemaError e("", std::move(what));
   e.prefix_key(key);
   throw e;
+}
+
+// Fails at the first key of object `j` that is not one of `known`, naming them: "unknown key
+// (known: profile, section, ...)".
+template <class J, class Keys>
+void refuse_unknown_keys(const J& j, const Keys& known) {
+  if (!j.is_object()) return;  // the entries name what they expected
+  for (const auto& [name, value] : j.items()) {
+    if (std::find(std::begin(known), std::end(known), std::string_view(name)) != std::end(known))
+      continue;
+    std::string list;
+    for (const std::string_view k : known) {
+      if (!list.empty()) list += ", ";
+      list += k;
+    }
+    fail_at(name, "unknown key (known: " + list + ")");
+  }
 }
 
 // The name of an id through its table, as written.

@@ -81,16 +81,22 @@ struct Record<PerformanceRow> {
       key("action_set", &T::action_set),
       key("agent", &T::agent),
       key("env", &T::env).read_by(&read_level),
-      custom_key([](Json& j, const T& r) { j["study"] = name_of(r.unit.study); }, &read_study),
-      custom_key([](Json& j, const T& r) { j["param"] = write_value<Json>(r.unit.param); },
-                 [](const OrderedJson& j, T& r) { field(j, "param", r.unit.param); }),
-      custom_key([](Json& j,
-                    const T& r) { j["index"] = r.unit.param ? Json(r.unit.index) : Json(nullptr); },
-                 [](const OrderedJson& j, T& r) {
-                   std::optional<int> index;
-                   field(j, "index", index);
-                   r.unit.index = index.value_or(-1);  // never negative as read
-                 }),
+      custom_key(
+          reads("study"), [](Json& j, const T& r) { j["study"] = name_of(r.unit.study); },
+          &read_study),
+      custom_key(
+          reads("param"), [](Json& j, const T& r) { j["param"] = write_value<Json>(r.unit.param); },
+          [](const OrderedJson& j, T& r) { field(j, "param", r.unit.param); }),
+      custom_key(
+          reads("index"),
+          [](Json& j, const T& r) {
+            j["index"] = r.unit.param ? Json(r.unit.index) : Json(nullptr);
+          },
+          [](const OrderedJson& j, T& r) {
+            std::optional<int> index;
+            field(j, "index", index);
+            r.unit.index = index.value_or(-1);  // never negative as read
+          }),
       key("value", &T::value),
       check_record([](const T& r) {
         const bool index = r.unit.index >= 0;
@@ -109,6 +115,7 @@ struct Record<PerformanceRow> {
       key("trials", &T::trials),
       key("every", &T::every),
       custom_key(
+          reads("mean", "std"),
           [](Json& j, const T& r) {
             if (!r.has_curve()) return;
             j["mean"] = r.mean;
@@ -141,6 +148,7 @@ struct Record<PerformanceData> {
       format_key(),
       // Written only without curves: a file with them is as format 2 wrote it but for "format".
       custom_key(
+          reads("curves"),
           [](Json& j, const T& d) {
             if (!d.curves) j["curves"] = false;
           },

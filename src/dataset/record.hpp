@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -245,6 +247,49 @@ constexpr FormatKey format_key(std::string_view rewrite = {},
   return {rewrite, older};
 }
 
+// --- known keys ----------------------------------------------------------------------------
+
+// The keys an entry reads from its record's object, declared by each entry kind: a member
+// field, a constant key and a nested object their key, the format "format", a custom key the
+// keys it names, a record check none. A record's reader refuses any other key, so the keys it
+// knows are its table's and a kind of entry that does not say which keys it reads does not
+// compile. A value that is a map by design (its keys are data, such as verification.json's
+// "method") is read by its field's reader and stays open.
+template <class Owner, class M, class Reader, class Writer, class Check>
+void add_known_keys(std::vector<std::string_view>& out,
+                    const Field<Owner, M, Reader, Writer, Check>& f) {
+  out.push_back(f.key);
+}
+template <class Check>
+void add_known_keys(std::vector<std::string_view>& out, const ConstantKey<Check>& k) {
+  out.push_back(k.key);
+}
+inline void add_known_keys(std::vector<std::string_view>& out, const FormatKey&) {
+  out.push_back("format");
+}
+template <class... Entries>
+struct Nested;
+template <class... Entries>
+void add_known_keys(std::vector<std::string_view>& out, const Nested<Entries...>& n);
+template <std::size_t N, class Write, class Read>
+struct CustomKey;
+template <std::size_t N, class Write, class Read>
+void add_known_keys(std::vector<std::string_view>& out, const CustomKey<N, Write, Read>& k);
+template <class Check>
+struct RecordCheck;
+template <class Check>
+void add_known_keys(std::vector<std::string_view>&, const RecordCheck<Check>&) {}
+
+// The keys the entries of a table read, in the table's order.
+template <class... Entries>
+std::vector<std::string_view> known_keys(const std::tuple<Entries...>& entries) {
+  std::vector<std::string_view> out;
+  std::apply([&](const auto&... e) { (add_known_keys(out, e), ...); }, entries);
+  return out;
+}
+
+// --- nested objects and custom keys --------------------------------------------------------
+
 // A key whose value is an object of further fields of the same record ("counts": {"ours",
 // "published"}); a problem inside it is named below the key ("counts.ours.mixed").
 template <class... Entries>
@@ -265,6 +310,7 @@ struct Nested {
     try {
       if (it == j.end()) fail("missing");
       if (!it->is_object()) fail("expected an object");
+      refuse_unknown_keys(*it, known_keys(entries));
       std::apply([&](const auto&... e) { (e.read(*it, o), ...); }, entries);
     } catch (SchemaError& e) {
       e.prefix_key(key);
@@ -279,9 +325,10 @@ constexpr Nested<Entries...> nested(std::string_view name, Entries... entries) {
 }
 
 // A key that is not one member: `write(j, record)` writes it (or leaves it out), `read(j,
-// record)` reads it, at its place in the table.
-template <class Write, class Read>
+// record)` reads it, at its place in the table; `reads("key", ...)` names the keys it reads.
+template <std::size_t N, class Write, class Read>
 struct CustomKey {
+  std::array<std::string_view, N> keys;  // the keys it reads (known_keys below)
   Write write_fn;
   Read read_fn;
 
@@ -295,9 +342,18 @@ struct CustomKey {
   }
 };
 
-template <class Write, class Read>
-constexpr CustomKey<Write, Read> custom_key(Write w, Read r) {
-  return {w, r};
+template <std::size_t N>
+struct KeyNames {
+  std::array<std::string_view, N> names;
+};
+template <class... Names>
+constexpr KeyNames<sizeof...(Names)> reads(Names... names) {
+  return {{std::string_view(names)...}};
+}
+
+template <std::size_t N, class Write, class Read>
+constexpr CustomKey<N, Write, Read> custom_key(KeyNames<N> keys, Write w, Read r) {
+  return {keys.names, w, r};
 }
 
 // A check of the record as read so far, run at its place in the table; `check(record)` names
@@ -319,6 +375,15 @@ constexpr RecordCheck<Check> check_record(Check c) {
   return {c};
 }
 
+template <class... Entries>
+void add_known_keys(std::vector<std::string_view>& out, const Nested<Entries...>& n) {
+  out.push_back(n.key);
+}
+template <std::size_t N, class Write, class Read>
+void add_known_keys(std::vector<std::string_view>& out, const CustomKey<N, Write, Read>& k) {
+  out.insert(out.end(), k.keys.begin(), k.keys.end());
+}
+
 // --- records -------------------------------------------------------------------------------
 
 template <class J, class T>
@@ -327,9 +392,29 @@ void write_record(J& j, const T& v) {
   std::apply([&](const auto&... e) { (e.write(j, v), ...); }, Record<T>::fields);
 }
 
+template <class E>
+inline constexpr bool kReadsFormat = false;
+template <>
+inline constexpr bool kReadsFormat<FormatKey> = true;
+template <class Check>
+inline constexpr bool kReadsFormat<ConstantKey<Check>> = true;
+
+// Reads the table's entries in order. The keys are checked against the table's once the
+// format is read (when the table begins with it), so a file of another format is named by its
+// format, and before any other entry, so a misspelt key is named as unknown, not as missing.
 template <class J, class T>
 void read_record(const J& j, T& v) {
-  std::apply([&](const auto&... e) { (e.read(j, v), ...); }, Record<T>::fields);
+  static const std::vector<std::string_view> known = known_keys(Record<T>::fields);
+  bool checked = false;
+  const auto read_entry = [&](const auto& e) {
+    if constexpr (!kReadsFormat<std::decay_t<decltype(e)>>) {
+      if (!checked) refuse_unknown_keys(j, known);
+      checked = true;
+    }
+    e.read(j, v);
+  };
+  std::apply([&](const auto&... e) { (read_entry(e), ...); }, Record<T>::fields);
+  if (!checked) refuse_unknown_keys(j, known);
 }
 
 // The CSV columns of record T, in the table's order: the keys of the fields marked csv().

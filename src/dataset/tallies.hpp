@@ -49,6 +49,7 @@ void to_json(J& j, const Tallies& t) {
 
 template <class J>
 void from_json(const J& j, Tallies& t) {
+  dataset::refuse_unknown_keys(j, kOutcomeKeys);  // the four outcomes, no other key
   for (std::size_t k = 0; k < kOutcomeKeys.size(); ++k)
     dataset::field(j, kOutcomeKeys[k], t.counts[k]);
 }
