@@ -347,6 +347,36 @@ BOOST_AUTO_TEST_CASE(report_and_verify_refuse_a_dataset_whose_parts_do_not_belon
   std::filesystem::remove_all(dir);
 }
 
+BOOST_AUTO_TEST_CASE(report_and_verify_refuse_a_dataset_file_with_an_unknown_key) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / fmt::format("vaup_cli_unknown_key_{}", ::getpid());
+  std::filesystem::remove_all(dir);
+  vaup::test::write_sample_dataset(dir);
+  // A row whose "agent" is misspelt, sealed into the set as `vaup run` would have written it.
+  const auto counts = dir / "counts.json";
+  auto j = nlohmann::ordered_json::parse(std::ifstream(counts));
+  j["rows"][3]["agnet"] = j["rows"][3]["agent"];
+  j["rows"][3].erase("agent");
+  std::ofstream(counts) << j.dump(1) << "\n";
+  vaup::test::reseal_manifest(dir);
+  const std::string published =
+      fmt::format("--published {}/../../experiments/published", VAUP_TEST_DATA);
+  const std::string expected =
+      counts.string() +
+      ": key 'rows[3].agnet': unknown key (known: profile, section, action_set, agent, env, "
+      "param, index, value, trials, tallies, settings)\n";
+  for (const auto& args : {fmt::format("report --data {} --out {} --format md {}", dir.string(),
+                                       (dir / "out").string(), published),
+                           fmt::format("verify --data {} {}", dir.string(), published)}) {
+    const auto r = run_vaup(args);
+    BOOST_TEST(r.status == 2, args);
+    BOOST_TEST(lines(r.err) == 1, r.err);
+    BOOST_TEST(r.err.find(expected) != std::string::npos, r.err);
+  }
+  BOOST_TEST(!std::filesystem::exists(dir / "out" / "report.md"));
+  std::filesystem::remove_all(dir);
+}
+
 BOOST_AUTO_TEST_CASE(train_rng_reference_prints_trial_curves_and_the_q_table) {
   const auto r = run_vaup(
       "train --env correction --agent vaup-rand --trials 2 --episodes 30 --seed 5 --rng "
