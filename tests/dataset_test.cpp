@@ -858,6 +858,33 @@ struct Record<FormatSample> {
 };
 VAUP_JSON_RECORD(OrderedJson, FormatSample)
 
+// A record with a base whose fields it writes flat, between two of its own.
+struct FlatPart {
+  int a = 0;
+  std::string b;
+  friend bool operator==(const FlatPart&, const FlatPart&) = default;
+};
+
+template <>
+struct Record<FlatPart> {
+  using T = FlatPart;
+  static constexpr auto fields = std::tuple{key("a", &T::a), key("b", &T::b)};
+};
+
+struct FlatSample : FlatPart {
+  int first = 0;
+  int last = 0;
+  friend bool operator==(const FlatSample&, const FlatSample&) = default;
+};
+
+template <>
+struct Record<FlatSample> {
+  using T = FlatSample;
+  static constexpr auto fields =
+      std::tuple{key("first", &T::first), flat<FlatPart>(), key("last", &T::last)};
+};
+VAUP_JSON_RECORD(OrderedJson, FlatSample)
+
 }  // namespace vaup::dataset
 
 BOOST_AUTO_TEST_SUITE(field_tables)
@@ -939,6 +966,30 @@ BOOST_AUTO_TEST_CASE(unknown_keys_are_refused_naming_the_keys_the_table_reads) {
   BOOST_TEST(read_format_sample(R"({"format":"vaup-dataset/9","mid":0})")
                  .find("f.json: key 'format': 'vaup-dataset/9' is not a format this vaup reads") ==
              0);
+}
+
+BOOST_AUTO_TEST_CASE(a_flat_part_is_written_and_read_in_the_record_s_own_object) {
+  dataset::FlatSample t;
+  t.first = 1;
+  t.a = 2;
+  t.b = "x";
+  t.last = 3;
+  // The part's keys at its place in the table, in its own table's order, no object of its own.
+  BOOST_TEST(dataset::OrderedJson(t).dump() == R"({"first":1,"a":2,"b":"x","last":3})");
+  BOOST_TEST((dataset::load_record<dataset::FlatSample>(dataset::OrderedJson(t), "s.json") == t));
+  const auto error = [](const std::string& text) {
+    try {
+      (void)dataset::load_record<dataset::FlatSample>(dataset::OrderedJson::parse(text), "s.json");
+    } catch (const dataset::DatasetError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  BOOST_TEST(error(R"({"first":1,"a":"2","b":"x","last":3})") ==
+             "s.json: key 'a': expected an integer");
+  BOOST_TEST(error(R"({"first":1,"a":2,"last":3})") == "s.json: key 'b': missing");
+  BOOST_TEST(error(R"({"first":1,"a":2,"b":"x","c":0,"last":3})") ==
+             "s.json: key 'c': unknown key (known: first, a, b, last)");
 }
 
 BOOST_AUTO_TEST_SUITE_END()

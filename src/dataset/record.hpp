@@ -31,8 +31,10 @@
 // named by its key or by csv("name").
 // Besides member fields a table may hold the file's "format" key (`format_key`), a key whose
 // value is an object of further fields of the same record (`nested`), a key that is not one
-// member (`custom_key`) and a check of the record read so far (`check_record`), each at the
-// place in the table where it is written or run.
+// member (`custom_key`), a base record's fields written flat in the same object (`flat`, for
+// keys several records share, such as RowKey) and a check of the record read so far
+// (`check_record`), each at the place in the table where it is written or run. A reader
+// refuses a key none of its table's entries reads (known keys, below).
 namespace vaup::dataset {
 
 // Whether a key may be absent from a file, and when it is written.
@@ -382,6 +384,50 @@ void add_known_keys(std::vector<std::string_view>& out, const Nested<Entries...>
 template <std::size_t N, class Write, class Read>
 void add_known_keys(std::vector<std::string_view>& out, const CustomKey<N, Write, Read>& k) {
   out.insert(out.end(), k.keys.begin(), k.keys.end());
+}
+
+// --- records written flat ------------------------------------------------------------------
+
+// The fields of a base record `Part` of the record (dataset/row_key.hpp's RowKey) written and
+// read flat in the record's own object, at this place in the table, by Part's table: one
+// entry for keys that several records share, so each is declared once.
+template <class Part>
+struct Flat {
+  template <class J, class Owner>
+  void write(J& j, const Owner& o) const {
+    const Part& part = o;
+    std::apply([&](const auto&... e) { (e.write(j, part), ...); }, Record<Part>::fields);
+  }
+  template <class J, class Owner>
+  void read(const J& j, Owner& o) const {
+    Part& part = o;
+    std::apply([&](const auto&... e) { (e.read(j, part), ...); }, Record<Part>::fields);
+  }
+  void csv_column(std::vector<std::string>& out) const {
+    const auto add = [&](const auto& e) {
+      if constexpr (requires { e.csv_column(out); }) e.csv_column(out);
+    };
+    std::apply([&](const auto&... e) { (add(e), ...); }, Record<Part>::fields);
+  }
+  template <class Owner>
+  void csv_field(std::vector<std::string>& out, const Owner& o) const {
+    const Part& part = o;
+    const auto add = [&](const auto& e) {
+      if constexpr (requires { e.csv_field(out, part); }) e.csv_field(out, part);
+    };
+    std::apply([&](const auto&... e) { (add(e), ...); }, Record<Part>::fields);
+  }
+};
+
+template <class Part>
+constexpr Flat<Part> flat() {
+  return {};
+}
+
+// Its keys are Part's.
+template <class Part>
+void add_known_keys(std::vector<std::string_view>& out, const Flat<Part>&) {
+  std::apply([&](const auto&... e) { (add_known_keys(out, e), ...); }, Record<Part>::fields);
 }
 
 // --- records -------------------------------------------------------------------------------
