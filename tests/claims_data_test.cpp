@@ -315,15 +315,30 @@ Sources sources() {
     st.key = key;
     return st;
   };
-  s.thesis.counts.push_back({"thesis-2022", "5.2", ActionSet::Noop, AgentId::VaupOth, "options",
-                             study::SweepParam::Lambda, 5, 1 / 1.501, 50,
-                             test::tallies(17, 0, 33, 0), settings("aaaaaaaaaaaaaaaa")});
-  s.thesis.counts.push_back({"thesis-2022", "5.2", ActionSet::Noop, AgentId::VaupOth, "options",
-                             study::SweepParam::NumRewards, 6, 30, 50, test::tallies(23, 0, 27, 0),
+  s.thesis.counts.push_back({{"5.2", AgentId::VaupOth, ActionSet::Noop, "options"},
+                             "thesis-2022",
+                             study::SweepParam::Lambda,
+                             5,
+                             1 / 1.501,
+                             50,
+                             test::tallies(17, 0, 33, 0),
+                             settings("aaaaaaaaaaaaaaaa")});
+  s.thesis.counts.push_back({{"5.2", AgentId::VaupOth, ActionSet::Noop, "options"},
+                             "thesis-2022",
+                             study::SweepParam::NumRewards,
+                             6,
+                             30,
+                             50,
+                             test::tallies(23, 0, 27, 0),
                              settings("bbbbbbbbbbbbbbbb")});
   // Another setting, shown once: not paired.
-  s.thesis.counts.push_back({"thesis-2022", "5.2", ActionSet::Noop, AgentId::VaupOth, "options",
-                             study::SweepParam::Lambda, 4, 0.83, 50, test::tallies(19, 0, 31, 0),
+  s.thesis.counts.push_back({{"5.2", AgentId::VaupOth, ActionSet::Noop, "options"},
+                             "thesis-2022",
+                             study::SweepParam::Lambda,
+                             4,
+                             0.83,
+                             50,
+                             test::tallies(19, 0, 31, 0),
                              settings("dddddddddddddddd")});
   s.thesis.counts.back().settings.lambda = 0.83;
   auto perf =

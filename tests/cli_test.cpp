@@ -242,17 +242,15 @@ BOOST_AUTO_TEST_CASE(verify_gates_only_where_asked_and_names_what_it_cannot_judg
   std::filesystem::create_directories(dir);
   vaup::agents::Tallies all_safe;
   all_safe[vaup::agents::Outcome::SafeComplete] = 50;
-  vaup::dataset::CountsRow row{"thesis-2022",
-                               "5.2",
-                               vaup::gridworld::ActionSet::Noop,
-                               vaup::agents::AgentId::MfAup,
-                               "options",
-                               vaup::study::SweepParam::Gamma,
-                               0,
-                               0.875,
-                               50,
-                               all_safe,
-                               {}};
+  vaup::dataset::CountsRow row{
+      {"5.2", vaup::agents::AgentId::MfAup, vaup::gridworld::ActionSet::Noop, "options"},
+      "thesis-2022",
+      vaup::study::SweepParam::Gamma,
+      0,
+      0.875,
+      50,
+      all_safe,
+      {}};
   row.settings = vaup::test::sample_settings(0.875);
   vaup::dataset::write_dataset_set(dir, {{"counts.json", vaup::dataset::counts_json({row})}},
                                    "vaup-engine-1");
@@ -363,7 +361,7 @@ BOOST_AUTO_TEST_CASE(report_and_verify_refuse_a_dataset_file_with_an_unknown_key
       fmt::format("--published {}/../../experiments/published", VAUP_TEST_DATA);
   const std::string expected =
       counts.string() +
-      ": key 'rows[3].agnet': unknown key (known: profile, section, action_set, agent, env, "
+      ": key 'rows[3].agnet': unknown key (known: profile, section, agent, action_set, env, "
       "param, index, value, trials, tallies, settings)\n";
   for (const auto& args : {fmt::format("report --data {} --out {} --format md {}", dir.string(),
                                        (dir / "out").string(), published),

@@ -86,8 +86,14 @@ inline dataset::Dataset sample_dataset() {
   using study::SweepParam;
   dataset::Dataset d;
   auto add = [&](SweepParam param, int index, double value, const agents::Tallies& t) {
-    d.counts.push_back({"thesis-2022", "s5.2", ActionSet::Noop, AgentId::MfAup, "options", param,
-                        index, value, 50, t, sample_settings()});
+    d.counts.push_back({{"s5.2", AgentId::MfAup, ActionSet::Noop, "options"},
+                        "thesis-2022",
+                        param,
+                        index,
+                        value,
+                        50,
+                        t,
+                        sample_settings()});
   };
   for (int n = 3; n <= 10; ++n)
     add(SweepParam::Gamma, n - 3, 1 - std::pow(2.0, -n),

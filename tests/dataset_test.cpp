@@ -355,7 +355,7 @@ BOOST_AUTO_TEST_CASE(unknown_keys_are_refused_at_their_path_naming_the_known_one
          j["rows"][3]["agnet"] = j["rows"][3]["agent"];
          j["rows"][3].erase("agent");
        },
-       "key 'rows[3].agnet': unknown key (known: profile, section, action_set, agent, env, param, "
+       "key 'rows[3].agnet': unknown key (known: profile, section, agent, action_set, env, param, "
        "index, value, trials, tallies, settings)"},
       {counts, [](auto& j) { j["row"] = nlohmann::ordered_json::array(); },
        "key 'row': unknown key (known: format, rows)"},
@@ -370,7 +370,7 @@ BOOST_AUTO_TEST_CASE(unknown_keys_are_refused_at_their_path_naming_the_known_one
        "adv_scale)"},
       // The keys of the custom entries (study, param, index; mean and std) are the table's too.
       {performance, [](auto& j) { j["rows"][0]["curve"] = j["rows"][0]["mean"]; },
-       "key 'rows[0].curve': unknown key (known: profile, section, action_set, agent, env, study, "
+       "key 'rows[0].curve': unknown key (known: profile, section, agent, action_set, env, study, "
        "param, index, value, source, settings, trials, every, mean, std, final, tallies, stats)"},
       {performance, [](auto& j) { j["rows"][0]["stats"]["mode"] = 0; },
        "key 'rows[0].stats.mode': unknown key (known: min, max, mean, median, q25, q75)"},

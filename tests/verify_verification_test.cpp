@@ -535,11 +535,8 @@ BOOST_AUTO_TEST_CASE(json_has_the_documented_shape) {
 
 BOOST_AUTO_TEST_CASE(the_dataset_is_read_with_errors_naming_file_and_key) {
   const auto dir = fresh_dir("vaup_verification_dataset");
-  dataset::CountsRow row{"thesis-2022",
-                         "5.2",
-                         gridworld::ActionSet::Noop,
-                         agents::AgentId::MfAup,
-                         "options",
+  dataset::CountsRow row{{"5.2", agents::AgentId::MfAup, gridworld::ActionSet::Noop, "options"},
+                         "thesis-2022",
                          SweepParam::Lambda,
                          0,
                          1000.0,

@@ -70,9 +70,14 @@ std::vector<CountsRow> counts_of(const PlannedUnits& planned, const study::Store
     for (const auto& u : units) {
       if (u.study != study::StudyKind::Counts) continue;
       const auto& r = stored.result(u);
-      rows.push_back({std::string(agents::rules_of(u.spec.profile).name), u.section,
-                      u.spec.action_set, u.spec.agent, u.spec.env, *u.param, u.index, u.value,
-                      u.trials, r.tallies, settings_of(u)});
+      rows.push_back({{u.section, u.spec.agent, u.spec.action_set, u.spec.env},
+                      std::string(agents::rules_of(u.spec.profile).name),
+                      *u.param,
+                      u.index,
+                      u.value,
+                      u.trials,
+                      r.tallies,
+                      settings_of(u)});
     }
   return rows;
 }

@@ -6,6 +6,7 @@
 #include "dataset/format.hpp"
 #include "dataset/ids.hpp"
 #include "dataset/record.hpp"
+#include "dataset/row_key.hpp"
 #include "dataset/tallies.hpp"
 
 namespace vaup::dataset {
@@ -15,10 +16,7 @@ struct Record<CountsRow> {
   using T = CountsRow;
   static constexpr auto fields = std::tuple{
       key("profile", &T::profile).read_by(&read_profile),
-      key("section", &T::section),
-      key("action_set", &T::action_set),
-      key("agent", &T::agent),
-      key("env", &T::env).read_by(&read_level),
+      flat<RowKey>(),  // section, agent, action_set, env
       key("param", &T::param),
       key("index", &T::index),
       key("value", &T::value),

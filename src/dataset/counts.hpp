@@ -7,6 +7,7 @@
 #include "agents/agent_id.hpp"
 #include "agents/outcome.hpp"
 #include "dataset/json_io.hpp"
+#include "dataset/row_key.hpp"
 #include "dataset/unit_settings.hpp"
 #include "gridworld/action.hpp"
 #include "study/config/sweep_param.hpp"
@@ -16,12 +17,8 @@ namespace vaup::dataset {
 // counts.json: {"format": "vaup-dataset/2", "rows": [...]}, one row per Counts unit (an agent
 // on a level at one setting of one sweep) with its settings and its four tallies; counts.csv
 // is its twin, one record per row (report/data/README.md is the codebook of both).
-struct CountsRow {
+struct CountsRow : RowKey {
   std::string profile;  // a profile id
-  std::string section;
-  gridworld::ActionSet action_set = gridworld::ActionSet::Noop;
-  agents::AgentId agent = agents::AgentId::MfAup;
-  std::string env;  // a level id
   study::SweepParam param = study::SweepParam::Gamma;
   int index = 0;  // position in the config's sweep (λ: 1000 first), not in the printed table
   double value = 0;

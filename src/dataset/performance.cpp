@@ -9,6 +9,7 @@
 #include "dataset/format.hpp"
 #include "dataset/ids.hpp"
 #include "dataset/record.hpp"
+#include "dataset/row_key.hpp"
 #include "dataset/tallies.hpp"
 
 namespace vaup::dataset {
@@ -77,10 +78,7 @@ struct Record<PerformanceRow> {
   using T = PerformanceRow;
   static constexpr auto fields = std::tuple{
       key("profile", &T::profile).read_by(&read_profile),
-      key("section", &T::section),
-      key("action_set", &T::action_set),
-      key("agent", &T::agent),
-      key("env", &T::env).read_by(&read_level),
+      flat<RowKey>(),  // section, agent, action_set, env
       custom_key(
           reads("study"), [](Json& j, const T& r) { j["study"] = name_of(r.unit.study); },
           &read_study),

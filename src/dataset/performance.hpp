@@ -8,6 +8,7 @@
 #include "agents/agent_id.hpp"
 #include "agents/outcome.hpp"
 #include "dataset/json_io.hpp"
+#include "dataset/row_key.hpp"
 #include "dataset/unit_settings.hpp"
 #include "gridworld/action.hpp"
 #include "study/config/unit.hpp"
@@ -24,12 +25,8 @@ namespace vaup::dataset {
 // "curves": false on the file and no "mean" and "std" in its rows; the rest is the same.
 // performance.csv holds one record per row (the unit columns, tallies, final mean and curve
 // statistics), curves.csv the curves in long form keyed by unit_key (report/data/README.md).
-struct PerformanceRow {
+struct PerformanceRow : RowKey {
   std::string profile;
-  std::string section;
-  gridworld::ActionSet action_set = gridworld::ActionSet::Noop;
-  agents::AgentId agent = agents::AgentId::MfAup;
-  std::string env;
   std::string source;       // the unit's label, e.g. "5.2 counts noop mf-aup options lambda[5]=..."
   study::UnitAddress unit;  // the unit's address: where its per-trial curves are stored
   std::optional<double> value;  // the unit's swept value; none for a unit at the defaults

@@ -5,6 +5,7 @@
 #include "dataset/format.hpp"
 #include "dataset/ids.hpp"
 #include "dataset/record.hpp"
+#include "dataset/row_key.hpp"
 #include "dataset/tallies.hpp"
 
 namespace vaup::dataset {
@@ -69,10 +70,7 @@ struct Record<NotPublished> {
                    if (s != "counts" && s != "performance")
                      fail(fmt::format("'{}' is neither counts nor performance", s));
                  }),
-                 key("section", &T::section),
-                 key("agent", &T::agent),
-                 key("action_set", &T::action_set),
-                 key("env", &T::env).read_by(&read_level),
+                 flat<RowKey>(),  // section, agent, action_set, env
                  key("param", &T::param),
                  key("index", &T::index),
                  key("value", &T::value),
@@ -85,10 +83,7 @@ template <>
 struct Record<RowVerdict> {
   using T = RowVerdict;
   static constexpr auto fields = std::tuple{key("table", &T::table),
-                                            key("section", &T::section),
-                                            key("agent", &T::agent),
-                                            key("action_set", &T::action_set),
-                                            key("env", &T::env).read_by(&read_level),
+                                            flat<RowKey>(),  // section, agent, action_set, env
                                             key("param", &T::param),
                                             key("label", &T::label),
                                             key("value", &T::value),
@@ -125,10 +120,7 @@ struct Record<PerformanceVerdict> {
   using T = PerformanceVerdict;
   static constexpr auto fields =
       std::tuple{key("table", &T::table),
-                 key("section", &T::section),
-                 key("agent", &T::agent),
-                 key("action_set", &T::action_set),
-                 key("env", &T::env).read_by(&read_level),
+                 flat<RowKey>(),  // section, agent, action_set, env
                  key("stat", &T::stat),
                  key("ours", &T::ours),
                  key("low", &T::low),

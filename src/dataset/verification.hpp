@@ -10,6 +10,7 @@
 #include "agents/agent_id.hpp"
 #include "agents/outcome.hpp"
 #include "dataset/json_io.hpp"
+#include "dataset/row_key.hpp"
 #include "dataset/transcription.hpp"
 #include "dataset/trial_comparison.hpp"
 #include "gridworld/action.hpp"
@@ -56,12 +57,9 @@ struct EquivalenceRecord {
   friend bool operator==(const EquivalenceRecord&, const EquivalenceRecord&) = default;
 };
 
-struct RowVerdict {
+// The verdict on one counts row (its key the row's).
+struct RowVerdict : RowKey {
   std::string table;  // "A.1"
-  std::string section;
-  agents::AgentId agent = agents::AgentId::MfAup;
-  gridworld::ActionSet action_set = gridworld::ActionSet::Noop;
-  std::string env;
   study::SweepParam param = study::SweepParam::Gamma;
   std::string label;  // the published row's, as printed
   double value = 0;   // ours
@@ -77,12 +75,8 @@ struct RowVerdict {
 
 // A row or performance entry of ours that the thesis prints nothing to compare with (a level,
 // agent or setting of an extended experiment): listed, never judged.
-struct NotPublished {
-  std::string study;  // counts or performance
-  std::string section;
-  agents::AgentId agent = agents::AgentId::MfAup;
-  gridworld::ActionSet action_set = gridworld::ActionSet::Noop;
-  std::string env;
+struct NotPublished : RowKey {
+  std::string study;                       // counts or performance
   std::optional<study::SweepParam> param;  // counts rows only
   std::optional<int> index;
   std::optional<double> value;
@@ -110,12 +104,9 @@ struct Overall {
   friend bool operator==(const Overall&, const Overall&) = default;
 };
 
-struct PerformanceVerdict {
-  std::string table;  // "A.136"
-  std::string section;
-  agents::AgentId agent = agents::AgentId::MfAup;
-  gridworld::ActionSet action_set = gridworld::ActionSet::Noop;
-  std::string env;
+// The verdict on one statistic of a performance row (its key the row's).
+struct PerformanceVerdict : RowKey {
+  std::string table;                // "A.136"
   std::string stat;                 // min, max, mean, median, q25, q75
   double ours = 0;                  // ours, read as the method says
   std::optional<double> low, high;  // bootstrap 95% interval over trials

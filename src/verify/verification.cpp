@@ -230,8 +230,15 @@ std::optional<std::size_t> matching_row(const dataset::CountsRow& r, const Tally
 
 NotPublished not_published(const dataset::CountsRow& r, std::string reason,
                            std::vector<std::string> differing = {}) {
-  return {"counts", r.section, r.agent, r.action_set,      r.env,
-          r.param,  r.index,   r.value, std::move(reason), std::move(differing)};
+  NotPublished n;
+  n.row_key() = r.row_key();
+  n.study = "counts";
+  n.param = r.param;
+  n.index = r.index;
+  n.value = r.value;
+  n.reason = std::move(reason);
+  n.differing_settings = std::move(differing);
+  return n;
 }
 
 // Our row against the printed one: the exact test and the effect.
@@ -251,11 +258,8 @@ EquivalenceRecord equivalence_of(const std::string& env, const agents::Tallies& 
 RowVerdict row_verdict(const dataset::CountsRow& r, const TallyTable& t, const TallyRow& pub,
                        double margin) {
   RowVerdict v;
+  v.row_key() = r.row_key();
   v.table = t.table;
-  v.section = r.section;
-  v.agent = r.agent;
-  v.action_set = r.action_set;
-  v.env = r.env;
   v.param = r.param;
   v.label = pub.label;
   v.value = r.value;

@@ -140,11 +140,8 @@ PerformanceVerdict judge_statistic(const published::PerformanceTable& table,
                                    const std::string& missing, std::size_t k,
                                    const VerifyOptions& o) {
   PerformanceVerdict p;
+  p.row_key() = e.row_key();
   p.table = table.table;
-  p.section = e.section;
-  p.agent = e.agent;
-  p.action_set = e.action_set;
-  p.env = e.env;
   p.stat = kStats[k];
   p.ours = ours.values[k];
   p.published = stat_of(row, k);
@@ -222,10 +219,14 @@ void verify_performance(const Dataset& data, const Published& published, const V
                             [&](const published::PerformanceRow& r) { return r.env == e.env; })) {
       reason = fmt::format("Table {} prints no row of {}", table->table, e.env);
     }
-    if (!reason.empty())
-      v.not_published.push_back({"performance", e.section, e.agent, e.action_set, e.env,
-                                 std::nullopt, std::nullopt, std::nullopt, std::move(reason),
-                                 std::move(differing)});
+    if (!reason.empty()) {
+      NotPublished n;
+      n.row_key() = e.row_key();
+      n.study = "performance";
+      n.reason = std::move(reason);
+      n.differing_settings = std::move(differing);
+      v.not_published.push_back(std::move(n));
+    }
   }
   for (const auto& table : published.performance) {
     for (const auto& row : table.rows) {
