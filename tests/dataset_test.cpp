@@ -101,6 +101,17 @@ std::string error_of(const fs::path& dir) {
   return "no error";
 }
 
+// The one-line error reading `doc` into record T gives, as from file `name`; "no error" if none.
+template <class T>
+std::string record_error(const dataset::OrderedJson& doc, const std::string& name) {
+  try {
+    (void)dataset::load_record<T>(doc, name);
+  } catch (const dataset::DatasetError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 }  // namespace
 
 BOOST_AUTO_TEST_SUITE(dataset_files)
@@ -408,12 +419,7 @@ BOOST_AUTO_TEST_CASE(the_committed_claims_refuse_an_unknown_key_at_its_path) {
   const auto error_with = [&](const auto& edit) {
     auto j = committed;
     edit(j);
-    try {
-      (void)dataset::load_record<dataset::ClaimsRecord>(j, "claims.json");
-    } catch (const dataset::DatasetError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return record_error<dataset::ClaimsRecord>(j, "claims.json");
   };
   BOOST_TEST(error_with([](auto&) {}) == "no error");
   BOOST_TEST(error_with([](auto& j) { j["verdicts"] = 1; }) ==
@@ -892,12 +898,7 @@ BOOST_AUTO_TEST_SUITE(field_tables)
 namespace {
 
 std::string error_reading(const std::string& text) {
-  try {
-    (void)dataset::load_record<dataset::TableSample>(dataset::OrderedJson::parse(text), "t.json");
-  } catch (const dataset::DatasetError& e) {
-    return e.what();
-  }
-  return "no error";
+  return record_error<dataset::TableSample>(dataset::OrderedJson::parse(text), "t.json");
 }
 
 }  // namespace
@@ -950,13 +951,7 @@ BOOST_AUTO_TEST_CASE(unknown_keys_are_refused_naming_the_keys_the_table_reads) {
              "t.json: key 'range.mid': unknown key (known: low, high)");
   // The format key and the keys a custom entry names are known; a check reads none.
   const auto read_format_sample = [](const std::string& text) {
-    try {
-      (void)dataset::load_record<dataset::FormatSample>(dataset::OrderedJson::parse(text),
-                                                        "f.json");
-    } catch (const dataset::DatasetError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return record_error<dataset::FormatSample>(dataset::OrderedJson::parse(text), "f.json");
   };
   BOOST_TEST(read_format_sample(R"({"format":"vaup-dataset/3","low":1,"high":2,"n":3})") ==
              "no error");
@@ -978,12 +973,7 @@ BOOST_AUTO_TEST_CASE(a_flat_part_is_written_and_read_in_the_record_s_own_object)
   BOOST_TEST(dataset::OrderedJson(t).dump() == R"({"first":1,"a":2,"b":"x","last":3})");
   BOOST_TEST((dataset::load_record<dataset::FlatSample>(dataset::OrderedJson(t), "s.json") == t));
   const auto error = [](const std::string& text) {
-    try {
-      (void)dataset::load_record<dataset::FlatSample>(dataset::OrderedJson::parse(text), "s.json");
-    } catch (const dataset::DatasetError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return record_error<dataset::FlatSample>(dataset::OrderedJson::parse(text), "s.json");
   };
   BOOST_TEST(error(R"({"first":1,"a":"2","b":"x","last":3})") ==
              "s.json: key 'a': expected an integer");
