@@ -78,14 +78,24 @@ struct Record<VerdictCounts> {
 VAUP_JSON_RECORD(OrderedJson, VerdictCounts)
 
 template <>
+struct Record<ClaimsSettings> {
+  using T = ClaimsSettings;
+  static constexpr auto fields = std::tuple{key("profile", &T::profile),
+                                            key("alpha", &T::alpha),
+                                            key("margin", &T::margin),
+                                            key("threshold", &T::threshold),
+                                            key("permutations", &T::permutations),
+                                            key("seed", &T::seed)};
+};
+
+template <>
 struct Record<ClaimsRecord> {
   using T = ClaimsRecord;
   static constexpr auto fields = std::tuple{
       format_key("run `vaup claims --write` to write it again"),
       // Absent in files written before the manifest: they judged no dataset that can be named.
       key("dataset", &T::dataset).optional(), key("source", &T::source), key("hash", &T::hash),
-      key("profile", &T::profile), key("alpha", &T::alpha), key("margin", &T::margin),
-      key("threshold", &T::threshold), key("permutations", &T::permutations), key("seed", &T::seed),
+      flat<ClaimsSettings>(),  // profile, alpha, margin, threshold, permutations, seed
       nested("counts", key("ours", &T::ours), key("published", &T::published)),
       key("claims", &T::claims),
       // The counts are the claims' verdicts counted, so a file edited in one place is refused.

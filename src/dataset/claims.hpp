@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -90,16 +91,26 @@ struct VerdictCounts {
   friend bool operator==(const VerdictCounts&, const VerdictCounts&) = default;
 };
 
-struct ClaimsRecord {
-  std::string dataset;  // the id of the manifest of the dataset judged (manifest.hpp)
-  std::string source;   // the claims file
-  std::string hash;     // FNV-1a 64 of its bytes, 16 hex digits
-  std::string profile;
+// The settings of a claims file's tests, declared once: the claims file gives them
+// (verify/claim_spec.hpp reads them) and claims.json keeps them as its file gave them, taken
+// with one assignment, `record.settings() = config.settings()`.
+struct ClaimsSettings {
+  std::string profile = "thesis-2022";
   double alpha = 0.05;
   double margin = 0.2;
   double threshold = 0.5;
-  int permutations = 0;
+  int permutations = 10000;
   std::uint64_t seed = 0;
+
+  ClaimsSettings& settings() { return *this; }
+  const ClaimsSettings& settings() const { return *this; }
+  friend bool operator==(const ClaimsSettings&, const ClaimsSettings&) = default;
+};
+
+struct ClaimsRecord : ClaimsSettings {
+  std::string dataset;  // the id of the manifest of the dataset judged (manifest.hpp)
+  std::string source;   // the claims file
+  std::string hash;     // FNV-1a 64 of its bytes, 16 hex digits
   std::vector<ClaimResult> claims;
   VerdictCounts ours;       // tallies of the claims' verdicts on our data ...
   VerdictCounts published;  // ... and on the published tables

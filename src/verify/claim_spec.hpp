@@ -8,6 +8,7 @@
 
 #include "agents/agent_id.hpp"
 #include "base/id_table.hpp"
+#include "dataset/claims.hpp"
 #include "dataset/json_io.hpp"
 #include "gridworld/action.hpp"
 #include "study/config/sweep_param.hpp"
@@ -76,15 +77,10 @@ struct ClaimSpec {
   std::vector<ClaimSensitivity> sensitivity;
 };
 
-struct ClaimsConfig {
+// The settings (profile, alpha, margin, threshold, permutations, seed) are the record's too.
+struct ClaimsConfig : dataset::ClaimsSettings {
   std::filesystem::path file;
   std::string hash;  // FNV-1a 64 of the file's bytes
-  std::string profile = "thesis-2022";
-  double alpha = 0.05;
-  double margin = 0.2;
-  double threshold = 0.5;
-  int permutations = 10000;
-  std::uint64_t seed = 0;
   std::vector<ClaimSpec> claims;
 };
 

@@ -418,12 +418,7 @@ dataset::ClaimsRecord evaluate_claims(const ClaimsConfig& config, const dataset:
   r.dataset = data.manifest.id;
   r.source = config.file.generic_string();
   r.hash = config.hash;
-  r.profile = config.profile;
-  r.alpha = config.alpha;
-  r.margin = config.margin;
-  r.threshold = config.threshold;
-  r.permutations = config.permutations;
-  r.seed = config.seed;
+  r.settings() = config.settings();
   const Ours ours(data, config.profile);
   const Printed printed(published);
   for (const auto& claim : config.claims) {
