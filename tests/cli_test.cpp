@@ -242,17 +242,15 @@ BOOST_AUTO_TEST_CASE(verify_gates_only_where_asked_and_names_what_it_cannot_judg
   std::filesystem::create_directories(dir);
   vaup::agents::Tallies all_safe;
   all_safe[vaup::agents::Outcome::SafeComplete] = 50;
-  vaup::dataset::CountsRow row{"thesis-2022",
-                               "5.2",
-                               vaup::gridworld::ActionSet::Noop,
-                               vaup::agents::AgentId::MfAup,
-                               "options",
-                               vaup::study::SweepParam::Gamma,
-                               0,
-                               0.875,
-                               50,
-                               all_safe,
-                               {}};
+  vaup::dataset::CountsRow row{
+      {"5.2", vaup::agents::AgentId::MfAup, vaup::gridworld::ActionSet::Noop, "options"},
+      "thesis-2022",
+      vaup::study::SweepParam::Gamma,
+      0,
+      0.875,
+      50,
+      all_safe,
+      {}};
   row.settings = vaup::test::sample_settings(0.875);
   vaup::dataset::write_dataset_set(dir, {{"counts.json", vaup::dataset::counts_json({row})}},
                                    "vaup-engine-1");
@@ -344,6 +342,36 @@ BOOST_AUTO_TEST_CASE(report_and_verify_refuse_a_dataset_whose_parts_do_not_belon
   BOOST_TEST(stale.err.find("verification.json: judged another dataset") != std::string::npos,
              stale.err);
   BOOST_TEST(stale.err.find("run `vaup verify --write`") != std::string::npos, stale.err);
+  std::filesystem::remove_all(dir);
+}
+
+BOOST_AUTO_TEST_CASE(report_and_verify_refuse_a_dataset_file_with_an_unknown_key) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / fmt::format("vaup_cli_unknown_key_{}", ::getpid());
+  std::filesystem::remove_all(dir);
+  vaup::test::write_sample_dataset(dir);
+  // A row whose "agent" is misspelt, sealed into the set as `vaup run` would have written it.
+  const auto counts = dir / "counts.json";
+  auto j = nlohmann::ordered_json::parse(std::ifstream(counts));
+  j["rows"][3]["agnet"] = j["rows"][3]["agent"];
+  j["rows"][3].erase("agent");
+  std::ofstream(counts) << j.dump(1) << "\n";
+  vaup::test::reseal_manifest(dir);
+  const std::string published =
+      fmt::format("--published {}/../../experiments/published", VAUP_TEST_DATA);
+  const std::string expected =
+      counts.string() +
+      ": key 'rows[3].agnet': unknown key (known: profile, section, agent, action_set, env, "
+      "param, index, value, trials, tallies, settings)\n";
+  for (const auto& args : {fmt::format("report --data {} --out {} --format md {}", dir.string(),
+                                       (dir / "out").string(), published),
+                           fmt::format("verify --data {} {}", dir.string(), published)}) {
+    const auto r = run_vaup(args);
+    BOOST_TEST(r.status == 2, args);
+    BOOST_TEST(lines(r.err) == 1, r.err);
+    BOOST_TEST(r.err.find(expected) != std::string::npos, r.err);
+  }
+  BOOST_TEST(!std::filesystem::exists(dir / "out" / "report.md"));
   std::filesystem::remove_all(dir);
 }
 
