@@ -55,7 +55,7 @@ target_compile_definitions(codebook_tests PRIVATE VAUP_SOURCE_DIR="${PROJECT_SOU
 set(VAUP_TEST_LIBS vaup_published)
 vaup_test(published_tests published_test.cpp)
 set(VAUP_TEST_LIBS vaup_verify)
-vaup_test(verify_tests verify_statistics_test.cpp verify_equivalence_test.cpp verify_verification_test.cpp
+vaup_test(verify_tests verify_statistics_test.cpp verify_equivalence_test.cpp verify_judge_tables_test.cpp
            verify_extensions_test.cpp raw_results_test.cpp)
 set(VAUP_TEST_LIBS vaup_plan)
 vaup_test(plan_tests plan_test.cpp suite_plan_test.cpp)

@@ -17,8 +17,8 @@
 #include "dataset/csv.hpp"
 #include "dataset/json_io.hpp"
 #include "study/config/config_override.hpp"
+#include "verify/judge_tables.hpp"
 #include "verify/reference_traces.hpp"
-#include "verify/verification.hpp"
 
 namespace vaup::cli {
 

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <string>
 
-#include "verify/verification.hpp"
+#include "verify/judge_tables.hpp"
 
 namespace vaup::cli {
 

@@ -13,8 +13,8 @@
 
 #include "agents/random.hpp"
 #include "study/statistics/curve_statistics.hpp"
+#include "verify/judge_tables.hpp"
 #include "verify/statistics.hpp"
-#include "verify/verification.hpp"
 
 namespace vaup::verify {
 

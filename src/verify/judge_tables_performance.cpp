@@ -1,6 +1,6 @@
-// The performance verdicts of `verify` (verification.hpp): our six statistics of each
+// The performance verdicts of `verify` (judge_tables.hpp): our six statistics of each
 // published row, with their bootstrap intervals, against the printed ones.
-#include "verify/verification_parts.hpp"
+#include "verify/judge_tables_parts.hpp"
 
 #include <fmt/format.h>
 

@@ -1,6 +1,6 @@
-#include "verify/verification.hpp"
+#include "verify/judge_tables.hpp"
 
-#include "verify/verification_parts.hpp"
+#include "verify/judge_tables_parts.hpp"
 
 #include <fmt/format.h>
 

@@ -1,6 +1,6 @@
-// The ablation verdicts of `verify` (verification.hpp): each published cell's mark against
+// The ablation verdicts of `verify` (judge_tables.hpp): each published cell's mark against
 // our seeds'.
-#include "verify/verification_parts.hpp"
+#include "verify/judge_tables_parts.hpp"
 
 #include <fmt/format.h>
 

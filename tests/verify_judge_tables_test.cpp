@@ -13,8 +13,8 @@
 
 #include "dataset_samples.hpp"
 #include "study/store/stored_curves.hpp"
+#include "verify/judge_tables.hpp"
 #include "verify/statistics.hpp"
-#include "verify/verification.hpp"
 
 using namespace vaup;
 using namespace vaup::verify;
