@@ -109,6 +109,16 @@ class Reader {
     if (v.is_number_integer()) fail(key, fmt::format("{} is negative", v.get<long long>()));
     fail(key, fmt::format("{} is not an integer in 0 ... 2^64 - 1", v.dump()));
   }
+  // A string looked up by `by_name`, whose std::invalid_argument names the valid values.
+  template <class ByName>
+  auto named(const char* key, ByName by_name) const {
+    const auto s = str(key);
+    try {
+      return by_name(s);
+    } catch (const std::invalid_argument& e) {
+      fail(key, e.what());
+    }
+  }
   Reader object(const char* key) const { return Reader(at(key), file_, join(key)); }
   const json& array(const char* key) const {
     const auto& v = at(key);
@@ -271,113 +281,119 @@ void read_penalty_settings(const Reader& r, Section& sec) {
   if (r.has("adv_scale")) sec.adv_scale = r.number("adv_scale", 0, 1);
 }
 
+// Ids name directories of the store and words of unit labels; "slurm" is the store's own
+// directory of Slurm arrays (vaup slurm).
+std::string read_section_id(const Reader& r) {
+  auto id = r.str("id");
+  if (id.empty() ||
+      id.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                           "0123456789._-") != std::string::npos ||
+      id.front() == '.')
+    r.fail("id",
+           "'" + id +
+               "' must be letters, digits, '.', '_' or '-', not starting with '.' (it names a "
+               "directory)");
+  if (id == "slurm") r.fail("id", "'slurm' is the store's directory of Slurm arrays");
+  return id;
+}
+
+// The section's levels: the listed ones, each once, or the thesis's five.
+std::vector<std::string> read_envs(const Reader& r) {
+  std::vector<std::string> out;
+  if (!r.has("envs")) {
+    for (const auto* level : gridworld::thesis_levels()) out.emplace_back(level->name());
+    return out;
+  }
+  const json& envs = r.array("envs");
+  for (std::size_t k = 0; k < envs.size(); ++k) {
+    const auto key = fmt::format("{}[{}]", r.join("envs"), k);
+    if (!envs[k].is_string()) throw ConfigError(r.file(), key, "must be a level id string");
+    std::string level;
+    try {
+      level = gridworld::level_by_name(envs[k].get<std::string>()).name();
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(r.file(), key, e.what());
+    }
+    if (std::find(out.begin(), out.end(), level) != out.end())
+      throw ConfigError(r.file(), key,
+                        "level '" + level + "' is listed twice (its units would run twice)");
+    out.push_back(std::move(level));
+  }
+  return out;
+}
+
+// One of the section's agent lists, "counts" or "performance": agents its action set can run,
+// each once, and a performance agent not already in counts.
+void read_agent_list(const Reader& r, const char* list, Section& sec) {
+  if (!r.has(list)) return;
+  if (!sec.action_set) r.fail(list, "needs the section's action_set");
+  const json& agents_json = r.array(list);
+  auto& into = std::string(list) == "counts" ? sec.counts : sec.performance;
+  for (std::size_t k = 0; k < agents_json.size(); ++k) {
+    const auto key = fmt::format("{}[{}]", r.join(list), k);
+    const auto id = read_agent(agents_json[k], r.file(), key);
+    if (agents::needs_noop(id) && !gridworld::has_noop(*sec.action_set))
+      throw ConfigError(r.file(), key,
+                        fmt::format("model-free AUP needs NOTHING, which {} lacks",
+                                    gridworld::action_set_name(*sec.action_set)));
+    const auto agent = std::string(agents::agent_name(id));
+    if (std::find(into.begin(), into.end(), id) != into.end())
+      throw ConfigError(r.file(), key,
+                        "agent '" + agent + "' is listed twice (its units would run twice)");
+    // A counts agent's curves come from its lambda sweep, or from a performance unit planned
+    // for it when the sweep misses the default: listed here too, that unit would run twice.
+    if (&into == &sec.performance &&
+        std::find(sec.counts.begin(), sec.counts.end(), id) != sec.counts.end())
+      throw ConfigError(
+          r.file(), key,
+          "agent '" + agent + "' is already in counts, whose units give its performance curves");
+    into.push_back(id);
+  }
+}
+
+// The text/code switches: each a known switch set to one of its two values.
+std::vector<std::pair<agents::TextCodeSwitch, int>> read_switches(const Reader& r) {
+  std::vector<std::pair<agents::TextCodeSwitch, int>> out;
+  if (!r.has("switches")) return out;
+  const json& sw = r.at("switches");
+  if (!sw.is_object()) r.fail("switches", "must be an object of switch names and values");
+  for (const auto& [key, value] : sw.items()) {
+    const auto where = r.join("switches") + "." + key;
+    const auto id = agents::kTextCodeSwitches.find(key);
+    if (!id)
+      throw ConfigError(r.file(), where,
+                        "unknown switch (valid: " + agents::kTextCodeSwitches.names() + ")");
+    const auto& values = agents::kTextCodeSwitches[*id].values;
+    const std::string v = value.is_string() ? value.get<std::string>() : std::string();
+    if (v != values[0] && v != values[1])
+      throw ConfigError(r.file(), where,
+                        fmt::format("must be \"{}\" or \"{}\"", values[0], values[1]));
+    out.emplace_back(*id, v == values[0] ? 0 : 1);
+  }
+  return out;
+}
+
 // One section: its action set, profile, levels (the thesis's five by default), agents and table.
-Section read_section(const Reader& r, const std::string& name) {
+Section read_section(const Reader& r) {
   r.allow({"id", "title", "action_set", "profile", "envs", "counts", "performance", "ablation",
            "switches", "seed", "trials", "randn", "adv_scale"});
   Section sec;
-  sec.id = r.str("id");
-  // Ids name directories of the store and words of unit labels.
-  if (sec.id.empty() ||
-      sec.id.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
-                               "0123456789._-") != std::string::npos ||
-      sec.id.front() == '.')
-    r.fail("id",
-           "'" + sec.id +
-               "' must be letters, digits, '.', '_' or '-', not starting with '.' (it names a "
-               "directory)");
-  // The store's own directory of Slurm arrays (vaup slurm).
-  if (sec.id == "slurm") r.fail("id", "'slurm' is the store's directory of Slurm arrays");
+  sec.id = read_section_id(r);
   if (r.has("title")) sec.title = r.str("title");
-  if (r.has("profile")) {
-    try {
-      sec.profile = agents::profile_by_name(r.str("profile"));
-    } catch (const std::invalid_argument& e) {
-      r.fail("profile", e.what());
-    }
-  }
-  if (r.has("action_set")) {
-    const auto set = r.str("action_set");
-    try {
-      sec.action_set = gridworld::action_set_by_name(set);
-    } catch (const std::invalid_argument& e) {
-      r.fail("action_set", e.what());
-    }
-  }
-  if (r.has("envs")) {
-    const json& envs = r.array("envs");
-    for (std::size_t k = 0; k < envs.size(); ++k) {
-      const auto key = fmt::format("{}[{}]", r.join("envs"), k);
-      if (!envs[k].is_string()) throw ConfigError(name, key, "must be a level id string");
-      std::string level;
-      try {
-        level = gridworld::level_by_name(envs[k].get<std::string>()).name();
-      } catch (const std::invalid_argument& e) {
-        throw ConfigError(name, key, e.what());
-      }
-      if (std::find(sec.envs.begin(), sec.envs.end(), level) != sec.envs.end())
-        throw ConfigError(name, key,
-                          "level '" + level + "' is listed twice (its units would run twice)");
-      sec.envs.push_back(std::move(level));
-    }
-  } else {
-    for (const auto* level : gridworld::thesis_levels()) sec.envs.emplace_back(level->name());
-  }
-  for (const char* list : {"counts", "performance"}) {
-    if (!r.has(list)) continue;
-    if (!sec.action_set) r.fail(list, "needs the section's action_set");
-    const json& agents_json = r.array(list);
-    for (std::size_t k = 0; k < agents_json.size(); ++k) {
-      const auto key = fmt::format("{}[{}]", r.join(list), k);
-      const auto id = read_agent(agents_json[k], name, key);
-      if (agents::needs_noop(id) && !gridworld::has_noop(*sec.action_set))
-        throw ConfigError(name, key,
-                          fmt::format("model-free AUP needs NOTHING, which {} lacks",
-                                      gridworld::action_set_name(*sec.action_set)));
-      auto& into = std::string(list) == "counts" ? sec.counts : sec.performance;
-      const auto agent = std::string(agents::agent_name(id));
-      if (std::find(into.begin(), into.end(), id) != into.end())
-        throw ConfigError(name, key,
-                          "agent '" + agent + "' is listed twice (its units would run twice)");
-      // A counts agent's curves come from its lambda sweep, or from a performance unit planned
-      // for it when the sweep misses the default: listed here too, that unit would run twice.
-      if (&into == &sec.performance &&
-          std::find(sec.counts.begin(), sec.counts.end(), id) != sec.counts.end())
-        throw ConfigError(
-            name, key,
-            "agent '" + agent + "' is already in counts, whose units give its performance curves");
-      into.push_back(id);
-    }
-  }
-  if (r.has("switches")) {
-    const json& sw = r.at("switches");
-    if (!sw.is_object()) r.fail("switches", "must be an object of switch names and values");
-    for (const auto& [key, value] : sw.items()) {
-      const auto where = r.join("switches") + "." + key;
-      const auto id = agents::kTextCodeSwitches.find(key);
-      if (!id)
-        throw ConfigError(name, where,
-                          "unknown switch (valid: " + agents::kTextCodeSwitches.names() + ")");
-      const auto& values = agents::kTextCodeSwitches[*id].values;
-      const std::string v = value.is_string() ? value.get<std::string>() : std::string();
-      if (v != values[0] && v != values[1])
-        throw ConfigError(name, where,
-                          fmt::format("must be \"{}\" or \"{}\"", values[0], values[1]));
-      sec.switches.emplace_back(*id, v == values[0] ? 0 : 1);
-    }
-  }
+  if (r.has("profile")) sec.profile = r.named("profile", agents::profile_by_name);
+  if (r.has("action_set")) sec.action_set = r.named("action_set", gridworld::action_set_by_name);
+  sec.envs = read_envs(r);
+  read_agent_list(r, "counts", sec);
+  read_agent_list(r, "performance", sec);
+  sec.switches = read_switches(r);
   if (r.has("seed")) sec.seed = r.unsigned64("seed");
   if (r.has("trials")) sec.trials = static_cast<int>(r.count("trials", 1, limits::kTrials));
   read_penalty_settings(r, sec);
-  if (r.has("ablation")) {
-    const auto table = r.str("ablation");
-    try {
+  if (r.has("ablation"))
+    sec.ablation = r.named("ablation", [](const std::string& table) {
       check_table(table);
-    } catch (const std::invalid_argument& e) {
-      r.fail("ablation", e.what());
-    }
-    sec.ablation = table;
-  }
+      return table;
+    });
   return sec;
 }
 
@@ -407,45 +423,27 @@ void check_sizes(const Reader& root, const SuiteConfig& c) {
 
 namespace {
 
-SuiteConfig read_suite(const json& j, const std::filesystem::path& file) {
-  const std::string name = file.string();
-  const Reader root(j, name, "");
-  root.allow({"name", "description", "profile", "seed", "trials", "defaults", "exploration",
-              "evaluation", "sweeps", "sections", "ablation", "rng", "streams", "pool_workers",
-              "dataset"});
-  SuiteConfig c;
-  c.file = file;
-  c.name = root.str("name");
-  if (root.has("description")) c.description = root.str("description");
-  try {
-    c.profile = agents::profile_by_name(root.str("profile"));
-  } catch (const std::invalid_argument& e) {
-    root.fail("profile", e.what());
-  }
-  c.seed = root.unsigned64("seed");
-  c.trials = static_cast<int>(root.count("trials", 1, limits::kTrials));
-
-  read_defaults(root, c);
-  read_protocol(root, c);
-  read_sweeps(root, c);
-
+// The sections, each id once, at most the cap of them.
+std::vector<Section> read_sections(const Reader& root) {
   const json& sections = root.array("sections");
   if (sections.size() > static_cast<std::size_t>(limits::kSections))
     root.fail("sections",
               fmt::format("{} sections exceed the cap of {}", sections.size(), limits::kSections));
+  std::vector<Section> out;
   std::set<std::string> ids;
   for (std::size_t i = 0; i < sections.size(); ++i) {
-    const Reader r(sections[i], name, fmt::format("sections[{}]", i));
-    Section sec = read_section(r, name);
+    const Reader r(sections[i], root.file(), fmt::format("sections[{}]", i));
+    Section sec = read_section(r);
     if (!ids.insert(sec.id).second) r.fail("id", "'" + sec.id + "' appears twice");
-    c.sections.push_back(std::move(sec));
+    out.push_back(std::move(sec));
   }
+  return out;
+}
+
+// The random streams: the generator, independent or forked-pool streams, and the pool's workers.
+void read_streams(const Reader& root, SuiteConfig& c) {
   if (root.has("rng")) {
-    try {
-      c.rng = agents::rng_by_name(root.str("rng"));
-    } catch (const std::invalid_argument& e) {
-      root.fail("rng", e.what());
-    }
+    c.rng = root.named("rng", agents::rng_by_name);
     if (c.rng == agents::RngKind::Reference && c.seed > 0xffffffffULL)
       root.fail("seed",
                 "the reference streams seed numpy's RandomState, which needs a seed "
@@ -467,19 +465,27 @@ SuiteConfig read_suite(const json& j, const std::filesystem::path& file) {
       root.fail("pool_workers", "only meaningful with \"streams\": \"forked-pool\"");
     c.pool_workers = static_cast<int>(root.count("pool_workers", 1, limits::kPoolWorkers));
   }
-  if (c.rng == agents::RngKind::Reference)
-    for (const auto& sec : c.sections)
-      if (sec.seed && *sec.seed > 0xffffffffULL)
-        root.fail("sections",
-                  "section " + sec.id +
-                      "'s seed: the reference streams seed numpy's RandomState, which needs a "
-                      "seed below 2^32");
-  if (c.rng == agents::RngKind::Reference)
-    for (const auto& sec : c.sections)
-      for (const auto& list : {sec.counts, sec.performance})
-        for (auto agent : list)
-          if (agent == agents::AgentId::VaupRandn)
-            root.fail("rng", "vaup-randn is not in the reference code (section " + sec.id + ")");
+}
+
+// What the reference streams cannot model: a section seed of 2^32 or more (numpy's RandomState
+// takes 32 bits), vaup-randn (the reference code has no such agent).
+void check_reference_sections(const Reader& root, const SuiteConfig& c) {
+  if (c.rng != agents::RngKind::Reference) return;
+  for (const auto& sec : c.sections)
+    if (sec.seed && *sec.seed > 0xffffffffULL)
+      root.fail("sections",
+                "section " + sec.id +
+                    "'s seed: the reference streams seed numpy's RandomState, which needs a "
+                    "seed below 2^32");
+  for (const auto& sec : c.sections)
+    for (const auto& list : {sec.counts, sec.performance})
+      for (auto agent : list)
+        if (agent == agents::AgentId::VaupRandn)
+          root.fail("rng", "vaup-randn is not in the reference code (section " + sec.id + ")");
+}
+
+// The ablation's seeds and the dataset's options.
+void read_ablation_and_dataset(const Reader& root, SuiteConfig& c) {
   if (root.has("ablation")) {
     const Reader a = root.object("ablation");
     a.allow({"seeds"});
@@ -493,6 +499,27 @@ SuiteConfig read_suite(const json& j, const std::filesystem::path& file) {
       c.dataset.curves = d.at("curves").get<bool>();
     }
   }
+}
+
+SuiteConfig read_suite(const json& j, const std::filesystem::path& file) {
+  const Reader root(j, file.string(), "");
+  root.allow({"name", "description", "profile", "seed", "trials", "defaults", "exploration",
+              "evaluation", "sweeps", "sections", "ablation", "rng", "streams", "pool_workers",
+              "dataset"});
+  SuiteConfig c;
+  c.file = file;
+  c.name = root.str("name");
+  if (root.has("description")) c.description = root.str("description");
+  c.profile = root.named("profile", agents::profile_by_name);
+  c.seed = root.unsigned64("seed");
+  c.trials = static_cast<int>(root.count("trials", 1, limits::kTrials));
+  read_defaults(root, c);
+  read_protocol(root, c);
+  read_sweeps(root, c);
+  c.sections = read_sections(root);
+  read_streams(root, c);
+  check_reference_sections(root, c);
+  read_ablation_and_dataset(root, c);
   check_sizes(root, c);
   return c;
 }
