@@ -51,9 +51,10 @@ struct BenchArgs {
   int rounds = 5;
 };
 
+// The run's own summary gives the units and trials; the wall and CPU time span the units and
+// the ablation tables together.
 struct SuiteTiming {
-  int units = 0;
-  long trials = 0;
+  study::RunSummary run;
   int tables = 0;
   double wall_seconds = 0;
   double cpu_seconds = 0;
@@ -94,7 +95,7 @@ SuiteTiming time_suite(const study::SuiteConfig& suite, int jobs) {
   SuiteTiming t;
   const double cpu0 = process_cpu_seconds();
   const auto start = std::chrono::steady_clock::now();
-  const auto summary = study::run_units(units, store, {jobs, true, false, nullptr});
+  t.run = study::run_units(units, store, {jobs, true, false, nullptr});
   for (const auto& table : tables) {
     fmt::print(stderr, "{} ...\n", table.label());
     study::ablation::AblationOptions options;
@@ -106,8 +107,6 @@ SuiteTiming time_suite(const study::SuiteConfig& suite, int jobs) {
   }
   t.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   t.cpu_seconds = process_cpu_seconds() - cpu0;
-  t.units = summary.units;
-  t.trials = summary.trials;
   t.tables = static_cast<int>(tables.size());
   return t;
 }
@@ -383,17 +382,15 @@ void add_bench_command(CLI::App& app) {
     nlohmann::json suite;
     if (!args->suite.empty()) {
       const auto t = time_suite(*bench_suite, args->jobs);
-      suite = {{"config", args->suite},
-               {"units", t.units},
-               {"trials", t.trials},
-               {"ablation_tables", t.tables},
-               {"wall_seconds", t.wall_seconds},
-               {"cpu_seconds", t.cpu_seconds}};
+      suite = {{"config", args->suite},          {"units", t.run.units},
+               {"trials", t.run.trials},         {"ablation_tables", t.tables},
+               {"wall_seconds", t.wall_seconds}, {"cpu_seconds", t.cpu_seconds}};
       if (!args->json)
         fmt::print(
             "{} from an empty store: {} units, {} trials and {} ablation tables in {} wall "
             "({:.1f} CPU-min)\n",
-            args->suite, t.units, t.trials, t.tables, minutes(t.wall_seconds), t.cpu_seconds / 60);
+            args->suite, t.run.units, t.run.trials, t.tables, minutes(t.wall_seconds),
+            t.cpu_seconds / 60);
     }
     if (args->json) {
       nlohmann::json out{
