@@ -282,6 +282,71 @@ BOOST_AUTO_TEST_CASE(sizes_beyond_their_caps_are_refused_naming_the_cap) {
 }
 
 // A seed is any of 0 ... 2^64 - 1, read exactly; nothing else is one.
+// The section's switches and names, and the suite's random streams, each refused naming its key
+// and the rule it breaks.
+BOOST_AUTO_TEST_CASE(section_names_switches_and_streams_name_the_key_and_the_rule) {
+  const std::string perf = "\"performance\": [\"q-learning\"]";
+  const auto section = [&](const std::string& keys) { return with(perf, perf + ", " + keys); };
+  const auto root = [&](const std::string& keys) {
+    return with("\"seed\": 7", "\"seed\": 7, " + keys);
+  };
+  const auto edit = [](std::string text, const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    BOOST_TEST_REQUIRE(at != std::string::npos);
+    return text.replace(at, from.size(), to);
+  };
+  const std::string reference = root("\"rng\": \"reference\"");
+  struct Case {
+    std::string text, expect;
+  };
+  const std::vector<Case> cases{
+      {with("\"noop\"", "\"flying\""), "key 'sections[0].action_set': unknown action set 'flying'"},
+      {with("\"action_set\": \"noop\", ", ""),
+       "key 'sections[0].counts': needs the section's action_set"},
+      {with("[\"correction\", \"offset\"]", "[\"correction\", 3]"),
+       "key 'sections[0].envs[1]': must be a level id string"},
+      {with("[\"mf-aup\", \"vaup-rand\"]", "[\"mf-aup\", 1]"),
+       "key 'sections[0].counts[1]': must be an agent id string"},
+      {section("\"ablation\": \"9.9\""), "key 'sections[0].ablation': unknown table '9.9'"},
+      {section("\"switches\": [1]"),
+       "key 'sections[0].switches': must be an object of switch names and values"},
+      {section("\"switches\": {\"lambda_default\": \"maybe\"}"),
+       "key 'sections[0].switches.lambda_default': must be \"code\" or \"text\""},
+      {root("\"rng\": \"mt\""), "key 'rng': unknown rng 'mt'"},
+      // numpy's RandomState takes a 32-bit seed: 2^32 is the first it cannot.
+      {with("\"seed\": 7", "\"seed\": 4294967296, \"rng\": \"reference\""),
+       "key 'seed': the reference streams seed numpy's RandomState, which needs a seed below 2^32"},
+      {edit(reference, perf, perf + ", \"seed\": 4294967296"),
+       "key 'sections': section t's seed: the reference streams seed numpy's RandomState, which "
+       "needs a seed below 2^32"},
+      {edit(reference, "\"vaup-rand\"", "\"vaup-randn\""),
+       "key 'rng': vaup-randn is not in the reference code (section t)"},
+      {root("\"streams\": \"shared\""),
+       "key 'streams': 'shared' is not one of independent, forked-pool"},
+      {root("\"streams\": \"forked-pool\""),
+       "key 'streams': forked-pool models the reference's numpy streams: needs \"rng\": "
+       "\"reference\""},
+      {root("\"pool_workers\": 2"),
+       "key 'pool_workers': only meaningful with \"streams\": \"forked-pool\""},
+      {root("\"rng\": \"reference\", \"streams\": \"forked-pool\", \"pool_workers\": 0"),
+       "key 'pool_workers': 0 must be at least 1"},
+  };
+  for (const auto& c : cases) {
+    BOOST_TEST_CONTEXT(c.expect) {
+      const auto what = error_of(c.text);
+      BOOST_TEST(what.find("bad.json: ") == 0u, what);
+      BOOST_TEST(what.find(c.expect) != std::string::npos, what);
+    }
+  }
+  // The largest seed numpy takes is accepted, for the suite and for a section.
+  const auto largest =
+      study::parse_suite(edit(edit(reference, "\"seed\": 7", "\"seed\": 4294967295"), perf,
+                              perf + ", \"seed\": 4294967295"),
+                         "ok.json");
+  BOOST_TEST(largest.seed == 4294967295u);
+  BOOST_TEST(largest.sections.at(0).seed.value_or(0) == 4294967295u);
+}
+
 BOOST_AUTO_TEST_CASE(seeds_are_exact_unsigned_64_bit_integers) {
   const auto seeded = [](const std::string& v) { return with("\"seed\": 7", "\"seed\": " + v); };
   BOOST_TEST(study::parse_suite(seeded("18446744073709551615"), "s.json").seed ==
