@@ -147,6 +147,70 @@ std::vector<ColumnDoc> csv_docs() {
   return out;
 }
 
+// A JSON key as the codebook describes it: one row of a `| key | type | meaning |` table. A
+// member field gives its meaning with key_doc(meaning); its name is its key and its type is
+// its member's (json_type), or key_doc(type, meaning) names the type where the member is
+// written otherwise (by its own writer). A custom key gives the words of each key it reads
+// (key_doc({{type, meaning}, ...})), the format key is `vaup-dataset/3`'s own row, and a
+// record written flat gives its table's rows at its place: each row is declared where its key
+// is. key_docs<T>() lists them in the table's order.
+struct KeyDoc {
+  std::string name;
+  std::string type;  // as the codebook prints it: string, integer, number, boolean, list, ...
+  std::string meaning;
+};
+
+// What key_doc() gives an entry; an empty type is the member's.
+struct KeyText {
+  std::string_view type;
+  std::string_view meaning;
+};
+
+// A member's type as the codebook prints it, for the types write_value writes: an id by its
+// name a string, an optional its value's "or null", a list of numbers as such, a record (or a
+// map) an object.
+template <class T>
+struct IsNumberList : std::false_type {};
+template <class T, class A>
+struct IsNumberList<std::vector<T, A>>
+    : std::bool_constant<std::is_arithmetic_v<T> && !std::is_same_v<T, bool>> {};
+
+template <class T>
+std::string json_type() {
+  if constexpr (IsOptional<T>::value)
+    return json_type<typename T::value_type>() + " or null";
+  else if constexpr (std::is_same_v<T, bool>)
+    return "boolean";
+  else if constexpr (std::is_floating_point_v<T>)
+    return "number";
+  else if constexpr (std::is_integral_v<T>)
+    return "integer";
+  else if constexpr (TabledId<T> || std::is_convertible_v<const T&, std::string_view>)
+    return "string";
+  else if constexpr (IsNumberList<T>::value)
+    return "list of numbers";
+  else if constexpr (IsVector<T>::value)
+    return "list";
+  else
+    return "object";
+}
+
+template <class... Entries>
+std::vector<KeyDoc> key_docs_of(const std::tuple<Entries...>& entries);
+
+// The codebook rows of record T's JSON keys, in its table's order. Throws std::logic_error
+// naming a key whose entry has no key_doc(): every key has its row.
+template <class T>
+std::vector<KeyDoc> key_docs() {
+  auto out = key_docs_of(Record<T>::fields);
+  for (const auto& d : out)
+    if (d.meaning.empty() || d.type.empty())
+      throw std::logic_error("JSON key '" + d.name +
+                             "' has no codebook row: give its entry a key_doc(" +
+                             (d.type.empty() ? "type, meaning" : "meaning") + ")");
+  return out;
+}
+
 // --- table entries -------------------------------------------------------------------------
 
 struct ReadByField {};  // field() or optional_field(), as the presence says
@@ -169,6 +233,7 @@ struct Field {
   bool in_csv = false;          // also a CSV column (csv_columns below) ...
   std::string_view csv_name{};  // ... of this name; empty: the key
   ColumnText column_text{};     // its codebook row's words (doc)
+  KeyText key_text{};           // its JSON key's codebook words (key_doc)
 
   constexpr Field optional() const {
     Field f = *this;
@@ -191,17 +256,23 @@ struct Field {
     f.column_text = {meaning, units};
     return f;
   }
+  constexpr Field key_doc(std::string_view meaning) const { return key_doc({}, meaning); }
+  constexpr Field key_doc(std::string_view type, std::string_view meaning) const {
+    Field f = *this;
+    f.key_text = {type, meaning};
+    return f;
+  }
   template <class R>
   constexpr Field<Owner, M, R, Writer, Check> read_by(R r) const {
-    return {key, member, presence, r, writer, check, in_csv, csv_name, column_text};
+    return {key, member, presence, r, writer, check, in_csv, csv_name, column_text, key_text};
   }
   template <class W>
   constexpr Field<Owner, M, Reader, W, Check> write_by(W w) const {
-    return {key, member, presence, reader, w, check, in_csv, csv_name, column_text};
+    return {key, member, presence, reader, w, check, in_csv, csv_name, column_text, key_text};
   }
   template <class C>
   constexpr Field<Owner, M, Reader, Writer, C> check_by(C c) const {
-    return {key, member, presence, reader, writer, c, in_csv, csv_name, column_text};
+    return {key, member, presence, reader, writer, c, in_csv, csv_name, column_text, key_text};
   }
 
   void csv_column(std::vector<std::string>& out) const {
@@ -214,6 +285,13 @@ struct Field {
     if (in_csv)
       out.push_back({csv_name.empty() ? key : csv_name, csv_type<M>(), column_text.meaning,
                      column_text.units});
+  }
+
+  // A member written by its own writer has no type of its member's: key_doc(type, meaning).
+  void key_doc_row(std::vector<KeyDoc>& out) const {
+    std::string type(key_text.type);
+    if (type.empty() && std::is_same_v<Writer, WriteByValue>) type = json_type<M>();
+    out.push_back({std::string(key), std::move(type), std::string(key_text.meaning)});
   }
 
   template <class J>
@@ -271,6 +349,9 @@ struct ConstantKey {
   std::string_view value;
   Check check;
 
+  void key_doc_row(std::vector<KeyDoc>& out) const {
+    out.push_back({std::string(key), "string", "`" + std::string(value) + "`"});
+  }
   template <class J, class Owner>
   void write(J& j, const Owner&) const {
     j[std::string(key)] = value;
@@ -300,6 +381,9 @@ struct FormatKey {
   std::string_view rewrite;
   OlderFormats older = OlderFormats::None;
 
+  void key_doc_row(std::vector<KeyDoc>& out) const {
+    out.push_back({"format", "string", "`" + std::string(kDatasetFormat) + "`"});
+  }
   template <class J, class Owner>
   void write(J& j, const Owner&) const {
     j["format"] = kDatasetFormat;
@@ -364,6 +448,16 @@ template <class... Entries>
 struct Nested {
   std::string_view key;
   std::tuple<Entries...> entries;
+  std::string_view meaning{};  // its codebook row's (key_doc); its type is object
+
+  constexpr Nested key_doc(std::string_view words) const {
+    Nested n = *this;
+    n.meaning = words;
+    return n;
+  }
+  void key_doc_row(std::vector<KeyDoc>& out) const {
+    out.push_back({std::string(key), "object", std::string(meaning)});
+  }
 
   template <class J, class Owner>
   void write(J& j, const Owner& o) const {
@@ -399,6 +493,19 @@ struct CustomKey {
   std::array<std::string_view, N> keys;  // the keys it reads (known_keys below)
   Write write_fn;
   Read read_fn;
+  std::array<KeyText, N> texts{};  // each key's codebook words (key_doc), in keys' order
+
+  // The type and meaning of each key it reads: key_doc({{"boolean", "..."}}).
+  constexpr CustomKey key_doc(const KeyText (&words)[N]) const {
+    CustomKey k = *this;
+    for (std::size_t i = 0; i < N; ++i) k.texts[i] = words[i];
+    return k;
+  }
+  void key_doc_row(std::vector<KeyDoc>& out) const {
+    for (std::size_t i = 0; i < N; ++i)
+      out.push_back(
+          {std::string(keys[i]), std::string(texts[i].type), std::string(texts[i].meaning)});
+  }
 
   template <class J, class Owner>
   void write(J& j, const Owner& o) const {
@@ -430,6 +537,7 @@ template <class Check>
 struct RecordCheck {
   Check check;
 
+  void key_doc_row(std::vector<KeyDoc>&) const {}  // reads no key
   template <class J, class Owner>
   void write(J&, const Owner&) const {}
   template <class J, class Owner>
@@ -459,6 +567,10 @@ void add_known_keys(std::vector<std::string_view>& out, const CustomKey<N, Write
 // entry for keys that several records share, so each is declared once.
 template <class Part>
 struct Flat {
+  void key_doc_row(std::vector<KeyDoc>& out) const {
+    auto part = key_docs_of(Record<Part>::fields);
+    out.insert(out.end(), part.begin(), part.end());
+  }
   template <class J, class Owner>
   void write(J& j, const Owner& o) const {
     const Part& part = o;
@@ -494,6 +606,15 @@ constexpr Flat<Part> flat() {
 template <class Part>
 void add_known_keys(std::vector<std::string_view>& out, const Flat<Part>&) {
   std::apply([&](const auto&... e) { (add_known_keys(out, e), ...); }, Record<Part>::fields);
+}
+
+// Every entry kind says which rows it gives (key_doc_row), so one that does not compiles no
+// codebook.
+template <class... Entries>
+std::vector<KeyDoc> key_docs_of(const std::tuple<Entries...>& entries) {
+  std::vector<KeyDoc> out;
+  std::apply([&](const auto&... e) { (e.key_doc_row(out), ...); }, entries);
+  return out;
 }
 
 // --- records -------------------------------------------------------------------------------
