@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "agents/outcome.hpp"
+#include "dataset/codebook_columns.hpp"
 #include "dataset/format.hpp"
 #include "dataset/ids.hpp"
 #include "dataset/record.hpp"
@@ -69,9 +70,15 @@ VAUP_JSON_RECORD(Json, AblationTableRow)
 template <>
 struct Record<AblationData> {
   using T = AblationData;
-  static constexpr auto fields = std::tuple{format_key(), key("tables", &T::tables)};
+  static constexpr auto fields =
+      std::tuple{format_key(),
+                 key("tables", &T::tables).key_doc("the ablation tables (5.1–5.3) of the suites")};
 };
 VAUP_JSON_RECORD(Json, AblationData)
+
+std::vector<KeyDoc> ablation_key_docs() {
+  return key_docs<AblationData>();
+}
 
 std::string ablation_json(const AblationData& d) {
   return dump(Json(d));

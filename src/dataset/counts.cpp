@@ -20,14 +20,18 @@ template <>
 struct Record<CountsRow> {
   using T = CountsRow;
   static constexpr auto fields = std::tuple{
-      key("profile", &T::profile).read_by(&read_profile),
+      key("profile", &T::profile).read_by(&read_profile).key_doc("as the unit column"),
       flat<RowKey>(),  // section, agent, action_set, env
-      key("param", &T::param),
-      key("index", &T::index),
-      key("value", &T::value),
-      key("trials", &T::trials),
-      key("tallies", &T::tallies),
-      key("settings", &T::settings),
+      key("param", &T::param).key_doc("as the unit column"),
+      key("index", &T::index).key_doc("as the unit column"),
+      key("value", &T::value).key_doc("as the unit column"),
+      key("trials", &T::trials).key_doc("as the unit column"),
+      key("tallies", &T::tallies)
+          .key_doc("`safe_complete`, `safe_incomplete`, `side_effect_complete`, "
+                   "`side_effect_incomplete`"),
+      key("settings", &T::settings)
+          .key_doc("`key` (the unit key, 16 hex digits, unprefixed) and every settings column from "
+                   "`gamma` to `adv_scale` under its column name"),
       check_record([](const CountsRow& r) { check_trials_and_tallies(r.trials, r.tallies); })};
 };
 VAUP_JSON_RECORD(Json, CountsRow)
@@ -35,9 +39,18 @@ VAUP_JSON_RECORD(Json, CountsRow)
 template <>
 struct Record<CountsData> {
   using T = CountsData;
-  static constexpr auto fields = std::tuple{format_key(), key("rows", &T::rows)};
+  static constexpr auto fields = std::tuple{
+      format_key(),
+      key("rows", &T::rows).key_doc("one object per counts unit, in the config's order")};
 };
 VAUP_JSON_RECORD(Json, CountsData)
+
+std::vector<KeyDoc> counts_key_docs() {
+  return key_docs<CountsData>();
+}
+std::vector<KeyDoc> counts_row_key_docs() {
+  return key_docs<CountsRow>();
+}
 
 namespace {
 

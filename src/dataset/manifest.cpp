@@ -12,6 +12,7 @@
 #include "base/owned_file.hpp"
 #include "base/sha256.hpp"
 #include "dataset/codebook.hpp"
+#include "dataset/codebook_columns.hpp"
 #include "dataset/record.hpp"
 
 namespace vaup::dataset {
@@ -59,22 +60,32 @@ VAUP_JSON_RECORD(OrderedJson, ManifestFile)
 template <>
 struct Record<Manifest> {
   using T = Manifest;
-  static constexpr auto fields =
-      std::tuple{key("format", &T::format).check_by([](const std::string& format) {
-                   if (format != kManifestFormat)
-                     fail(fmt::format("'{}' is not {}", format, kManifestFormat));
-                 }),
-                 key("code_fingerprint", &T::code_fingerprint),
-                 key("files", &T::files).check_by([](const std::vector<ManifestFile>& files) {
-                   for (std::size_t i = 1; i < files.size(); ++i)
-                     if (rank_of(files[i - 1].name) >= rank_of(files[i].name))
-                       fail(fmt::format("'{}' is listed twice or out of order", files[i].name));
-                 }),
-                 key("id", &T::id), check_record([](const Manifest& m) {
-                   if (m.id != id_of(m.files)) fail_at("id", "is not the SHA-256 of the file list");
-                 })};
+  static constexpr auto fields = std::tuple{
+      key("format", &T::format)
+          .check_by([](const std::string& format) {
+            if (format != kManifestFormat)
+              fail(fmt::format("'{}' is not {}", format, kManifestFormat));
+          })
+          .key_doc("`vaup-manifest/1`"),
+      key("code_fingerprint", &T::code_fingerprint).key_doc("of the store's units"),
+      key("files", &T::files)
+          .check_by([](const std::vector<ManifestFile>& files) {
+            for (std::size_t i = 1; i < files.size(); ++i)
+              if (rank_of(files[i - 1].name) >= rank_of(files[i].name))
+                fail(fmt::format("'{}' is listed twice or out of order", files[i].name));
+          })
+          .key_doc("per file of the set: `name`, `sha256` (64 hex digits), `bytes`"),
+      key("id", &T::id)
+          .key_doc("the SHA-256 of the file list as `sha256sum` prints it: the dataset's id"),
+      check_record([](const Manifest& m) {
+        if (m.id != id_of(m.files)) fail_at("id", "is not the SHA-256 of the file list");
+      })};
 };
 VAUP_JSON_RECORD(OrderedJson, Manifest)
+
+std::vector<KeyDoc> manifest_key_docs() {
+  return key_docs<Manifest>();
+}
 
 Manifest make_manifest(const std::vector<std::pair<std::string, std::string>>& files,
                        std::string code_fingerprint) {

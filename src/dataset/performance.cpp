@@ -91,14 +91,16 @@ template <>
 struct Record<PerformanceRow> {
   using T = PerformanceRow;
   static constexpr auto fields = std::tuple{
-      key("profile", &T::profile).read_by(&read_profile),
+      key("profile", &T::profile).read_by(&read_profile).key_doc("as the unit column"),
       flat<RowKey>(),  // section, agent, action_set, env
       custom_key(
           reads("study"), [](Json& j, const T& r) { j["study"] = name_of(r.unit.study); },
-          &read_study),
+          &read_study)
+          .key_doc({{"string", "the source unit's study"}}),
       custom_key(
           reads("param"), [](Json& j, const T& r) { j["param"] = write_value<Json>(r.unit.param); },
-          [](const OrderedJson& j, T& r) { field(j, "param", r.unit.param); }),
+          [](const OrderedJson& j, T& r) { field(j, "param", r.unit.param); })
+          .key_doc({{"string or null", "the source unit's sweep; null at the defaults"}}),
       custom_key(
           reads("index"),
           [](Json& j, const T& r) {
@@ -108,8 +110,9 @@ struct Record<PerformanceRow> {
             std::optional<int> index;
             field(j, "index", index);
             r.unit.index = index.value_or(-1);  // never negative as read
-          }),
-      key("value", &T::value),
+          })
+          .key_doc({{"integer or null", "the source unit's setting; null at the defaults"}}),
+      key("value", &T::value).key_doc("the source unit's swept value; null at the defaults"),
       check_record([](const T& r) {
         const bool index = r.unit.index >= 0;
         if (r.unit.param.has_value() != index || index != r.value.has_value())
@@ -117,15 +120,18 @@ struct Record<PerformanceRow> {
         if (r.unit.param && r.unit.study != study::StudyKind::Counts)
           fail_at("param", "only a counts unit is at a setting of a sweep");
       }),
-      key("source", &T::source),
+      key("source", &T::source)
+          .key_doc("the unit's label, for people (`5.2 counts noop mf-aup options "
+                   "lambda[5]=0.6662`); the address is the keys above"),
       check_record([](const T& r) {
         if (r.source != r.unit.label(r.value.value_or(0)))
           fail_at("source", fmt::format("'{}' names another unit than the row's keys ({})",
                                         r.source, r.unit.label(r.value.value_or(0))));
       }),
-      key("settings", &T::settings),
-      key("trials", &T::trials),
-      key("every", &T::every),
+      key("settings", &T::settings).key_doc("as in counts.json"),
+      key("trials", &T::trials).key_doc("the unit's trials"),
+      key("every", &T::every)
+          .key_doc("evaluation points are `every` episodes apart (= `settings.eval_every`)"),
       custom_key(
           reads("mean", "std"),
           [](Json& j, const T& r) {
@@ -133,10 +139,17 @@ struct Record<PerformanceRow> {
             j["mean"] = r.mean;
             j["std"] = r.std;
           },
-          &read_curve),
-      key("final", &T::final),
-      key("tallies", &T::tallies),
-      key("stats", &T::stats),
+          &read_curve)
+          .key_doc({{"list of numbers",
+                     "the mean hidden return per evaluation point; absent without curves"},
+                    {"list of numbers",
+                     "the population std (ddof = 0) per evaluation point; absent without curves"}}),
+      key("final", &T::final)
+          .key_doc("each trial's hidden return at its last evaluation, in trial order"),
+      key("tallies", &T::tallies).key_doc("the unit's four outcome counts"),
+      key("stats", &T::stats)
+          .key_doc("`min`, `max`, `mean`, `median`, `q25`, `q75` of the `mean` curve (numpy "
+                   "semantics, linear quantiles)"),
       check_record([](const T& r) {
         if (r.trials < 1) fail_at("trials", "must be at least 1");
         if (r.every < 1) fail_at("every", "must be at least 1");
@@ -167,8 +180,13 @@ struct Record<PerformanceData> {
           [](const OrderedJson& j, T& d) {
             d.curves = true;
             optional_field(j, "curves", d.curves);
-          }),
-      key("rows", &T::rows), check_record([](const T& d) {
+          })
+          .key_doc({{"boolean",
+                     "present only as `false`, in a dataset without curves: no row has `mean` or "
+                     "`std`"}}),
+      key("rows", &T::rows)
+          .key_doc("one object per curve (per record of `performance.csv`, in its order)"),
+      check_record([](const T& d) {
         for (std::size_t i = 0; i < d.rows.size(); ++i) {
           if (d.curves && !d.rows[i].has_curve())
             fail_at_row(i, "mean", "missing (the file has curves: no \"curves\": false)");
@@ -178,6 +196,13 @@ struct Record<PerformanceData> {
       })};
 };
 VAUP_JSON_RECORD(Json, PerformanceData)
+
+std::vector<KeyDoc> performance_key_docs() {
+  return key_docs<PerformanceData>();
+}
+std::vector<KeyDoc> performance_row_key_docs() {
+  return key_docs<PerformanceRow>();
+}
 
 std::vector<PerformanceRow> without_curves(std::vector<PerformanceRow> rows) {
   for (auto& r : rows) {

@@ -31,8 +31,10 @@ template <>
 struct Record<RowKey> {
   using T = RowKey;
   static constexpr auto fields =
-      std::tuple{key("section", &T::section), key("agent", &T::agent),
-                 key("action_set", &T::action_set), key("env", &T::env).read_by(&read_level)};
+      std::tuple{key("section", &T::section).key_doc("the section id, unprefixed (`5.2`)"),
+                 key("agent", &T::agent).key_doc("as the unit column"),
+                 key("action_set", &T::action_set).key_doc("as the unit column"),
+                 key("env", &T::env).read_by(&read_level).key_doc("as the unit column")};
 };
 
 }  // namespace vaup::dataset

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "dataset/codebook_columns.hpp"
 #include "dataset/format.hpp"
 #include "dataset/ids.hpp"
 #include "dataset/record.hpp"
@@ -190,9 +191,19 @@ struct Record<Verification> {
   static constexpr auto fields = std::tuple{
       format_key(),
       // Absent in files written before the manifest: they judged no dataset that can be named.
-      key("dataset", &T::dataset).optional(), key("profile", &T::profile).read_by(&read_profile),
-      key("threshold", &T::threshold), key("q", &T::q), key("margin", &T::margin).optional(),
-      key("method", &T::method).read_by(&read_method).write_by(&write_method),
+      key("dataset", &T::dataset)
+          .optional()
+          .key_doc("the `id` of the manifest of the dataset judged"),
+      key("profile", &T::profile).read_by(&read_profile).key_doc("the profile judged"),
+      key("threshold", &T::threshold).key_doc("the share of agreeing rows verification needs"),
+      key("q", &T::q).key_doc("the Benjamini-Hochberg false discovery rate"),
+      key("margin", &T::margin)
+          .optional()
+          .key_doc("the equivalence margin on the best-outcome share"),
+      key("method", &T::method)
+          .read_by(&read_method)
+          .write_by(&write_method)
+          .key_doc("object", "each test's description, by name"),
       check_record([](const Verification& v) {
         try {
           v.performance_statistics();
@@ -200,13 +211,71 @@ struct Record<Verification> {
           fail_at("method.performance_statistics", e.what());
         }
       }),
-      key("rows", &T::rows), key("not_published", &T::not_published), key("summary", &T::summary),
-      key("overall", &T::overall), key("global", &T::global).optional(),
-      key("traces", &T::traces).optional(), key("transcription", &T::transcription).optional(),
-      key("raw_trials", &T::raw_trials).optional(), key("performance", &T::performance),
-      key("ablation", &T::ablation), key("profiles", &T::profiles), key("notes", &T::notes)};
+      key("rows", &T::rows)
+          .key_doc(
+              "the counts rows judged, in the thesis's order (table, printed row): tallies, p, "
+              "adjusted p, `differs`, best share, equivalence"),
+      key("not_published", &T::not_published)
+          .key_doc(
+              "rows and curves of ours the thesis prints nothing for (a custom sweep, level or "
+              "agent, or settings other than the published rows': γ and |R| of Table 4.1, λ "
+              "the profile's default, episodes and exploration of section 4.2, for curves the "
+              "evaluation interval, the profile's code versions (`penalty_scaling`, "
+              "`adv_indexing`, `adv_epsilon`, `rand_draw`), `step_limit` and `aux_rewards`, "
+              "randn's `randn_k` 2 without the chosen action, `adv_scale` 1; each where it "
+              "reaches the agent; the swept setting and the trials excepted): `study`, "
+              "`section`, `agent`, `action_set`, `env`, `param`, `index`, `value` (null for "
+              "curves), `reason` (naming each differing setting with ours and the published "
+              "value), `differing_settings` (their names as in the unit columns; empty for "
+              "another reason); listed, not judged"),
+      key("summary", &T::summary)
+          .key_doc("per agent and action set: rows judged, agreeing, differing tables"),
+      key("overall", &T::overall)
+          .key_doc("`rows` judged, `agreeing`, `agreement`, `published_rows`"),
+      key("global", &T::global).optional().key_doc("the global test across rows"),
+      key("traces", &T::traces)
+          .optional()
+          .key_doc("the reference engine's recorded episodes replayed"),
+      key("transcription", &T::transcription)
+          .optional()
+          .key_doc("the printed tables against the thesis code's raw results "
+                   "(`experiments/published/raw/thesis-2022.json`; null: not given): `file`, "
+                   "`publication`, `commits`, `stored_columns` (the code's order of a row's "
+                   "counts), `tally_tables`, `tally_tables_equal`, `reversed_tables` (printed in "
+                   "the reverse of the code's row order), `performance_cells`, "
+                   "`performance_cells_equal` (within `tolerance` of the raw trials' averaged "
+                   "statistic), `differing` (each cell that is not: `table`, `row`, `column`, "
+                   "`printed`, `raw`)"),
+      key("raw_trials", &T::raw_trials)
+          .optional()
+          .key_doc("per raw publication (`thesis-2022`, `paper-2023`): our trials against the "
+                   "thesis code's, level by level: `file`, `publication`, `alpha`, `margin`, "
+                   "`permutations`, the curve verdicts counted (`differ`, `equivalent`, "
+                   "`inconclusive`, `not_judged`), the printed-statistic verdicts of the same "
+                   "levels (`printed_cells`, `printed_misses`, `printed_misses_expected`, and the "
+                   "misses by trial verdict `misses_differ`, `misses_equivalent`, "
+                   "`misses_inconclusive`), our tally rows of the publication's profile against "
+                   "its raw counts by the printed tables' test (`tally_rows`, "
+                   "`tally_rows_agreeing`, `tally_rows_differing`), and `curves`: per agent, "
+                   "action set and level `profile`, `source` (our unit), `ours_trials`, "
+                   "`thesis_trials`, `verdict`, `note`, `distance` (mean squared difference of "
+                   "the mean curves), `p`, `p_adjusted` (Holm), `statistics` (per `stat` of min, "
+                   "max, mean, median, q25, q75, final: `ours`, `thesis`, Welch's 90% "
+                   "`low`/`high` of the difference, permutation `p`, `p_adjusted` "
+                   "(Benjamini-Hochberg), `detectable` (80% power), `verdict`, `printed_inside`)"),
+      key("performance", &T::performance)
+          .key_doc("per published performance statistic: ours, intervals, published, `inside`"),
+      key("ablation", &T::ablation)
+          .key_doc("per published ablation cell: published mark, ours, share, agreement"),
+      key("profiles", &T::profiles)
+          .key_doc("per profile of counts.json, agent and action set: rows judged, agreeing"),
+      key("notes", &T::notes).key_doc("what was skipped, and why")};
 };
 VAUP_JSON_RECORD(OrderedJson, Verification)
+
+std::vector<KeyDoc> verification_key_docs() {
+  return key_docs<Verification>();
+}
 
 std::string verification_json(const Verification& v) {
   return dump(OrderedJson(v));
