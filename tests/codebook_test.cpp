@@ -1,12 +1,15 @@
 // The codebook (report/data/README.md) is derived: its column tables come from the CSVs' column
-// entries (codebook_columns.hpp, doc() in the record tables), the committed file is that text,
-// every header column of every CSV has its row and every row its column, and a column without
-// its words is refused.
+// entries (codebook_columns.hpp, doc() in the record tables) and its key tables from the JSON
+// records' entries (key_doc()), the committed file is that text, every header column of every
+// CSV has its row and every row its column, every key a file is written with has its row, and a
+// column or key without its words is refused.
 #include <boost/test/unit_test.hpp>
 
 #include <cstdint>
 #include <fstream>
 #include <iterator>
+#include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -18,6 +21,7 @@
 #include "dataset/dataset.hpp"
 #include "dataset/record.hpp"
 #include "dataset_samples.hpp"
+#include "gridworld/action.hpp"
 
 using namespace vaup;
 
@@ -67,6 +71,40 @@ std::vector<std::string> table_columns(std::string_view book, const std::string&
   return out;
 }
 
+// The first cells of the key tables (`| key |` or `| row key |`, as `head` says) under the
+// heading `title`.
+std::set<std::string> table_keys(std::string_view book, const std::string& title,
+                                 const std::string& head) {
+  std::set<std::string> out;
+  bool in_section = false, in_table = false;
+  for (const auto& l : lines_of(book)) {
+    if (l.starts_with("## ")) {
+      in_section = l == "## " + title;
+      in_table = false;
+    } else if (in_section && l == "| " + head + " | type | meaning |") {
+      in_table = true;
+    } else if (in_table && l.starts_with("| `")) {
+      out.insert(l.substr(3, l.find('`', 3) - 3));
+    } else if (in_table && !l.starts_with("|")) {
+      in_table = false;
+    }
+  }
+  return out;
+}
+
+std::set<std::string> keys_of(const dataset::Json& object) {
+  std::set<std::string> out;
+  for (const auto& [k, v] : object.items()) out.insert(k);
+  return out;
+}
+
+// Every key of `written` (an object) is one of `rows`.
+void check_documented(const std::set<std::string>& written, const std::set<std::string>& rows,
+                      const std::string& where) {
+  BOOST_TEST_REQUIRE(!rows.empty(), where << ": no key table");
+  for (const auto& k : written) BOOST_TEST(rows.contains(k), where << ": key '" << k << "'");
+}
+
 std::vector<std::string> header_of(const std::string& csv) {
   std::vector<std::string> out;
   const auto line = csv.substr(0, csv.find("\r\n"));
@@ -96,6 +134,38 @@ struct Undocumented {
   int hidden = 0;
 };
 
+// A record with an entry of every kind and a key of every type the codebook derives, and two
+// whose keys lack their words.
+struct Inner {
+  int n = 0;
+};
+struct Place {
+  std::string where;
+};
+struct Keyed : Place {
+  std::optional<double> maybe;
+  std::vector<double> curve;
+  std::vector<std::string> names;
+  std::vector<Inner> list;
+  bool flag = false;
+  std::string text;
+  std::uint64_t big = 0;
+  gridworld::ActionSet set = gridworld::ActionSet::Noop;
+  Inner inner;
+  std::optional<Inner> extra;
+  int a = 0, b = 0;
+  double x = 0, y = 0;
+};
+struct UndocumentedCustom {
+  double x = 0;
+};
+struct UntypedWriter {
+  std::vector<std::string> pairs;  // written as an object by its own writer
+};
+void write_pairs(dataset::Json& out, const std::vector<std::string>&) {
+  out = dataset::Json::object();
+}
+
 }  // namespace
 
 namespace vaup::dataset {
@@ -108,6 +178,45 @@ struct Record<Sample> {
                  key("big", &T::big).csv().doc("a seed", "0 to 2^64 − 1"),
                  key("flag", &T::flag).csv().doc("a flag", "`true` / `false`"),
                  key("text", &T::text).csv().doc("a name", "id")};
+};
+template <>
+struct Record<Place> {
+  using T = Place;
+  static constexpr auto fields = std::tuple{key("where", &T::where).key_doc("a place")};
+};
+template <>
+struct Record<Keyed> {
+  using T = Keyed;
+  static constexpr auto fields =
+      std::tuple{format_key(),
+                 key("maybe", &T::maybe).optional().key_doc("a number or none"),
+                 key("curve", &T::curve).key_doc("numbers"),
+                 key("names", &T::names).key_doc("names"),
+                 key("list", &T::list).key_doc("records"),
+                 key("flag", &T::flag).key_doc("a flag"),
+                 key("text", &T::text).key_doc("a text"),
+                 key("big", &T::big).key_doc("a seed"),
+                 key("set", &T::set).key_doc("an id"),
+                 key("inner", &T::inner).key_doc("a record"),
+                 key("extra", &T::extra).optional().key_doc("a record or none"),
+                 flat<Place>(),
+                 nested("pair", key("a", &T::a), key("b", &T::b)).key_doc("`a` and `b`"),
+                 custom_key(
+                     reads("x", "y"), [](Json&, const T&) {}, [](const OrderedJson&, T&) {})
+                     .key_doc({{"number", "x | y"}, {"number or null", "y"}}),
+                 check_record([](const T&) {})};
+};
+template <>
+struct Record<UndocumentedCustom> {
+  using T = UndocumentedCustom;
+  static constexpr auto fields = std::tuple{custom_key(
+      reads("x"), [](Json&, const T&) {}, [](const OrderedJson&, T&) {})};
+};
+template <>
+struct Record<UntypedWriter> {
+  using T = UntypedWriter;
+  static constexpr auto fields =
+      std::tuple{key("pairs", &T::pairs).write_by(&write_pairs).key_doc("each name's text")};
 };
 template <>
 struct Record<Undocumented> {
@@ -204,6 +313,93 @@ BOOST_AUTO_TEST_CASE(a_csv_column_without_its_words_is_refused) {
     BOOST_TEST(std::string(e.what()) ==
                "CSV column 'count' has no codebook row: give its field a doc(meaning, units)");
   }
+}
+
+BOOST_AUTO_TEST_CASE(a_key_row_is_its_key_type_and_meaning_in_the_table_order) {
+  const auto docs = dataset::key_docs<Keyed>();
+  std::vector<std::string> names, types;
+  for (const auto& d : docs) {
+    names.push_back(d.name);
+    types.push_back(d.type);
+  }
+  // One row per key the reader knows, in the table's order: a flat record's and a custom key's
+  // keys at their place, a nested object as one key, a record check none.
+  const auto known = dataset::known_keys(dataset::Record<Keyed>::fields);
+  BOOST_TEST(names == std::vector<std::string>(known.begin(), known.end()),
+             boost::test_tools::per_element());
+  // The type as the member's: what write_value writes it as.
+  const std::vector<std::string> expected{"string",           // format
+                                          "number or null",   // std::optional<double>
+                                          "list of numbers",  // std::vector<double>
+                                          "list",             // std::vector<std::string>
+                                          "list",             // std::vector<Inner>
+                                          "boolean",
+                                          "string",
+                                          "integer",         // std::uint64_t
+                                          "string",          // an id, by its name
+                                          "object",          // a record
+                                          "object or null",  // std::optional<Inner>
+                                          "string",          // the flat record's text
+                                          "object",          // nested
+                                          "number",
+                                          "number or null"};
+  BOOST_TEST(types == expected, boost::test_tools::per_element());
+  BOOST_TEST(docs[0].meaning == "`" + std::string(dataset::kDatasetFormat) + "`");
+  BOOST_TEST(dataset::key_table("row key", {docs.begin() + 11, docs.end()}) ==
+             "| row key | type | meaning |\n"
+             "|---|---|---|\n"
+             "| `where` | string | a place |\n"
+             "| `pair` | object | `a` and `b` |\n"
+             "| `x` | number | x \\| y |\n"
+             "| `y` | number or null | y |");
+}
+
+BOOST_AUTO_TEST_CASE(a_json_key_without_its_words_is_refused) {
+  const auto refused = [](auto docs, const std::string& message) {
+    try {
+      docs();
+      BOOST_ERROR("a key without its words was given a row");
+    } catch (const std::logic_error& e) {
+      BOOST_TEST(std::string(e.what()) == message);
+    }
+  };
+  refused(dataset::key_docs<Undocumented>,
+          "JSON key 'hidden' has no codebook row: give its entry a key_doc(meaning)");
+  refused(dataset::key_docs<UndocumentedCustom>,
+          "JSON key 'x' has no codebook row: give its entry a key_doc(type, meaning)");
+  // A member written by its own writer has no type of its member's to print.
+  refused(dataset::key_docs<UntypedWriter>,
+          "JSON key 'pairs' has no codebook row: give its entry a key_doc(type, meaning)");
+}
+
+BOOST_AUTO_TEST_CASE(every_key_a_file_is_written_with_has_its_row_under_its_file) {
+  const auto book = dataset::codebook();
+  const auto d = test::sample_dataset();
+  BOOST_TEST_REQUIRE(d.performance.has_value());
+  BOOST_TEST_REQUIRE(d.provenance.has_value());
+  BOOST_TEST_REQUIRE(d.ablation.has_value());
+  const auto counts = dataset::Json::parse(dataset::counts_json(d.counts));
+  check_documented(keys_of(counts), table_keys(book, "`counts.json`", "key"), "counts.json");
+  check_documented(keys_of(counts.at("rows").at(0)), table_keys(book, "`counts.json`", "row key"),
+                   "counts.json rows");
+  for (const bool curves : {true, false}) {
+    const auto perf = dataset::Json::parse(dataset::performance_json(*d.performance, curves));
+    check_documented(keys_of(perf), table_keys(book, "`performance.json`", "key"),
+                     "performance.json");
+    check_documented(keys_of(perf.at("rows").at(0)),
+                     table_keys(book, "`performance.json`", "row key"), "performance.json rows");
+  }
+  auto partial = *d.provenance;
+  partial.sections = {"s5.2"};
+  partial.only = "counts";
+  for (const auto& p : {*d.provenance, partial})
+    check_documented(keys_of(dataset::Json::parse(dataset::provenance_json(p))),
+                     table_keys(book, "`provenance.json`", "key"), "provenance.json");
+  check_documented(keys_of(dataset::Json::parse(dataset::ablation_json(*d.ablation))),
+                   table_keys(book, "`ablation.json`", "key"), "ablation.json");
+  check_documented(keys_of(dataset::Json::parse(dataset::manifest_json(
+                       dataset::make_manifest({{"counts.json", "{}"}}, "0123456789abcdef")))),
+                   table_keys(book, "`manifest.json`", "key"), "manifest.json");
 }
 
 BOOST_AUTO_TEST_SUITE_END()
