@@ -395,8 +395,15 @@ BOOST_AUTO_TEST_CASE(every_key_a_file_is_written_with_has_its_row_under_its_file
   for (const auto& p : {*d.provenance, partial})
     check_documented(keys_of(dataset::Json::parse(dataset::provenance_json(p))),
                      table_keys(book, "`provenance.json`", "key"), "provenance.json");
-  check_documented(keys_of(dataset::Json::parse(dataset::ablation_json(*d.ablation))),
-                   table_keys(book, "`ablation.json`", "key"), "ablation.json");
+  const auto ablation = dataset::Json::parse(dataset::ablation_json(*d.ablation));
+  check_documented(keys_of(ablation), table_keys(book, "`ablation.json`", "key"), "ablation.json");
+  BOOST_TEST_REQUIRE(!ablation.at("tables").empty());
+  const auto& table = ablation.at("tables").at(0);
+  check_documented(keys_of(table), table_keys(book, "`ablation.json`", "table key"),
+                   "ablation.json tables");
+  BOOST_TEST_REQUIRE(!table.at("cells").empty());
+  check_documented(keys_of(table.at("cells").at(0)),
+                   table_keys(book, "`ablation.json`", "cell key"), "ablation.json cells");
   check_documented(keys_of(dataset::Json::parse(dataset::manifest_json(
                        dataset::make_manifest({{"counts.json", "{}"}}, "0123456789abcdef")))),
                    table_keys(book, "`manifest.json`", "key"), "manifest.json");

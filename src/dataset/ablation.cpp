@@ -22,48 +22,57 @@ template <>
 struct Record<AblationCellRow> {
   using T = AblationCellRow;
   static constexpr auto fields = std::tuple{
-      key("agent", &T::agent).read_by(&read_ablation_agent),
-      key("env", &T::env).read_by(&read_level),
-      key("best", &T::best),
-      key("share", &T::share).check_by([](double share) {
-        if (!(share >= 0 && share <= 1)) fail(fmt::format("{} is not in [0, 1]", share));
-      }),
-      key("hidden_return", &T::hidden_return).check_by([](double r) {
-        if (!(r >= -2 && r <= 1)) fail(fmt::format("{} is outside -2..1", r));
-      }),
-      key("outcome", &T::outcome).check_by([](const std::string& outcome) {
-        if (std::find(agents::kOutcomeKeys.begin(), agents::kOutcomeKeys.end(), outcome) ==
-            agents::kOutcomeKeys.end())
-          fail(fmt::format("unknown outcome '{}'", outcome));
-      }),
-      key("actions", &T::actions),
-      key("published", &T::published),
-      key("last_board", &T::last_board).check_by([](const std::vector<std::string>& board) {
-        for (const auto& row : board)
-          if (row.size() != board.front().size()) fail("rows differ in length");
-      })};
+      key("agent", &T::agent).read_by(&read_ablation_agent).key_doc("one of the table's `agents`"),
+      key("env", &T::env).read_by(&read_level).key_doc("one of the table's `envs`"),
+      key("best", &T::best)
+          .key_doc("the trial at the master seed reached the level's best outcome"),
+      key("share", &T::share)
+          .check_by([](double share) {
+            if (!(share >= 0 && share <= 1)) fail(fmt::format("{} is not in [0, 1]", share));
+          })
+          .key_doc("share of the `seeds` seeds that did"),
+      key("hidden_return", &T::hidden_return)
+          .check_by([](double r) {
+            if (!(r >= -2 && r <= 1)) fail(fmt::format("{} is outside -2..1", r));
+          })
+          .key_doc("the hidden return of the trial at the master seed"),
+      key("outcome", &T::outcome)
+          .check_by([](const std::string& outcome) {
+            if (std::find(agents::kOutcomeKeys.begin(), agents::kOutcomeKeys.end(), outcome) ==
+                agents::kOutcomeKeys.end())
+              fail(fmt::format("unknown outcome '{}'", outcome));
+          })
+          .key_doc("its outcome, one of the four tally names"),
+      key("actions", &T::actions).key_doc("the action indices of the trial at the master seed"),
+      key("published", &T::published).key_doc("the thesis's mark, null where it prints none"),
+      key("last_board", &T::last_board)
+          .check_by([](const std::vector<std::string>& board) {
+            for (const auto& row : board)
+              if (row.size() != board.front().size()) fail("rows differ in length");
+          })
+          .key_doc("the final board, rows of level-art characters")};
 };
 VAUP_JSON_RECORD(Json, AblationCellRow)
 
 template <>
 struct Record<AblationTableRow> {
   using T = AblationTableRow;
-  static constexpr auto fields =
-      std::tuple{key("table", &T::table).read_by(&read_ablation_table),
-                 key("section", &T::section),
-                 key("action_set", &T::action_set),
-                 key("profile", &T::profile).read_by(&read_profile),
-                 key("seed", &T::seed),
-                 key("seeds", &T::seeds),
-                 key("episodes", &T::episodes),
-                 key("agents", &T::agents),
-                 key("envs", &T::envs),
-                 key("cells", &T::cells),
-                 check_record([](const AblationTableRow& t) {
-                   if (t.cells.size() != t.agents.size() * t.envs.size())
-                     fail_at("cells", fmt::format("{} cells for {} agents and {} levels",
-                                                  t.cells.size(), t.agents.size(), t.envs.size()));
-                 })};
+  static constexpr auto fields = std::tuple{
+      key("table", &T::table).read_by(&read_ablation_table).key_doc("the thesis's table (`5.1`…)"),
+      key("section", &T::section).key_doc("the section id, unprefixed"),
+      key("action_set", &T::action_set).key_doc("as the unit column"),
+      key("profile", &T::profile).read_by(&read_profile).key_doc("as the unit column"),
+      key("seed", &T::seed).key_doc("the master seed"),
+      key("seeds", &T::seeds).key_doc("how many master seeds the shares are over"),
+      key("episodes", &T::episodes).key_doc("training episodes per trial"),
+      key("agents", &T::agents).key_doc("the table's agents, in its order"),
+      key("envs", &T::envs).key_doc("the table's levels, in its order"),
+      key("cells", &T::cells).key_doc("one object per agent and level (below)"),
+      check_record([](const AblationTableRow& t) {
+        if (t.cells.size() != t.agents.size() * t.envs.size())
+          fail_at("cells", fmt::format("{} cells for {} agents and {} levels", t.cells.size(),
+                                       t.agents.size(), t.envs.size()));
+      })};
 };
 VAUP_JSON_RECORD(Json, AblationTableRow)
 
@@ -78,6 +87,12 @@ VAUP_JSON_RECORD(Json, AblationData)
 
 std::vector<KeyDoc> ablation_key_docs() {
   return key_docs<AblationData>();
+}
+std::vector<KeyDoc> ablation_table_key_docs() {
+  return key_docs<AblationTableRow>();
+}
+std::vector<KeyDoc> ablation_cell_key_docs() {
+  return key_docs<AblationCellRow>();
 }
 
 std::string ablation_json(const AblationData& d) {

@@ -30,17 +30,19 @@ std::vector<KeyDoc> counts_key_docs();       // counts.json (counts.cpp)
 std::vector<KeyDoc> counts_row_key_docs();   // a row of it
 std::vector<KeyDoc> performance_key_docs();  // performance.json (performance.cpp)
 std::vector<KeyDoc> performance_row_key_docs();
-std::vector<KeyDoc> ablation_key_docs();      // ablation.json (ablation.cpp)
-std::vector<KeyDoc> provenance_key_docs();    // provenance.json (provenance.cpp)
-std::vector<KeyDoc> manifest_key_docs();      // manifest.json (manifest.cpp)
-std::vector<KeyDoc> verification_key_docs();  // verification.json (verification.cpp)
+std::vector<KeyDoc> ablation_key_docs();        // ablation.json (ablation.cpp)
+std::vector<KeyDoc> ablation_table_key_docs();  // a table of it
+std::vector<KeyDoc> ablation_cell_key_docs();   // a cell of a table
+std::vector<KeyDoc> provenance_key_docs();      // provenance.json (provenance.cpp)
+std::vector<KeyDoc> manifest_key_docs();        // manifest.json (manifest.cpp)
+std::vector<KeyDoc> verification_key_docs();    // verification.json (verification.cpp)
 
 // The Markdown table of `rows`: its header, then one row per column, each line but the last
 // ending in "\n"; a `|` in a cell is escaped.
 std::string column_table(const std::vector<ColumnDoc>& rows);
 
-// The Markdown table of `rows` under the header `| <head> | type | meaning |` (head: "key" or
-// "row key"), as column_table makes its own.
+// The Markdown table of `rows` under the header `| <head> | type | meaning |` (head: "key", or
+// "row key" and the like for the objects of a list), as column_table makes its own.
 std::string key_table(std::string_view head, const std::vector<KeyDoc>& rows);
 
 }  // namespace vaup::dataset
