@@ -1,7 +1,8 @@
 # The codebook's prose, embedded so every dataset directory `vaup run` writes gets the codebook
-# (codebook.hpp); its column tables are filled in from the CSVs' column entries
-# (codebook_columns.hpp). Editing it reconfigures. report/data/README.md is the codebook as
-# derived (tests/codebook_test.cpp checks it; the `codebook` target below writes it).
+# (codebook.hpp); its column tables are filled in from the CSVs' column entries and its key
+# tables from the JSON records' key entries (codebook_columns.hpp). Editing it reconfigures.
+# report/data/README.md is the codebook as derived (tests/codebook_test.cpp checks it; the
+# `codebook` target below writes it).
 set(VAUP_CODEBOOK_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/codebook.md.in)
 file(READ ${VAUP_CODEBOOK_SOURCE} VAUP_CODEBOOK_TEXT)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${VAUP_CODEBOOK_SOURCE})
@@ -18,7 +19,8 @@ vaup_build_fast(vaup_dataset PCH vaup_pch UPPER)
 
 # `cmake --build build --target codebook` writes the codebook as this build derives it into the
 # committed dataset directories (report/data, report/data/extensions-full), as `vaup run` would,
-# after an edit of codebook.md.in or of a CSV column's doc(); built only for it.
+# after an edit of codebook.md.in, of a CSV column's doc() or of a JSON key's key_doc(); built
+# only for it.
 add_executable(vaup_codebook EXCLUDE_FROM_ALL codebook_main.cpp)
 target_link_libraries(vaup_codebook PRIVATE vaup_dataset)
 add_custom_target(

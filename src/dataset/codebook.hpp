@@ -7,7 +7,8 @@ namespace vaup::dataset {
 
 // The dataset's codebook (every file's columns, types, meanings and encodings): the prose of
 // codebook.md.in, embedded at build time so a dataset written anywhere carries it, with its
-// column tables filled in from the CSVs' column entries (codebook_columns.hpp).
+// column tables filled in from the CSVs' column entries and its key tables from the JSON
+// records' key entries (codebook_columns.hpp).
 // report/data/README.md is this text.
 inline constexpr std::string_view kCodebookFile = "README.md";
 std::string_view codebook();

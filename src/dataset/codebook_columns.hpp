@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dataset/record.hpp"
@@ -8,6 +9,8 @@
 // The codebook's column tables (codebook.md.in's `{{unit_columns}}` ...), each declared where
 // its CSV is written, so a column and its row are one entry: the CSV header is made of the
 // same ColumnDoc names and csv_docs() fields.
+// Its key tables (`{{counts_keys}}` ...) are derived from the JSON records' field tables, so a
+// key and its row are one entry too: the writer writes, and the reader knows, the same keys.
 namespace vaup::dataset {
 
 // The columns counts.csv and performance.csv start with (unit_settings.cpp): the unit's key,
