@@ -20,6 +20,7 @@
 #include "dataset/codebook_columns.hpp"
 #include "dataset/dataset.hpp"
 #include "dataset/record.hpp"
+#include "dataset/verification.hpp"
 #include "dataset_samples.hpp"
 #include "gridworld/action.hpp"
 
@@ -407,6 +408,11 @@ BOOST_AUTO_TEST_CASE(every_key_a_file_is_written_with_has_its_row_under_its_file
   check_documented(keys_of(dataset::Json::parse(dataset::manifest_json(
                        dataset::make_manifest({{"counts.json", "{}"}}, "0123456789abcdef")))),
                    table_keys(book, "`manifest.json`", "key"), "manifest.json");
+  // Every key of verification.json is written, an absent optional as null: each row is one.
+  const auto verification =
+      keys_of(dataset::Json::parse(dataset::verification_json(dataset::Verification{})));
+  BOOST_TEST(verification == table_keys(book, "`verification.json`", "key"),
+             boost::test_tools::per_element());
 }
 
 BOOST_AUTO_TEST_SUITE_END()
