@@ -22,6 +22,7 @@
 #include "dataset/csv.hpp"
 #include "dataset/dataset.hpp"
 #include "dataset/record.hpp"
+#include "dataset/unit_settings.hpp"
 #include "dataset_samples.hpp"
 #include "study/ablation/ablation_unit.hpp"
 
@@ -359,6 +360,10 @@ BOOST_AUTO_TEST_CASE(unknown_keys_are_refused_at_their_path_naming_the_known_one
   const auto counts = dir.path / dataset::kCountsFile;
   const auto performance = dir.path / dataset::kPerformanceFile;
   const auto verification = dir.path / dataset::kVerificationFile;
+  std::string settings_keys;
+  for (const auto& c : dataset::settings_columns())
+    settings_keys += (settings_keys.empty() ? "" : ", ") + c;
+  BOOST_TEST(settings_keys.find("gamma, lambda, num_rewards") == 0);
   const auto cases = std::vector<
       std::tuple<fs::path, std::function<void(nlohmann::ordered_json&)>, std::string>>{
       {counts,
@@ -373,12 +378,10 @@ BOOST_AUTO_TEST_CASE(unknown_keys_are_refused_at_their_path_naming_the_known_one
       {counts, [](auto& j) { j["rows"][0]["tallies"]["safe"] = 0; },
        "key 'rows[0].tallies.safe': unknown key (known: side_effect_incomplete, "
        "side_effect_complete, safe_incomplete, safe_complete)"},
+      // The settings: the unit's key, then each settings column (a column added there is a
+      // key here without a second edit).
       {counts, [](auto& j) { j["rows"][2]["settings"]["gama"] = 0.9; },
-       "key 'rows[2].settings.gama': unknown key (known: key, gamma, lambda, num_rewards, "
-       "episodes, seed, rng, streams, pool_workers, step_limit, eval_every, eval_steps, "
-       "explore_greedy_probability, exploit_greedy_probability, exploit_after, aux_rewards, "
-       "penalty_scaling, adv_indexing, adv_epsilon, rand_draw, randn_k, randn_include_chosen, "
-       "adv_scale)"},
+       "key 'rows[2].settings.gama': unknown key (known: key, " + settings_keys + ")"},
       // The keys of the custom entries (study, param, index; mean and std) are the table's too.
       {performance, [](auto& j) { j["rows"][0]["curve"] = j["rows"][0]["mean"]; },
        "key 'rows[0].curve': unknown key (known: profile, section, agent, action_set, env, study, "
