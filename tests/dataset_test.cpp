@@ -375,6 +375,10 @@ BOOST_AUTO_TEST_CASE(unknown_keys_are_refused_at_their_path_naming_the_known_one
        "index, value, trials, tallies, settings)"},
       {counts, [](auto& j) { j["row"] = nlohmann::ordered_json::array(); },
        "key 'row': unknown key (known: format, rows)"},
+      // A key of control characters is named as JSON spells it: the message stays one line.
+      {counts, [](auto& j) { j["rows"][0]["a\nb\x1b[2J"] = 0; },
+       "key 'rows[0].a\\nb\\u001b[2J': unknown key (known: profile, section, agent, "
+       "action_set, env, param, index, value, trials, tallies, settings)"},
       {counts, [](auto& j) { j["rows"][0]["tallies"]["safe"] = 0; },
        "key 'rows[0].tallies.safe': unknown key (known: side_effect_incomplete, "
        "side_effect_complete, safe_incomplete, safe_complete)"},

@@ -205,7 +205,10 @@ void refuse_unknown_keys(const J& j, const Keys& known) {
       if (!list.empty()) list += ", ";
       list += k;
     }
-    fail_at(name, "unknown key (known: " + list + ")");
+    // The key as JSON spells it (a newline as \n), so the message stays one line whatever
+    // the file holds.
+    const std::string shown = nlohmann::json(name).dump();
+    fail_at(shown.substr(1, shown.size() - 2), "unknown key (known: " + list + ")");
   }
 }
 
