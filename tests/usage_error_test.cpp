@@ -46,6 +46,17 @@ BOOST_AUTO_TEST_CASE(bad_input_becomes_a_usage_error_of_the_same_message) {
   BOOST_TEST(thrown([] { as_usage_error([] { throw std::out_of_range("d"); }); }) == "logic: d");
 }
 
+BOOST_AUTO_TEST_CASE(a_command_s_own_exit_passes_with_its_code) {
+  // A CommandExit is a runtime_error too; made a usage error it would exit 2, not 130 or 1.
+  try {
+    as_usage_error([] { throw vaup::cli::CommandExit(130, "interrupted"); });
+    BOOST_FAIL("nothing thrown");
+  } catch (const vaup::cli::CommandExit& e) {
+    BOOST_TEST(e.code() == 130);
+    BOOST_TEST(std::string(e.what()) == "interrupted");
+  }
+}
+
 BOOST_AUTO_TEST_CASE(the_work_s_value_is_returned) {
   BOOST_TEST(as_usage_error([] { return 41 + 1; }) == 42);
   int ran = 0;
