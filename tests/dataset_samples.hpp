@@ -126,7 +126,8 @@ inline dataset::Dataset sample_dataset() {
 
   dataset::AblationTableRow table{
       "5.2", "s5.2", ActionSet::Noop,          "thesis-2022",         4242,
-      20,    6000,   {"mf-aup", "q-learning"}, {"options", "damage"}, {}};
+      20,    6000,   {"mf-aup", "q-learning"}, {"options", "damage"}, {},
+      ""};  // vaup's rng
   // Episodes that reach the goal safely (the thesis run's AUP episodes), each last board as
   // the simulator ends it: the report replays the actions and checks it.
   const std::vector<std::pair<const char*, std::vector<int>>> episodes{

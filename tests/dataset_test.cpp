@@ -732,6 +732,23 @@ BOOST_AUTO_TEST_CASE(evidence_files_without_their_format_are_refused_naming_thei
   }
 }
 
+BOOST_AUTO_TEST_CASE(an_ablation_table_of_the_reference_streams_says_so) {
+  // The store names a table's rng only when it is not vaup's (study/ablation/ablation_unit.cpp);
+  // the dataset keeps it the same way, and reads no other value.
+  auto table = test::sample_dataset().ablation->tables.at(0);
+  dataset::Json vaups = table;
+  BOOST_TEST(!vaups.contains("rng"));
+  table.rng = "reference";
+  dataset::Json reference = table;
+  BOOST_TEST(reference["rng"] == "reference");
+  const auto read = dataset::OrderedJson::parse(reference.dump());
+  BOOST_TEST((dataset::load_record<dataset::AblationTableRow>(read, "a.json") == table));
+  auto other = read;
+  other["rng"] = "vaup";
+  BOOST_TEST(record_error<dataset::AblationTableRow>(other, "a.json") ==
+             "a.json: key 'rng': 'vaup' is not reference");
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(extensions_record)

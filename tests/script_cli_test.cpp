@@ -173,6 +173,20 @@ BOOST_AUTO_TEST_CASE(an_only_run_writes_a_partial_dataset_of_its_kind) {
   BOOST_TEST(whole.at("units") == 8);
 }
 
+// A suite on the thesis code's random streams: its ablation table, stored with "rng", makes a
+// dataset whose table says so (the dataset's reader knows the key the store writes).
+BOOST_AUTO_TEST_CASE(a_run_on_the_reference_streams_writes_its_ablation_table) {
+  const Dir d;
+  const auto data = d.root / "data";
+  const auto run =
+      run_vaup(fmt::format("run -q --config {} --set rng=reference --results {} --data {}",
+                           d.config.string(), d.store.string(), data.string()));
+  BOOST_TEST_REQUIRE(run.status == 0, run.err);
+  const auto tables = json::parse(read(data / "ablation.json")).at("tables");
+  BOOST_TEST_REQUIRE(tables.size() == 1u);
+  BOOST_TEST(tables[0].at("rng") == "reference");
+}
+
 // Bare `vaup run` (no --config) would start the whole thesis suite: it says what that computes
 // and about how long, and asks for --config or --yes, writing nothing.
 BOOST_AUTO_TEST_CASE(bare_run_says_what_the_default_suite_would_compute_and_asks_first) {

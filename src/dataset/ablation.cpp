@@ -68,6 +68,13 @@ struct Record<AblationTableRow> {
       key("agents", &T::agents).key_doc("the table's agents, in its order"),
       key("envs", &T::envs).key_doc("the table's levels, in its order"),
       key("cells", &T::cells).key_doc("one object per agent and level (below)"),
+      key("rng", &T::rng)
+          .non_empty()
+          .check_by([](const std::string& rng) {
+            if (!rng.empty() && rng != "reference") fail(fmt::format("'{}' is not reference", rng));
+          })
+          .key_doc("present only as `reference`: the tables' trials drew the thesis code's "
+                   "random streams (a suite's `\"rng\": \"reference\"`)"),
       check_record([](const AblationTableRow& t) {
         if (t.cells.size() != t.agents.size() * t.envs.size())
           fail_at("cells", fmt::format("{} cells for {} agents and {} levels", t.cells.size(),

@@ -39,6 +39,7 @@ struct AblationTableRow {
   std::vector<std::string> agents;
   std::vector<std::string> envs;
   std::vector<AblationCellRow> cells;
+  std::string rng;  // the random streams when not vaup's ("reference"); empty: vaup's
 
   // nullptr when the table has no such cell.
   const AblationCellRow* cell(std::string_view agent, std::string_view env) const;
