@@ -134,6 +134,13 @@ struct Undocumented {
   int count = 0;
   int hidden = 0;
 };
+// A record whose first columns are a part's, written flat (as RowKey is).
+struct ColumnsPart {
+  int trials = 0;
+};
+struct WithColumnsPart : ColumnsPart {
+  int episodes = 0;
+};
 
 // A record with an entry of every kind and a key of every type the codebook derives, and two
 // whose keys lack their words.
@@ -220,6 +227,17 @@ struct Record<UntypedWriter> {
       std::tuple{key("pairs", &T::pairs).write_by(&write_pairs).key_doc("each name's text")};
 };
 template <>
+struct Record<ColumnsPart> {
+  using T = ColumnsPart;
+  static constexpr auto fields = std::tuple{key("trials", &T::trials).csv().doc("trials", "count")};
+};
+template <>
+struct Record<WithColumnsPart> {
+  using T = WithColumnsPart;
+  static constexpr auto fields =
+      std::tuple{flat<ColumnsPart>(), key("episodes", &T::episodes).csv().doc("episodes", "count")};
+};
+template <>
 struct Record<Undocumented> {
   using T = Undocumented;
   static constexpr auto fields =
@@ -297,6 +315,16 @@ BOOST_AUTO_TEST_CASE(a_column_row_is_its_name_type_meaning_and_units) {
              "| `big` | integer | a seed | 0 to 2^64 − 1 |\n"
              "| `flag` | boolean | a flag | `true` / `false` |\n"
              "| `text` | string | a name | id |");
+}
+
+BOOST_AUTO_TEST_CASE(a_flat_part_s_columns_have_their_rows_at_its_place) {
+  BOOST_TEST(
+      dataset::csv_columns<WithColumnsPart>() == (std::vector<std::string>{"trials", "episodes"}),
+      boost::test_tools::per_element());
+  const auto docs = dataset::csv_docs<WithColumnsPart>();
+  BOOST_TEST_REQUIRE(docs.size() == 2U);
+  BOOST_TEST(docs[0].name == "trials");
+  BOOST_TEST(docs[1].name == "episodes");
 }
 
 BOOST_AUTO_TEST_CASE(a_bar_in_a_cell_is_escaped) {

@@ -424,6 +424,13 @@ struct Flat {
     };
     std::apply([&](const auto&... e) { (add(e), ...); }, Record<Part>::fields);
   }
+  // Part's columns' codebook rows, so a column of a flat part has its row as any other.
+  void csv_doc(std::vector<ColumnDoc>& out) const {
+    const auto add = [&](const auto& e) {
+      if constexpr (requires { e.csv_doc(out); }) e.csv_doc(out);
+    };
+    std::apply([&](const auto&... e) { (add(e), ...); }, Record<Part>::fields);
+  }
   template <class Owner>
   void csv_field(std::vector<std::string>& out, const Owner& o) const {
     const Part& part = o;
