@@ -49,7 +49,8 @@ set(VAUP_TEST_LIBS vaup_ablation)
 vaup_test(ablation_tests ablation_test.cpp ablation_store_test.cpp)
 set(VAUP_TEST_LIBS vaup_dataset)
 vaup_test(dataset_tests dataset_test.cpp)
-# The codebook as derived from the CSVs' column entries, and report/data/README.md as that text.
+# The codebook as derived from the field tables' column and key entries, and report/data/README.md
+# as that text.
 vaup_test(codebook_tests codebook_test.cpp)
 target_compile_definitions(codebook_tests PRIVATE VAUP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set(VAUP_TEST_LIBS vaup_published)

@@ -176,26 +176,6 @@ Provenance collect_provenance(const study::SuitePlans& plans,
   return provenance_of(study::select_part(plans, {}, only), config_files, stored, build);
 }
 
-std::vector<CountsRow> collect_counts(const std::vector<study::SuiteConfig>& suites,
-                                      const study::StoreSnapshot& stored) {
-  return collect_counts(study::plan_suites(suites), stored);
-}
-
-std::vector<PerformanceRow> collect_performance(const std::vector<study::SuiteConfig>& suites,
-                                                const study::StoreSnapshot& stored) {
-  return collect_performance(study::plan_suites(suites), stored);
-}
-
-AblationData collect_ablation(const std::vector<study::SuiteConfig>& suites,
-                              const study::ResultStore& store) {
-  return collect_ablation(study::plan_suites(suites), store);
-}
-
-study::StoreSnapshot stored_units(const std::vector<study::SuiteConfig>& suites,
-                                  const study::ResultStore& store, int jobs) {
-  return stored_units(study::plan_suites(suites), store, jobs);
-}
-
 WrittenDataset write_dataset(const study::SuitePlans& all_plans,
                              const std::vector<std::string>& config_files,
                              const study::StoreSnapshot& stored,

@@ -37,16 +37,6 @@ Provenance collect_provenance(const study::SuitePlans& plans,
 study::StoreSnapshot stored_units(const study::SuitePlans& plans, const study::ResultStore& store,
                                   int jobs = 0);
 
-// The same for a caller that holds the suites alone: each planned here (study::plan_suites).
-std::vector<CountsRow> collect_counts(const std::vector<study::SuiteConfig>& suites,
-                                      const study::StoreSnapshot& stored);
-std::vector<PerformanceRow> collect_performance(const std::vector<study::SuiteConfig>& suites,
-                                                const study::StoreSnapshot& stored);
-AblationData collect_ablation(const std::vector<study::SuiteConfig>& suites,
-                              const study::ResultStore& store);
-study::StoreSnapshot stored_units(const std::vector<study::SuiteConfig>& suites,
-                                  const study::ResultStore& store, int jobs = 0);
-
 struct WrittenDataset {
   int counts_rows = 0;
   int performance_rows = 0;

@@ -14,7 +14,7 @@
 
 namespace vaup::dataset {
 
-// counts.json: {"format": "vaup-dataset/2", "rows": [...]}, one row per Counts unit (an agent
+// counts.json: {"format": "vaup-dataset/3", "rows": [...]}, one row per Counts unit (an agent
 // on a level at one setting of one sweep) with its settings and its four tallies; counts.csv
 // is its twin, one record per row (report/data/README.md is the codebook of both).
 struct CountsRow : RowKey {

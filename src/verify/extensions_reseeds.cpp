@@ -20,6 +20,7 @@
 #include "dataset/tallies.hpp"
 #include "gridworld/registry.hpp"
 #include "study/config/unit.hpp"
+#include "study/plan/suite_plan.hpp"
 #include "verify/claim_statistics.hpp"
 #include "verify/claims.hpp"
 #include "verify/statistics.hpp"
@@ -180,12 +181,12 @@ void question_5(const study::SuiteConfig& suite, const study::ResultStore& store
   e.reseed_trials = reseed_trials_of(suite);
   std::vector<dataset::Dataset> per_seed;
   for (const auto seed : e.reseeds) {
-    const auto part = reseed_part(suite, seed);
+    const auto plans = study::plan_suites({reseed_part(suite, seed)});
     dataset::Dataset data;
-    const auto stored = dataset::stored_units({part}, store);
-    data.counts = dataset::collect_counts({part}, stored);
-    data.performance = dataset::collect_performance({part}, stored);
-    data.ablation = dataset::collect_ablation({part}, store);
+    const auto stored = dataset::stored_units(plans, store);
+    data.counts = dataset::collect_counts(plans, stored);
+    data.performance = dataset::collect_performance(plans, stored);
+    data.ablation = dataset::collect_ablation(plans, store);
     per_seed.push_back(std::move(data));
   }
   judge_reseed_datasets(per_seed, claims, published, e);
