@@ -171,7 +171,12 @@ BOOST_AUTO_TEST_CASE(errors_name_file_key_and_reason) {
                     "claims.json: key 'claims[0].test.direction': 'sideways' is not one of "
                     "increasing, decreasing");
   BOOST_CHECK_EQUAL(error_of(with_test(solves, R"(, "colour": 1)")),
-                    "claims.json: key 'colour': unknown key");
+                    "claims.json: key 'colour': unknown key (known: description, profile, "
+                    "alpha, margin, threshold, permutations, seed, claims)");
+  // A key of control characters is named as JSON spells it: one line.
+  BOOST_CHECK_EQUAL(error_of(with_test(solves, R"(, "a\nb": 1)")),
+                    "claims.json: key 'a\\nb': unknown key (known: description, profile, "
+                    "alpha, margin, threshold, permutations, seed, claims)");
 }
 
 BOOST_AUTO_TEST_CASE(out_of_range_and_duplicates) {

@@ -22,12 +22,9 @@ using dataset::field;
 using dataset::optional_field;
 using dataset::OrderedJson;
 
+// A key none of `keys` is refused as the dataset's readers refuse one (json_io.hpp).
 void allow(const OrderedJson& j, std::initializer_list<std::string_view> keys) {
-  for (const auto& [key, value] : j.items()) {
-    bool known = false;
-    for (auto k : keys) known = known || k == key;
-    if (!known) fail_at(key, "unknown key");
-  }
+  dataset::refuse_unknown_keys(j, keys);
 }
 
 void read_levels(const OrderedJson& j, std::string_view key, std::vector<std::string>& out) {
